@@ -1,0 +1,72 @@
+#include "files.h"
+
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "input_error.h"
+
+namespace safetrack {
+namespace fs = std::filesystem;
+
+std::string ReadFile(const std::string& path, std::size_t max_bytes) {
+  std::error_code error;
+  if (fs::is_directory(path, error)) {
+    throw InputError(path + ": is a folder, expected a file");
+  }
+  std::ifstream in(path, std::ios::binary);
+  if (!in) {
+    throw InputError(path + ": cannot open for reading: " +
+                     std::strerror(errno));
+  }
+  const auto size = fs::file_size(path, error);
+  if (!error && size > max_bytes) {
+    throw InputError(path + ": file is " + std::to_string(size) +
+                     " bytes, more than the limit of " +
+                     std::to_string(max_bytes));
+  }
+  std::ostringstream buffer;
+  buffer << in.rdbuf();
+  if (in.bad()) throw InputError(path + ": read failed");
+  return buffer.str();
+}
+
+void WriteFileAtomically(const std::string& path, const std::string& content) {
+  const fs::path target(path);
+  std::error_code error;
+  if (target.has_parent_path()) {
+    fs::create_directories(target.parent_path(), error);
+    if (error) {
+      throw InputError(target.parent_path().string() +
+                       ": cannot create folder: " + error.message());
+    }
+  }
+  const fs::path temporary =
+      target.parent_path() / ("." + target.filename().string() + ".tmp." +
+                              std::to_string(::getpid()));
+  FILE* file = std::fopen(temporary.c_str(), "wb");
+  if (file == nullptr) {
+    throw InputError(path + ": cannot write: " + std::strerror(errno));
+  }
+  const bool written =
+      std::fwrite(content.data(), 1, content.size(), file) == content.size();
+  const bool closed = std::fclose(file) == 0;
+  if (!written || !closed) {
+    const std::string reason = std::strerror(errno);
+    fs::remove(temporary, error);
+    throw InputError(path + ": write failed: " + reason);
+  }
+  fs::rename(temporary, target, error);
+  if (error) {
+    const std::string reason = error.message();
+    fs::remove(temporary, error);
+    throw InputError(path + ": cannot move into place: " + reason);
+  }
+}
+
+}  // namespace safetrack

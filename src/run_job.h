@@ -1,0 +1,30 @@
+// One closed-loop run from a resolved scenario to a run folder:
+// trajectory.csv, metrics.json and the resolved scenario.toml, each written
+// complete-or-absent.
+#ifndef SAFETRACK_SRC_RUN_JOB_H_
+#define SAFETRACK_SRC_RUN_JOB_H_
+
+#include <string>
+
+#include "metrics.h"
+#include "scenario.h"
+#include "trajectory.h"
+
+namespace safetrack {
+
+struct RunOutcome {
+  TrajectoryRecord record;
+  Metrics metrics;
+};
+
+// Simulates the scenario; with measure_time false the output carries no
+// timing and is byte-identical for the same scenario.
+RunOutcome RunScenario(const Scenario& scenario, bool measure_time);
+
+// Runs and writes the three files into out_folder (created if missing).
+RunOutcome RunScenarioToFolder(const Scenario& scenario, bool measure_time,
+                               const std::string& out_folder);
+
+}  // namespace safetrack
+
+#endif  // SAFETRACK_SRC_RUN_JOB_H_

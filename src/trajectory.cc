@@ -1,0 +1,233 @@
+#include "trajectory.h"
+
+#include <array>
+#include <charconv>
+#include <cmath>
+#include <string_view>
+
+#include "files.h"
+#include "input_error.h"
+
+namespace safetrack {
+namespace {
+
+constexpr std::array<std::string_view, 15> kColumns = {
+    "step",  "t",       "x",      "y",          "theta",
+    "x_ref", "y_ref",   "theta_ref", "v",       "w",
+    "solve_us", "status", "iterations", "v_cmd", "w_cmd"};
+constexpr int kRequiredColumns = 10;
+constexpr std::size_t kMaxLineBytes = 1 << 16;
+
+enum Column { kStep, kT, kX, kY, kTheta, kXRef, kYRef, kThetaRef, kV, kW,
+              kSolveUs, kStatus, kIterations, kVCmd, kWCmd };
+
+void AppendDouble(double value, std::string* out) {
+  out->append(FormatDouble(value));
+}
+
+std::vector<std::string_view> SplitFields(std::string_view line) {
+  std::vector<std::string_view> fields;
+  std::size_t start = 0;
+  while (true) {
+    const std::size_t comma = line.find(',', start);
+    fields.push_back(line.substr(start, comma - start));
+    if (comma == std::string_view::npos) break;
+    start = comma + 1;
+  }
+  return fields;
+}
+
+// Locates one row's fields for error messages.
+class RowReader {
+ public:
+  RowReader(const std::string& source, int line_number,
+            const std::vector<std::string_view>& fields,
+            const std::array<int, kColumns.size()>& index)
+      : source_(source), line_(line_number), fields_(fields), index_(index) {}
+
+  bool Present(Column column) const { return index_[column] >= 0; }
+  bool Empty(Column column) const {
+    return !Present(column) || fields_[index_[column]].empty();
+  }
+  std::string_view Text(Column column) const {
+    return fields_[index_[column]];
+  }
+
+  double Number(Column column) const {
+    const std::string_view text = Text(column);
+    double value = 0.0;
+    const char* end = text.data() + text.size();
+    const auto [ptr, error] = std::from_chars(text.data(), end, value);
+    if (text.empty() || error != std::errc() || ptr != end) {
+      Fail(column, "expected a number, found '" + std::string(text) + "'");
+    }
+    return value;
+  }
+
+  double FiniteNumber(Column column) const {
+    const double value = Number(column);
+    if (!std::isfinite(value)) Fail(column, "expected a finite number");
+    return value;
+  }
+
+  int Integer(Column column) const {
+    const std::string_view text = Text(column);
+    int value = 0;
+    const char* end = text.data() + text.size();
+    const auto [ptr, error] = std::from_chars(text.data(), end, value);
+    if (text.empty() || error != std::errc() || ptr != end) {
+      Fail(column, "expected an integer, found '" + std::string(text) + "'");
+    }
+    return value;
+  }
+
+  [[noreturn]] void Fail(Column column, const std::string& what) const {
+    throw InputError(source_ + ":" + std::to_string(line_) + ": column " +
+                     std::to_string(index_[column] + 1) + " ('" +
+                     std::string(kColumns[column]) + "'): " + what);
+  }
+
+ private:
+  const std::string& source_;
+  int line_;
+  const std::vector<std::string_view>& fields_;
+  const std::array<int, kColumns.size()>& index_;
+};
+
+}  // namespace
+
+std::string FormatDouble(double value) {
+  if (std::isnan(value)) return "nan";
+  if (std::isinf(value)) return value > 0 ? "inf" : "-inf";
+  std::array<char, 32> buffer;
+  const auto result =
+      std::to_chars(buffer.data(), buffer.data() + buffer.size(), value);
+  return std::string(buffer.data(), result.ptr);
+}
+
+std::string FormatTrajectoryCsv(const TrajectoryRecord& record) {
+  std::string out;
+  out.reserve(160 * (record.samples.size() + 1));
+  for (std::size_t i = 0; i < kColumns.size(); ++i) {
+    if (i > 0) out += ',';
+    out += kColumns[i];
+  }
+  out += '\n';
+  for (const TrajectorySample& s : record.samples) {
+    out += std::to_string(s.step);
+    for (double value : {s.t_seconds, s.pose.x, s.pose.y, s.pose.theta_radians,
+                         s.reference.x, s.reference.y,
+                         s.reference.theta_radians}) {
+      out += ',';
+      AppendDouble(value, &out);
+    }
+    if (s.has_control) {
+      out += ',';
+      AppendDouble(s.control.v, &out);
+      out += ',';
+      AppendDouble(s.control.w_radians, &out);
+      out += ',';
+      if (!std::isnan(s.solve_us)) AppendDouble(s.solve_us, &out);
+      out += ',';
+      out += ToString(s.status);
+      out += ',';
+      out += std::to_string(s.iterations);
+      out += ',';
+      AppendDouble(s.requested.v, &out);
+      out += ',';
+      AppendDouble(s.requested.w_radians, &out);
+    } else {
+      out += ",,,,,,,";
+    }
+    out += '\n';
+  }
+  return out;
+}
+
+TrajectoryRecord ParseTrajectoryCsv(const std::string& text,
+                                    const std::string& source) {
+  TrajectoryRecord record;
+  std::array<int, kColumns.size()> index;
+  index.fill(-1);
+  std::size_t header_fields = 0;
+  int line_number = 0;
+  std::size_t start = 0;
+  while (start < text.size()) {
+    std::size_t end = text.find('\n', start);
+    if (end == std::string::npos) end = text.size();
+    std::string_view line(text.data() + start, end - start);
+    start = end + 1;
+    ++line_number;
+    if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
+    if (line.size() > kMaxLineBytes) {
+      throw InputError(source + ":" + std::to_string(line_number) +
+                       ": line is longer than " +
+                       std::to_string(kMaxLineBytes) + " bytes");
+    }
+    if (line.empty()) continue;
+    const std::vector<std::string_view> fields = SplitFields(line);
+    if (header_fields == 0) {
+      header_fields = fields.size();
+      for (std::size_t f = 0; f < fields.size(); ++f) {
+        for (std::size_t c = 0; c < kColumns.size(); ++c) {
+          if (fields[f] != kColumns[c]) continue;
+          if (index[c] >= 0) {
+            throw InputError(source + ":1: column '" +
+                             std::string(kColumns[c]) + "' appears twice");
+          }
+          index[c] = static_cast<int>(f);
+        }
+      }
+      for (int c = 0; c < kRequiredColumns; ++c) {
+        if (index[c] < 0) {
+          throw InputError(source + ":1: missing column '" +
+                           std::string(kColumns[c]) +
+                           "' (a trajectory CSV needs step,t,x,y,theta,"
+                           "x_ref,y_ref,theta_ref,v,w)");
+        }
+      }
+      continue;
+    }
+    if (fields.size() != header_fields) {
+      throw InputError(source + ":" + std::to_string(line_number) +
+                       ": expected " + std::to_string(header_fields) +
+                       " fields as in the header, found " +
+                       std::to_string(fields.size()));
+    }
+    const RowReader row(source, line_number, fields, index);
+    TrajectorySample s;
+    s.step = row.Integer(kStep);
+    if (s.step != static_cast<int>(record.samples.size())) {
+      row.Fail(kStep, "expected step " +
+                          std::to_string(record.samples.size()) +
+                          ", found " + std::to_string(s.step));
+    }
+    s.t_seconds = row.FiniteNumber(kT);
+    s.pose = {row.Number(kX), row.Number(kY), row.Number(kTheta)};
+    s.reference = {row.Number(kXRef), row.Number(kYRef),
+                   row.Number(kThetaRef)};
+    s.has_control = !row.Empty(kV) || !row.Empty(kW);
+    if (s.has_control) {
+      s.control = {row.Number(kV), row.Number(kW)};
+      s.requested = s.control;
+      if (!row.Empty(kVCmd)) s.requested.v = row.Number(kVCmd);
+      if (!row.Empty(kWCmd)) s.requested.w_radians = row.Number(kWCmd);
+      if (!row.Empty(kSolveUs)) s.solve_us = row.Number(kSolveUs);
+      if (!row.Empty(kIterations)) s.iterations = row.Integer(kIterations);
+      if (!row.Empty(kStatus) &&
+          !ParseSolverStatus(row.Text(kStatus), &s.status)) {
+        row.Fail(kStatus, "unknown solver status '" +
+                              std::string(row.Text(kStatus)) + "'");
+      }
+    }
+    record.samples.push_back(std::move(s));
+  }
+  if (header_fields == 0) throw InputError(source + ": empty file, no header");
+  return record;
+}
+
+TrajectoryRecord ReadTrajectoryCsv(const std::string& path) {
+  return ParseTrajectoryCsv(ReadFile(path), path);
+}
+
+}  // namespace safetrack

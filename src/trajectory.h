@@ -1,0 +1,61 @@
+// The trajectory record: one sample per step k = 0 ... N of a closed-loop
+// run, what the simulator produces and every later stage (metrics, renderers,
+// snapshot checks) reads. It is written as trajectory.csv, a public format:
+//
+//   step,t,x,y,theta,x_ref,y_ref,theta_ref,v,w,solve_us,status,iterations,
+//   v_cmd,w_cmd
+//
+// SI units and radians; theta as simulated (not wrapped); v, w the applied
+// (clipped) control and v_cmd, w_cmd what the controller asked for; the last
+// row is the final state with empty control cells. Numbers are written in
+// the shortest form that reads back to the same double. Readers need only the
+// first ten columns, so CSVs from other tools can be rendered too.
+#ifndef SAFETRACK_SRC_TRAJECTORY_H_
+#define SAFETRACK_SRC_TRAJECTORY_H_
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "controller.h"
+#include "unicycle.h"
+
+namespace safetrack {
+
+struct TrajectorySample {
+  int step = 0;
+  double t_seconds = 0.0;
+  Pose pose;
+  Pose reference;
+  bool has_control = false;  // false on the final row
+  Control control;           // applied, inside the limits
+  Control requested;         // as the controller returned it
+  double solve_us = NAN;     // NaN when not measured
+  SolverStatus status = SolverStatus::kOk;
+  int iterations = 0;
+  std::vector<Pose> plan_poses;  // the controller's predicted plan, if any
+  std::vector<Control> plan_controls;
+};
+
+struct TrajectoryRecord {
+  std::vector<TrajectorySample> samples;
+  double wall_seconds = NAN;  // the whole run; NaN when not measured
+};
+
+// Writes the record as CSV text (header and one line per sample).
+std::string FormatTrajectoryCsv(const TrajectoryRecord& record);
+
+// Parses CSV text written by FormatTrajectoryCsv or by another tool that
+// writes at least the first ten columns; `source` names the text in errors.
+// Throws InputError naming the line and column of the first problem.
+TrajectoryRecord ParseTrajectoryCsv(const std::string& text,
+                                    const std::string& source);
+TrajectoryRecord ReadTrajectoryCsv(const std::string& path);
+
+// Shortest decimal text that parses back to exactly `value` ("nan", "inf",
+// "-inf" for non-finite values).
+std::string FormatDouble(double value);
+
+}  // namespace safetrack
+
+#endif  // SAFETRACK_SRC_TRAJECTORY_H_
