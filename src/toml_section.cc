@@ -3,6 +3,7 @@
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <sstream>
 
 #include "input_error.h"
@@ -78,10 +79,9 @@ void TomlSection::Fail(std::string_view key, const std::string& what) const {
   throw InputError(source_ + ": " + FullKey(key) + ": " + what);
 }
 
-void TomlSection::FailAt(const toml::node& node, std::string_view key,
-                         const std::string& what) const {
+void TomlSection::FailAt(const toml::source_region& region,
+                         std::string_view key, const std::string& what) const {
   std::string where = source_;
-  const toml::source_region& region = node.source();
   if (report_lines_ && region.begin.line > 0) {
     where += ":" + std::to_string(region.begin.line) + ":" +
              std::to_string(region.begin.column);
@@ -92,6 +92,7 @@ void TomlSection::FailAt(const toml::node& node, std::string_view key,
 void TomlSection::AllowOnly(
     std::initializer_list<std::string_view> allowed) const {
   for (const auto& [key, node] : table_) {
+    (void)node;
     const std::string_view name = key.str();
     if (std::find(allowed.begin(), allowed.end(), name) != allowed.end()) {
       continue;
@@ -103,7 +104,7 @@ void TomlSection::AllowOnly(
     std::string message = "unknown key";
     const std::string closest = ClosestMatch(name, candidates);
     if (!closest.empty()) message += " (did you mean '" + FullKey(closest) + "'?)";
-    FailAt(node, name, message);
+    FailAt(key.source(), name, message);
   }
 }
 
@@ -227,7 +228,8 @@ Eigen::Matrix2d TomlSection::Weight(std::string_view key,
   const toml::node& node = Get(key);
   const std::string expected =
       std::string("expected a ") + (definite ? "positive" : "non-negative") +
-      " number or a symmetric 2x2 matrix [[a, b], [b, d]]";
+      " number or a symmetric positive " + (definite ? "" : "semi-") +
+      "definite 2x2 matrix [[a, b], [b, d]]";
   Eigen::Matrix2d weight;
   if (node.is_number()) {
     const double value = Number(key);
@@ -261,9 +263,10 @@ Eigen::Matrix2d TomlSection::Weight(std::string_view key,
   const Eigen::Vector2d eigenvalues =
       Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d>(weight).eigenvalues();
   if (definite ? !(eigenvalues.minCoeff() > 0) : eigenvalues.minCoeff() < 0) {
+    char eigenvalue[32];
+    std::snprintf(eigenvalue, sizeof eigenvalue, "%.6g", eigenvalues.minCoeff());
     FailAt(node, key,
-           expected + ", found a matrix with eigenvalue " +
-               FormatDouble(eigenvalues.minCoeff()));
+           expected + ", found a matrix with eigenvalue " + eigenvalue);
   }
   return weight;
 }

@@ -62,6 +62,11 @@ class TomlSection {
 
   [[noreturn]] void Fail(std::string_view key, const std::string& what) const;
   [[noreturn]] void FailAt(const toml::node& node, std::string_view key,
+                           const std::string& what) const {
+    FailAt(node.source(), key, what);
+  }
+  [[noreturn]] void FailAt(const toml::source_region& region,
+                           std::string_view key,
                            const std::string& what) const;
   std::string FullKey(std::string_view key) const;
 

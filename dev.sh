@@ -1,0 +1,55 @@
+#!/usr/bin/env bash
+# The two set-up commands of the README:
+#   ./dev.sh run [safetrack run flags...]  install what is missing, build,
+#                                          run the default scenario into out/
+#   ./dev.sh test                          install what is missing, build,
+#                                          run the whole test suite
+# Works from a clean clone on Debian 12, as root or with sudo.
+set -euo pipefail
+cd "$(dirname "$0")"
+
+packages=(
+  g++ make cmake pkg-config
+  libeigen3-dev libceres-dev
+  libcli11-dev libtomlplusplus-dev nlohmann-json3-dev
+  libgtest-dev libgmock-dev libbenchmark-dev
+)
+
+install_missing() {
+  local missing=() package
+  for package in "${packages[@]}"; do
+    dpkg-query -W -f='${Status}\n' "$package" 2>/dev/null |
+      grep -q '^install ok installed$' || missing+=("$package")
+  done
+  [ ${#missing[@]} -eq 0 ] && return 0
+  local sudo=()
+  [ "$(id -u)" -eq 0 ] || sudo=(sudo)
+  echo "dev.sh: installing ${missing[*]}"
+  "${sudo[@]}" apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive "${sudo[@]}" apt-get install -y -qq \
+    --no-install-recommends "${missing[@]}" >/dev/null
+}
+
+build() {
+  cmake -S . -B build -DCMAKE_BUILD_TYPE=Release >/dev/null
+  cmake --build build -j "$(nproc)" -- --no-print-directory -s
+}
+
+command=${1:-}
+case "$command" in
+  run)
+    shift
+    install_missing
+    build
+    ./build/safetrack run "$@"
+    ;;
+  test)
+    install_missing
+    build
+    ctest --test-dir build --output-on-failure -j "$(nproc)"
+    ;;
+  *)
+    echo "usage: ./dev.sh run [flags...] | ./dev.sh test" >&2
+    exit 2
+    ;;
+esac

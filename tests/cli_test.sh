@@ -1,0 +1,94 @@
+#!/usr/bin/env bash
+# End-to-end checks of the safetrack command line: exit codes, messages and
+# the files a run writes. Needs SAFETRACK (the binary) in the environment.
+set -u
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+failures=0
+
+fail() {
+  echo "FAIL: $*"
+  failures=$((failures + 1))
+}
+
+# expect_exit CODE DESCRIPTION -- COMMAND...: runs the command, keeping its
+# stdout in $work/stdout and stderr in $work/stderr.
+expect_exit() {
+  local code=$1 what=$2
+  shift 3
+  "$@" >"$work/stdout" 2>"$work/stderr"
+  local actual=$?
+  [ "$actual" -eq "$code" ] || fail "$what: exit $actual, expected $code ($(head -c 300 "$work/stderr"))"
+}
+
+expect_stderr() {
+  grep -qF -- "$1" "$work/stderr" || fail "stderr lacks '$1': $(cat "$work/stderr")"
+}
+
+expect_exit 0 "--help" -- "$SAFETRACK" --help
+grep -q "run" "$work/stdout" || fail "--help does not list run"
+expect_exit 0 "run --help" -- "$SAFETRACK" run --help
+for flag in --scenario --controller --seed --noise --steps --out --set --no-timing; do
+  grep -qF -- "$flag" "$work/stdout" || fail "run --help does not list $flag"
+done
+expect_exit 0 "--version" -- "$SAFETRACK" --version
+grep -qE "^safetrack [0-9]+\.[0-9]+\.[0-9]+" "$work/stdout" || fail "--version prints $(cat "$work/stdout")"
+
+expect_exit 2 "no subcommand" -- "$SAFETRACK"
+expect_exit 2 "unknown flag" -- "$SAFETRACK" run --bogus
+expect_stderr "safetrack: error:"
+expect_exit 2 "bad seed" -- "$SAFETRACK" run --seed -3 --out "$work/x"
+
+# A default run writes the three files and prints the metrics table.
+expect_exit 0 "default run" -- "$SAFETRACK" run --out "$work/run"
+for file in trajectory.csv metrics.json scenario.toml; do
+  [ -s "$work/run/$file" ] || fail "default run did not write $file"
+done
+[ "$(wc -l <"$work/run/trajectory.csv")" -eq 242 ] || fail "trajectory.csv should have a header and 241 rows"
+grep -q "starter_error" "$work/stdout" || fail "metrics table not printed"
+ls -A "$work/run" | grep -q '\.tmp\.' && fail "temporary files left behind"
+
+# The same inputs give the same bytes; the resolved scenario reproduces the run.
+expect_exit 0 "run a" -- "$SAFETRACK" run --no-timing --seed 4 --out "$work/a"
+expect_exit 0 "run b" -- "$SAFETRACK" run --no-timing --seed 4 --out "$work/b" -q
+[ -s "$work/stdout" ] && fail "--quiet printed something"
+for file in trajectory.csv metrics.json scenario.toml; do
+  cmp -s "$work/a/$file" "$work/b/$file" || fail "$file differs between identical runs"
+done
+expect_exit 0 "rerun resolved" -- "$SAFETRACK" run --no-timing --scenario "$work/a/scenario.toml" --out "$work/c"
+cmp -s "$work/a/trajectory.csv" "$work/c/trajectory.csv" || fail "resolved scenario.toml does not reproduce the run"
+expect_exit 0 "other seed" -- "$SAFETRACK" run --no-timing --seed 5 --out "$work/d"
+cmp -s "$work/a/trajectory.csv" "$work/d/trajectory.csv" && fail "another seed gave the same trajectory"
+
+# Shorthands and overrides reach the scenario.
+expect_exit 0 "overrides" -- "$SAFETRACK" run --steps 7 --noise off --set robot.start=[2,0,0] --out "$work/e"
+[ "$(wc -l <"$work/e/trajectory.csv")" -eq 9 ] || fail "--steps 7 should give 8 rows"
+grep -q '^stream = "off"' "$work/e/scenario.toml" || fail "--noise off not in the resolved scenario"
+grep -q '^start = \[2.0, 0.0, 0.0\]' "$work/e/scenario.toml" || fail "--set robot.start not applied"
+sed -n 2p "$work/e/trajectory.csv" | grep -q '^0,0,2,0,0,' || fail "start pose not used"
+
+# Bad input: one clear message, exit code 2, nothing written.
+printf '[noise]\nsigma = [0.04, -0.04, 0.004]\n' >"$work/bad.toml"
+expect_exit 2 "negative sigma" -- "$SAFETRACK" run --scenario "$work/bad.toml" --out "$work/never"
+expect_stderr "bad.toml:2:9: noise.sigma: expected standard deviations >= 0, found -0.04"
+[ "$(wc -l <"$work/stderr")" -eq 1 ] || fail "error message is not one line: $(cat "$work/stderr")"
+[ -e "$work/never" ] && fail "a failed run created its output folder"
+expect_exit 2 "missing file" -- "$SAFETRACK" run --scenario "$work/nope.toml" --out "$work/never"
+expect_stderr "nope.toml: cannot open for reading"
+expect_exit 2 "bad --set" -- "$SAFETRACK" run --set time.dt=-1 --out "$work/never"
+expect_stderr "time.dt: expected a positive number"
+expect_exit 2 "unknown controller" -- "$SAFETRACK" run --controller bogus --out "$work/never"
+expect_stderr "controller.kind: expected one of"
+touch "$work/file"
+expect_exit 2 "output folder is a file" -- "$SAFETRACK" run --out "$work/file"
+expect_stderr "cannot create folder"
+
+# The numpy-legacy stream reproduces the course starter's accumulated error.
+expect_exit 0 "numpy-legacy" -- "$SAFETRACK" run --noise numpy-legacy --seed 10 --out "$work/np"
+grep -q '"starter_error": 2180.50336956363' "$work/np/metrics.json" || fail "numpy-legacy run differs from the starter: $(grep starter_error "$work/np/metrics.json")"
+
+if [ "$failures" -gt 0 ]; then
+  echo "$failures CLI check(s) failed"
+  exit 1
+fi
+echo "all CLI checks passed"
