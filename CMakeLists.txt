@@ -16,6 +16,7 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(CLI11 REQUIRED)
 find_package(tomlplusplus REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
+find_package(Ceres 2.1 REQUIRED)
 
 # No fused multiply-add contraction: results must not depend on -march, and
 # the numpy-compatible code paths must round exactly as numpy does.
@@ -31,14 +32,24 @@ set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
 
 add_library(safetrack_core STATIC
   src/angles.cc
+  src/cec_controller.cc
+  src/cec_horizon_cost.cc
   src/controller.cc
   src/controllers.cc
   src/cost.cc
   src/files.cc
+  src/gpi_controller.cc
+  src/gpi_grid.cc
+  src/gpi_job.cc
+  src/gpi_options_toml.cc
+  src/gpi_policy_file.cc
+  src/gpi_problem.cc
+  src/gpi_solver.cc
   src/metrics.cc
   src/noise.cc
   src/p_controller.cc
   src/reference.cc
+  src/render_settings.cc
   src/run_job.cc
   src/scenario.cc
   src/simulator.cc
@@ -49,16 +60,60 @@ add_library(safetrack_core STATIC
 target_include_directories(safetrack_core PUBLIC src)
 target_compile_options(safetrack_core PRIVATE ${SAFETRACK_WARNINGS})
 target_compile_options(safetrack_core PUBLIC -ffp-contract=off)
+find_package(Threads REQUIRED)
 target_link_libraries(safetrack_core PUBLIC
-  Eigen3::Eigen tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json)
+  Eigen3::Eigen tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json
+  Ceres::ceres Threads::Threads)
 
-add_executable(safetrack src/cli/main.cc)
+# render/: everything that draws. It reads trajectory records from the core;
+# the core never includes it.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo cairo-ft)
+find_package(Freetype REQUIRED)
+find_package(GIF 5 REQUIRED)
+find_package(PNG REQUIRED)
+add_library(safetrack_render STATIC
+  render/animation.cc
+  render/animation_output.cc
+  render/cairo_renderer.cc
+  render/embedded_font.cc
+  render/frame_scene.cc
+  render/frame_sink.cc
+  render/gif_reader.cc
+  render/gif_sink.cc
+  render/palette.cc
+  render/png_io.cc
+  render/recording_renderer.cc
+  render/scene.cc)
+target_include_directories(safetrack_render PUBLIC render)
+target_compile_options(safetrack_render PRIVATE ${SAFETRACK_WARNINGS})
+target_compile_definitions(safetrack_render PRIVATE
+  SAFETRACK_FONT_PATH="${CMAKE_CURRENT_SOURCE_DIR}/assets/fonts/DejaVuSans.ttf")
+set_source_files_properties(render/embedded_font.cc PROPERTIES
+  OBJECT_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/assets/fonts/DejaVuSans.ttf)
+find_package(Threads REQUIRED)
+target_link_libraries(safetrack_render PUBLIC safetrack_core
+  PRIVATE PkgConfig::CAIRO Freetype::Freetype GIF::GIF PNG::PNG
+  Threads::Threads)
+
+add_executable(safetrack
+  src/cli/common_flags.cc
+  src/cli/gpi_command.cc
+  src/cli/main.cc
+  src/cli/render_command.cc
+  src/cli/run_command.cc)
 target_compile_definitions(safetrack PRIVATE
   SAFETRACK_VERSION="${PROJECT_VERSION}")
 target_compile_options(safetrack PRIVATE ${SAFETRACK_WARNINGS})
-target_link_libraries(safetrack PRIVATE safetrack_core CLI11::CLI11)
+target_link_libraries(safetrack PRIVATE safetrack_core safetrack_render
+  CLI11::CLI11)
 
 if(SAFETRACK_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+
+if(SAFETRACK_BUILD_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+  add_subdirectory(bench)
 endif()

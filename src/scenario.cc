@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "files.h"
+#include "gpi_options_toml.h"
 #include "input_error.h"
 #include "toml_section.h"
 #include "trajectory.h"
@@ -258,13 +259,82 @@ void ApplyReference(const TomlSection& s, const std::string& base_folder,
 
 void ApplyController(const TomlSection& s, Scenario* out) {
   s.AllowOnly({"kind"});
-  if (s.Has("kind")) out->controller = s.Choice("kind", {"p"});
+  if (s.Has("kind")) out->controller = s.Choice("kind", {"p", "cec", "gpi"});
 }
 
 void ApplyP(const TomlSection& s, Scenario* out) {
   s.AllowOnly({"k_v", "k_w"});
   if (s.Has("k_v")) out->p.k_v = s.NumberAtLeast("k_v", 0.0);
   if (s.Has("k_w")) out->p.k_w = s.NumberAtLeast("k_w", 0.0);
+}
+
+void ApplyCec(const TomlSection& s, Scenario* out) {
+  s.AllowOnly({"horizon", "gamma", "Q", "q", "R", "terminal_weight",
+               "obstacle_weight", "wall_weight", "margin",
+               "margin_sigma_multiple", "margin_growth_steps",
+               "penalty_smoothing", "limit_weight",
+               "limit_margin", "max_iterations", "function_tolerance",
+               "time_budget_us"});
+  CecOptions& cec = out->cec;
+  if (s.Has("horizon")) {
+    cec.horizon = static_cast<int>(s.Integer("horizon", 1, 500));
+  }
+  if (s.Has("gamma")) {
+    const double gamma = s.Number("gamma");
+    if (!(gamma > 0 && gamma <= 1)) {
+      s.Fail("gamma", "expected a discount in (0, 1], found " +
+                          FormatDouble(gamma));
+    }
+    cec.gamma = gamma;
+  }
+  if (s.Has("Q")) cec.Q = s.Weight("Q", true);
+  if (s.Has("q")) cec.q = s.NumberAtLeast("q", 0.0);
+  if (s.Has("R")) cec.R = s.Weight("R", true);
+  if (s.Has("terminal_weight")) {
+    cec.terminal_weight = s.NumberAtLeast("terminal_weight", 0.0);
+  }
+  if (s.Has("obstacle_weight")) {
+    cec.obstacle_weight = s.NumberAtLeast("obstacle_weight", 0.0);
+  }
+  if (s.Has("wall_weight")) {
+    cec.wall_weight = s.NumberAtLeast("wall_weight", 0.0);
+  }
+  if (s.Has("margin")) cec.margin_m = s.NumberAtLeast("margin", 0.0);
+  if (s.Has("margin_sigma_multiple")) {
+    cec.margin_sigma_multiple = s.NumberAtLeast("margin_sigma_multiple", 0.0);
+  }
+  if (s.Has("margin_growth_steps")) {
+    cec.margin_growth_steps =
+        static_cast<int>(s.Integer("margin_growth_steps", 1, 500));
+  }
+  if (s.Has("penalty_smoothing")) {
+    cec.penalty_smoothing_m = s.NumberAtLeast("penalty_smoothing", 0.0);
+  }
+  if (s.Has("limit_weight")) {
+    cec.limit_weight = s.NumberAtLeast("limit_weight", 0.0);
+  }
+  if (s.Has("limit_margin")) {
+    const double margin = s.Number("limit_margin");
+    if (!(margin >= 0 && margin < 0.5)) {
+      s.Fail("limit_margin", "expected a fraction of the control range in "
+                             "[0, 0.5), found " + FormatDouble(margin));
+    }
+    cec.limit_margin = margin;
+  }
+  if (s.Has("max_iterations")) {
+    cec.max_iterations = static_cast<int>(s.Integer("max_iterations", 1, 1000));
+  }
+  if (s.Has("function_tolerance")) {
+    const double tolerance = s.Number("function_tolerance");
+    if (!(tolerance > 0 && tolerance < 1)) {
+      s.Fail("function_tolerance", "expected a fraction in (0, 1), found " +
+                                       FormatDouble(tolerance));
+    }
+    cec.function_tolerance = tolerance;
+  }
+  if (s.Has("time_budget_us")) {
+    cec.time_budget_us = s.PositiveNumber("time_budget_us");
+  }
 }
 
 void ApplyCost(const TomlSection& s, Scenario* out) {
@@ -287,7 +357,8 @@ void ApplyTable(const toml::table& root, const std::string& source,
                 Scenario* out) {
   const TomlSection top(root, "", source, report_lines);
   top.AllowOnly({"name", "time", "robot", "noise", "arena", "obstacle",
-                 "reference", "controller", "p", "cost"});
+                 "reference", "controller", "p", "cec", "gpi", "cost",
+                 "render"});
   if (top.Has("name")) {
     const std::string name = top.String("name");
     const bool valid =
@@ -314,7 +385,10 @@ void ApplyTable(const toml::table& root, const std::string& source,
   }
   if (top.Has("controller")) ApplyController(section("controller"), out);
   if (top.Has("p")) ApplyP(section("p"), out);
+  if (top.Has("cec")) ApplyCec(section("cec"), out);
+  if (top.Has("gpi")) ApplyGpiToml(section("gpi"), base_folder, &out->gpi);
   if (top.Has("cost")) ApplyCost(section("cost"), out);
+  if (top.Has("render")) ApplyRenderSettings(section("render"), &out->render);
 
   const double steps = out->duration_seconds / out->dt_seconds;
   if (!(steps <= kMaxSteps)) {
@@ -506,9 +580,27 @@ std::string FormatScenarioToml(const Scenario& s) {
   out << "\n[controller]\nkind = " << TomlString(s.controller) << "\n\n";
   out << "[p]\nk_v = " << TomlDouble(s.p.k_v) << "\nk_w = "
       << TomlDouble(s.p.k_w) << "\n\n";
+  const CecOptions& c = s.cec;
+  out << "[cec]\nhorizon = " << c.horizon
+      << "\ngamma = " << TomlDouble(c.gamma) << "\nQ = " << TomlWeight(c.Q)
+      << "\nq = " << TomlDouble(c.q) << "\nR = " << TomlWeight(c.R)
+      << "\nterminal_weight = " << TomlDouble(c.terminal_weight)
+      << "\nobstacle_weight = " << TomlDouble(c.obstacle_weight)
+      << "\nwall_weight = " << TomlDouble(c.wall_weight)
+      << "\nmargin = " << TomlDouble(c.margin_m)
+      << "\nmargin_sigma_multiple = " << TomlDouble(c.margin_sigma_multiple)
+      << "\nmargin_growth_steps = " << c.margin_growth_steps
+      << "\npenalty_smoothing = " << TomlDouble(c.penalty_smoothing_m)
+      << "\nlimit_weight = " << TomlDouble(c.limit_weight)
+      << "\nlimit_margin = " << TomlDouble(c.limit_margin)
+      << "\nmax_iterations = " << c.max_iterations
+      << "\nfunction_tolerance = " << TomlDouble(c.function_tolerance)
+      << "\ntime_budget_us = " << TomlDouble(c.time_budget_us) << "\n\n";
+  out << FormatGpiToml(s.gpi) << "\n";
   out << "[cost]\nQ = " << TomlWeight(s.cost.Q) << "\nq = "
       << TomlDouble(s.cost.q) << "\nR = " << TomlWeight(s.cost.R)
       << "\ngamma = " << TomlDouble(s.cost.gamma) << "\n";
+  out << "\n" << FormatRenderSettingsToml(s.render);
   return out.str();
 }
 

@@ -11,10 +11,13 @@
 #include <cstdint>
 #include <string>
 
+#include "cec_controller.h"
 #include "cost.h"
+#include "gpi_problem.h"
 #include "noise.h"
 #include "p_controller.h"
 #include "reference.h"
+#include "render_settings.h"
 #include "simulator.h"
 #include "unicycle.h"
 #include "world.h"
@@ -34,7 +37,10 @@ struct Scenario {
   ReferenceConfig reference;
   std::string controller;
   PControllerOptions p;  // its limits are taken from `limits`
+  CecOptions cec;
+  GpiOptions gpi;
   StageCost cost;
+  RenderSettings render;
 
   // Steps k = 0, 1, ... with k dt < duration, as the starter's loop counts.
   int steps() const;

@@ -226,6 +226,84 @@ TrajectoryRecord ParseTrajectoryCsv(const std::string& text,
   return record;
 }
 
+bool HasPlans(const TrajectoryRecord& record) {
+  for (const TrajectorySample& s : record.samples) {
+    if (!s.plan_poses.empty()) return true;
+  }
+  return false;
+}
+
+std::string FormatPlanCsv(const TrajectoryRecord& record) {
+  std::string out = "step,i,x,y,theta,v,w\n";
+  for (const TrajectorySample& s : record.samples) {
+    for (std::size_t i = 0; i < s.plan_poses.size(); ++i) {
+      const Pose& p = s.plan_poses[i];
+      const Control u =
+          i < s.plan_controls.size() ? s.plan_controls[i] : Control{NAN, NAN};
+      out += std::to_string(s.step) + ',' + std::to_string(i + 1);
+      for (double value : {p.x, p.y, p.theta_radians, u.v, u.w_radians}) {
+        out += ',';
+        AppendDouble(value, &out);
+      }
+      out += '\n';
+    }
+  }
+  return out;
+}
+
+void ParsePlanCsv(const std::string& text, const std::string& source,
+                  TrajectoryRecord* record) {
+  std::size_t start = 0;
+  int line_number = 0;
+  while (start < text.size()) {
+    std::size_t end = text.find('\n', start);
+    if (end == std::string::npos) end = text.size();
+    std::string_view line(text.data() + start, end - start);
+    start = end + 1;
+    ++line_number;
+    if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
+    const std::string where = source + ":" + std::to_string(line_number);
+    if (line_number == 1) {
+      if (line != "step,i,x,y,theta,v,w") {
+        throw InputError(where + ": expected the header step,i,x,y,theta,v,w");
+      }
+      continue;
+    }
+    if (line.empty()) continue;
+    if (line.size() > kMaxLineBytes) {
+      throw InputError(where + ": line is longer than " +
+                       std::to_string(kMaxLineBytes) + " bytes");
+    }
+    const std::vector<std::string_view> fields = SplitFields(line);
+    if (fields.size() != 7) {
+      throw InputError(where + ": expected 7 fields, found " +
+                       std::to_string(fields.size()));
+    }
+    double values[7];
+    for (int f = 0; f < 7; ++f) {
+      const char* begin = fields[f].data();
+      const char* finish = begin + fields[f].size();
+      const auto [ptr, error] = std::from_chars(begin, finish, values[f]);
+      if (fields[f].empty() || error != std::errc() || ptr != finish ||
+          (f < 5 && !std::isfinite(values[f]))) {
+        throw InputError(where + ": column " + std::to_string(f + 1) +
+                         ": expected a finite number, found '" +
+                         std::string(fields[f]) + "'");
+      }
+    }
+    const double step = values[0];
+    if (step < 0 || step >= static_cast<double>(record->samples.size()) ||
+        step != std::floor(step)) {
+      throw InputError(where + ": step " + std::string(fields[0]) +
+                       " is not a step of the trajectory");
+    }
+    TrajectorySample& sample = record->samples[static_cast<std::size_t>(step)];
+    sample.plan_poses.push_back({values[2], values[3], values[4]});
+    sample.plan_controls.push_back({values[5], values[6]});
+  }
+  if (line_number == 0) throw InputError(source + ": empty file, no header");
+}
+
 TrajectoryRecord ReadTrajectoryCsv(const std::string& path) {
   return ParseTrajectoryCsv(ReadFile(path), path);
 }

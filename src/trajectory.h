@@ -52,6 +52,18 @@ TrajectoryRecord ParseTrajectoryCsv(const std::string& text,
                                     const std::string& source);
 TrajectoryRecord ReadTrajectoryCsv(const std::string& path);
 
+// Predicted plans, written beside trajectory.csv as plan.csv when the
+// controller has them: one row per planned pose,
+//   step,i,x,y,theta,v,w
+// where i = 1 ... T counts the poses x_{k+i} planned at step k and v, w is
+// the planned control u_{k+i-1}. Empty (header only) when no step has a plan.
+bool HasPlans(const TrajectoryRecord& record);
+std::string FormatPlanCsv(const TrajectoryRecord& record);
+// Attaches the plans of a plan.csv to the record's samples; throws
+// InputError naming the line on bad input or a step outside the record.
+void ParsePlanCsv(const std::string& text, const std::string& source,
+                  TrajectoryRecord* record);
+
 // Shortest decimal text that parses back to exactly `value` ("nan", "inf",
 // "-inf" for non-finite values).
 std::string FormatDouble(double value);

@@ -3,6 +3,12 @@ include(GoogleTest)
 
 set(SAFETRACK_TESTS
   angles_test
+  cec_controller_test
+  gpi_controller_test
+  gpi_grid_test
+  gpi_policy_file_test
+  gpi_scenario_test
+  gpi_solver_test
   metrics_test
   noise_test
   p_controller_test

@@ -1,0 +1,113 @@
+// Tracking quality of the CEC controller on the default scenario over seeds
+// 1-20, reported as counters (each case runs once):
+//   NoiseOn       position_error_mean (averaged over seeds), collisions
+//                 (summed), seeds_with_collisions, min_clearance (worst),
+//                 starter_error_wrapped (averaged)
+//   ReportConfig  the same with the project report's first configuration
+//                 (gamma 0.9, T 3, Q 100, q 50, R 8)
+//   NoiseOff      position_error_mean of the single noise-free run
+// Scenario overrides may be given before the benchmark flags, as
+//   cec_quality_benchmark --set cec.horizon=12 --set cec.q=10
+#include <benchmark/benchmark.h>
+
+#include <algorithm>
+#include <cstring>
+#include <string>
+#include <vector>
+
+#include "run_job.h"
+#include "scenario.h"
+
+namespace safetrack {
+namespace {
+
+std::vector<std::string>& Overrides() {
+  static std::vector<std::string> overrides;
+  return overrides;
+}
+
+Scenario CecScenario() {
+  Scenario scenario = DefaultScenario();
+  scenario.controller = "cec";
+  for (const std::string& assignment : Overrides()) {
+    ApplyOverride(assignment, &scenario);
+  }
+  return scenario;
+}
+
+void ReportOverSeeds(const Scenario& base, benchmark::State& state) {
+  double error_sum = 0.0;
+  double starter_sum = 0.0;
+  double min_clearance = 1e9;
+  int collisions = 0;
+  int seeds_with_collisions = 0;
+  int seeds = 0;
+  for (auto _ : state) {
+    for (std::uint64_t seed = 1; seed <= 20; ++seed) {
+      Scenario scenario = base;
+      scenario.seed = seed;
+      const Metrics m = RunScenario(scenario, false).metrics;
+      error_sum += m.position_error_mean;
+      starter_sum += m.starter_error_wrapped;
+      min_clearance = std::min(min_clearance, m.min_clearance);
+      collisions += m.collisions;
+      if (m.collisions > 0) ++seeds_with_collisions;
+      ++seeds;
+    }
+  }
+  state.counters["position_error_mean"] = error_sum / seeds;
+  state.counters["starter_error_wrapped"] = starter_sum / seeds;
+  state.counters["collisions"] = collisions;
+  state.counters["seeds_with_collisions"] = seeds_with_collisions;
+  state.counters["min_clearance"] = min_clearance;
+}
+
+void BM_CecQualityNoiseOn(benchmark::State& state) {
+  ReportOverSeeds(CecScenario(), state);
+}
+BENCHMARK(BM_CecQualityNoiseOn)->Iterations(1)->Unit(benchmark::kSecond);
+
+void BM_CecQualityReportConfig(benchmark::State& state) {
+  Scenario scenario = CecScenario();
+  for (const char* assignment :
+       {"cec.gamma=0.9", "cec.horizon=3", "cec.Q=100", "cec.q=50", "cec.R=8"}) {
+    ApplyOverride(assignment, &scenario);
+  }
+  ReportOverSeeds(scenario, state);
+}
+BENCHMARK(BM_CecQualityReportConfig)->Iterations(1)->Unit(benchmark::kSecond);
+
+void BM_CecQualityNoiseOff(benchmark::State& state) {
+  Scenario scenario = CecScenario();
+  scenario.noise = NoiseKind::kOff;
+  Metrics metrics;
+  for (auto _ : state) metrics = RunScenario(scenario, false).metrics;
+  state.counters["position_error_mean"] = metrics.position_error_mean;
+  state.counters["starter_error_wrapped"] = metrics.starter_error_wrapped;
+  state.counters["collisions"] = metrics.collisions;
+  state.counters["min_clearance"] = metrics.min_clearance;
+}
+BENCHMARK(BM_CecQualityNoiseOff)->Iterations(1)->Unit(benchmark::kSecond);
+
+}  // namespace
+}  // namespace safetrack
+
+// Takes the --set assignments out of argv before Google Benchmark reads it.
+int main(int argc, char** argv) {
+  std::vector<char*> rest = {argv[0]};
+  for (int i = 1; i < argc; ++i) {
+    if (std::strcmp(argv[i], "--set") == 0 && i + 1 < argc) {
+      safetrack::Overrides().push_back(argv[++i]);
+    } else {
+      rest.push_back(argv[i]);
+    }
+  }
+  int rest_count = static_cast<int>(rest.size());
+  benchmark::Initialize(&rest_count, rest.data());
+  if (benchmark::ReportUnrecognizedArguments(rest_count, rest.data())) {
+    return 1;
+  }
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}

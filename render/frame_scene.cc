@@ -1,0 +1,216 @@
+#include "frame_scene.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <string>
+
+namespace safetrack {
+namespace {
+
+constexpr double kSidePaddingM = 0.55;
+constexpr double kTopPaddingM = 0.85;
+
+std::string Format(const char* format, double a) {
+  char text[64];
+  std::snprintf(text, sizeof text, format, a);
+  // A real minus sign reads better than a hyphen.
+  std::string out(text);
+  if (!out.empty() && out[0] == '-') out.replace(0, 1, "\u2212");
+  return out;
+}
+
+Scene EmptyScene(const World& world, const TrajectoryRecord& record,
+                 const FrameStyle& style) {
+  Scene scene;
+  scene.width_px = style.width_px;
+  scene.height_px = style.height_px;
+  scene.background = style.background;
+  scene.view = FrameViewport(world, record);
+  return scene;
+}
+
+void AddGrid(const World& world, const FrameStyle& style, Scene* scene) {
+  const Interval& xs = world.x_limits;
+  const Interval& ys = world.y_limits;
+  const ViewTransform transform(scene->view, style.width_px, style.height_px);
+  const double label_gap_px = 4.0;
+  for (double x = std::ceil(xs.lower); x <= xs.upper; x += 1.0) {
+    if (style.show_grid) {
+      scene->items.push_back(
+          PathItem{{{x, ys.lower}, {x, ys.upper}}, false, std::nullopt,
+                   Stroke{style.grid, 1.0, {}}, Space::kWorld});
+    }
+    Point label = transform.ToPixel({x, ys.lower});
+    label.y += label_gap_px;
+    scene->items.push_back(TextItem{label, Format("%.0f", x),
+                                    style.font_size_px * 0.85,
+                                    style.tick_text, TextAnchor::kTopCenter,
+                                    Space::kScreen});
+  }
+  for (double y = std::ceil(ys.lower); y <= ys.upper; y += 1.0) {
+    if (style.show_grid) {
+      scene->items.push_back(
+          PathItem{{{xs.lower, y}, {xs.upper, y}}, false, std::nullopt,
+                   Stroke{style.grid, 1.0, {}}, Space::kWorld});
+    }
+    Point label = transform.ToPixel({xs.lower, y});
+    label.x -= label_gap_px;
+    scene->items.push_back(TextItem{label, Format("%.0f", y),
+                                    style.font_size_px * 0.85,
+                                    style.tick_text, TextAnchor::kCenterRight,
+                                    Space::kScreen});
+  }
+}
+
+std::vector<Point> Triangle(const Pose& pose, const FrameStyle& style) {
+  return PoseTriangle(pose.x, pose.y, pose.theta_radians,
+                      style.robot_length_m, style.robot_width_m);
+}
+
+void AddHud(const World& world, const TrajectoryRecord& record, int step,
+            bool colliding, const FrameStyle& style, Scene* scene) {
+  const TrajectorySample& s = record.samples[step];
+  const int last = static_cast<int>(record.samples.size()) - 1;
+  std::string line1 = "t = " + Format("%.1f", s.t_seconds) + " s   step " +
+                      std::to_string(s.step) + " / " +
+                      std::to_string(record.samples[last].step);
+  if (s.has_control) {
+    line1 += "   v = " + Format("%.2f", s.control.v) + " m/s   \u03c9 = " +
+             Format("%.2f", s.control.w_radians) + " rad/s";
+  }
+  const double error =
+      std::hypot(s.pose.x - s.reference.x, s.pose.y - s.reference.y);
+  const std::string line2 =
+      "position error " + Format("%.3f", error) + " m   clearance " +
+      Format("%.3f", world.Clearance(s.pose.x, s.pose.y)) + " m";
+  const double left = 10.0;
+  const double top = 8.0;
+  const double line_height = style.font_size_px * 1.35;
+  scene->items.push_back(TextItem{{left, top}, line1, style.font_size_px,
+                                  style.hud_text, TextAnchor::kTopLeft,
+                                  Space::kScreen});
+  scene->items.push_back(TextItem{{left, top + line_height}, line2,
+                                  style.font_size_px, style.hud_text,
+                                  TextAnchor::kTopLeft, Space::kScreen});
+  if (colliding) {
+    scene->items.push_back(TextItem{{style.width_px - left, top}, "COLLISION",
+                                    style.font_size_px * 1.3, style.collision,
+                                    TextAnchor::kTopRight, Space::kScreen});
+  }
+}
+
+}  // namespace
+
+Viewport FrameViewport(const World& world, const TrajectoryRecord& record) {
+  Viewport view{world.x_limits.lower, world.x_limits.upper,
+                world.y_limits.lower, world.y_limits.upper};
+  for (const TrajectorySample& s : record.samples) {
+    if (!std::isfinite(s.pose.x) || !std::isfinite(s.pose.y)) continue;
+    view.x_min = std::min(view.x_min, s.pose.x);
+    view.x_max = std::max(view.x_max, s.pose.x);
+    view.y_min = std::min(view.y_min, s.pose.y);
+    view.y_max = std::max(view.y_max, s.pose.y);
+  }
+  view.x_min -= kSidePaddingM;
+  view.x_max += kSidePaddingM;
+  view.y_min -= kSidePaddingM;
+  view.y_max += kTopPaddingM;
+  return view;
+}
+
+std::vector<Point> PoseTriangle(double x, double y, double theta_radians,
+                                double length_m, double width_m) {
+  const double c = std::cos(theta_radians);
+  const double s = std::sin(theta_radians);
+  const double half = width_m / 2;
+  return {{x + length_m * c, y + length_m * s},
+          {x - half * s, y + half * c},
+          {x + half * s, y - half * c}};
+}
+
+Scene BuildStaticScene(const World& world, const TrajectoryRecord& record,
+                       const FrameStyle& style) {
+  Scene scene = EmptyScene(world, record, style);
+  AddGrid(world, style, &scene);
+  const Interval& xs = world.x_limits;
+  const Interval& ys = world.y_limits;
+  scene.items.push_back(PathItem{{{xs.lower, ys.lower},
+                                  {xs.upper, ys.lower},
+                                  {xs.upper, ys.upper},
+                                  {xs.lower, ys.upper}},
+                                 true, std::nullopt,
+                                 Stroke{style.wall, 2.5, {}}, Space::kWorld});
+  for (const CircleObstacle& o : world.obstacles) {
+    if (style.margin_m > 0) {
+      scene.items.push_back(CircleItem{{o.center_x, o.center_y},
+                                       o.radius + style.margin_m,
+                                       style.margin, std::nullopt,
+                                       Space::kWorld});
+    }
+    scene.items.push_back(CircleItem{{o.center_x, o.center_y}, o.radius,
+                                     style.obstacle, std::nullopt,
+                                     Space::kWorld});
+  }
+  if (style.show_reference_path && !record.samples.empty()) {
+    PathItem path;
+    for (const TrajectorySample& s : record.samples) {
+      path.points.push_back({s.reference.x, s.reference.y});
+    }
+    path.stroke = Stroke{style.reference_path, style.line_width_px, {}};
+    scene.items.push_back(std::move(path));
+  }
+  return scene;
+}
+
+Scene BuildDynamicScene(const World& world, const TrajectoryRecord& record,
+                        int step, const FrameStyle& style) {
+  Scene scene = EmptyScene(world, record, style);
+  const TrajectorySample& s = record.samples[step];
+  if (style.show_trail && step > 0) {
+    PathItem trail;
+    for (int k = 0; k <= step; ++k) {
+      trail.points.push_back(
+          {record.samples[k].pose.x, record.samples[k].pose.y});
+    }
+    trail.stroke = Stroke{style.trail, style.line_width_px, {}};
+    scene.items.push_back(std::move(trail));
+  }
+  if (style.show_plan && !s.plan_poses.empty()) {
+    PathItem plan;
+    plan.points.push_back({s.pose.x, s.pose.y});
+    for (const Pose& p : s.plan_poses) plan.points.push_back({p.x, p.y});
+    plan.stroke = Stroke{style.plan, style.line_width_px, {6.0, 4.0}};
+    scene.items.push_back(std::move(plan));
+  }
+  scene.items.push_back(PathItem{Triangle(s.reference, style), true,
+                                 style.reference_pose, std::nullopt,
+                                 Space::kWorld});
+  scene.items.push_back(PathItem{Triangle(s.pose, style), true, style.robot,
+                                 std::nullopt, Space::kWorld});
+  const bool colliding = world.InCollision(s.pose.x, s.pose.y);
+  if (colliding) {
+    scene.items.push_back(CircleItem{{s.pose.x, s.pose.y},
+                                     style.robot_length_m * 0.8, std::nullopt,
+                                     Stroke{style.collision, 3.0, {}},
+                                     Space::kWorld});
+    const double w = style.width_px, h = style.height_px;
+    scene.items.push_back(PathItem{{{2, 2}, {w - 2, 2}, {w - 2, h - 2},
+                                    {2, h - 2}},
+                                   true, std::nullopt,
+                                   Stroke{style.collision, 4.0, {}},
+                                   Space::kScreen});
+  }
+  if (style.show_hud) AddHud(world, record, step, colliding, style, &scene);
+  return scene;
+}
+
+Scene BuildFrameScene(const World& world, const TrajectoryRecord& record,
+                      int step, const FrameStyle& style) {
+  Scene scene = BuildStaticScene(world, record, style);
+  Scene dynamic = BuildDynamicScene(world, record, step, style);
+  for (SceneItem& item : dynamic.items) scene.items.push_back(std::move(item));
+  return scene;
+}
+
+}  // namespace safetrack

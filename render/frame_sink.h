@@ -1,0 +1,56 @@
+// Frame sinks take the frames of an animation one by one and write them,
+// without knowing who drew them (matplotlib's movie writers: setup,
+// grab_frame, finish). The sink is chosen from the output name: a `.gif`
+// file, or a folder for a PNG sequence (frame_0000.png, ...). Output appears
+// under its final name only when Finish() succeeds.
+#ifndef SAFETRACK_RENDER_FRAME_SINK_H_
+#define SAFETRACK_RENDER_FRAME_SINK_H_
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "image.h"
+
+namespace safetrack {
+
+struct FrameSetup {
+  int width_px = 0;
+  int height_px = 0;
+  int frame_count = 0;
+  double fps = 15.0;
+  int loop_count = 0;  // plays this many times; 0 plays forever
+  // Frames spread over the animation, for sinks that plan their encoding
+  // (the GIF palette) before the first frame; see PreviewFramesWanted().
+  std::vector<ImageRgba> previews;
+  // The colours the scene is drawn with, for sinks that keep them exact.
+  std::vector<Color> key_colors;
+};
+
+class FrameSink {
+ public:
+  virtual ~FrameSink() = default;
+  virtual int PreviewFramesWanted() const { return 0; }
+  virtual void Setup(const FrameSetup& setup) = 0;
+  virtual void AddFrame(const ImageRgba& frame) = 0;
+  virtual void Finish() = 0;
+};
+
+class PngSequenceSink final : public FrameSink {
+ public:
+  explicit PngSequenceSink(std::string folder) : folder_(std::move(folder)) {}
+  void Setup(const FrameSetup& setup) override;
+  void AddFrame(const ImageRgba& frame) override;
+  void Finish() override {}
+
+ private:
+  std::string folder_;
+  int next_ = 0;
+};
+
+// A `.gif` path gives a GifSink, anything else a PngSequenceSink folder.
+std::unique_ptr<FrameSink> MakeFrameSink(const std::string& path);
+
+}  // namespace safetrack
+
+#endif  // SAFETRACK_RENDER_FRAME_SINK_H_

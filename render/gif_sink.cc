@@ -1,0 +1,308 @@
+#include "gif_sink.h"
+
+#include <fcntl.h>
+#include <gif_lib.h>
+#include <unistd.h>
+
+#include <cerrno>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+
+#include "input_error.h"
+
+namespace safetrack {
+namespace {
+
+constexpr int kMaxPaletteColors = 255;  // one more entry is transparency
+
+std::string GifError(int code) {
+  const char* text = GifErrorString(code);
+  return text != nullptr ? text : "unknown giflib error";
+}
+
+std::uint32_t PixelAt(const ImageRgba& image, std::size_t index) {
+  std::uint32_t value;
+  std::memcpy(&value, &image.pixels[4 * index], 4);
+  return value;
+}
+
+}  // namespace
+
+struct GifSink::Encoder {
+  GifFileType* gif = nullptr;
+  std::string path;
+
+  void Check(int result, const char* what) const {
+    if (result != GIF_ERROR) return;
+    throw InputError(path + ": cannot write GIF (" + what +
+                     "): " + GifError(gif->Error));
+  }
+  ~Encoder() {
+    if (gif != nullptr) {
+      int error = 0;
+      EGifCloseFile(gif, &error);
+    }
+  }
+};
+
+GifSink::GifSink(std::string path) : path_(std::move(path)) {
+  const std::filesystem::path target(path_);
+  temporary_path_ = (target.parent_path() /
+                     ("." + target.filename().string() + ".tmp." +
+                      std::to_string(::getpid())))
+                        .string();
+}
+
+GifSink::~GifSink() {
+  if (!finished_ && encoder_ != nullptr) {
+    encoder_.reset();
+    std::remove(temporary_path_.c_str());
+  }
+}
+
+int GifSink::DelayOfFrame(int frame) const {
+  return static_cast<int>(std::lround(100.0 * (frame + 1) / setup_.fps) -
+                          std::lround(100.0 * frame / setup_.fps));
+}
+
+void GifSink::Setup(const FrameSetup& setup) {
+  setup_ = setup;
+  setup_.previews.clear();
+  ColorHistogram histogram;
+  for (const ImageRgba& preview : setup.previews) histogram.Add(preview);
+  std::vector<Rgb> exact;
+  for (const Color& color : setup.key_colors) {
+    if (color.a == 255) exact.push_back(PackRgb(color.r, color.g, color.b));
+  }
+  std::vector<Rgb> palette =
+      BuildPalette(histogram, exact, kMaxPaletteColors);
+  if (palette.empty()) palette.push_back(0);
+  transparent_ = static_cast<std::uint8_t>(palette.size());
+  int map_size = 2;
+  while (map_size < static_cast<int>(palette.size()) + 1) map_size *= 2;
+
+  std::vector<GifColorType> colors(map_size, GifColorType{0, 0, 0});
+  for (std::size_t i = 0; i < palette.size(); ++i) {
+    colors[i] = {static_cast<GifByteType>(palette[i] >> 16),
+                 static_cast<GifByteType>(palette[i] >> 8),
+                 static_cast<GifByteType>(palette[i])};
+  }
+  mapper_ = std::make_unique<PaletteMapper>(std::move(palette));
+
+  std::error_code error;
+  const std::filesystem::path parent =
+      std::filesystem::path(path_).parent_path();
+  if (!parent.empty()) std::filesystem::create_directories(parent, error);
+  encoder_ = std::make_unique<Encoder>();
+  encoder_->path = path_;
+  // Opened here rather than by giflib so the file gets the usual 0666 &
+  // ~umask permissions.
+  const int fd = ::open(temporary_path_.c_str(), O_WRONLY | O_CREAT | O_TRUNC,
+                        0666);
+  if (fd < 0) {
+    encoder_.reset();
+    throw InputError(path_ + ": cannot write: " + std::strerror(errno));
+  }
+  int open_error = 0;
+  encoder_->gif = EGifOpenFileHandle(fd, &open_error);
+  if (encoder_->gif == nullptr) {
+    ::close(fd);
+    std::remove(temporary_path_.c_str());
+    encoder_.reset();
+    throw InputError(path_ + ": cannot write GIF: " + GifError(open_error));
+  }
+  GifFileType* gif = encoder_->gif;
+  EGifSetGifVersion(gif, true);
+  ColorMapObject* map = GifMakeMapObject(map_size, colors.data());
+  const int result = EGifPutScreenDesc(gif, setup.width_px, setup.height_px,
+                                       8, 0, map);
+  GifFreeMapObject(map);
+  encoder_->Check(result, "screen descriptor");
+  if (setup.loop_count != 1) {
+    // NETSCAPE2.0 counts repetitions after the first play; 0 is forever.
+    const int repeats = setup.loop_count == 0 ? 0 : setup.loop_count - 1;
+    const GifByteType loop[3] = {1, static_cast<GifByteType>(repeats & 0xFF),
+                                 static_cast<GifByteType>(repeats >> 8)};
+    encoder_->Check(EGifPutExtensionLeader(gif, APPLICATION_EXT_FUNC_CODE),
+                    "loop extension");
+    encoder_->Check(EGifPutExtensionBlock(gif, 11, "NETSCAPE2.0"),
+                    "loop extension");
+    encoder_->Check(EGifPutExtensionBlock(gif, 3, loop), "loop extension");
+    encoder_->Check(EGifPutExtensionTrailer(gif), "loop extension");
+  }
+  displayed_.assign(static_cast<std::size_t>(setup.width_px) * setup.height_px,
+                    transparent_);
+  previous_frame_ = ImageRgba();
+  has_pending_ = false;
+  frames_added_ = 0;
+}
+
+void GifSink::AddFrame(const ImageRgba& frame) {
+  if (encoder_ == nullptr) throw std::logic_error("GifSink: Setup() first");
+  if (frame.width != setup_.width_px || frame.height != setup_.height_px) {
+    throw std::logic_error("GifSink: frame of another size");
+  }
+  const int width = frame.width;
+  const int height = frame.height;
+  const int delay = DelayOfFrame(frames_added_++);
+  const bool first = previous_frame_.pixels.empty();
+
+  // The rectangle that changed since the previous frame.
+  int top = 0, bottom = height - 1, left = 0, right = width - 1;
+  if (!first) {
+    const std::size_t row_bytes = 4u * width;
+    auto row_same = [&](int y) {
+      return std::memcmp(&frame.pixels[y * row_bytes],
+                         &previous_frame_.pixels[y * row_bytes],
+                         row_bytes) == 0;
+    };
+    while (top < height && row_same(top)) ++top;
+    if (top == height) {
+      pending_.delay_cs += delay;
+      return;
+    }
+    while (row_same(bottom)) --bottom;
+    left = width;
+    right = -1;
+    for (int y = top; y <= bottom; ++y) {
+      const std::size_t base = static_cast<std::size_t>(y) * width;
+      int x0 = 0;
+      while (x0 < left &&
+             PixelAt(frame, base + x0) == PixelAt(previous_frame_, base + x0)) {
+        ++x0;
+      }
+      left = std::min(left, x0);
+      int x1 = width - 1;
+      while (x1 > right &&
+             PixelAt(frame, base + x1) == PixelAt(previous_frame_, base + x1)) {
+        --x1;
+      }
+      right = std::max(right, x1);
+    }
+  }
+
+  // Quantize the rectangle and find the pixels whose shown index changes;
+  // the rectangle then shrinks to them.
+  const int rect_width = right - left + 1;
+  const int rect_height = bottom - top + 1;
+  changed_.assign(static_cast<std::size_t>(rect_width) * rect_height,
+                  transparent_);
+  int min_x = width, max_x = -1, min_y = height, max_y = -1;
+  Rgb last_color = 0xFFFFFFFF;
+  std::uint8_t last_index = 0;
+  for (int y = top; y <= bottom; ++y) {
+    for (int x = left; x <= right; ++x) {
+      const std::size_t p = static_cast<std::size_t>(y) * width + x;
+      if (!first && PixelAt(frame, p) == PixelAt(previous_frame_, p)) continue;
+      const std::uint8_t* rgba = &frame.pixels[4 * p];
+      const Rgb color = PackRgb(rgba[0], rgba[1], rgba[2]);
+      if (color != last_color) {
+        last_color = color;
+        last_index = mapper_->Index(color);
+      }
+      if (last_index == displayed_[p]) continue;
+      changed_[static_cast<std::size_t>(y - top) * rect_width + (x - left)] =
+          last_index;
+      min_x = std::min(min_x, x);
+      max_x = std::max(max_x, x);
+      min_y = std::min(min_y, y);
+      max_y = std::max(max_y, y);
+    }
+  }
+  previous_frame_.width = width;
+  previous_frame_.height = height;
+  previous_frame_.pixels = frame.pixels;
+  if (max_x < 0) {
+    pending_.delay_cs += delay;
+    return;
+  }
+  // Unchanged pixels are written transparent, except in a gap between two
+  // changed pixels of the same colour that the gap already shows: filling
+  // it continues the run (better compression) and shows the same picture.
+  Pending next;
+  next.width = max_x - min_x + 1;
+  next.height = max_y - min_y + 1;
+  next.indices.resize(static_cast<std::size_t>(next.width) * next.height);
+  for (int y = min_y; y <= max_y; ++y) {
+    const std::uint8_t* row =
+        &changed_[static_cast<std::size_t>(y - top) * rect_width];
+    std::uint8_t* out =
+        &next.indices[static_cast<std::size_t>(y - min_y) * next.width];
+    const std::size_t base = static_cast<std::size_t>(y) * width;
+    int run_start = -1;  // first unchanged pixel after a changed one
+    std::uint8_t run_color = transparent_;
+    for (int x = min_x; x <= max_x; ++x) {
+      const std::uint8_t value = row[x - left];
+      out[x - min_x] = value;
+      if (value == transparent_) {
+        if (run_start >= 0 && displayed_[base + x] != run_color) run_start = -1;
+        continue;
+      }
+      if (run_start >= 0 && value == run_color) {
+        std::fill(out + (run_start - min_x), out + (x - min_x), value);
+      }
+      displayed_[base + x] = value;
+      run_color = value;
+      run_start = x + 1;
+    }
+  }
+  next.left = min_x;
+  next.top = min_y;
+  next.delay_cs = delay;
+  if (has_pending_) WritePending();
+  pending_ = std::move(next);
+  has_pending_ = true;
+}
+
+void GifSink::WritePending() {
+  GifFileType* gif = encoder_->gif;
+  GraphicsControlBlock control;
+  control.DisposalMode = DISPOSE_DO_NOT;
+  control.UserInputFlag = false;
+  control.DelayTime = pending_.delay_cs;
+  control.TransparentColor = transparent_;
+  GifByteType extension[4];
+  const std::size_t length = EGifGCBToExtension(&control, extension);
+  encoder_->Check(EGifPutExtension(gif, GRAPHICS_EXT_FUNC_CODE,
+                                   static_cast<int>(length), extension),
+                  "frame delay");
+  encoder_->Check(EGifPutImageDesc(gif, pending_.left, pending_.top,
+                                   pending_.width, pending_.height, false,
+                                   nullptr),
+                  "image descriptor");
+  for (int y = 0; y < pending_.height; ++y) {
+    encoder_->Check(
+        EGifPutLine(gif, &pending_.indices[static_cast<std::size_t>(y) *
+                                           pending_.width],
+                    pending_.width),
+        "pixels");
+  }
+  has_pending_ = false;
+}
+
+void GifSink::Finish() {
+  if (encoder_ == nullptr) throw std::logic_error("GifSink: Setup() first");
+  if (has_pending_) WritePending();
+  int error = 0;
+  const int result = EGifCloseFile(encoder_->gif, &error);
+  encoder_->gif = nullptr;
+  encoder_.reset();
+  if (result == GIF_ERROR) {
+    std::remove(temporary_path_.c_str());
+    throw InputError(path_ + ": cannot write GIF: " + GifError(error));
+  }
+  std::error_code rename_error;
+  std::filesystem::rename(temporary_path_, path_, rename_error);
+  if (rename_error) {
+    std::remove(temporary_path_.c_str());
+    throw InputError(path_ + ": cannot move into place: " +
+                     rename_error.message());
+  }
+  finished_ = true;
+}
+
+}  // namespace safetrack

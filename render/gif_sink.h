@@ -1,0 +1,59 @@
+// Animated GIF output with giflib. One global palette built from preview
+// frames (see palette.h) keeps the scene's colours exact; each frame encodes
+// only the rectangle that changed since the previous one, with unchanged
+// pixels inside it transparent, and identical frames merge into one longer
+// frame. Delays are whole centiseconds that add up to the true duration
+// (frame i ends at round(100 (i + 1) / fps) cs). Output is deterministic and
+// appears under its name only when Finish() succeeds.
+#ifndef SAFETRACK_RENDER_GIF_SINK_H_
+#define SAFETRACK_RENDER_GIF_SINK_H_
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "frame_sink.h"
+#include "palette.h"
+
+namespace safetrack {
+
+class GifSink final : public FrameSink {
+ public:
+  explicit GifSink(std::string path);
+  ~GifSink() override;  // removes the temporary file if not finished
+
+  int PreviewFramesWanted() const override { return 12; }
+  void Setup(const FrameSetup& setup) override;
+  void AddFrame(const ImageRgba& frame) override;
+  void Finish() override;
+
+ private:
+  struct Pending {
+    int left = 0, top = 0, width = 0, height = 0;
+    std::vector<std::uint8_t> indices;
+    int delay_cs = 0;
+  };
+  struct Encoder;
+
+  int DelayOfFrame(int frame) const;
+  void WritePending();
+
+  std::string path_;
+  std::string temporary_path_;
+  FrameSetup setup_;
+  std::unique_ptr<Encoder> encoder_;
+  std::unique_ptr<PaletteMapper> mapper_;
+  std::uint8_t transparent_ = 0;
+  ImageRgba previous_frame_;
+  std::vector<std::uint8_t> displayed_;  // palette index shown per pixel
+  std::vector<std::uint8_t> changed_;    // new index per pixel, scratch
+  Pending pending_;
+  bool has_pending_ = false;
+  int frames_added_ = 0;
+  bool finished_ = false;
+};
+
+}  // namespace safetrack
+
+#endif  // SAFETRACK_RENDER_GIF_SINK_H_

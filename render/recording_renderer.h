@@ -1,0 +1,45 @@
+// A renderer that draws nothing and lists the calls it receives, so scene
+// builders can be tested without a backend.
+#ifndef SAFETRACK_RENDER_RECORDING_RENDERER_H_
+#define SAFETRACK_RENDER_RECORDING_RENDERER_H_
+
+#include <string>
+#include <vector>
+
+#include "renderer.h"
+
+namespace safetrack {
+
+struct RecordedCall {
+  enum class Kind { kClear, kPath, kCircle, kText };
+  explicit RecordedCall(Kind k) : kind(k) {}
+  Kind kind;
+  std::vector<Point> points;  // path vertices, or the circle / text position
+  double size = 0.0;          // circle radius or text size, px
+  bool closed = false;
+  std::optional<Color> fill;
+  std::optional<Stroke> stroke;
+  std::string text;
+};
+
+class RecordingRenderer final : public Renderer {
+ public:
+  void Clear(int width_px, int height_px, Color background) override;
+  void DrawPath(const std::vector<Point>& points_px, bool closed,
+                const std::optional<Color>& fill,
+                const std::optional<Stroke>& stroke) override;
+  void DrawCircle(const Point& center_px, double radius_px,
+                  const std::optional<Color>& fill,
+                  const std::optional<Stroke>& stroke) override;
+  void DrawText(const Point& position_px, const std::string& text,
+                double size_px, Color color, TextAnchor anchor) override;
+
+  const std::vector<RecordedCall>& calls() const { return calls_; }
+
+ private:
+  std::vector<RecordedCall> calls_;
+};
+
+}  // namespace safetrack
+
+#endif  // SAFETRACK_RENDER_RECORDING_RENDERER_H_

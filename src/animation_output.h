@@ -1,0 +1,33 @@
+// What the command line asks of the renderer. The core declares it and the
+// renderer (render/animation_output.cc) implements it, so src/ never
+// includes render/; the safetrack executable links both.
+#ifndef SAFETRACK_SRC_ANIMATION_OUTPUT_H_
+#define SAFETRACK_SRC_ANIMATION_OUTPUT_H_
+
+#include <string>
+
+#include "render_settings.h"
+#include "trajectory.h"
+#include "world.h"
+
+namespace safetrack {
+
+struct AnimationRequest {
+  const TrajectoryRecord* record = nullptr;
+  const World* world = nullptr;
+  RenderSettings settings;
+  double margin_m = 0.0;     // the controller's safety margin, drawn as a ring
+  bool progress = false;     // a progress bar on stderr when it is a terminal
+  int threads = 0;           // 0: one per hardware thread
+};
+
+// Writes the animation: a GIF for a `.gif` path, else a folder of PNG frames.
+// Throws InputError on bad input or an unwritable output.
+void WriteAnimation(const AnimationRequest& request, const std::string& path);
+// Writes the frame of one step as PNG.
+void WriteFrame(const AnimationRequest& request, int step,
+                const std::string& png_path);
+
+}  // namespace safetrack
+
+#endif  // SAFETRACK_SRC_ANIMATION_OUTPUT_H_

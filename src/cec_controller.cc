@@ -1,0 +1,277 @@
+#include "cec_controller.h"
+
+#include <ceres/problem.h>
+#include <ceres/solver.h>
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include "angles.h"
+#include "cec_horizon_cost.h"
+
+namespace safetrack {
+
+struct CecController::SolverSettings {
+  ceres::Solver::Options solver;
+  ceres::Problem::Options problem;
+};
+
+namespace {
+
+// The per-run state: the reusable Ceres problem over one parameter block
+// (the 2T controls, bounded once), the cost function it evaluates, the warm
+// start and the buffers the step fills.
+class CecWorkspace final : public ControllerWorkspace {
+ public:
+  CecWorkspace(const CecHorizonShape& shape, const ControlLimits& limits,
+               const ceres::Problem::Options& problem_options)
+      : cost(shape),
+        problem(problem_options),
+        controls(2 * shape.horizon, 0.0),
+        previous(2 * shape.horizon, 0.0),
+        references(shape.horizon),
+        poses(shape.horizon) {
+    problem.AddResidualBlock(&cost, nullptr, controls.data());
+    for (int s = 0; s < shape.horizon; ++s) {
+      problem.SetParameterLowerBound(controls.data(), 2 * s, limits.v.lower);
+      problem.SetParameterUpperBound(controls.data(), 2 * s, limits.v.upper);
+      problem.SetParameterLowerBound(controls.data(), 2 * s + 1,
+                                     limits.w.lower);
+      problem.SetParameterUpperBound(controls.data(), 2 * s + 1,
+                                     limits.w.upper);
+    }
+  }
+
+  CecHorizonCost cost;  // not owned by `problem`
+  ceres::Problem problem;
+  ceres::Solver::Summary summary;
+  std::vector<double> controls;  // the parameter block Ceres solves for
+  std::vector<double> previous;  // the last accepted plan
+  bool has_previous = false;
+  std::vector<Pose> references;  // (r_s, alpha_s), s = 1 ... T
+  std::vector<Pose> poses;       // the plan x_1 ... x_T
+};
+
+bool IsFinite(const Pose& pose) {
+  return std::isfinite(pose.x) && std::isfinite(pose.y) &&
+         std::isfinite(pose.theta_radians);
+}
+
+// A first guess without a previous plan: the reference's own speed and turn
+// rate between consecutive steps,
+//   v_s = |r_{s+1} - r_s| / dt,  w_s = wrap(alpha_{s+1} - alpha_s) / dt,
+// from the current pose for s = 0.
+void FeedForwardGuess(const Pose& start, const std::vector<Pose>& references,
+                      double dt_seconds, std::vector<double>* controls) {
+  Pose from = start;
+  for (std::size_t s = 0; s < references.size(); ++s) {
+    const Pose& to = references[s];
+    (*controls)[2 * s] = std::hypot(to.x - from.x, to.y - from.y) / dt_seconds;
+    (*controls)[2 * s + 1] =
+        WrapToPi(to.theta_radians - from.theta_radians) / dt_seconds;
+    from = to;
+  }
+}
+
+void ClampControls(const ControlLimits& limits, std::vector<double>* controls) {
+  for (std::size_t s = 0; 2 * s < controls->size(); ++s) {
+    double& v = (*controls)[2 * s];
+    double& w = (*controls)[2 * s + 1];
+    v = std::isfinite(v) ? limits.v.Clamp(v) : limits.v.Clamp(0.0);
+    w = std::isfinite(w) ? limits.w.Clamp(w) : limits.w.Clamp(0.0);
+  }
+}
+
+bool AllFinite(const std::vector<double>& values) {
+  return std::all_of(values.begin(), values.end(),
+                     [](double value) { return std::isfinite(value); });
+}
+
+SolverStatus StatusOf(const ceres::Solver::Summary& summary,
+                      int max_iterations) {
+  switch (summary.termination_type) {
+    case ceres::CONVERGENCE:
+    case ceres::USER_SUCCESS:
+      return SolverStatus::kConverged;
+    case ceres::NO_CONVERGENCE:
+      return summary.num_successful_steps + summary.num_unsuccessful_steps >=
+                     max_iterations
+                 ? SolverStatus::kMaxIterations
+                 : SolverStatus::kTimeBudget;
+    case ceres::FAILURE:
+    case ceres::USER_FAILURE:
+      break;
+  }
+  return SolverStatus::kFailed;
+}
+
+}  // namespace
+
+bool CecOptions::IsValid(std::string* error) const {
+  auto fail = [error](const std::string& what) {
+    if (error != nullptr) *error = what;
+    return false;
+  };
+  auto positive_semidefinite = [](const Eigen::Matrix2d& m, bool definite) {
+    const double det = m(0, 0) * m(1, 1) - m(0, 1) * m(1, 0);
+    const bool finite = m.allFinite() && m(0, 1) == m(1, 0);
+    return finite && (definite ? m(0, 0) > 0 && det > 0
+                               : m(0, 0) >= 0 && m(1, 1) >= 0 && det >= 0);
+  };
+  if (horizon < 1 || horizon > 500) return fail("horizon: expected 1 to 500");
+  if (!(gamma > 0 && gamma <= 1)) return fail("gamma: expected (0, 1]");
+  if (!positive_semidefinite(Q, true)) {
+    return fail("Q: expected symmetric positive definite");
+  }
+  if (!positive_semidefinite(R, true)) {
+    return fail("R: expected symmetric positive definite");
+  }
+  const double non_negative[] = {
+      q,        terminal_weight,       obstacle_weight,     wall_weight,
+      margin_m, margin_sigma_multiple, penalty_smoothing_m, limit_weight};
+  for (double value : non_negative) {
+    if (!(value >= 0 && std::isfinite(value))) {
+      return fail(
+          "q, terminal_weight, obstacle_weight, wall_weight, margin, "
+          "margin_sigma_multiple, penalty_smoothing, limit_weight: "
+          "expected finite values >= 0");
+    }
+  }
+  if (!(limit_margin >= 0 && limit_margin < 0.5)) {
+    return fail("limit_margin: expected a fraction in [0, 0.5)");
+  }
+  if (max_iterations < 1) return fail("max_iterations: expected >= 1");
+  if (margin_growth_steps < 1) {
+    return fail("margin_growth_steps: expected >= 1");
+  }
+  if (!(function_tolerance > 0 && function_tolerance < 1)) {
+    return fail("function_tolerance: expected (0, 1)");
+  }
+  if (!(time_budget_us > 0 && std::isfinite(time_budget_us))) {
+    return fail("time_budget_us: expected a positive number");
+  }
+  return true;
+}
+
+CecController::CecController(const CecOptions& options, const CecModel& model)
+    : options_(options),
+      model_(model),
+      settings_(std::make_unique<SolverSettings>()) {
+  ceres::Solver::Options& solver = settings_->solver;
+  // The normal equations of the small dense problem (2T unknowns) are
+  // cheaper than its QR and accurate enough with Levenberg-Marquardt damping.
+  solver.linear_solver_type = ceres::DENSE_NORMAL_CHOLESKY;
+  solver.dense_linear_algebra_library_type = ceres::EIGEN;
+  solver.num_threads = 1;
+  solver.logging_type = ceres::SILENT;
+  solver.minimizer_progress_to_stdout = false;
+  solver.max_num_iterations = options.max_iterations;
+  solver.max_solver_time_in_seconds = options.time_budget_us * 1e-6;
+  solver.function_tolerance = options.function_tolerance;
+  solver.gradient_tolerance = 1e-8;
+  solver.parameter_tolerance = 1e-6;
+  ceres::Problem::Options& problem = settings_->problem;
+  problem.cost_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
+  problem.loss_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
+  problem.manifold_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
+}
+
+CecController::~CecController() = default;
+
+std::unique_ptr<ControllerWorkspace> CecController::MakeWorkspace() const {
+  CecHorizonShape shape;
+  shape.horizon = options_.horizon;
+  shape.dt_seconds = model_.dt_seconds;
+  shape.gamma = options_.gamma;
+  shape.Q = options_.Q;
+  shape.q = options_.q;
+  shape.R = options_.R;
+  shape.terminal_weight = options_.terminal_weight;
+  shape.obstacle_weight = options_.obstacle_weight;
+  shape.wall_weight = options_.wall_weight;
+  shape.penalty_smoothing_m = options_.penalty_smoothing_m;
+  shape.limits = model_.limits;
+  shape.limit_weight = options_.limit_weight;
+  shape.limit_margin = options_.limit_margin;
+  shape.world = model_.world;
+  // m_s = margin + k sigma_p sqrt(min(s, S)).
+  for (int s = 1; s <= options_.horizon; ++s) {
+    const int steps = std::min(s, options_.margin_growth_steps);
+    shape.margins_m.push_back(options_.margin_m +
+                              options_.margin_sigma_multiple *
+                                  model_.position_sigma_m * std::sqrt(steps));
+  }
+  return std::make_unique<CecWorkspace>(shape, model_.limits,
+                                        settings_->problem);
+}
+
+void CecController::Compute(const ControlRequest& request,
+                            ControllerWorkspace* workspace,
+                            ControlDecision* decision) const {
+  std::unique_ptr<ControllerWorkspace> own_workspace;
+  auto* w = dynamic_cast<CecWorkspace*>(workspace);
+  if (w == nullptr) {
+    own_workspace = MakeWorkspace();
+    w = static_cast<CecWorkspace*>(own_workspace.get());
+  }
+  const ControlLimits& limits = model_.limits;
+  const Control standstill{limits.v.Clamp(0.0), limits.w.Clamp(0.0)};
+  const int horizon = options_.horizon;
+
+  bool finite_input = IsFinite(request.pose) && request.reference != nullptr;
+  for (int s = 0; finite_input && s < horizon; ++s) {
+    w->references[s] = request.reference->At(request.step + s + 1);
+    finite_input = IsFinite(w->references[s]);
+  }
+  if (!finite_input) {
+    decision->control = standstill;
+    decision->status = SolverStatus::kNonFiniteInput;
+    decision->iterations = 0;
+    w->has_previous = false;
+    return;
+  }
+
+  // Warm start: the previous plan shifted by one step, its last control
+  // repeated; without one, the reference's feed-forward.
+  if (w->has_previous) {
+    std::copy(w->previous.begin() + 2, w->previous.end(), w->controls.begin());
+    w->controls[2 * horizon - 2] = w->previous[2 * horizon - 2];
+    w->controls[2 * horizon - 1] = w->previous[2 * horizon - 1];
+  } else {
+    FeedForwardGuess(request.pose, w->references, model_.dt_seconds,
+                     &w->controls);
+  }
+  ClampControls(limits, &w->controls);
+  const Control warm_start_first{w->controls[0], w->controls[1]};
+
+  w->cost.SetStage(request.pose, w->references.data());
+  ceres::Solve(settings_->solver, &w->problem, &w->summary);
+  SolverStatus status = StatusOf(w->summary, options_.max_iterations);
+  decision->iterations =
+      w->summary.num_successful_steps + w->summary.num_unsuccessful_steps;
+
+  if (!AllFinite(w->controls)) {
+    // Nothing usable came back: fall back on the warm start's first control
+    // and plan afresh next step.
+    decision->control = warm_start_first;
+    decision->status = SolverStatus::kFailed;
+    w->has_previous = false;
+    return;
+  }
+  // Bounds are hard in Ceres; clamping only guards against rounding.
+  ClampControls(limits, &w->controls);
+  w->previous = w->controls;
+  w->has_previous = true;
+  decision->control = {w->controls[0], w->controls[1]};
+  decision->status = status;
+
+  w->cost.Rollout(w->controls.data(), w->poses.data());
+  decision->plan_poses.assign(w->poses.begin(), w->poses.end());
+  decision->plan_controls.resize(horizon);
+  for (int s = 0; s < horizon; ++s) {
+    decision->plan_controls[s] = {w->controls[2 * s], w->controls[2 * s + 1]};
+  }
+}
+
+}  // namespace safetrack

@@ -1,0 +1,95 @@
+// The receding-horizon certainty-equivalent controller (CEC). At every step
+// it sets the noise to zero and solves, from the measured pose x_tau,
+//
+//   min over u_tau ... u_{tau+T-1} of  Q_T(e_{tau+T})
+//       + sum_{t=tau}^{tau+T-1} gamma^{t-tau} (p~_t' Q p~_t
+//                                  + q (1 - cos theta~_t)^2 + u_t' R u_t)
+//
+// with Q_T(e) = terminal_weight (p~' Q p~ + q (1 - cos theta~)^2), the
+// control limits as hard bounds and the obstacles and arena walls as soft
+// penalties (CecHorizonCost), as a nonlinear least-squares problem in Ceres;
+// it applies the first control and repeats. The penalties start at a margin
+// that grows with the look-ahead s as the position noise does,
+//
+//   m_s = margin + margin_sigma_multiple * sigma_p * sqrt(min(s, S)),
+//
+// S = margin_growth_steps,
+//
+// so the noisy robot, not only its plan, keeps clear. The solve is warm
+// started from the previous plan shifted by one step and bounded by an
+// iteration and time budget; whatever Ceres returns, the control is finite
+// and inside the limits and the outcome is reported as a SolverStatus.
+#ifndef SAFETRACK_SRC_CEC_CONTROLLER_H_
+#define SAFETRACK_SRC_CEC_CONTROLLER_H_
+
+#include <Eigen/Core>
+#include <memory>
+#include <string>
+
+#include "controller.h"
+#include "unicycle.h"
+#include "world.h"
+
+namespace safetrack {
+
+// The [cec] scenario keys; the defaults equal assets/scenarios/pr3.toml.
+struct CecOptions {
+  int horizon = 10;  // T, steps
+  double gamma = 0.95;
+  Eigen::Matrix2d Q = 100.0 * Eigen::Matrix2d::Identity();
+  double q = 5.0;
+  Eigen::Matrix2d R = 0.1 * Eigen::Matrix2d::Identity();
+  double terminal_weight = 1.0;      // times the stage tracking weights
+  double obstacle_weight = 10000.0;  // per m^2 of violation
+  double wall_weight = 10000.0;      // per m^2 of violation
+  double margin_m = 0.05;
+  double margin_sigma_multiple = 3.0;
+  // The margin stops growing after this many steps: the plan is re-solved
+  // every step, so far states need less room than the noise would add up to.
+  int margin_growth_steps = 3;
+  double penalty_smoothing_m = 0.02;  // rounding width of the hinge
+  // A penalty on controls within limit_margin (a fraction of the range) of
+  // their limits, so the optimum rarely rests on the hard bounds.
+  double limit_weight = 1000.0;
+  double limit_margin = 0.02;
+  int max_iterations = 20;
+  // Converged when an iteration lowers the cost by less than this fraction;
+  // the next step refines the plan anyway.
+  double function_tolerance = 1e-3;
+  double time_budget_us = 1000.0;
+
+  // Checks ranges the TOML reader does not (for options built in code).
+  bool IsValid(std::string* error) const;
+};
+
+// What the controller plans with besides its options.
+struct CecModel {
+  double dt_seconds = 0.5;
+  ControlLimits limits;
+  World world;
+  // Per-step standard deviation of the position noise (0 without noise).
+  double position_sigma_m = 0.04;
+};
+
+class CecController final : public Controller {
+ public:
+  // `options` must be valid (IsValid).
+  CecController(const CecOptions& options, const CecModel& model);
+  ~CecController() override;
+
+  std::string_view name() const override { return "cec"; }
+  std::unique_ptr<ControllerWorkspace> MakeWorkspace() const override;
+  void Compute(const ControlRequest& request, ControllerWorkspace* workspace,
+               ControlDecision* decision) const override;
+
+ private:
+  struct SolverSettings;
+
+  CecOptions options_;
+  CecModel model_;
+  std::unique_ptr<SolverSettings> settings_;
+};
+
+}  // namespace safetrack
+
+#endif  // SAFETRACK_SRC_CEC_CONTROLLER_H_

@@ -1,0 +1,120 @@
+// The CEC controller's T-step problem as one Ceres cost function. Its only
+// parameter block is the control sequence u = (v_0, w_0, ..., v_{T-1},
+// w_{T-1}); from the current measured pose x_0 it rolls the noise-free Euler
+// model out,
+//
+//   x_{s+1} = x_s + dt (cos(theta_s) v_s, sin(theta_s) v_s, w_s),
+//
+// and returns, for each predicted state s = 1 ... T, the residual rows
+//
+//   c_s S_Q (p_s - r_s)                     tracking, S_Q = Q^{1/2} (2 rows)
+//   c_s sqrt(q) (1 - cos(theta_s - alpha_s))  heading                (1 row)
+//   sqrt(sum_i w_i h(d_i)^2)                  free space             (1 row)
+//
+// where d_i = r_i + m_s - ||p_s - c_i|| for each obstacle i (w_i = w_obs)
+// and d_i = m_s - (distance to the wall) for each of the four arena walls
+// (w_i = w_wall): one row carries all the penalties, whose squares add up
+// to sum_i w_i h(d_i)^2, so the dense problem stays small (most rows would
+// be zero), at the price of a coarser Gauss-Newton model when two
+// constraints are active at once.
+// with c_s = gamma^{s/2} for s < T and c_T = sqrt(terminal_weight), followed
+// for s = 0 ... T-1 by
+//
+//   gamma^{s/2} S_R u_s                   effort, S_R = R^{1/2}      (2 rows)
+//   sqrt(w_lim sum_i max(0, d_i)^2)       inner limits               (1 row)
+//
+// with d_i the amount by which v_s or w_s passes the limits pulled in by
+// delta = limit_margin times their range, so that the squared norm (Ceres
+// minimizes half of it) is the discounted receding-horizon cost plus the
+// penalties. The limits themselves are hard Ceres bounds; Ceres enforces
+// them by projecting its steps, which crawls when the unconstrained optimum
+// lies outside, and the inner-limit penalty keeps that optimum inside. The
+// penalty shape is a hinge rounded over a width eps:
+//
+//   h(d) = 0 for d <= 0,  d^2 / (2 eps) for 0 < d < eps,  d - eps/2 beyond,
+//
+// zero in free space beyond the margin m_s and growing linearly with the
+// violation (quadratically in the cost). The Jacobian is analytic: with the
+// rollout in hand, for j < s
+//
+//   dp_s/dv_j = dt (cos theta_j, sin theta_j)
+//   dp_s/dw_j = dt (-(y_s - y_{j+1}), x_s - x_{j+1}),   dtheta_s/dw_j = dt
+//
+// and every derivative with j >= s is zero.
+#ifndef SAFETRACK_SRC_CEC_HORIZON_COST_H_
+#define SAFETRACK_SRC_CEC_HORIZON_COST_H_
+
+#include <ceres/cost_function.h>
+
+#include <Eigen/Core>
+#include <vector>
+
+#include "unicycle.h"
+#include "world.h"
+
+namespace safetrack {
+
+// Everything about the horizon problem that stays fixed during a run.
+struct CecHorizonShape {
+  int horizon = 10;  // T
+  double dt_seconds = 0.5;
+  double gamma = 1.0;
+  Eigen::Matrix2d Q = Eigen::Matrix2d::Identity();
+  double q = 0.0;
+  Eigen::Matrix2d R = Eigen::Matrix2d::Identity();
+  double terminal_weight = 1.0;
+  double obstacle_weight = 0.0;
+  double wall_weight = 0.0;
+  double penalty_smoothing_m = 0.0;  // eps
+  ControlLimits limits;
+  double limit_weight = 0.0;  // w_lim
+  double limit_margin = 0.0;  // delta as a fraction of each control's range
+  World world;
+  // m_s for s = 1 ... T; must have `horizon` entries.
+  std::vector<double> margins_m;
+};
+
+class CecHorizonCost final : public ceres::CostFunction {
+ public:
+  explicit CecHorizonCost(const CecHorizonShape& shape);
+
+  int horizon() const { return horizon_; }
+  int rows_per_state() const { return rows_per_state_; }
+
+  // The current pose x_0 and the references (r_s, alpha_s), s = 1 ... T
+  // (`references` has T entries), for the following evaluations.
+  void SetStage(const Pose& start, const Pose* references);
+
+  // The predicted poses x_1 ... x_T of `controls` (2T values).
+  void Rollout(const double* controls, Pose* poses) const;
+
+  bool Evaluate(double const* const* parameters, double* residuals,
+                double** jacobians) const override;
+
+ private:
+  int horizon_;
+  int rows_per_state_;
+  double dt_seconds_;
+  Eigen::Matrix2d sqrt_q_matrix_;  // S_Q
+  double sqrt_q_;
+  Eigen::Matrix2d sqrt_r_;  // S_R
+  double obstacle_weight_;
+  double wall_weight_;
+  double smoothing_m_;
+  double limit_weight_;
+  Interval inner_limits_[2];  // v, w
+  World world_;
+  std::vector<double> margins_m_;
+  std::vector<double> state_scale_;    // c_s, s = 1 ... T
+  std::vector<double> control_scale_;  // gamma^{s/2}, s = 0 ... T-1
+  Pose start_;
+  std::vector<Pose> references_;
+  // x_0 ... x_T of the last evaluation and cos / sin of their headings.
+  mutable std::vector<Pose> poses_;
+  mutable std::vector<double> cos_;
+  mutable std::vector<double> sin_;
+};
+
+}  // namespace safetrack
+
+#endif  // SAFETRACK_SRC_CEC_HORIZON_COST_H_

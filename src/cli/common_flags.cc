@@ -1,0 +1,59 @@
+#include <filesystem>
+
+#include "commands.h"
+#include "input_error.h"
+
+namespace safetrack {
+
+void RenderFlags::AddTo(CLI::App* command) {
+  command->add_option("--fps", fps, "GIF frames per second (render.fps)")
+      ->check(CLI::Range(0.01, 100.0));
+  command->add_option("--stride", stride,
+                      "Draw every n-th step (render.stride)")
+      ->check(CLI::PositiveNumber);
+  command->add_option("--loop", loop,
+                      "Times the GIF plays; 0 forever (render.loop)")
+      ->check(CLI::Range(0, 65536));
+  command->add_option("--size", size,
+                      "Image size WxH in pixels, e.g. 600x600 "
+                      "(render.width, render.height)");
+}
+
+void RenderFlags::ApplyTo(RenderSettings* settings) const {
+  if (fps > 0) settings->fps = fps;
+  if (stride > 0) settings->stride = stride;
+  if (loop >= 0) settings->loop = loop;
+  if (!size.empty() &&
+      !ParseImageSize(size, &settings->width_px, &settings->height_px)) {
+    throw InputError("--size: expected WxH with sides from 1 to " +
+                     std::to_string(kMaxImageSide) + ", found '" + size + "'");
+  }
+}
+
+void ScenarioFlags::AddTo(CLI::App* command) {
+  command->add_option("--scenario", path,
+                      "Scenario TOML file (default: the embedded pr3 "
+                      "scenario)");
+  command->add_option("--set", overrides,
+                      "Override a scenario key: --set section.key=value "
+                      "(repeatable)");
+}
+
+Scenario ScenarioFlags::Resolve(const std::string& fallback_path) const {
+  std::string file = path;
+  if (file.empty() && !fallback_path.empty() &&
+      std::filesystem::is_regular_file(fallback_path)) {
+    file = fallback_path;
+  }
+  Scenario scenario = file.empty() ? DefaultScenario() : LoadScenario(file);
+  for (const std::string& assignment : overrides) {
+    ApplyOverride(assignment, &scenario);
+  }
+  return scenario;
+}
+
+double DrawnMargin(const Scenario& scenario) {
+  return scenario.controller == "cec" ? scenario.cec.margin_m : 0.0;
+}
+
+}  // namespace safetrack

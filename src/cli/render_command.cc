@@ -1,0 +1,71 @@
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+
+#include "animation_output.h"
+#include "commands.h"
+#include "files.h"
+#include "input_error.h"
+#include "trajectory.h"
+
+namespace safetrack {
+namespace fs = std::filesystem;
+
+CLI::App* AddRenderCommand(CLI::App* app, RenderCommandFlags* flags) {
+  CLI::App* render = app->add_subcommand(
+      "render",
+      "Draw a trajectory record (trajectory.csv, from safetrack or any tool "
+      "writing its first ten columns) as an animated GIF, PNG frames or one "
+      "PNG frame");
+  render->add_option("trajectory", flags->trajectory_path,
+                     "The trajectory CSV")
+      ->required();
+  flags->scenario.AddTo(render);
+  render->add_option("--out", flags->out,
+                     "FILE.gif, a folder for PNG frames, or FILE.png with "
+                     "--step (default: animation.gif beside the CSV)");
+  render->add_option("--step", flags->step, "Write only the frame of step K")
+      ->check(CLI::NonNegativeNumber);
+  flags->render.AddTo(render);
+  render->add_flag("-q,--quiet", flags->quiet, "Print nothing on success");
+  return render;
+}
+
+int RunRenderCommand(const RenderCommandFlags& flags) {
+  const fs::path csv(flags.trajectory_path);
+  const fs::path folder = csv.parent_path();
+  // The run's own scenario and plans, when the CSV sits in a run folder.
+  Scenario scenario =
+      flags.scenario.Resolve((folder / "scenario.toml").string());
+  flags.render.ApplyTo(&scenario.render);
+  TrajectoryRecord record = ReadTrajectoryCsv(csv.string());
+  if (record.samples.empty()) {
+    throw InputError(csv.string() + ": the trajectory has no rows");
+  }
+  const fs::path plans = folder / "plan.csv";
+  if (fs::is_regular_file(plans)) {
+    ParsePlanCsv(ReadFile(plans.string()), plans.string(), &record);
+  }
+  AnimationRequest request;
+  request.record = &record;
+  request.world = &scenario.world;
+  request.settings = scenario.render;
+  request.margin_m = DrawnMargin(scenario);
+  request.progress = !flags.quiet;
+  std::string out = flags.out;
+  if (flags.step >= 0) {
+    if (out.empty()) {
+      char name[32];
+      std::snprintf(name, sizeof name, "frame_%04d.png", flags.step);
+      out = (folder / name).string();
+    }
+    WriteFrame(request, flags.step, out);
+  } else {
+    if (out.empty()) out = (folder / "animation.gif").string();
+    WriteAnimation(request, out);
+  }
+  if (!flags.quiet) std::cout << "safetrack render: " << out << "\n";
+  return 0;
+}
+
+}  // namespace safetrack

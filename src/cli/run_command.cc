@@ -1,0 +1,87 @@
+#include <unistd.h>
+
+#include <filesystem>
+#include <iostream>
+
+#include "animation_output.h"
+#include "commands.h"
+#include "files.h"
+#include "run_job.h"
+
+namespace safetrack {
+
+CLI::App* AddRunCommand(CLI::App* app, RunFlags* flags) {
+  CLI::App* run = app->add_subcommand(
+      "run",
+      "Run one closed-loop simulation; writes trajectory.csv, metrics.json, "
+      "the resolved scenario.toml and animation.gif");
+  flags->scenario.AddTo(run);
+  run->add_option("--controller", flags->controller,
+                  "Controller (shorthand for --set controller.kind=...)");
+  run->add_option("--seed", flags->seed, "Noise seed (noise.seed)")
+      ->check(CLI::NonNegativeNumber);
+  run->add_option("--noise", flags->noise,
+                  "Noise stream: default, numpy-legacy or off (noise.stream)");
+  run->add_option("--steps", flags->steps,
+                  "Number of steps (sets time.duration = steps * dt)")
+      ->check(CLI::PositiveNumber);
+  run->add_option("--out", flags->out_folder,
+                  "Output folder (default: out/<scenario>-<controller>)");
+  run->add_flag("--no-timing", flags->no_timing,
+                "Do not measure solve times (output is byte-reproducible)");
+  run->add_flag("--no-gif", flags->no_gif, "Do not write animation.gif");
+  run->add_flag("--frames", flags->frames,
+                "Also write every frame as frames/frame_NNNN.png");
+  flags->render.AddTo(run);
+  run->add_option("--policy", flags->policy,
+                  "GPI policy file from `safetrack gpi` (gpi.policy; by "
+                  "default the GPI controller solves and caches in out/gpi/)");
+  run->add_flag("-q,--quiet", flags->quiet, "Print nothing on success");
+  return run;
+}
+
+int RunRunCommand(const RunFlags& flags) {
+  Scenario scenario = flags.scenario.Resolve();
+  if (!flags.controller.empty()) {
+    ApplyOverride("controller.kind=\"" + flags.controller + "\"", &scenario);
+  }
+  if (!flags.noise.empty()) {
+    ApplyOverride("noise.stream=\"" + flags.noise + "\"", &scenario);
+  }
+  if (flags.seed >= 0) {
+    ApplyOverride("noise.seed=" + std::to_string(flags.seed), &scenario);
+  }
+  if (flags.steps > 0) SetSteps(flags.steps, &scenario);
+  if (!flags.policy.empty()) scenario.gpi.policy_path = flags.policy;
+  flags.render.ApplyTo(&scenario.render);
+
+  const std::string folder =
+      flags.out_folder.empty()
+          ? "out/" + scenario.name + "-" + scenario.controller
+          : flags.out_folder;
+  const RunOutcome outcome =
+      RunScenarioToFolder(scenario, !flags.no_timing, folder);
+  const std::filesystem::path out(folder);
+  if (HasPlans(outcome.record)) {
+    WriteFileAtomically((out / "plan.csv").string(),
+                        FormatPlanCsv(outcome.record));
+  }
+  AnimationRequest request;
+  request.record = &outcome.record;
+  request.world = &scenario.world;
+  request.settings = scenario.render;
+  request.margin_m = DrawnMargin(scenario);
+  request.progress = !flags.quiet;
+  if (!flags.no_gif) {
+    WriteAnimation(request, (out / "animation.gif").string());
+  }
+  if (flags.frames) WriteAnimation(request, (out / "frames").string());
+  if (!flags.quiet) {
+    std::cout << "safetrack run: scenario " << scenario.name << " -> "
+              << folder << "/\n"
+              << FormatMetricsTable(outcome.metrics);
+  }
+  return 0;
+}
+
+}  // namespace safetrack

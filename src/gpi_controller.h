@@ -1,0 +1,62 @@
+// The GPI controller in closed loop: it maps the measured error
+// e = (p - r_k, wrap(theta - alpha_k)) on layer l (the phase k mod T, or the
+// nearest reference heading node in the heading variant) to a control with
+// a solved policy (gpi_solver.h), in one of two ways:
+//
+//   nearest    u = pi(l, nearest node to e): the table lookup baseline;
+//   lookahead  u = argmin over a control grid of
+//                  u' R u + gamma W_I(l', f(e, u)),
+//              the one-step look-ahead with the interpolated smoothed value
+//              W = S(V) and the continuous mean f(e, u) of the next error,
+//              so neither the error nor the control is rounded to the grid.
+//
+// The state part of the stage cost does not depend on u and is left out of
+// the argmin. The look-ahead uses the solve's model of the next layer, the
+// exact reference for the phase variant and a still reference for the
+// heading variant.
+#ifndef SAFETRACK_SRC_GPI_CONTROLLER_H_
+#define SAFETRACK_SRC_GPI_CONTROLLER_H_
+
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "controller.h"
+#include "gpi_grid.h"
+#include "gpi_problem.h"
+#include "gpi_solver.h"
+
+namespace safetrack {
+
+class GpiController final : public Controller {
+ public:
+  // `solution` must be a solution of `problem` (SolveGpi, ReadGpiPolicy);
+  // the look-ahead and lookup settings come from problem.options.
+  GpiController(GpiProblem problem, const GpiSolution& solution,
+                const ControlLimits& limits);
+
+  std::string_view name() const override { return "gpi"; }
+  std::unique_ptr<ControllerWorkspace> MakeWorkspace() const override;
+  void Compute(const ControlRequest& request, ControllerWorkspace* workspace,
+               ControlDecision* decision) const override;
+
+  const GpiProblem& problem() const { return problem_; }
+  // The layer used at `step` for a reference heading alpha.
+  int LayerFor(int step, double alpha_radians) const;
+
+ private:
+  Control Lookahead(int layer, const Pose& pose, double ex, double ey,
+                    double eh, ControllerWorkspace* workspace) const;
+
+  GpiProblem problem_;
+  std::vector<double> smoothed_;       // W = S(V)
+  std::vector<std::uint16_t> policy_;  // pi
+  GridAxis reference_headings_;        // the heading variant's layers
+  std::vector<double> lookahead_v_;
+  std::vector<double> lookahead_w_;
+  ControlLimits limits_;
+};
+
+}  // namespace safetrack
+
+#endif  // SAFETRACK_SRC_GPI_CONTROLLER_H_

@@ -1,0 +1,253 @@
+#include "cec_controller.h"
+
+#include <ceres/gradient_checker.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <random>
+#include <vector>
+
+#include "cec_horizon_cost.h"
+#include "controllers.h"
+#include "input_error.h"
+#include "scenario.h"
+#include "simulator.h"
+#include "trajectory.h"
+
+namespace safetrack {
+namespace {
+
+// A straight line along +x at `speed_mps`, starting at (x0, y0).
+class LineReference final : public Reference {
+ public:
+  LineReference(double x0, double y0, double speed_mps, double dt_seconds)
+      : x0_(x0), y0_(y0), step_m_(speed_mps * dt_seconds) {}
+  Pose At(int step) const override { return {x0_ + step_m_ * step, y0_, 0.0}; }
+  int period_steps() const override { return 0; }
+
+ private:
+  double x0_;
+  double y0_;
+  double step_m_;
+};
+
+CecModel OpenModel() {
+  CecModel model;
+  model.world.x_limits = {-10.0, 20.0};
+  model.world.y_limits = {-10.0, 10.0};
+  model.position_sigma_m = 0.0;
+  return model;
+}
+
+SimulationOptions NoiseFree(int steps, const Pose& start) {
+  SimulationOptions options;
+  options.steps = steps;
+  options.start = start;
+  options.noise = NoiseKind::kOff;
+  options.measure_time = false;
+  return options;
+}
+
+TEST(CecHorizonCostTest, JacobianMatchesNumericDifferentiation) {
+  CecHorizonShape shape;
+  shape.horizon = 6;
+  shape.gamma = 0.9;
+  shape.Q << 80.0, 10.0, 10.0, 40.0;
+  shape.q = 7.0;
+  shape.R << 2.0, 0.5, 0.5, 1.0;
+  shape.terminal_weight = 3.0;
+  shape.obstacle_weight = 50.0;
+  shape.wall_weight = 20.0;
+  shape.penalty_smoothing_m = 0.3;
+  shape.world.x_limits = {-1.0, 1.5};
+  shape.world.y_limits = {-1.0, 1.0};
+  shape.world.obstacles = {{0.6, 0.3, 0.4}, {0.2, -0.2, 0.3}};
+  for (int s = 1; s <= shape.horizon; ++s) {
+    shape.margins_m.push_back(0.05 * std::sqrt(s));
+  }
+  CecHorizonCost cost(shape);
+  std::mt19937_64 engine(7);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  // GradientChecker differentiates by Ridders' method; its first step must
+  // stay small, as the rounded hinge's second derivative jumps.
+  ceres::NumericDiffOptions numeric;
+  numeric.ridders_relative_initial_step_size = 1e-5;
+  const std::vector<const ceres::Manifold*> euclidean = {nullptr};
+  const ceres::GradientChecker checker(&cost, &euclidean, numeric);
+  int penalties_active = 0;
+  for (int trial = 0; trial < 40; ++trial) {
+    const Pose start{0.3 * unit(engine), 0.3 * unit(engine),
+                     3.0 * unit(engine)};
+    std::vector<Pose> references(shape.horizon);
+    for (Pose& r : references) {
+      r = {unit(engine), unit(engine), 3.0 * unit(engine)};
+    }
+    cost.SetStage(start, references.data());
+    std::vector<double> controls(2 * shape.horizon);
+    for (double& value : controls) value = unit(engine);
+    const double* parameters[] = {controls.data()};
+    ceres::GradientChecker::ProbeResults results;
+    EXPECT_TRUE(checker.Probe(parameters, 1e-6, &results))
+        << "trial " << trial << ": " << results.error_log;
+    for (int s = 0; s < shape.horizon; ++s) {
+      if (results.residuals[s * cost.rows_per_state() + 3] != 0) {
+        ++penalties_active;
+      }
+    }
+  }
+  EXPECT_GT(penalties_active, 40);  // the penalty rows were exercised
+}
+
+TEST(CecControllerTest, ControlsStayInsideTheBounds) {
+  CecModel model = OpenModel();
+  model.limits.v = {0.1, 0.3};
+  model.limits.w = {-0.2, 0.4};
+  CecOptions options;
+  options.horizon = 8;
+  const CecController controller(options, model);
+  // The reference is far faster than the limits allow and turns both ways.
+  ReferenceConfig config;
+  config.amplitude_x = 3.0;
+  config.amplitude_y = 3.0;
+  config.period_s = 20.0;
+  const std::unique_ptr<Reference> reference =
+      MakeReference(config, model.dt_seconds);
+  const TrajectoryRecord record =
+      Simulate(NoiseFree(60, {0.0, 0.0, 2.0}), *reference, controller);
+  for (const TrajectorySample& sample : record.samples) {
+    if (!sample.has_control) continue;
+    EXPECT_TRUE(model.limits.v.Contains(sample.requested.v)) << sample.step;
+    EXPECT_TRUE(model.limits.w.Contains(sample.requested.w_radians))
+        << sample.step;
+    ASSERT_EQ(sample.plan_controls.size(), 8u);
+    for (const Control& u : sample.plan_controls) {
+      EXPECT_TRUE(model.limits.v.Contains(u.v));
+      EXPECT_TRUE(model.limits.w.Contains(u.w_radians));
+    }
+  }
+}
+
+TEST(CecControllerTest, TracksAStraightLineToNearZeroError) {
+  const CecModel model = OpenModel();
+  const CecController controller(CecOptions{}, model);
+  const LineReference reference(0.0, 0.0, 0.5, model.dt_seconds);
+  const TrajectoryRecord record =
+      Simulate(NoiseFree(40, {0.0, 0.3, 0.2}), reference, controller);
+  for (std::size_t k = 20; k < record.samples.size(); ++k) {
+    const TrajectorySample& s = record.samples[k];
+    EXPECT_NEAR(s.pose.x, s.reference.x, 1e-3) << k;
+    EXPECT_NEAR(s.pose.y, s.reference.y, 1e-3) << k;
+  }
+  const TrajectorySample& first = record.samples[0];
+  EXPECT_EQ(first.plan_poses.size(), static_cast<std::size_t>(10));
+}
+
+TEST(CecControllerTest, DetoursAroundAnObstacleOnTheReference) {
+  CecModel model = OpenModel();
+  model.world.obstacles = {{4.0, 0.1, 0.5}};  // the line runs through it
+  const CecController controller(CecOptions{}, model);
+  const LineReference reference(0.0, 0.0, 0.5, model.dt_seconds);
+  const TrajectoryRecord record =
+      Simulate(NoiseFree(40, {0.0, 0.0, 0.0}), reference, controller);
+  double min_clearance = std::numeric_limits<double>::infinity();
+  for (const TrajectorySample& s : record.samples) {
+    min_clearance =
+        std::min(min_clearance, model.world.Clearance(s.pose.x, s.pose.y));
+  }
+  EXPECT_GT(min_clearance, 0.02);
+  const TrajectorySample& last = record.samples.back();
+  EXPECT_GT(last.pose.x, 8.0);  // it got past the obstacle
+  EXPECT_NEAR(last.pose.y, 0.0, 0.05);
+}
+
+TEST(CecControllerTest, NonFiniteStateGivesABoundedControl) {
+  CecModel model = OpenModel();
+  model.limits.v = {0.2, 1.0};
+  const CecController controller(CecOptions{}, model);
+  const std::unique_ptr<ControllerWorkspace> workspace =
+      controller.MakeWorkspace();
+  const LineReference reference(0.0, 0.0, 0.5, model.dt_seconds);
+  ControlRequest request;
+  request.pose = {std::nan(""), 0.0, 0.0};
+  request.reference = &reference;
+  request.reference_pose = reference.At(0);
+  ControlDecision decision;
+  controller.Compute(request, workspace.get(), &decision);
+  EXPECT_EQ(decision.status, SolverStatus::kNonFiniteInput);
+  EXPECT_TRUE(model.limits.v.Contains(decision.control.v));
+  EXPECT_TRUE(model.limits.w.Contains(decision.control.w_radians));
+
+  // The next finite state is solved normally.
+  request.pose = {0.0, 0.1, 0.0};
+  controller.Compute(request, workspace.get(), &decision);
+  EXPECT_NE(decision.status, SolverStatus::kNonFiniteInput);
+  EXPECT_NE(decision.status, SolverStatus::kFailed);
+  EXPECT_TRUE(std::isfinite(decision.control.v));
+}
+
+TEST(CecControllerTest, SameSeedGivesTheSameTrajectory) {
+  Scenario scenario = DefaultScenario();
+  scenario.controller = "cec";
+  // A wall-clock budget that binds would make runs differ; keep it loose.
+  scenario.cec.time_budget_us = 1e9;
+  SetSteps(40, &scenario);
+  const std::unique_ptr<Reference> reference =
+      MakeReference(scenario.reference, scenario.dt_seconds);
+  const std::unique_ptr<Controller> controller = MakeController(scenario);
+  SimulationOptions options = MakeSimulationOptions(scenario);
+  options.measure_time = false;
+  const std::string first =
+      FormatTrajectoryCsv(Simulate(options, *reference, *controller));
+  const std::string second =
+      FormatTrajectoryCsv(Simulate(options, *reference, *controller));
+  EXPECT_EQ(first, second);
+  options.seed += 1;
+  EXPECT_NE(first,
+            FormatTrajectoryCsv(Simulate(options, *reference, *controller)));
+}
+
+TEST(CecScenarioTest, KeysReadBackFromTheResolvedToml) {
+  Scenario scenario = DefaultScenario();
+  ApplyOverride("cec.horizon=7", &scenario);
+  ApplyOverride("cec.Q=[[50, 5], [5, 30]]", &scenario);
+  ApplyOverride("cec.R=0.5", &scenario);
+  ApplyOverride("cec.margin=0.125", &scenario);
+  ApplyOverride("controller.kind=cec", &scenario);
+  EXPECT_EQ(scenario.cec.horizon, 7);
+  EXPECT_EQ(scenario.cec.Q(0, 1), 5.0);
+  EXPECT_EQ(scenario.cec.margin_m, 0.125);
+  const std::string text = FormatScenarioToml(scenario);
+  Scenario read_back;
+  ApplyScenarioToml(text, "resolved", "", &read_back);
+  EXPECT_EQ(FormatScenarioToml(read_back), text);
+  EXPECT_EQ(read_back.cec.Q, scenario.cec.Q);
+  EXPECT_EQ(read_back.controller, "cec");
+}
+
+TEST(CecScenarioTest, DefaultsEqualTheAssetFile) {
+  const Scenario scenario = DefaultScenario();
+  Scenario defaults = scenario;
+  defaults.cec = CecOptions{};
+  EXPECT_EQ(FormatScenarioToml(defaults), FormatScenarioToml(scenario));
+}
+
+TEST(CecScenarioTest, RefusesBadValues) {
+  Scenario scenario = DefaultScenario();
+  EXPECT_THROW(ApplyOverride("cec.horizon=0", &scenario), InputError);
+  EXPECT_THROW(ApplyOverride("cec.gamma=1.5", &scenario), InputError);
+  EXPECT_THROW(ApplyOverride("cec.Q=[[1, 2], [2, 1]]", &scenario), InputError);
+  EXPECT_THROW(ApplyOverride("cec.R=0", &scenario), InputError);
+  EXPECT_THROW(ApplyOverride("cec.q=-1", &scenario), InputError);
+  EXPECT_THROW(ApplyOverride("cec.margin=-0.1", &scenario), InputError);
+  EXPECT_THROW(ApplyOverride("cec.time_budget_us=0", &scenario), InputError);
+  EXPECT_THROW(ApplyOverride("cec.horizn=3", &scenario), InputError);
+  std::string error;
+  CecOptions options;
+  options.R = Eigen::Matrix2d::Zero();
+  EXPECT_FALSE(options.IsValid(&error));
+  EXPECT_NE(error.find("R"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace safetrack
