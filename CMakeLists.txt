@@ -45,6 +45,7 @@ add_library(safetrack_core STATIC
   src/gpi_policy_file.cc
   src/gpi_problem.cc
   src/gpi_solver.cc
+  src/gpi_threads.cc
   src/metrics.cc
   src/noise.cc
   src/p_controller.cc

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <iterator>
 #include <string>
 
 namespace safetrack {
@@ -68,35 +69,75 @@ std::vector<Point> Triangle(const Pose& pose, const FrameStyle& style) {
                       style.robot_length_m, style.robot_width_m);
 }
 
-void AddHud(const World& world, const TrajectoryRecord& record, int step,
-            bool colliding, const FrameStyle& style, Scene* scene) {
-  const TrajectorySample& s = record.samples[step];
-  const int last = static_cast<int>(record.samples.size()) - 1;
-  std::string line1 = "t = " + Format("%.1f", s.t_seconds) + " s   step " +
-                      std::to_string(s.step) + " / " +
-                      std::to_string(record.samples[last].step);
-  if (s.has_control) {
-    line1 += "   v = " + Format("%.2f", s.control.v) + " m/s   \u03c9 = " +
-             Format("%.2f", s.control.w_radians) + " rad/s";
+// The heads-up text is laid out in fields at fixed positions (in units of
+// the font size) with right-aligned values: the labels belong to the static
+// layer and only digits that change are redrawn, which keeps GIF frames
+// small. DejaVu Sans has tabular digits, so values do not jitter.
+struct HudField {
+  int row;
+  double label_em;  // where the label starts
+  double value_em;  // where the value ends
+  const char* label;
+  const char* unit;
+};
+constexpr HudField kHudFields[] = {
+    {0, 0.0, 4.6, "t =", "s"},
+    {0, 6.6, 11.0, "step", nullptr},
+    {0, 14.2, 18.3, "v =", "m/s"},
+    {0, 21.3, 26.6, "\u03c9 =", "rad/s"},
+    {1, 0.0, 11.2, "position error", "m"},
+    {1, 14.2, 23.3, "clearance", "m"},
+};
+constexpr double kHudLeftPx = 10.0;
+constexpr double kHudTopPx = 8.0;
+
+Point HudPoint(const FrameStyle& style, int row, double em) {
+  return {kHudLeftPx + em * style.font_size_px,
+          kHudTopPx + row * style.font_size_px * 1.35};
+}
+
+void AddHudLabels(const TrajectoryRecord& record, const FrameStyle& style,
+                  Scene* scene) {
+  const double unit_gap_em = 0.3;
+  for (const HudField& field : kHudFields) {
+    scene->items.push_back(TextItem{HudPoint(style, field.row, field.label_em),
+                                    field.label, style.font_size_px,
+                                    style.hud_text, TextAnchor::kTopLeft,
+                                    Space::kScreen});
+    std::string unit = field.unit != nullptr ? field.unit : "";
+    if (field.unit == nullptr && !record.samples.empty()) {
+      unit = "/ " + std::to_string(record.samples.back().step);
+    }
+    scene->items.push_back(TextItem{
+        HudPoint(style, field.row, field.value_em + unit_gap_em), unit,
+        style.font_size_px, style.hud_text, TextAnchor::kTopLeft,
+        Space::kScreen});
   }
+}
+
+void AddHudValues(const World& world, const TrajectorySample& s,
+                  bool colliding, const FrameStyle& style, Scene* scene) {
   const double error =
       std::hypot(s.pose.x - s.reference.x, s.pose.y - s.reference.y);
-  const std::string line2 =
-      "position error " + Format("%.3f", error) + " m   clearance " +
-      Format("%.3f", world.Clearance(s.pose.x, s.pose.y)) + " m";
-  const double left = 10.0;
-  const double top = 8.0;
-  const double line_height = style.font_size_px * 1.35;
-  scene->items.push_back(TextItem{{left, top}, line1, style.font_size_px,
-                                  style.hud_text, TextAnchor::kTopLeft,
-                                  Space::kScreen});
-  scene->items.push_back(TextItem{{left, top + line_height}, line2,
-                                  style.font_size_px, style.hud_text,
-                                  TextAnchor::kTopLeft, Space::kScreen});
+  const std::string values[] = {
+      Format("%.1f", s.t_seconds),
+      std::to_string(s.step),
+      s.has_control ? Format("%.2f", s.control.v) : "",
+      s.has_control ? Format("%.2f", s.control.w_radians) : "",
+      Format("%.3f", error),
+      Format("%.3f", world.Clearance(s.pose.x, s.pose.y))};
+  for (std::size_t i = 0; i < std::size(kHudFields); ++i) {
+    const HudField& field = kHudFields[i];
+    scene->items.push_back(TextItem{HudPoint(style, field.row, field.value_em),
+                                    values[i], style.font_size_px,
+                                    style.hud_text, TextAnchor::kTopRight,
+                                    Space::kScreen});
+  }
   if (colliding) {
-    scene->items.push_back(TextItem{{style.width_px - left, top}, "COLLISION",
-                                    style.font_size_px * 1.3, style.collision,
-                                    TextAnchor::kTopRight, Space::kScreen});
+    scene->items.push_back(TextItem{{style.width_px - kHudLeftPx, kHudTopPx},
+                                    "COLLISION", style.font_size_px * 1.3,
+                                    style.collision, TextAnchor::kTopRight,
+                                    Space::kScreen});
   }
 }
 
@@ -160,6 +201,7 @@ Scene BuildStaticScene(const World& world, const TrajectoryRecord& record,
     path.stroke = Stroke{style.reference_path, style.line_width_px, {}};
     scene.items.push_back(std::move(path));
   }
+  if (style.show_hud) AddHudLabels(record, style, &scene);
   return scene;
 }
 
@@ -201,7 +243,7 @@ Scene BuildDynamicScene(const World& world, const TrajectoryRecord& record,
                                    Stroke{style.collision, 4.0, {}},
                                    Space::kScreen});
   }
-  if (style.show_hud) AddHud(world, record, step, colliding, style, &scene);
+  if (style.show_hud) AddHudValues(world, s, colliding, style, &scene);
   return scene;
 }
 

@@ -223,7 +223,9 @@ void GifSink::AddFrame(const ImageRgba& frame) {
   // Unchanged pixels are written transparent, except in a gap between two
   // changed pixels of the same colour that the gap already shows: filling
   // it continues the run (better compression) and shows the same picture.
-  Pending next;
+  // The previous frame's delay is final now; its buffer is reused.
+  if (has_pending_) WritePending();
+  Pending& next = pending_;
   next.width = max_x - min_x + 1;
   next.height = max_y - min_y + 1;
   next.indices.resize(static_cast<std::size_t>(next.width) * next.height);
@@ -253,8 +255,6 @@ void GifSink::AddFrame(const ImageRgba& frame) {
   next.left = min_x;
   next.top = min_y;
   next.delay_cs = delay;
-  if (has_pending_) WritePending();
-  pending_ = std::move(next);
   has_pending_ = true;
 }
 

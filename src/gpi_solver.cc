@@ -118,6 +118,7 @@ struct SlabScratch {
   std::vector<GridBracket> y;        // [v index][iy]
   std::vector<GridBracket> heading;  // [w index]
   std::vector<double> z;             // [w index][ix][iy]
+  std::vector<double> t;             // [ix][iy]
   std::vector<double> best;          // [ix][iy]
   std::vector<std::uint16_t> arg;    // [ix][iy]
   std::vector<double> smoothing;     // one plane
@@ -189,6 +190,7 @@ class Backup {
     s->y.resize(static_cast<std::size_t>(nv_) * ny_);
     s->heading.resize(nw_);
     s->z.resize(static_cast<std::size_t>(nw_) * nx_ * ny_);
+    s->t.resize(static_cast<std::size_t>(nx_) * ny_);
     s->best.resize(static_cast<std::size_t>(nx_) * ny_);
     s->arg.resize(static_cast<std::size_t>(nx_) * ny_);
   }
@@ -219,18 +221,27 @@ class Backup {
         const int u = a * nw_ + b;
         const double cu = control_cost_[u];
         const double* z = s->z.data() + b * nxy;
+        // Then y: t[x][iy] = lerp over y of z_b[x] at ey'_a(iy), every x.
+        for (int x = 0; x < nx_; ++x) {
+          const double* row = z + static_cast<std::size_t>(x) * ny_;
+          double* t = s->t.data() + static_cast<std::size_t>(x) * ny_;
+          for (int iy = 0; iy < ny_; ++iy) {
+            const GridBracket& y = yb[iy];
+            t[iy] = Lerp(row[y.lower], row[y.upper], y.fraction);
+          }
+        }
+        // Then x, and the minimum over controls.
         for (int ix = 0; ix < nx_; ++ix) {
-          const double* row0 = z + static_cast<std::size_t>(xb[ix].lower) * ny_;
-          const double* row1 = z + static_cast<std::size_t>(xb[ix].upper) * ny_;
+          const double* t0 =
+              s->t.data() + static_cast<std::size_t>(xb[ix].lower) * ny_;
+          const double* t1 =
+              s->t.data() + static_cast<std::size_t>(xb[ix].upper) * ny_;
           const double fx = xb[ix].fraction;
           double* best = s->best.data() + static_cast<std::size_t>(ix) * ny_;
           std::uint16_t* arg =
               s->arg.data() + static_cast<std::size_t>(ix) * ny_;
           for (int iy = 0; iy < ny_; ++iy) {
-            const GridBracket& y = yb[iy];
-            const double v0 = Lerp(row0[y.lower], row0[y.upper], y.fraction);
-            const double v1 = Lerp(row1[y.lower], row1[y.upper], y.fraction);
-            const double q = cu + p_.gamma * Lerp(v0, v1, fx);
+            const double q = cu + p_.gamma * Lerp(t0[iy], t1[iy], fx);
             if (q < best[iy]) {
               best[iy] = q;
               arg[iy] = static_cast<std::uint16_t>(u);
@@ -389,15 +400,7 @@ double InterpolateValue(const GpiProblem& problem,
   return Lerp(v0, v1, xb.fraction);
 }
 
-// A sweep backs up the layers in the order L - 1, L - 2, ..., 0 and
-// re-smooths each layer as soon as it is updated (Gauss-Seidel over layers),
-// so a phase layer reads its successor's value of the same sweep and one
-// sweep carries costs back round the whole period, as backward induction
-// does. Within a layer the backup is Jacobi: every state reads W of the next
-// layer only (the heading variant's layer is its own successor and reads W
-// from before the sweep touched it). Each thread takes a fixed share of the
-// slabs and smoothing blocks of every layer, so no value depends on the
-// thread count.
+// Sweeps and threads as described in gpi_solver.h.
 GpiSolution SolveGpi(const GpiProblem& problem,
                      const GpiSolveOptions& options) {
   const Clock::time_point start = Clock::now();

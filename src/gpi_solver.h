@@ -18,9 +18,9 @@
 // phase tau reads W of phase tau + 1 from the same sweep, so one sweep
 // carries costs back round the whole period as backward induction does, and
 // value iteration needs a handful of sweeps where a synchronous one needs
-// hundreds (about 230 on the report grid with gamma = 0.95). Both have the
-// same fixed point. A layer that is its own successor (the heading variant)
-// reads W from before the sweep updated it.
+// hundreds (about 230 on the report grid with gamma = 0.95, measured during
+// development). Both have the same fixed point. A layer that is its own
+// successor (the heading variant) reads W from before the sweep updated it.
 //
 // Each thread takes a fixed share of every layer's slabs (a layer and a
 // heading node) and smoothing blocks, and every state's new value is

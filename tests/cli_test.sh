@@ -84,7 +84,7 @@ expect_exit 2 "output folder is a file" -- "$SAFETRACK" run --out "$work/file"
 expect_stderr "cannot create folder"
 
 # The numpy-legacy stream reproduces the course starter's accumulated error.
-expect_exit 0 "numpy-legacy" -- "$SAFETRACK" run --noise numpy-legacy --seed 10 --out "$work/np"
+expect_exit 0 "numpy-legacy" -- "$SAFETRACK" run --controller p --noise numpy-legacy --seed 10 --no-gif --out "$work/np"
 grep -q '"starter_error": 2180.50336956363' "$work/np/metrics.json" || fail "numpy-legacy run differs from the starter: $(grep starter_error "$work/np/metrics.json")"
 
 if [ "$failures" -gt 0 ]; then
