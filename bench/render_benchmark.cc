@@ -70,16 +70,8 @@ double MeanRms(const std::string& gif_path, const AnimationRequest& request,
       shown_until += gif.delays_cs[gif_index];
     }
     const ImageRgba rendered =
-        RenderFrame(*request.world, *request.record, steps[i], [&] {
-          FrameStyle style;
-          style.width_px = request.settings.width_px;
-          style.height_px = request.settings.height_px;
-          style.margin_m = request.margin_m;
-          const double scale = request.settings.width_px / 800.0;
-          style.font_size_px = std::max(9.0, 14.0 * scale);
-          style.line_width_px = std::max(1.0, 2.0 * scale);
-          return style;
-        }());
+        RenderFrame(*request.world, *request.record, steps[i],
+                    MakeFrameStyle(request.settings, request.margin_m));
     const ImageRgba& shown = gif.frames[gif_index];
     double squared = 0.0;
     for (std::size_t p = 0; p < rendered.pixels.size(); p += 4) {
@@ -111,6 +103,33 @@ void BM_RenderGif(benchmark::State& state) {
   state.counters["rms"] = rms;
   state.counters["psnr_db"] = 20 * std::log10(255.0 / std::max(rms, 1e-9));
 }
+// Drawing alone: frames go to a sink that keeps nothing.
+class DiscardingSink final : public FrameSink {
+ public:
+  void Setup(const FrameSetup&) override {}
+  void AddFrame(const ImageRgba& frame) override {
+    benchmark::DoNotOptimize(frame.pixels.data());
+  }
+  void Finish() override {}
+};
+
+void BM_DrawFramesOnly(benchmark::State& state) {
+  const AnimationRequest request = Request(static_cast<int>(state.range(0)),
+                                           static_cast<int>(state.range(1)));
+  AnimationOptions options;
+  options.threads = request.threads;
+  const FrameStyle style = MakeFrameStyle(request.settings, request.margin_m);
+  for (auto _ : state) {
+    DiscardingSink sink;
+    RenderAnimation(*request.world, *request.record, style, options, &sink);
+  }
+}
+BENCHMARK(BM_DrawFramesOnly)
+    ->Args({800, 1})
+    ->Args({800, 2})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+
 BENCHMARK(BM_RenderGif)
     ->Args({800, 1})
     ->Args({800, 2})

@@ -1,5 +1,6 @@
 #include "animation.h"
 
+#include <pthread.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -113,6 +114,7 @@ void RenderAnimation(const World& world, const TrajectoryRecord& record,
   std::condition_variable changed;
 
   auto work = [&](int worker) {
+    pthread_setname_np(pthread_self(), "safetrack-draw");
     try {
       FrameDrawer drawer(world, record, style);
       for (int i = worker; i < frame_count; i += workers) {

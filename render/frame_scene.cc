@@ -5,12 +5,13 @@
 #include <cstdio>
 #include <iterator>
 #include <string>
+#include <string_view>
 
 namespace safetrack {
 namespace {
 
-constexpr double kSidePaddingM = 0.55;
-constexpr double kTopPaddingM = 0.85;
+constexpr double kSidePaddingM = 0.45;  // room for the tick labels
+constexpr double kTopPaddingM = 0.15;
 
 std::string Format(const char* format, double a) {
   char text[64];
@@ -27,7 +28,7 @@ Scene EmptyScene(const World& world, const TrajectoryRecord& record,
   scene.width_px = style.width_px;
   scene.height_px = style.height_px;
   scene.background = style.background;
-  scene.view = FrameViewport(world, record);
+  scene.view = FrameViewport(world, record, style);
   return scene;
 }
 
@@ -83,10 +84,10 @@ struct HudField {
 constexpr HudField kHudFields[] = {
     {0, 0.0, 4.6, "t =", "s"},
     {0, 6.6, 11.0, "step", nullptr},
-    {0, 14.2, 18.3, "v =", "m/s"},
-    {0, 21.3, 26.6, "\u03c9 =", "rad/s"},
+    {0, 14.8, 19.4, "v =", "m/s"},
+    {0, 22.4, 27.7, "\u03c9 =", "rad/s"},
     {1, 0.0, 11.2, "position error", "m"},
-    {1, 14.2, 23.3, "clearance", "m"},
+    {1, 14.8, 23.9, "clearance", "m"},
 };
 constexpr double kHudLeftPx = 10.0;
 constexpr double kHudTopPx = 8.0;
@@ -141,9 +142,56 @@ void AddHudValues(const World& world, const TrajectorySample& s,
   }
 }
 
+Color FromRgba(std::uint32_t rgba) {
+  return {static_cast<std::uint8_t>(rgba >> 24),
+          static_cast<std::uint8_t>(rgba >> 16),
+          static_cast<std::uint8_t>(rgba >> 8),
+          static_cast<std::uint8_t>(rgba)};
+}
+
+Color* StyleColor(FrameStyle* style, std::string_view name) {
+  if (name == "background") return &style->background;
+  if (name == "grid") return &style->grid;
+  if (name == "wall") return &style->wall;
+  if (name == "tick_text") return &style->tick_text;
+  if (name == "obstacle") return &style->obstacle;
+  if (name == "margin") return &style->margin;
+  if (name == "reference_path") return &style->reference_path;
+  if (name == "reference_pose") return &style->reference_pose;
+  if (name == "robot") return &style->robot;
+  if (name == "trail") return &style->trail;
+  if (name == "plan") return &style->plan;
+  if (name == "hud_text") return &style->hud_text;
+  if (name == "collision") return &style->collision;
+  return nullptr;
+}
+
 }  // namespace
 
-Viewport FrameViewport(const World& world, const TrajectoryRecord& record) {
+FrameStyle MakeFrameStyle(const RenderSettings& settings, double margin_m) {
+  FrameStyle style;
+  style.width_px = settings.width_px;
+  style.height_px = settings.height_px;
+  style.show_grid = settings.show_grid;
+  style.show_reference_path = settings.show_reference_path;
+  style.show_trail = settings.show_trail;
+  style.show_plan = settings.show_plan;
+  style.show_hud = settings.show_hud;
+  style.margin_m = margin_m;
+  // Sizes follow the image; the heads-up text (about 32 em wide) always
+  // fits its width.
+  const double scale = std::min(style.width_px, style.height_px) / 800.0;
+  style.font_size_px =
+      std::min(std::max(8.0, 14.0 * scale), style.width_px / 32.0);
+  style.line_width_px = std::max(1.0, 2.0 * scale);
+  for (const auto& [name, rgba] : settings.colors) {
+    if (Color* color = StyleColor(&style, name)) *color = FromRgba(rgba);
+  }
+  return style;
+}
+
+Viewport FrameViewport(const World& world, const TrajectoryRecord& record,
+                       const FrameStyle& style) {
   Viewport view{world.x_limits.lower, world.x_limits.upper,
                 world.y_limits.lower, world.y_limits.upper};
   for (const TrajectorySample& s : record.samples) {
@@ -157,6 +205,16 @@ Viewport FrameViewport(const World& world, const TrajectoryRecord& record) {
   view.x_max += kSidePaddingM;
   view.y_min -= kSidePaddingM;
   view.y_max += kTopPaddingM;
+  // Reserve the heads-up strip in pixels: with s the scale that fits the
+  // view into the image below the strip, growing the view by strip / s
+  // keeps that scale when the whole image is fitted.
+  const double strip_px =
+      style.show_hud ? kHudTopPx + 2.35 * 1.35 * style.font_size_px : 0.0;
+  const double width_m = view.x_max - view.x_min;
+  const double height_m = view.y_max - view.y_min;
+  const double scale = std::min(style.width_px / width_m,
+                                (style.height_px - strip_px) / height_m);
+  if (scale > 0) view.y_max += strip_px / scale;
   return view;
 }
 

@@ -12,6 +12,7 @@
 #define SAFETRACK_RENDER_FRAME_SCENE_H_
 
 #include "image.h"
+#include "render_settings.h"
 #include "scene.h"
 #include "trajectory.h"
 #include "world.h"
@@ -46,10 +47,15 @@ struct FrameStyle {
   double font_size_px = 14.0;
 };
 
+// The style a scenario's [render] section asks for; sizes scale with the
+// image so small frames stay legible.
+FrameStyle MakeFrameStyle(const RenderSettings& settings, double margin_m);
+
 // The view every frame of a run uses: the arena (grown to hold the whole
-// trajectory if the robot leaves it) with room for tick labels and a
-// heads-up strip on top.
-Viewport FrameViewport(const World& world, const TrajectoryRecord& record);
+// trajectory if the robot leaves it) with room for tick labels, and above it
+// a strip of the image kept free for the heads-up text.
+Viewport FrameViewport(const World& world, const TrajectoryRecord& record,
+                       const FrameStyle& style);
 
 // The triangle of a pose: tip, then the two base corners.
 std::vector<Point> PoseTriangle(double x, double y, double theta_radians,

@@ -11,6 +11,7 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
+#include <utility>
 
 #include "input_error.h"
 
@@ -58,6 +59,7 @@ GifSink::GifSink(std::string path) : path_(std::move(path)) {
 }
 
 GifSink::~GifSink() {
+  StopWriter();
   if (!finished_ && encoder_ != nullptr) {
     encoder_.reset();
     std::remove(temporary_path_.c_str());
@@ -70,8 +72,11 @@ int GifSink::DelayOfFrame(int frame) const {
 }
 
 void GifSink::Setup(const FrameSetup& setup) {
-  setup_ = setup;
-  setup_.previews.clear();
+  setup_.width_px = setup.width_px;
+  setup_.height_px = setup.height_px;
+  setup_.frame_count = setup.frame_count;
+  setup_.fps = setup.fps;
+  setup_.loop_count = setup.loop_count;
   ColorHistogram histogram;
   for (const ImageRgba& preview : setup.previews) histogram.Add(preview);
   std::vector<Rgb> exact;
@@ -136,6 +141,7 @@ void GifSink::Setup(const FrameSetup& setup) {
   }
   displayed_.assign(static_cast<std::size_t>(setup.width_px) * setup.height_px,
                     transparent_);
+  writer_ = std::thread([this] { WriterLoop(); });
   previous_frame_ = ImageRgba();
   has_pending_ = false;
   frames_added_ = 0;
@@ -189,14 +195,19 @@ void GifSink::AddFrame(const ImageRgba& frame) {
   // the rectangle then shrinks to them.
   const int rect_width = right - left + 1;
   const int rect_height = bottom - top + 1;
-  changed_.assign(static_cast<std::size_t>(rect_width) * rect_height,
-                  transparent_);
+  changed_.resize(static_cast<std::size_t>(rect_width) * rect_height);
+  if (first) previous_frame_ = frame;
   int min_x = width, max_x = -1, min_y = height, max_y = -1;
   Rgb last_color = 0xFFFFFFFF;
   std::uint8_t last_index = 0;
   for (int y = top; y <= bottom; ++y) {
+    const std::size_t row_start = static_cast<std::size_t>(y) * width;
+    std::uint8_t* changed =
+        &changed_[static_cast<std::size_t>(y - top) * rect_width];
+    const std::uint8_t* shown = &displayed_[row_start];
     for (int x = left; x <= right; ++x) {
-      const std::size_t p = static_cast<std::size_t>(y) * width + x;
+      const std::size_t p = row_start + x;
+      changed[x - left] = transparent_;
       if (!first && PixelAt(frame, p) == PixelAt(previous_frame_, p)) continue;
       const std::uint8_t* rgba = &frame.pixels[4 * p];
       const Rgb color = PackRgb(rgba[0], rgba[1], rgba[2]);
@@ -204,18 +215,19 @@ void GifSink::AddFrame(const ImageRgba& frame) {
         last_color = color;
         last_index = mapper_->Index(color);
       }
-      if (last_index == displayed_[p]) continue;
-      changed_[static_cast<std::size_t>(y - top) * rect_width + (x - left)] =
-          last_index;
+      if (last_index == shown[x]) continue;
+      changed[x - left] = last_index;
       min_x = std::min(min_x, x);
       max_x = std::max(max_x, x);
       min_y = std::min(min_y, y);
       max_y = std::max(max_y, y);
     }
+    // Only the rectangle can differ from the previous frame.
+    if (!first) {
+      std::memcpy(&previous_frame_.pixels[4 * (row_start + left)],
+                  &frame.pixels[4 * (row_start + left)], 4u * rect_width);
+    }
   }
-  previous_frame_.width = width;
-  previous_frame_.height = height;
-  previous_frame_.pixels = frame.pixels;
   if (max_x < 0) {
     pending_.delay_cs += delay;
     return;
@@ -258,35 +270,88 @@ void GifSink::AddFrame(const ImageRgba& frame) {
   has_pending_ = true;
 }
 
-void GifSink::WritePending() {
+void GifSink::Encode(const Pending& frame) {
   GifFileType* gif = encoder_->gif;
   GraphicsControlBlock control;
   control.DisposalMode = DISPOSE_DO_NOT;
   control.UserInputFlag = false;
-  control.DelayTime = pending_.delay_cs;
+  control.DelayTime = frame.delay_cs;
   control.TransparentColor = transparent_;
   GifByteType extension[4];
   const std::size_t length = EGifGCBToExtension(&control, extension);
   encoder_->Check(EGifPutExtension(gif, GRAPHICS_EXT_FUNC_CODE,
                                    static_cast<int>(length), extension),
                   "frame delay");
-  encoder_->Check(EGifPutImageDesc(gif, pending_.left, pending_.top,
-                                   pending_.width, pending_.height, false,
-                                   nullptr),
+  encoder_->Check(EGifPutImageDesc(gif, frame.left, frame.top, frame.width,
+                                   frame.height, false, nullptr),
                   "image descriptor");
-  for (int y = 0; y < pending_.height; ++y) {
+  for (int y = 0; y < frame.height; ++y) {
     encoder_->Check(
-        EGifPutLine(gif, &pending_.indices[static_cast<std::size_t>(y) *
-                                           pending_.width],
-                    pending_.width),
+        EGifPutLine(gif,
+                    const_cast<GifByteType*>(
+                        &frame.indices[static_cast<std::size_t>(y) *
+                                       frame.width]),
+                    frame.width),
         "pixels");
   }
+}
+
+// The LZW encoding of one frame overlaps the quantization of the next: the
+// pending frame is handed to the writer thread, and the buffer the writer
+// finished with comes back for reuse.
+void GifSink::WritePending() {
+  {
+    std::unique_lock<std::mutex> lock(writer_mutex_);
+    writer_changed_.wait(lock, [this] { return !job_ready_; });
+    if (writer_error_) std::rethrow_exception(writer_error_);
+    std::swap(job_, pending_);
+    job_ready_ = true;
+  }
+  writer_changed_.notify_all();
   has_pending_ = false;
+}
+
+void GifSink::WriterLoop() {
+  while (true) {
+    {
+      std::unique_lock<std::mutex> lock(writer_mutex_);
+      writer_changed_.wait(lock, [this] { return job_ready_ || writer_stop_; });
+      if (!job_ready_) return;
+    }
+    try {
+      if (!writer_error_) Encode(job_);
+    } catch (...) {
+      std::lock_guard<std::mutex> lock(writer_mutex_);
+      writer_error_ = std::current_exception();
+    }
+    {
+      std::lock_guard<std::mutex> lock(writer_mutex_);
+      job_ready_ = false;
+    }
+    writer_changed_.notify_all();
+  }
+}
+
+void GifSink::StopWriter() {
+  if (!writer_.joinable()) return;
+  {
+    std::unique_lock<std::mutex> lock(writer_mutex_);
+    writer_changed_.wait(lock, [this] { return !job_ready_; });
+    writer_stop_ = true;
+  }
+  writer_changed_.notify_all();
+  writer_.join();
 }
 
 void GifSink::Finish() {
   if (encoder_ == nullptr) throw std::logic_error("GifSink: Setup() first");
   if (has_pending_) WritePending();
+  StopWriter();
+  if (writer_error_) {
+    encoder_.reset();
+    std::remove(temporary_path_.c_str());
+    std::rethrow_exception(writer_error_);
+  }
   int error = 0;
   const int result = EGifCloseFile(encoder_->gif, &error);
   encoder_->gif = nullptr;

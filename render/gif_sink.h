@@ -8,9 +8,13 @@
 #ifndef SAFETRACK_RENDER_GIF_SINK_H_
 #define SAFETRACK_RENDER_GIF_SINK_H_
 
+#include <condition_variable>
 #include <cstdint>
+#include <exception>
 #include <memory>
+#include <mutex>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "frame_sink.h"
@@ -38,6 +42,9 @@ class GifSink final : public FrameSink {
 
   int DelayOfFrame(int frame) const;
   void WritePending();
+  void Encode(const Pending& frame);
+  void WriterLoop();
+  void StopWriter();
 
   std::string path_;
   std::string temporary_path_;
@@ -50,6 +57,14 @@ class GifSink final : public FrameSink {
   std::vector<std::uint8_t> changed_;    // new index per pixel, scratch
   Pending pending_;
   bool has_pending_ = false;
+  // giflib's LZW encoding runs on a writer thread, one frame behind.
+  std::thread writer_;
+  std::mutex writer_mutex_;
+  std::condition_variable writer_changed_;
+  Pending job_;  // the frame the writer is encoding
+  bool job_ready_ = false;
+  bool writer_stop_ = false;
+  std::exception_ptr writer_error_;
   int frames_added_ = 0;
   bool finished_ = false;
 };

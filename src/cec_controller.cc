@@ -2,9 +2,13 @@
 
 #include <ceres/problem.h>
 #include <ceres/solver.h>
+#include <ceres/tiny_solver.h>
 
 #include <algorithm>
+#include <chrono>
+#include <cstdint>
 #include <cmath>
+#include <optional>
 #include <vector>
 
 #include "angles.h"
@@ -19,38 +23,52 @@ struct CecController::SolverSettings {
 
 namespace {
 
-// The per-run state: the reusable Ceres problem over one parameter block
-// (the 2T controls, bounded once), the cost function it evaluates, the warm
-// start and the buffers the step fills.
+// The per-run state: the cost function, the solver for it (a TinySolver
+// over the reparametrized controls, or a reusable ceres::Problem over one
+// bounded parameter block), the warm start and the buffers the step fills.
+// Levenberg-Marquardt damping keeps the normal matrix positive definite, so
+// the Cholesky factorization (cheaper than TinySolver's default LDLT) fits.
+using CecTinySolver =
+    ceres::TinySolver<CecSineControlCost, Eigen::LLT<Eigen::MatrixXd>>;
+
 class CecWorkspace final : public ControllerWorkspace {
  public:
   CecWorkspace(const CecHorizonShape& shape, const ControlLimits& limits,
+               CecSolver solver,
                const ceres::Problem::Options& problem_options)
       : cost(shape),
-        problem(problem_options),
+        sine_cost(&cost, limits),
         controls(2 * shape.horizon, 0.0),
         previous(2 * shape.horizon, 0.0),
+        unbounded(2 * shape.horizon),
+        residuals(cost.num_residuals()),
         references(shape.horizon),
         poses(shape.horizon) {
-    problem.AddResidualBlock(&cost, nullptr, controls.data());
+    if (solver != CecSolver::kProblem) return;
+    problem.emplace(problem_options);
+    problem->AddResidualBlock(&cost, nullptr, controls.data());
     for (int s = 0; s < shape.horizon; ++s) {
-      problem.SetParameterLowerBound(controls.data(), 2 * s, limits.v.lower);
-      problem.SetParameterUpperBound(controls.data(), 2 * s, limits.v.upper);
-      problem.SetParameterLowerBound(controls.data(), 2 * s + 1,
-                                     limits.w.lower);
-      problem.SetParameterUpperBound(controls.data(), 2 * s + 1,
-                                     limits.w.upper);
+      problem->SetParameterLowerBound(controls.data(), 2 * s, limits.v.lower);
+      problem->SetParameterUpperBound(controls.data(), 2 * s, limits.v.upper);
+      problem->SetParameterLowerBound(controls.data(), 2 * s + 1,
+                                      limits.w.lower);
+      problem->SetParameterUpperBound(controls.data(), 2 * s + 1,
+                                      limits.w.upper);
     }
   }
 
   CecHorizonCost cost;  // not owned by `problem`
-  ceres::Problem problem;
+  CecSineControlCost sine_cost;
+  CecTinySolver tiny;
+  std::optional<ceres::Problem> problem;  // for CecSolver::kProblem
   ceres::Solver::Summary summary;
-  std::vector<double> controls;  // the parameter block Ceres solves for
+  std::vector<double> controls;  // the plan being solved for
   std::vector<double> previous;  // the last accepted plan
   bool has_previous = false;
-  std::vector<Pose> references;  // (r_s, alpha_s), s = 1 ... T
-  std::vector<Pose> poses;       // the plan x_1 ... x_T
+  Eigen::VectorXd unbounded;      // z, for the TinySolver
+  std::vector<double> residuals;  // scratch for cost evaluations
+  std::vector<Pose> references;   // (r_s, alpha_s), s = 1 ... T
+  std::vector<Pose> poses;        // the plan x_1 ... x_T
 };
 
 bool IsFinite(const Pose& pose) {
@@ -83,6 +101,19 @@ void ClampControls(const ControlLimits& limits, std::vector<double>* controls) {
   }
 }
 
+// Half the squared residual norm of w->controls (Ceres' cost); NaN if
+// the cost function fails there.
+double Cost(CecWorkspace* w) {
+  if (!w->cost.EvaluateControls(w->controls.data(), w->residuals.data(),
+                                nullptr,
+                                CecHorizonCost::JacobianLayout::kRowMajor)) {
+    return std::nan("");
+  }
+  double sum = 0.0;
+  for (double r : w->residuals) sum += r * r;
+  return 0.5 * sum;
+}
+
 bool AllFinite(const std::vector<double>& values) {
   return std::all_of(values.begin(), values.end(),
                      [](double value) { return std::isfinite(value); });
@@ -104,6 +135,34 @@ SolverStatus StatusOf(const ceres::Solver::Summary& summary,
       break;
   }
   return SolverStatus::kFailed;
+}
+
+// Solves from w->controls with the TinySolver and leaves the result there.
+// The relative function tolerance becomes TinySolver's absolute one on the
+// cost change, 2 (cost_old - cost_new) < 2 tol cost_0, with cost_0 the warm
+// start's cost.
+SolverStatus SolveWithTinySolver(const CecOptions& options, double cost_0,
+                                 std::chrono::steady_clock::time_point start,
+                                 CecWorkspace* w, int* iterations) {
+  CecTinySolver& tiny = w->tiny;
+  // TinySolver's cap counts the evaluation before the first step.
+  tiny.options.max_num_iterations = options.max_iterations + 1;
+  tiny.options.function_tolerance = 2 * options.function_tolerance * cost_0;
+  tiny.options.gradient_tolerance = 1e-10;
+  tiny.options.parameter_tolerance = 1e-8;
+  w->sine_cost.SetDeadline(
+      start + std::chrono::microseconds(
+                  static_cast<std::int64_t>(options.time_budget_us)),
+      &tiny.options.max_num_iterations);
+  w->sine_cost.ToUnbounded(w->controls.data(), w->unbounded.data());
+  const auto& summary = tiny.Solve(w->sine_cost, &w->unbounded);
+  const bool capped =
+      summary.status == CecTinySolver::HIT_MAX_ITERATIONS;
+  *iterations = capped ? summary.iterations - 1 : summary.iterations;
+  if (!w->unbounded.allFinite()) return SolverStatus::kFailed;
+  w->sine_cost.ToControls(w->unbounded.data(), w->controls.data());
+  if (w->sine_cost.budget_spent()) return SolverStatus::kTimeBudget;
+  return capped ? SolverStatus::kMaxIterations : SolverStatus::kConverged;
 }
 
 }  // namespace
@@ -202,13 +261,14 @@ std::unique_ptr<ControllerWorkspace> CecController::MakeWorkspace() const {
                               options_.margin_sigma_multiple *
                                   model_.position_sigma_m * std::sqrt(steps));
   }
-  return std::make_unique<CecWorkspace>(shape, model_.limits,
+  return std::make_unique<CecWorkspace>(shape, model_.limits, options_.solver,
                                         settings_->problem);
 }
 
 void CecController::Compute(const ControlRequest& request,
                             ControllerWorkspace* workspace,
                             ControlDecision* decision) const {
+  const auto start = std::chrono::steady_clock::now();
   std::unique_ptr<ControllerWorkspace> own_workspace;
   auto* w = dynamic_cast<CecWorkspace*>(workspace);
   if (w == nullptr) {
@@ -246,10 +306,20 @@ void CecController::Compute(const ControlRequest& request,
   const Control warm_start_first{w->controls[0], w->controls[1]};
 
   w->cost.SetStage(request.pose, w->references.data());
-  ceres::Solve(settings_->solver, &w->problem, &w->summary);
-  SolverStatus status = StatusOf(w->summary, options_.max_iterations);
-  decision->iterations =
-      w->summary.num_successful_steps + w->summary.num_unsuccessful_steps;
+  const double cost_0 = Cost(w);
+  SolverStatus status = SolverStatus::kFailed;
+  decision->iterations = 0;
+  if (!std::isfinite(cost_0)) {
+    std::fill(w->controls.begin(), w->controls.end(), std::nan(""));
+  } else if (options_.solver == CecSolver::kTinySolver) {
+    status = SolveWithTinySolver(options_, cost_0, start, w,
+                                 &decision->iterations);
+  } else {
+    ceres::Solve(settings_->solver, &*w->problem, &w->summary);
+    status = StatusOf(w->summary, options_.max_iterations);
+    decision->iterations =
+        w->summary.num_successful_steps + w->summary.num_unsuccessful_steps;
+  }
 
   if (!AllFinite(w->controls)) {
     // Nothing usable came back: fall back on the warm start's first control

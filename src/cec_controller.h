@@ -22,6 +22,7 @@
 #ifndef SAFETRACK_SRC_CEC_CONTROLLER_H_
 #define SAFETRACK_SRC_CEC_CONTROLLER_H_
 
+#include <Eigen/Cholesky>
 #include <Eigen/Core>
 #include <memory>
 #include <string>
@@ -32,8 +33,16 @@
 
 namespace safetrack {
 
+// How the horizon problem is solved. kTinySolver: ceres::TinySolver
+// (Levenberg-Marquardt over a fixed-size dense problem, no ceres::Problem)
+// on the sine reparametrization of the controls (CecSineControlCost), which
+// keeps the bounds hard. kProblem: ceres::Solve on a reused ceres::Problem
+// with the bounds as Ceres parameter bounds.
+enum class CecSolver { kTinySolver, kProblem };
+
 // The [cec] scenario keys; the defaults equal assets/scenarios/pr3.toml.
 struct CecOptions {
+  CecSolver solver = CecSolver::kTinySolver;
   int horizon = 10;  // T, steps
   double gamma = 0.95;
   Eigen::Matrix2d Q = 100.0 * Eigen::Matrix2d::Identity();

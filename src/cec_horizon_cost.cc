@@ -83,13 +83,26 @@ void CecHorizonCost::Rollout(const double* controls, Pose* poses) const {
 
 bool CecHorizonCost::Evaluate(double const* const* parameters,
                               double* residuals, double** jacobians) const {
-  const double* u = parameters[0];
+  return EvaluateControls(parameters[0], residuals,
+                          jacobians != nullptr ? jacobians[0] : nullptr,
+                          JacobianLayout::kRowMajor);
+}
+
+bool CecHorizonCost::EvaluateControls(const double* u, double* residuals,
+                                      double* jacobian,
+                                      JacobianLayout layout) const {
   const int columns = 2 * horizon_;
+  const int rows = num_residuals();
+  // Element (row, column) of the Jacobian in either layout.
+  const int row_stride = layout == JacobianLayout::kRowMajor ? columns : 1;
+  const int column_stride = layout == JacobianLayout::kRowMajor ? 1 : rows;
+  auto at = [&](int row, int column) -> double& {
+    return jacobian[row * row_stride + column * column_stride];
+  };
   poses_[0] = start_;
   Rollout(u, &poses_[1]);
-  double* jacobian = jacobians != nullptr ? jacobians[0] : nullptr;
   if (jacobian != nullptr) {
-    std::fill(jacobian, jacobian + num_residuals() * columns, 0.0);
+    std::fill(jacobian, jacobian + rows * columns, 0.0);
     for (int j = 0; j < horizon_; ++j) {
       cos_[j] = std::cos(poses_[j].theta_radians);
       sin_[j] = std::sin(poses_[j].theta_radians);
@@ -99,13 +112,12 @@ bool CecHorizonCost::Evaluate(double const* const* parameters,
   // Writes row `row` of the Jacobian from the residual's gradient g with
   // respect to the state x_s, through the rollout sensitivities above.
   auto chain = [&](int row, int s, double gx, double gy, double gtheta) {
-    double* out = jacobian + row * columns;
     const Pose& x_s = poses_[s];
     for (int j = 0; j < s; ++j) {
       const Pose& x_next = poses_[j + 1];
-      out[2 * j] = dt_seconds_ * (gx * cos_[j] + gy * sin_[j]);
-      out[2 * j + 1] = dt_seconds_ * (-gx * (x_s.y - x_next.y) +
-                                      gy * (x_s.x - x_next.x) + gtheta);
+      at(row, 2 * j) = dt_seconds_ * (gx * cos_[j] + gy * sin_[j]);
+      at(row, 2 * j + 1) = dt_seconds_ * (-gx * (x_s.y - x_next.y) +
+                                          gy * (x_s.x - x_next.x) + gtheta);
     }
   };
 
@@ -182,8 +194,7 @@ bool CecHorizonCost::Evaluate(double const* const* parameters,
     if (jacobian != nullptr) {
       for (int i = 0; i < 2; ++i) {
         for (int k = 0; k < 2; ++k) {
-          jacobian[(row + i) * columns + 2 * s + k] =
-              control_scale_[s] * sqrt_r_(i, k);
+          at(row + i, 2 * s + k) = control_scale_[s] * sqrt_r_(i, k);
         }
       }
     }
@@ -204,12 +215,70 @@ bool CecHorizonCost::Evaluate(double const* const* parameters,
     const double limit = std::sqrt(squared);
     residuals[row + 2] = limit;
     if (jacobian != nullptr && limit > 0.0) {
-      jacobian[(row + 2) * columns + 2 * s] = gradient[0] / limit;
-      jacobian[(row + 2) * columns + 2 * s + 1] = gradient[1] / limit;
+      at(row + 2, 2 * s) = gradient[0] / limit;
+      at(row + 2, 2 * s + 1) = gradient[1] / limit;
     }
   }
-  for (int i = 0; i < num_residuals(); ++i) {
+  for (int i = 0; i < rows; ++i) {
     if (!std::isfinite(residuals[i])) return false;
+  }
+  return true;
+}
+
+CecSineControlCost::CecSineControlCost(const CecHorizonCost* cost,
+                                       const ControlLimits& limits)
+    : cost_(cost),
+      mid_(2 * cost->horizon()),
+      half_(2 * cost->horizon()),
+      controls_(2 * cost->horizon()) {
+  for (int s = 0; s < cost->horizon(); ++s) {
+    mid_[2 * s] = 0.5 * (limits.v.lower + limits.v.upper);
+    half_[2 * s] = 0.5 * (limits.v.upper - limits.v.lower);
+    mid_[2 * s + 1] = 0.5 * (limits.w.lower + limits.w.upper);
+    half_[2 * s + 1] = 0.5 * (limits.w.upper - limits.w.lower);
+  }
+}
+
+void CecSineControlCost::ToUnbounded(const double* u, double* z) const {
+  for (std::size_t i = 0; i < mid_.size(); ++i) {
+    const double ratio = half_[i] > 0 ? (u[i] - mid_[i]) / half_[i] : 0.0;
+    z[i] = std::asin(std::clamp(ratio, -1.0 + kInset, 1.0 - kInset));
+  }
+}
+
+void CecSineControlCost::ToControls(const double* z, double* u) const {
+  for (std::size_t i = 0; i < mid_.size(); ++i) {
+    // Clamped as sin may round a hair past +-1 times half.
+    u[i] = std::clamp(mid_[i] + half_[i] * std::sin(z[i]), mid_[i] - half_[i],
+                      mid_[i] + half_[i]);
+  }
+}
+
+void CecSineControlCost::SetDeadline(Clock::time_point deadline,
+                                     int* iteration_cap) {
+  deadline_ = deadline;
+  iteration_cap_ = iteration_cap;
+  budget_spent_ = false;
+}
+
+bool CecSineControlCost::operator()(const double* z, double* residuals,
+                                    double* jacobian) const {
+  if (iteration_cap_ != nullptr && !budget_spent_ && Clock::now() > deadline_) {
+    *iteration_cap_ = 0;
+    budget_spent_ = true;
+  }
+  ToControls(z, controls_.data());
+  if (!cost_->EvaluateControls(controls_.data(), residuals, jacobian,
+                               CecHorizonCost::JacobianLayout::kColumnMajor)) {
+    return false;
+  }
+  if (jacobian != nullptr) {
+    const int rows = NumResiduals();
+    for (std::size_t i = 0; i < mid_.size(); ++i) {
+      const double slope = half_[i] * std::cos(z[i]);
+      double* column = jacobian + i * rows;
+      for (int r = 0; r < rows; ++r) column[r] *= slope;
+    }
   }
   return true;
 }

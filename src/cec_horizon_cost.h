@@ -47,6 +47,7 @@
 #include <ceres/cost_function.h>
 
 #include <Eigen/Core>
+#include <chrono>
 #include <vector>
 
 #include "unicycle.h"
@@ -91,6 +92,12 @@ class CecHorizonCost final : public ceres::CostFunction {
   bool Evaluate(double const* const* parameters, double* residuals,
                 double** jacobians) const override;
 
+  // Evaluate for the controls `u` (2T values) with the Jacobian (null to
+  // skip it) stored row- or column-major.
+  enum class JacobianLayout { kRowMajor, kColumnMajor };
+  bool EvaluateControls(const double* u, double* residuals, double* jacobian,
+                        JacobianLayout layout) const;
+
  private:
   int horizon_;
   int rows_per_state_;
@@ -113,6 +120,52 @@ class CecHorizonCost final : public ceres::CostFunction {
   mutable std::vector<Pose> poses_;
   mutable std::vector<double> cos_;
   mutable std::vector<double> sin_;
+};
+
+// The horizon cost over unbounded variables z, one per control, with
+//
+//   u_i = mid_i + half_i sin(z_i),  mid = (lower + upper) / 2,
+//                                   half = (upper - lower) / 2,
+//
+// so that every z maps to controls inside the limits: the bounds stay hard
+// without a constrained solver. By the chain rule the Jacobian's column i is
+// the controls' column i times du_i/dz_i = half_i cos(z_i). This is the
+// function ceres::TinySolver minimizes (it wants a column-major Jacobian).
+// A deadline can end a solve early: an evaluation after it sets the
+// solver's iteration cap, which the solver reads before each step, to zero.
+class CecSineControlCost {
+ public:
+  using Scalar = double;
+  enum { NUM_RESIDUALS = Eigen::Dynamic, NUM_PARAMETERS = Eigen::Dynamic };
+  using Clock = std::chrono::steady_clock;
+
+  // `cost` must outlive this object.
+  CecSineControlCost(const CecHorizonCost* cost, const ControlLimits& limits);
+
+  int NumResiduals() const { return cost_->num_residuals(); }
+  int NumParameters() const { return 2 * cost_->horizon(); }
+
+  // z for the controls `u`, each first pulled inside its limits by
+  // kInset of the half range so that cos(z) stays away from zero.
+  static constexpr double kInset = 1e-3;
+  void ToUnbounded(const double* u, double* z) const;
+  void ToControls(const double* z, double* u) const;
+
+  // From now on an evaluation later than `deadline` sets *iteration_cap to
+  // zero and marks the budget spent.
+  void SetDeadline(Clock::time_point deadline, int* iteration_cap);
+  bool budget_spent() const { return budget_spent_; }
+
+  bool operator()(const double* z, double* residuals, double* jacobian) const;
+
+ private:
+  const CecHorizonCost* cost_;
+  std::vector<double> mid_;
+  std::vector<double> half_;
+  mutable std::vector<double> controls_;
+  Clock::time_point deadline_ = Clock::time_point::max();
+  int* iteration_cap_ = nullptr;
+  mutable bool budget_spent_ = false;
 };
 
 }  // namespace safetrack

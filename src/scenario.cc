@@ -269,13 +269,18 @@ void ApplyP(const TomlSection& s, Scenario* out) {
 }
 
 void ApplyCec(const TomlSection& s, Scenario* out) {
-  s.AllowOnly({"horizon", "gamma", "Q", "q", "R", "terminal_weight",
+  s.AllowOnly({"solver", "horizon", "gamma", "Q", "q", "R", "terminal_weight",
                "obstacle_weight", "wall_weight", "margin",
                "margin_sigma_multiple", "margin_growth_steps",
                "penalty_smoothing", "limit_weight",
                "limit_margin", "max_iterations", "function_tolerance",
                "time_budget_us"});
   CecOptions& cec = out->cec;
+  if (s.Has("solver")) {
+    cec.solver = s.Choice("solver", {"tiny_solver", "problem"}) == "problem"
+                     ? CecSolver::kProblem
+                     : CecSolver::kTinySolver;
+  }
   if (s.Has("horizon")) {
     cec.horizon = static_cast<int>(s.Integer("horizon", 1, 500));
   }
@@ -581,7 +586,9 @@ std::string FormatScenarioToml(const Scenario& s) {
   out << "[p]\nk_v = " << TomlDouble(s.p.k_v) << "\nk_w = "
       << TomlDouble(s.p.k_w) << "\n\n";
   const CecOptions& c = s.cec;
-  out << "[cec]\nhorizon = " << c.horizon
+  out << "[cec]\nsolver = "
+      << (c.solver == CecSolver::kProblem ? "\"problem\"" : "\"tiny_solver\"")
+      << "\nhorizon = " << c.horizon
       << "\ngamma = " << TomlDouble(c.gamma) << "\nQ = " << TomlWeight(c.Q)
       << "\nq = " << TomlDouble(c.q) << "\nR = " << TomlWeight(c.R)
       << "\nterminal_weight = " << TomlDouble(c.terminal_weight)

@@ -27,6 +27,21 @@ foreach(test ${SAFETRACK_TESTS})
   gtest_discover_tests(${test} DISCOVERY_TIMEOUT 30)
 endforeach()
 
+# The renderer's tests link render/ as well.
+set(SAFETRACK_RENDER_TESTS
+  cairo_renderer_test
+  frame_scene_test
+  gif_sink_test)
+
+foreach(test ${SAFETRACK_RENDER_TESTS})
+  add_executable(${test} ${test}.cc)
+  target_compile_options(${test} PRIVATE ${SAFETRACK_WARNINGS})
+  target_link_libraries(${test} PRIVATE safetrack_render GTest::gtest_main)
+  target_compile_definitions(${test} PRIVATE
+    SAFETRACK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  gtest_discover_tests(${test} DISCOVERY_TIMEOUT 30)
+endforeach()
+
 # The command line, end to end: exit codes, messages and written files.
 add_test(NAME cli_test
   COMMAND ${CMAKE_COMMAND} -E env SAFETRACK=$<TARGET_FILE:safetrack>

@@ -87,6 +87,45 @@ expect_stderr "cannot create folder"
 expect_exit 0 "numpy-legacy" -- "$SAFETRACK" run --controller p --noise numpy-legacy --seed 10 --no-gif --out "$work/np"
 grep -q '"starter_error": 2180.50336956363' "$work/np/metrics.json" || fail "numpy-legacy run differs from the starter: $(grep starter_error "$work/np/metrics.json")"
 
+# Rendering: the GIF of a run, a single frame, PNG frames, and bad input.
+expect_exit 0 "run writes a GIF" -- "$SAFETRACK" run --controller p --steps 20 --size 120x100 --out "$work/g"
+head -c 6 "$work/g/animation.gif" | grep -q "GIF89a" || fail "animation.gif is not a GIF"
+expect_exit 0 "run --no-gif --frames" -- "$SAFETRACK" run --controller p --steps 5 --no-gif --frames --size 64x64 --out "$work/h"
+[ -e "$work/h/animation.gif" ] && fail "--no-gif wrote a GIF"
+[ "$(ls "$work/h/frames" | wc -l)" -eq 6 ] || fail "--frames should write 6 PNG frames"
+expect_exit 0 "render a step" -- "$SAFETRACK" render "$work/g/trajectory.csv" --step 3 --out "$work/one.png"
+head -c 8 "$work/one.png" | grep -q "PNG" || fail "render --step did not write a PNG"
+expect_exit 0 "render beside the CSV" -- "$SAFETRACK" render "$work/g/trajectory.csv" --fps 10 -q
+printf 'step,t,x,y,theta,x_ref,y_ref,theta_ref,v,w
+0,0,1.5,0,1.57,2,0,1.57,0.3,0
+1,0.5,1.6,0.1,1.6,1.9,0.4,1.6,,
+' >"$work/other.csv"
+expect_exit 0 "render another tool's CSV" -- "$SAFETRACK" render "$work/other.csv" --out "$work/other.gif" -q
+[ -s "$work/other.gif" ] || fail "other tool's CSV not rendered"
+expect_exit 2 "render a missing CSV" -- "$SAFETRACK" render "$work/none.csv" --out "$work/never.gif"
+expect_stderr "none.csv: cannot open for reading"
+printf 'step,t,x,y
+0,0,1,2
+' >"$work/short.csv"
+expect_exit 2 "render a CSV without the columns" -- "$SAFETRACK" render "$work/short.csv" --out "$work/never.gif"
+expect_stderr "short.csv:1: missing column 'theta'"
+printf 'step,t,x,y,theta,x_ref,y_ref,theta_ref,v,w
+0,0,1.5,zero,1.57,2,0,1.57,0.3,0
+' >"$work/cell.csv"
+expect_exit 2 "render a non-numeric cell" -- "$SAFETRACK" render "$work/cell.csv" --out "$work/never.gif"
+expect_stderr "cell.csv:2: column 4 ('y'): expected a number, found 'zero'"
+printf 'step,t,x,y,theta,x_ref,y_ref,theta_ref,v,w
+' >"$work/empty.csv"
+expect_exit 2 "render an empty trajectory" -- "$SAFETRACK" render "$work/empty.csv" --out "$work/never.gif"
+expect_stderr "no rows"
+expect_exit 2 "render a step out of range" -- "$SAFETRACK" render "$work/g/trajectory.csv" --step 99 --out "$work/never.png"
+expect_stderr "--step: expected a step from 0 to 20"
+expect_exit 2 "render into a folder that is a file" -- "$SAFETRACK" render "$work/g/trajectory.csv" --out "$work/file/x.gif"
+[ -e "$work/never.gif" ] || [ -e "$work/never.png" ] && fail "a failed render left an output file"
+ls -A "$work" | grep -q '\.tmp\.' && fail "a failed render left a temporary file"
+expect_exit 2 "bad --size" -- "$SAFETRACK" render "$work/g/trajectory.csv" --size 0x9 --out "$work/never.gif"
+expect_stderr "--size: expected WxH"
+
 if [ "$failures" -gt 0 ]; then
   echo "$failures CLI check(s) failed"
   exit 1
