@@ -13,6 +13,7 @@ packages=(
   libeigen3-dev libceres-dev
   libcli11-dev libtomlplusplus-dev nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev
+  libcairo2-dev libfreetype-dev libgif-dev libpng-dev
 )
 
 install_missing() {

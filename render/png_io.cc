@@ -32,9 +32,16 @@ void ReadFromString(png_structp png, png_bytep data, png_size_t length) {
   cursor->offset += length;
 }
 
-// libpng reports errors by longjmp; turning them into C++ exceptions from
-// the error callback is not safe, so errors are caught with setjmp below.
+// libpng reports errors by longjmp; throwing C++ exceptions through it is
+// not safe, so errors are caught with setjmp below and the message is kept
+// for the exception thrown there.
 void SilentWarning(png_structp, png_const_charp) {}
+
+void RecordError(png_structp png, png_const_charp message) {
+  auto* text = static_cast<std::string*>(png_get_error_ptr(png));
+  if (text != nullptr) *text = message;
+  png_longjmp(png, 1);
+}
 
 }  // namespace
 
@@ -77,8 +84,9 @@ ImageRgba DecodePng(const std::string& bytes, const std::string& source) {
       png_sig_cmp(reinterpret_cast<png_const_bytep>(bytes.data()), 0, 8) != 0) {
     throw InputError(source + ": not a PNG file");
   }
-  png_structp png = png_create_read_struct(PNG_LIBPNG_VER_STRING, nullptr,
-                                           nullptr, SilentWarning);
+  std::string libpng_message;
+  png_structp png = png_create_read_struct(
+      PNG_LIBPNG_VER_STRING, &libpng_message, RecordError, SilentWarning);
   png_infop info = png ? png_create_info_struct(png) : nullptr;
   if (png == nullptr || info == nullptr) {
     png_destroy_read_struct(&png, &info, nullptr);
@@ -89,7 +97,8 @@ ImageRgba DecodePng(const std::string& bytes, const std::string& source) {
   ReadCursor cursor{&bytes, 0};
   if (setjmp(png_jmpbuf(png))) {
     png_destroy_read_struct(&png, &info, nullptr);
-    throw InputError(source + ": corrupt or truncated PNG");
+    throw InputError(source + ": corrupt or truncated PNG (" +
+                     libpng_message + ")");
   }
   png_set_read_fn(png, &cursor, ReadFromString);
   png_set_user_limits(png, kMaxSide, kMaxSide);

@@ -6,8 +6,8 @@
 
 #include <algorithm>
 #include <chrono>
-#include <cstdint>
 #include <cmath>
+#include <cstdint>
 #include <optional>
 #include <vector>
 
@@ -34,8 +34,7 @@ using CecTinySolver =
 class CecWorkspace final : public ControllerWorkspace {
  public:
   CecWorkspace(const CecHorizonShape& shape, const ControlLimits& limits,
-               CecSolver solver,
-               const ceres::Problem::Options& problem_options)
+               CecSolver solver, const ceres::Problem::Options& problem_options)
       : cost(shape),
         sine_cost(&cost, limits),
         controls(2 * shape.horizon, 0.0),
@@ -156,8 +155,7 @@ SolverStatus SolveWithTinySolver(const CecOptions& options, double cost_0,
       &tiny.options.max_num_iterations);
   w->sine_cost.ToUnbounded(w->controls.data(), w->unbounded.data());
   const auto& summary = tiny.Solve(w->sine_cost, &w->unbounded);
-  const bool capped =
-      summary.status == CecTinySolver::HIT_MAX_ITERATIONS;
+  const bool capped = summary.status == CecTinySolver::HIT_MAX_ITERATIONS;
   *iterations = capped ? summary.iterations - 1 : summary.iterations;
   if (!w->unbounded.allFinite()) return SolverStatus::kFailed;
   w->sine_cost.ToControls(w->unbounded.data(), w->controls.data());
@@ -186,14 +184,21 @@ bool CecOptions::IsValid(std::string* error) const {
   if (!positive_semidefinite(R, true)) {
     return fail("R: expected symmetric positive definite");
   }
-  const double non_negative[] = {
-      q,        terminal_weight,       obstacle_weight,     wall_weight,
-      margin_m, margin_sigma_multiple, penalty_smoothing_m, limit_weight};
+  const double non_negative[] = {q,
+                                 terminal_weight,
+                                 obstacle_weight,
+                                 wall_weight,
+                                 margin_m,
+                                 margin_sigma_multiple,
+                                 penalty_smoothing_m,
+                                 limit_weight,
+                                 obstacle_lookahead_m};
   for (double value : non_negative) {
     if (!(value >= 0 && std::isfinite(value))) {
       return fail(
           "q, terminal_weight, obstacle_weight, wall_weight, margin, "
-          "margin_sigma_multiple, penalty_smoothing, limit_weight: "
+          "margin_sigma_multiple, penalty_smoothing, limit_weight, "
+          "obstacle_lookahead: "
           "expected finite values >= 0");
     }
   }
@@ -250,6 +255,7 @@ std::unique_ptr<ControllerWorkspace> CecController::MakeWorkspace() const {
   shape.obstacle_weight = options_.obstacle_weight;
   shape.wall_weight = options_.wall_weight;
   shape.penalty_smoothing_m = options_.penalty_smoothing_m;
+  shape.lookahead_m = options_.obstacle_lookahead_m;
   shape.limits = model_.limits;
   shape.limit_weight = options_.limit_weight;
   shape.limit_margin = options_.limit_margin;
@@ -312,8 +318,8 @@ void CecController::Compute(const ControlRequest& request,
   if (!std::isfinite(cost_0)) {
     std::fill(w->controls.begin(), w->controls.end(), std::nan(""));
   } else if (options_.solver == CecSolver::kTinySolver) {
-    status = SolveWithTinySolver(options_, cost_0, start, w,
-                                 &decision->iterations);
+    status =
+        SolveWithTinySolver(options_, cost_0, start, w, &decision->iterations);
   } else {
     ceres::Solve(settings_->solver, &*w->problem, &w->summary);
     status = StatusOf(w->summary, options_.max_iterations);

@@ -48,24 +48,31 @@ struct CecOptions {
   Eigen::Matrix2d Q = 100.0 * Eigen::Matrix2d::Identity();
   double q = 5.0;
   Eigen::Matrix2d R = 0.1 * Eigen::Matrix2d::Identity();
-  double terminal_weight = 1.0;      // times the stage tracking weights
+  double terminal_weight = 3.0;      // times the stage tracking weights
   double obstacle_weight = 10000.0;  // per m^2 of violation
   double wall_weight = 10000.0;      // per m^2 of violation
-  double margin_m = 0.05;
+  double margin_m = 0.04;
   double margin_sigma_multiple = 3.0;
   // The margin stops growing after this many steps: the plan is re-solved
-  // every step, so far states need less room than the noise would add up to.
-  int margin_growth_steps = 3;
+  // every step, so far states need less room than the noise would add up
+  // to; 1 keeps it constant at margin + k sigma_p.
+  int margin_growth_steps = 1;
   double penalty_smoothing_m = 0.02;  // rounding width of the hinge
+  // The obstacle penalty also keeps the point this far ahead of the robot
+  // (along its heading) out, so the robot never faces a close obstacle.
+  double obstacle_lookahead_m = 0.05;
   // A penalty on controls within limit_margin (a fraction of the range) of
   // their limits, so the optimum rarely rests on the hard bounds.
   double limit_weight = 1000.0;
   double limit_margin = 0.02;
-  int max_iterations = 20;
+  int max_iterations = 10;
   // Converged when an iteration lowers the cost by less than this fraction;
   // the next step refines the plan anyway.
   double function_tolerance = 1e-3;
-  double time_budget_us = 1000.0;
+  // A safety net only: the iteration cap bounds the default solve well
+  // below it, so runs are deterministic (same seed, same trajectory); a
+  // budget that binds makes the result depend on the machine's load.
+  double time_budget_us = 20000.0;
 
   // Checks ranges the TOML reader does not (for options built in code).
   bool IsValid(std::string* error) const;

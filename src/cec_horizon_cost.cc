@@ -41,6 +41,7 @@ CecHorizonCost::CecHorizonCost(const CecHorizonShape& shape)
       obstacle_weight_(shape.obstacle_weight),
       wall_weight_(shape.wall_weight),
       smoothing_m_(shape.penalty_smoothing_m),
+      lookahead_m_(shape.lookahead_m),
       limit_weight_(shape.limit_weight),
       world_(shape.world),
       margins_m_(shape.margins_m),
@@ -154,13 +155,20 @@ bool CecHorizonCost::EvaluateControls(const double* u, double* residuals,
     double squared = 0.0;
     double gx = 0.0;
     double gy = 0.0;
-    auto add = [&](double weight, double violation, double dx, double dy) {
+    double gtheta = 0.0;
+    auto add = [&](double weight, double violation, double dx, double dy,
+                   double dtheta) {
       const Hinge hinge = RoundedHinge(violation, smoothing_m_);
       if (hinge.value == 0.0) return;
       squared += weight * hinge.value * hinge.value;
       gx += weight * hinge.value * hinge.slope * dx;
       gy += weight * hinge.value * hinge.slope * dy;
+      gtheta += weight * hinge.value * hinge.slope * dtheta;
     };
+    // The look-ahead point a = p + l (cos theta, sin theta), with
+    // da/dtheta = l (-sin theta, cos theta).
+    const double ahead_dx = lookahead_m_ * std::cos(x.theta_radians);
+    const double ahead_dy = lookahead_m_ * std::sin(x.theta_radians);
     for (const CircleObstacle& obstacle : world_.obstacles) {
       const double dx = x.x - obstacle.center_x;
       const double dy = x.y - obstacle.center_y;
@@ -168,16 +176,24 @@ bool CecHorizonCost::EvaluateControls(const double* u, double* residuals,
       // grad |p - c| = (p - c) / |p - c|; at the center any unit vector.
       const double nx = distance > 0 ? dx / distance : 1.0;
       const double ny = distance > 0 ? dy / distance : 0.0;
-      add(obstacle_weight_, obstacle.radius + margin - distance, -nx, -ny);
+      add(obstacle_weight_, obstacle.radius + margin - distance, -nx, -ny, 0.0);
+      if (lookahead_m_ <= 0) continue;
+      const double ax = dx + ahead_dx;
+      const double ay = dy + ahead_dy;
+      const double ahead = std::sqrt(ax * ax + ay * ay);
+      const double mx = ahead > 0 ? ax / ahead : 1.0;
+      const double my = ahead > 0 ? ay / ahead : 0.0;
+      add(obstacle_weight_, obstacle.radius + margin - ahead, -mx, -my,
+          mx * ahead_dy - my * ahead_dx);
     }
-    add(wall_weight_, world_.x_limits.lower + margin - x.x, -1.0, 0.0);
-    add(wall_weight_, x.x - (world_.x_limits.upper - margin), 1.0, 0.0);
-    add(wall_weight_, world_.y_limits.lower + margin - x.y, 0.0, -1.0);
-    add(wall_weight_, x.y - (world_.y_limits.upper - margin), 0.0, 1.0);
+    add(wall_weight_, world_.x_limits.lower + margin - x.x, -1.0, 0.0, 0.0);
+    add(wall_weight_, x.x - (world_.x_limits.upper - margin), 1.0, 0.0, 0.0);
+    add(wall_weight_, world_.y_limits.lower + margin - x.y, 0.0, -1.0, 0.0);
+    add(wall_weight_, x.y - (world_.y_limits.upper - margin), 0.0, 1.0, 0.0);
     const double penalty = std::sqrt(squared);
     residuals[row] = penalty;
     if (jacobian != nullptr && penalty > 0.0) {
-      chain(row, s, gx / penalty, gy / penalty, 0.0);
+      chain(row, s, gx / penalty, gy / penalty, gtheta / penalty);
     }
   }
 

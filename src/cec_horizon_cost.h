@@ -11,7 +11,10 @@
 //   c_s sqrt(q) (1 - cos(theta_s - alpha_s))  heading                (1 row)
 //   sqrt(sum_i w_i h(d_i)^2)                  free space             (1 row)
 //
-// where d_i = r_i + m_s - ||p_s - c_i|| for each obstacle i (w_i = w_obs)
+// where d_i = r_i + m_s - ||p_s - c_i|| for each obstacle i (w_i = w_obs),
+// the same at the look-ahead point a_s = p_s + l (cos theta_s, sin theta_s)
+// (so the robot does not face an obstacle it is close to: with v >= 0 it
+// could only escape by first turning on the spot while the noise pushes it)
 // and d_i = m_s - (distance to the wall) for each of the four arena walls
 // (w_i = w_wall): one row carries all the penalties, whose squares add up
 // to sum_i w_i h(d_i)^2, so the dense problem stays small (most rows would
@@ -67,6 +70,8 @@ struct CecHorizonShape {
   double obstacle_weight = 0.0;
   double wall_weight = 0.0;
   double penalty_smoothing_m = 0.0;  // eps
+  // l: the obstacle penalty also applies at a = p + l (cos theta, sin theta).
+  double lookahead_m = 0.0;
   ControlLimits limits;
   double limit_weight = 0.0;  // w_lim
   double limit_margin = 0.0;  // delta as a fraction of each control's range
@@ -108,6 +113,7 @@ class CecHorizonCost final : public ceres::CostFunction {
   double obstacle_weight_;
   double wall_weight_;
   double smoothing_m_;
+  double lookahead_m_;
   double limit_weight_;
   Interval inner_limits_[2];  // v, w
   World world_;

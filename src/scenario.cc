@@ -272,7 +272,7 @@ void ApplyCec(const TomlSection& s, Scenario* out) {
   s.AllowOnly({"solver", "horizon", "gamma", "Q", "q", "R", "terminal_weight",
                "obstacle_weight", "wall_weight", "margin",
                "margin_sigma_multiple", "margin_growth_steps",
-               "penalty_smoothing", "limit_weight",
+               "penalty_smoothing", "obstacle_lookahead", "limit_weight",
                "limit_margin", "max_iterations", "function_tolerance",
                "time_budget_us"});
   CecOptions& cec = out->cec;
@@ -314,6 +314,9 @@ void ApplyCec(const TomlSection& s, Scenario* out) {
   }
   if (s.Has("penalty_smoothing")) {
     cec.penalty_smoothing_m = s.NumberAtLeast("penalty_smoothing", 0.0);
+  }
+  if (s.Has("obstacle_lookahead")) {
+    cec.obstacle_lookahead_m = s.NumberAtLeast("obstacle_lookahead", 0.0);
   }
   if (s.Has("limit_weight")) {
     cec.limit_weight = s.NumberAtLeast("limit_weight", 0.0);
@@ -598,6 +601,7 @@ std::string FormatScenarioToml(const Scenario& s) {
       << "\nmargin_sigma_multiple = " << TomlDouble(c.margin_sigma_multiple)
       << "\nmargin_growth_steps = " << c.margin_growth_steps
       << "\npenalty_smoothing = " << TomlDouble(c.penalty_smoothing_m)
+      << "\nobstacle_lookahead = " << TomlDouble(c.obstacle_lookahead_m)
       << "\nlimit_weight = " << TomlDouble(c.limit_weight)
       << "\nlimit_margin = " << TomlDouble(c.limit_margin)
       << "\nmax_iterations = " << c.max_iterations
