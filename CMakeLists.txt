@@ -37,6 +37,7 @@ add_library(safetrack_core STATIC
   src/controller.cc
   src/controllers.cc
   src/cost.cc
+  src/csv.cc
   src/files.cc
   src/gpi_controller.cc
   src/gpi_grid.cc

@@ -13,6 +13,7 @@
 #include <filesystem>
 #include <utility>
 
+#include "files.h"
 #include "input_error.h"
 
 namespace safetrack {
@@ -50,13 +51,8 @@ struct GifSink::Encoder {
   }
 };
 
-GifSink::GifSink(std::string path) : path_(std::move(path)) {
-  const std::filesystem::path target(path_);
-  temporary_path_ = (target.parent_path() /
-                     ("." + target.filename().string() + ".tmp." +
-                      std::to_string(::getpid())))
-                        .string();
-}
+GifSink::GifSink(std::string path)
+    : path_(std::move(path)), temporary_path_(TemporaryPathFor(path_)) {}
 
 GifSink::~GifSink() {
   StopWriter();
@@ -360,13 +356,7 @@ void GifSink::Finish() {
     std::remove(temporary_path_.c_str());
     throw InputError(path_ + ": cannot write GIF: " + GifError(error));
   }
-  std::error_code rename_error;
-  std::filesystem::rename(temporary_path_, path_, rename_error);
-  if (rename_error) {
-    std::remove(temporary_path_.c_str());
-    throw InputError(path_ + ": cannot move into place: " +
-                     rename_error.message());
-  }
+  MoveIntoPlace(temporary_path_, path_);
   finished_ = true;
 }
 

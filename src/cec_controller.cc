@@ -150,8 +150,10 @@ SolverStatus SolveWithTinySolver(const CecOptions& options, double cost_0,
   tiny.options.gradient_tolerance = 1e-10;
   tiny.options.parameter_tolerance = 1e-8;
   w->sine_cost.SetDeadline(
-      start + std::chrono::microseconds(
-                  static_cast<std::int64_t>(options.time_budget_us)),
+      options.time_budget_us > 0
+          ? start + std::chrono::microseconds(
+                        static_cast<std::int64_t>(options.time_budget_us))
+          : CecSineControlCost::Clock::time_point::max(),
       &tiny.options.max_num_iterations);
   w->sine_cost.ToUnbounded(w->controls.data(), w->unbounded.data());
   const auto& summary = tiny.Solve(w->sine_cost, &w->unbounded);
@@ -212,8 +214,8 @@ bool CecOptions::IsValid(std::string* error) const {
   if (!(function_tolerance > 0 && function_tolerance < 1)) {
     return fail("function_tolerance: expected (0, 1)");
   }
-  if (!(time_budget_us > 0 && std::isfinite(time_budget_us))) {
-    return fail("time_budget_us: expected a positive number");
+  if (!(time_budget_us >= 0 && std::isfinite(time_budget_us))) {
+    return fail("time_budget_us: expected 0 (off) or a positive number");
   }
   return true;
 }
@@ -231,7 +233,9 @@ CecController::CecController(const CecOptions& options, const CecModel& model)
   solver.logging_type = ceres::SILENT;
   solver.minimizer_progress_to_stdout = false;
   solver.max_num_iterations = options.max_iterations;
-  solver.max_solver_time_in_seconds = options.time_budget_us * 1e-6;
+  if (options.time_budget_us > 0) {
+    solver.max_solver_time_in_seconds = options.time_budget_us * 1e-6;
+  }
   solver.function_tolerance = options.function_tolerance;
   solver.gradient_tolerance = 1e-8;
   solver.parameter_tolerance = 1e-6;

@@ -69,10 +69,11 @@ struct CecOptions {
   // Converged when an iteration lowers the cost by less than this fraction;
   // the next step refines the plan anyway.
   double function_tolerance = 1e-3;
-  // A safety net only: the iteration cap bounds the default solve well
-  // below it, so runs are deterministic (same seed, same trajectory); a
-  // budget that binds makes the result depend on the machine's load.
-  double time_budget_us = 20000.0;
+  // A wall-clock limit per solve, off (0) by default: a budget that binds
+  // makes the result depend on the machine's load, so the default bounds
+  // each solve by max_iterations alone and runs are deterministic (same
+  // seed, same trajectory). Set it for hard real-time use.
+  double time_budget_us = 0.0;
 
   // Checks ranges the TOML reader does not (for options built in code).
   bool IsValid(std::string* error) const;

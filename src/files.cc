@@ -36,6 +36,23 @@ std::string ReadFile(const std::string& path, std::size_t max_bytes) {
   return buffer.str();
 }
 
+std::string TemporaryPathFor(const std::string& path) {
+  const fs::path target(path);
+  return (target.parent_path() / ("." + target.filename().string() + ".tmp." +
+                                  std::to_string(::getpid())))
+      .string();
+}
+
+void MoveIntoPlace(const std::string& temporary_path, const std::string& path) {
+  std::error_code error;
+  fs::rename(temporary_path, path, error);
+  if (error) {
+    const std::string reason = error.message();
+    fs::remove(temporary_path, error);
+    throw InputError(path + ": cannot move into place: " + reason);
+  }
+}
+
 void WriteFileAtomically(const std::string& path, const std::string& content) {
   const fs::path target(path);
   std::error_code error;
@@ -46,9 +63,7 @@ void WriteFileAtomically(const std::string& path, const std::string& content) {
                        ": cannot create folder: " + error.message());
     }
   }
-  const fs::path temporary =
-      target.parent_path() / ("." + target.filename().string() + ".tmp." +
-                              std::to_string(::getpid()));
+  const fs::path temporary = TemporaryPathFor(path);
   FILE* file = std::fopen(temporary.c_str(), "wb");
   if (file == nullptr) {
     throw InputError(path + ": cannot write: " + std::strerror(errno));
@@ -61,12 +76,7 @@ void WriteFileAtomically(const std::string& path, const std::string& content) {
     fs::remove(temporary, error);
     throw InputError(path + ": write failed: " + reason);
   }
-  fs::rename(temporary, target, error);
-  if (error) {
-    const std::string reason = error.message();
-    fs::remove(temporary, error);
-    throw InputError(path + ": cannot move into place: " + reason);
-  }
+  MoveIntoPlace(temporary.string(), path);
 }
 
 }  // namespace safetrack

@@ -12,6 +12,14 @@ namespace safetrack {
 std::string ReadFile(const std::string& path,
                      std::size_t max_bytes = std::size_t{1} << 30);
 
+// The temporary name a file is written under before it is moved into place:
+// a hidden name in the same folder, unique to this process.
+std::string TemporaryPathFor(const std::string& path);
+
+// Moves a complete temporary file to its final name; on failure removes it
+// and throws InputError naming `path`.
+void MoveIntoPlace(const std::string& temporary_path, const std::string& path);
+
 // Writes `content` to `path` atomically, creating parent folders; throws
 // InputError (naming the path and the system's reason) on failure.
 void WriteFileAtomically(const std::string& path, const std::string& content);

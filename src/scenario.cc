@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <sstream>
 
+#include "csv.h"
 #include "files.h"
 #include "gpi_options_toml.h"
 #include "input_error.h"
@@ -53,21 +54,12 @@ ReferenceConfig DefaultReferenceConfig(ReferenceKind kind) {
 std::vector<Pose> ReadWaypoints(const std::string& path) {
   // A waypoint file is CSV with a header naming x, y and theta.
   const std::string text = ReadFile(path, std::size_t{1} << 28);
-  std::istringstream lines(text);
-  std::string line;
-  int line_number = 0;
   int columns[3] = {-1, -1, -1};
   std::size_t field_count = 0;
   std::vector<Pose> poses;
-  while (std::getline(lines, line)) {
-    ++line_number;
-    if (!line.empty() && line.back() == '\r') line.pop_back();
-    if (line.empty()) continue;
-    std::vector<std::string> fields;
-    std::istringstream cells(line);
-    std::string cell;
-    while (std::getline(cells, cell, ',')) fields.push_back(cell);
-    if (!line.empty() && line.back() == ',') fields.emplace_back();
+  ForEachCsvLine(text, [&](int line_number, std::string_view line) {
+    if (line.empty()) return;
+    const std::vector<std::string_view> fields = SplitCsvFields(line);
     const std::string where = path + ":" + std::to_string(line_number);
     if (field_count == 0) {
       field_count = fields.size();
@@ -81,7 +73,7 @@ std::vector<Pose> ReadWaypoints(const std::string& path) {
                            "' (a waypoint CSV needs a header with x,y,theta)");
         }
       }
-      continue;
+      return;
     }
     if (fields.size() != field_count) {
       throw InputError(where + ": expected " + std::to_string(field_count) +
@@ -90,22 +82,15 @@ std::vector<Pose> ReadWaypoints(const std::string& path) {
     }
     double values[3];
     for (int c = 0; c < 3; ++c) {
-      const std::string& text_value = fields[columns[c]];
-      std::size_t used = 0;
-      bool ok = !text_value.empty();
-      try {
-        values[c] = std::stod(text_value, &used);
-      } catch (const std::exception&) {
-        ok = false;
-      }
-      if (!ok || used != text_value.size() || !std::isfinite(values[c])) {
+      const std::string_view field = fields[columns[c]];
+      if (!ParseCsvNumber(field, &values[c]) || !std::isfinite(values[c])) {
         throw InputError(where + ": column " + std::to_string(columns[c] + 1) +
-                         ": expected a finite number, found '" + text_value +
-                         "'");
+                         ": expected a finite number, found '" +
+                         std::string(field) + "'");
       }
     }
     poses.push_back({values[0], values[1], values[2]});
-  }
+  });
   if (poses.empty()) throw InputError(path + ": no waypoints");
   return poses;
 }
@@ -341,7 +326,7 @@ void ApplyCec(const TomlSection& s, Scenario* out) {
     cec.function_tolerance = tolerance;
   }
   if (s.Has("time_budget_us")) {
-    cec.time_budget_us = s.PositiveNumber("time_budget_us");
+    cec.time_budget_us = s.NumberAtLeast("time_budget_us", 0.0);
   }
 }
 

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <string_view>
 
+#include "csv.h"
 #include "files.h"
 #include "input_error.h"
 
@@ -23,18 +24,6 @@ enum Column { kStep, kT, kX, kY, kTheta, kXRef, kYRef, kThetaRef, kV, kW,
 
 void AppendDouble(double value, std::string* out) {
   out->append(FormatDouble(value));
-}
-
-std::vector<std::string_view> SplitFields(std::string_view line) {
-  std::vector<std::string_view> fields;
-  std::size_t start = 0;
-  while (true) {
-    const std::size_t comma = line.find(',', start);
-    fields.push_back(line.substr(start, comma - start));
-    if (comma == std::string_view::npos) break;
-    start = comma + 1;
-  }
-  return fields;
 }
 
 // Locates one row's fields for error messages.
@@ -56,9 +45,7 @@ class RowReader {
   double Number(Column column) const {
     const std::string_view text = Text(column);
     double value = 0.0;
-    const char* end = text.data() + text.size();
-    const auto [ptr, error] = std::from_chars(text.data(), end, value);
-    if (text.empty() || error != std::errc() || ptr != end) {
+    if (!ParseCsvNumber(text, &value)) {
       Fail(column, "expected a number, found '" + std::string(text) + "'");
     }
     return value;
@@ -150,22 +137,14 @@ TrajectoryRecord ParseTrajectoryCsv(const std::string& text,
   std::array<int, kColumns.size()> index;
   index.fill(-1);
   std::size_t header_fields = 0;
-  int line_number = 0;
-  std::size_t start = 0;
-  while (start < text.size()) {
-    std::size_t end = text.find('\n', start);
-    if (end == std::string::npos) end = text.size();
-    std::string_view line(text.data() + start, end - start);
-    start = end + 1;
-    ++line_number;
-    if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
+  ForEachCsvLine(text, [&](int line_number, std::string_view line) {
     if (line.size() > kMaxLineBytes) {
       throw InputError(source + ":" + std::to_string(line_number) +
                        ": line is longer than " +
                        std::to_string(kMaxLineBytes) + " bytes");
     }
-    if (line.empty()) continue;
-    const std::vector<std::string_view> fields = SplitFields(line);
+    if (line.empty()) return;
+    const std::vector<std::string_view> fields = SplitCsvFields(line);
     if (header_fields == 0) {
       header_fields = fields.size();
       for (std::size_t f = 0; f < fields.size(); ++f) {
@@ -186,7 +165,7 @@ TrajectoryRecord ParseTrajectoryCsv(const std::string& text,
                            "x_ref,y_ref,theta_ref,v,w)");
         }
       }
-      continue;
+      return;
     }
     if (fields.size() != header_fields) {
       throw InputError(source + ":" + std::to_string(line_number) +
@@ -221,7 +200,7 @@ TrajectoryRecord ParseTrajectoryCsv(const std::string& text,
       }
     }
     record.samples.push_back(std::move(s));
-  }
+  });
   if (header_fields == 0) throw InputError(source + ": empty file, no header");
   return record;
 }
@@ -253,38 +232,29 @@ std::string FormatPlanCsv(const TrajectoryRecord& record) {
 
 void ParsePlanCsv(const std::string& text, const std::string& source,
                   TrajectoryRecord* record) {
-  std::size_t start = 0;
-  int line_number = 0;
-  while (start < text.size()) {
-    std::size_t end = text.find('\n', start);
-    if (end == std::string::npos) end = text.size();
-    std::string_view line(text.data() + start, end - start);
-    start = end + 1;
-    ++line_number;
-    if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
+  int lines = 0;
+  ForEachCsvLine(text, [&](int line_number, std::string_view line) {
+    lines = line_number;
     const std::string where = source + ":" + std::to_string(line_number);
     if (line_number == 1) {
       if (line != "step,i,x,y,theta,v,w") {
         throw InputError(where + ": expected the header step,i,x,y,theta,v,w");
       }
-      continue;
+      return;
     }
-    if (line.empty()) continue;
+    if (line.empty()) return;
     if (line.size() > kMaxLineBytes) {
       throw InputError(where + ": line is longer than " +
                        std::to_string(kMaxLineBytes) + " bytes");
     }
-    const std::vector<std::string_view> fields = SplitFields(line);
+    const std::vector<std::string_view> fields = SplitCsvFields(line);
     if (fields.size() != 7) {
       throw InputError(where + ": expected 7 fields, found " +
                        std::to_string(fields.size()));
     }
     double values[7];
     for (int f = 0; f < 7; ++f) {
-      const char* begin = fields[f].data();
-      const char* finish = begin + fields[f].size();
-      const auto [ptr, error] = std::from_chars(begin, finish, values[f]);
-      if (fields[f].empty() || error != std::errc() || ptr != finish ||
+      if (!ParseCsvNumber(fields[f], &values[f]) ||
           (f < 5 && !std::isfinite(values[f]))) {
         throw InputError(where + ": column " + std::to_string(f + 1) +
                          ": expected a finite number, found '" +
@@ -300,8 +270,8 @@ void ParsePlanCsv(const std::string& text, const std::string& source,
     TrajectorySample& sample = record->samples[static_cast<std::size_t>(step)];
     sample.plan_poses.push_back({values[2], values[3], values[4]});
     sample.plan_controls.push_back({values[5], values[6]});
-  }
-  if (line_number == 0) throw InputError(source + ": empty file, no header");
+  });
+  if (lines == 0) throw InputError(source + ": empty file, no header");
 }
 
 TrajectoryRecord ReadTrajectoryCsv(const std::string& path) {

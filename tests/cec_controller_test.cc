@@ -286,6 +286,32 @@ TEST(CecControllerTest, SameSeedGivesTheSameTrajectory) {
             FormatTrajectoryCsv(Simulate(options, *reference, *controller)));
 }
 
+// A time budget that binds ends the solve early with a bounded control and
+// the time_budget status, with either solver.
+TEST(CecControllerTest, BindingTimeBudgetIsReportedAndStaysBounded) {
+  for (const char* solver : {"tiny_solver", "problem"}) {
+    Scenario scenario = DefaultScenario();
+    scenario.controller = "cec";
+    ApplyOverride(std::string("cec.solver=") + solver, &scenario);
+    ApplyOverride("cec.time_budget_us=0.001", &scenario);
+    SetSteps(5, &scenario);
+    const std::unique_ptr<Reference> reference =
+        MakeReference(scenario.reference, scenario.dt_seconds);
+    const std::unique_ptr<Controller> controller = MakeController(scenario);
+    const TrajectoryRecord record = Simulate(
+        MakeSimulationOptions(scenario), *reference, *controller);
+    int budget_steps = 0;
+    for (const TrajectorySample& sample : record.samples) {
+      if (!sample.has_control) continue;
+      budget_steps += sample.status == SolverStatus::kTimeBudget;
+      EXPECT_TRUE(scenario.limits.v.Contains(sample.requested.v)) << solver;
+      EXPECT_TRUE(scenario.limits.w.Contains(sample.requested.w_radians))
+          << solver;
+    }
+    EXPECT_GT(budget_steps, 0) << solver;
+  }
+}
+
 TEST(CecScenarioTest, KeysReadBackFromTheResolvedToml) {
   Scenario scenario = DefaultScenario();
   ApplyOverride("cec.horizon=7", &scenario);
@@ -323,7 +349,7 @@ TEST(CecScenarioTest, RefusesBadValues) {
   EXPECT_THROW(ApplyOverride("cec.R=0", &scenario), InputError);
   EXPECT_THROW(ApplyOverride("cec.q=-1", &scenario), InputError);
   EXPECT_THROW(ApplyOverride("cec.margin=-0.1", &scenario), InputError);
-  EXPECT_THROW(ApplyOverride("cec.time_budget_us=0", &scenario), InputError);
+  EXPECT_THROW(ApplyOverride("cec.time_budget_us=-1", &scenario), InputError);
   EXPECT_THROW(ApplyOverride("cec.horizn=3", &scenario), InputError);
   EXPECT_THROW(ApplyOverride("cec.solver=ipopt", &scenario), InputError);
   EXPECT_THROW(ApplyOverride("cec.obstacle_lookahead=-1", &scenario),
