@@ -55,6 +55,17 @@ add_library(safetrack_core STATIC
   src/run_job.cc
   src/scenario.cc
   src/simulator.cc
+  src/sweep_merge.cc
+  src/sweep_plan.cc
+  src/sweep_records.cc
+  src/sweep_report.cc
+  src/sweep_runner.cc
+  src/sweep_shard.cc
+  src/sweep_stats.cc
+  src/snapshot_check.cc
+  src/snapshot_compare.cc
+  src/snapshot_options.cc
+  src/snapshot_report.cc
   src/toml_section.cc
   src/trajectory.cc
   src/world.cc
@@ -86,7 +97,10 @@ add_library(safetrack_render STATIC
   render/palette.cc
   render/png_io.cc
   render/recording_renderer.cc
-  render/scene.cc)
+  render/scene.cc
+  render/snapshot_diff.cc
+  render/snapshot_images.cc
+  render/snapshot_overlay.cc)
 target_include_directories(safetrack_render PUBLIC render)
 target_compile_options(safetrack_render PRIVATE ${SAFETRACK_WARNINGS})
 target_compile_definitions(safetrack_render PRIVATE
@@ -98,12 +112,47 @@ target_link_libraries(safetrack_render PUBLIC safetrack_core
   PRIVATE PkgConfig::CAIRO Freetype::Freetype GIF::GIF PNG::PNG
   Threads::Threads)
 
+# The OpenGL renderer (render/gl_*): a context through OSMesa and/or EGL on
+# Mesa's surfaceless platform, whichever pkg-config finds (at least one).
+# GL functions are looked up through the context, so no GL library is linked.
+pkg_check_modules(OSMESA IMPORTED_TARGET osmesa)
+pkg_check_modules(EGL IMPORTED_TARGET egl)
+if(NOT OSMESA_FOUND AND NOT EGL_FOUND)
+  message(FATAL_ERROR "the OpenGL renderer needs OSMesa (libosmesa6-dev) or "
+                      "EGL (libegl-dev); ./dev.sh installs both")
+endif()
+target_sources(safetrack_render PRIVATE
+  render/gl_animation.cc
+  render/gl_camera.cc
+  render/gl_context.cc
+  render/gl_functions.cc
+  render/gl_mesh.cc
+  render/gl_renderer.cc
+  render/gl_scene.cc
+  render/gl_surface.cc
+  render/gl_surface_input.cc
+  render/gl_surface_output.cc)
+if(OSMESA_FOUND)
+  target_sources(safetrack_render PRIVATE render/gl_osmesa_context.cc)
+  target_compile_definitions(safetrack_render PUBLIC SAFETRACK_HAVE_OSMESA)
+  target_link_libraries(safetrack_render PRIVATE PkgConfig::OSMESA)
+endif()
+if(EGL_FOUND)
+  target_sources(safetrack_render PRIVATE render/gl_egl_context.cc)
+  target_compile_definitions(safetrack_render PUBLIC SAFETRACK_HAVE_EGL)
+  target_link_libraries(safetrack_render PRIVATE PkgConfig::EGL)
+endif()
+
 add_executable(safetrack
   src/cli/common_flags.cc
   src/cli/gpi_command.cc
   src/cli/main.cc
   src/cli/render_command.cc
-  src/cli/run_command.cc)
+  src/cli/run_command.cc
+  src/cli/surface_command.cc
+  src/cli/view_flags.cc
+  src/cli/sweep_command.cc
+  src/cli/snapshot_command.cc)
 target_compile_definitions(safetrack PRIVATE
   SAFETRACK_VERSION="${PROJECT_VERSION}")
 target_compile_options(safetrack PRIVATE ${SAFETRACK_WARNINGS})

@@ -14,6 +14,8 @@ packages=(
   libcli11-dev libtomlplusplus-dev nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   libcairo2-dev libfreetype-dev libgif-dev libpng-dev
+  libosmesa6-dev libegl-dev libgl-dev
+  slurm-wlm munge
 )
 
 install_missing() {

@@ -86,6 +86,7 @@ void RenderAnimation(const World& world, const TrajectoryRecord& record,
   setup.frame_count = frame_count;
   setup.fps = options.fps;
   setup.loop_count = options.loop_count;
+  setup.dither = options.dither;
   setup.key_colors = KeyColors(style);
   const int previews = std::min(sink->PreviewFramesWanted(), frame_count);
   if (previews > 0) {

@@ -20,6 +20,7 @@ struct AnimationOptions {
   int stride = 1;
   double fps = 15.0;
   int loop_count = 0;  // plays this many times; 0 plays forever
+  bool dither = false;
   int threads = 0;     // 0: one per hardware thread
   bool progress = false;  // a progress bar on stderr
 };

@@ -4,6 +4,7 @@
 #include "animation.h"
 #include "frame_scene.h"
 #include "frame_sink.h"
+#include "gl_animation.h"
 #include "input_error.h"
 #include "png_io.h"
 
@@ -24,9 +25,17 @@ void WriteAnimation(const AnimationRequest& request, const std::string& path) {
   options.stride = request.settings.stride;
   options.fps = request.settings.fps;
   options.loop_count = request.settings.loop;
+  options.dither = request.settings.dither;
   options.threads = request.threads;
   options.progress = request.progress;
   const std::unique_ptr<FrameSink> sink = MakeFrameSink(path);
+  if (request.settings.view == "3d") {
+    RenderAnimation3d(*request.world, *request.record,
+                      MakeFrameStyle(request.settings, request.margin_m),
+                      MakeView3dOptions(request.settings), options,
+                      sink.get());
+    return;
+  }
   RenderAnimation(*request.world, *request.record, MakeFrameStyle(request.settings, request.margin_m), options,
                   sink.get());
 }
@@ -38,6 +47,13 @@ void WriteFrame(const AnimationRequest& request, int step,
   if (step < 0 || step > last) {
     throw InputError("--step: expected a step from 0 to " +
                      std::to_string(last) + ", found " + std::to_string(step));
+  }
+  if (request.settings.view == "3d") {
+    WritePng(png_path,
+             RenderFrame3d(*request.world, *request.record, step,
+                           MakeFrameStyle(request.settings, request.margin_m),
+                           MakeView3dOptions(request.settings)));
+    return;
   }
   WritePng(png_path, RenderFrame(*request.world, *request.record, step,
                                  MakeFrameStyle(request.settings, request.margin_m)));

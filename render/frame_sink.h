@@ -20,6 +20,7 @@ struct FrameSetup {
   int frame_count = 0;
   double fps = 15.0;
   int loop_count = 0;  // plays this many times; 0 plays forever
+  bool dither = false;  // ordered dithering where a sink quantizes colours
   // Frames spread over the animation, for sinks that plan their encoding
   // (the GIF palette) before the first frame; see PreviewFramesWanted().
   std::vector<ImageRgba> previews;

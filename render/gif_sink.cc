@@ -32,6 +32,21 @@ std::uint32_t PixelAt(const ImageRgba& image, std::size_t index) {
   return value;
 }
 
+// Ordered dithering: a 4x4 Bayer threshold, the same for a pixel in every
+// frame, so unchanged pixels keep their index and stay transparent.
+constexpr int kBayer4[4][4] = {
+    {0, 8, 2, 10}, {12, 4, 14, 6}, {3, 11, 1, 9}, {15, 7, 13, 5}};
+constexpr double kDitherSpread = 10.0;  // on the 0-255 scale
+
+Rgb DitheredColor(const std::uint8_t* rgba, int x, int y) {
+  const double offset = (kBayer4[y & 3][x & 3] - 7.5) / 16.0 * kDitherSpread;
+  auto channel = [offset](std::uint8_t value) {
+    return static_cast<std::uint8_t>(
+        std::clamp(std::lround(value + offset), 0L, 255L));
+  };
+  return PackRgb(channel(rgba[0]), channel(rgba[1]), channel(rgba[2]));
+}
+
 }  // namespace
 
 struct GifSink::Encoder {
@@ -73,6 +88,7 @@ void GifSink::Setup(const FrameSetup& setup) {
   setup_.frame_count = setup.frame_count;
   setup_.fps = setup.fps;
   setup_.loop_count = setup.loop_count;
+  setup_.dither = setup.dither;
   ColorHistogram histogram;
   for (const ImageRgba& preview : setup.previews) histogram.Add(preview);
   std::vector<Rgb> exact;
@@ -206,7 +222,8 @@ void GifSink::AddFrame(const ImageRgba& frame) {
       changed[x - left] = transparent_;
       if (!first && PixelAt(frame, p) == PixelAt(previous_frame_, p)) continue;
       const std::uint8_t* rgba = &frame.pixels[4 * p];
-      const Rgb color = PackRgb(rgba[0], rgba[1], rgba[2]);
+      const Rgb color = setup_.dither ? DitheredColor(rgba, x, y)
+                                      : PackRgb(rgba[0], rgba[1], rgba[2]);
       if (color != last_color) {
         last_color = color;
         last_index = mapper_->Index(color);

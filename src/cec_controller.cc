@@ -13,6 +13,7 @@
 
 #include "angles.h"
 #include "cec_horizon_cost.h"
+#include "cec_levenberg_marquardt.h"
 
 namespace safetrack {
 
@@ -30,6 +31,7 @@ namespace {
 // the Cholesky factorization (cheaper than TinySolver's default LDLT) fits.
 using CecTinySolver =
     ceres::TinySolver<CecSineControlCost, Eigen::LLT<Eigen::MatrixXd>>;
+using CecNormalLm = CecLevenbergMarquardt<CecSineControlCost>;
 
 class CecWorkspace final : public ControllerWorkspace {
  public:
@@ -37,6 +39,7 @@ class CecWorkspace final : public ControllerWorkspace {
                CecSolver solver, const ceres::Problem::Options& problem_options)
       : cost(shape),
         sine_cost(&cost, limits),
+        normal_lm(2 * shape.horizon, cost.num_residuals()),
         controls(2 * shape.horizon, 0.0),
         previous(2 * shape.horizon, 0.0),
         unbounded(2 * shape.horizon),
@@ -59,6 +62,7 @@ class CecWorkspace final : public ControllerWorkspace {
   CecHorizonCost cost;  // not owned by `problem`
   CecSineControlCost sine_cost;
   CecTinySolver tiny;
+  CecNormalLm normal_lm;
   std::optional<ceres::Problem> problem;  // for CecSolver::kProblem
   ceres::Solver::Summary summary;
   std::vector<double> controls;  // the plan being solved for
@@ -163,6 +167,32 @@ SolverStatus SolveWithTinySolver(const CecOptions& options, double cost_0,
   w->sine_cost.ToControls(w->unbounded.data(), w->controls.data());
   if (w->sine_cost.budget_spent()) return SolverStatus::kTimeBudget;
   return capped ? SolverStatus::kMaxIterations : SolverStatus::kConverged;
+}
+
+// The same with CecLevenbergMarquardt, whose cap counts LM steps only.
+SolverStatus SolveWithNormalLm(const CecOptions& options, double cost_0,
+                               std::chrono::steady_clock::time_point start,
+                               CecWorkspace* w, int* iterations) {
+  CecNormalLm& lm = w->normal_lm;
+  lm.options.max_iterations = options.max_iterations;
+  lm.options.function_tolerance = 2 * options.function_tolerance * cost_0;
+  lm.options.gradient_tolerance = 1e-10;
+  lm.options.parameter_tolerance = 1e-8;
+  w->sine_cost.SetDeadline(
+      options.time_budget_us > 0
+          ? start + std::chrono::microseconds(
+                        static_cast<std::int64_t>(options.time_budget_us))
+          : CecSineControlCost::Clock::time_point::max(),
+      &lm.options.max_iterations);
+  w->sine_cost.ToUnbounded(w->controls.data(), w->unbounded.data());
+  const auto& summary = lm.Solve(w->sine_cost, &w->unbounded);
+  *iterations = summary.iterations;
+  if (!w->unbounded.allFinite()) return SolverStatus::kFailed;
+  w->sine_cost.ToControls(w->unbounded.data(), w->controls.data());
+  if (w->sine_cost.budget_spent()) return SolverStatus::kTimeBudget;
+  return summary.status == CecNormalLm::Status::kMaxIterations
+             ? SolverStatus::kMaxIterations
+             : SolverStatus::kConverged;
 }
 
 }  // namespace
@@ -324,6 +354,9 @@ void CecController::Compute(const ControlRequest& request,
   } else if (options_.solver == CecSolver::kTinySolver) {
     status =
         SolveWithTinySolver(options_, cost_0, start, w, &decision->iterations);
+  } else if (options_.solver == CecSolver::kNormalLm) {
+    status =
+        SolveWithNormalLm(options_, cost_0, start, w, &decision->iterations);
   } else {
     ceres::Solve(settings_->solver, &*w->problem, &w->summary);
     status = StatusOf(w->summary, options_.max_iterations);

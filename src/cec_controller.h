@@ -36,13 +36,17 @@ namespace safetrack {
 // How the horizon problem is solved. kTinySolver: ceres::TinySolver
 // (Levenberg-Marquardt over a fixed-size dense problem, no ceres::Problem)
 // on the sine reparametrization of the controls (CecSineControlCost), which
-// keeps the bounds hard. kProblem: ceres::Solve on a reused ceres::Problem
-// with the bounds as Ceres parameter bounds.
-enum class CecSolver { kTinySolver, kProblem };
+// keeps the bounds hard. kNormalLm: the same algorithm on the same
+// reparametrization (CecLevenbergMarquardt), fed the normal equations built
+// from the Jacobian's structure instead of the dense Jacobian: the same
+// iterates up to rounding, several times faster at long horizons.
+// kProblem: ceres::Solve on a reused ceres::Problem with the bounds as Ceres
+// parameter bounds.
+enum class CecSolver { kTinySolver, kNormalLm, kProblem };
 
 // The [cec] scenario keys; the defaults equal assets/scenarios/pr3.toml.
 struct CecOptions {
-  CecSolver solver = CecSolver::kTinySolver;
+  CecSolver solver = CecSolver::kNormalLm;
   int horizon = 10;  // T, steps
   double gamma = 0.95;
   Eigen::Matrix2d Q = 100.0 * Eigen::Matrix2d::Identity();

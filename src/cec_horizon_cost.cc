@@ -48,9 +48,11 @@ CecHorizonCost::CecHorizonCost(const CecHorizonShape& shape)
       state_scale_(horizon_),
       control_scale_(horizon_),
       references_(horizon_),
+      reference_cos_(horizon_),
+      reference_sin_(horizon_),
       poses_(horizon_ + 1),
-      cos_(horizon_),
-      sin_(horizon_) {
+      cos_(horizon_ + 1),
+      sin_(horizon_ + 1) {
   margins_m_.resize(horizon_, 0.0);
   for (int s = 0; s < horizon_; ++s) {
     control_scale_[s] = std::sqrt(std::pow(shape.gamma, s));
@@ -72,6 +74,10 @@ CecHorizonCost::CecHorizonCost(const CecHorizonShape& shape)
 void CecHorizonCost::SetStage(const Pose& start, const Pose* references) {
   start_ = start;
   std::copy(references, references + horizon_, references_.begin());
+  for (int s = 0; s < horizon_; ++s) {
+    reference_cos_[s] = std::cos(references[s].theta_radians);
+    reference_sin_[s] = std::sin(references[s].theta_radians);
+  }
 }
 
 void CecHorizonCost::Rollout(const double* controls, Pose* poses) const {
@@ -89,6 +95,129 @@ bool CecHorizonCost::Evaluate(double const* const* parameters,
                           JacobianLayout::kRowMajor);
 }
 
+void CecHorizonCost::Prepare(const double* u) const {
+  // The Euler steps of Rollout (EulerStep, to the bit), keeping each
+  // heading's cosine and sine for the Jacobian and the look-ahead point.
+  poses_[0] = start_;
+  for (int s = 0; s <= horizon_; ++s) {
+    const Pose& x = poses_[s];
+    cos_[s] = std::cos(x.theta_radians);
+    sin_[s] = std::sin(x.theta_radians);
+    if (s == horizon_) break;
+    const double v = u[2 * s];
+    poses_[s + 1] = {x.x + dt_seconds_ * (cos_[s] * v),
+                     x.y + dt_seconds_ * (sin_[s] * v),
+                     x.theta_radians + dt_seconds_ * u[2 * s + 1]};
+  }
+}
+
+void CecHorizonCost::StateRows(int s, double* residuals,
+                               Eigen::Vector3d* gradients) const {
+  const Pose& x = poses_[s];
+  const Pose& r = references_[s - 1];
+  const double c = state_scale_[s - 1];
+  const double margin = margins_m_[s - 1];
+
+  // Tracking: c S_Q (p - r).
+  const Eigen::Vector2d error(x.x - r.x, x.y - r.y);
+  const Eigen::Vector2d tracking = c * (sqrt_q_matrix_ * error);
+  residuals[0] = tracking.x();
+  residuals[1] = tracking.y();
+  gradients[0] = {c * sqrt_q_matrix_(0, 0), c * sqrt_q_matrix_(0, 1), 0.0};
+  gradients[1] = {c * sqrt_q_matrix_(1, 0), c * sqrt_q_matrix_(1, 1), 0.0};
+
+  // Heading: c sqrt(q) (1 - cos(theta - alpha)), with
+  //   cos(theta - alpha) = cos theta cos alpha + sin theta sin alpha,
+  //   sin(theta - alpha) = sin theta cos alpha - cos theta sin alpha.
+  const double cos_alpha = reference_cos_[s - 1];
+  const double sin_alpha = reference_sin_[s - 1];
+  const double cos_heading = cos_[s] * cos_alpha + sin_[s] * sin_alpha;
+  const double sin_heading = sin_[s] * cos_alpha - cos_[s] * sin_alpha;
+  residuals[2] = c * sqrt_q_ * (1.0 - cos_heading);
+  gradients[2] = {0.0, 0.0, c * sqrt_q_ * sin_heading};
+
+  // Free space: sqrt(sum_i w_i h(d_i)^2) over the violations d_i of the
+  // obstacles, d_i = r_i + m - |p - c_i|, and of the four walls; its
+  // gradient is sum_i w_i h(d_i) h'(d_i) grad d_i over the residual.
+  double squared = 0.0;
+  double gx = 0.0;
+  double gy = 0.0;
+  double gtheta = 0.0;
+  auto add = [&](double weight, double violation, double dx, double dy,
+                 double dtheta) {
+    const Hinge hinge = RoundedHinge(violation, smoothing_m_);
+    if (hinge.value == 0.0) return;
+    squared += weight * hinge.value * hinge.value;
+    gx += weight * hinge.value * hinge.slope * dx;
+    gy += weight * hinge.value * hinge.slope * dy;
+    gtheta += weight * hinge.value * hinge.slope * dtheta;
+  };
+  // The look-ahead point a = p + l (cos theta, sin theta), with
+  // da/dtheta = l (-sin theta, cos theta).
+  const double ahead_dx = lookahead_m_ * cos_[s];
+  const double ahead_dy = lookahead_m_ * sin_[s];
+  for (const CircleObstacle& obstacle : world_.obstacles) {
+    const double dx = x.x - obstacle.center_x;
+    const double dy = x.y - obstacle.center_y;
+    const double distance = std::sqrt(dx * dx + dy * dy);
+    // grad |p - c| = (p - c) / |p - c|; at the center any unit vector.
+    const double nx = distance > 0 ? dx / distance : 1.0;
+    const double ny = distance > 0 ? dy / distance : 0.0;
+    add(obstacle_weight_, obstacle.radius + margin - distance, -nx, -ny, 0.0);
+    if (lookahead_m_ <= 0) continue;
+    const double ax = dx + ahead_dx;
+    const double ay = dy + ahead_dy;
+    const double ahead = std::sqrt(ax * ax + ay * ay);
+    const double mx = ahead > 0 ? ax / ahead : 1.0;
+    const double my = ahead > 0 ? ay / ahead : 0.0;
+    add(obstacle_weight_, obstacle.radius + margin - ahead, -mx, -my,
+        mx * ahead_dy - my * ahead_dx);
+  }
+  add(wall_weight_, world_.x_limits.lower + margin - x.x, -1.0, 0.0, 0.0);
+  add(wall_weight_, x.x - (world_.x_limits.upper - margin), 1.0, 0.0, 0.0);
+  add(wall_weight_, world_.y_limits.lower + margin - x.y, 0.0, -1.0, 0.0);
+  add(wall_weight_, x.y - (world_.y_limits.upper - margin), 0.0, 1.0, 0.0);
+  const double penalty = std::sqrt(squared);
+  residuals[3] = penalty;
+  gradients[3] = penalty > 0.0
+                     ? Eigen::Vector3d(gx / penalty, gy / penalty,
+                                       gtheta / penalty)
+                     : Eigen::Vector3d::Zero();
+}
+
+void CecHorizonCost::ControlRows(int s, const double* u, double* residuals,
+                                 Eigen::Vector2d* limit_gradient) const {
+  const Eigen::Vector2d control(u[2 * s], u[2 * s + 1]);
+  const Eigen::Vector2d effort = control_scale_[s] * (sqrt_r_ * control);
+  residuals[0] = effort.x();
+  residuals[1] = effort.y();
+  double squared = 0.0;
+  Eigen::Vector2d gradient = Eigen::Vector2d::Zero();
+  for (int i = 0; i < 2; ++i) {
+    const double value = u[2 * s + i];
+    const double above = value - inner_limits_[i].upper;
+    const double below = inner_limits_[i].lower - value;
+    if (above > 0) {
+      squared += limit_weight_ * above * above;
+      gradient[i] += limit_weight_ * above;
+    } else if (below > 0) {
+      squared += limit_weight_ * below * below;
+      gradient[i] -= limit_weight_ * below;
+    }
+  }
+  const double limit = std::sqrt(squared);
+  residuals[2] = limit;
+  *limit_gradient =
+      limit > 0.0 ? Eigen::Vector2d(gradient / limit) : Eigen::Vector2d::Zero();
+}
+
+bool CecHorizonCost::AllFinite(const double* residuals) const {
+  for (int i = 0; i < num_residuals(); ++i) {
+    if (!std::isfinite(residuals[i])) return false;
+  }
+  return true;
+}
+
 bool CecHorizonCost::EvaluateControls(const double* u, double* residuals,
                                       double* jacobian,
                                       JacobianLayout layout) const {
@@ -100,100 +229,30 @@ bool CecHorizonCost::EvaluateControls(const double* u, double* residuals,
   auto at = [&](int row, int column) -> double& {
     return jacobian[row * row_stride + column * column_stride];
   };
-  poses_[0] = start_;
-  Rollout(u, &poses_[1]);
-  if (jacobian != nullptr) {
-    std::fill(jacobian, jacobian + rows * columns, 0.0);
-    for (int j = 0; j < horizon_; ++j) {
-      cos_[j] = std::cos(poses_[j].theta_radians);
-      sin_[j] = std::sin(poses_[j].theta_radians);
-    }
-  }
+  Prepare(u);
+  if (jacobian != nullptr) std::fill(jacobian, jacobian + rows * columns, 0.0);
 
   // Writes row `row` of the Jacobian from the residual's gradient g with
   // respect to the state x_s, through the rollout sensitivities above.
-  auto chain = [&](int row, int s, double gx, double gy, double gtheta) {
+  auto chain = [&](int row, int s, const Eigen::Vector3d& g) {
     const Pose& x_s = poses_[s];
     for (int j = 0; j < s; ++j) {
       const Pose& x_next = poses_[j + 1];
-      at(row, 2 * j) = dt_seconds_ * (gx * cos_[j] + gy * sin_[j]);
-      at(row, 2 * j + 1) = dt_seconds_ * (-gx * (x_s.y - x_next.y) +
-                                          gy * (x_s.x - x_next.x) + gtheta);
+      at(row, 2 * j) = dt_seconds_ * (g.x() * cos_[j] + g.y() * sin_[j]);
+      at(row, 2 * j + 1) =
+          dt_seconds_ * (-g.x() * (x_s.y - x_next.y) +
+                         g.y() * (x_s.x - x_next.x) + g.z());
     }
   };
 
+  Eigen::Vector3d gradients[4];
   for (int s = 1; s <= horizon_; ++s) {
-    const Pose& x = poses_[s];
-    const Pose& r = references_[s - 1];
-    const double c = state_scale_[s - 1];
-    const double margin = margins_m_[s - 1];
-    int row = (s - 1) * rows_per_state_;
-
-    // Tracking: c S_Q (p - r).
-    const Eigen::Vector2d error(x.x - r.x, x.y - r.y);
-    const Eigen::Vector2d tracking = c * (sqrt_q_matrix_ * error);
-    residuals[row] = tracking.x();
-    residuals[row + 1] = tracking.y();
-    if (jacobian != nullptr) {
-      chain(row, s, c * sqrt_q_matrix_(0, 0), c * sqrt_q_matrix_(0, 1), 0.0);
-      chain(row + 1, s, c * sqrt_q_matrix_(1, 0), c * sqrt_q_matrix_(1, 1),
-            0.0);
-    }
-    row += 2;
-
-    // Heading: c sqrt(q) (1 - cos(theta - alpha)).
-    const double heading = x.theta_radians - r.theta_radians;
-    residuals[row] = c * sqrt_q_ * (1.0 - std::cos(heading));
-    if (jacobian != nullptr) {
-      chain(row, s, 0.0, 0.0, c * sqrt_q_ * std::sin(heading));
-    }
-    ++row;
-
-    // Free space: sqrt(sum_i w_i h(d_i)^2) over the violations d_i of the
-    // obstacles, d_i = r_i + m - |p - c_i|, and of the four walls; its
-    // gradient is sum_i w_i h(d_i) h'(d_i) grad d_i over the residual.
-    double squared = 0.0;
-    double gx = 0.0;
-    double gy = 0.0;
-    double gtheta = 0.0;
-    auto add = [&](double weight, double violation, double dx, double dy,
-                   double dtheta) {
-      const Hinge hinge = RoundedHinge(violation, smoothing_m_);
-      if (hinge.value == 0.0) return;
-      squared += weight * hinge.value * hinge.value;
-      gx += weight * hinge.value * hinge.slope * dx;
-      gy += weight * hinge.value * hinge.slope * dy;
-      gtheta += weight * hinge.value * hinge.slope * dtheta;
-    };
-    // The look-ahead point a = p + l (cos theta, sin theta), with
-    // da/dtheta = l (-sin theta, cos theta).
-    const double ahead_dx = lookahead_m_ * std::cos(x.theta_radians);
-    const double ahead_dy = lookahead_m_ * std::sin(x.theta_radians);
-    for (const CircleObstacle& obstacle : world_.obstacles) {
-      const double dx = x.x - obstacle.center_x;
-      const double dy = x.y - obstacle.center_y;
-      const double distance = std::sqrt(dx * dx + dy * dy);
-      // grad |p - c| = (p - c) / |p - c|; at the center any unit vector.
-      const double nx = distance > 0 ? dx / distance : 1.0;
-      const double ny = distance > 0 ? dy / distance : 0.0;
-      add(obstacle_weight_, obstacle.radius + margin - distance, -nx, -ny, 0.0);
-      if (lookahead_m_ <= 0) continue;
-      const double ax = dx + ahead_dx;
-      const double ay = dy + ahead_dy;
-      const double ahead = std::sqrt(ax * ax + ay * ay);
-      const double mx = ahead > 0 ? ax / ahead : 1.0;
-      const double my = ahead > 0 ? ay / ahead : 0.0;
-      add(obstacle_weight_, obstacle.radius + margin - ahead, -mx, -my,
-          mx * ahead_dy - my * ahead_dx);
-    }
-    add(wall_weight_, world_.x_limits.lower + margin - x.x, -1.0, 0.0, 0.0);
-    add(wall_weight_, x.x - (world_.x_limits.upper - margin), 1.0, 0.0, 0.0);
-    add(wall_weight_, world_.y_limits.lower + margin - x.y, 0.0, -1.0, 0.0);
-    add(wall_weight_, x.y - (world_.y_limits.upper - margin), 0.0, 1.0, 0.0);
-    const double penalty = std::sqrt(squared);
-    residuals[row] = penalty;
-    if (jacobian != nullptr && penalty > 0.0) {
-      chain(row, s, gx / penalty, gy / penalty, gtheta / penalty);
+    const int row = (s - 1) * rows_per_state_;
+    StateRows(s, residuals + row, gradients);
+    if (jacobian == nullptr) continue;
+    for (int i = 0; i < rows_per_state_; ++i) {
+      // A penalty row at rest has a zero gradient; its row stays zero.
+      if (i < 3 || residuals[row + i] > 0.0) chain(row + i, s, gradients[i]);
     }
   }
 
@@ -202,43 +261,102 @@ bool CecHorizonCost::EvaluateControls(const double* u, double* residuals,
   // delta_i) and (lower_i + delta_i) - u_i.
   const int effort_row = horizon_ * rows_per_state_;
   for (int s = 0; s < horizon_; ++s) {
-    const Eigen::Vector2d control(u[2 * s], u[2 * s + 1]);
-    const Eigen::Vector2d effort = control_scale_[s] * (sqrt_r_ * control);
     const int row = effort_row + 3 * s;
-    residuals[row] = effort.x();
-    residuals[row + 1] = effort.y();
-    if (jacobian != nullptr) {
-      for (int i = 0; i < 2; ++i) {
-        for (int k = 0; k < 2; ++k) {
-          at(row + i, 2 * s + k) = control_scale_[s] * sqrt_r_(i, k);
-        }
-      }
-    }
-    double squared = 0.0;
-    double gradient[2] = {0.0, 0.0};
+    Eigen::Vector2d limit_gradient;
+    ControlRows(s, u, residuals + row, &limit_gradient);
+    if (jacobian == nullptr) continue;
     for (int i = 0; i < 2; ++i) {
-      const double value = u[2 * s + i];
-      const double above = value - inner_limits_[i].upper;
-      const double below = inner_limits_[i].lower - value;
-      if (above > 0) {
-        squared += limit_weight_ * above * above;
-        gradient[i] += limit_weight_ * above;
-      } else if (below > 0) {
-        squared += limit_weight_ * below * below;
-        gradient[i] -= limit_weight_ * below;
+      for (int k = 0; k < 2; ++k) {
+        at(row + i, 2 * s + k) = control_scale_[s] * sqrt_r_(i, k);
       }
-    }
-    const double limit = std::sqrt(squared);
-    residuals[row + 2] = limit;
-    if (jacobian != nullptr && limit > 0.0) {
-      at(row + 2, 2 * s) = gradient[0] / limit;
-      at(row + 2, 2 * s + 1) = gradient[1] / limit;
+      at(row + 2, 2 * s + i) = limit_gradient[i];
     }
   }
-  for (int i = 0; i < rows; ++i) {
-    if (!std::isfinite(residuals[i])) return false;
+  return AllFinite(residuals);
+}
+
+bool CecHorizonCost::EvaluateNormal(const double* u, double* residuals,
+                                    Eigen::MatrixXd* normal,
+                                    Eigen::VectorXd* gradient) const {
+  const int n = 2 * horizon_;
+  normal->resize(n, n);
+  gradient->resize(n);
+  Prepare(u);
+  const double dt2 = dt_seconds_ * dt_seconds_;
+  const Pose& x_0 = poses_[0];
+  // The suffix sums over s > m of H_s, H_s k_s, k_s' H_s k_s, h_s and
+  // h_s' k_s (see the header), updated as m falls from T - 1 to 0.
+  Eigen::Matrix3d sum_h = Eigen::Matrix3d::Zero();
+  Eigen::Vector3d sum_hk = Eigen::Vector3d::Zero();
+  double sum_khk = 0.0;
+  Eigen::Vector3d sum_g = Eigen::Vector3d::Zero();
+  double sum_gk = 0.0;
+  Eigen::Vector3d gradients[4];
+  for (int m = horizon_ - 1; m >= 0; --m) {
+    const int s = m + 1;
+    double* rows = residuals + m * rows_per_state_;
+    StateRows(s, rows, gradients);
+    Eigen::Matrix3d h = Eigen::Matrix3d::Zero();
+    Eigen::Vector3d g = Eigen::Vector3d::Zero();
+    for (int i = 0; i < rows_per_state_; ++i) {
+      // A penalty row at rest (zero, with a zero gradient) adds nothing.
+      if (i == 3 && rows[i] == 0.0) continue;
+      h.noalias() += gradients[i] * gradients[i].transpose();
+      g += rows[i] * gradients[i];
+    }
+    const Eigen::Vector3d k(-(poses_[s].y - x_0.y), poses_[s].x - x_0.x, 1.0);
+    const Eigen::Vector3d hk = h * k;
+    sum_h += h;
+    sum_hk += hk;
+    sum_khk += k.dot(hk);
+    sum_g += g;
+    sum_gk += g.dot(k);
+
+    // Column pairs (a, b) = (m, b), b <= m, whose rows all have s > m.
+    const Eigen::Vector3d c_a(cos_[m], sin_[m], 0.0);
+    const Eigen::Vector3d b_a(poses_[s].y - x_0.y, -(poses_[s].x - x_0.x),
+                              0.0);
+    (*gradient)[2 * m] = dt_seconds_ * c_a.dot(sum_g);
+    (*gradient)[2 * m + 1] = dt_seconds_ * (sum_gk + b_a.dot(sum_g));
+    const double b_a_hk = b_a.dot(sum_hk);
+    for (int b = 0; b <= m; ++b) {
+      const Eigen::Vector3d c_b(cos_[b], sin_[b], 0.0);
+      const Eigen::Vector3d b_b(poses_[b + 1].y - x_0.y,
+                                -(poses_[b + 1].x - x_0.x), 0.0);
+      const Eigen::Vector3d hc_b = sum_h * c_b;
+      const Eigen::Vector3d hb_b = sum_h * b_b;
+      const double vv = dt2 * c_a.dot(hc_b);
+      const double vw = dt2 * (c_a.dot(sum_hk) + c_a.dot(hb_b));
+      const double wv = dt2 * (sum_hk.dot(c_b) + b_a.dot(hc_b));
+      const double ww =
+          dt2 * (sum_khk + b_a_hk + sum_hk.dot(b_b) + b_a.dot(hb_b));
+      (*normal)(2 * m, 2 * b) = (*normal)(2 * b, 2 * m) = vv;
+      (*normal)(2 * m, 2 * b + 1) = (*normal)(2 * b + 1, 2 * m) = vw;
+      (*normal)(2 * m + 1, 2 * b) = (*normal)(2 * b, 2 * m + 1) = wv;
+      (*normal)(2 * m + 1, 2 * b + 1) = (*normal)(2 * b + 1, 2 * m + 1) = ww;
+    }
   }
-  return true;
+
+  // The effort rows add gamma^s R on the diagonal blocks (S_R S_R = R),
+  // the inner-limit rows, when active, their rank-one block.
+  const int effort_row = horizon_ * rows_per_state_;
+  for (int s = 0; s < horizon_; ++s) {
+    double* rows = residuals + effort_row + 3 * s;
+    Eigen::Vector2d limit_gradient;
+    ControlRows(s, u, rows, &limit_gradient);
+    const double scale = control_scale_[s];
+    const Eigen::Matrix2d effort_jacobian = scale * sqrt_r_;
+    const Eigen::Vector2d effort(rows[0], rows[1]);
+    Eigen::Matrix2d block = effort_jacobian.transpose() * effort_jacobian;
+    Eigen::Vector2d g = effort_jacobian.transpose() * effort;
+    if (rows[2] > 0.0) {
+      block += limit_gradient * limit_gradient.transpose();
+      g += rows[2] * limit_gradient;
+    }
+    normal->block<2, 2>(2 * s, 2 * s) += block;
+    gradient->segment<2>(2 * s) += g;
+  }
+  return AllFinite(residuals);
 }
 
 CecSineControlCost::CecSineControlCost(const CecHorizonCost* cost,
@@ -246,7 +364,8 @@ CecSineControlCost::CecSineControlCost(const CecHorizonCost* cost,
     : cost_(cost),
       mid_(2 * cost->horizon()),
       half_(2 * cost->horizon()),
-      controls_(2 * cost->horizon()) {
+      controls_(2 * cost->horizon()),
+      slope_(2 * cost->horizon()) {
   for (int s = 0; s < cost->horizon(); ++s) {
     mid_[2 * s] = 0.5 * (limits.v.lower + limits.v.upper);
     half_[2 * s] = 0.5 * (limits.v.upper - limits.v.lower);
@@ -277,12 +396,37 @@ void CecSineControlCost::SetDeadline(Clock::time_point deadline,
   budget_spent_ = false;
 }
 
-bool CecSineControlCost::operator()(const double* z, double* residuals,
-                                    double* jacobian) const {
+void CecSineControlCost::CheckDeadline() const {
   if (iteration_cap_ != nullptr && !budget_spent_ && Clock::now() > deadline_) {
     *iteration_cap_ = 0;
     budget_spent_ = true;
   }
+}
+
+bool CecSineControlCost::EvaluateNormal(const double* z, double* residuals,
+                                        Eigen::MatrixXd* normal,
+                                        Eigen::VectorXd* gradient) const {
+  CheckDeadline();
+  const int n = NumParameters();
+  for (int i = 0; i < n; ++i) {
+    // As ToControls, with the slope half_i cos(z_i) from the same angle.
+    controls_[i] = std::clamp(mid_[i] + half_[i] * std::sin(z[i]),
+                              mid_[i] - half_[i], mid_[i] + half_[i]);
+    slope_[i] = half_[i] * std::cos(z[i]);
+  }
+  if (!cost_->EvaluateNormal(controls_.data(), residuals, normal, gradient)) {
+    return false;
+  }
+  for (int j = 0; j < n; ++j) {
+    for (int i = 0; i < n; ++i) (*normal)(i, j) *= slope_[i] * slope_[j];
+    (*gradient)[j] *= slope_[j];
+  }
+  return true;
+}
+
+bool CecSineControlCost::operator()(const double* z, double* residuals,
+                                    double* jacobian) const {
+  CheckDeadline();
   ToControls(z, controls_.data());
   if (!cost_->EvaluateControls(controls_.data(), residuals, jacobian,
                                CecHorizonCost::JacobianLayout::kColumnMajor)) {

@@ -44,6 +44,33 @@
 //   dp_s/dw_j = dt (-(y_s - y_{j+1}), x_s - x_{j+1}),   dtheta_s/dw_j = dt
 //
 // and every derivative with j >= s is zero.
+//
+// The normal equations J'J and J'f (2T x 2T and 2T) also come straight from
+// this structure, without forming J (EvaluateNormal). Each residual row at
+// state s is g' S_s with g its gradient with respect to x_s and S_s = dx_s/du
+// the 3 x 2T sensitivity, whose columns for j < s are
+//
+//   dx_s/dv_j = dt c_j,          c_j = (cos theta_j, sin theta_j, 0)
+//   dx_s/dw_j = dt (k_s + b_j),  k_s = (-(y_s - y_0), x_s - x_0, 1),
+//                                b_j = (y_{j+1} - y_0, -(x_{j+1} - x_0), 0)
+//
+// (positions taken relative to x_0 to keep the sums below well scaled). With
+// H_s = sum of g g' and h_s = sum of f g over the rows at s (a penalty row at
+// rest contributes nothing), the suffix sums over s > m
+//
+//   A_m = sum H_s,  B_m = sum H_s k_s,  C_m = sum k_s' H_s k_s,
+//   a_m = sum h_s,  beta_m = sum h_s' k_s
+//
+// give, for a >= b, every entry in O(1):
+//
+//   J'J(v_a, v_b) = dt^2 c_a' A_a c_b
+//   J'J(v_a, w_b) = dt^2 c_a' (B_a + A_a b_b)
+//   J'J(w_a, v_b) = dt^2 (B_a + A_a b_a)' c_b
+//   J'J(w_a, w_b) = dt^2 (C_a + b_a' B_a + B_a' b_b + b_a' A_a b_b)
+//   J'f(v_a) = dt c_a' a_a,   J'f(w_a) = dt (beta_a + b_a' a_a),
+//
+// so the whole product costs O(T^2) rather than the dense 7T (2T)^2; the
+// effort and inner-limit rows add 2 x 2 blocks on the diagonal.
 #ifndef SAFETRACK_SRC_CEC_HORIZON_COST_H_
 #define SAFETRACK_SRC_CEC_HORIZON_COST_H_
 
@@ -103,7 +130,24 @@ class CecHorizonCost final : public ceres::CostFunction {
   bool EvaluateControls(const double* u, double* residuals, double* jacobian,
                         JacobianLayout layout) const;
 
+  // The residuals at `u` and the normal equations J'J (`normal`, resized to
+  // 2T x 2T) and J'f (`gradient`), assembled by the suffix sums above.
+  // Returns false if a residual is not finite.
+  bool EvaluateNormal(const double* u, double* residuals,
+                      Eigen::MatrixXd* normal, Eigen::VectorXd* gradient) const;
+
  private:
+  // Rolls `u` out into poses_ and fills cos_, sin_.
+  void Prepare(const double* u) const;
+  // The 4 rows of state s (1 ... T) of the last Prepare and their
+  // gradients with respect to x_s (zero for a penalty at rest).
+  void StateRows(int s, double* residuals, Eigen::Vector3d* gradients) const;
+  // The 3 rows of control s (0 ... T-1) and the inner-limit row's gradient
+  // with respect to u_s (zero at rest); the effort rows' is c_s S_R.
+  void ControlRows(int s, const double* u, double* residuals,
+                   Eigen::Vector2d* limit_gradient) const;
+  bool AllFinite(const double* residuals) const;
+
   int horizon_;
   int rows_per_state_;
   double dt_seconds_;
@@ -122,6 +166,8 @@ class CecHorizonCost final : public ceres::CostFunction {
   std::vector<double> control_scale_;  // gamma^{s/2}, s = 0 ... T-1
   Pose start_;
   std::vector<Pose> references_;
+  std::vector<double> reference_cos_;  // cos alpha_s
+  std::vector<double> reference_sin_;  // sin alpha_s
   // x_0 ... x_T of the last evaluation and cos / sin of their headings.
   mutable std::vector<Pose> poses_;
   mutable std::vector<double> cos_;
@@ -164,11 +210,21 @@ class CecSineControlCost {
 
   bool operator()(const double* z, double* residuals, double* jacobian) const;
 
+  // The residuals at z and the normal equations in z: with D = diag(half_i
+  // cos z_i) and J'J, J'f those in u (CecHorizonCost::EvaluateNormal),
+  //   Jz'Jz = D J'J D,  Jz'f = D J'f.
+  // Checks the deadline as operator() does.
+  bool EvaluateNormal(const double* z, double* residuals,
+                      Eigen::MatrixXd* normal, Eigen::VectorXd* gradient) const;
+
  private:
+  void CheckDeadline() const;
+
   const CecHorizonCost* cost_;
   std::vector<double> mid_;
   std::vector<double> half_;
   mutable std::vector<double> controls_;
+  mutable std::vector<double> slope_;  // du_i/dz_i
   Clock::time_point deadline_ = Clock::time_point::max();
   int* iteration_cap_ = nullptr;
   mutable bool budget_spent_ = false;

@@ -1,5 +1,6 @@
 #include "render_settings.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <sstream>
 
@@ -58,7 +59,8 @@ bool ParseImageSize(std::string_view text, int* width_px, int* height_px) {
 void ApplyRenderSettings(const TomlSection& s, RenderSettings* out) {
   s.AllowOnly({"width", "height", "fps", "stride", "loop", "show_grid",
                "show_reference_path", "show_trail", "show_plan", "show_hud",
-               "colors"});
+               "colors", "view", "camera", "fov", "camera_eye",
+               "camera_target", "gl", "msaa", "dither"});
   if (s.Has("width")) {
     out->width_px = static_cast<int>(s.Integer("width", 16, kMaxImageSide));
   }
@@ -81,6 +83,24 @@ void ApplyRenderSettings(const TomlSection& s, RenderSettings* out) {
   if (s.Has("show_trail")) out->show_trail = s.Bool("show_trail");
   if (s.Has("show_plan")) out->show_plan = s.Bool("show_plan");
   if (s.Has("show_hud")) out->show_hud = s.Bool("show_hud");
+  if (s.Has("dither")) out->dither = s.Bool("dither");
+  if (s.Has("view")) out->view = s.Choice("view", {"top", "3d"});
+  if (s.Has("camera")) {
+    out->camera = s.Choice("camera", {"orbit", "chase", "fixed"});
+  }
+  if (s.Has("fov")) {
+    const double fov = s.PositiveNumber("fov");
+    if (fov >= 170) s.Fail("fov", "expected less than 170 degrees");
+    out->fov_degrees = fov;
+  }
+  for (auto [key, point] : {std::pair{"camera_eye", &out->camera_eye},
+                            std::pair{"camera_target", &out->camera_target}}) {
+    if (!s.Has(key)) continue;
+    const std::vector<double> xyz = s.Numbers(key, 3);
+    std::copy(xyz.begin(), xyz.end(), point->begin());
+  }
+  if (s.Has("gl")) out->gl = s.Choice("gl", {"auto", "osmesa", "egl"});
+  if (s.Has("msaa")) out->msaa = static_cast<int>(s.Integer("msaa", 1, 16));
   if (s.Has("colors")) {
     const TomlSection colors = s.Child(s.Table("colors"), s.FullKey("colors"));
     for (const auto& [key, node] : colors.table()) {
@@ -122,7 +142,28 @@ std::string FormatRenderSettingsToml(const RenderSettings& r) {
       << "\nshow_reference_path = " << flag(r.show_reference_path)
       << "\nshow_trail = " << flag(r.show_trail)
       << "\nshow_plan = " << flag(r.show_plan)
-      << "\nshow_hud = " << flag(r.show_hud) << "\n";
+      << "\nshow_hud = " << flag(r.show_hud)
+      << "\ndither = " << flag(r.dither) << "\n";
+  const RenderSettings defaults;
+  auto point = [](const std::array<double, 3>& p) {
+    return "[" + FormatDouble(p[0]) + ", " + FormatDouble(p[1]) + ", " +
+           FormatDouble(p[2]) + "]";
+  };
+  if (r.view != defaults.view) out << "view = \"" << r.view << "\"\n";
+  if (r.camera != defaults.camera) {
+    out << "camera = \"" << r.camera << "\"\n";
+  }
+  if (r.fov_degrees != defaults.fov_degrees) {
+    out << "fov = " << FormatDouble(r.fov_degrees) << "\n";
+  }
+  if (r.camera_eye != defaults.camera_eye) {
+    out << "camera_eye = " << point(r.camera_eye) << "\n";
+  }
+  if (r.camera_target != defaults.camera_target) {
+    out << "camera_target = " << point(r.camera_target) << "\n";
+  }
+  if (r.gl != defaults.gl) out << "gl = \"" << r.gl << "\"\n";
+  if (r.msaa != defaults.msaa) out << "msaa = " << r.msaa << "\n";
   if (!r.colors.empty()) {
     out << "\n[render.colors]\n";
     for (const auto& [name, rgba] : r.colors) {

@@ -9,6 +9,14 @@
 //   loop = 0               # plays this many times; 0 forever
 //   show_grid = true       # also show_reference_path, show_trail,
 //                          # show_plan, show_hud
+//   dither = false         # ordered (Bayer) dithering in GIFs
+//   view = "top"           # "top" (Cairo, 2D) or "3d" (OpenGL)
+//   camera = "orbit"       # 3d: "orbit", "chase" or "fixed"
+//   fov = 45.0             # 3d: vertical field of view, degrees
+//   camera_eye = [0.0, -6.5, 6.0]    # 3d fixed camera: where it is (m)
+//   camera_target = [0.0, 0.0, 0.0]  # and what it looks at
+//   gl = "auto"            # 3d: "auto", "osmesa" or "egl"
+//   msaa = 4               # 3d: samples per pixel (1: no antialiasing)
 //   [render.colors]
 //   robot = "#d62728"      # "#rrggbb" or "#rrggbbaa"; see kRenderColorNames
 #ifndef SAFETRACK_SRC_RENDER_SETTINGS_H_
@@ -40,6 +48,15 @@ struct RenderSettings {
   bool show_trail = true;
   bool show_plan = true;
   bool show_hud = true;
+  bool dither = false;  // ordered dithering in the GIF palette
+  // The 3D view (render/gl_*); written to TOML only when not the default.
+  std::string view = "top";
+  std::string camera = "orbit";
+  double fov_degrees = 45.0;
+  std::array<double, 3> camera_eye{0.0, -6.5, 6.0};
+  std::array<double, 3> camera_target{0.0, 0.0, 0.0};
+  std::string gl = "auto";
+  int msaa = 4;
   // Colour overrides by name, as 0xRRGGBBAA.
   std::map<std::string, std::uint32_t> colors;
 };

@@ -262,9 +262,11 @@ void ApplyCec(const TomlSection& s, Scenario* out) {
                "time_budget_us"});
   CecOptions& cec = out->cec;
   if (s.Has("solver")) {
-    cec.solver = s.Choice("solver", {"tiny_solver", "problem"}) == "problem"
-                     ? CecSolver::kProblem
-                     : CecSolver::kTinySolver;
+    const std::string solver =
+        s.Choice("solver", {"normal_lm", "tiny_solver", "problem"});
+    cec.solver = solver == "problem"       ? CecSolver::kProblem
+                 : solver == "tiny_solver" ? CecSolver::kTinySolver
+                                           : CecSolver::kNormalLm;
   }
   if (s.Has("horizon")) {
     cec.horizon = static_cast<int>(s.Integer("horizon", 1, 500));
@@ -575,7 +577,9 @@ std::string FormatScenarioToml(const Scenario& s) {
       << TomlDouble(s.p.k_w) << "\n\n";
   const CecOptions& c = s.cec;
   out << "[cec]\nsolver = "
-      << (c.solver == CecSolver::kProblem ? "\"problem\"" : "\"tiny_solver\"")
+      << (c.solver == CecSolver::kProblem      ? "\"problem\""
+          : c.solver == CecSolver::kTinySolver ? "\"tiny_solver\""
+                                               : "\"normal_lm\"")
       << "\nhorizon = " << c.horizon
       << "\ngamma = " << TomlDouble(c.gamma) << "\nQ = " << TomlWeight(c.Q)
       << "\nq = " << TomlDouble(c.q) << "\nR = " << TomlWeight(c.R)

@@ -1,6 +1,7 @@
 #include "cec_controller.h"
 
 #include <ceres/gradient_checker.h>
+#include <ceres/tiny_solver.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -9,6 +10,7 @@
 #include <vector>
 
 #include "cec_horizon_cost.h"
+#include "cec_levenberg_marquardt.h"
 #include "controllers.h"
 #include "input_error.h"
 #include "scenario.h"
@@ -49,7 +51,9 @@ SimulationOptions NoiseFree(int steps, const Pose& start) {
   return options;
 }
 
-TEST(CecHorizonCostTest, JacobianMatchesNumericDifferentiation) {
+// A small horizon problem in a tight arena with two obstacles, so that
+// random controls activate every kind of penalty.
+CecHorizonShape PenalizedShape() {
   CecHorizonShape shape;
   shape.horizon = 6;
   shape.gamma = 0.9;
@@ -67,6 +71,11 @@ TEST(CecHorizonCostTest, JacobianMatchesNumericDifferentiation) {
   for (int s = 1; s <= shape.horizon; ++s) {
     shape.margins_m.push_back(0.05 * std::sqrt(s));
   }
+  return shape;
+}
+
+TEST(CecHorizonCostTest, JacobianMatchesNumericDifferentiation) {
+  const CecHorizonShape shape = PenalizedShape();
   CecHorizonCost cost(shape);
   std::mt19937_64 engine(7);
   std::uniform_real_distribution<double> unit(-1.0, 1.0);
@@ -151,12 +160,137 @@ TEST(CecHorizonCostTest, SineControlsStayInsideTheLimitsWithTheirJacobian) {
   for (int i = 0; i < n; ++i) EXPECT_NEAR(u[i], inside[i], 1e-12);
 }
 
+// max |a - b| over max(1, max |b|).
+double RelativeDifference(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) {
+  return (a - b).cwiseAbs().maxCoeff() /
+         std::max(1.0, b.cwiseAbs().maxCoeff());
+}
+
+TEST(CecHorizonCostTest, NormalEquationsMatchTheDenseJacobian) {
+  const CecHorizonShape shape = PenalizedShape();
+  CecHorizonCost cost(shape);
+  const int n = 2 * shape.horizon;
+  const int m = cost.num_residuals();
+  std::mt19937_64 engine(11);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  int penalties_active = 0;
+  for (int trial = 0; trial < 40; ++trial) {
+    std::vector<Pose> references(shape.horizon);
+    for (Pose& r : references) {
+      r = {unit(engine), unit(engine), 3.0 * unit(engine)};
+    }
+    cost.SetStage({0.3 * unit(engine), 0.3 * unit(engine), 3.0 * unit(engine)},
+                  references.data());
+    std::vector<double> u(n);
+    for (double& value : u) value = 1.5 * unit(engine);
+    Eigen::VectorXd dense_residuals(m), residuals(m), gradient;
+    Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>
+        jacobian(m, n);
+    ASSERT_TRUE(cost.EvaluateControls(
+        u.data(), dense_residuals.data(), jacobian.data(),
+        CecHorizonCost::JacobianLayout::kRowMajor));
+    Eigen::MatrixXd normal;
+    ASSERT_TRUE(
+        cost.EvaluateNormal(u.data(), residuals.data(), &normal, &gradient));
+    EXPECT_EQ(residuals, dense_residuals);
+    const Eigen::MatrixXd dense_normal = jacobian.transpose() * jacobian;
+    const Eigen::VectorXd dense_gradient = jacobian.transpose() * residuals;
+    EXPECT_LT(RelativeDifference(normal, dense_normal), 1e-12) << trial;
+    EXPECT_LT(RelativeDifference(gradient, dense_gradient), 1e-12) << trial;
+    EXPECT_EQ(normal, normal.transpose()) << trial;
+    for (int s = 0; s < shape.horizon; ++s) {
+      penalties_active += residuals[s * cost.rows_per_state() + 3] != 0;
+      penalties_active += residuals[shape.horizon * 4 + 3 * s + 2] != 0;
+    }
+  }
+  EXPECT_GT(penalties_active, 40);
+}
+
+TEST(CecHorizonCostTest, SineNormalEquationsMatchTheColumnMajorJacobian) {
+  CecHorizonShape shape = PenalizedShape();
+  shape.limits.v = {0.0, 1.0};
+  shape.limits.w = {-1.5, 1.5};
+  CecHorizonCost cost(shape);
+  const std::vector<Pose> references(shape.horizon, Pose{0.5, 0.1, 0.3});
+  cost.SetStage({0.0, 0.0, 0.2}, references.data());
+  const CecSineControlCost sine(&cost, shape.limits);
+  const int n = sine.NumParameters();
+  const int m = sine.NumResiduals();
+  std::mt19937_64 engine(5);
+  std::uniform_real_distribution<double> any(-4.0, 4.0);
+  for (int trial = 0; trial < 20; ++trial) {
+    std::vector<double> z(n);
+    for (double& value : z) value = any(engine);
+    Eigen::VectorXd residuals(m), gradient;
+    Eigen::MatrixXd jacobian(m, n), normal;
+    ASSERT_TRUE(sine(z.data(), residuals.data(), jacobian.data()));
+    ASSERT_TRUE(
+        sine.EvaluateNormal(z.data(), residuals.data(), &normal, &gradient));
+    EXPECT_LT(RelativeDifference(normal, jacobian.transpose() * jacobian),
+              1e-12);
+    EXPECT_LT(RelativeDifference(gradient, jacobian.transpose() * residuals),
+              1e-12);
+  }
+}
+
+// The normal-equation LM repeats TinySolver's iterates: from the same start
+// both end at the same point after the same number of steps.
+TEST(CecLevenbergMarquardtTest, RepeatsTinySolver) {
+  CecHorizonShape shape = PenalizedShape();
+  shape.limits.v = {0.0, 1.0};
+  shape.limits.w = {-1.5, 1.5};
+  shape.limit_weight = 100.0;
+  shape.limit_margin = 0.05;
+  CecHorizonCost cost(shape);
+  const CecSineControlCost sine(&cost, shape.limits);
+  const int n = sine.NumParameters();
+  std::mt19937_64 engine(17);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  for (int trial = 0; trial < 20; ++trial) {
+    std::vector<Pose> references(shape.horizon);
+    for (int s = 0; s < shape.horizon; ++s) {
+      references[s] = {0.1 * (s + 1), 0.2 * unit(engine), 0.3 * unit(engine)};
+    }
+    cost.SetStage({0.0, 0.1 * unit(engine), 0.5 * unit(engine)},
+                  references.data());
+    Eigen::VectorXd start(n);
+    for (int i = 0; i < n; ++i) start[i] = unit(engine);
+    const int steps = 1 + trial % 10;
+    ceres::TinySolver<CecSineControlCost, Eigen::LLT<Eigen::MatrixXd>> tiny;
+    tiny.options.max_num_iterations = steps + 1;
+    tiny.options.function_tolerance = 1e-9;
+    Eigen::VectorXd z_tiny = start;
+    const auto& tiny_summary = tiny.Solve(sine, &z_tiny);
+    CecLevenbergMarquardt<CecSineControlCost> lm(n, sine.NumResiduals());
+    lm.options.max_iterations = steps;
+    lm.options.function_tolerance = 1e-9;
+    Eigen::VectorXd z_lm = start;
+    const auto& lm_summary = lm.Solve(sine, &z_lm);
+    const bool capped = tiny_summary.status ==
+                        decltype(tiny)::Status::HIT_MAX_ITERATIONS;
+    EXPECT_EQ(lm_summary.iterations,
+              capped ? tiny_summary.iterations - 1 : tiny_summary.iterations)
+        << trial;
+    EXPECT_EQ(lm_summary.status ==
+                  CecLevenbergMarquardt<CecSineControlCost>::Status::
+                      kMaxIterations,
+              capped)
+        << trial;
+    EXPECT_LT((z_lm - z_tiny).cwiseAbs().maxCoeff(), 1e-7) << trial;
+    EXPECT_NEAR(lm_summary.final_cost, tiny_summary.final_cost,
+                1e-9 * (1 + tiny_summary.final_cost))
+        << trial;
+  }
+}
+
 TEST(CecControllerTest, ControlsStayInsideTheBounds) {
+  for (CecSolver solver : {CecSolver::kNormalLm, CecSolver::kTinySolver}) {
   CecModel model = OpenModel();
   model.limits.v = {0.1, 0.3};
   model.limits.w = {-0.2, 0.4};
   CecOptions options;
   options.horizon = 8;
+  options.solver = solver;
   const CecController controller(options, model);
   // The reference is far faster than the limits allow and turns both ways.
   ReferenceConfig config;
@@ -178,6 +312,7 @@ TEST(CecControllerTest, ControlsStayInsideTheBounds) {
       EXPECT_TRUE(model.limits.w.Contains(u.w_radians));
     }
   }
+  }
 }
 
 TEST(CecControllerTest, TracksAStraightLineToNearZeroError) {
@@ -196,8 +331,9 @@ TEST(CecControllerTest, TracksAStraightLineToNearZeroError) {
 }
 
 class CecSolverTest : public ::testing::TestWithParam<CecSolver> {};
-INSTANTIATE_TEST_SUITE_P(BothSolvers, CecSolverTest,
-                         ::testing::Values(CecSolver::kTinySolver,
+INSTANTIATE_TEST_SUITE_P(AllSolvers, CecSolverTest,
+                         ::testing::Values(CecSolver::kNormalLm,
+                                           CecSolver::kTinySolver,
                                            CecSolver::kProblem));
 
 TEST_P(CecSolverTest, DetoursAroundAnObstacleOnTheReference) {
@@ -287,9 +423,9 @@ TEST(CecControllerTest, SameSeedGivesTheSameTrajectory) {
 }
 
 // A time budget that binds ends the solve early with a bounded control and
-// the time_budget status, with either solver.
+// the time_budget status, with every solver.
 TEST(CecControllerTest, BindingTimeBudgetIsReportedAndStaysBounded) {
-  for (const char* solver : {"tiny_solver", "problem"}) {
+  for (const char* solver : {"normal_lm", "tiny_solver", "problem"}) {
     Scenario scenario = DefaultScenario();
     scenario.controller = "cec";
     ApplyOverride(std::string("cec.solver=") + solver, &scenario);

@@ -132,6 +132,29 @@ TEST(GifSinkTest, SameInputSameBytesWhateverTheThreadCount) {
   fs::remove(two);
 }
 
+TEST(GifSinkTest, OrderedDitheringStaysCloseAndDeterministic) {
+  const TestRun run = SmallRun(8);
+  AnimationOptions options;
+  options.dither = true;
+  const fs::path a = TempPath("dither_a.gif"), b = TempPath("dither_b.gif");
+  const DecodedGif gif = WriteAndRead(run, options, a);
+  options.threads = 1;
+  WriteAndRead(run, options, b);
+  EXPECT_EQ(ReadFile(a.string()), ReadFile(b.string()));
+  ASSERT_EQ(gif.frames.size(), 9u);
+  const ImageRgba drawn = RenderFrame(run.world, run.record, 8, run.style);
+  double squared = 0.0;
+  for (std::size_t i = 0; i < drawn.pixels.size(); i += 4) {
+    for (int c = 0; c < 3; ++c) {
+      const int d = int(drawn.pixels[i + c]) - gif.frames[8].pixels[i + c];
+      squared += d * d;
+    }
+  }
+  EXPECT_LT(std::sqrt(squared / (3.0 * drawn.width * drawn.height)), 4.0);
+  fs::remove(a);
+  fs::remove(b);
+}
+
 TEST(GifSinkTest, UnwritablePathFailsCleanly) {
   const TestRun run = SmallRun(3);
   const fs::path blocker = TempPath("blocker");

@@ -24,6 +24,20 @@ struct RenderFlags {
   void ApplyTo(RenderSettings* settings) const;
 };
 
+// Flags of the 3D view, shared by `run` and `render` (src/cli/view_flags.cc);
+// they override the scenario's [render] keys of the same meaning.
+struct ViewFlags {
+  std::string view;    // render.view: top or 3d
+  std::string camera;  // render.camera
+  double fov = 0.0;    // render.fov
+  std::vector<double> eye, target;  // render.camera_eye, camera_target
+  std::string gl;      // render.gl
+  int msaa = 0;        // render.msaa
+  std::string background;  // render.colors.background
+  void AddTo(CLI::App* command);
+  void ApplyTo(RenderSettings* settings) const;
+};
+
 struct ScenarioFlags {
   std::string path;
   std::vector<std::string> overrides;
@@ -36,6 +50,7 @@ struct ScenarioFlags {
 struct RunFlags {
   ScenarioFlags scenario;
   RenderFlags render;
+  ViewFlags view;
   std::string controller;
   std::string noise;
   std::string out_folder;
@@ -52,6 +67,7 @@ struct RenderCommandFlags {
   std::string trajectory_path;
   ScenarioFlags scenario;
   RenderFlags render;
+  ViewFlags view;
   std::string out;
   int step = -1;
   bool quiet = false;
@@ -71,6 +87,68 @@ struct GpiFlags {
 
 CLI::App* AddGpiCommand(CLI::App* app, GpiFlags* flags);
 int RunGpiCommand(const GpiFlags& flags);
+
+struct SnapshotFlags {
+  std::string golden;
+  std::string run;
+  std::string junit;
+  std::string diff_folder;
+  std::vector<std::string> overrides;  // --set, snapshot.toml keys
+  std::vector<std::string> ignore;
+  double abs = -1.0;  // negative: not given
+  double rel = -1.0;
+  double max_fraction = -1.0;
+  int pixel_threshold = -1;
+  bool no_diff = false;
+  bool verbose = false;
+  bool quiet = false;
+  CLI::App* check = nullptr;
+  CLI::App* update = nullptr;
+};
+
+CLI::App* AddSnapshotCommand(CLI::App* app, SnapshotFlags* flags);
+// Exit code 0 match, 1 differ, 2 cannot compare.
+int RunSnapshotCommand(const SnapshotFlags& flags);
+
+struct SweepFlags {
+  std::string file;
+  std::string out;
+  std::string shard;  // "I/N"; empty: from the Slurm array, else 0/1
+  int jobs = 0;
+  int seeds = 0;
+  bool keep_runs = false;
+  bool no_timing = false;
+  bool quiet = false;
+};
+
+CLI::App* AddSweepCommand(CLI::App* app, SweepFlags* flags);
+int RunSweepCommand(const SweepFlags& flags);
+
+struct MergeFlags {
+  std::vector<std::string> folders;
+  std::string out;
+  bool quiet = false;
+};
+
+CLI::App* AddMergeCommand(CLI::App* app, MergeFlags* flags);
+int RunMergeCommand(const MergeFlags& flags);
+
+struct SurfaceFlags {
+  std::string input;
+  std::string out;
+  int layer = 0;
+  int heading = -1;
+  bool log_scale = false;
+  std::string size = "800x600";
+  std::string gl = "auto";
+  int msaa = 4;
+  double azimuth = -60.0;
+  double elevation = 35.0;
+  bool quiet = false;
+};
+
+CLI::App* AddSurfaceCommand(CLI::App* app, SurfaceFlags* flags);
+int RunSurfaceCommand(const SurfaceFlags& flags);
 
 // The safety margin a controller keeps round obstacles, for drawing.
 double DrawnMargin(const Scenario& scenario);

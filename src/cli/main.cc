@@ -22,6 +22,14 @@ int main(int argc, char** argv) {
   CLI::App* render = safetrack::AddRenderCommand(&app, &render_flags);
   safetrack::GpiFlags gpi_flags;
   CLI::App* gpi = safetrack::AddGpiCommand(&app, &gpi_flags);
+  safetrack::SurfaceFlags surface_flags;
+  CLI::App* surface = safetrack::AddSurfaceCommand(&app, &surface_flags);
+  safetrack::SnapshotFlags snapshot_flags;
+  CLI::App* snapshot = safetrack::AddSnapshotCommand(&app, &snapshot_flags);
+  safetrack::SweepFlags sweep_flags;
+  CLI::App* sweep = safetrack::AddSweepCommand(&app, &sweep_flags);
+  safetrack::MergeFlags merge_flags;
+  CLI::App* merge = safetrack::AddMergeCommand(&app, &merge_flags);
 
   try {
     app.parse(argc, argv);
@@ -40,6 +48,12 @@ int main(int argc, char** argv) {
     if (run->parsed()) return safetrack::RunRunCommand(run_flags);
     if (render->parsed()) return safetrack::RunRenderCommand(render_flags);
     if (gpi->parsed()) return safetrack::RunGpiCommand(gpi_flags);
+    if (surface->parsed()) return safetrack::RunSurfaceCommand(surface_flags);
+    if (sweep->parsed()) return safetrack::RunSweepCommand(sweep_flags);
+    if (merge->parsed()) return safetrack::RunMergeCommand(merge_flags);
+    if (snapshot->parsed()) {
+      return safetrack::RunSnapshotCommand(snapshot_flags);
+    }
   } catch (const safetrack::InputError& error) {
     std::cerr << "safetrack: error: " << error.what() << "\n";
     return 2;

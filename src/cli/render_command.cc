@@ -27,6 +27,7 @@ CLI::App* AddRenderCommand(CLI::App* app, RenderCommandFlags* flags) {
   render->add_option("--step", flags->step, "Write only the frame of step K")
       ->check(CLI::NonNegativeNumber);
   flags->render.AddTo(render);
+  flags->view.AddTo(render);
   render->add_flag("-q,--quiet", flags->quiet, "Print nothing on success");
   return render;
 }
@@ -38,6 +39,7 @@ int RunRenderCommand(const RenderCommandFlags& flags) {
   Scenario scenario =
       flags.scenario.Resolve((folder / "scenario.toml").string());
   flags.render.ApplyTo(&scenario.render);
+  flags.view.ApplyTo(&scenario.render);
   TrajectoryRecord record = ReadTrajectoryCsv(csv.string());
   if (record.samples.empty()) {
     throw InputError(csv.string() + ": the trajectory has no rows");

@@ -33,6 +33,7 @@ CLI::App* AddRunCommand(CLI::App* app, RunFlags* flags) {
   run->add_flag("--frames", flags->frames,
                 "Also write every frame as frames/frame_NNNN.png");
   flags->render.AddTo(run);
+  flags->view.AddTo(run);
   run->add_option("--policy", flags->policy,
                   "GPI policy file from `safetrack gpi` (gpi.policy; by "
                   "default the GPI controller solves and caches in out/gpi/)");
@@ -54,6 +55,7 @@ int RunRunCommand(const RunFlags& flags) {
   if (flags.steps > 0) SetSteps(flags.steps, &scenario);
   if (!flags.policy.empty()) scenario.gpi.policy_path = flags.policy;
   flags.render.ApplyTo(&scenario.render);
+  flags.view.ApplyTo(&scenario.render);
 
   const std::string folder =
       flags.out_folder.empty()

@@ -1,0 +1,194 @@
+#include "gl_animation.h"
+
+#include <pthread.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <condition_variable>
+#include <cstdio>
+#include <exception>
+#include <mutex>
+#include <thread>
+#include <vector>
+
+#include "gl_scene.h"
+#include "input_error.h"
+
+namespace safetrack {
+namespace {
+
+// The drawing thread's renderer with the static layer uploaded once.
+class FrameDrawer3d {
+ public:
+  FrameDrawer3d(const World& world, const TrajectoryRecord& record,
+                const FrameStyle& style, const View3dOptions& view)
+      : world_(world),
+        record_(record),
+        style_(style),
+        cameras_(world, record, view.camera),
+        renderer_(Options(style, view)) {
+    MeshLayers layers;
+    BuildStaticMeshes(world, record, style, &layers);
+    renderer_.SetStaticLayer(layers);
+  }
+
+  void Draw(int step, ImageRgba* image) {
+    BuildDynamicMeshes(world_, record_, step, style_, &dynamic_);
+    renderer_.Render(cameras_.At(step), style_.background, dynamic_, image);
+  }
+
+ private:
+  static GlRendererOptions Options(const FrameStyle& style,
+                                   const View3dOptions& view) {
+    GlRendererOptions options = view.renderer;
+    options.width_px = style.width_px;
+    options.height_px = style.height_px;
+    return options;
+  }
+
+  const World& world_;
+  const TrajectoryRecord& record_;
+  const FrameStyle& style_;
+  CameraPath cameras_;
+  GlRenderer renderer_;
+  MeshLayers dynamic_;
+};
+
+std::vector<Color> KeyColors(const FrameStyle& style) {
+  return {style.background, style.trail, style.plan, style.reference_pose,
+          style.collision};
+}
+
+}  // namespace
+
+View3dOptions MakeView3dOptions(const RenderSettings& settings) {
+  View3dOptions view;
+  if (!ParseGlBackend(settings.gl, &view.renderer.backend)) {
+    throw InputError("render.gl: expected auto, osmesa or egl, found '" +
+                     settings.gl + "'");
+  }
+  if (!ParseCameraMode(settings.camera, &view.camera.mode)) {
+    throw InputError("render.camera: expected orbit, chase or fixed, found '" +
+                     settings.camera + "'");
+  }
+  view.renderer.samples = settings.msaa;
+  view.camera.fov_y_degrees = settings.fov_degrees;
+  const auto& e = settings.camera_eye;
+  const auto& t = settings.camera_target;
+  view.camera.eye = {e[0], e[1], e[2]};
+  view.camera.target = {t[0], t[1], t[2]};
+  return view;
+}
+
+ImageRgba RenderFrame3d(const World& world, const TrajectoryRecord& record,
+                        int step, const FrameStyle& style,
+                        const View3dOptions& view) {
+  FrameDrawer3d drawer(world, record, style, view);
+  ImageRgba image;
+  drawer.Draw(step, &image);
+  return image;
+}
+
+void RenderAnimation3d(const World& world, const TrajectoryRecord& record,
+                       const FrameStyle& style, const View3dOptions& view,
+                       const AnimationOptions& options, FrameSink* sink) {
+  const std::vector<int> steps =
+      AnimationSteps(static_cast<int>(record.samples.size()), options.stride);
+  const int frame_count = static_cast<int>(steps.size());
+  FrameSetup setup;
+  setup.width_px = style.width_px;
+  setup.height_px = style.height_px;
+  setup.frame_count = frame_count;
+  setup.fps = options.fps;
+  setup.loop_count = options.loop_count;
+  setup.key_colors = KeyColors(style);
+  const int previews = std::min(sink->PreviewFramesWanted(), frame_count);
+
+  // The drawing thread fills a ring of slots in frame order, after the
+  // previews; the calling thread hands them to the sink.
+  constexpr int kWindow = 3;
+  std::vector<ImageRgba> slots(kWindow);
+  int drawn = 0;  // frames in slots so far
+  int consumed = 0;
+  bool previews_done = false;
+  bool stop = false;
+  std::exception_ptr failure;
+  std::mutex mutex;
+  std::condition_variable changed;
+  auto fail = [&](std::exception_ptr error) {
+    std::lock_guard<std::mutex> lock(mutex);
+    if (!failure) failure = error;
+    stop = true;
+    changed.notify_all();
+  };
+
+  std::thread drawer_thread([&] {
+    pthread_setname_np(pthread_self(), "safetrack-gl");
+    try {
+      FrameDrawer3d drawer(world, record, style, view);
+      for (int i = 0; i < previews; ++i) {
+        const int frame =
+            previews == 1 ? 0 : i * (frame_count - 1) / (previews - 1);
+        drawer.Draw(steps[frame], &setup.previews.emplace_back());
+      }
+      {
+        std::lock_guard<std::mutex> lock(mutex);
+        previews_done = true;
+      }
+      changed.notify_all();
+      for (int i = 0; i < frame_count; ++i) {
+        {
+          std::unique_lock<std::mutex> lock(mutex);
+          changed.wait(lock, [&] { return stop || i < consumed + kWindow; });
+          if (stop) return;
+        }
+        drawer.Draw(steps[i], &slots[i % kWindow]);
+        {
+          std::lock_guard<std::mutex> lock(mutex);
+          drawn = i + 1;
+        }
+        changed.notify_all();
+      }
+    } catch (...) {
+      fail(std::current_exception());
+    }
+  });
+
+  const bool progress = options.progress && ::isatty(STDERR_FILENO);
+  try {
+    bool ready = false;
+    {
+      std::unique_lock<std::mutex> lock(mutex);
+      changed.wait(lock, [&] { return stop || previews_done; });
+      ready = !stop;
+    }
+    if (ready) {
+      sink->Setup(setup);
+      for (int i = 0; i < frame_count; ++i) {
+        {
+          std::unique_lock<std::mutex> lock(mutex);
+          changed.wait(lock, [&] { return stop || drawn > i; });
+          if (stop) break;
+        }
+        sink->AddFrame(slots[i % kWindow]);
+        {
+          std::lock_guard<std::mutex> lock(mutex);
+          consumed = i + 1;
+        }
+        changed.notify_all();
+        if (progress) {
+          std::fprintf(stderr, "\rrendering 3D %d/%d frames%s", i + 1,
+                       frame_count, i + 1 == frame_count ? "\n" : "");
+          std::fflush(stderr);
+        }
+      }
+    }
+  } catch (...) {
+    fail(std::current_exception());
+  }
+  drawer_thread.join();
+  if (failure) std::rethrow_exception(failure);
+  sink->Finish();
+}
+
+}  // namespace safetrack

@@ -1,0 +1,125 @@
+#!/usr/bin/env bash
+# End-to-end checks of `safetrack snapshot`: exit codes 0 / 1 / 2, the
+# report (step and column of a 1 mm change), diff figures, snapshot.toml,
+# update, and a well-formed JUnit file. Needs SAFETRACK in the environment.
+set -u
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+failures=0
+
+fail() {
+  echo "FAIL: $*"
+  failures=$((failures + 1))
+}
+
+# expect_exit CODE DESCRIPTION -- COMMAND...: runs the command, keeping its
+# stdout in $work/stdout and stderr in $work/stderr.
+expect_exit() {
+  local code=$1 what=$2
+  shift 3
+  "$@" >"$work/stdout" 2>"$work/stderr"
+  local actual=$?
+  [ "$actual" -eq "$code" ] || fail "$what: exit $actual, expected $code ($(head -c 600 "$work/stdout" "$work/stderr"))"
+}
+
+expect_out() {
+  grep -qF -- "$1" "$work/stdout" || fail "stdout lacks '$1': $(cat "$work/stdout")"
+}
+
+expect_err() {
+  grep -qF -- "$1" "$work/stderr" || fail "stderr lacks '$1': $(cat "$work/stderr")"
+}
+
+# A short run with a frame; copies of it changed in one way each.
+"$SAFETRACK" run --controller p --steps 30 --seed 3 --no-timing --size 96x96 \
+  --stride 5 --out "$work/golden" -q || fail "run"
+"$SAFETRACK" render "$work/golden/trajectory.csv" --step 10 --size 160x160 \
+  --out "$work/golden/frame.png" -q || fail "render"
+copy() { rm -rf "$work/$1"; cp -r "$work/golden" "$work/$1"; }
+
+expect_exit 0 "identical folders" -- "$SAFETRACK" snapshot check "$work/golden" "$work/golden"
+expect_out "result: all 4 files match"
+expect_exit 0 "flags before the folders" -- "$SAFETRACK" snapshot check --ignore 'v*' --set image.pixel_threshold=40 "$work/golden" "$work/golden"
+
+# One state moved by 1 mm: exit 1, the report names the step and column.
+copy moved
+awk -F, 'BEGIN { OFS = "," } NR == 13 { $4 = sprintf("%.17g", $4 + 0.001) } { print }' \
+  "$work/golden/trajectory.csv" >"$work/moved/trajectory.csv"
+expect_exit 1 "1 mm moved" -- "$SAFETRACK" snapshot check "$work/golden" "$work/moved" --junit "$work/moved.xml"
+expect_out "first divergence at step 11 in y"
+grep -E '^ +y +0\.001 +11 +1\.85' "$work/stdout" >/dev/null || fail "no row for y at step 11: $(cat "$work/stdout")"
+[ -f "$work/moved.snapshot-diff/trajectory.csv.overlay.png" ] || fail "no overlay figure"
+[ -f "$work/moved.snapshot-diff/report.txt" ] || fail "no report.txt in the diff folder"
+expect_exit 0 "1 mm within a wider tolerance" -- "$SAFETRACK" snapshot check "$work/golden" "$work/moved" --abs 0.002 --no-diff
+
+# Timing only: a timed run of the same inputs passes.
+"$SAFETRACK" run --controller p --steps 30 --seed 3 --size 96x96 --stride 5 \
+  --out "$work/timed" -q || fail "timed run"
+cp "$work/golden/frame.png" "$work/timed/"
+expect_exit 0 "timing-only change" -- "$SAFETRACK" snapshot check "$work/golden" "$work/timed"
+expect_exit 1 "timing compared when not ignored" -- "$SAFETRACK" snapshot check "$work/golden" "$work/timed" --set 'trajectory.ignore=[]' --no-diff
+
+# A frame with the robot elsewhere fails, with a diff and a side-by-side.
+copy robot
+"$SAFETRACK" render "$work/golden/trajectory.csv" --step 14 --size 160x160 \
+  --out "$work/robot/frame.png" -q
+expect_exit 1 "robot moved in the frame" -- "$SAFETRACK" snapshot check "$work/golden/frame.png" "$work/robot/frame.png"
+expect_out "of pixels differ by more than 48"
+[ -f "$work/robot/frame.png.snapshot-diff/frame.png.side_by_side.png" ] || fail "no side-by-side"
+
+# snapshot.toml next to the goldens sets the policy, and is validated.
+printf '[image]\nmax_differing_fraction = 0.5\n' >"$work/golden/snapshot.toml"
+expect_exit 0 "snapshot.toml loosens images" -- "$SAFETRACK" snapshot check "$work/golden/frame.png" "$work/robot/frame.png"
+printf '[trajectory]\nabss = 1\n' >"$work/golden/snapshot.toml"
+expect_exit 2 "unknown snapshot.toml key" -- "$SAFETRACK" snapshot check "$work/golden" "$work/golden"
+expect_err "snapshot.toml:2:1: trajectory.abss: unknown key (did you mean 'trajectory.abs'?)"
+rm "$work/golden/snapshot.toml"
+expect_exit 2 "bad --set" -- "$SAFETRACK" snapshot check "$work/golden" "$work/golden" --set image.pixel_threshold=300
+expect_err "image.pixel_threshold"
+
+# Cannot compare: a missing file, different columns, an unreadable image.
+copy missing
+rm "$work/missing/metrics.json"
+expect_exit 2 "missing file" -- "$SAFETRACK" snapshot check "$work/golden" "$work/missing"
+expect_err "missing file: $work/missing/metrics.json"
+[ "$(wc -l <"$work/stderr")" -eq 1 ] || fail "more than one message: $(cat "$work/stderr")"
+copy columns
+cut -d, -f1-14 "$work/golden/trajectory.csv" >"$work/columns/trajectory.csv"
+expect_exit 2 "different columns" -- "$SAFETRACK" snapshot check "$work/golden" "$work/columns"
+expect_err "it has no column 'w_cmd'"
+copy broken
+echo "not a png" >"$work/broken/frame.png"
+expect_exit 2 "unreadable image" -- "$SAFETRACK" snapshot check "$work/golden" "$work/broken"
+expect_exit 2 "no golden" -- "$SAFETRACK" snapshot check "$work/nothing" "$work/golden"
+
+# Update then check passes; timing data never reaches the golden.
+printf '[image]\npixel_threshold = 40\n' >"$work/golden/snapshot.toml"
+expect_exit 0 "update" -- "$SAFETRACK" snapshot update "$work/golden" "$work/timed"
+expect_exit 0 "check after update" -- "$SAFETRACK" snapshot check "$work/golden" "$work/timed"
+[ -f "$work/golden/snapshot.toml" ] || fail "update dropped snapshot.toml"
+[ "$(awk -F, 'NR > 1 && $11 != ""' "$work/golden/trajectory.csv" | wc -l)" -eq 0 ] || fail "golden has solve_us values"
+grep -q '"wall_s": null' "$work/golden/metrics.json" || fail "golden has wall_s"
+ls -A "$work" | grep -q '\.update\.' && fail "update left a staging folder"
+
+# The JUnit file: valid XML with the right counts.
+if command -v python3 >/dev/null; then
+  python3 - "$work/moved.xml" <<'PY' || fail "JUnit XML check"
+import sys, xml.etree.ElementTree as ET
+root = ET.parse(sys.argv[1]).getroot()
+suite = root.find("testsuite")
+cases = suite.findall("testcase")
+assert root.tag == "testsuites", root.tag
+assert suite.get("tests") == "4" and len(cases) == 4, suite.attrib
+assert suite.get("failures") == "1" and suite.get("errors") == "0", suite.attrib
+failed = [c.get("name") for c in cases if c.find("failure") is not None]
+assert failed == ["trajectory.csv"], failed
+assert "step 11" in cases[3].find("failure").get("message")
+PY
+else
+  grep -q '<testsuites' "$work/moved.xml" && grep -q 'tests="4" failures="1" errors="0"' "$work/moved.xml" &&
+    [ "$(grep -c '<testcase' "$work/moved.xml")" -eq 4 ] &&
+    [ "$(grep -c '</testcase>' "$work/moved.xml")" -eq 1 ] || fail "JUnit structure"
+fi
+
+[ "$failures" -eq 0 ] || exit 1
+echo "snapshot CLI: all checks passed"

@@ -1,0 +1,31 @@
+#!/usr/bin/env bash
+# Produces the short, fixed-seed, timing-free runs that safetrack's own
+# snapshot goldens (tests/golden/snapshots/) hold:
+#   p/    P controller, 40 steps: trajectory, metrics, a 160x160 GIF of every
+#         4th step and the 240x240 frame of step 20
+#   cec/  CEC controller, 40 steps: trajectory and metrics (the time budget
+#         is lifted so the solve never stops on the clock)
+#   gpi/  GPI controller on a 15 x 15 x 12 grid (solved in well under a
+#         second), 40 steps: trajectory and metrics
+# Usage: snapshot_runs.sh SAFETRACK OUT_FOLDER
+set -euo pipefail
+safetrack=$1
+out=$2
+mkdir -p "$out"
+common=(--steps 40 --seed 10 --no-timing -q)
+gpi_grid=(--set 'gpi.error_points=[15,15]' --set gpi.heading_points=12
+          --set gpi.lookahead_v_points=7 --set gpi.lookahead_w_points=11)
+
+"$safetrack" run --controller p "${common[@]}" --size 160x160 --stride 4 \
+  --out "$out/p"
+"$safetrack" render "$out/p/trajectory.csv" --step 20 --size 240x240 \
+  --out "$out/p/frame_0020.png" -q
+
+"$safetrack" run --controller cec "${common[@]}" --no-gif \
+  --set cec.time_budget_us=1e9 --out "$out/cec"
+rm -f "$out/cec/plan.csv"
+
+"$safetrack" gpi "${gpi_grid[@]}" --out "$out/gpi.policy" -q
+"$safetrack" run --controller gpi "${common[@]}" --no-gif "${gpi_grid[@]}" \
+  --policy "$out/gpi.policy" --out "$out/gpi"
+rm -f "$out/gpi.policy"

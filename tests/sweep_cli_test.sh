@@ -1,0 +1,112 @@
+#!/usr/bin/env bash
+# End-to-end checks of `safetrack sweep` and `safetrack merge`: a sweep
+# killed with SIGKILL resumes without rerunning or duplicating runs, shards
+# from the Slurm array variables, merge refusals and exit codes. Needs
+# SAFETRACK (the binary) in the environment.
+set -u
+work=$(mktemp -d)
+pid=
+cleanup() {
+  [ -n "$pid" ] && kill -9 "$pid" 2>/dev/null
+  rm -rf "$work"
+}
+trap cleanup EXIT
+failures=0
+
+fail() {
+  echo "FAIL: $*"
+  failures=$((failures + 1))
+}
+
+expect_exit() {
+  local code=$1 what=$2
+  shift 3
+  "$@" >"$work/stdout" 2>"$work/stderr"
+  local actual=$?
+  [ "$actual" -eq "$code" ] || fail "$what: exit $actual, expected $code ($(head -c 300 "$work/stderr"))"
+}
+
+expect_stderr() {
+  grep -qF -- "$1" "$work/stderr" || fail "stderr lacks '$1': $(cat "$work/stderr")"
+}
+
+expect_exit 0 "sweep --help" -- "$SAFETRACK" sweep --help
+for flag in --out --jobs --seeds --shard --keep-runs --no-timing; do
+  grep -qF -- "$flag" "$work/stdout" || fail "sweep --help does not list $flag"
+done
+expect_exit 0 "merge --help" -- "$SAFETRACK" merge --help
+
+# 150 CEC runs of 120 steps, about 10 ms each on one thread. The time budget
+# is lifted so that the results do not depend on the machine's load.
+cat >"$work/kill.toml" <<'TOML'
+name = "killed"
+set = ["controller.kind=cec", "cec.time_budget_us=1e9", "time.duration=60"]
+seeds = 50
+metrics = ["position_error_mean", "collisions"]
+
+[[grid]]
+key = "cec.horizon"
+values = [4, 6, 8]
+TOML
+
+expect_exit 0 "uninterrupted sweep" -- "$SAFETRACK" sweep "$work/kill.toml" --no-timing --out "$work/whole"
+grep -qF "| horizon" "$work/stdout" && fail "axis name unexpected"
+grep -qF "| cec.horizon=4 | 50 |" "$work/stdout" || fail "summary table not printed: $(cat "$work/stdout")"
+[ "$(wc -l <"$work/whole/runs.csv")" -eq 151 ] || fail "runs.csv should have a header and 150 rows"
+
+# Kill a sweep with SIGKILL once it has recorded some runs, then resume it.
+"$SAFETRACK" sweep "$work/kill.toml" --no-timing --jobs 1 --out "$work/killed" -q &
+pid=$!
+for _ in $(seq 1 400); do
+  [ -f "$work/killed/records.log" ] && [ "$(wc -l <"$work/killed/records.log")" -ge 20 ] && break
+  sleep 0.02
+done
+kill -9 "$pid" 2>/dev/null
+wait "$pid" 2>/dev/null
+pid=
+recorded=$(wc -l <"$work/killed/records.log")
+[ "$recorded" -ge 20 ] && [ "$recorded" -lt 150 ] || fail "the kill came at $recorded records; expected 20 to 149"
+expect_exit 0 "resumed sweep" -- "$SAFETRACK" sweep "$work/kill.toml" --no-timing --out "$work/killed"
+grep -qF "$((150 - recorded)) runs in" "$work/stdout" || fail "resume should run $((150 - recorded)) runs: $(head -3 "$work/stdout")"
+grep -qF "($recorded were already recorded)" "$work/stdout" || fail "resume did not keep the $recorded recorded runs: $(head -3 "$work/stdout")"
+expect_stderr "resuming in $work/killed: $recorded of 150 runs already recorded"
+cmp -s "$work/whole/runs.csv" "$work/killed/runs.csv" || fail "resumed runs.csv differs from an uninterrupted sweep"
+cmp -s "$work/whole/summary.json" "$work/killed/summary.json" || fail "resumed summary.json differs"
+[ "$(cut -d, -f1,2 "$work/killed/runs.csv" | sort | uniq -d | wc -l)" -eq 0 ] || fail "duplicate rows after resuming"
+[ "$(wc -l <"$work/killed/records.log")" -eq 150 ] || fail "records.log should hold 150 records"
+expect_exit 0 "finished sweep again" -- "$SAFETRACK" sweep "$work/kill.toml" --no-timing --out "$work/killed"
+grep -qF "0 runs in" "$work/stdout" || fail "a finished sweep ran again"
+
+# The shard defaults come from the Slurm array variables.
+(cd "$work" && SLURM_ARRAY_TASK_ID=1 SLURM_ARRAY_TASK_COUNT=2 "$SAFETRACK" sweep kill.toml --no-timing --seeds 4 -q) ||
+  fail "sweep in a Slurm array task failed"
+[ "$(wc -l <"$work/out/sweep-killed/shard-1-of-2/runs.csv")" -eq 7 ] || fail "shard 1/2 of 12 runs should have 6 rows"
+expect_exit 0 "shard 0/2" -- "$SAFETRACK" sweep "$work/kill.toml" --no-timing --seeds 4 --shard 0/2 --out "$work/s0" -q
+expect_exit 0 "merge" -- "$SAFETRACK" merge "$work/s0" "$work/out/sweep-killed/shard-1-of-2" --out "$work/merged"
+expect_exit 0 "unsharded" -- "$SAFETRACK" sweep "$work/kill.toml" --no-timing --seeds 4 --out "$work/four" -q
+cmp -s "$work/merged/summary.csv" "$work/four/summary.csv" || fail "merged summary differs from one run"
+
+# Refusals: exit code 2 and one message naming the problem.
+expect_exit 2 "merge with a shard missing" -- "$SAFETRACK" merge "$work/s0" --out "$work/never"
+expect_stderr "6 of 12 runs are missing: case \"cec.horizon=4\" seed 2"
+expect_exit 2 "merge a shard twice" -- "$SAFETRACK" merge "$work/s0" "$work/s0" --out "$work/never"
+expect_stderr "in more than one folder"
+expect_exit 2 "merge different sweeps" -- "$SAFETRACK" merge "$work/s0" "$work/whole" --out "$work/never"
+expect_stderr "the folders hold different sweeps"
+expect_exit 2 "merge a folder that is no sweep" -- "$SAFETRACK" merge "$work" --out "$work/never"
+expect_stderr "no plan.json"
+[ -e "$work/never" ] && fail "a refused merge wrote its output folder"
+expect_exit 2 "another sweep into a folder" -- "$SAFETRACK" sweep "$work/kill.toml" --seeds 3 --out "$work/whole"
+expect_stderr "holds another sweep"
+expect_exit 2 "bad shard" -- "$SAFETRACK" sweep "$work/kill.toml" --shard 2/2 --out "$work/never"
+expect_stderr "--shard: expected I/N"
+printf 'name = "bad"\n[[case]]\nname = "x"\nset = ["cec.horizon=0"]\n' >"$work/bad.toml"
+expect_exit 2 "bad override" -- "$SAFETRACK" sweep "$work/bad.toml" --out "$work/never"
+expect_stderr "bad.toml:4:"
+[ -e "$work/never" ] && fail "a refused sweep wrote its output folder"
+
+if [ "$failures" -gt 0 ]; then
+  echo "$failures sweep CLI check(s) failed"
+  exit 1
+fi
+echo "all sweep CLI checks passed"
