@@ -2,28 +2,7 @@
 # End-to-end checks of the safetrack command line: exit codes, messages and
 # the files a run writes. Needs SAFETRACK (the binary) in the environment.
 set -u
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-failures=0
-
-fail() {
-  echo "FAIL: $*"
-  failures=$((failures + 1))
-}
-
-# expect_exit CODE DESCRIPTION -- COMMAND...: runs the command, keeping its
-# stdout in $work/stdout and stderr in $work/stderr.
-expect_exit() {
-  local code=$1 what=$2
-  shift 3
-  "$@" >"$work/stdout" 2>"$work/stderr"
-  local actual=$?
-  [ "$actual" -eq "$code" ] || fail "$what: exit $actual, expected $code ($(head -c 300 "$work/stderr"))"
-}
-
-expect_stderr() {
-  grep -qF -- "$1" "$work/stderr" || fail "stderr lacks '$1': $(cat "$work/stderr")"
-}
+. "$(dirname "$0")/cli_lib.sh"
 
 expect_exit 0 "--help" -- "$SAFETRACK" --help
 grep -q "run" "$work/stdout" || fail "--help does not list run"
@@ -126,8 +105,4 @@ ls -A "$work" | grep -q '\.tmp\.' && fail "a failed render left a temporary file
 expect_exit 2 "bad --size" -- "$SAFETRACK" render "$work/g/trajectory.csv" --size 0x9 --out "$work/never.gif"
 expect_stderr "--size: expected WxH"
 
-if [ "$failures" -gt 0 ]; then
-  echo "$failures CLI check(s) failed"
-  exit 1
-fi
-echo "all CLI checks passed"
+finish cli_test

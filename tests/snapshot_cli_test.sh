@@ -3,32 +3,7 @@
 # report (step and column of a 1 mm change), diff figures, snapshot.toml,
 # update, and a well-formed JUnit file. Needs SAFETRACK in the environment.
 set -u
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-failures=0
-
-fail() {
-  echo "FAIL: $*"
-  failures=$((failures + 1))
-}
-
-# expect_exit CODE DESCRIPTION -- COMMAND...: runs the command, keeping its
-# stdout in $work/stdout and stderr in $work/stderr.
-expect_exit() {
-  local code=$1 what=$2
-  shift 3
-  "$@" >"$work/stdout" 2>"$work/stderr"
-  local actual=$?
-  [ "$actual" -eq "$code" ] || fail "$what: exit $actual, expected $code ($(head -c 600 "$work/stdout" "$work/stderr"))"
-}
-
-expect_out() {
-  grep -qF -- "$1" "$work/stdout" || fail "stdout lacks '$1': $(cat "$work/stdout")"
-}
-
-expect_err() {
-  grep -qF -- "$1" "$work/stderr" || fail "stderr lacks '$1': $(cat "$work/stderr")"
-}
+. "$(dirname "$0")/cli_lib.sh"
 
 # A short run with a frame; copies of it changed in one way each.
 "$SAFETRACK" run --controller p --steps 30 --seed 3 --no-timing --size 96x96 \
@@ -38,7 +13,7 @@ expect_err() {
 copy() { rm -rf "$work/$1"; cp -r "$work/golden" "$work/$1"; }
 
 expect_exit 0 "identical folders" -- "$SAFETRACK" snapshot check "$work/golden" "$work/golden"
-expect_out "result: all 4 files match"
+expect_stdout "result: all 4 files match"
 expect_exit 0 "flags before the folders" -- "$SAFETRACK" snapshot check --ignore 'v*' --set image.pixel_threshold=40 "$work/golden" "$work/golden"
 
 # One state moved by 1 mm: exit 1, the report names the step and column.
@@ -46,7 +21,7 @@ copy moved
 awk -F, 'BEGIN { OFS = "," } NR == 13 { $4 = sprintf("%.17g", $4 + 0.001) } { print }' \
   "$work/golden/trajectory.csv" >"$work/moved/trajectory.csv"
 expect_exit 1 "1 mm moved" -- "$SAFETRACK" snapshot check "$work/golden" "$work/moved" --junit "$work/moved.xml"
-expect_out "first divergence at step 11 in y"
+expect_stdout "first divergence at step 11 in y"
 grep -E '^ +y +0\.001 +11 +1\.85' "$work/stdout" >/dev/null || fail "no row for y at step 11: $(cat "$work/stdout")"
 [ -f "$work/moved.snapshot-diff/trajectory.csv.overlay.png" ] || fail "no overlay figure"
 [ -f "$work/moved.snapshot-diff/report.txt" ] || fail "no report.txt in the diff folder"
@@ -64,7 +39,7 @@ copy robot
 "$SAFETRACK" render "$work/golden/trajectory.csv" --step 14 --size 160x160 \
   --out "$work/robot/frame.png" -q
 expect_exit 1 "robot moved in the frame" -- "$SAFETRACK" snapshot check "$work/golden/frame.png" "$work/robot/frame.png"
-expect_out "of pixels differ by more than 48"
+expect_stdout "of pixels differ by more than 48"
 [ -f "$work/robot/frame.png.snapshot-diff/frame.png.side_by_side.png" ] || fail "no side-by-side"
 
 # snapshot.toml next to the goldens sets the policy, and is validated.
@@ -72,21 +47,21 @@ printf '[image]\nmax_differing_fraction = 0.5\n' >"$work/golden/snapshot.toml"
 expect_exit 0 "snapshot.toml loosens images" -- "$SAFETRACK" snapshot check "$work/golden/frame.png" "$work/robot/frame.png"
 printf '[trajectory]\nabss = 1\n' >"$work/golden/snapshot.toml"
 expect_exit 2 "unknown snapshot.toml key" -- "$SAFETRACK" snapshot check "$work/golden" "$work/golden"
-expect_err "snapshot.toml:2:1: trajectory.abss: unknown key (did you mean 'trajectory.abs'?)"
+expect_stderr "snapshot.toml:2:1: trajectory.abss: unknown key (did you mean 'trajectory.abs'?)"
 rm "$work/golden/snapshot.toml"
 expect_exit 2 "bad --set" -- "$SAFETRACK" snapshot check "$work/golden" "$work/golden" --set image.pixel_threshold=300
-expect_err "image.pixel_threshold"
+expect_stderr "image.pixel_threshold"
 
 # Cannot compare: a missing file, different columns, an unreadable image.
 copy missing
 rm "$work/missing/metrics.json"
 expect_exit 2 "missing file" -- "$SAFETRACK" snapshot check "$work/golden" "$work/missing"
-expect_err "missing file: $work/missing/metrics.json"
+expect_stderr "missing file: $work/missing/metrics.json"
 [ "$(wc -l <"$work/stderr")" -eq 1 ] || fail "more than one message: $(cat "$work/stderr")"
 copy columns
 cut -d, -f1-14 "$work/golden/trajectory.csv" >"$work/columns/trajectory.csv"
 expect_exit 2 "different columns" -- "$SAFETRACK" snapshot check "$work/golden" "$work/columns"
-expect_err "it has no column 'w_cmd'"
+expect_stderr "it has no column 'w_cmd'"
 copy broken
 echo "not a png" >"$work/broken/frame.png"
 expect_exit 2 "unreadable image" -- "$SAFETRACK" snapshot check "$work/golden" "$work/broken"
@@ -121,5 +96,4 @@ else
     [ "$(grep -c '</testcase>' "$work/moved.xml")" -eq 1 ] || fail "JUnit structure"
 fi
 
-[ "$failures" -eq 0 ] || exit 1
-echo "snapshot CLI: all checks passed"
+finish snapshot_cli_test
