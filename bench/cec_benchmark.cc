@@ -11,7 +11,6 @@
 // Run pinned to one core for stable figures:
 //   taskset -c 1 build/bench/cec_benchmark
 #include <benchmark/benchmark.h>
-
 #include <time.h>
 
 #include <algorithm>

@@ -179,10 +179,9 @@ void CecHorizonCost::StateRows(int s, double* residuals,
   add(wall_weight_, x.y - (world_.y_limits.upper - margin), 0.0, 1.0, 0.0);
   const double penalty = std::sqrt(squared);
   residuals[3] = penalty;
-  gradients[3] = penalty > 0.0
-                     ? Eigen::Vector3d(gx / penalty, gy / penalty,
-                                       gtheta / penalty)
-                     : Eigen::Vector3d::Zero();
+  gradients[3] = penalty > 0.0 ? Eigen::Vector3d(gx / penalty, gy / penalty,
+                                                 gtheta / penalty)
+                               : Eigen::Vector3d::Zero();
 }
 
 void CecHorizonCost::ControlRows(int s, const double* u, double* residuals,
@@ -239,9 +238,8 @@ bool CecHorizonCost::EvaluateControls(const double* u, double* residuals,
     for (int j = 0; j < s; ++j) {
       const Pose& x_next = poses_[j + 1];
       at(row, 2 * j) = dt_seconds_ * (g.x() * cos_[j] + g.y() * sin_[j]);
-      at(row, 2 * j + 1) =
-          dt_seconds_ * (-g.x() * (x_s.y - x_next.y) +
-                         g.y() * (x_s.x - x_next.x) + g.z());
+      at(row, 2 * j + 1) = dt_seconds_ * (-g.x() * (x_s.y - x_next.y) +
+                                          g.y() * (x_s.x - x_next.x) + g.z());
     }
   };
 
@@ -314,8 +312,7 @@ bool CecHorizonCost::EvaluateNormal(const double* u, double* residuals,
 
     // Column pairs (a, b) = (m, b), b <= m, whose rows all have s > m.
     const Eigen::Vector3d c_a(cos_[m], sin_[m], 0.0);
-    const Eigen::Vector3d b_a(poses_[s].y - x_0.y, -(poses_[s].x - x_0.x),
-                              0.0);
+    const Eigen::Vector3d b_a(poses_[s].y - x_0.y, -(poses_[s].x - x_0.x), 0.0);
     (*gradient)[2 * m] = dt_seconds_ * c_a.dot(sum_g);
     (*gradient)[2 * m + 1] = dt_seconds_ * (sum_gk + b_a.dot(sum_g));
     const double b_a_hk = b_a.dot(sum_hk);

@@ -119,8 +119,7 @@ class CecLevenbergMarquardt {
       function(x_new_.data(), trial_residuals_.data(), nullptr);
       const double cost_change = 2 * cost_ - trial_residuals_.squaredNorm();
       model_step_.noalias() = normal_ * step_;
-      const double model_cost_change =
-          step_.dot(2 * gradient_ - model_step_);
+      const double model_cost_change = step_.dot(2 * gradient_ - model_step_);
       const double rho = cost_change / model_cost_change;
       if (rho > 0) {
         x = x_new_;
@@ -162,7 +161,8 @@ class CecLevenbergMarquardt {
   // Solves a x = b for a symmetric positive definite a (n x n, column
   // major), factoring a = L L' in place in its lower triangle column by
   // column (right-looking: L_jj = sqrt(a_jj), L_ij = a_ij / L_jj for i > j,
-  // then a_ik -= L_ij L_kj for j < k <= i), then L y = b and L' x = y.
+  // then a_ik -= L_ij L_kj for j < k <= i, two columns j at a time), then
+  // L y = b and L' x = y.
   // Eigen's LLT does the same in blocks, which at n <= 100 costs more than
   // it saves. Returns false if a pivot is not positive (a not positive
   // definite, or not finite), leaving x unspecified.
@@ -171,20 +171,35 @@ class CecLevenbergMarquardt {
     const int n = static_cast<int>(a_inout->rows());
     double* a = a_inout->data();
     double* x = x_out->data();
-    for (int j = 0; j < n; ++j) {
-      double* column = a + j * n;
+    // Columns j and j + 1 are finished together, so that the update of the
+    // trailing columns reads and writes each of them once per pair.
+    auto finish = [&](double* column, int j) {
       const double pivot = column[j];
       if (!(pivot > 0.0)) return false;
       const double diagonal = std::sqrt(pivot);
       column[j] = diagonal;
       const double inverse = 1.0 / diagonal;
       for (int i = j + 1; i < n; ++i) column[i] *= inverse;
-      for (int k = j + 1; k < n; ++k) {
+      return true;
+    };
+    int j = 0;
+    for (; j + 1 < n; j += 2) {
+      double* first = a + j * n;
+      double* second = first + n;
+      if (!finish(first, j)) return false;
+      const double l_10 = first[j + 1];
+      for (int i = j + 1; i < n; ++i) second[i] -= first[i] * l_10;
+      if (!finish(second, j + 1)) return false;
+      for (int k = j + 2; k < n; ++k) {
         double* target = a + k * n;
-        const double l_kj = column[k];
-        for (int i = k; i < n; ++i) target[i] -= column[i] * l_kj;
+        const double l_k0 = first[k];
+        const double l_k1 = second[k];
+        for (int i = k; i < n; ++i) {
+          target[i] -= first[i] * l_k0 + second[i] * l_k1;
+        }
       }
     }
+    if (j < n && !finish(a + j * n, j)) return false;
     // L y = b, column by column.
     for (int i = 0; i < n; ++i) x[i] = b[i];
     for (int j = 0; j < n; ++j) {
@@ -219,8 +234,8 @@ class CecLevenbergMarquardt {
   Summary summary_;
   bool first_update_ = true;
   double cost_ = 0.0;
-  Eigen::VectorXd residuals_, trial_residuals_, scaling_, gradient_, step_,
-      dx_, x_new_, model_step_;
+  Eigen::VectorXd residuals_, trial_residuals_, scaling_, gradient_, step_, dx_,
+      x_new_, model_step_;
   Eigen::MatrixXd normal_, regularized_;
 };
 

@@ -162,8 +162,7 @@ TEST(CecHorizonCostTest, SineControlsStayInsideTheLimitsWithTheirJacobian) {
 
 // max |a - b| over max(1, max |b|).
 double RelativeDifference(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) {
-  return (a - b).cwiseAbs().maxCoeff() /
-         std::max(1.0, b.cwiseAbs().maxCoeff());
+  return (a - b).cwiseAbs().maxCoeff() / std::max(1.0, b.cwiseAbs().maxCoeff());
 }
 
 TEST(CecHorizonCostTest, NormalEquationsMatchTheDenseJacobian) {
@@ -186,9 +185,9 @@ TEST(CecHorizonCostTest, NormalEquationsMatchTheDenseJacobian) {
     Eigen::VectorXd dense_residuals(m), residuals(m), gradient;
     Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>
         jacobian(m, n);
-    ASSERT_TRUE(cost.EvaluateControls(
-        u.data(), dense_residuals.data(), jacobian.data(),
-        CecHorizonCost::JacobianLayout::kRowMajor));
+    ASSERT_TRUE(
+        cost.EvaluateControls(u.data(), dense_residuals.data(), jacobian.data(),
+                              CecHorizonCost::JacobianLayout::kRowMajor));
     Eigen::MatrixXd normal;
     ASSERT_TRUE(
         cost.EvaluateNormal(u.data(), residuals.data(), &normal, &gradient));
@@ -266,15 +265,15 @@ TEST(CecLevenbergMarquardtTest, RepeatsTinySolver) {
     lm.options.function_tolerance = 1e-9;
     Eigen::VectorXd z_lm = start;
     const auto& lm_summary = lm.Solve(sine, &z_lm);
-    const bool capped = tiny_summary.status ==
-                        decltype(tiny)::Status::HIT_MAX_ITERATIONS;
+    const bool capped =
+        tiny_summary.status == decltype(tiny)::Status::HIT_MAX_ITERATIONS;
     EXPECT_EQ(lm_summary.iterations,
               capped ? tiny_summary.iterations - 1 : tiny_summary.iterations)
         << trial;
-    EXPECT_EQ(lm_summary.status ==
-                  CecLevenbergMarquardt<CecSineControlCost>::Status::
-                      kMaxIterations,
-              capped)
+    EXPECT_EQ(
+        lm_summary.status ==
+            CecLevenbergMarquardt<CecSineControlCost>::Status::kMaxIterations,
+        capped)
         << trial;
     EXPECT_LT((z_lm - z_tiny).cwiseAbs().maxCoeff(), 1e-7) << trial;
     EXPECT_NEAR(lm_summary.final_cost, tiny_summary.final_cost,
@@ -285,33 +284,33 @@ TEST(CecLevenbergMarquardtTest, RepeatsTinySolver) {
 
 TEST(CecControllerTest, ControlsStayInsideTheBounds) {
   for (CecSolver solver : {CecSolver::kNormalLm, CecSolver::kTinySolver}) {
-  CecModel model = OpenModel();
-  model.limits.v = {0.1, 0.3};
-  model.limits.w = {-0.2, 0.4};
-  CecOptions options;
-  options.horizon = 8;
-  options.solver = solver;
-  const CecController controller(options, model);
-  // The reference is far faster than the limits allow and turns both ways.
-  ReferenceConfig config;
-  config.amplitude_x = 3.0;
-  config.amplitude_y = 3.0;
-  config.period_s = 20.0;
-  const std::unique_ptr<Reference> reference =
-      MakeReference(config, model.dt_seconds);
-  const TrajectoryRecord record =
-      Simulate(NoiseFree(60, {0.0, 0.0, 2.0}), *reference, controller);
-  for (const TrajectorySample& sample : record.samples) {
-    if (!sample.has_control) continue;
-    EXPECT_TRUE(model.limits.v.Contains(sample.requested.v)) << sample.step;
-    EXPECT_TRUE(model.limits.w.Contains(sample.requested.w_radians))
-        << sample.step;
-    ASSERT_EQ(sample.plan_controls.size(), 8u);
-    for (const Control& u : sample.plan_controls) {
-      EXPECT_TRUE(model.limits.v.Contains(u.v));
-      EXPECT_TRUE(model.limits.w.Contains(u.w_radians));
+    CecModel model = OpenModel();
+    model.limits.v = {0.1, 0.3};
+    model.limits.w = {-0.2, 0.4};
+    CecOptions options;
+    options.horizon = 8;
+    options.solver = solver;
+    const CecController controller(options, model);
+    // The reference is far faster than the limits allow and turns both ways.
+    ReferenceConfig config;
+    config.amplitude_x = 3.0;
+    config.amplitude_y = 3.0;
+    config.period_s = 20.0;
+    const std::unique_ptr<Reference> reference =
+        MakeReference(config, model.dt_seconds);
+    const TrajectoryRecord record =
+        Simulate(NoiseFree(60, {0.0, 0.0, 2.0}), *reference, controller);
+    for (const TrajectorySample& sample : record.samples) {
+      if (!sample.has_control) continue;
+      EXPECT_TRUE(model.limits.v.Contains(sample.requested.v)) << sample.step;
+      EXPECT_TRUE(model.limits.w.Contains(sample.requested.w_radians))
+          << sample.step;
+      ASSERT_EQ(sample.plan_controls.size(), 8u);
+      for (const Control& u : sample.plan_controls) {
+        EXPECT_TRUE(model.limits.v.Contains(u.v));
+        EXPECT_TRUE(model.limits.w.Contains(u.w_radians));
+      }
     }
-  }
   }
 }
 
@@ -434,8 +433,8 @@ TEST(CecControllerTest, BindingTimeBudgetIsReportedAndStaysBounded) {
     const std::unique_ptr<Reference> reference =
         MakeReference(scenario.reference, scenario.dt_seconds);
     const std::unique_ptr<Controller> controller = MakeController(scenario);
-    const TrajectoryRecord record = Simulate(
-        MakeSimulationOptions(scenario), *reference, *controller);
+    const TrajectoryRecord record =
+        Simulate(MakeSimulationOptions(scenario), *reference, *controller);
     int budget_steps = 0;
     for (const TrajectorySample& sample : record.samples) {
       if (!sample.has_control) continue;
