@@ -119,7 +119,7 @@ done
 # lifted so the results do not depend on the machine's load.
 cat >"$work/small.toml" <<'TOML'
 name = "slurm-small"
-set = ["time.duration=20", "cec.time_budget_us=1e9"]
+set = ["time.duration=20"]
 seeds = 8
 metrics = ["position_error_mean", "starter_error_wrapped", "collisions"]
 

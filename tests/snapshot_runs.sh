@@ -22,7 +22,7 @@ gpi_grid=(--set 'gpi.error_points=[15,15]' --set gpi.heading_points=12
   --out "$out/p/frame_0020.png" -q
 
 "$safetrack" run --controller cec "${common[@]}" --no-gif \
-  --set cec.time_budget_us=1e9 --out "$out/cec"
+  --out "$out/cec"
 rm -f "$out/cec/plan.csv"
 
 "$safetrack" gpi "${gpi_grid[@]}" --out "$out/gpi.policy" -q

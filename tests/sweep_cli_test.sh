@@ -40,7 +40,7 @@ expect_exit 0 "merge --help" -- "$SAFETRACK" merge --help
 # is lifted so that the results do not depend on the machine's load.
 cat >"$work/kill.toml" <<'TOML'
 name = "killed"
-set = ["controller.kind=cec", "cec.time_budget_us=1e9", "time.duration=60"]
+set = ["controller.kind=cec", "time.duration=60"]
 seeds = 50
 metrics = ["position_error_mean", "collisions"]
 
