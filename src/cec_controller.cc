@@ -24,9 +24,10 @@ struct CecController::SolverSettings {
 
 namespace {
 
-// The per-run state: the cost function, the solver for it (a TinySolver
-// over the reparametrized controls, or a reusable ceres::Problem over one
-// bounded parameter block), the warm start and the buffers the step fills.
+// The per-run state: the cost function, the solvers for it (the
+// normal-equation LM or a TinySolver over the reparametrized controls, or a
+// reusable ceres::Problem over one bounded parameter block), the warm start
+// and the buffers the step fills.
 // Levenberg-Marquardt damping keeps the normal matrix positive definite, so
 // the Cholesky factorization (cheaper than TinySolver's default LDLT) fits.
 using CecTinySolver =

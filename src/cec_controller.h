@@ -7,8 +7,10 @@
 //
 // with Q_T(e) = terminal_weight (p~' Q p~ + q (1 - cos theta~)^2), the
 // control limits as hard bounds and the obstacles and arena walls as soft
-// penalties (CecHorizonCost), as a nonlinear least-squares problem in Ceres;
-// it applies the first control and repeats. The penalties start at a margin
+// penalties (CecHorizonCost), as a nonlinear least-squares problem (by
+// default with CecLevenbergMarquardt on the normal equations; TinySolver and
+// ceres::Solve remain selectable, see CecSolver); it applies the first
+// control and repeats. The penalties start at a margin
 // that grows with the look-ahead s as the position noise does,
 //
 //   m_s = margin + margin_sigma_multiple * sigma_p * sqrt(min(s, S)),
@@ -17,7 +19,7 @@
 //
 // so the noisy robot, not only its plan, keeps clear. The solve is warm
 // started from the previous plan shifted by one step and bounded by an
-// iteration and time budget; whatever Ceres returns, the control is finite
+// iteration and time budget; whatever the solver returns, the control is finite
 // and inside the limits and the outcome is reported as a SolverStatus.
 #ifndef SAFETRACK_SRC_CEC_CONTROLLER_H_
 #define SAFETRACK_SRC_CEC_CONTROLLER_H_

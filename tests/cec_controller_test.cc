@@ -245,6 +245,7 @@ TEST(CecLevenbergMarquardtTest, RepeatsTinySolver) {
   const int n = sine.NumParameters();
   std::mt19937_64 engine(17);
   std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  int steps_taken = 0;
   for (int trial = 0; trial < 20; ++trial) {
     std::vector<Pose> references(shape.horizon);
     for (int s = 0; s < shape.horizon; ++s) {
@@ -275,11 +276,13 @@ TEST(CecLevenbergMarquardtTest, RepeatsTinySolver) {
             CecLevenbergMarquardt<CecSineControlCost>::Status::kMaxIterations,
         capped)
         << trial;
+    steps_taken += lm_summary.iterations;
     EXPECT_LT((z_lm - z_tiny).cwiseAbs().maxCoeff(), 1e-7) << trial;
     EXPECT_NEAR(lm_summary.final_cost, tiny_summary.final_cost,
                 1e-9 * (1 + tiny_summary.final_cost))
         << trial;
   }
+  EXPECT_GT(steps_taken, 40);  // the solves did iterate
 }
 
 TEST(CecControllerTest, ControlsStayInsideTheBounds) {
