@@ -135,7 +135,9 @@ target_sources(safetrack_render PRIVATE
 if(OSMESA_FOUND)
   target_sources(safetrack_render PRIVATE render/gl_osmesa_context.cc)
   target_compile_definitions(safetrack_render PUBLIC SAFETRACK_HAVE_OSMESA)
-  target_link_libraries(safetrack_render PRIVATE PkgConfig::OSMESA)
+  # Headers only: libOSMesa is opened at run time (gl_osmesa_context.cc).
+  target_include_directories(safetrack_render PRIVATE ${OSMESA_INCLUDE_DIRS})
+  target_link_libraries(safetrack_render PRIVATE ${CMAKE_DL_LIBS})
 endif()
 if(EGL_FOUND)
   target_sources(safetrack_render PRIVATE render/gl_egl_context.cc)

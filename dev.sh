@@ -33,9 +33,11 @@ install_missing() {
     --no-install-recommends "${missing[@]}" >/dev/null
 }
 
+# build [TARGET]: configures and builds TARGET (default: everything).
 build() {
   cmake -S . -B build -DCMAKE_BUILD_TYPE=Release >/dev/null
-  cmake --build build -j "$(nproc)" -- --no-print-directory -s
+  cmake --build build -j "$(nproc)" ${1:+--target "$1"} -- \
+    --no-print-directory -s
 }
 
 command=${1:-}
@@ -43,7 +45,7 @@ case "$command" in
   run)
     shift
     install_missing
-    build
+    build safetrack
     ./build/safetrack run "$@"
     ;;
   test)

@@ -1,6 +1,9 @@
 // The OSMesa implementation of GlContext: an OpenGL core context rendering
-// into a buffer in client memory.
+// into a buffer in client memory. libOSMesa is opened with dlopen when the
+// first context is made rather than linked: it pulls in LLVM, whose loading
+// would otherwise add about 80 ms to every safetrack command.
 #include <GL/osmesa.h>
+#include <dlfcn.h>
 
 #include <cstdint>
 #include <memory>
@@ -14,10 +17,50 @@
 namespace safetrack {
 namespace {
 
+// The four OSMesa entry points safetrack uses, looked up once.
+struct OsMesaApi {
+  decltype(&::OSMesaCreateContextAttribs) create_context = nullptr;
+  decltype(&::OSMesaMakeCurrent) make_current = nullptr;
+  decltype(&::OSMesaGetProcAddress) get_proc_address = nullptr;
+  decltype(&::OSMesaDestroyContext) destroy_context = nullptr;
+  std::string error;
+};
+
+const OsMesaApi& LoadOsMesa() {
+  static const OsMesaApi api = [] {
+    OsMesaApi loaded;
+    void* library = nullptr;
+    for (const char* name : {"libOSMesa.so.8", "libOSMesa.so"}) {
+      library = dlopen(name, RTLD_NOW | RTLD_LOCAL);
+      if (library != nullptr) break;
+    }
+    if (library == nullptr) {
+      loaded.error = "libOSMesa.so.8 not found (Debian: libosmesa6)";
+      return loaded;
+    }
+    auto symbol = [library](const char* name) { return dlsym(library, name); };
+    loaded.create_context = reinterpret_cast<decltype(loaded.create_context)>(
+        symbol("OSMesaCreateContextAttribs"));
+    loaded.make_current = reinterpret_cast<decltype(loaded.make_current)>(
+        symbol("OSMesaMakeCurrent"));
+    loaded.get_proc_address =
+        reinterpret_cast<decltype(loaded.get_proc_address)>(
+            symbol("OSMesaGetProcAddress"));
+    loaded.destroy_context = reinterpret_cast<decltype(loaded.destroy_context)>(
+        symbol("OSMesaDestroyContext"));
+    if (!loaded.create_context || !loaded.make_current ||
+        !loaded.get_proc_address || !loaded.destroy_context) {
+      loaded.error = "libOSMesa lacks OSMesaCreateContextAttribs";
+    }
+    return loaded;
+  }();
+  return api;
+}
+
 class OsMesaContext final : public GlContext {
  public:
   explicit OsMesaContext(OSMesaContext context) : context_(context) {}
-  ~OsMesaContext() override { OSMesaDestroyContext(context_); }
+  ~OsMesaContext() override { LoadOsMesa().destroy_context(context_); }
   OsMesaContext(const OsMesaContext&) = delete;
   OsMesaContext& operator=(const OsMesaContext&) = delete;
 
@@ -25,8 +68,8 @@ class OsMesaContext final : public GlContext {
 
   void MakeCurrent(int width, int height) override {
     buffer_.resize(4u * width * height);
-    if (!OSMesaMakeCurrent(context_, buffer_.data(), GL_UNSIGNED_BYTE, width,
-                           height)) {
+    if (!LoadOsMesa().make_current(context_, buffer_.data(), GL_UNSIGNED_BYTE,
+                                   width, height)) {
       throw std::runtime_error("OSMesaMakeCurrent failed for a " +
                                std::to_string(width) + "x" +
                                std::to_string(height) + " buffer");
@@ -34,7 +77,7 @@ class OsMesaContext final : public GlContext {
   }
 
   Proc GetProcAddress(const char* name) const override {
-    return reinterpret_cast<Proc>(OSMesaGetProcAddress(name));
+    return reinterpret_cast<Proc>(LoadOsMesa().get_proc_address(name));
   }
 
   const std::uint8_t* DefaultFramebufferPixels() const override {
@@ -49,6 +92,10 @@ class OsMesaContext final : public GlContext {
 }  // namespace
 
 std::unique_ptr<GlContext> CreateOsMesaContext() {
+  const OsMesaApi& api = LoadOsMesa();
+  if (!api.error.empty()) {
+    throw InputError("OpenGL through osmesa: " + api.error);
+  }
   const int attributes[] = {OSMESA_FORMAT,
                             OSMESA_RGBA,
                             OSMESA_DEPTH_BITS,
@@ -62,7 +109,7 @@ std::unique_ptr<GlContext> CreateOsMesaContext() {
                             OSMESA_CONTEXT_MINOR_VERSION,
                             3,
                             0};
-  OSMesaContext context = OSMesaCreateContextAttribs(attributes, nullptr);
+  OSMesaContext context = api.create_context(attributes, nullptr);
   if (context == nullptr) {
     throw InputError(
         "OpenGL through osmesa: OSMesaCreateContextAttribs could not create "
