@@ -41,8 +41,8 @@ class FrameDrawer {
 };
 
 std::vector<Color> KeyColors(const FrameStyle& style) {
-  return {style.background,   style.grid,  style.wall,  style.tick_text,
-          style.obstacle,     style.robot, style.trail, style.plan,
+  return {style.background,     style.grid,     style.wall,     style.tick_text,
+          style.obstacle,       style.robot,    style.trail,    style.plan,
           style.reference_pose, style.hud_text, style.collision};
 }
 
@@ -77,8 +77,8 @@ ImageRgba RenderFrame(const World& world, const TrajectoryRecord& record,
 void RenderAnimation(const World& world, const TrajectoryRecord& record,
                      const FrameStyle& style, const AnimationOptions& options,
                      FrameSink* sink) {
-  const std::vector<int> steps = AnimationSteps(
-      static_cast<int>(record.samples.size()), options.stride);
+  const std::vector<int> steps =
+      AnimationSteps(static_cast<int>(record.samples.size()), options.stride);
   const int frame_count = static_cast<int>(steps.size());
   FrameSetup setup;
   setup.width_px = style.width_px;
@@ -92,7 +92,8 @@ void RenderAnimation(const World& world, const TrajectoryRecord& record,
   if (previews > 0) {
     FrameDrawer drawer(world, record, style);
     for (int i = 0; i < previews; ++i) {
-      const int frame = previews == 1 ? 0 : i * (frame_count - 1) / (previews - 1);
+      const int frame =
+          previews == 1 ? 0 : i * (frame_count - 1) / (previews - 1);
       drawer.Draw(steps[frame], &setup.previews.emplace_back());
     }
   }

@@ -21,7 +21,7 @@ struct AnimationOptions {
   double fps = 15.0;
   int loop_count = 0;  // plays this many times; 0 plays forever
   bool dither = false;
-  int threads = 0;     // 0: one per hardware thread
+  int threads = 0;        // 0: one per hardware thread
   bool progress = false;  // a progress bar on stderr
 };
 

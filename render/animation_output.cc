@@ -32,11 +32,11 @@ void WriteAnimation(const AnimationRequest& request, const std::string& path) {
   if (request.settings.view == "3d") {
     RenderAnimation3d(*request.world, *request.record,
                       MakeFrameStyle(request.settings, request.margin_m),
-                      MakeView3dOptions(request.settings), options,
-                      sink.get());
+                      MakeView3dOptions(request.settings), options, sink.get());
     return;
   }
-  RenderAnimation(*request.world, *request.record, MakeFrameStyle(request.settings, request.margin_m), options,
+  RenderAnimation(*request.world, *request.record,
+                  MakeFrameStyle(request.settings, request.margin_m), options,
                   sink.get());
 }
 
@@ -55,8 +55,9 @@ void WriteFrame(const AnimationRequest& request, int step,
                            MakeView3dOptions(request.settings)));
     return;
   }
-  WritePng(png_path, RenderFrame(*request.world, *request.record, step,
-                                 MakeFrameStyle(request.settings, request.margin_m)));
+  WritePng(png_path,
+           RenderFrame(*request.world, *request.record, step,
+                       MakeFrameStyle(request.settings, request.margin_m)));
 }
 
 }  // namespace safetrack

@@ -44,8 +44,7 @@ CairoRenderer::CairoRenderer() : state_(std::make_unique<State>()) {
   state_->font_face =
       cairo_ft_font_face_create_for_ft_face(state_->face, FT_LOAD_NO_HINTING);
   state_->font_options = cairo_font_options_create();
-  cairo_font_options_set_antialias(state_->font_options,
-                                   CAIRO_ANTIALIAS_GRAY);
+  cairo_font_options_set_antialias(state_->font_options, CAIRO_ANTIALIAS_GRAY);
   cairo_font_options_set_hint_style(state_->font_options,
                                     CAIRO_HINT_STYLE_NONE);
   cairo_font_options_set_hint_metrics(state_->font_options,
@@ -230,7 +229,8 @@ void CairoRenderer::TakeImage(ImageRgba* image) const {
       const unsigned a = row[x] >> 24;
       if (a == 255 || a == 0) continue;
       std::uint8_t* p = out + 4 * x;
-      for (int c = 0; c < 3; ++c) p[c] = static_cast<std::uint8_t>((p[c] * 255 + a / 2) / a);
+      for (int c = 0; c < 3; ++c)
+        p[c] = static_cast<std::uint8_t>((p[c] * 255 + a / 2) / a);
     }
   }
 }

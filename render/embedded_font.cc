@@ -6,7 +6,8 @@ __asm__(
     ".section .rodata\n"
     ".balign 16\n"
     "safetrack_font_begin:\n"
-    ".incbin \"" SAFETRACK_FONT_PATH "\"\n"
+    ".incbin \"" SAFETRACK_FONT_PATH
+    "\"\n"
     "safetrack_font_end:\n"
     ".byte 0\n"
     ".previous\n");

@@ -39,35 +39,37 @@ void AddGrid(const World& world, const FrameStyle& style, Scene* scene) {
   const double label_gap_px = 4.0;
   for (double x = std::ceil(xs.lower); x <= xs.upper; x += 1.0) {
     if (style.show_grid) {
-      scene->items.push_back(
-          PathItem{{{x, ys.lower}, {x, ys.upper}}, false, std::nullopt,
-                   Stroke{style.grid, 1.0, {}}, Space::kWorld});
+      scene->items.push_back(PathItem{{{x, ys.lower}, {x, ys.upper}},
+                                      false,
+                                      std::nullopt,
+                                      Stroke{style.grid, 1.0, {}},
+                                      Space::kWorld});
     }
     Point label = transform.ToPixel({x, ys.lower});
     label.y += label_gap_px;
     scene->items.push_back(TextItem{label, Format("%.0f", x),
-                                    style.font_size_px * 0.85,
-                                    style.tick_text, TextAnchor::kTopCenter,
-                                    Space::kScreen});
+                                    style.font_size_px * 0.85, style.tick_text,
+                                    TextAnchor::kTopCenter, Space::kScreen});
   }
   for (double y = std::ceil(ys.lower); y <= ys.upper; y += 1.0) {
     if (style.show_grid) {
-      scene->items.push_back(
-          PathItem{{{xs.lower, y}, {xs.upper, y}}, false, std::nullopt,
-                   Stroke{style.grid, 1.0, {}}, Space::kWorld});
+      scene->items.push_back(PathItem{{{xs.lower, y}, {xs.upper, y}},
+                                      false,
+                                      std::nullopt,
+                                      Stroke{style.grid, 1.0, {}},
+                                      Space::kWorld});
     }
     Point label = transform.ToPixel({xs.lower, y});
     label.x -= label_gap_px;
     scene->items.push_back(TextItem{label, Format("%.0f", y),
-                                    style.font_size_px * 0.85,
-                                    style.tick_text, TextAnchor::kCenterRight,
-                                    Space::kScreen});
+                                    style.font_size_px * 0.85, style.tick_text,
+                                    TextAnchor::kCenterRight, Space::kScreen});
   }
 }
 
 std::vector<Point> Triangle(const Pose& pose, const FrameStyle& style) {
-  return PoseTriangle(pose.x, pose.y, pose.theta_radians,
-                      style.robot_length_m, style.robot_width_m);
+  return PoseTriangle(pose.x, pose.y, pose.theta_radians, style.robot_length_m,
+                      style.robot_width_m);
 }
 
 // The heads-up text is laid out in fields at fixed positions (in units of
@@ -109,15 +111,15 @@ void AddHudLabels(const TrajectoryRecord& record, const FrameStyle& style,
     if (field.unit == nullptr && !record.samples.empty()) {
       unit = "/ " + std::to_string(record.samples.back().step);
     }
-    scene->items.push_back(TextItem{
-        HudPoint(style, field.row, field.value_em + unit_gap_em), unit,
-        style.font_size_px, style.hud_text, TextAnchor::kTopLeft,
-        Space::kScreen});
+    scene->items.push_back(
+        TextItem{HudPoint(style, field.row, field.value_em + unit_gap_em), unit,
+                 style.font_size_px, style.hud_text, TextAnchor::kTopLeft,
+                 Space::kScreen});
   }
 }
 
-void AddHudValues(const World& world, const TrajectorySample& s,
-                  bool colliding, const FrameStyle& style, Scene* scene) {
+void AddHudValues(const World& world, const TrajectorySample& s, bool colliding,
+                  const FrameStyle& style, Scene* scene) {
   const double error =
       std::hypot(s.pose.x - s.reference.x, s.pose.y - s.reference.y);
   const std::string values[] = {
@@ -136,8 +138,10 @@ void AddHudValues(const World& world, const TrajectorySample& s,
   }
   if (colliding) {
     scene->items.push_back(TextItem{{style.width_px - kHudLeftPx, kHudTopPx},
-                                    "COLLISION", style.font_size_px * 1.3,
-                                    style.collision, TextAnchor::kTopRight,
+                                    "COLLISION",
+                                    style.font_size_px * 1.3,
+                                    style.collision,
+                                    TextAnchor::kTopRight,
                                     Space::kScreen});
   }
 }
@@ -238,17 +242,22 @@ Scene BuildStaticScene(const World& world, const TrajectoryRecord& record,
                                   {xs.upper, ys.lower},
                                   {xs.upper, ys.upper},
                                   {xs.lower, ys.upper}},
-                                 true, std::nullopt,
-                                 Stroke{style.wall, 2.5, {}}, Space::kWorld});
+                                 true,
+                                 std::nullopt,
+                                 Stroke{style.wall, 2.5, {}},
+                                 Space::kWorld});
   for (const CircleObstacle& o : world.obstacles) {
     if (style.margin_m > 0) {
       scene.items.push_back(CircleItem{{o.center_x, o.center_y},
                                        o.radius + style.margin_m,
-                                       style.margin, std::nullopt,
+                                       style.margin,
+                                       std::nullopt,
                                        Space::kWorld});
     }
-    scene.items.push_back(CircleItem{{o.center_x, o.center_y}, o.radius,
-                                     style.obstacle, std::nullopt,
+    scene.items.push_back(CircleItem{{o.center_x, o.center_y},
+                                     o.radius,
+                                     style.obstacle,
+                                     std::nullopt,
                                      Space::kWorld});
   }
   if (style.show_reference_path && !record.samples.empty()) {
@@ -291,15 +300,17 @@ Scene BuildDynamicScene(const World& world, const TrajectoryRecord& record,
   const bool colliding = world.InCollision(s.pose.x, s.pose.y);
   if (colliding) {
     scene.items.push_back(CircleItem{{s.pose.x, s.pose.y},
-                                     style.robot_length_m * 0.8, std::nullopt,
+                                     style.robot_length_m * 0.8,
+                                     std::nullopt,
                                      Stroke{style.collision, 3.0, {}},
                                      Space::kWorld});
     const double w = style.width_px, h = style.height_px;
-    scene.items.push_back(PathItem{{{2, 2}, {w - 2, 2}, {w - 2, h - 2},
-                                    {2, h - 2}},
-                                   true, std::nullopt,
-                                   Stroke{style.collision, 4.0, {}},
-                                   Space::kScreen});
+    scene.items.push_back(
+        PathItem{{{2, 2}, {w - 2, 2}, {w - 2, h - 2}, {2, h - 2}},
+                 true,
+                 std::nullopt,
+                 Stroke{style.collision, 4.0, {}},
+                 Space::kScreen});
   }
   if (style.show_hud) AddHudValues(world, s, colliding, style, &scene);
   return scene;

@@ -19,7 +19,7 @@ struct FrameSetup {
   int height_px = 0;
   int frame_count = 0;
   double fps = 15.0;
-  int loop_count = 0;  // plays this many times; 0 plays forever
+  int loop_count = 0;   // plays this many times; 0 plays forever
   bool dither = false;  // ordered dithering where a sink quantizes colours
   // Frames spread over the animation, for sinks that plan their encoding
   // (the GIF palette) before the first frame; see PreviewFramesWanted().

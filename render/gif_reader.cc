@@ -51,7 +51,8 @@ DecodedGif ReadGif(const std::string& path) {
     DGifSavedExtensionToGCB(gif.get(), i, &control);
     for (int e = 0; e < image.ExtensionBlockCount; ++e) {
       const ExtensionBlock& block = image.ExtensionBlocks[e];
-      if (block.Function == APPLICATION_EXT_FUNC_CODE && block.ByteCount == 11 &&
+      if (block.Function == APPLICATION_EXT_FUNC_CODE &&
+          block.ByteCount == 11 &&
           std::memcmp(block.Bytes, "NETSCAPE2.0", 11) == 0 &&
           e + 1 < image.ExtensionBlockCount &&
           image.ExtensionBlocks[e + 1].ByteCount >= 3) {
@@ -64,9 +65,8 @@ DecodedGif ReadGif(const std::string& path) {
                                     ? image.ImageDesc.ColorMap
                                     : gif->SColorMap;
     if (map == nullptr) throw InputError(path + ": GIF without a colour map");
-    const ImageRgba before = control.DisposalMode == DISPOSE_PREVIOUS
-                                 ? canvas
-                                 : ImageRgba();
+    const ImageRgba before =
+        control.DisposalMode == DISPOSE_PREVIOUS ? canvas : ImageRgba();
     const GifImageDesc& desc = image.ImageDesc;
     for (int y = 0; y < desc.Height; ++y) {
       const int cy = desc.Top + y;

@@ -4,9 +4,8 @@
 #include <gif_lib.h>
 #include <unistd.h>
 
-#include <cerrno>
-
 #include <algorithm>
+#include <cerrno>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -95,8 +94,7 @@ void GifSink::Setup(const FrameSetup& setup) {
   for (const Color& color : setup.key_colors) {
     if (color.a == 255) exact.push_back(PackRgb(color.r, color.g, color.b));
   }
-  std::vector<Rgb> palette =
-      BuildPalette(histogram, exact, kMaxPaletteColors);
+  std::vector<Rgb> palette = BuildPalette(histogram, exact, kMaxPaletteColors);
   if (palette.empty()) palette.push_back(0);
   transparent_ = static_cast<std::uint8_t>(palette.size());
   int map_size = 2;
@@ -118,8 +116,8 @@ void GifSink::Setup(const FrameSetup& setup) {
   encoder_->path = path_;
   // Opened here rather than by giflib so the file gets the usual 0666 &
   // ~umask permissions.
-  const int fd = ::open(temporary_path_.c_str(), O_WRONLY | O_CREAT | O_TRUNC,
-                        0666);
+  const int fd =
+      ::open(temporary_path_.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0666);
   if (fd < 0) {
     encoder_.reset();
     throw InputError(path_ + ": cannot write: " + std::strerror(errno));
@@ -135,8 +133,8 @@ void GifSink::Setup(const FrameSetup& setup) {
   GifFileType* gif = encoder_->gif;
   EGifSetGifVersion(gif, true);
   ColorMapObject* map = GifMakeMapObject(map_size, colors.data());
-  const int result = EGifPutScreenDesc(gif, setup.width_px, setup.height_px,
-                                       8, 0, map);
+  const int result =
+      EGifPutScreenDesc(gif, setup.width_px, setup.height_px, 8, 0, map);
   GifFreeMapObject(map);
   encoder_->Check(result, "screen descriptor");
   if (setup.loop_count != 1) {
@@ -300,11 +298,11 @@ void GifSink::Encode(const Pending& frame) {
                   "image descriptor");
   for (int y = 0; y < frame.height; ++y) {
     encoder_->Check(
-        EGifPutLine(gif,
-                    const_cast<GifByteType*>(
-                        &frame.indices[static_cast<std::size_t>(y) *
-                                       frame.width]),
-                    frame.width),
+        EGifPutLine(
+            gif,
+            const_cast<GifByteType*>(
+                &frame.indices[static_cast<std::size_t>(y) * frame.width]),
+            frame.width),
         "pixels");
   }
 }

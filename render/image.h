@@ -25,7 +25,8 @@ struct ImageRgba {
   ImageRgba() = default;
   ImageRgba(int w, int h) : width(w), height(h), pixels(4u * w * h, 0) {}
   Color At(int x, int y) const {
-    const std::uint8_t* p = &pixels[4u * (static_cast<unsigned>(y) * width + x)];
+    const std::uint8_t* p =
+        &pixels[4u * (static_cast<unsigned>(y) * width + x)];
     return {p[0], p[1], p[2], p[3]};
   }
 };

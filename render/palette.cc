@@ -27,7 +27,8 @@ constexpr int kLloydIterations = 10;
 
 void ColorHistogram::Add(const ImageRgba& image, std::uint64_t weight) {
   const std::uint8_t* p = image.pixels.data();
-  const std::size_t count = static_cast<std::size_t>(image.width) * image.height;
+  const std::size_t count =
+      static_cast<std::size_t>(image.width) * image.height;
   Rgb previous = 0xFFFFFFFF;
   std::uint64_t run = 0;
   for (std::size_t i = 0; i < count; ++i, p += 4) {

@@ -97,8 +97,8 @@ ImageRgba DecodePng(const std::string& bytes, const std::string& source) {
   ReadCursor cursor{&bytes, 0};
   if (setjmp(png_jmpbuf(png))) {
     png_destroy_read_struct(&png, &info, nullptr);
-    throw InputError(source + ": corrupt or truncated PNG (" +
-                     libpng_message + ")");
+    throw InputError(source + ": corrupt or truncated PNG (" + libpng_message +
+                     ")");
   }
   png_set_read_fn(png, &cursor, ReadFromString);
   png_set_user_limits(png, kMaxSide, kMaxSide);

@@ -4,7 +4,8 @@ namespace safetrack {
 
 void RecordingRenderer::Clear(int width_px, int height_px, Color background) {
   RecordedCall call(RecordedCall::Kind::kClear);
-  call.points = {{static_cast<double>(width_px), static_cast<double>(height_px)}};
+  call.points = {
+      {static_cast<double>(width_px), static_cast<double>(height_px)}};
   call.fill = background;
   calls_.push_back(call);
 }

@@ -43,8 +43,15 @@ struct CircleItem {
   Space space = Space::kWorld;
 };
 
-enum class TextAnchor { kTopLeft, kTopCenter, kCenter, kBottomCenter,
-                        kTopRight, kCenterRight, kCenterLeft };
+enum class TextAnchor {
+  kTopLeft,
+  kTopCenter,
+  kCenter,
+  kBottomCenter,
+  kTopRight,
+  kCenterRight,
+  kCenterLeft
+};
 
 struct TextItem {
   Point position;

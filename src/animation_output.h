@@ -16,9 +16,9 @@ struct AnimationRequest {
   const TrajectoryRecord* record = nullptr;
   const World* world = nullptr;
   RenderSettings settings;
-  double margin_m = 0.0;     // the controller's safety margin, drawn as a ring
-  bool progress = false;     // a progress bar on stderr when it is a terminal
-  int threads = 0;           // 0: one per hardware thread
+  double margin_m = 0.0;  // the controller's safety margin, drawn as a ring
+  bool progress = false;  // a progress bar on stderr when it is a terminal
+  int threads = 0;        // 0: one per hardware thread
 };
 
 // Writes the animation: a GIF for a `.gif` path, else a folder of PNG frames.

@@ -6,8 +6,8 @@ namespace safetrack {
 namespace {
 
 constexpr std::array<std::string_view, kSolverStatusCount> kStatusNames = {
-    "ok", "converged", "max_iterations", "time_budget", "failed",
-    "non_finite_input"};
+    "ok",          "converged", "max_iterations",
+    "time_budget", "failed",    "non_finite_input"};
 
 }  // namespace
 

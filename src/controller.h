@@ -34,8 +34,8 @@ bool ParseSolverStatus(std::string_view name, SolverStatus* status);
 struct ControlRequest {
   int step = 0;
   double t_seconds = 0.0;
-  Pose pose;                     // measured state x_k
-  Pose reference_pose;           // (r_k, alpha_k)
+  Pose pose;                             // measured state x_k
+  Pose reference_pose;                   // (r_k, alpha_k)
   const Reference* reference = nullptr;  // for look-ahead; never null
 };
 

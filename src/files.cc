@@ -21,8 +21,8 @@ std::string ReadFile(const std::string& path, std::size_t max_bytes) {
   }
   std::ifstream in(path, std::ios::binary);
   if (!in) {
-    throw InputError(path + ": cannot open for reading: " +
-                     std::strerror(errno));
+    throw InputError(path +
+                     ": cannot open for reading: " + std::strerror(errno));
   }
   const auto size = fs::file_size(path, error);
   if (!error && size > max_bytes) {

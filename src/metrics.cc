@@ -43,8 +43,8 @@ Metrics ComputeMetrics(const TrajectoryRecord& record, const World& world,
     const TrajectorySample& s = samples[k];
     const double position_error =
         std::hypot(s.pose.x - s.reference.x, s.pose.y - s.reference.y);
-    const double heading_error = std::abs(
-        WrapToPi(s.pose.theta_radians - s.reference.theta_radians));
+    const double heading_error =
+        std::abs(WrapToPi(s.pose.theta_radians - s.reference.theta_radians));
     m.position_error_mean += position_error;
     squared_sum += position_error * position_error;
     m.position_error_max = std::max(m.position_error_max, position_error);
@@ -65,7 +65,8 @@ Metrics ComputeMetrics(const TrajectoryRecord& record, const World& world,
     if (!s.has_control) continue;
     const double effort = cost.Effort(s.control);
     m.control_effort += effort;
-    m.discounted_cost += discount * (cost.Tracking(s.pose, s.reference) + effort);
+    m.discounted_cost +=
+        discount * (cost.Tracking(s.pose, s.reference) + effort);
     discount *= cost.gamma;
     if (s.control.v != s.requested.v ||
         s.control.w_radians != s.requested.w_radians) {
@@ -80,7 +81,8 @@ Metrics ComputeMetrics(const TrajectoryRecord& record, const World& world,
   m.position_error_mean /= rows;
   m.position_error_rms = std::sqrt(squared_sum / rows);
   m.heading_error_mean /= rows;
-  if (m.steps > 0) m.iterations_mean = static_cast<double>(iterations_sum) / m.steps;
+  if (m.steps > 0)
+    m.iterations_mean = static_cast<double>(iterations_sum) / m.steps;
   if (!solve_us.empty()) {
     std::sort(solve_us.begin(), solve_us.end());
     double sum = 0.0;

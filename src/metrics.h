@@ -27,8 +27,8 @@ struct Metrics {
   // |wrap(theta_k - alpha_k)| over every row.
   double heading_error_mean = 0.0;
   double heading_error_max = 0.0;
-  int collisions = 0;          // rows inside an obstacle or outside the arena
-  double min_clearance = 0.0;  // m, negative inside
+  int collisions = 0;            // rows inside an obstacle or outside the arena
+  double min_clearance = 0.0;    // m, negative inside
   double control_effort = 0.0;   // sum_k u_k' R u_k
   double discounted_cost = 0.0;  // sum_k gamma^k l(e_k, u_k)
   int clipped_steps = 0;         // controls the simulator had to clip

@@ -35,8 +35,7 @@ double NumpyLegacyGaussian::NextDouble() {
 }
 
 double NumpyLegacyGaussian::NextGaussian() {
-  return PolarGaussian([this] { return NextDouble(); }, &has_cached_,
-                       &cached_);
+  return PolarGaussian([this] { return NextDouble(); }, &has_cached_, &cached_);
 }
 
 // numpy's legacy normal is loc + scale * gauss with loc = 0.

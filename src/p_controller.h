@@ -20,8 +20,7 @@ struct PControllerOptions {
 
 class PController final : public Controller {
  public:
-  explicit PController(const PControllerOptions& options)
-      : options_(options) {}
+  explicit PController(const PControllerOptions& options) : options_(options) {}
   std::string_view name() const override { return "p"; }
   void Compute(const ControlRequest& request, ControllerWorkspace* workspace,
                ControlDecision* decision) const override;

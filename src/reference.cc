@@ -42,7 +42,8 @@ Pose LissajousReference::At(int step) const {
   const double ax = config_.amplitude_x;
   const double ay = config_.amplitude_y;
   const double phase = config_.phase_radians;
-  const double x = config_.center_x + ax * std::sin(a_ * k * dt_seconds_ + phase);
+  const double x =
+      config_.center_x + ax * std::sin(a_ * k * dt_seconds_ + phase);
   const double y = config_.center_y + ay * std::sin(b_ * k * dt_seconds_);
   const double vx = ax * a_ * std::cos(a_ * k * dt_seconds_ + phase);
   const double vy = ay * b_ * std::cos(b_ * k * dt_seconds_);

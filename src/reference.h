@@ -59,9 +59,9 @@ class LissajousReference final : public Reference {
  private:
   ReferenceConfig config_;
   double dt_seconds_;
-  double a_;            // rad/s
-  double b_;            // rad/s
-  double period_;       // steps, as the double the starter's modulo uses
+  double a_;       // rad/s
+  double b_;       // rad/s
+  double period_;  // steps, as the double the starter's modulo uses
   int period_steps_;
 };
 

@@ -59,8 +59,8 @@ bool ParseImageSize(std::string_view text, int* width_px, int* height_px) {
 void ApplyRenderSettings(const TomlSection& s, RenderSettings* out) {
   s.AllowOnly({"width", "height", "fps", "stride", "loop", "show_grid",
                "show_reference_path", "show_trail", "show_plan", "show_hud",
-               "colors", "view", "camera", "fov", "camera_eye",
-               "camera_target", "gl", "msaa", "dither"});
+               "colors", "view", "camera", "fov", "camera_eye", "camera_target",
+               "gl", "msaa", "dither"});
   if (s.Has("width")) {
     out->width_px = static_cast<int>(s.Integer("width", 16, kMaxImageSide));
   }
@@ -69,7 +69,8 @@ void ApplyRenderSettings(const TomlSection& s, RenderSettings* out) {
   }
   if (s.Has("fps")) {
     const double fps = s.PositiveNumber("fps");
-    if (fps > 100) s.Fail("fps", "expected at most 100 (GIF counts in 1/100 s)");
+    if (fps > 100)
+      s.Fail("fps", "expected at most 100 (GIF counts in 1/100 s)");
     out->fps = fps;
   }
   if (s.Has("stride")) {
@@ -113,12 +114,12 @@ void ApplyRenderSettings(const TomlSection& s, RenderSettings* out) {
         std::vector<std::string> names(kRenderColorNames.begin(),
                                        kRenderColorNames.end());
         const std::string closest = ClosestMatch(name, names);
-        colors.FailAt(key.source(), name,
-                      "unknown colour" +
-                          (closest.empty() ? std::string()
-                                           : " (did you mean '" +
-                                                 colors.FullKey(closest) +
-                                                 "'?)"));
+        colors.FailAt(
+            key.source(), name,
+            "unknown colour" +
+                (closest.empty()
+                     ? std::string()
+                     : " (did you mean '" + colors.FullKey(closest) + "'?)"));
       }
       std::uint32_t rgba = 0;
       const std::string value = colors.String(name);
@@ -137,13 +138,13 @@ std::string FormatRenderSettingsToml(const RenderSettings& r) {
   std::string fps = FormatDouble(r.fps);
   if (fps.find_first_of(".e") == std::string::npos) fps += ".0";
   out << "[render]\nwidth = " << r.width_px << "\nheight = " << r.height_px
-      << "\nfps = " << fps << "\nstride = " << r.stride
-      << "\nloop = " << r.loop << "\nshow_grid = " << flag(r.show_grid)
+      << "\nfps = " << fps << "\nstride = " << r.stride << "\nloop = " << r.loop
+      << "\nshow_grid = " << flag(r.show_grid)
       << "\nshow_reference_path = " << flag(r.show_reference_path)
       << "\nshow_trail = " << flag(r.show_trail)
       << "\nshow_plan = " << flag(r.show_plan)
-      << "\nshow_hud = " << flag(r.show_hud)
-      << "\ndither = " << flag(r.dither) << "\n";
+      << "\nshow_hud = " << flag(r.show_hud) << "\ndither = " << flag(r.dither)
+      << "\n";
   const RenderSettings defaults;
   auto point = [](const std::array<double, 3>& p) {
     return "[" + FormatDouble(p[0]) + ", " + FormatDouble(p[1]) + ", " +

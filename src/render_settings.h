@@ -31,9 +31,9 @@
 namespace safetrack {
 
 inline constexpr std::array<std::string_view, 13> kRenderColorNames = {
-    "background", "grid",  "wall",  "tick_text", "obstacle",
-    "margin",     "reference_path", "reference_pose", "robot",
-    "trail",      "plan",  "hud_text", "collision"};
+    "background", "grid",           "wall",           "tick_text", "obstacle",
+    "margin",     "reference_path", "reference_pose", "robot",     "trail",
+    "plan",       "hud_text",       "collision"};
 
 inline constexpr int kMaxImageSide = 8192;
 

@@ -137,7 +137,8 @@ void ApplyNoise(const TomlSection& s, Scenario* out) {
   if (out->noise == NoiseKind::kNumpyLegacy && out->seed > kMaxNumpySeed) {
     s.Fail(s.Has("seed") ? "seed" : "stream",
            "the numpy-legacy stream takes seeds from 0 to 4294967295 (as "
-           "numpy.random.seed), found seed " + std::to_string(out->seed));
+           "numpy.random.seed), found seed " +
+               std::to_string(out->seed));
   }
 }
 
@@ -189,15 +190,15 @@ void ApplyReference(const TomlSection& s, const std::string& base_folder,
   }
   switch (config.kind) {
     case ReferenceKind::kLissajous:
-      s.AllowOnly({"kind", "center", "amplitude", "period_s",
-                   "frequency_ratio", "phase"});
+      s.AllowOnly({"kind", "center", "amplitude", "period_s", "frequency_ratio",
+                   "phase"});
       break;
     case ReferenceKind::kFigure8:
       s.AllowOnly({"kind", "center", "amplitude", "period_s"});
       break;
     case ReferenceKind::kCircle:
-      s.AllowOnly({"kind", "center", "radius", "period_s", "phase",
-                   "direction"});
+      s.AllowOnly(
+          {"kind", "center", "radius", "period_s", "phase", "direction"});
       break;
     case ReferenceKind::kCsv:
       s.AllowOnly({"kind", "path", "loop"});
@@ -274,8 +275,8 @@ void ApplyCec(const TomlSection& s, Scenario* out) {
   if (s.Has("gamma")) {
     const double gamma = s.Number("gamma");
     if (!(gamma > 0 && gamma <= 1)) {
-      s.Fail("gamma", "expected a discount in (0, 1], found " +
-                          FormatDouble(gamma));
+      s.Fail("gamma",
+             "expected a discount in (0, 1], found " + FormatDouble(gamma));
     }
     cec.gamma = gamma;
   }
@@ -311,8 +312,10 @@ void ApplyCec(const TomlSection& s, Scenario* out) {
   if (s.Has("limit_margin")) {
     const double margin = s.Number("limit_margin");
     if (!(margin >= 0 && margin < 0.5)) {
-      s.Fail("limit_margin", "expected a fraction of the control range in "
-                             "[0, 0.5), found " + FormatDouble(margin));
+      s.Fail("limit_margin",
+             "expected a fraction of the control range in "
+             "[0, 0.5), found " +
+                 FormatDouble(margin));
     }
     cec.limit_margin = margin;
   }
@@ -322,8 +325,8 @@ void ApplyCec(const TomlSection& s, Scenario* out) {
   if (s.Has("function_tolerance")) {
     const double tolerance = s.Number("function_tolerance");
     if (!(tolerance > 0 && tolerance < 1)) {
-      s.Fail("function_tolerance", "expected a fraction in (0, 1), found " +
-                                       FormatDouble(tolerance));
+      s.Fail("function_tolerance",
+             "expected a fraction in (0, 1), found " + FormatDouble(tolerance));
     }
     cec.function_tolerance = tolerance;
   }
@@ -340,8 +343,8 @@ void ApplyCost(const TomlSection& s, Scenario* out) {
   if (s.Has("gamma")) {
     const double gamma = s.Number("gamma");
     if (!(gamma > 0 && gamma <= 1)) {
-      s.Fail("gamma", "expected a discount in (0, 1], found " +
-                          FormatDouble(gamma));
+      s.Fail("gamma",
+             "expected a discount in (0, 1], found " + FormatDouble(gamma));
     }
     out->cost.gamma = gamma;
   }
@@ -356,14 +359,16 @@ void ApplyTable(const toml::table& root, const std::string& source,
                  "render"});
   if (top.Has("name")) {
     const std::string name = top.String("name");
-    const bool valid =
-        !name.empty() && name.size() <= 64 &&
-        name.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRS"
-                               "TUVWXYZ0123456789_.-") == std::string::npos &&
-        name[0] != '.';
+    const bool valid = !name.empty() && name.size() <= 64 &&
+                       name.find_first_not_of(
+                           "abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRS"
+                           "TUVWXYZ0123456789_.-") == std::string::npos &&
+                       name[0] != '.';
     if (!valid) {
-      top.Fail("name", "expected 1 to 64 letters, digits, '_', '-' or '.' "
-                       "(it names the output folder), found \"" + name + "\"");
+      top.Fail("name",
+               "expected 1 to 64 letters, digits, '_', '-' or '.' "
+               "(it names the output folder), found \"" +
+                   name + "\"");
     }
     out->name = name;
   }
@@ -387,9 +392,9 @@ void ApplyTable(const toml::table& root, const std::string& source,
 
   const double steps = out->duration_seconds / out->dt_seconds;
   if (!(steps <= kMaxSteps)) {
-    throw InputError(source + ": time.duration / time.dt = " +
-                     FormatDouble(steps) + " steps, more than the limit of " +
-                     std::to_string(kMaxSteps));
+    throw InputError(
+        source + ": time.duration / time.dt = " + FormatDouble(steps) +
+        " steps, more than the limit of " + std::to_string(kMaxSteps));
   }
 }
 
@@ -451,16 +456,15 @@ void ApplyScenarioToml(const std::string& text, const std::string& source,
     root = toml::parse(text, source);
   } catch (const toml::parse_error& error) {
     throw InputError(source + ":" + std::to_string(error.source().begin.line) +
-                     ":" + std::to_string(error.source().begin.column) +
-                     ": " + std::string(error.description()));
+                     ":" + std::to_string(error.source().begin.column) + ": " +
+                     std::string(error.description()));
   }
   ApplyTable(root, source, true, base_folder, scenario);
 }
 
 Scenario LoadScenario(const std::string& path) {
   Scenario scenario = DefaultScenario();
-  const std::string folder =
-      std::filesystem::path(path).parent_path().string();
+  const std::string folder = std::filesystem::path(path).parent_path().string();
   ApplyScenarioToml(ReadFile(path, std::size_t{1} << 24), path, folder,
                     &scenario);
   return scenario;
@@ -476,7 +480,8 @@ void ApplyOverride(const std::string& assignment, Scenario* scenario) {
   }
   const std::string value = assignment.substr(equals + 1);
   const std::size_t dot = key.find('.');
-  const std::string section = dot == std::string::npos ? "" : key.substr(0, dot);
+  const std::string section =
+      dot == std::string::npos ? "" : key.substr(0, dot);
   const std::string name = dot == std::string::npos ? key : key.substr(dot + 1);
   if (name.empty() || name.find('.') != std::string::npos ||
       name.find_first_of(" \t\"'[]") != std::string::npos ||
@@ -534,14 +539,13 @@ std::string FormatScenarioToml(const Scenario& s) {
       << "\nv_limits = " << TomlArray({s.limits.v.lower, s.limits.v.upper})
       << "\nw_limits = " << TomlArray({s.limits.w.lower, s.limits.w.upper})
       << "\n\n";
-  out << "[noise]\nstream = \"" << ToString(s.noise) << "\"\nsigma = "
-      << TomlArray({s.sigma[0], s.sigma[1], s.sigma[2]})
+  out << "[noise]\nstream = \"" << ToString(s.noise)
+      << "\"\nsigma = " << TomlArray({s.sigma[0], s.sigma[1], s.sigma[2]})
       << "\nseed = " << s.seed << "\n\n";
   out << "[arena]\nx_limits = "
       << TomlArray({s.world.x_limits.lower, s.world.x_limits.upper})
       << "\ny_limits = "
-      << TomlArray({s.world.y_limits.lower, s.world.y_limits.upper})
-      << "\n\n";
+      << TomlArray({s.world.y_limits.lower, s.world.y_limits.upper}) << "\n\n";
   if (s.world.obstacles.empty()) out << "obstacle = []\n\n";
   for (const CircleObstacle& o : s.world.obstacles) {
     out << "[[obstacle]]\ncenter = " << TomlArray({o.center_x, o.center_y})
@@ -573,16 +577,16 @@ std::string FormatScenarioToml(const Scenario& s) {
       break;
   }
   out << "\n[controller]\nkind = " << TomlString(s.controller) << "\n\n";
-  out << "[p]\nk_v = " << TomlDouble(s.p.k_v) << "\nk_w = "
-      << TomlDouble(s.p.k_w) << "\n\n";
+  out << "[p]\nk_v = " << TomlDouble(s.p.k_v)
+      << "\nk_w = " << TomlDouble(s.p.k_w) << "\n\n";
   const CecOptions& c = s.cec;
   out << "[cec]\nsolver = "
       << (c.solver == CecSolver::kProblem      ? "\"problem\""
           : c.solver == CecSolver::kTinySolver ? "\"tiny_solver\""
                                                : "\"normal_lm\"")
-      << "\nhorizon = " << c.horizon
-      << "\ngamma = " << TomlDouble(c.gamma) << "\nQ = " << TomlWeight(c.Q)
-      << "\nq = " << TomlDouble(c.q) << "\nR = " << TomlWeight(c.R)
+      << "\nhorizon = " << c.horizon << "\ngamma = " << TomlDouble(c.gamma)
+      << "\nQ = " << TomlWeight(c.Q) << "\nq = " << TomlDouble(c.q)
+      << "\nR = " << TomlWeight(c.R)
       << "\nterminal_weight = " << TomlDouble(c.terminal_weight)
       << "\nobstacle_weight = " << TomlDouble(c.obstacle_weight)
       << "\nwall_weight = " << TomlDouble(c.wall_weight)
@@ -597,8 +601,8 @@ std::string FormatScenarioToml(const Scenario& s) {
       << "\nfunction_tolerance = " << TomlDouble(c.function_tolerance)
       << "\ntime_budget_us = " << TomlDouble(c.time_budget_us) << "\n\n";
   out << FormatGpiToml(s.gpi) << "\n";
-  out << "[cost]\nQ = " << TomlWeight(s.cost.Q) << "\nq = "
-      << TomlDouble(s.cost.q) << "\nR = " << TomlWeight(s.cost.R)
+  out << "[cost]\nQ = " << TomlWeight(s.cost.Q)
+      << "\nq = " << TomlDouble(s.cost.q) << "\nR = " << TomlWeight(s.cost.R)
       << "\ngamma = " << TomlDouble(s.cost.gamma) << "\n";
   out << "\n" << FormatRenderSettingsToml(s.render);
   return out.str();

@@ -56,7 +56,8 @@ std::string Describe(const toml::node& node) {
         << (array.size() == 1 ? "" : "s");
     return out.str();
   }
-  if (auto value = node.value<std::string>()) return "the string " + Quote(*value);
+  if (auto value = node.value<std::string>())
+    return "the string " + Quote(*value);
   if (node.is_boolean()) return *node.value<bool>() ? "true" : "false";
   if (node.is_integer()) return std::to_string(*node.value<std::int64_t>());
   if (node.is_floating_point()) return FormatDouble(*node.value<double>());
@@ -103,7 +104,8 @@ void TomlSection::AllowOnly(
     }
     std::string message = "unknown key";
     const std::string closest = ClosestMatch(name, candidates);
-    if (!closest.empty()) message += " (did you mean '" + FullKey(closest) + "'?)";
+    if (!closest.empty())
+      message += " (did you mean '" + FullKey(closest) + "'?)";
     FailAt(key.source(), name, message);
   }
 }
@@ -223,8 +225,7 @@ Interval TomlSection::Range(std::string_view key, bool strict) const {
   return {bounds[0], bounds[1]};
 }
 
-Eigen::Matrix2d TomlSection::Weight(std::string_view key,
-                                    bool definite) const {
+Eigen::Matrix2d TomlSection::Weight(std::string_view key, bool definite) const {
   const toml::node& node = Get(key);
   const std::string expected =
       std::string("expected a ") + (definite ? "positive" : "non-negative") +
@@ -245,8 +246,9 @@ Eigen::Matrix2d TomlSection::Weight(std::string_view key,
   for (int i = 0; i < 2; ++i) {
     const toml::array* row = rows->get(i)->as_array();
     if (row == nullptr || row->size() != 2) {
-      FailAt(node, key, expected + ", found row " + std::to_string(i + 1) +
-                            " as " + Describe(*rows->get(i)));
+      FailAt(node, key,
+             expected + ", found row " + std::to_string(i + 1) + " as " +
+                 Describe(*rows->get(i)));
     }
     for (int j = 0; j < 2; ++j) {
       const toml::node& element = *row->get(j);
@@ -264,7 +266,8 @@ Eigen::Matrix2d TomlSection::Weight(std::string_view key,
       Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d>(weight).eigenvalues();
   if (definite ? !(eigenvalues.minCoeff() > 0) : eigenvalues.minCoeff() < 0) {
     char eigenvalue[32];
-    std::snprintf(eigenvalue, sizeof eigenvalue, "%.6g", eigenvalues.minCoeff());
+    std::snprintf(eigenvalue, sizeof eigenvalue, "%.6g",
+                  eigenvalues.minCoeff());
     FailAt(node, key,
            expected + ", found a matrix with eigenvalue " + eigenvalue);
   }

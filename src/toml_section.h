@@ -5,12 +5,13 @@
 #ifndef SAFETRACK_SRC_TOML_SECTION_H_
 #define SAFETRACK_SRC_TOML_SECTION_H_
 
+#include <toml++/toml.h>
+
 #include <Eigen/Core>
 #include <cstdint>
 #include <initializer_list>
 #include <string>
 #include <string_view>
-#include <toml++/toml.h>
 #include <vector>
 
 #include "unicycle.h"
@@ -66,8 +67,7 @@ class TomlSection {
     FailAt(node.source(), key, what);
   }
   [[noreturn]] void FailAt(const toml::source_region& region,
-                           std::string_view key,
-                           const std::string& what) const;
+                           std::string_view key, const std::string& what) const;
   std::string FullKey(std::string_view key) const;
 
  private:

@@ -13,14 +13,29 @@ namespace safetrack {
 namespace {
 
 constexpr std::array<std::string_view, 15> kColumns = {
-    "step",  "t",       "x",      "y",          "theta",
-    "x_ref", "y_ref",   "theta_ref", "v",       "w",
+    "step",     "t",      "x",          "y",     "theta",
+    "x_ref",    "y_ref",  "theta_ref",  "v",     "w",
     "solve_us", "status", "iterations", "v_cmd", "w_cmd"};
 constexpr int kRequiredColumns = 10;
 constexpr std::size_t kMaxLineBytes = 1 << 16;
 
-enum Column { kStep, kT, kX, kY, kTheta, kXRef, kYRef, kThetaRef, kV, kW,
-              kSolveUs, kStatus, kIterations, kVCmd, kWCmd };
+enum Column {
+  kStep,
+  kT,
+  kX,
+  kY,
+  kTheta,
+  kXRef,
+  kYRef,
+  kThetaRef,
+  kV,
+  kW,
+  kSolveUs,
+  kStatus,
+  kIterations,
+  kVCmd,
+  kWCmd
+};
 
 void AppendDouble(double value, std::string* out) {
   out->append(FormatDouble(value));
@@ -38,9 +53,7 @@ class RowReader {
   bool Empty(Column column) const {
     return !Present(column) || fields_[index_[column]].empty();
   }
-  std::string_view Text(Column column) const {
-    return fields_[index_[column]];
-  }
+  std::string_view Text(Column column) const { return fields_[index_[column]]; }
 
   double Number(Column column) const {
     const std::string_view text = Text(column);
@@ -102,9 +115,9 @@ std::string FormatTrajectoryCsv(const TrajectoryRecord& record) {
   out += '\n';
   for (const TrajectorySample& s : record.samples) {
     out += std::to_string(s.step);
-    for (double value : {s.t_seconds, s.pose.x, s.pose.y, s.pose.theta_radians,
-                         s.reference.x, s.reference.y,
-                         s.reference.theta_radians}) {
+    for (double value :
+         {s.t_seconds, s.pose.x, s.pose.y, s.pose.theta_radians, s.reference.x,
+          s.reference.y, s.reference.theta_radians}) {
       out += ',';
       AppendDouble(value, &out);
     }
@@ -177,14 +190,12 @@ TrajectoryRecord ParseTrajectoryCsv(const std::string& text,
     TrajectorySample s;
     s.step = row.Integer(kStep);
     if (s.step != static_cast<int>(record.samples.size())) {
-      row.Fail(kStep, "expected step " +
-                          std::to_string(record.samples.size()) +
+      row.Fail(kStep, "expected step " + std::to_string(record.samples.size()) +
                           ", found " + std::to_string(s.step));
     }
     s.t_seconds = row.FiniteNumber(kT);
     s.pose = {row.Number(kX), row.Number(kY), row.Number(kTheta)};
-    s.reference = {row.Number(kXRef), row.Number(kYRef),
-                   row.Number(kThetaRef)};
+    s.reference = {row.Number(kXRef), row.Number(kYRef), row.Number(kThetaRef)};
     s.has_control = !row.Empty(kV) || !row.Empty(kW);
     if (s.has_control) {
       s.control = {row.Number(kV), row.Number(kW)};

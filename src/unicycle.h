@@ -30,9 +30,7 @@ struct Interval {
   double Clamp(double value) const {
     return value < lower ? lower : (value > upper ? upper : value);
   }
-  bool Contains(double value) const {
-    return value >= lower && value <= upper;
-  }
+  bool Contains(double value) const { return value >= lower && value <= upper; }
 };
 
 struct ControlLimits {

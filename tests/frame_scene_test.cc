@@ -104,8 +104,8 @@ TEST(FrameSceneTest, CollisionIsShownUnmistakably) {
   FrameStyle style;
   auto collision_items = [&](const TrajectoryRecord& record) {
     int count = 0;
-    for (const RecordedCall& call : Calls(BuildDynamicScene(world, record, 0,
-                                                             style))) {
+    for (const RecordedCall& call :
+         Calls(BuildDynamicScene(world, record, 0, style))) {
       if ((call.stroke && call.stroke->color == style.collision) ||
           call.text == "COLLISION") {
         ++count;
@@ -124,9 +124,10 @@ TEST(FrameSceneTest, StaticLayerHasArenaObstaclesAndReferencePath) {
   FrameStyle style;
   style.margin_m = 0.2;
   int obstacle_discs = 0, margin_rings = 0, reference_paths = 0;
-  for (const RecordedCall& call : Calls(BuildStaticScene(world, record,
-                                                          style))) {
-    if (call.kind == RecordedCall::Kind::kCircle && call.fill == style.obstacle) {
+  for (const RecordedCall& call :
+       Calls(BuildStaticScene(world, record, style))) {
+    if (call.kind == RecordedCall::Kind::kCircle &&
+        call.fill == style.obstacle) {
       ++obstacle_discs;
     }
     if (call.kind == RecordedCall::Kind::kCircle && call.fill == style.margin) {
@@ -162,16 +163,16 @@ TEST(FrameSceneTest, HudShowsTheStepValues) {
   const TrajectoryRecord record = TwoStepRecord({0.0, 0.0, 0.0});
   FrameStyle style;
   std::vector<std::string> texts;
-  for (const RecordedCall& call : Calls(BuildDynamicScene(world, record, 2,
-                                                           style))) {
+  for (const RecordedCall& call :
+       Calls(BuildDynamicScene(world, record, 2, style))) {
     if (call.kind == RecordedCall::Kind::kText) texts.push_back(call.text);
   }
   EXPECT_NE(std::find(texts.begin(), texts.end(), "1.0"), texts.end());  // t
-  EXPECT_NE(std::find(texts.begin(), texts.end(), "2"), texts.end());  // step
+  EXPECT_NE(std::find(texts.begin(), texts.end(), "2"), texts.end());    // step
   EXPECT_NE(std::find(texts.begin(), texts.end(), "0.200"), texts.end());
   style.show_hud = false;
-  for (const RecordedCall& call : Calls(BuildDynamicScene(world, record, 2,
-                                                           style))) {
+  for (const RecordedCall& call :
+       Calls(BuildDynamicScene(world, record, 2, style))) {
     EXPECT_NE(call.kind, RecordedCall::Kind::kText);
   }
 }

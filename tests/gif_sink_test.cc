@@ -93,7 +93,8 @@ TEST(GifSinkTest, DecodedFramesMatchTheDrawnFrames) {
     const double rms = std::sqrt(squared / (3.0 * drawn.width * drawn.height));
     EXPECT_LT(rms, 1.0) << "frame " << k;
     // Flat scene colours are exact: the white background stays 255.
-    EXPECT_EQ(gif.frames[k].At(1, drawn.height - 2), (Color{255, 255, 255, 255}));
+    EXPECT_EQ(gif.frames[k].At(1, drawn.height - 2),
+              (Color{255, 255, 255, 255}));
   }
   fs::remove(path);
 }

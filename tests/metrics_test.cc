@@ -1,9 +1,9 @@
 #include "metrics.h"
 
 #include <gtest/gtest.h>
-#include <nlohmann/json.hpp>
 
 #include <cmath>
+#include <nlohmann/json.hpp>
 
 #include "angles.h"
 
@@ -24,9 +24,9 @@ TrajectoryRecord ThreeRows() {
     s.solve_us = us;
     record.samples.push_back(s);
   };
-  add({0.0, 0.0, 0.0}, {3.0, 4.0, 0.0}, true, 10.0);       // error 5
-  add({1.0, 1.0, 2 * kPi}, {1.0, 1.0, 0.0}, true, 30.0);   // 0, heading 2pi
-  add({2.0, 2.0, 0.5}, {2.0, 2.0, 0.0}, false, NAN);       // final row
+  add({0.0, 0.0, 0.0}, {3.0, 4.0, 0.0}, true, 10.0);      // error 5
+  add({1.0, 1.0, 2 * kPi}, {1.0, 1.0, 0.0}, true, 30.0);  // 0, heading 2pi
+  add({2.0, 2.0, 0.5}, {2.0, 2.0, 0.0}, false, NAN);      // final row
   record.wall_seconds = 0.25;
   return record;
 }

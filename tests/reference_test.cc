@@ -60,11 +60,9 @@ TEST(LissajousReferenceTest, MatchesTheStarterFunction) {
   const Row rows[] = {
       {1, 0x1.fefd5bfe443ffp+0, 0x1.7fc1c65037a7ap-2, 0x1.9793e934e5ab6p+0},
       {7, 0x1.cf457dcdc158bp+0, 0x1.efea21d101ee2p+0, 0x1.0b71248e6d608p+1},
-      {25, 0x1.1a62633145c07p-52, -0x1.0000000000000p+1,
-       -0x1.921fb54442d17p+1},
+      {25, 0x1.1a62633145c07p-52, -0x1.0000000000000p+1, -0x1.921fb54442d17p+1},
       {99, 0x1.fefd5bfe443ffp+0, -0x1.7fc1c65037a6dp-2, 0x1.8cab81539ff7ap+0},
-      {123, 0x1.00aeb5da15beap-2, -0x1.dc0ba9def5ae5p+0,
-       -0x1.26beda89ac59fp+1},
+      {123, 0x1.00aeb5da15beap-2, -0x1.dc0ba9def5ae5p+0, -0x1.26beda89ac59fp+1},
   };
   const LissajousReference reference(StarterLissajous(), 0.5);
   for (const Row& row : rows) {

@@ -79,8 +79,9 @@ TEST(ScenarioTest, ResolvedTomlReadsBackToTheSameScenario) {
 }
 
 TEST(ScenarioTest, PartialFileKeepsTheRest) {
-  const Scenario s = Apply("[noise]\nseed = 3\n[[obstacle]]\ncenter = [0, 0]\n"
-                           "radius = 1\n");
+  const Scenario s = Apply(
+      "[noise]\nseed = 3\n[[obstacle]]\ncenter = [0, 0]\n"
+      "radius = 1\n");
   EXPECT_EQ(s.seed, 3u);
   EXPECT_EQ(s.sigma[0], 0.04);
   ASSERT_EQ(s.world.obstacles.size(), 1u);  // a list replaces the default
@@ -167,14 +168,16 @@ TEST(ScenarioValidationTest, UnknownKeysSuggestTheClosest) {
   EXPECT_EQ(ErrorOf("[time]\nbananas = 1\n"),
             "test.toml:2:1: time.bananas: unknown key");
   // Keys of another reference kind are unknown for this one.
-  EXPECT_NE(ErrorOf("[reference]\nradius = 1\n").find("reference.radius: "
-                                                      "unknown key"),
+  EXPECT_NE(ErrorOf("[reference]\nradius = 1\n")
+                .find("reference.radius: "
+                      "unknown key"),
             std::string::npos);
 }
 
 TEST(ScenarioValidationTest, RejectsOutOfRangeValues) {
-  EXPECT_NE(ErrorOf("[cost]\ngamma = 1.5\n").find("cost.gamma: expected a "
-                                                  "discount in (0, 1]"),
+  EXPECT_NE(ErrorOf("[cost]\ngamma = 1.5\n")
+                .find("cost.gamma: expected a "
+                      "discount in (0, 1]"),
             std::string::npos);
   EXPECT_NE(ErrorOf("[cost]\nQ = [[1, 2], [2, 1]]\n").find("eigenvalue -1"),
             std::string::npos);

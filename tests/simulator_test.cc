@@ -45,10 +45,8 @@ TEST(SimulatorTest, ReproducesThePythonStarterRun) {
       {1, 0x1.8da2ac937b333p+0, 0x1.5432165a6b1ddp-3, 0x1.908a973567d6ep+0},
       {2, 0x1.8dc33a8197109p+0, 0x1.4d62898830026p-2, 0x1.93527c156abd0p+0},
       {10, 0x1.6459ec4818ad5p+0, 0x1.c6f2651d82deep+0, 0x1.6d9e299e73821p+1},
-      {100, 0x1.fe1935189a482p+0, -0x1.0caf3fc7fd2f9p+0,
-       0x1.f2427251cc81ep+2},
-      {240, -0x1.1c21b4044f346p+0, 0x1.093765cb1de67p+0,
-       0x1.d03655f8e3873p+3},
+      {100, 0x1.fe1935189a482p+0, -0x1.0caf3fc7fd2f9p+0, 0x1.f2427251cc81ep+2},
+      {240, -0x1.1c21b4044f346p+0, 0x1.093765cb1de67p+0, 0x1.d03655f8e3873p+3},
   };
   const LissajousReference reference(ReferenceConfig{}, 0.5);
   const PController controller(PControllerOptions{});
@@ -134,8 +132,8 @@ TEST(SimulatorTest, MeasuresSolveTimeOnlyWhenAsked) {
   const PController controller(PControllerOptions{});
   SimulationOptions options = StarterOptions();
   options.steps = 5;
-  EXPECT_TRUE(std::isnan(
-      Simulate(options, reference, controller).samples[0].solve_us));
+  EXPECT_TRUE(
+      std::isnan(Simulate(options, reference, controller).samples[0].solve_us));
   options.measure_time = true;
   const TrajectoryRecord timed = Simulate(options, reference, controller);
   EXPECT_GE(timed.samples[0].solve_us, 0.0);

@@ -113,9 +113,10 @@ TEST(TrajectoryCsvTest, RejectsBadInputNamingLineAndColumn) {
               "bad.csv:3: column 1 ('step'): expected step 1, found 2");
   ExpectError(header + "0,nan,1,0,0,0,0,0,0,0\n",
               "column 2 ('t'): expected a finite number");
-  ExpectError("step,t,x,y,theta,x_ref,y_ref,theta_ref,v,w,status\n"
-              "0,0,1,0,0,0,0,0,0,0,bogus\n",
-              "unknown solver status 'bogus'");
+  ExpectError(
+      "step,t,x,y,theta,x_ref,y_ref,theta_ref,v,w,status\n"
+      "0,0,1,0,0,0,0,0,0,0,bogus\n",
+      "unknown solver status 'bogus'");
   ExpectError(header + std::string(70000, '1') + "\n", "longer than");
 }
 

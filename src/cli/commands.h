@@ -27,13 +27,13 @@ struct RenderFlags {
 // Flags of the 3D view, shared by `run` and `render` (src/cli/view_flags.cc);
 // they override the scenario's [render] keys of the same meaning.
 struct ViewFlags {
-  std::string view;    // render.view: top or 3d
-  std::string camera;  // render.camera
-  double fov = 0.0;    // render.fov
+  std::string view;                 // render.view: top or 3d
+  std::string camera;               // render.camera
+  double fov = 0.0;                 // render.fov
   std::vector<double> eye, target;  // render.camera_eye, camera_target
-  std::string gl;      // render.gl
-  int msaa = 0;        // render.msaa
-  std::string background;  // render.colors.background
+  std::string gl;                   // render.gl
+  int msaa = 0;                     // render.msaa
+  std::string background;           // render.colors.background
   void AddTo(CLI::App* command);
   void ApplyTo(RenderSettings* settings) const;
 };

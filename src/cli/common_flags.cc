@@ -8,11 +8,12 @@ namespace safetrack {
 void RenderFlags::AddTo(CLI::App* command) {
   command->add_option("--fps", fps, "GIF frames per second (render.fps)")
       ->check(CLI::Range(0.01, 100.0));
-  command->add_option("--stride", stride,
-                      "Draw every n-th step (render.stride)")
+  command
+      ->add_option("--stride", stride, "Draw every n-th step (render.stride)")
       ->check(CLI::PositiveNumber);
-  command->add_option("--loop", loop,
-                      "Times the GIF plays; 0 forever (render.loop)")
+  command
+      ->add_option("--loop", loop,
+                   "Times the GIF plays; 0 forever (render.loop)")
       ->check(CLI::Range(0, 65536));
   command->add_option("--size", size,
                       "Image size WxH in pixels, e.g. 600x600 "

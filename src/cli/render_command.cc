@@ -17,8 +17,7 @@ CLI::App* AddRenderCommand(CLI::App* app, RenderCommandFlags* flags) {
       "Draw a trajectory record (trajectory.csv, from safetrack or any tool "
       "writing its first ten columns) as an animated GIF, PNG frames or one "
       "PNG frame");
-  render->add_option("trajectory", flags->trajectory_path,
-                     "The trajectory CSV")
+  render->add_option("trajectory", flags->trajectory_path, "The trajectory CSV")
       ->required();
   flags->scenario.AddTo(render);
   render->add_option("--out", flags->out,

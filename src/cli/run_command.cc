@@ -79,8 +79,8 @@ int RunRunCommand(const RunFlags& flags) {
   }
   if (flags.frames) WriteAnimation(request, (out / "frames").string());
   if (!flags.quiet) {
-    std::cout << "safetrack run: scenario " << scenario.name << " -> "
-              << folder << "/\n"
+    std::cout << "safetrack run: scenario " << scenario.name << " -> " << folder
+              << "/\n"
               << FormatMetricsTable(outcome.metrics);
   }
   return 0;
