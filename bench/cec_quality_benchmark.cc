@@ -17,21 +17,15 @@
 
 #include "run_job.h"
 #include "scenario.h"
+#include "scenario_overrides.h"
 
 namespace safetrack {
 namespace {
 
-std::vector<std::string>& Overrides() {
-  static std::vector<std::string> overrides;
-  return overrides;
-}
-
 Scenario CecScenario() {
   Scenario scenario = DefaultScenario();
   scenario.controller = "cec";
-  for (const std::string& assignment : Overrides()) {
-    ApplyOverride(assignment, &scenario);
-  }
+  ApplyBenchmarkOverrides(&scenario);
   return scenario;
 }
 
@@ -92,22 +86,6 @@ BENCHMARK(BM_CecQualityNoiseOff)->Iterations(1)->Unit(benchmark::kSecond);
 }  // namespace
 }  // namespace safetrack
 
-// Takes the --set assignments out of argv before Google Benchmark reads it.
 int main(int argc, char** argv) {
-  std::vector<char*> rest = {argv[0]};
-  for (int i = 1; i < argc; ++i) {
-    if (std::strcmp(argv[i], "--set") == 0 && i + 1 < argc) {
-      safetrack::Overrides().push_back(argv[++i]);
-    } else {
-      rest.push_back(argv[i]);
-    }
-  }
-  int rest_count = static_cast<int>(rest.size());
-  benchmark::Initialize(&rest_count, rest.data());
-  if (benchmark::ReportUnrecognizedArguments(rest_count, rest.data())) {
-    return 1;
-  }
-  benchmark::RunSpecifiedBenchmarks();
-  benchmark::Shutdown();
-  return 0;
+  return safetrack::RunBenchmarksWithOverrides(argc, argv);
 }

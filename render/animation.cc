@@ -46,6 +46,8 @@ std::vector<Color> KeyColors(const FrameStyle& style) {
           style.reference_pose, style.hud_text, style.collision};
 }
 
+}  // namespace
+
 void PrintProgress(int done, int total) {
   const int width = 30;
   const int filled = total > 0 ? done * width / total : width;
@@ -56,7 +58,17 @@ void PrintProgress(int done, int total) {
   std::fflush(stderr);
 }
 
-}  // namespace
+FrameSetup MakeFrameSetup(const FrameStyle& style,
+                          const AnimationOptions& options, int frame_count) {
+  FrameSetup setup;
+  setup.width_px = style.width_px;
+  setup.height_px = style.height_px;
+  setup.frame_count = frame_count;
+  setup.fps = options.fps;
+  setup.loop_count = options.loop_count;
+  setup.dither = options.dither;
+  return setup;
+}
 
 std::vector<int> AnimationSteps(int sample_count, int stride) {
   std::vector<int> steps;
@@ -80,13 +92,7 @@ void RenderAnimation(const World& world, const TrajectoryRecord& record,
   const std::vector<int> steps =
       AnimationSteps(static_cast<int>(record.samples.size()), options.stride);
   const int frame_count = static_cast<int>(steps.size());
-  FrameSetup setup;
-  setup.width_px = style.width_px;
-  setup.height_px = style.height_px;
-  setup.frame_count = frame_count;
-  setup.fps = options.fps;
-  setup.loop_count = options.loop_count;
-  setup.dither = options.dither;
+  FrameSetup setup = MakeFrameSetup(style, options, frame_count);
   setup.key_colors = KeyColors(style);
   const int previews = std::min(sink->PreviewFramesWanted(), frame_count);
   if (previews > 0) {

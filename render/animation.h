@@ -28,6 +28,14 @@ struct AnimationOptions {
 // The steps that become frames.
 std::vector<int> AnimationSteps(int sample_count, int stride);
 
+// What a sink is told before the first frame (without previews and key
+// colours, which each frame loop adds).
+FrameSetup MakeFrameSetup(const FrameStyle& style,
+                          const AnimationOptions& options, int frame_count);
+
+// A progress bar on stderr ("rendering [###   ] done/total frames").
+void PrintProgress(int done, int total);
+
 // Draws one complete frame (both layers).
 ImageRgba RenderFrame(const World& world, const TrajectoryRecord& record,
                       int step, const FrameStyle& style);

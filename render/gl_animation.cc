@@ -95,12 +95,7 @@ void RenderAnimation3d(const World& world, const TrajectoryRecord& record,
   const std::vector<int> steps =
       AnimationSteps(static_cast<int>(record.samples.size()), options.stride);
   const int frame_count = static_cast<int>(steps.size());
-  FrameSetup setup;
-  setup.width_px = style.width_px;
-  setup.height_px = style.height_px;
-  setup.frame_count = frame_count;
-  setup.fps = options.fps;
-  setup.loop_count = options.loop_count;
+  FrameSetup setup = MakeFrameSetup(style, options, frame_count);
   setup.key_colors = KeyColors(style);
   const int previews = std::min(sink->PreviewFramesWanted(), frame_count);
 
@@ -176,11 +171,7 @@ void RenderAnimation3d(const World& world, const TrajectoryRecord& record,
           consumed = i + 1;
         }
         changed.notify_all();
-        if (progress) {
-          std::fprintf(stderr, "\rrendering 3D %d/%d frames%s", i + 1,
-                       frame_count, i + 1 == frame_count ? "\n" : "");
-          std::fflush(stderr);
-        }
+        if (progress) PrintProgress(i + 1, frame_count);
       }
     }
   } catch (...) {
