@@ -142,6 +142,16 @@ SolverStatus StatusOf(const ceres::Solver::Summary& summary,
 }
 
 // Solves from w->controls with the TinySolver and leaves the result there.
+// When a solve must stop: never unless a time budget is set.
+CecSineControlCost::Clock::time_point SolveDeadline(
+    const CecOptions& options, std::chrono::steady_clock::time_point start) {
+  if (options.time_budget_us <= 0) {
+    return CecSineControlCost::Clock::time_point::max();
+  }
+  return start + std::chrono::microseconds(
+                     static_cast<std::int64_t>(options.time_budget_us));
+}
+
 // The relative function tolerance becomes TinySolver's absolute one on the
 // cost change, 2 (cost_old - cost_new) < 2 tol cost_0, with cost_0 the warm
 // start's cost.
@@ -154,12 +164,8 @@ SolverStatus SolveWithTinySolver(const CecOptions& options, double cost_0,
   tiny.options.function_tolerance = 2 * options.function_tolerance * cost_0;
   tiny.options.gradient_tolerance = 1e-10;
   tiny.options.parameter_tolerance = 1e-8;
-  w->sine_cost.SetDeadline(
-      options.time_budget_us > 0
-          ? start + std::chrono::microseconds(
-                        static_cast<std::int64_t>(options.time_budget_us))
-          : CecSineControlCost::Clock::time_point::max(),
-      &tiny.options.max_num_iterations);
+  w->sine_cost.SetDeadline(SolveDeadline(options, start),
+                           &tiny.options.max_num_iterations);
   w->sine_cost.ToUnbounded(w->controls.data(), w->unbounded.data());
   const auto& summary = tiny.Solve(w->sine_cost, &w->unbounded);
   const bool capped = summary.status == CecTinySolver::HIT_MAX_ITERATIONS;
@@ -179,12 +185,8 @@ SolverStatus SolveWithNormalLm(const CecOptions& options, double cost_0,
   lm.options.function_tolerance = 2 * options.function_tolerance * cost_0;
   lm.options.gradient_tolerance = 1e-10;
   lm.options.parameter_tolerance = 1e-8;
-  w->sine_cost.SetDeadline(
-      options.time_budget_us > 0
-          ? start + std::chrono::microseconds(
-                        static_cast<std::int64_t>(options.time_budget_us))
-          : CecSineControlCost::Clock::time_point::max(),
-      &lm.options.max_iterations);
+  w->sine_cost.SetDeadline(SolveDeadline(options, start),
+                           &lm.options.max_iterations);
   w->sine_cost.ToUnbounded(w->controls.data(), w->unbounded.data());
   const auto& summary = lm.Solve(w->sine_cost, &w->unbounded);
   *iterations = summary.iterations;
