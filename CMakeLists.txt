@@ -11,12 +11,42 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 option(SAFETRACK_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(SAFETRACK_BUILD_BENCHMARKS "Build the Google Benchmark binaries" ON)
+option(SAFETRACK_SANITIZE
+       "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(SAFETRACK_FUZZ "Build the libFuzzer targets of tests/fuzz (clang only)"
+       OFF)
+
+# Sanitizers instrument every target, so these come before the first one.
+# EIGEN_MALLOC_ALREADY_ALIGNED=1: under ASan Eigen would switch to its own
+# aligned allocator while Debian's Ceres, built without it, uses malloc, and
+# matrices passed between the two would be freed by the wrong allocator.
+if(SAFETRACK_SANITIZE OR SAFETRACK_FUZZ)
+  set(SAFETRACK_SANITIZERS address,undefined)
+  if(SAFETRACK_FUZZ)
+    if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+      message(FATAL_ERROR "SAFETRACK_FUZZ needs clang (libFuzzer), found "
+                          "${CMAKE_CXX_COMPILER_ID}; use -DCMAKE_CXX_COMPILER="
+                          "clang++")
+    endif()
+    # Coverage instrumentation for everything the fuzzers link; only the
+    # fuzzer binaries link libFuzzer's main (tests/fuzz/CMakeLists.txt).
+    set(SAFETRACK_SANITIZERS fuzzer-no-link,${SAFETRACK_SANITIZERS})
+  endif()
+  add_compile_options(-fsanitize=${SAFETRACK_SANITIZERS}
+                      -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_compile_definitions(EIGEN_MALLOC_ALREADY_ALIGNED=1)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+if(SAFETRACK_FUZZ)
+  add_subdirectory(tests/fuzz)
+endif()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(CLI11 REQUIRED)
 find_package(tomlplusplus REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(Ceres 2.1 REQUIRED)
+find_package(OpenSSL 3 REQUIRED COMPONENTS Crypto)
 
 # No fused multiply-add contraction: results must not depend on -march, and
 # the numpy-compatible code paths must round exactly as numpy does.
@@ -47,12 +77,14 @@ add_library(safetrack_core STATIC
   src/gpi_problem.cc
   src/gpi_solver.cc
   src/gpi_threads.cc
+  src/interrupt.cc
   src/metrics.cc
   src/noise.cc
   src/p_controller.cc
   src/reference.cc
   src/render_settings.cc
   src/run_job.cc
+  src/run_manifest.cc
   src/scenario.cc
   src/simulator.cc
   src/sweep_merge.cc
@@ -76,31 +108,45 @@ target_compile_options(safetrack_core PUBLIC -ffp-contract=off)
 find_package(Threads REQUIRED)
 target_link_libraries(safetrack_core PUBLIC
   Eigen3::Eigen tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json
-  Ceres::ceres Threads::Threads)
+  Ceres::ceres OpenSSL::Crypto Threads::Threads)
 
 # render/: everything that draws. It reads trajectory records from the core;
 # the core never includes it.
 find_package(PkgConfig REQUIRED)
-pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo cairo-ft)
+pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo cairo-ft cairo-pdf
+                  cairo-svg)
 find_package(Freetype REQUIRED)
 find_package(GIF 5 REQUIRED)
 find_package(PNG REQUIRED)
 add_library(safetrack_render STATIC
   render/animation.cc
   render/animation_output.cc
+  render/cairo_canvas.cc
   render/cairo_renderer.cc
+  render/cairo_vector_renderer.cc
   render/embedded_font.cc
+  render/figure_file.cc
   render/frame_scene.cc
   render/frame_sink.cc
+  render/freetype_face.cc
   render/gif_reader.cc
   render/gif_sink.cc
   render/palette.cc
   render/png_io.cc
   render/recording_renderer.cc
+  render/report_document.cc
+  render/run_figures.cc
+  render/run_figures_common.cc
+  render/run_figures_gpi.cc
+  render/run_figures_output.cc
+  render/run_report.cc
   render/scene.cc
   render/snapshot_diff.cc
   render/snapshot_images.cc
-  render/snapshot_overlay.cc)
+  render/snapshot_overlay.cc
+  render/svg_document.cc
+  render/sweep_figures.cc
+  render/text_metrics.cc)
 target_include_directories(safetrack_render PUBLIC render)
 target_compile_options(safetrack_render PRIVATE ${SAFETRACK_WARNINGS})
 target_compile_definitions(safetrack_render PRIVATE
@@ -111,6 +157,12 @@ find_package(Threads REQUIRED)
 target_link_libraries(safetrack_render PUBLIC safetrack_core
   PRIVATE PkgConfig::CAIRO Freetype::Freetype GIF::GIF PNG::PNG
   Threads::Threads)
+
+# The plotting layer (render/plot*): report figures, laid out in points.
+target_sources(safetrack_render PRIVATE
+  render/plot_draw.cc
+  render/plot_layout.cc
+  render/plot_ticks.cc)
 
 # The OpenGL renderer (render/gl_*): a context through OSMesa and/or EGL on
 # Mesa's surfaceless platform, whichever pkg-config finds (at least one).
@@ -150,8 +202,10 @@ add_executable(safetrack
   src/cli/gpi_command.cc
   src/cli/main.cc
   src/cli/render_command.cc
+  src/cli/report_command.cc
   src/cli/run_command.cc
   src/cli/surface_command.cc
+  src/cli/verify_command.cc
   src/cli/view_flags.cc
   src/cli/sweep_command.cc
   src/cli/snapshot_command.cc)

@@ -11,11 +11,12 @@ cd "$(dirname "$0")"
 packages=(
   g++ make cmake pkg-config
   libeigen3-dev libceres-dev
-  libcli11-dev libtomlplusplus-dev nlohmann-json3-dev
+  libcli11-dev libtomlplusplus-dev nlohmann-json3-dev libssl-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   libcairo2-dev libfreetype-dev libgif-dev libpng-dev
   libosmesa6-dev libegl-dev libgl-dev
   slurm-wlm munge
+  poppler-utils chromium
 )
 
 install_missing() {

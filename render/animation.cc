@@ -11,6 +11,7 @@
 #include <thread>
 
 #include "cairo_renderer.h"
+#include "interrupt.h"
 
 namespace safetrack {
 namespace {
@@ -156,6 +157,7 @@ void RenderAnimation(const World& world, const TrajectoryRecord& record,
         changed.wait(lock, [&] { return stop || ready[i % window] == i; });
         if (stop) break;
       }
+      ThrowIfInterrupted();
       sink->AddFrame(slots[i % window]);
       {
         std::lock_guard<std::mutex> lock(mutex);

@@ -13,6 +13,7 @@
 
 #include "gl_scene.h"
 #include "input_error.h"
+#include "interrupt.h"
 
 namespace safetrack {
 namespace {
@@ -165,6 +166,7 @@ void RenderAnimation3d(const World& world, const TrajectoryRecord& record,
           changed.wait(lock, [&] { return stop || drawn > i; });
           if (stop) break;
         }
+        ThrowIfInterrupted();
         sink->AddFrame(slots[i % kWindow]);
         {
           std::lock_guard<std::mutex> lock(mutex);

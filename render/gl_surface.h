@@ -6,6 +6,8 @@
 #ifndef SAFETRACK_RENDER_GL_SURFACE_H_
 #define SAFETRACK_RENDER_GL_SURFACE_H_
 
+#include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -57,6 +59,15 @@ SurfaceGrid ParseSurfaceCsv(const std::string& text, const std::string& source);
 // error. Throws InputError naming the file on a bad file or index.
 SurfaceGrid ReadGpiValueSurface(const std::string& path, int layer,
                                 int heading);
+// The slice at one layer and heading node of a per-state GPI table (value or
+// policy) over the position-error nodes, states ordered as
+// GpiProblem::StateIndex orders them (layer, x, y, heading fastest); `at`
+// reads the table's entry of a state index. Shared by the policy-file reader
+// above and the GPI figures, which slice a solution in memory.
+SurfaceGrid SliceGpiTable(std::vector<double> x_nodes,
+                          std::vector<double> y_nodes, int heading_points,
+                          int layer, int heading,
+                          const std::function<double(std::uint64_t)>& at);
 
 }  // namespace safetrack
 

@@ -7,6 +7,8 @@
 #include <cstring>
 #include <sstream>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "files.h"
 #include "gl_surface.h"
@@ -143,19 +145,31 @@ SurfaceGrid ReadGpiValueSurface(const std::string& path, int layer,
   const auto parameter = [&](int i) {
     return ReadLittle<double>(bytes, 80 + 8 * i);
   };
+  return SliceGpiTable(
+      ErrorAxis(parameter(18), static_cast<int>(nx), parameter(20)),
+      ErrorAxis(parameter(19), static_cast<int>(ny), parameter(20)),
+      static_cast<int>(nh), layer, heading, [&](std::uint64_t state) {
+        return ReadLittle<double>(bytes, kPolicyHeaderBytes + 8 * state);
+      });
+}
+
+SurfaceGrid SliceGpiTable(std::vector<double> x_nodes,
+                          std::vector<double> y_nodes, int heading_points,
+                          int layer, int heading,
+                          const std::function<double(std::uint64_t)>& at) {
   SurfaceGrid grid;
-  grid.x = ErrorAxis(parameter(18), static_cast<int>(nx), parameter(20));
-  grid.y = ErrorAxis(parameter(19), static_cast<int>(ny), parameter(20));
-  grid.values.resize(std::size_t{nx} * ny);
-  for (std::uint32_t i = 0; i < nx; ++i) {
-    for (std::uint32_t j = 0; j < ny; ++j) {
+  grid.x = std::move(x_nodes);
+  grid.y = std::move(y_nodes);
+  const std::uint64_t nx = grid.x.size();
+  const std::uint64_t ny = grid.y.size();
+  grid.values.resize(nx * ny);
+  for (std::uint64_t i = 0; i < nx; ++i) {
+    for (std::uint64_t j = 0; j < ny; ++j) {
       const std::uint64_t state =
-          ((std::uint64_t{static_cast<std::uint32_t>(layer)} * nx + i) * ny +
-           j) *
-              nh +
-          static_cast<std::uint32_t>(heading);
-      grid.values[j * nx + i] =
-          ReadLittle<double>(bytes, kPolicyHeaderBytes + 8 * state);
+          ((static_cast<std::uint64_t>(layer) * nx + i) * ny + j) *
+              heading_points +
+          heading;
+      grid.values[j * nx + i] = at(state);
     }
   }
   return grid;

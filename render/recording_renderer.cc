@@ -34,12 +34,31 @@ void RecordingRenderer::DrawCircle(const Point& center_px, double radius_px,
 
 void RecordingRenderer::DrawText(const Point& position_px,
                                  const std::string& text, double size_px,
-                                 Color color, TextAnchor) {
+                                 Color color, TextAnchor anchor,
+                                 double rotation_degrees) {
   RecordedCall call(RecordedCall::Kind::kText);
   call.points = {position_px};
   call.size = size_px;
   call.fill = color;
   call.text = text;
+  call.anchor = anchor;
+  call.rotation_degrees = rotation_degrees;
+  calls_.push_back(call);
+}
+
+void RecordingRenderer::DrawImage(const Rect& rect_px, const ImageRgba& image,
+                                  bool smooth) {
+  RecordedCall call(RecordedCall::Kind::kImage);
+  call.rect = rect_px;
+  call.image_width = image.width;
+  call.image_height = image.height;
+  call.smooth = smooth;
+  calls_.push_back(call);
+}
+
+void RecordingRenderer::SetClip(const std::optional<Rect>& rect_px) {
+  RecordedCall call(RecordedCall::Kind::kClip);
+  call.rect = rect_px;
   calls_.push_back(call);
 }
 

@@ -11,7 +11,7 @@
 namespace safetrack {
 
 struct RecordedCall {
-  enum class Kind { kClear, kPath, kCircle, kText };
+  enum class Kind { kClear, kPath, kCircle, kText, kImage, kClip };
   explicit RecordedCall(Kind k) : kind(k) {}
   Kind kind;
   std::vector<Point> points;  // path vertices, or the circle / text position
@@ -20,6 +20,12 @@ struct RecordedCall {
   std::optional<Color> fill;
   std::optional<Stroke> stroke;
   std::string text;
+  TextAnchor anchor = TextAnchor::kTopLeft;
+  double rotation_degrees = 0.0;
+  std::optional<Rect> rect;  // the image's rectangle, or the clip (none: off)
+  int image_width = 0;       // the image's size in its own pixels
+  int image_height = 0;
+  bool smooth = false;
 };
 
 class RecordingRenderer final : public Renderer {
@@ -32,7 +38,11 @@ class RecordingRenderer final : public Renderer {
                   const std::optional<Color>& fill,
                   const std::optional<Stroke>& stroke) override;
   void DrawText(const Point& position_px, const std::string& text,
-                double size_px, Color color, TextAnchor anchor) override;
+                double size_px, Color color, TextAnchor anchor,
+                double rotation_degrees) override;
+  void DrawImage(const Rect& rect_px, const ImageRgba& image,
+                 bool smooth) override;
+  void SetClip(const std::optional<Rect>& rect_px) override;
 
   const std::vector<RecordedCall>& calls() const { return calls_; }
 

@@ -45,7 +45,16 @@ void RenderScene(const Scene& scene, Renderer* renderer, bool clear) {
                            circle->fill, circle->stroke);
     } else if (const auto* text = std::get_if<TextItem>(&item)) {
       renderer->DrawText(to_pixel(text->position, text->space), text->text,
-                         text->size_px, text->color, text->anchor);
+                         text->size_px, text->color, text->anchor,
+                         text->rotation_degrees);
+    } else if (const auto* image = std::get_if<ImageItem>(&item)) {
+      // Images and clips are in screen pixels only (figures lay out in
+      // points), so they pass through untransformed.
+      if (image->image != nullptr) {
+        renderer->DrawImage(image->rect_px, *image->image, image->smooth);
+      }
+    } else if (const auto* clip = std::get_if<ClipItem>(&item)) {
+      renderer->SetClip(clip->rect_px);
     }
   }
 }

@@ -1,10 +1,11 @@
-// A scene: a backend-independent list of primitives (paths, circles, text)
-// with styles, in world coordinates (metres, y up) or in screen pixels for
-// overlays. Scene builders produce scenes and never see a backend;
+// A scene: a backend-independent list of primitives (paths, circles, text,
+// images, clip rectangles) with styles, in world coordinates (metres, y up)
+// or in screen pixels for overlays and figures. Scene builders produce scenes and never see a backend;
 // RenderScene maps a scene onto any Renderer with an equal-aspect view.
 #ifndef SAFETRACK_RENDER_SCENE_H_
 #define SAFETRACK_RENDER_SCENE_H_
 
+#include <memory>
 #include <optional>
 #include <string>
 #include <variant>
@@ -26,6 +27,14 @@ struct Stroke {
 };
 
 enum class Space { kWorld, kScreen };
+
+// An axis-aligned rectangle in screen pixels (y grows downwards).
+struct Rect {
+  double x = 0.0;
+  double y = 0.0;
+  double width = 0.0;
+  double height = 0.0;
+};
 
 struct PathItem {
   std::vector<Point> points;
@@ -50,7 +59,9 @@ enum class TextAnchor {
   kBottomCenter,
   kTopRight,
   kCenterRight,
-  kCenterLeft
+  kCenterLeft,
+  kBottomLeft,
+  kBottomRight
 };
 
 struct TextItem {
@@ -60,9 +71,27 @@ struct TextItem {
   Color color;
   TextAnchor anchor = TextAnchor::kTopLeft;
   Space space = Space::kScreen;
+  // Counter-clockwise as seen on screen, about `position`; the anchor is
+  // taken in the text's own rotated frame (90 makes a y-axis label).
+  double rotation_degrees = 0.0;
 };
 
-using SceneItem = std::variant<PathItem, CircleItem, TextItem>;
+// A raster image stretched over a screen rectangle: heatmaps in figures.
+// `smooth` false scales with nearest-neighbour sampling, so cells stay sharp.
+struct ImageItem {
+  Rect rect_px;
+  std::shared_ptr<const ImageRgba> image;
+  bool smooth = false;
+};
+
+// Clips every later item to a screen rectangle, until the next ClipItem;
+// an empty `rect_px` removes the clip.
+struct ClipItem {
+  std::optional<Rect> rect_px;
+};
+
+using SceneItem =
+    std::variant<PathItem, CircleItem, TextItem, ImageItem, ClipItem>;
 
 // The world rectangle a scene shows; it is fitted into the image with equal
 // aspect ratio and centred.

@@ -101,7 +101,7 @@ ImageRgba MakeSideBySide(const ImageRgba& golden, const ImageRgba& fresh,
   for (int panel = 0; panel < 3; ++panel) {
     const double center = panel * (golden.width + kGapPx) + golden.width / 2.0;
     renderer.DrawText({center, kLabelStripPx / 2.0}, labels[panel], 15.0,
-                      Color{30, 30, 30, 255}, TextAnchor::kCenter);
+                      Color{30, 30, 30, 255}, TextAnchor::kCenter, 0.0);
   }
   const ImageRgba labels_image = renderer.TakeImage();
   ImageRgba out(width, kLabelStripPx + golden.height);

@@ -8,6 +8,7 @@
 #include <thread>
 
 #include "gpi_threads.h"
+#include "interrupt.h"
 
 namespace safetrack {
 namespace {
@@ -458,6 +459,7 @@ GpiSolution SolveGpi(const GpiProblem& problem,
                                  : problem.max_iterations;
   double next_report = options.progress_interval_seconds;
   for (int iteration = 1; iteration <= max_iterations; ++iteration) {
+    ThrowIfInterrupted();
     sweep(true);
     solution.iterations = iteration;
     solution.residual = 0.0;
@@ -468,7 +470,10 @@ GpiSolution SolveGpi(const GpiProblem& problem,
       solution.converged = true;
       break;
     }
-    for (int e = 1; e < problem.evaluation_sweeps; ++e) sweep(false);
+    for (int e = 1; e < problem.evaluation_sweeps; ++e) {
+      ThrowIfInterrupted();
+      sweep(false);
+    }
     const double elapsed =
         std::chrono::duration<double>(Clock::now() - start).count();
     if (options.progress != nullptr && elapsed >= next_report) {

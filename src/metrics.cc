@@ -12,8 +12,21 @@
 namespace safetrack {
 namespace {
 
-// numpy.percentile's default (linear interpolation between order
-// statistics); `sorted` must be sorted and not empty.
+double Norm3(double a, double b, double c) {
+  return std::sqrt(a * a + b * b + c * c);
+}
+
+}  // namespace
+
+double PositionError(const TrajectorySample& sample) {
+  return std::hypot(sample.pose.x - sample.reference.x,
+                    sample.pose.y - sample.reference.y);
+}
+
+double HeadingError(const TrajectorySample& sample) {
+  return WrapToPi(sample.pose.theta_radians - sample.reference.theta_radians);
+}
+
 double Percentile(const std::vector<double>& sorted, double percent) {
   const double position = percent / 100.0 * (sorted.size() - 1);
   const std::size_t below = static_cast<std::size_t>(std::floor(position));
@@ -21,12 +34,6 @@ double Percentile(const std::vector<double>& sorted, double percent) {
   const double fraction = position - below;
   return sorted[below] + fraction * (sorted[above] - sorted[below]);
 }
-
-double Norm3(double a, double b, double c) {
-  return std::sqrt(a * a + b * b + c * c);
-}
-
-}  // namespace
 
 Metrics ComputeMetrics(const TrajectoryRecord& record, const World& world,
                        const StageCost& cost) {
@@ -41,10 +48,8 @@ Metrics ComputeMetrics(const TrajectoryRecord& record, const World& world,
   std::vector<double> solve_us;
   for (std::size_t k = 0; k < samples.size(); ++k) {
     const TrajectorySample& s = samples[k];
-    const double position_error =
-        std::hypot(s.pose.x - s.reference.x, s.pose.y - s.reference.y);
-    const double heading_error =
-        std::abs(WrapToPi(s.pose.theta_radians - s.reference.theta_radians));
+    const double position_error = PositionError(s);
+    const double heading_error = std::abs(HeadingError(s));
     m.position_error_mean += position_error;
     squared_sum += position_error * position_error;
     m.position_error_max = std::max(m.position_error_max, position_error);

@@ -6,6 +6,7 @@
 #include <array>
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include "controller.h"
 #include "cost.h"
@@ -49,6 +50,17 @@ struct Metrics {
 
 Metrics ComputeMetrics(const TrajectoryRecord& record, const World& world,
                        const StageCost& cost);
+
+// The per-row errors the metrics summarize (figures plot them over time):
+// ||p_k - r_k|| in m, and wrap(theta_k - alpha_k) in rad, signed (the
+// metrics take its absolute value).
+double PositionError(const TrajectorySample& sample);
+double HeadingError(const TrajectorySample& sample);
+
+// numpy.percentile's default (linear interpolation between order
+// statistics), as the solve-time percentiles use; `sorted` must be sorted
+// and not empty.
+double Percentile(const std::vector<double>& sorted, double percent);
 
 // The JSON object, keys in a fixed order; NaN values are written as null.
 std::string FormatMetricsJson(const Metrics& metrics);

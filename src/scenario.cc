@@ -620,4 +620,8 @@ SimulationOptions MakeSimulationOptions(const Scenario& scenario) {
   return options;
 }
 
+double DrawnMargin(const Scenario& scenario) {
+  return scenario.controller == "cec" ? scenario.cec.margin_m : 0.0;
+}
+
 }  // namespace safetrack

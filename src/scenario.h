@@ -70,6 +70,10 @@ std::string FormatScenarioToml(const Scenario& scenario);
 std::string_view ToString(NoiseKind kind);
 SimulationOptions MakeSimulationOptions(const Scenario& scenario);
 
+// The safety margin the scenario's controller keeps round obstacles, for
+// drawing (animation frames and figures).
+double DrawnMargin(const Scenario& scenario);
+
 }  // namespace safetrack
 
 #endif  // SAFETRACK_SRC_SCENARIO_H_

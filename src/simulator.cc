@@ -3,6 +3,8 @@
 #include <chrono>
 #include <cmath>
 
+#include "interrupt.h"
+
 namespace safetrack {
 namespace {
 
@@ -37,6 +39,7 @@ TrajectoryRecord Simulate(const SimulationOptions& options,
   ControlDecision decision;
   Pose pose = options.start;
   for (int k = 0; k <= options.steps; ++k) {
+    ThrowIfInterrupted();
     TrajectorySample& sample = record.samples.emplace_back();
     sample.step = k;
     sample.t_seconds = k * options.dt_seconds;

@@ -26,6 +26,7 @@ safetrack_gtests(safetrack_core
   noise_test
   p_controller_test
   reference_test
+  run_manifest_test
   scenario_test
   simulator_test
   sweep_plan_test
@@ -44,6 +45,28 @@ safetrack_gtests(safetrack_render
   gl_renderer_test
   snapshot_check_test)
 
+# The Cairo backends for figures: vector output (SVG, PDF), text measured
+# without Cairo, and figure files. text_metrics_test measures with Cairo
+# directly to compare, so it sees Cairo's and FreeType's headers.
+safetrack_gtests(safetrack_render
+  cairo_vector_renderer_test
+  figure_file_test
+  text_metrics_test)
+target_link_libraries(text_metrics_test PRIVATE PkgConfig::CAIRO
+  Freetype::Freetype)
+
+# The plotting layer: ticks, transforms and layout (no overlapping labels).
+safetrack_gtests(safetrack_render plot_test)
+
+# The report page: escaping, side-by-side tables, embedded images.
+safetrack_gtests(safetrack_render report_document_test)
+
+# The run figures: their data from real and crafted runs, and the files.
+safetrack_gtests(safetrack_render run_figures_test)
+
+# The sweep figures: bars, intervals and panels from the plan and records.
+safetrack_gtests(safetrack_render sweep_figures_test)
+
 # safetrack_shell_test(NAME): tests/NAME.sh with SAFETRACK set to the binary.
 function(safetrack_shell_test name)
   add_test(NAME ${name}
@@ -60,6 +83,15 @@ safetrack_shell_test(cli_test)
 safetrack_shell_test(snapshot_cli_test)
 safetrack_shell_test(snapshot_goldens_test)
 
+# Run reports end to end: `run` writes one, `report` rebuilds it byte for
+# byte and compares runs, bad run folders are refused; and report.html in
+# headless Chromium (every image decoded, no script or outside request, a
+# non-blank screenshot), skipped (77) where Chromium is absent.
+safetrack_shell_test(report_cli_test)
+safetrack_shell_test(report_html_chromium_test)
+set_tests_properties(report_html_chromium_test PROPERTIES SKIP_RETURN_CODE 77
+  TIMEOUT 180)
+
 # Sweeps end to end: a sweep killed with SIGKILL resumes, merge refuses bad
 # shard sets; and a real one-node Slurm cluster (slurm-wlm and munge on
 # loopback) runs the shipped sbatch script as a 4-task array, whose merged
@@ -67,5 +99,9 @@ safetrack_shell_test(snapshot_goldens_test)
 # where it cannot run: not root, or the packages are absent.
 safetrack_shell_test(sweep_cli_test)
 safetrack_shell_test(slurm_sweep_test)
+
+# Ctrl-C: SIGINT stops sweeps, runs and GIFs within a second with exit 130,
+# leaving no incomplete final-named file; an interrupted sweep resumes.
+safetrack_shell_test(interrupt_cli_test)
 set_tests_properties(slurm_sweep_test PROPERTIES SKIP_RETURN_CODE 77
   TIMEOUT 120 RUN_SERIAL TRUE)

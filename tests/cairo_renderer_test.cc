@@ -43,7 +43,7 @@ TEST(CairoRendererTest, TextUsesTheEmbeddedFont) {
   CairoRenderer renderer;
   renderer.Clear(120, 40, kWhite);
   renderer.DrawText({4, 4}, "t = 12.5 s", 16, Color{0, 0, 0, 255},
-                    TextAnchor::kTopLeft);
+                    TextAnchor::kTopLeft, 0.0);
   const ImageRgba image = renderer.TakeImage();
   int dark = 0;
   for (int y = 0; y < 40; ++y) {

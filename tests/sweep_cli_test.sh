@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # End-to-end checks of `safetrack sweep` and `safetrack merge`: a sweep
 # killed with SIGKILL resumes without rerunning or duplicating runs, shards
-# from the Slurm array variables, merge refusals and exit codes. Needs
-# SAFETRACK (the binary) in the environment.
+# from the Slurm array variables, merge refusals and exit codes, and the
+# figures of whole sweeps (none for shards; merged ones byte-identical to a
+# single run's). Needs SAFETRACK (the binary) in the environment.
 set -u
 work=$(mktemp -d)
 pid=
@@ -31,10 +32,26 @@ expect_stderr() {
 }
 
 expect_exit 0 "sweep --help" -- "$SAFETRACK" sweep --help
-for flag in --out --jobs --seeds --shard --keep-runs --no-timing; do
+for flag in --out --jobs --seeds --shard --keep-runs --no-timing \
+  --figure-seed --figure-metric --no-figures; do
   grep -qF -- "$flag" "$work/stdout" || fail "sweep --help does not list $flag"
 done
 expect_exit 0 "merge --help" -- "$SAFETRACK" merge --help
+for flag in --figure-seed --figure-metric --no-figures; do
+  grep -qF -- "$flag" "$work/stdout" || fail "merge --help does not list $flag"
+done
+
+# expect_figures FOLDER NAME...: FOLDER/figures/NAME.png, .svg and .pdf exist
+# and are not empty.
+expect_figures() {
+  local folder=$1 name ext
+  shift
+  for name in "$@"; do
+    for ext in png svg pdf; do
+      [ -s "$folder/figures/$name.$ext" ] || fail "$folder/figures/$name.$ext was not written"
+    done
+  done
+}
 
 # 150 CEC runs of 120 steps, about 10 ms each on one thread. The time budget
 # is lifted so that the results do not depend on the machine's load.
@@ -53,6 +70,9 @@ expect_exit 0 "uninterrupted sweep" -- "$SAFETRACK" sweep "$work/kill.toml" --no
 grep -qF "| horizon" "$work/stdout" && fail "axis name unexpected"
 grep -qF "| cec.horizon=4 | 50 |" "$work/stdout" || fail "summary table not printed: $(cat "$work/stdout")"
 [ "$(wc -l <"$work/whole/runs.csv")" -eq 151 ] || fail "runs.csv should have a header and 150 rows"
+expect_figures "$work/whole" metric_by_case trajectories
+[ -e "$work/whole/figures/error_vs_time.png" ] && fail "error_vs_time drawn without timing"
+grep -qF "error_vs_time: not drawn" "$work/stdout" || fail "the missing error_vs_time is not explained: $(tail -3 "$work/stdout")"
 
 # Kill a sweep with SIGKILL once it has recorded some runs, then resume it.
 "$SAFETRACK" sweep "$work/kill.toml" --no-timing --jobs 1 --out "$work/killed" -q &
@@ -81,10 +101,24 @@ grep -qF "0 runs in" "$work/stdout" || fail "a finished sweep ran again"
 (cd "$work" && SLURM_ARRAY_TASK_ID=1 SLURM_ARRAY_TASK_COUNT=2 "$SAFETRACK" sweep kill.toml --no-timing --seeds 4 -q) ||
   fail "sweep in a Slurm array task failed"
 [ "$(wc -l <"$work/out/sweep-killed/shard-1-of-2/runs.csv")" -eq 7 ] || fail "shard 1/2 of 12 runs should have 6 rows"
-expect_exit 0 "shard 0/2" -- "$SAFETRACK" sweep "$work/kill.toml" --no-timing --seeds 4 --shard 0/2 --out "$work/s0" -q
-expect_exit 0 "merge" -- "$SAFETRACK" merge "$work/s0" "$work/out/sweep-killed/shard-1-of-2" --out "$work/merged"
-expect_exit 0 "unsharded" -- "$SAFETRACK" sweep "$work/kill.toml" --no-timing --seeds 4 --out "$work/four" -q
+expect_exit 0 "shard 0/2" -- "$SAFETRACK" sweep "$work/kill.toml" --no-timing --seeds 4 --shard 0/2 --out "$work/s0"
+grep -qF "no figures for a shard" "$work/stdout" || fail "a shard does not say it draws no figures"
+[ -e "$work/s0/figures" ] && fail "a shard drew figures"
+expect_exit 0 "merge" -- "$SAFETRACK" merge "$work/s0" "$work/out/sweep-killed/shard-1-of-2" --out "$work/merged" --figure-seed 3
+expect_exit 0 "unsharded" -- "$SAFETRACK" sweep "$work/kill.toml" --no-timing --seeds 4 --out "$work/four" --figure-seed 3 -q
 cmp -s "$work/merged/summary.csv" "$work/four/summary.csv" || fail "merged summary differs from one run"
+expect_figures "$work/merged" metric_by_case trajectories
+for file in metric_by_case.png metric_by_case.svg metric_by_case.pdf \
+  trajectories.png trajectories.svg trajectories.pdf; do
+  cmp -s "$work/merged/figures/$file" "$work/four/figures/$file" || fail "merged figures/$file differs from one run's"
+done
+
+# A timed sweep draws the error against controller time too; --no-figures
+# draws nothing.
+expect_exit 0 "timed sweep" -- "$SAFETRACK" sweep "$work/kill.toml" --seeds 2 --out "$work/timed" -q
+expect_figures "$work/timed" metric_by_case error_vs_time trajectories
+expect_exit 0 "sweep --no-figures" -- "$SAFETRACK" sweep "$work/kill.toml" --no-timing --seeds 2 --no-figures --out "$work/bare" -q
+[ -e "$work/bare/figures" ] && fail "--no-figures drew figures"
 
 # Refusals: exit code 2 and one message naming the problem.
 expect_exit 2 "merge with a shard missing" -- "$SAFETRACK" merge "$work/s0" --out "$work/never"
@@ -98,6 +132,12 @@ expect_stderr "no plan.json"
 [ -e "$work/never" ] && fail "a refused merge wrote its output folder"
 expect_exit 2 "another sweep into a folder" -- "$SAFETRACK" sweep "$work/kill.toml" --seeds 3 --out "$work/whole"
 expect_stderr "holds another sweep"
+expect_exit 2 "bad figure metric" -- "$SAFETRACK" sweep "$work/kill.toml" --figure-metric position_error_rms --out "$work/never"
+expect_stderr '--figure-metric: "position_error_rms" is not a summarized metric of sweep "killed" (it summarizes position_error_mean, collisions)'
+expect_exit 2 "bad figure seed" -- "$SAFETRACK" sweep "$work/kill.toml" --seeds 4 --figure-seed 5 --out "$work/never"
+expect_stderr "--figure-seed: 5 is not a seed of sweep \"killed\" (seeds 1, 2, 3, 4)"
+expect_exit 2 "merge with a bad figure metric" -- "$SAFETRACK" merge "$work/s0" "$work/out/sweep-killed/shard-1-of-2" --out "$work/never" --figure-metric nope
+expect_stderr '--figure-metric: "nope"'
 expect_exit 2 "bad shard" -- "$SAFETRACK" sweep "$work/kill.toml" --shard 2/2 --out "$work/never"
 expect_stderr "--shard: expected I/N"
 printf 'name = "bad"\n[[case]]\nname = "x"\nset = ["cec.horizon=0"]\n' >"$work/bad.toml"

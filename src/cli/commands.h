@@ -59,6 +59,7 @@ struct RunFlags {
   bool no_timing = false;
   bool no_gif = false;
   bool frames = false;
+  bool no_report = false;
   bool quiet = false;
   std::string policy;  // GPI policy file (gpi.policy)
 };
@@ -110,6 +111,15 @@ CLI::App* AddSnapshotCommand(CLI::App* app, SnapshotFlags* flags);
 // Exit code 0 match, 1 differ, 2 cannot compare.
 int RunSnapshotCommand(const SnapshotFlags& flags);
 
+// The figures of a whole sweep, shared by `sweep` and `merge`
+// (src/cli/sweep_command.cc).
+struct SweepFigureFlags {
+  long long seed = -1;  // the trajectories' seed; -1: the plan's first
+  std::string metric;   // empty: the plan's first metric
+  bool none = false;    // --no-figures
+  void AddTo(CLI::App* command);
+};
+
 struct SweepFlags {
   std::string file;
   std::string out;
@@ -119,6 +129,7 @@ struct SweepFlags {
   bool keep_runs = false;
   bool no_timing = false;
   bool quiet = false;
+  SweepFigureFlags figures;
 };
 
 CLI::App* AddSweepCommand(CLI::App* app, SweepFlags* flags);
@@ -128,6 +139,7 @@ struct MergeFlags {
   std::vector<std::string> folders;
   std::string out;
   bool quiet = false;
+  SweepFigureFlags figures;
 };
 
 CLI::App* AddMergeCommand(CLI::App* app, MergeFlags* flags);
@@ -150,8 +162,24 @@ struct SurfaceFlags {
 CLI::App* AddSurfaceCommand(CLI::App* app, SurfaceFlags* flags);
 int RunSurfaceCommand(const SurfaceFlags& flags);
 
-// The safety margin a controller keeps round obstacles, for drawing.
-double DrawnMargin(const Scenario& scenario);
+struct ReportFlags {
+  std::vector<std::string> run_folders;
+  std::string out;
+  double dpi = 150.0;
+  bool quiet = false;
+};
+
+CLI::App* AddReportCommand(CLI::App* app, ReportFlags* flags);
+int RunReportCommand(const ReportFlags& flags);
+
+struct VerifyFlags {
+  std::vector<std::string> folders;
+  bool quiet = false;
+};
+
+CLI::App* AddVerifyCommand(CLI::App* app, VerifyFlags* flags);
+// Exit code 0 complete, 1 a file differs; InputError without a manifest.
+int RunVerifyCommand(const VerifyFlags& flags);
 
 }  // namespace safetrack
 

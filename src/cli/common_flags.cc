@@ -53,8 +53,4 @@ Scenario ScenarioFlags::Resolve(const std::string& fallback_path) const {
   return scenario;
 }
 
-double DrawnMargin(const Scenario& scenario) {
-  return scenario.controller == "cec" ? scenario.cec.margin_m : 0.0;
-}
-
 }  // namespace safetrack

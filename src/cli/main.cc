@@ -6,6 +6,7 @@
 
 #include "commands.h"
 #include "input_error.h"
+#include "interrupt.h"
 
 int main(int argc, char** argv) {
   CLI::App app{
@@ -30,6 +31,10 @@ int main(int argc, char** argv) {
   CLI::App* sweep = safetrack::AddSweepCommand(&app, &sweep_flags);
   safetrack::MergeFlags merge_flags;
   CLI::App* merge = safetrack::AddMergeCommand(&app, &merge_flags);
+  safetrack::VerifyFlags verify_flags;
+  CLI::App* verify = safetrack::AddVerifyCommand(&app, &verify_flags);
+  safetrack::ReportFlags report_flags;
+  CLI::App* report = safetrack::AddReportCommand(&app, &report_flags);
 
   try {
     app.parse(argc, argv);
@@ -44,6 +49,7 @@ int main(int argc, char** argv) {
               << "\nRun 'safetrack --help' for usage.\n";
     return 2;
   }
+  safetrack::InstallInterruptHandlers();
   try {
     if (run->parsed()) return safetrack::RunRunCommand(run_flags);
     if (render->parsed()) return safetrack::RunRenderCommand(render_flags);
@@ -51,12 +57,18 @@ int main(int argc, char** argv) {
     if (surface->parsed()) return safetrack::RunSurfaceCommand(surface_flags);
     if (sweep->parsed()) return safetrack::RunSweepCommand(sweep_flags);
     if (merge->parsed()) return safetrack::RunMergeCommand(merge_flags);
+    if (verify->parsed()) return safetrack::RunVerifyCommand(verify_flags);
+    if (report->parsed()) return safetrack::RunReportCommand(report_flags);
     if (snapshot->parsed()) {
       return safetrack::RunSnapshotCommand(snapshot_flags);
     }
   } catch (const safetrack::InputError& error) {
     std::cerr << "safetrack: error: " << error.what() << "\n";
     return 2;
+  } catch (const safetrack::Interrupted&) {
+    // 128 + SIGINT, as a shell reports a command killed by Ctrl-C.
+    std::cerr << "safetrack: interrupted; finished work is kept\n";
+    return 130;
   } catch (const std::exception& error) {
     std::cerr << "safetrack: internal error: " << error.what() << "\n";
     return 1;

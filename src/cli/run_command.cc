@@ -6,6 +6,7 @@
 #include "animation_output.h"
 #include "commands.h"
 #include "files.h"
+#include "report_output.h"
 #include "run_job.h"
 
 namespace safetrack {
@@ -14,7 +15,8 @@ CLI::App* AddRunCommand(CLI::App* app, RunFlags* flags) {
   CLI::App* run = app->add_subcommand(
       "run",
       "Run one closed-loop simulation; writes trajectory.csv, metrics.json, "
-      "the resolved scenario.toml and animation.gif");
+      "the resolved scenario.toml, animation.gif, and the report (figures/, "
+      "report.md, report.html)");
   flags->scenario.AddTo(run);
   run->add_option("--controller", flags->controller,
                   "Controller (shorthand for --set controller.kind=...)");
@@ -30,6 +32,8 @@ CLI::App* AddRunCommand(CLI::App* app, RunFlags* flags) {
   run->add_flag("--no-timing", flags->no_timing,
                 "Do not measure solve times (output is byte-reproducible)");
   run->add_flag("--no-gif", flags->no_gif, "Do not write animation.gif");
+  run->add_flag("--no-report", flags->no_report,
+                "Do not write figures/, report.md and report.html");
   run->add_flag("--frames", flags->frames,
                 "Also write every frame as frames/frame_NNNN.png");
   flags->render.AddTo(run);
@@ -78,6 +82,12 @@ int RunRunCommand(const RunFlags& flags) {
     WriteAnimation(request, (out / "animation.gif").string());
   }
   if (flags.frames) WriteAnimation(request, (out / "frames").string());
+  if (!flags.no_report) {
+    ReportRequest report;
+    report.run_folders = {folder};
+    report.progress = !flags.quiet && isatty(STDERR_FILENO);
+    WriteReport(report);
+  }
   if (!flags.quiet) {
     std::cout << "safetrack run: scenario " << scenario.name << " -> " << folder
               << "/\n"

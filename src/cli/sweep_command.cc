@@ -1,24 +1,136 @@
-// `safetrack sweep` and `safetrack merge`.
+// `safetrack sweep` and `safetrack merge`. A whole sweep (not a shard of
+// one) ends with its figures: each case is simulated again at the figures'
+// seed, since the records keep metrics and not trajectories, and drawn with
+// the records (src/sweep_figures_output.h).
 #include <unistd.h>
 
+#include <algorithm>
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <iostream>
+#include <string>
+#include <vector>
 
 #include "commands.h"
+#include "files.h"
+#include "input_error.h"
+#include "run_job.h"
+#include "sweep_figures_output.h"
 #include "sweep_merge.h"
 #include "sweep_plan.h"
 #include "sweep_runner.h"
 #include "sweep_shard.h"
 
 namespace safetrack {
+namespace {
+
+// "seeds 3, 7", or "100 seeds: 1, 2, 3, ..., 100".
+std::string SeedList(const std::vector<std::uint64_t>& seeds) {
+  auto joined = [&](std::size_t from, std::size_t to) {
+    std::string text;
+    for (std::size_t i = from; i < to; ++i) {
+      text += (text.empty() ? "" : ", ") + std::to_string(seeds[i]);
+    }
+    return text;
+  };
+  if (seeds.size() <= 6) return "seeds " + joined(0, seeds.size());
+  return std::to_string(seeds.size()) + " seeds: " + joined(0, 3) + ", ..., " +
+         std::to_string(seeds.back());
+}
+
+// Throws InputError unless the requested metric is summarized and the seed
+// is one of the plan's, before any run is spent on a sweep that cannot be
+// drawn as asked.
+void CheckFigureFlags(const SweepPlan& plan, const SweepFigureFlags& flags) {
+  if (!flags.metric.empty() &&
+      std::find(plan.metrics.begin(), plan.metrics.end(), flags.metric) ==
+          plan.metrics.end()) {
+    std::string names;
+    for (const std::string& metric : plan.metrics) {
+      names += (names.empty() ? "" : ", ") + metric;
+    }
+    throw InputError("--figure-metric: \"" + flags.metric +
+                     "\" is not a summarized metric of sweep \"" + plan.name +
+                     "\" (it summarizes " + names + ")");
+  }
+  if (flags.seed >= 0 &&
+      std::find(plan.seeds.begin(), plan.seeds.end(),
+                static_cast<std::uint64_t>(flags.seed)) == plan.seeds.end()) {
+    throw InputError("--figure-seed: " + std::to_string(flags.seed) +
+                     " is not a seed of sweep \"" + plan.name + "\" (" +
+                     SeedList(plan.seeds) + ")");
+  }
+}
+
+// Simulates every case at the figures' seed and writes the figures; prints
+// what it wrote unless quiet. Timing is off in these runs: the panels show
+// paths, and paths without timing are reproducible.
+void WriteFigures(const SweepPlan& plan, const std::vector<Scenario>& cases,
+                  const std::vector<RunRecord>& records,
+                  const SweepFigureFlags& flags, const std::string& folder,
+                  bool quiet) {
+  if (flags.none) return;
+  SweepFigureRequest request;
+  request.plan = &plan;
+  request.records = &records;
+  request.metric = SweepFigureMetric(plan, flags.metric);
+  request.seed = flags.seed >= 0 ? static_cast<std::uint64_t>(flags.seed)
+                                 : plan.seeds.front();
+  std::vector<Scenario> scenarios = cases;
+  std::vector<TrajectoryRecord> trajectories;
+  trajectories.reserve(scenarios.size());
+  for (Scenario& scenario : scenarios) {
+    scenario.seed = request.seed;
+    trajectories.push_back(RunScenario(scenario, false).record);
+  }
+  for (std::size_t c = 0; c < scenarios.size(); ++c) {
+    request.trajectories.push_back({&scenarios[c], &trajectories[c]});
+  }
+  const SweepFiguresReport report = WriteSweepFigures(request, folder);
+  if (quiet) return;
+  std::cout << "\nfigures of " << request.metric << ", trajectories at seed "
+            << request.seed << " -> " << folder << "/figures/:";
+  for (const std::string& name : report.written) std::cout << " " << name;
+  std::cout << "\n";
+  for (const std::string& note : report.notes) {
+    std::cout << "  " << note << "\n";
+  }
+}
+
+// The scenarios of a plan's cases, read back from their resolved TOML.
+std::vector<Scenario> PlanScenarios(const SweepPlan& plan) {
+  std::vector<Scenario> scenarios;
+  for (const SweepCase& c : plan.cases) {
+    Scenario scenario = DefaultScenario();
+    ApplyScenarioToml(c.scenario_toml, "plan.json case \"" + c.name + "\"", "",
+                      &scenario);
+    scenarios.push_back(std::move(scenario));
+  }
+  return scenarios;
+}
+
+}  // namespace
+
+void SweepFigureFlags::AddTo(CLI::App* command) {
+  command
+      ->add_option("--figure-seed", seed,
+                   "Seed of the trajectory panels (default: the first seed)")
+      ->check(CLI::NonNegativeNumber);
+  command->add_option("--figure-metric", metric,
+                      "Metric of the figures, one of the summarized ones "
+                      "(default: the first)");
+  command->add_flag("--no-figures", none, "Do not draw the figures");
+}
 
 CLI::App* AddSweepCommand(CLI::App* app, SweepFlags* flags) {
   CLI::App* sweep = app->add_subcommand(
       "sweep",
       "Run every case x seed of a sweep file in parallel; writes runs.csv, "
-      "summary.csv, summary.json and summary.md and prints the summary. "
-      "Resumes where an interrupted sweep into the same folder stopped");
+      "summary.csv, summary.json and summary.md and prints the summary, "
+      "and for a whole sweep (not a shard) figures/. Resumes where an "
+      "interrupted sweep into the same folder stopped");
   sweep->add_option("file", flags->file, "Sweep TOML file")->required();
   sweep->add_option("--out", flags->out,
                     "Output folder (default: out/sweep-<name>, or "
@@ -40,6 +152,7 @@ CLI::App* AddSweepCommand(CLI::App* app, SweepFlags* flags) {
                   "scenario.toml under runs/<case>-<seed>/");
   sweep->add_flag("--no-timing", flags->no_timing,
                   "Do not measure solve times (output is byte-reproducible)");
+  flags->figures.AddTo(sweep);
   sweep->add_flag("-q,--quiet", flags->quiet, "Print nothing on success");
   return sweep;
 }
@@ -49,6 +162,7 @@ int RunSweepCommand(const SweepFlags& flags) {
   load.seed_count = flags.seeds;
   load.measure_time = !flags.no_timing;
   const ExpandedSweep sweep = LoadSweep(flags.file, load);
+  CheckFigureFlags(sweep.plan, flags.figures);
 
   SweepRunOptions options;
   options.jobs = flags.jobs;
@@ -94,22 +208,38 @@ int RunSweepCommand(const SweepFlags& flags) {
     }
     std::cout << "\n\n" << report.summary_markdown;
   }
+  if (!sharded) {
+    WriteFigures(sweep.plan, sweep.scenarios, report.records, flags.figures,
+                 folder, flags.quiet);
+  } else if (!flags.quiet && !flags.figures.none) {
+    std::cout << "\nno figures for a shard: `safetrack merge` draws them for "
+                 "the whole sweep\n";
+  }
   return 0;
 }
 
 CLI::App* AddMergeCommand(CLI::App* app, MergeFlags* flags) {
   CLI::App* merge = app->add_subcommand(
       "merge",
-      "Combine the output folders of a sweep's shards into the runs.csv and "
-      "summaries of the whole sweep");
+      "Combine the output folders of a sweep's shards into the runs.csv, "
+      "summaries and figures of the whole sweep");
   merge->add_option("folders", flags->folders, "Shard output folders")
       ->required();
   merge->add_option("--out", flags->out, "Output folder")->required();
+  flags->figures.AddTo(merge);
   merge->add_flag("-q,--quiet", flags->quiet, "Print nothing on success");
   return merge;
 }
 
 int RunMergeCommand(const MergeFlags& flags) {
+  // The figure flags are checked against the first folder's plan before
+  // anything is written; MergeShards refuses a folder without one itself.
+  const std::string first_plan =
+      (std::filesystem::path(flags.folders.front()) / "plan.json").string();
+  if (std::filesystem::is_regular_file(first_plan)) {
+    CheckFigureFlags(ParsePlanJson(ReadFile(first_plan), first_plan).plan,
+                     flags.figures);
+  }
   const MergeReport report = MergeShards(flags.folders, flags.out);
   if (!flags.quiet) {
     std::cout << "safetrack merge: " << report.plan.name << ": "
@@ -117,6 +247,8 @@ int RunMergeCommand(const MergeFlags& flags) {
               << " runs -> " << flags.out << "/\n\n"
               << report.summary_markdown;
   }
+  WriteFigures(report.plan, PlanScenarios(report.plan), report.records,
+               flags.figures, flags.out, flags.quiet);
   return 0;
 }
 

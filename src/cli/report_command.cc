@@ -1,0 +1,46 @@
+// `safetrack report`: the figures and report page of a run folder, or of
+// several run folders compared side by side. The work is WriteReport
+// (src/report_output.h); this file only maps flags onto its request.
+#include <unistd.h>
+
+#include <iostream>
+
+#include "commands.h"
+#include "report_output.h"
+
+namespace safetrack {
+
+CLI::App* AddReportCommand(CLI::App* app, ReportFlags* flags) {
+  CLI::App* report = app->add_subcommand(
+      "report",
+      "Draw a run folder's figures (PNG, SVG, PDF) and write report.md and a "
+      "self-contained report.html; with several run folders, compare them");
+  report->add_option("run_dirs", flags->run_folders, "Run folders")->required();
+  report->add_option("--out", flags->out,
+                     "Where figures/, report.md and report.html go (default: "
+                     "the run folder; required with several runs)");
+  report->add_option("--dpi", flags->dpi, "Resolution of the PNG figures")
+      ->check(CLI::Range(10.0, 1200.0));
+  report->add_flag("-q,--quiet", flags->quiet, "Print nothing on success");
+  return report;
+}
+
+int RunReportCommand(const ReportFlags& flags) {
+  ReportRequest request;
+  request.run_folders = flags.run_folders;
+  request.out_folder = flags.out;
+  request.dpi = flags.dpi;
+  // Stage lines only on a terminal, so an error is the only line a script
+  // sees.
+  request.progress = !flags.quiet && isatty(STDERR_FILENO);
+  WriteReport(request);
+  if (!flags.quiet) {
+    const std::string out =
+        flags.out.empty() ? flags.run_folders[0] : flags.out;
+    std::cout << "safetrack report: " << out << "/report.html, " << out
+              << "/report.md\n";
+  }
+  return 0;
+}
+
+}  // namespace safetrack

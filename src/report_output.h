@@ -1,0 +1,33 @@
+// What `safetrack report` and `safetrack run` ask of the renderer: the
+// figures of one run or of runs compared, and a report page (report.md and
+// a self-contained report.html) that shows them. The core declares it and
+// the renderer (render/run_report.cc) implements it, so src/ never includes
+// render/; the safetrack executable links both.
+#ifndef SAFETRACK_SRC_REPORT_OUTPUT_H_
+#define SAFETRACK_SRC_REPORT_OUTPUT_H_
+
+#include <string>
+#include <vector>
+
+namespace safetrack {
+
+struct ReportRequest {
+  // Run folders, each with trajectory.csv, metrics.json and scenario.toml
+  // (plan.csv and animation.gif when present). One folder: its report;
+  // several: the runs compared.
+  std::vector<std::string> run_folders;
+  // Where figures/, report.md and report.html go; empty means the run folder
+  // (required when comparing).
+  std::string out_folder;
+  double dpi = 150.0;
+  bool progress = false;  // a line per stage on stderr
+};
+
+// Writes out_folder/figures/*.{png,svg,pdf}, report.md and report.html.
+// Throws InputError naming the folder and file when a run folder is missing
+// a file or holds a bad one.
+void WriteReport(const ReportRequest& request);
+
+}  // namespace safetrack
+
+#endif  // SAFETRACK_SRC_REPORT_OUTPUT_H_

@@ -1,0 +1,34 @@
+# libFuzzer targets for the readers of user input (SAFETRACK_FUZZ=ON, clang
+# only). The top-level CMakeLists.txt builds every target with
+# -fsanitize=fuzzer-no-link,address,undefined; these binaries add libFuzzer's
+# main. tests/fuzz/run.sh builds and runs them; each takes libFuzzer's flags
+# and a corpus folder, or files to reproduce a finding:
+#   build-fuzz/tests/fuzz/scenario_fuzzer crash-0123...
+# This folder is added before the core is defined: targets are linked by
+# name, which CMake resolves once every target exists.
+
+# safetrack_fuzzer(NAME): NAME.cc linked with the core and libFuzzer.
+function(safetrack_fuzzer name)
+  add_executable(${name} ${name}.cc)
+  target_compile_options(${name} PRIVATE -Wall -Wextra -fsanitize=fuzzer)
+  target_link_options(${name} PRIVATE -fsanitize=fuzzer)
+  target_link_libraries(${name} PRIVATE safetrack_core)
+  # Relative paths in fuzzed files resolve in data/ (a waypoint CSV and a
+  # base scenario the seeds name).
+  target_compile_definitions(${name} PRIVATE
+    SAFETRACK_FUZZ_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+endfunction()
+
+safetrack_fuzzer(scenario_fuzzer)
+safetrack_fuzzer(sweep_fuzzer)
+safetrack_fuzzer(trajectory_csv_fuzzer)
+safetrack_fuzzer(gpi_policy_fuzzer)
+
+# Writes gpi_policy_fuzzer's seeds: policy files carrying the current
+# problem hash.
+add_executable(gpi_policy_seeds gpi_policy_seeds.cc)
+target_compile_options(gpi_policy_seeds PRIVATE -Wall -Wextra)
+target_link_libraries(gpi_policy_seeds PRIVATE safetrack_core)
+
+add_custom_target(safetrack_fuzzers DEPENDS scenario_fuzzer sweep_fuzzer
+  trajectory_csv_fuzzer gpi_policy_fuzzer gpi_policy_seeds)

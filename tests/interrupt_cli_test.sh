@@ -1,0 +1,75 @@
+#!/usr/bin/env bash
+# Ctrl-C end to end: SIGINT stops a sweep, a long run and a GIF within a
+# second with exit code 130, leaves no file under a final name that is not
+# complete, and a rerun of the interrupted sweep gives the same results as
+# one that was never interrupted.
+set -u
+source "$(dirname "$0")/cli_lib.sh"
+pid=
+trap '[ -n "$pid" ] && kill -9 "$pid" 2>/dev/null; rm -rf "$work"' EXIT
+
+# interrupt_after CONDITION_COMMAND: waits (up to 20 s) until the condition
+# holds, sends SIGINT to $pid, and sets $code and $stop_ms (how long the
+# process took to exit after the signal).
+interrupt_after() {
+  for _ in $(seq 1 1000); do
+    eval "$1" && break
+    kill -0 "$pid" 2>/dev/null || break
+    sleep 0.02
+  done
+  local sent
+  sent=$(date +%s%N)
+  kill -INT "$pid" 2>/dev/null
+  wait "$pid"
+  code=$?
+  stop_ms=$((($(date +%s%N) - sent) / 1000000))
+  pid=
+}
+
+cat >"$work/sweep.toml" <<'TOML'
+name = "interrupted"
+set = ["controller.kind=cec", "time.duration=60"]
+seeds = 40
+metrics = ["position_error_mean", "collisions"]
+
+[[grid]]
+key = "cec.horizon"
+values = [4, 6, 8]
+TOML
+
+expect_exit 0 "uninterrupted sweep" -- "$SAFETRACK" sweep "$work/sweep.toml" --no-timing --no-figures --out "$work/whole" -q
+
+"$SAFETRACK" sweep "$work/sweep.toml" --no-timing --no-figures --jobs 2 --out "$work/cut" -q 2>"$work/cut.err" &
+pid=$!
+interrupt_after '[ -f "$work/cut/records.log" ] && [ "$(wc -l <"$work/cut/records.log")" -ge 10 ]'
+[ "$code" -eq 130 ] || fail "interrupted sweep: exit $code, expected 130 ($(cat "$work/cut.err"))"
+[ "$stop_ms" -lt 1500 ] || fail "the sweep took $stop_ms ms to stop after SIGINT"
+grep -qF "interrupted" "$work/cut.err" || fail "no 'interrupted' message: $(cat "$work/cut.err")"
+[ -f "$work/cut/runs.csv" ] && fail "an interrupted sweep wrote runs.csv"
+recorded=$(wc -l <"$work/cut/records.log")
+[ "$recorded" -lt 120 ] || fail "the interrupt came after every run was recorded"
+expect_exit 0 "resumed sweep" -- "$SAFETRACK" sweep "$work/sweep.toml" --no-timing --no-figures --out "$work/cut"
+expect_stderr "of 120 runs already recorded"
+cmp -s "$work/whole/runs.csv" "$work/cut/runs.csv" || fail "resumed runs.csv differs from an uninterrupted sweep"
+cmp -s "$work/whole/summary.json" "$work/cut/summary.json" || fail "resumed summary.json differs"
+
+# A long run (a million steps would take minutes) stops within a second and
+# writes nothing under a final name.
+"$SAFETRACK" run --steps 1000000 --controller cec --no-timing --out "$work/long" -q 2>"$work/long.err" &
+pid=$!
+interrupt_after 'sleep 0.5; true'
+[ "$code" -eq 130 ] || fail "interrupted run: exit $code, expected 130 ($(cat "$work/long.err"))"
+[ "$stop_ms" -lt 1000 ] || fail "the run took $stop_ms ms to stop after SIGINT"
+[ -z "$(ls -A "$work/long" 2>/dev/null)" ] || fail "an interrupted run left files: $(ls -A "$work/long")"
+
+# Interrupted while drawing a long GIF: no animation.gif, no temporary file.
+expect_exit 0 "a long run to draw" -- "$SAFETRACK" run --steps 3000 --controller p --no-timing --no-gif --no-report --out "$work/draw" -q
+"$SAFETRACK" render "$work/draw/trajectory.csv" --out "$work/draw/slow.gif" --size 1600x1600 -q 2>"$work/draw.err" &
+pid=$!
+interrupt_after 'sleep 1; true'
+[ "$code" -eq 130 ] || fail "interrupted render: exit $code, expected 130 ($(cat "$work/draw.err"))"
+[ "$stop_ms" -lt 1000 ] || fail "the render took $stop_ms ms to stop after SIGINT"
+leftovers=$(ls -A "$work/draw" | grep -v -e '^trajectory.csv$' -e '^metrics.json$' -e '^scenario.toml$')
+[ -z "$leftovers" ] || fail "an interrupted render left: $leftovers"
+
+finish interrupt_cli_test

@@ -1,0 +1,145 @@
+#!/usr/bin/env bash
+# End-to-end checks of run reports: `safetrack run` writes one by default
+# (figures/*.{png,svg,pdf}, report.md, report.html) and `--no-report` none;
+# `safetrack report` rebuilds it byte for byte and compares runs; bad run
+# folders end with one message, exit code 2 and nothing written; text from
+# input files cannot inject markup. Needs SAFETRACK (the binary).
+set -u
+. "$(dirname "$0")/cli_lib.sh"
+
+# Short runs with a small GIF keep this test fast.
+short=(--no-timing --steps 40 --size 96x96 -q)
+
+# The figure names report.md links, one per line.
+figure_names() {
+  grep -o 'figures/[a-z0-9_]*\.png' "$1/report.md" | sed 's|figures/||; s|\.png$||'
+}
+
+# Checks the report files of folder $1 and that each figure named in its
+# report.md exists in all three formats with the right signature.
+check_report() {
+  local folder=$1 name count=0
+  for file in report.md report.html; do
+    [ -s "$folder/$file" ] || fail "$folder: no $file"
+  done
+  for name in $(figure_names "$folder"); do
+    count=$((count + 1))
+    head -c 8 "$folder/figures/$name.png" | grep -q PNG || fail "$folder/figures/$name.png is not a PNG"
+    grep -q '<svg' "$folder/figures/$name.svg" 2>/dev/null || fail "$folder/figures/$name.svg is not an SVG"
+    head -c 5 "$folder/figures/$name.pdf" 2>/dev/null | grep -q '%PDF' || fail "$folder/figures/$name.pdf is not a PDF"
+    grep -qF "href=\"figures/$name.svg\"" "$folder/report.html" || fail "$folder/report.html does not link $name.svg"
+  done
+  [ "$count" -ge 4 ] || fail "$folder/report.md names $count figures, expected at least 4"
+  # Self-contained: every figure and the GIF embedded, nothing fetched.
+  [ "$(grep -o 'src="data:image/png;base64,' "$folder/report.html" | wc -l)" -eq "$count" ] ||
+    fail "$folder/report.html does not embed each of its $count figures"
+  grep -qE 'src="(https?:|file:|//|figures/)' "$folder/report.html" && fail "$folder/report.html loads an outside resource"
+  grep -qi '<script' "$folder/report.html" && fail "$folder/report.html has a script"
+  ls -A "$folder" "$folder/figures" | grep -q '\.tmp\.' && fail "$folder: temporary files left behind"
+}
+
+# `run` writes the report by default.
+expect_exit 0 "run writes a report" -- "$SAFETRACK" run "${short[@]}" --out "$work/cec"
+check_report "$work/cec"
+grep -q 'src="data:image/gif;base64,' "$work/cec/report.html" || fail "report.html does not embed animation.gif"
+grep -qF '](animation.gif)' "$work/cec/report.md" || fail "report.md does not show animation.gif"
+grep -qF '| `controller.kind` | cec |' "$work/cec/report.md" || fail "report.md lacks the controller: $(cat "$work/cec/report.md")"
+grep -qF '| `position_error_mean` | m |' "$work/cec/report.md" || fail "report.md lacks the metrics with units"
+
+# `report` rebuilds the same bytes from the folder.
+mkdir "$work/before"
+cp -r "$work/cec/report.md" "$work/cec/report.html" "$work/cec/figures" "$work/before/"
+expect_exit 0 "report rebuilds" -- "$SAFETRACK" report "$work/cec"
+expect_stdout "report.html"
+for file in report.md report.html $(cd "$work/before" && ls figures/*); do
+  cmp -s "$work/before/$file" "$work/cec/$file" || fail "$file differs after safetrack report"
+done
+
+# --no-report writes none of it.
+expect_exit 0 "run --no-report" -- "$SAFETRACK" run "${short[@]}" --no-report --out "$work/bare"
+for file in report.md report.html figures; do
+  [ -e "$work/bare/$file" ] && fail "--no-report wrote $file"
+done
+[ -s "$work/bare/animation.gif" ] || fail "--no-report skipped the GIF too"
+
+# Comparing P and CEC: side-by-side columns, each run's GIF, figures in --out.
+expect_exit 0 "run p" -- "$SAFETRACK" run "${short[@]}" --controller p --no-report --out "$work/p"
+expect_exit 0 "compare" -- "$SAFETRACK" report "$work/p" "$work/cec" --out "$work/cmp" -q
+check_report "$work/cmp"
+grep -qF '| metric | unit | p | cec |' "$work/cmp/report.md" || fail "comparison lacks side-by-side metric columns"
+grep -qF '| `controller.kind` | p | cec |' "$work/cmp/report.md" || fail "comparison lacks both controllers"
+grep -qF '](../p/animation.gif)' "$work/cmp/report.md" || fail "comparison does not link p's GIF relatively"
+grep -qF '](../cec/animation.gif)' "$work/cmp/report.md" || fail "comparison does not link cec's GIF relatively"
+[ "$(grep -o 'src="data:image/gif;base64,' "$work/cmp/report.html" | wc -l)" -eq 2 ] ||
+  fail "comparison does not embed both GIFs"
+[ -e "$work/p/report.md" ] && fail "comparing wrote into a run folder"
+# Equal folder names get distinct labels.
+mkdir -p "$work/x/cec"
+cp "$work/cec/trajectory.csv" "$work/cec/metrics.json" "$work/cec/scenario.toml" "$work/x/cec/"
+expect_exit 0 "equal names" -- "$SAFETRACK" report "$work/cec" "$work/x/cec" --out "$work/same" -q
+grep -qF '| metric | unit | cec | cec (2) |' "$work/same/report.md" || fail "equal folder names are not told apart"
+
+# --dpi scales the PNG figures (the width is bytes 17-20 of the PNG).
+png_width() { od -An -tu1 -j16 -N4 "$1" | awk '{print $1 * 16777216 + $2 * 65536 + $3 * 256 + $4}'; }
+expect_exit 0 "dpi" -- "$SAFETRACK" report "$work/cec" --dpi 75 --out "$work/lowres" -q
+name=$(figure_names "$work/cec" | head -1)
+[ "$(png_width "$work/lowres/figures/$name.png")" -lt "$(png_width "$work/cec/figures/$name.png")" ] ||
+  fail "--dpi 75 did not give smaller PNGs"
+expect_exit 2 "bad dpi" -- "$SAFETRACK" report "$work/cec" --dpi 0 --out "$work/never"
+
+# A copy of a run folder's inputs (no report) in $2.
+inputs_of() {
+  mkdir -p "$2"
+  cp "$1/trajectory.csv" "$1/metrics.json" "$1/scenario.toml" "$1/plan.csv" "$1/animation.gif" "$2/"
+}
+
+# Bad run folders: exit 2, one line naming the folder and file, nothing written.
+expect_refused() {
+  local what=$1 message=$2
+  shift 2
+  expect_exit 2 "$what" -- "$SAFETRACK" report "$@"
+  expect_stderr "$message"
+  [ "$(wc -l <"$work/stderr")" -eq 1 ] || fail "$what: not one line: $(cat "$work/stderr")"
+}
+inputs_of "$work/cec" "$work/notraj"
+rm "$work/notraj/trajectory.csv"
+expect_refused "no trajectory.csv" "$work/notraj: no trajectory.csv (is this a safetrack run folder?)" "$work/notraj"
+inputs_of "$work/cec" "$work/badjson"
+printf '{"starter_error": 12.5,\n "collisions": ' >"$work/badjson/metrics.json"
+expect_refused "corrupt metrics.json" "$work/badjson/metrics.json: not valid JSON" "$work/badjson"
+printf '[1, 2]\n' >"$work/notobject.json"
+inputs_of "$work/cec" "$work/array"
+cp "$work/notobject.json" "$work/array/metrics.json"
+expect_refused "metrics.json not an object" "$work/array/metrics.json: expected a JSON object" "$work/array"
+touch "$work/plainfile"
+expect_refused "not a folder" "$work/plainfile: not a folder" "$work/plainfile"
+expect_refused "no such folder" "$work/nowhere: no such folder" "$work/nowhere"
+expect_refused "compare with a bad folder" "$work/badjson/metrics.json: not valid JSON" \
+  "$work/cec" "$work/badjson" --out "$work/neverc"
+expect_refused "compare without --out" "comparing several runs needs --out" "$work/cec" "$work/p"
+for folder in notraj badjson array; do
+  for file in report.md report.html figures; do
+    [ -e "$work/$folder/$file" ] && fail "$folder: a refused report wrote $file"
+  done
+done
+[ -e "$work/neverc" ] && fail "a refused comparison created its output folder"
+[ -e "$work/never" ] && fail "a refused --dpi created its output folder"
+
+# Text from input files cannot inject markup: scenario names are refused,
+# and folder names and metrics.json keys and values are escaped.
+printf "name = '<script>alert(1)</script>|x'\n" >"$work/inject.toml"
+expect_exit 2 "script in the scenario name" -- "$SAFETRACK" run --scenario "$work/inject.toml" --out "$work/never"
+expect_stderr "inject.toml:1:8: name: expected"
+evil='<img src=x onerror=alert(1)>|x'
+inputs_of "$work/cec" "$work/$evil"
+sed -i '2i\  "<script>alert(1)</script>|x": "<script>alert(2)</script>",' "$work/$evil/metrics.json"
+expect_exit 0 "hostile names" -- "$SAFETRACK" report "$work/$evil" -q
+html="$work/$evil/report.html"
+grep -qi '<script\|<img src=x' "$html" && fail "report.html lets markup through"
+grep -qF '&lt;script&gt;alert(1)&lt;/script&gt;|x' "$html" || fail "report.html lacks the escaped metric key"
+grep -qF '&lt;img src=x onerror=alert(1)&gt;|x' "$html" || fail "report.html lacks the escaped folder name"
+grep -qF '| `<script>alert(1)</script>\|x` |  | \<script\>alert(2)\</script\> |' "$work/$evil/report.md" ||
+  fail "report.md does not escape the metric: $(grep alert "$work/$evil/report.md")"
+grep -qF '**\<img src=x onerror=alert(1)\>\|x**' "$work/$evil/report.md" || fail "report.md does not escape the folder name"
+
+finish report_cli_test
