@@ -111,6 +111,7 @@ class DiscardingSink final : public FrameSink {
     benchmark::DoNotOptimize(frame.pixels.data());
   }
   void Finish() override {}
+  std::vector<std::string> WrittenFiles() const override { return {}; }
 };
 
 void BM_DrawFramesOnly(benchmark::State& state) {

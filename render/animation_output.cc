@@ -19,7 +19,8 @@ void CheckRecord(const AnimationRequest& request) {
 
 }  // namespace
 
-void WriteAnimation(const AnimationRequest& request, const std::string& path) {
+std::vector<std::string> WriteAnimation(const AnimationRequest& request,
+                                        const std::string& path) {
   CheckRecord(request);
   AnimationOptions options;
   options.stride = request.settings.stride;
@@ -33,11 +34,12 @@ void WriteAnimation(const AnimationRequest& request, const std::string& path) {
     RenderAnimation3d(*request.world, *request.record,
                       MakeFrameStyle(request.settings, request.margin_m),
                       MakeView3dOptions(request.settings), options, sink.get());
-    return;
+  } else {
+    RenderAnimation(*request.world, *request.record,
+                    MakeFrameStyle(request.settings, request.margin_m), options,
+                    sink.get());
   }
-  RenderAnimation(*request.world, *request.record,
-                  MakeFrameStyle(request.settings, request.margin_m), options,
-                  sink.get());
+  return sink->WrittenFiles();
 }
 
 void WriteFrame(const AnimationRequest& request, int step,

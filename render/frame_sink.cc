@@ -8,12 +8,14 @@
 
 namespace safetrack {
 
-void PngSequenceSink::Setup(const FrameSetup&) { next_ = 0; }
+void PngSequenceSink::Setup(const FrameSetup&) { written_.clear(); }
 
 void PngSequenceSink::AddFrame(const ImageRgba& frame) {
   char name[32];
-  std::snprintf(name, sizeof name, "frame_%04d.png", next_++);
-  WritePng((std::filesystem::path(folder_) / name).string(), frame);
+  std::snprintf(name, sizeof name, "frame_%04zu.png", written_.size());
+  const std::string path = (std::filesystem::path(folder_) / name).string();
+  WritePng(path, frame);
+  written_.push_back(path);
 }
 
 std::unique_ptr<FrameSink> MakeFrameSink(const std::string& path) {

@@ -35,6 +35,8 @@ class FrameSink {
   virtual void Setup(const FrameSetup& setup) = 0;
   virtual void AddFrame(const ImageRgba& frame) = 0;
   virtual void Finish() = 0;
+  // The files the sink has written under their final names, in order.
+  virtual std::vector<std::string> WrittenFiles() const = 0;
 };
 
 class PngSequenceSink final : public FrameSink {
@@ -43,10 +45,11 @@ class PngSequenceSink final : public FrameSink {
   void Setup(const FrameSetup& setup) override;
   void AddFrame(const ImageRgba& frame) override;
   void Finish() override {}
+  std::vector<std::string> WrittenFiles() const override { return written_; }
 
  private:
   std::string folder_;
-  int next_ = 0;
+  std::vector<std::string> written_;
 };
 
 // A `.gif` path gives a GifSink, anything else a PngSequenceSink folder.

@@ -375,4 +375,9 @@ void GifSink::Finish() {
   finished_ = true;
 }
 
+std::vector<std::string> GifSink::WrittenFiles() const {
+  if (!finished_) return {};
+  return {path_};
+}
+
 }  // namespace safetrack

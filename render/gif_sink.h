@@ -31,6 +31,7 @@ class GifSink final : public FrameSink {
   void Setup(const FrameSetup& setup) override;
   void AddFrame(const ImageRgba& frame) override;
   void Finish() override;
+  std::vector<std::string> WrittenFiles() const override;
 
  private:
   struct Pending {

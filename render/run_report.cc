@@ -281,7 +281,7 @@ std::string Title(const std::vector<LoadedRun>& runs) {
 
 }  // namespace
 
-void WriteReport(const ReportRequest& request) {
+std::vector<std::string> WriteReport(const ReportRequest& request) {
   if (request.run_folders.empty()) {
     throw InputError("report: expected at least one run folder");
   }
@@ -342,6 +342,16 @@ void WriteReport(const ReportRequest& request) {
                       FormatReportMarkdown(document));
   WriteFileAtomically((out / "report.html").string(),
                       FormatReportHtml(document));
+  std::vector<std::string> files;
+  for (const WrittenFigure& figure : written) {
+    for (FigureFormat format : options.formats) {
+      files.push_back("figures/" + figure.name + "." +
+                      FigureFormatExtension(format));
+    }
+  }
+  files.push_back("report.md");
+  files.push_back("report.html");
+  return files;
 }
 
 }  // namespace safetrack

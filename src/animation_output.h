@@ -5,6 +5,7 @@
 #define SAFETRACK_SRC_ANIMATION_OUTPUT_H_
 
 #include <string>
+#include <vector>
 
 #include "render_settings.h"
 #include "trajectory.h"
@@ -22,8 +23,10 @@ struct AnimationRequest {
 };
 
 // Writes the animation: a GIF for a `.gif` path, else a folder of PNG frames.
-// Throws InputError on bad input or an unwritable output.
-void WriteAnimation(const AnimationRequest& request, const std::string& path);
+// Returns the files written (the GIF, or the frames in order). Throws
+// InputError on bad input or an unwritable output.
+std::vector<std::string> WriteAnimation(const AnimationRequest& request,
+                                        const std::string& path);
 // Writes the frame of one step as PNG.
 void WriteFrame(const AnimationRequest& request, int step,
                 const std::string& png_path);

@@ -23,10 +23,11 @@ struct ReportRequest {
   bool progress = false;  // a line per stage on stderr
 };
 
-// Writes out_folder/figures/*.{png,svg,pdf}, report.md and report.html.
-// Throws InputError naming the folder and file when a run folder is missing
-// a file or holds a bad one.
-void WriteReport(const ReportRequest& request);
+// Writes out_folder/figures/*.{png,svg,pdf}, report.md and report.html and
+// returns their paths relative to out_folder ('/'-separated). Throws
+// InputError naming the folder and file when a run folder is missing a file
+// or holds a bad one.
+std::vector<std::string> WriteReport(const ReportRequest& request);
 
 }  // namespace safetrack
 

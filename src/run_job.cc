@@ -25,17 +25,24 @@ RunOutcome RunScenario(const Scenario& scenario, bool measure_time) {
   return outcome;
 }
 
-RunOutcome RunScenarioToFolder(const Scenario& scenario, bool measure_time,
-                               const std::string& out_folder) {
-  RunOutcome outcome = RunScenario(scenario, measure_time);
+std::vector<std::string> WriteRunFiles(const Scenario& scenario,
+                                       const RunOutcome& outcome,
+                                       const std::string& out_folder) {
   const std::filesystem::path folder(out_folder);
-  WriteFileAtomically((folder / "trajectory.csv").string(),
+  std::vector<std::string> files = {"trajectory.csv", "scenario.toml",
+                                    "metrics.json"};
+  WriteFileAtomically((folder / files[0]).string(),
                       FormatTrajectoryCsv(outcome.record));
-  WriteFileAtomically((folder / "scenario.toml").string(),
+  WriteFileAtomically((folder / files[1]).string(),
                       FormatScenarioToml(scenario));
-  WriteFileAtomically((folder / "metrics.json").string(),
+  WriteFileAtomically((folder / files[2]).string(),
                       FormatMetricsJson(outcome.metrics));
-  return outcome;
+  if (HasPlans(outcome.record)) {
+    files.push_back("plan.csv");
+    WriteFileAtomically((folder / files.back()).string(),
+                        FormatPlanCsv(outcome.record));
+  }
+  return files;
 }
 
 }  // namespace safetrack

@@ -5,6 +5,7 @@
 #define SAFETRACK_SRC_RUN_JOB_H_
 
 #include <string>
+#include <vector>
 
 #include "metrics.h"
 #include "scenario.h"
@@ -21,9 +22,12 @@ struct RunOutcome {
 // timing and is byte-identical for the same scenario.
 RunOutcome RunScenario(const Scenario& scenario, bool measure_time);
 
-// Runs and writes the three files into out_folder (created if missing).
-RunOutcome RunScenarioToFolder(const Scenario& scenario, bool measure_time,
-                               const std::string& out_folder);
+// Writes the run's files into out_folder (created if missing):
+// trajectory.csv, metrics.json, the resolved scenario.toml, and plan.csv
+// when the controller planned. Returns their names.
+std::vector<std::string> WriteRunFiles(const Scenario& scenario,
+                                       const RunOutcome& outcome,
+                                       const std::string& out_folder);
 
 }  // namespace safetrack
 

@@ -103,5 +103,9 @@ safetrack_shell_test(slurm_sweep_test)
 # Ctrl-C: SIGINT stops sweeps, runs and GIFs within a second with exit 130,
 # leaving no incomplete final-named file; an interrupted sweep resumes.
 safetrack_shell_test(interrupt_cli_test)
+
+# run.json: written last, listing every file with its SHA-256; `verify`
+# finds truncated, changed and missing files; reruns replace only the run's.
+safetrack_shell_test(manifest_cli_test)
 set_tests_properties(slurm_sweep_test PROPERTIES SKIP_RETURN_CODE 77
   TIMEOUT 120 RUN_SERIAL TRUE)

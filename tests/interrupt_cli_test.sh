@@ -69,7 +69,7 @@ pid=$!
 interrupt_after 'sleep 1; true'
 [ "$code" -eq 130 ] || fail "interrupted render: exit $code, expected 130 ($(cat "$work/draw.err"))"
 [ "$stop_ms" -lt 1000 ] || fail "the render took $stop_ms ms to stop after SIGINT"
-leftovers=$(ls -A "$work/draw" | grep -v -e '^trajectory.csv$' -e '^metrics.json$' -e '^scenario.toml$')
+leftovers=$(ls -A "$work/draw" | grep -v -e '^trajectory.csv$' -e '^metrics.json$' -e '^scenario.toml$' -e '^run.json$')
 [ -z "$leftovers" ] || fail "an interrupted render left: $leftovers"
 
 finish interrupt_cli_test

@@ -7,7 +7,8 @@ set -u
 
 # A short run with a frame; copies of it changed in one way each.
 "$SAFETRACK" run --controller p --steps 30 --seed 3 --no-timing --size 96x96 \
-  --stride 5 --out "$work/golden" -q || fail "run"
+  --stride 5 --no-report --out "$work/golden" -q || fail "run"
+rm -f "$work/golden/run.json"
 "$SAFETRACK" render "$work/golden/trajectory.csv" --step 10 --size 160x160 \
   --out "$work/golden/frame.png" -q || fail "render"
 copy() { rm -rf "$work/$1"; cp -r "$work/golden" "$work/$1"; }

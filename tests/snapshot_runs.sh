@@ -3,8 +3,8 @@
 # snapshot goldens (tests/golden/snapshots/) hold:
 #   p/    P controller, 40 steps: trajectory, metrics, a 160x160 GIF of every
 #         4th step and the 240x240 frame of step 20
-#   cec/  CEC controller, 40 steps: trajectory and metrics (the time budget
-#         is lifted so the solve never stops on the clock)
+#   cec/  CEC controller, 40 steps: trajectory, metrics and the report's
+#         trajectory figure at 50 dpi
 #   gpi/  GPI controller on a 15 x 15 x 12 grid (solved in well under a
 #         second), 40 steps: trajectory and metrics
 # Usage: snapshot_runs.sh SAFETRACK OUT_FOLDER
@@ -12,7 +12,7 @@ set -euo pipefail
 safetrack=$1
 out=$2
 mkdir -p "$out"
-common=(--steps 40 --seed 10 --no-timing -q)
+common=(--steps 40 --seed 10 --no-timing --no-report -q)
 gpi_grid=(--set 'gpi.error_points=[15,15]' --set gpi.heading_points=12
           --set gpi.lookahead_v_points=7 --set gpi.lookahead_w_points=11)
 
@@ -23,9 +23,13 @@ gpi_grid=(--set 'gpi.error_points=[15,15]' --set gpi.heading_points=12
 
 "$safetrack" run --controller cec "${common[@]}" --no-gif \
   --out "$out/cec"
-rm -f "$out/cec/plan.csv"
+"$safetrack" report "$out/cec" --dpi 50 -q
+find "$out/cec/figures" -type f ! -name trajectory.png -delete
+rm -f "$out/cec/plan.csv" "$out/cec/report.md" "$out/cec/report.html"
 
 "$safetrack" gpi "${gpi_grid[@]}" --out "$out/gpi.policy" -q
 "$safetrack" run --controller gpi "${common[@]}" --no-gif "${gpi_grid[@]}" \
   --policy "$out/gpi.policy" --out "$out/gpi"
 rm -f "$out/gpi.policy"
+# The manifests list files the goldens leave out.
+rm -f "$out"/{p,cec,gpi}/run.json

@@ -61,7 +61,8 @@ struct RunFlags {
   bool frames = false;
   bool no_report = false;
   bool quiet = false;
-  std::string policy;  // GPI policy file (gpi.policy)
+  std::string policy;                     // GPI policy file (gpi.policy)
+  std::vector<std::string> command_line;  // argv, recorded in run.json
 };
 
 struct RenderCommandFlags {
@@ -167,6 +168,7 @@ struct ReportFlags {
   std::string out;
   double dpi = 150.0;
   bool quiet = false;
+  std::vector<std::string> command_line;  // argv, recorded in run.json
 };
 
 CLI::App* AddReportCommand(CLI::App* app, ReportFlags* flags);

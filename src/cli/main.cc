@@ -49,6 +49,8 @@ int main(int argc, char** argv) {
               << "\nRun 'safetrack --help' for usage.\n";
     return 2;
   }
+  run_flags.command_line.assign(argv, argv + argc);
+  report_flags.command_line = run_flags.command_line;
   safetrack::InstallInterruptHandlers();
   try {
     if (run->parsed()) return safetrack::RunRunCommand(run_flags);

@@ -6,7 +6,9 @@
 #include <iostream>
 
 #include "commands.h"
+#include "input_error.h"
 #include "report_output.h"
+#include "run_manifest.h"
 
 namespace safetrack {
 
@@ -25,6 +27,18 @@ CLI::App* AddReportCommand(CLI::App* app, ReportFlags* flags) {
   return report;
 }
 
+namespace {
+
+// A report written into a complete run folder becomes part of that run:
+// its manifest is checked first (a report must not bless changed files) and
+// rewritten with the new report files in place of the old ones.
+bool IsReportFile(const std::string& path) {
+  return path.rfind("figures/", 0) == 0 || path == "report.md" ||
+         path == "report.html";
+}
+
+}  // namespace
+
 int RunReportCommand(const ReportFlags& flags) {
   ReportRequest request;
   request.run_folders = flags.run_folders;
@@ -33,7 +47,29 @@ int RunReportCommand(const ReportFlags& flags) {
   // Stage lines only on a terminal, so an error is the only line a script
   // sees.
   request.progress = !flags.quiet && isatty(STDERR_FILENO);
-  WriteReport(request);
+  const std::string out_folder =
+      flags.out.empty() ? flags.run_folders[0] : flags.out;
+  RunManifest manifest;
+  const bool in_run_folder = ReadRunManifest(out_folder, &manifest);
+  if (in_run_folder) {
+    const std::vector<std::string> problems =
+        VerifyRunFolder(out_folder, manifest);
+    for (const std::string& problem : problems) {
+      if (IsReportFile(problem.substr(0, problem.find(':')))) continue;
+      throw InputError(out_folder + ": " + problem + " (" + kRunManifestName +
+                       " no longer matches the run; see `safetrack verify`)");
+    }
+    BeginRunFolder(out_folder);
+  }
+  std::vector<std::string> files = WriteReport(request);
+  if (in_run_folder) {
+    std::vector<std::string> previous;
+    for (const ManifestFile& file : manifest.files) {
+      previous.push_back(file.path);
+      if (!IsReportFile(file.path)) files.push_back(file.path);
+    }
+    FinishRunFolder(out_folder, previous, files, manifest);
+  }
   if (!flags.quiet) {
     const std::string out =
         flags.out.empty() ? flags.run_folders[0] : flags.out;

@@ -8,6 +8,7 @@
 #include "files.h"
 #include "report_output.h"
 #include "run_job.h"
+#include "run_manifest.h"
 
 namespace safetrack {
 
@@ -65,13 +66,18 @@ int RunRunCommand(const RunFlags& flags) {
       flags.out_folder.empty()
           ? "out/" + scenario.name + "-" + scenario.controller
           : flags.out_folder;
-  const RunOutcome outcome =
-      RunScenarioToFolder(scenario, !flags.no_timing, folder);
+  const RunOutcome outcome = RunScenario(scenario, !flags.no_timing);
+
+  // From here the folder is being written: it has no manifest until every
+  // file is complete (src/run_manifest.h).
+  const std::vector<std::string> previous = BeginRunFolder(folder);
+  std::vector<std::string> files = WriteRunFiles(scenario, outcome, folder);
   const std::filesystem::path out(folder);
-  if (HasPlans(outcome.record)) {
-    WriteFileAtomically((out / "plan.csv").string(),
-                        FormatPlanCsv(outcome.record));
-  }
+  auto add_written = [&files, &out](const std::vector<std::string>& paths) {
+    for (const std::string& path : paths) {
+      files.push_back(std::filesystem::relative(path, out).generic_string());
+    }
+  };
   AnimationRequest request;
   request.record = &outcome.record;
   request.world = &scenario.world;
@@ -79,15 +85,25 @@ int RunRunCommand(const RunFlags& flags) {
   request.margin_m = DrawnMargin(scenario);
   request.progress = !flags.quiet;
   if (!flags.no_gif) {
-    WriteAnimation(request, (out / "animation.gif").string());
+    add_written(WriteAnimation(request, (out / "animation.gif").string()));
   }
-  if (flags.frames) WriteAnimation(request, (out / "frames").string());
+  if (flags.frames)
+    add_written(WriteAnimation(request, (out / "frames").string()));
   if (!flags.no_report) {
     ReportRequest report;
     report.run_folders = {folder};
     report.progress = !flags.quiet && isatty(STDERR_FILENO);
-    WriteReport(report);
+    const std::vector<std::string> report_files = WriteReport(report);
+    files.insert(files.end(), report_files.begin(), report_files.end());
   }
+  RunManifest manifest;
+  manifest.safetrack_version = SAFETRACK_VERSION;
+  manifest.command = flags.command_line;
+  manifest.scenario = scenario.name;
+  manifest.controller = scenario.controller;
+  manifest.seed = scenario.seed;
+  manifest.scenario_sha256 = Sha256Hex(FormatScenarioToml(scenario));
+  FinishRunFolder(folder, previous, files, manifest);
   if (!flags.quiet) {
     std::cout << "safetrack run: scenario " << scenario.name << " -> " << folder
               << "/\n"
