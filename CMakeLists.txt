@@ -183,7 +183,8 @@ target_sources(safetrack_render PRIVATE
   render/gl_scene.cc
   render/gl_surface.cc
   render/gl_surface_input.cc
-  render/gl_surface_output.cc)
+  render/gl_surface_output.cc
+  render/run_figures_3d.cc)
 if(OSMESA_FOUND)
   target_sources(safetrack_render PRIVATE render/gl_osmesa_context.cc)
   target_compile_definitions(safetrack_render PUBLIC SAFETRACK_HAVE_OSMESA)

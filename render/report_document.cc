@@ -221,8 +221,14 @@ std::string FormatReportMarkdown(const ReportDocument& document) {
     const std::string stem = "figures/" + EncodeUrlPath(figure.name);
     const std::string title = EscapeMarkdown(figure.title);
     out += "\n### " + title + "\n\n![" + title + "](" + stem + ".png)\n\n" +
-           EscapeMarkdown(figure.caption) + " ([SVG](" + stem +
-           ".svg), [PDF](" + stem + ".pdf))\n";
+           EscapeMarkdown(figure.caption);
+    if (figure.vector) {
+      out += " ([SVG](" + stem + ".svg), [PDF](" + stem + ".pdf))";
+    }
+    out += "\n";
+  }
+  for (const std::string& note : document.notes) {
+    out += "\n> " + EscapeMarkdown(note) + "\n";
   }
   out += "\n---\n\nWritten by `safetrack report`.\n";
   return out;
@@ -277,10 +283,15 @@ std::string FormatReportHtml(const ReportDocument& document) {
     out += "<figure id=\"fig-" + name + "\">\n<h3>" + figure_title +
            "</h3>\n<img alt=\"" + figure_title +
            "\" src=\"data:image/png;base64," + EncodeBase64(figure.png) +
-           "\">\n<figcaption>" + EscapeHtml(figure.caption) +
-           " <span class=\"files\">(<a href=\"" + stem +
-           ".svg\">SVG</a>, <a href=\"" + stem +
-           ".pdf\">PDF</a>)</span></figcaption>\n</figure>\n";
+           "\">\n<figcaption>" + EscapeHtml(figure.caption);
+    if (figure.vector) {
+      out += " <span class=\"files\">(<a href=\"" + stem +
+             ".svg\">SVG</a>, <a href=\"" + stem + ".pdf\">PDF</a>)</span>";
+    }
+    out += "</figcaption>\n</figure>\n";
+  }
+  for (const std::string& note : document.notes) {
+    out += "<p class=\"note\">" + EscapeHtml(note) + "</p>\n";
   }
   out +=
       "<footer>Written by <code>safetrack report</code>.</footer>\n"

@@ -37,13 +37,15 @@ struct ReportFigure {
   std::string name;  // files figures/<name>.png, .svg and .pdf
   std::string title;
   std::string caption;
-  std::string png;  // the PNG bytes, embedded in the HTML page
+  std::string png;     // the PNG bytes, embedded in the HTML page
+  bool vector = true;  // also .svg and .pdf files to link
 };
 
 struct ReportDocument {
   std::string title;
   std::vector<ReportRun> runs;  // one: a run report; several: a comparison
   std::vector<ReportFigure> figures;
+  std::vector<std::string> notes;  // e.g. why a figure is missing
 };
 
 std::string FormatReportMarkdown(const ReportDocument& document);

@@ -32,6 +32,7 @@ struct WrittenFigure {
   std::string name;     // stable file stem, e.g. "trajectory"
   std::string title;    // e.g. "Trajectory"
   std::string caption;  // one or two sentences for the report
+  bool vector = true;   // false: PNG only (the OpenGL figures)
 };
 
 // The builders. Each draws every run, run i in kSeriesColors[i] (cycling

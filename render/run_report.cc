@@ -15,6 +15,7 @@
 #include "report_document.h"
 #include "report_output.h"
 #include "run_figures.h"
+#include "run_figures_3d.h"
 #include "scenario.h"
 #include "trajectory.h"
 
@@ -314,8 +315,17 @@ std::vector<std::string> WriteReport(const ReportRequest& request) {
   options.dpi = request.dpi;
   const fs::path figures_dir = out / "figures";
   progress("drawing figures into " + figures_dir.string());
-  const std::vector<WrittenFigure> written =
+  std::vector<WrittenFigure> written =
       WriteRunFigures(inputs, figures_dir.string(), options);
+  std::string note_3d;
+  if (runs.size() == 1) {
+    progress("drawing the 3D view");
+    for (WrittenFigure& figure :
+         WriteRun3dFigures(inputs[0], figures_dir.string(), &note_3d)) {
+      written.push_back(std::move(figure));
+    }
+    if (!note_3d.empty()) progress(note_3d);
+  }
 
   ReportDocument document;
   document.title = Title(runs);
@@ -334,9 +344,10 @@ std::vector<std::string> WriteReport(const ReportRequest& request) {
   }
   for (const WrittenFigure& figure : written) {
     const std::string png = (figures_dir / (figure.name + ".png")).string();
-    document.figures.push_back(
-        {figure.name, figure.title, figure.caption, ReadFile(png)});
+    document.figures.push_back({figure.name, figure.title, figure.caption,
+                                ReadFile(png), figure.vector});
   }
+  if (!note_3d.empty()) document.notes.push_back(note_3d);
   progress("writing " + (out / "report.md").string() + " and report.html");
   WriteFileAtomically((out / "report.md").string(),
                       FormatReportMarkdown(document));
@@ -344,6 +355,10 @@ std::vector<std::string> WriteReport(const ReportRequest& request) {
                       FormatReportHtml(document));
   std::vector<std::string> files;
   for (const WrittenFigure& figure : written) {
+    if (!figure.vector) {
+      files.push_back("figures/" + figure.name + ".png");
+      continue;
+    }
     for (FigureFormat format : options.formats) {
       files.push_back("figures/" + figure.name + "." +
                       FigureFormatExtension(format));

@@ -16,7 +16,8 @@ figure_names() {
 }
 
 # Checks the report files of folder $1 and that each figure named in its
-# report.md exists in all three formats with the right signature.
+# report.md exists in all three formats with the right signature (the
+# OpenGL figures, view3d and gpi_surface, in PNG only).
 check_report() {
   local folder=$1 name count=0
   for file in report.md report.html; do
@@ -25,6 +26,10 @@ check_report() {
   for name in $(figure_names "$folder"); do
     count=$((count + 1))
     head -c 8 "$folder/figures/$name.png" | grep -q PNG || fail "$folder/figures/$name.png is not a PNG"
+    case $name in view3d | gpi_surface)
+      [ -e "$folder/figures/$name.svg" ] && fail "$folder/figures/$name.svg: the OpenGL figures are PNG only"
+      continue ;;
+    esac
     grep -q '<svg' "$folder/figures/$name.svg" 2>/dev/null || fail "$folder/figures/$name.svg is not an SVG"
     head -c 5 "$folder/figures/$name.pdf" 2>/dev/null | grep -q '%PDF' || fail "$folder/figures/$name.pdf is not a PDF"
     grep -qF "href=\"figures/$name.svg\"" "$folder/report.html" || fail "$folder/report.html does not link $name.svg"
@@ -41,6 +46,8 @@ check_report() {
 # `run` writes the report by default.
 expect_exit 0 "run writes a report" -- "$SAFETRACK" run "${short[@]}" --out "$work/cec"
 check_report "$work/cec"
+[ -f "$work/cec/figures/view3d.png" ] || fail "the report has no 3D view"
+grep -qF 'figures/view3d.png' "$work/cec/report.md" || fail "report.md does not show the 3D view"
 grep -q 'src="data:image/gif;base64,' "$work/cec/report.html" || fail "report.html does not embed animation.gif"
 grep -qF '](animation.gif)' "$work/cec/report.md" || fail "report.md does not show animation.gif"
 grep -qF '| `controller.kind` | cec |' "$work/cec/report.md" || fail "report.md lacks the controller: $(cat "$work/cec/report.md")"
