@@ -1,6 +1,7 @@
 #include "gpi_problem.h"
 
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 
 #include "angles.h"
@@ -187,9 +188,17 @@ GpiProblem MakeGpiProblem(const GpiOptions& options, const Reference& reference,
   const double states = static_cast<double>(problem.layer_size()) *
                         static_cast<double>(problem.layers.size());
   if (states > static_cast<double>(kMaxGpiStates)) {
-    throw InputError("gpi: the grid has " + std::to_string(states) +
-                     " states, more than the limit of " +
-                     std::to_string(kMaxGpiStates));
+    // About 32 bytes per state: measured as the peak memory of solving the
+    // default 5.4-million-state grid (164 MiB).
+    char message[256];
+    std::snprintf(message, sizeof message,
+                  "gpi: the grid has %.0f states, which would need about "
+                  "%.1f GiB of tables; the limit is %zu states (about %.1f "
+                  "GiB): use fewer gpi.error_points, gpi.heading_points or "
+                  "phase layers",
+                  states, states * 32 / (1u << 30), kMaxGpiStates,
+                  kMaxGpiStates * 32.0 / (1u << 30));
+    throw InputError(message);
   }
   return problem;
 }

@@ -194,11 +194,16 @@ TrajectoryRecord ParseTrajectoryCsv(const std::string& text,
                           ", found " + std::to_string(s.step));
     }
     s.t_seconds = row.FiniteNumber(kT);
-    s.pose = {row.Number(kX), row.Number(kY), row.Number(kTheta)};
-    s.reference = {row.Number(kXRef), row.Number(kYRef), row.Number(kThetaRef)};
+    // States and applied controls are data every later stage computes with:
+    // NaN or infinity there is never meaningful. (What a controller asked
+    // for, v_cmd and w_cmd, may be non-finite: the status column says so.)
+    s.pose = {row.FiniteNumber(kX), row.FiniteNumber(kY),
+              row.FiniteNumber(kTheta)};
+    s.reference = {row.FiniteNumber(kXRef), row.FiniteNumber(kYRef),
+                   row.FiniteNumber(kThetaRef)};
     s.has_control = !row.Empty(kV) || !row.Empty(kW);
     if (s.has_control) {
-      s.control = {row.Number(kV), row.Number(kW)};
+      s.control = {row.FiniteNumber(kV), row.FiniteNumber(kW)};
       s.requested = s.control;
       if (!row.Empty(kVCmd)) s.requested.v = row.Number(kVCmd);
       if (!row.Empty(kWCmd)) s.requested.w_radians = row.Number(kWCmd);

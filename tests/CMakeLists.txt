@@ -107,5 +107,9 @@ safetrack_shell_test(interrupt_cli_test)
 # run.json: written last, listing every file with its SHA-256; `verify`
 # finds truncated, changed and missing files; reruns replace only the run's.
 safetrack_shell_test(manifest_cli_test)
+
+# One row per mistake a user makes (over 50, every entry point): exit 2, one
+# message with the row's key words, nothing left in the output folder.
+safetrack_shell_test(bad_inputs_test)
 set_tests_properties(slurm_sweep_test PROPERTIES SKIP_RETURN_CODE 77
   TIMEOUT 120 RUN_SERIAL TRUE)

@@ -1,8 +1,11 @@
 #!/usr/bin/env bash
-# Ctrl-C end to end: SIGINT stops a sweep, a long run and a GIF within a
-# second with exit code 130, leaves no file under a final name that is not
-# complete, and a rerun of the interrupted sweep gives the same results as
-# one that was never interrupted.
+# Ctrl-C end to end: SIGINT stops a sweep, a long run and a GIF with exit
+# code 130, leaves no file under a final name that is not complete, and a
+# rerun of the interrupted sweep gives the same results as one that was
+# never interrupted. They stop within a second on a quiet machine (see the
+# README); the bound asserted here is 5 s, so that a loaded CI machine does
+# not fail the test while a command that ignores the signal (and would run
+# for minutes) still does.
 set -u
 source "$(dirname "$0")/cli_lib.sh"
 pid=
@@ -43,7 +46,7 @@ expect_exit 0 "uninterrupted sweep" -- "$SAFETRACK" sweep "$work/sweep.toml" --n
 pid=$!
 interrupt_after '[ -f "$work/cut/records.log" ] && [ "$(wc -l <"$work/cut/records.log")" -ge 10 ]'
 [ "$code" -eq 130 ] || fail "interrupted sweep: exit $code, expected 130 ($(cat "$work/cut.err"))"
-[ "$stop_ms" -lt 1500 ] || fail "the sweep took $stop_ms ms to stop after SIGINT"
+[ "$stop_ms" -lt 5000 ] || fail "the sweep took $stop_ms ms to stop after SIGINT"
 grep -qF "interrupted" "$work/cut.err" || fail "no 'interrupted' message: $(cat "$work/cut.err")"
 [ -f "$work/cut/runs.csv" ] && fail "an interrupted sweep wrote runs.csv"
 recorded=$(wc -l <"$work/cut/records.log")
@@ -59,7 +62,7 @@ cmp -s "$work/whole/summary.json" "$work/cut/summary.json" || fail "resumed summ
 pid=$!
 interrupt_after 'sleep 0.5; true'
 [ "$code" -eq 130 ] || fail "interrupted run: exit $code, expected 130 ($(cat "$work/long.err"))"
-[ "$stop_ms" -lt 1000 ] || fail "the run took $stop_ms ms to stop after SIGINT"
+[ "$stop_ms" -lt 5000 ] || fail "the run took $stop_ms ms to stop after SIGINT"
 [ -z "$(ls -A "$work/long" 2>/dev/null)" ] || fail "an interrupted run left files: $(ls -A "$work/long")"
 
 # Interrupted while drawing a long GIF: no animation.gif, no temporary file.
@@ -68,7 +71,7 @@ expect_exit 0 "a long run to draw" -- "$SAFETRACK" run --steps 3000 --controller
 pid=$!
 interrupt_after 'sleep 1; true'
 [ "$code" -eq 130 ] || fail "interrupted render: exit $code, expected 130 ($(cat "$work/draw.err"))"
-[ "$stop_ms" -lt 1000 ] || fail "the render took $stop_ms ms to stop after SIGINT"
+[ "$stop_ms" -lt 5000 ] || fail "the render took $stop_ms ms to stop after SIGINT"
 leftovers=$(ls -A "$work/draw" | grep -v -e '^trajectory.csv$' -e '^metrics.json$' -e '^scenario.toml$' -e '^run.json$')
 [ -z "$leftovers" ] || fail "an interrupted render left: $leftovers"
 

@@ -45,6 +45,16 @@ int main(int argc, char** argv) {
   } catch (const CLI::CallForVersion& version) {
     return app.exit(version);
   } catch (const CLI::ParseError& error) {
+    // CLI11 says "A subcommand is required" for a misspelt command; name it.
+    if (argc > 1 && argv[1][0] != '-' && app.get_subcommands().empty()) {
+      std::string commands;
+      for (const CLI::App* command : app.get_subcommands({})) {
+        commands += (commands.empty() ? "" : ", ") + command->get_name();
+      }
+      std::cerr << "safetrack: error: unknown command '" << argv[1]
+                << "' (commands: " << commands << ")\n";
+      return 2;
+    }
     std::cerr << "safetrack: error: " << error.what()
               << "\nRun 'safetrack --help' for usage.\n";
     return 2;
