@@ -212,8 +212,7 @@ Viewport FrameViewport(const World& world, const TrajectoryRecord& record,
   // Reserve the heads-up strip in pixels: with s the scale that fits the
   // view into the image below the strip, growing the view by strip / s
   // keeps that scale when the whole image is fitted.
-  const double strip_px =
-      style.show_hud ? kHudTopPx + 2.35 * 1.35 * style.font_size_px : 0.0;
+  const double strip_px = style.show_hud ? HudHeightPx(style) : 0.0;
   const double width_m = view.x_max - view.x_min;
   const double height_m = view.y_max - view.y_min;
   const double scale = std::min(style.width_px / width_m,
@@ -313,6 +312,30 @@ Scene BuildDynamicScene(const World& world, const TrajectoryRecord& record,
                  Space::kScreen});
   }
   if (style.show_hud) AddHudValues(world, s, colliding, style, &scene);
+  return scene;
+}
+
+double HudHeightPx(const FrameStyle& style) {
+  return kHudTopPx + 2.35 * 1.35 * style.font_size_px;
+}
+
+Scene BuildHudScene(const World& world, const TrajectoryRecord& record,
+                    int step, const FrameStyle& style) {
+  Scene scene;
+  scene.width_px = style.width_px;
+  scene.height_px = static_cast<int>(std::ceil(HudHeightPx(style)));
+  scene.background = Color{0, 0, 0, 0};
+  if (!style.show_hud) return scene;
+  // A light backing keeps the text readable over whatever is behind it.
+  const double w = scene.width_px, h = scene.height_px;
+  scene.items.push_back(PathItem{{{0, 0}, {w, 0}, {w, h}, {0, h}},
+                                 true,
+                                 style.background.WithAlpha(210),
+                                 std::nullopt,
+                                 Space::kScreen});
+  AddHudLabels(record, style, &scene);
+  const TrajectorySample& s = record.samples[step];
+  AddHudValues(world, s, world.InCollision(s.pose.x, s.pose.y), style, &scene);
   return scene;
 }
 

@@ -66,6 +66,14 @@ Scene BuildStaticScene(const World& world, const TrajectoryRecord& record,
 // The items of step `step` (0 ... samples - 1) only, with no background.
 Scene BuildDynamicScene(const World& world, const TrajectoryRecord& record,
                         int step, const FrameStyle& style);
+// The height of the strip at the top of the image the heads-up text takes.
+double HudHeightPx(const FrameStyle& style);
+// The heads-up text of step `step` alone, labels and values over a light
+// translucent backing, in a scene HudHeightPx tall with a transparent
+// background: for views that draw everything else another way (3D).
+Scene BuildHudScene(const World& world, const TrajectoryRecord& record,
+                    int step, const FrameStyle& style);
+
 // Both layers in one scene.
 Scene BuildFrameScene(const World& world, const TrajectoryRecord& record,
                       int step, const FrameStyle& style);

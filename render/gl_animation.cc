@@ -11,12 +11,32 @@
 #include <thread>
 #include <vector>
 
+#include "cairo_renderer.h"
+#include "frame_scene.h"
 #include "gl_scene.h"
 #include "input_error.h"
 #include "interrupt.h"
 
 namespace safetrack {
 namespace {
+
+// Lays `top` (straight alpha) over the top-left corner of an opaque image.
+void BlendOver(const ImageRgba& top, ImageRgba* image) {
+  const int width = std::min(top.width, image->width);
+  const int height = std::min(top.height, image->height);
+  for (int y = 0; y < height; ++y) {
+    const std::uint8_t* src = &top.pixels[4u * y * top.width];
+    std::uint8_t* dst = &image->pixels[4u * y * image->width];
+    for (int x = 0; x < width; ++x, src += 4, dst += 4) {
+      const unsigned a = src[3];
+      if (a == 0) continue;
+      for (int c = 0; c < 3; ++c) {
+        dst[c] = static_cast<std::uint8_t>(
+            (src[c] * a + dst[c] * (255 - a) + 127) / 255);
+      }
+    }
+  }
+}
 
 // The drawing thread's renderer with the static layer uploaded once.
 class FrameDrawer3d {
@@ -36,6 +56,12 @@ class FrameDrawer3d {
   void Draw(int step, ImageRgba* image) {
     BuildDynamicMeshes(world_, record_, step, style_, &dynamic_);
     renderer_.Render(cameras_.At(step), style_.background, dynamic_, image);
+    if (!style_.show_hud) return;
+    // The heads-up text is drawn by Cairo, as in the top view, into a strip
+    // that is then laid over the top of the OpenGL image.
+    RenderScene(BuildHudScene(world_, record_, step, style_), &text_);
+    text_.TakeImage(&hud_);
+    BlendOver(hud_, image);
   }
 
  private:
@@ -53,6 +79,8 @@ class FrameDrawer3d {
   CameraPath cameras_;
   GlRenderer renderer_;
   MeshLayers dynamic_;
+  CairoRenderer text_;
+  ImageRgba hud_;
 };
 
 std::vector<Color> KeyColors(const FrameStyle& style) {

@@ -10,6 +10,7 @@
 #include <iostream>
 #include <string>
 
+#include "frame_scene.h"
 #include "gl_animation.h"
 #include "gl_scene.h"
 #include "gl_surface.h"
@@ -243,6 +244,29 @@ void ExpectMatchesGolden(const ImageRgba& image, const std::string& name) {
     ADD_FAILURE() << "wrote " << (folder / ("actual_" + name)).string()
                   << " and " << (folder / ("diff_" + name)).string();
   }
+}
+
+TEST_P(GlTest, HeadsUpTextIsLaidOverTheTopStripOnly) {
+  View3dOptions view = FixedTopDown();
+  FrameStyle style = Style(320, 240, 0.15);
+  const ImageRgba with_text =
+      RenderFrame3d(TwoObstacles(), CircleRun(), 45, style, view);
+  style.show_hud = false;
+  const ImageRgba without =
+      RenderFrame3d(TwoObstacles(), CircleRun(), 45, style, view);
+  const int strip = static_cast<int>(std::ceil(HudHeightPx(style)));
+  int changed_in_strip = 0, changed_below = 0, dark_in_strip = 0;
+  for (int y = 0; y < with_text.height; ++y) {
+    for (int x = 0; x < with_text.width; ++x) {
+      const bool changed = with_text.At(x, y) != without.At(x, y);
+      (y < strip ? changed_in_strip : changed_below) += changed;
+      const Color c = with_text.At(x, y);
+      dark_in_strip += y < strip && c.r < 90 && c.g < 90 && c.b < 90;
+    }
+  }
+  EXPECT_GT(dark_in_strip, 100);  // the text's ink
+  EXPECT_GT(changed_in_strip, 0);
+  EXPECT_EQ(changed_below, 0);
 }
 
 TEST_P(GlTest, GoldenView) {
