@@ -10,6 +10,8 @@
 #include <cstring>
 #include <map>
 
+#include "xml_escape.h"
+
 namespace safetrack {
 namespace {
 
@@ -310,32 +312,7 @@ std::string MetricUnit(const std::string& key) {
   return "";
 }
 
-std::string EscapeHtml(const std::string& text) {
-  std::string out;
-  out.reserve(text.size());
-  for (const char c : text) {
-    switch (c) {
-      case '&':
-        out += "&amp;";
-        break;
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      case '\'':
-        out += "&#39;";
-        break;
-      default:
-        out += c;
-    }
-  }
-  return out;
-}
+std::string EscapeHtml(const std::string& text) { return EscapeXml(text); }
 
 std::string EscapeMarkdown(const std::string& text) {
   // CommonMark lets any ASCII punctuation be backslash-escaped; these are the

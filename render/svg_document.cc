@@ -4,6 +4,8 @@
 #include <map>
 #include <stdexcept>
 
+#include "xml_escape.h"
+
 namespace safetrack {
 namespace {
 
@@ -128,33 +130,6 @@ std::string SvgImagePlaceholder(std::size_t index) {
   return kPlaceholderScheme + std::to_string(index);
 }
 
-std::string XmlEscape(const std::string& text) {
-  std::string out;
-  out.reserve(text.size());
-  for (const char c : text) {
-    switch (c) {
-      case '&':
-        out += "&amp;";
-        break;
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      case '\'':
-        out += "&apos;";
-        break;
-      default:
-        out += c;
-    }
-  }
-  return out;
-}
-
 std::string FinishSvgDocument(const std::string& svg,
                               const SvgAdditions& additions) {
   std::string out = ReplacePlaceholders(RenumberIds(svg), additions.images);
@@ -166,13 +141,13 @@ std::string FinishSvgDocument(const std::string& svg,
   }
   std::string head;
   if (!additions.title.empty()) {
-    head += "\n<title>" + XmlEscape(additions.title) + "</title>";
+    head += "\n<title>" + EscapeXml(additions.title) + "</title>";
   }
   if (!additions.texts.empty()) {
     head += "\n<desc>";
     for (std::size_t i = 0; i < additions.texts.size(); ++i) {
       if (i > 0) head += '\n';
-      head += XmlEscape(additions.texts[i]);
+      head += EscapeXml(additions.texts[i]);
     }
     head += "</desc>";
   }

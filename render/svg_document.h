@@ -33,9 +33,6 @@ struct SvgAdditions {
 // The href Cairo is given for image `index` of SvgAdditions::images.
 std::string SvgImagePlaceholder(std::size_t index);
 
-// Escapes & < > " ' for XML text and attribute values.
-std::string XmlEscape(const std::string& text);
-
 // Cairo's finished SVG with ids renumbered, image placeholders replaced and
 // <title> / <desc> inserted; throws std::runtime_error if `svg` has no root
 // <svg> start tag.

@@ -2,6 +2,8 @@
 
 #include <cstdio>
 
+#include "xml_escape.h"
+
 namespace safetrack {
 namespace {
 
@@ -62,34 +64,6 @@ std::string FormatSnapshotReport(const SnapshotCheckResult& result,
   }
   if (!result.diff_folder.empty()) {
     out += "diff figures: " + result.diff_folder + "/\n";
-  }
-  return out;
-}
-
-std::string EscapeXml(const std::string& text) {
-  std::string out;
-  out.reserve(text.size());
-  for (const char c : text) {
-    const unsigned char u = static_cast<unsigned char>(c);
-    switch (c) {
-      case '&':
-        out += "&amp;";
-        break;
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      case '\'':
-        out += "&apos;";
-        break;
-      default:
-        out += (u < 0x20 && c != '\n' && c != '\t' && c != '\r') ? '?' : c;
-    }
   }
   return out;
 }

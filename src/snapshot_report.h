@@ -20,10 +20,6 @@ std::string FormatSnapshotReport(const SnapshotCheckResult& result,
 std::string FormatJunitXml(const SnapshotCheckResult& result,
                            const std::string& suite_name);
 
-// Text with &, <, >, " and ' escaped and control characters XML 1.0 cannot
-// hold replaced by '?'.
-std::string EscapeXml(const std::string& text);
-
 }  // namespace safetrack
 
 #endif  // SAFETRACK_SRC_SNAPSHOT_REPORT_H_

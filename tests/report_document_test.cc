@@ -45,7 +45,7 @@ std::vector<std::string> DataUris(const std::string& html,
 
 TEST(EscapeTest, Html) {
   EXPECT_EQ(EscapeHtml("a & b < c > d \"e\" 'f'"),
-            "a &amp; b &lt; c &gt; d &quot;e&quot; &#39;f&#39;");
+            "a &amp; b &lt; c &gt; d &quot;e&quot; &apos;f&apos;");
   EXPECT_EQ(EscapeHtml("plain ünïcode"), "plain ünïcode");
 }
 

@@ -22,6 +22,7 @@
 #include "snapshot_images.h"
 #include "snapshot_report.h"
 #include "trajectory.h"
+#include "xml_escape.h"
 
 namespace safetrack {
 namespace {
