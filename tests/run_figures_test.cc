@@ -160,7 +160,8 @@ TEST_F(RunFiguresTest, CollisionMarkersAreExactlyTheCollidingSamples) {
       << caption;
 
   const SimulatedRun clean = ShortRun("cec", 4);
-  const Axes& clean_axes = TrajectoryFigure({clean.input("CEC")}).axes[0];
+  const Figure clean_figure = TrajectoryFigure({clean.input("CEC")});
+  const Axes& clean_axes = clean_figure.axes[0];
   EXPECT_TRUE(
       std::none_of(clean_axes.scatters.begin(), clean_axes.scatters.end(),
                    [](auto& s) { return s.shape == MarkerShape::kCross; }));
@@ -321,7 +322,8 @@ TEST_F(RunFiguresTest, ComparisonKeepsEachRunsColourInEveryFigure) {
     EXPECT_EQ(second->color, kSeriesColors[1]) << figure.title;
     EXPECT_NE(axes.legend, LegendPlace::kNone) << figure.title;
   }
-  const Axes& clearance = ClearanceFigure(runs).axes[0];
+  const Figure clearance_figure = ClearanceFigure(runs);
+  const Axes& clearance = clearance_figure.axes[0];
   // Obstacle clearance solid per run, walls dashed in the run's colour with
   // one key for the dashed style.
   ASSERT_EQ(clearance.lines.size(), 5u);
