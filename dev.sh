@@ -4,7 +4,10 @@
 #                                          run the default scenario into out/
 #   ./dev.sh test                          install what is missing, build,
 #                                          run the whole test suite
-# Works from a clean clone on Debian 12, as root or with sudo.
+# Works from a clean clone on Debian 12, as root or with sudo. The packages
+# include what the tests use besides the build: Slurm and munge (a real
+# one-node cluster), poppler-utils (PDF text), Chromium (the HTML report),
+# clang and its runtime (tests/fuzz/run.sh, libFuzzer).
 set -euo pipefail
 cd "$(dirname "$0")"
 
@@ -17,6 +20,7 @@ packages=(
   libosmesa6-dev libegl-dev libgl-dev
   slurm-wlm munge
   poppler-utils chromium
+  clang libclang-rt-14-dev
 )
 
 install_missing() {
