@@ -7,7 +7,7 @@
 # Works from a clean clone on Debian 12, as root or with sudo. The packages
 # include what the tests use besides the build: Slurm and munge (a real
 # one-node cluster), poppler-utils (PDF text), Chromium (the HTML report),
-# clang and its runtime (tests/fuzz/run.sh, libFuzzer).
+# clang, its runtime and llvm-symbolizer (tests/fuzz/run.sh, libFuzzer).
 set -euo pipefail
 cd "$(dirname "$0")"
 
@@ -20,7 +20,7 @@ packages=(
   libosmesa6-dev libegl-dev libgl-dev
   slurm-wlm munge
   poppler-utils chromium
-  clang libclang-rt-14-dev
+  clang libclang-rt-14-dev llvm
 )
 
 install_missing() {

@@ -7,7 +7,6 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 
 #include "input_error.h"
 
@@ -30,10 +29,21 @@ std::string ReadFile(const std::string& path, std::size_t max_bytes) {
                      " bytes, more than the limit of " +
                      std::to_string(max_bytes));
   }
-  std::ostringstream buffer;
-  buffer << in.rdbuf();
+  // Read in bounded chunks: a device or pipe (/dev/zero) has no size to
+  // check up front and may never end.
+  std::string content;
+  if (!error) content.reserve(size);
+  char chunk[1 << 16];
+  while (in.read(chunk, sizeof chunk) || in.gcount() > 0) {
+    const auto count = static_cast<std::size_t>(in.gcount());
+    if (content.size() + count > max_bytes) {
+      throw InputError(path + ": more than the limit of " +
+                       std::to_string(max_bytes) + " bytes");
+    }
+    content.append(chunk, count);
+  }
   if (in.bad()) throw InputError(path + ": read failed");
-  return buffer.str();
+  return content;
 }
 
 std::string TemporaryPathFor(const std::string& path) {

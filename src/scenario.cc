@@ -532,6 +532,8 @@ std::string_view ToString(NoiseKind kind) {
 std::string FormatScenarioToml(const Scenario& s) {
   std::ostringstream out;
   out << "name = " << TomlString(s.name) << "\n\n";
+  // A top-level key: after the first [table] header it would belong to it.
+  if (s.world.obstacles.empty()) out << "obstacle = []\n\n";
   out << "[time]\ndt = " << TomlDouble(s.dt_seconds)
       << "\nduration = " << TomlDouble(s.duration_seconds) << "\n\n";
   out << "[robot]\nstart = "
@@ -546,7 +548,6 @@ std::string FormatScenarioToml(const Scenario& s) {
       << TomlArray({s.world.x_limits.lower, s.world.x_limits.upper})
       << "\ny_limits = "
       << TomlArray({s.world.y_limits.lower, s.world.y_limits.upper}) << "\n\n";
-  if (s.world.obstacles.empty()) out << "obstacle = []\n\n";
   for (const CircleObstacle& o : s.world.obstacles) {
     out << "[[obstacle]]\ncenter = " << TomlArray({o.center_x, o.center_y})
         << "\nradius = " << TomlDouble(o.radius) << "\n\n";

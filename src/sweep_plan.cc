@@ -22,6 +22,9 @@ using Json = nlohmann::ordered_json;
 
 constexpr std::int64_t kMaxSeedCount = 10'000'000;
 constexpr std::size_t kMaxRuns = 100'000'000;
+// Every case is a resolved scenario held in memory and written into
+// plan.json, so a few grid lines must not expand into millions of them.
+constexpr std::size_t kMaxCases = 10'000;
 constexpr std::uint64_t kMaxNumpySeed = 0xFFFFFFFFull;
 
 std::string QuotedTomlString(const std::string& text) {
@@ -409,6 +412,16 @@ ExpandedSweep ParseSweep(const std::string& text, const std::string& source,
     }
   }
 
+  // Stops as soon as the limit is passed, so the product cannot overflow.
+  std::size_t case_count = file_cases.size();
+  for (const SweepAxis& axis : axes) {
+    if (case_count > kMaxCases) break;
+    case_count *= axis.labels.size();
+  }
+  if (case_count > kMaxCases) {
+    s.Fail("grid", "the sweep has more than " + std::to_string(kMaxCases) +
+                       " cases (file cases times grid points)");
+  }
   std::size_t points = 1;
   for (const SweepAxis& axis : axes) points *= axis.labels.size();
   if (file_cases.size() * points * plan.seeds.size() > kMaxRuns) {

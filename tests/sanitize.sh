@@ -2,13 +2,15 @@
 # The whole test suite under AddressSanitizer and UndefinedBehaviorSanitizer:
 # configures build-asan/ with -DSAFETRACK_SANITIZE=ON, builds everything the
 # tests need and runs ctest there. Any sanitizer report (memory error, leak,
-# undefined behaviour) ends the process that made it with a non-zero status,
-# so it fails its test.
-#   tests/sanitize.sh [CTEST_ARGS...]   e.g. tests/sanitize.sh -R scenario
+# undefined behaviour) ends the process that made it with its own exit
+# status (85 ASan, 86 UBSan, 87 LeakSanitizer, never the CLI's 1 or 2), so
+# it fails its test.
+#   tests/sanitize.sh [CTEST_ARGS...]   e.g. tests/sanitize.sh -R Scenario
+# (with CTEST_ARGS only the first pass below runs, with them).
 # JOBS (default 2) sets the build and ctest parallelism.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-build=build-asan
+build="build-asan"
 jobs=${JOBS:-2}
 
 start=$SECONDS
@@ -19,18 +21,31 @@ cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
 cmake --build "$build" -j "$jobs" -- --no-print-directory -s
 echo "sanitize.sh: build took $((SECONDS - start)) s"
 
-# halt_on_error and -fno-sanitize-recover make every report fatal; UBSan's
-# exit code must be set as ASan's is, or a report would exit with 0.
-export ASAN_OPTIONS=halt_on_error=1:detect_leaks=1:print_stacktrace=1:check_initialization_order=1
-export UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1:exitcode=86
-export LSAN_OPTIONS=exitcode=87
+# Mesa's OSMesa (the software GL of the 3D views and report stills) leaks a
+# few hundred bytes per context inside itself although the context is
+# destroyed; leaks allocated by it are not ours.
+suppressions=$PWD/$build/lsan.supp
+echo "leak:libOSMesa.so" >"$suppressions"
+# halt_on_error and -fno-sanitize-recover make every report fatal.
+asan=halt_on_error=1:exitcode=85:detect_leaks=1:print_stacktrace=1
+asan+=:check_initialization_order=1:detect_stack_use_after_return=1
+export ASAN_OPTIONS=$asan
+export UBSAN_OPTIONS=halt_on_error=1:exitcode=86:print_stacktrace=1
+export LSAN_OPTIONS=exitcode=87:suppressions=$suppressions:print_suppressions=0
 
-# Tests that cannot run under the sanitizers, by ctest name (a regex).
-excluded=()
+# The OpenGL tests through EGL load Mesa's driver with dlopen and unload it
+# at eglTerminate, before the leak check at exit: its leaks then have no
+# module to be suppressed by. They run in a second pass with every check but
+# the leak check.
+egl_tests='^Backends/GlTest\..*/EGL'
 
 start=$SECONDS
 status=0
-ctest --test-dir "$build" --output-on-failure -j "$jobs" \
-  ${excluded[@]:+-E "$(IFS='|'; echo "${excluded[*]}")"} "$@" || status=$?
+ctest --test-dir "$build" --output-on-failure -j "$jobs" -E "$egl_tests" \
+  "$@" || status=$?
+if [ $# -eq 0 ]; then
+  ASAN_OPTIONS=$asan:detect_leaks=0 ctest --test-dir "$build" \
+    --output-on-failure -j "$jobs" -R "$egl_tests" || status=$?
+fi
 echo "sanitize.sh: ctest took $((SECONDS - start)) s"
 exit "$status"

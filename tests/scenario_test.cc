@@ -78,6 +78,17 @@ TEST(ScenarioTest, ResolvedTomlReadsBackToTheSameScenario) {
   EXPECT_EQ(FormatScenarioToml(fresh), FormatScenarioToml(DefaultScenario()));
 }
 
+// Found by tests/fuzz/scenario_fuzzer: `obstacle = []` was written after
+// the [arena] header, so it read back as the unknown key arena.obstacle.
+TEST(ScenarioTest, ResolvedTomlWithoutObstaclesReadsBack) {
+  const Scenario s = Apply("obstacle = []\n");
+  const std::string text = FormatScenarioToml(s);
+  Scenario back = DefaultScenario();
+  ApplyScenarioToml(text, "resolved.toml", "", &back);
+  EXPECT_TRUE(back.world.obstacles.empty());
+  EXPECT_EQ(FormatScenarioToml(back), text);
+}
+
 TEST(ScenarioTest, PartialFileKeepsTheRest) {
   const Scenario s = Apply(
       "[noise]\nseed = 3\n[[obstacle]]\ncenter = [0, 0]\n"
@@ -130,6 +141,16 @@ TEST(ScenarioTest, WaypointReferenceLoadsRelativeToTheFile) {
         << error.what();
   }
   std::filesystem::remove_all(folder);
+}
+
+// A waypoint file without a size (a device or pipe) was read to its end,
+// and /dev/zero has none: this 60-byte file timed out scenario_fuzzer.
+TEST(ScenarioTest, WaypointFileWithoutAnEndIsRefusedAtTheLimit) {
+  const std::string error =
+      ErrorOf("[reference]\nkind = \"csv\"\npath = \"/dev/zero\"\n");
+  EXPECT_NE(error.find("/dev/zero: more than the limit of 268435456 bytes"),
+            std::string::npos)
+      << error;
 }
 
 // Every message names the file, the line and column, the key, and what was

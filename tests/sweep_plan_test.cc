@@ -130,6 +130,28 @@ TEST(SweepPlanTest, RefusesBadFilesNamingTheLineAndKey) {
             std::string::npos);
 }
 
+// A few hundred bytes of grid expanded into 10^8 resolved scenarios
+// (minutes, then out of memory), and 64 axes of 2 values overflowed the
+// point count to 0, accepting a plan without cases; the first timed out
+// sweep_fuzzer, the second failed its check that a plan has cases.
+TEST(SweepPlanTest, RefusesGridsOfMoreThanTenThousandCases) {
+  auto grid = [](int axes, const std::string& values) {
+    std::string text;
+    for (int a = 0; a < axes; ++a) {
+      text += "[[grid]]\nname = \"a" + std::to_string(a) +
+              "\"\nkey = \"p.k_v\"\nvalues = " + values + "\n";
+    }
+    return text;
+  };
+  const std::string ten = "[0, 1, 2, 3, 4, 5, 6, 7, 8, 9]";
+  for (const std::string& text :
+       {grid(8, ten), grid(64, "[0, 1]"),
+        "[[case]]\nname = \"a\"\n[[case]]\nname = \"b\"\n" + grid(4, ten)}) {
+    EXPECT_NE(ErrorOf(text).find("more than 10000 cases"), std::string::npos)
+        << ErrorOf(text);
+  }
+}
+
 TEST(SweepPlanTest, ReportTableFileHasTheReportsFourteenRows) {
   const ExpandedSweep sweep = LoadSweep(std::string(SAFETRACK_SOURCE_DIR) +
                                         "/assets/sweeps/pr3-table.toml");

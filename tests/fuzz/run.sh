@@ -12,7 +12,7 @@ set -euo pipefail
 cd "$(dirname "$0")/../.."
 seconds=${1:-60}
 jobs=${JOBS:-2}
-build=build-fuzz
+build="build-fuzz"
 fuzz=tests/fuzz
 if ! [[ $seconds =~ ^[1-9][0-9]*$ ]]; then
   echo "usage: tests/fuzz/run.sh [SECONDS]" >&2
@@ -58,7 +58,8 @@ for target in "${targets[@]}"; do
          -artifact_prefix="$findings/$name-")
   [ "$dict" = - ] || flags+=(-dict="$fuzz/$dict")
   log=$findings/$name.log
-  before=$(ls "$findings" | grep -c -v '\.log$' || true)
+  # Reproducers of an earlier run were printed then; only new ones count.
+  rm -f "$findings/$name"-*
   start=$SECONDS
   status=0
   "$build/$fuzz/${name}_fuzzer" "${flags[@]}" "$corpus" >"$log" 2>&1 ||
@@ -67,13 +68,15 @@ for target in "${targets[@]}"; do
     grep -o '[0-9]*$' || echo "?")
   echo "run.sh: ${name}_fuzzer ran $((SECONDS - start)) s, $runs inputs," \
     "exit status $status"
-  if [ "$status" -ne 0 ] ||
-    [ "$(ls "$findings" | grep -c -v '\.log$' || true)" -ne "$before" ]; then
+  reproducers=("$findings/$name"-*)
+  if [ "$status" -ne 0 ] || [ -e "${reproducers[0]}" ]; then
     failed+=("$name")
-    grep -E '^==[0-9]+==ERROR|SUMMARY|runtime error|deadly signal|timeout|out-of-memory|uncaught' \
-      "$log" | head -5 || true
-    grep -o "Test unit written to .*" "$log" | sed 's/Test unit written to /  reproducer: /' || true
-    echo "  reproduce: $build/$fuzz/${name}_fuzzer <reproducer>  (log: $log)"
+    grep -E '^==[0-9]+==ERROR|^SUMMARY|runtime error|what\(\)' "$log" |
+      head -5 || true
+    for reproducer in "${reproducers[@]}"; do
+      if [ -e "$reproducer" ]; then echo "  reproducer: $reproducer"; fi
+    done
+    echo "  reproduce: $build/$fuzz/${name}_fuzzer REPRODUCER (log: $log)"
   fi
 done
 if [ ${#failed[@]} -gt 0 ]; then
