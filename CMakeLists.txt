@@ -163,6 +163,7 @@ target_link_libraries(safetrack_render PUBLIC safetrack_core
 target_sources(safetrack_render PRIVATE
   render/plot_draw.cc
   render/plot_layout.cc
+  render/plot_legend.cc
   render/plot_ticks.cc)
 
 # The OpenGL renderer (render/gl_*): a context through OSMesa and/or EGL on

@@ -1,6 +1,6 @@
 // Internal to the plotting layer: turning an axes' series into scene items
-// once the layout (render/plot_layout.cc) has fixed its box and limits, and
-// drawing its legend.
+// once the layout (render/plot_layout.cc) has fixed its box and limits
+// (render/plot_draw.cc), and drawing its legend (render/plot_legend.cc).
 #ifndef SAFETRACK_RENDER_PLOT_DRAW_H_
 #define SAFETRACK_RENDER_PLOT_DRAW_H_
 
@@ -18,6 +18,17 @@ struct AxesFrame {
   double x_min, x_max, y_min, y_max;
   double font_size_pt;
 };
+
+// Scene items in page points, shared by the series and the legend.
+Stroke MakeStroke(Color color, double width_pt,
+                  const std::vector<double>& dash_pt = {});
+bool Finite(double x, double y);
+void AddPolyline(std::vector<Point> points, const Stroke& stroke,
+                 std::vector<SceneItem>* items);
+void AddPolygon(std::vector<Point> points, std::optional<Color> fill,
+                std::optional<Stroke> stroke, std::vector<SceneItem>* items);
+void AddMarker(MarkerShape shape, const Point& c, double size_pt, Color color,
+               bool filled, std::vector<SceneItem>* items);
 
 // The data inside the axes box, clipped to it, in Axes' drawing order.
 void DrawSeries(const Axes& axes, const AxesFrame& frame,
