@@ -39,10 +39,16 @@ export LSAN_OPTIONS=exitcode=87:suppressions=$suppressions:print_suppressions=0
 # the leak check.
 egl_tests='^Backends/GlTest\..*/EGL'
 
+# LeakSanitizer's stop-the-world tracer itself sometimes crashes on this
+# virtual machine ("Tracer caught signal 11 ... LeakSanitizer has
+# encountered a fatal error", exit 87, seen once in a CI run of cli_test
+# and never again on rerun). A failed test is therefore run once more: a
+# real report (a leak, a memory error, undefined behaviour) comes from the
+# same inputs every time and fails both runs, and both are printed.
 start=$SECONDS
 status=0
 ctest --test-dir "$build" --output-on-failure -j "$jobs" -E "$egl_tests" \
-  "$@" || status=$?
+  --repeat until-pass:2 "$@" || status=$?
 if [ $# -eq 0 ]; then
   ASAN_OPTIONS=$asan:detect_leaks=0 ctest --test-dir "$build" \
     --output-on-failure -j "$jobs" -R "$egl_tests" || status=$?
