@@ -33,25 +33,25 @@ export ASAN_OPTIONS=$asan
 export UBSAN_OPTIONS=halt_on_error=1:exitcode=86:print_stacktrace=1
 export LSAN_OPTIONS=exitcode=87:suppressions=$suppressions:print_suppressions=0
 
-# The OpenGL tests through EGL load Mesa's driver with dlopen and unload it
-# at eglTerminate, before the leak check at exit: its leaks then have no
-# module to be suppressed by. They run in a second pass with every check but
-# the leak check.
-egl_tests='^Backends/GlTest\..*/EGL'
+# Two kinds of test run without the leak check, with every other check:
+# - the OpenGL tests through EGL load Mesa's driver with dlopen and unload
+#   it at eglTerminate, before the leak check at exit, so its leaks then
+#   have no module to be suppressed by;
+# - the end-to-end shell tests, whose safetrack processes draw the report's
+#   3D still with Mesa's llvmpipe: at their exit LeakSanitizer's
+#   stop-the-world tracer crashes here ("Tracer caught signal 11 ...
+#   LeakSanitizer has encountered a fatal error", exit 87) before it can
+#   check anything. The unit tests run the same parsers, figures and
+#   renderers with the leak check on.
+no_leak_check='^Backends/GlTest\..*/EGL|^[a-z0-9_]+_test$'
 
-# LeakSanitizer's stop-the-world tracer itself sometimes crashes on this
-# virtual machine ("Tracer caught signal 11 ... LeakSanitizer has
-# encountered a fatal error", exit 87, seen once in a CI run of cli_test
-# and never again on rerun). A failed test is therefore run once more: a
-# real report (a leak, a memory error, undefined behaviour) comes from the
-# same inputs every time and fails both runs, and both are printed.
 start=$SECONDS
 status=0
-ctest --test-dir "$build" --output-on-failure -j "$jobs" -E "$egl_tests" \
-  --repeat until-pass:2 "$@" || status=$?
+ctest --test-dir "$build" --output-on-failure -j "$jobs" -E "$no_leak_check" \
+  "$@" || status=$?
 if [ $# -eq 0 ]; then
   ASAN_OPTIONS=$asan:detect_leaks=0 ctest --test-dir "$build" \
-    --output-on-failure -j "$jobs" -R "$egl_tests" || status=$?
+    --output-on-failure -j "$jobs" -R "$no_leak_check" || status=$?
 fi
 echo "sanitize.sh: ctest took $((SECONDS - start)) s"
 exit "$status"
