@@ -51,23 +51,27 @@ int RunReportCommand(const ReportFlags& flags) {
       flags.out.empty() ? flags.run_folders[0] : flags.out;
   RunManifest manifest;
   const bool in_run_folder = ReadRunManifest(out_folder, &manifest);
+  // The run's own files must still match; the report files are replaced.
+  std::vector<std::string> previous;
+  RunManifest run_files = manifest;
+  run_files.files.clear();
+  for (const ManifestFile& file : manifest.files) {
+    previous.push_back(file.path);
+    if (!IsReportFile(file.path)) run_files.files.push_back(file);
+  }
   if (in_run_folder) {
     const std::vector<std::string> problems =
-        VerifyRunFolder(out_folder, manifest);
-    for (const std::string& problem : problems) {
-      if (IsReportFile(problem.substr(0, problem.find(':')))) continue;
-      throw InputError(out_folder + ": " + problem + " (" + kRunManifestName +
+        VerifyRunFolder(out_folder, run_files);
+    if (!problems.empty()) {
+      throw InputError(out_folder + ": " + problems.front() + " (" +
+                       kRunManifestName +
                        " no longer matches the run; see `safetrack verify`)");
     }
     BeginRunFolder(out_folder);
   }
   std::vector<std::string> files = WriteReport(request);
   if (in_run_folder) {
-    std::vector<std::string> previous;
-    for (const ManifestFile& file : manifest.files) {
-      previous.push_back(file.path);
-      if (!IsReportFile(file.path)) files.push_back(file.path);
-    }
+    for (const ManifestFile& file : run_files.files) files.push_back(file.path);
     FinishRunFolder(out_folder, previous, files, manifest);
   }
   if (!flags.quiet) {
