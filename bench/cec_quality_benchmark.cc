@@ -8,10 +8,15 @@
 //   NoiseOff      position_error_mean of the single noise-free run
 // Scenario overrides may be given before the benchmark flags, as
 //   cec_quality_benchmark --set cec.horizon=12 --set cec.q=10
+// and other seeds than 1-20 (to check settings on seeds they were not tuned
+// on) with SAFETRACK_QUALITY_SEEDS=FIRST-LAST in the environment.
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
+#include <cstdio>
+#include <cstdlib>
 #include <cstring>
+#include <utility>
 #include <string>
 #include <vector>
 
@@ -29,6 +34,18 @@ Scenario CecScenario() {
   return scenario;
 }
 
+// The seeds to average over: 1-20, or SAFETRACK_QUALITY_SEEDS=FIRST-LAST.
+std::pair<std::uint64_t, std::uint64_t> SeedRange() {
+  const char* text = std::getenv("SAFETRACK_QUALITY_SEEDS");
+  unsigned long long first = 1, last = 20;
+  if (text != nullptr &&
+      (std::sscanf(text, "%llu-%llu", &first, &last) != 2 || first > last)) {
+    std::fprintf(stderr, "SAFETRACK_QUALITY_SEEDS: expected FIRST-LAST\n");
+    std::exit(2);
+  }
+  return {first, last};
+}
+
 void ReportOverSeeds(const Scenario& base, benchmark::State& state) {
   double error_sum = 0.0;
   double starter_sum = 0.0;
@@ -37,7 +54,8 @@ void ReportOverSeeds(const Scenario& base, benchmark::State& state) {
   int seeds_with_collisions = 0;
   int seeds = 0;
   for (auto _ : state) {
-    for (std::uint64_t seed = 1; seed <= 20; ++seed) {
+    const auto [first_seed, last_seed] = SeedRange();
+    for (std::uint64_t seed = first_seed; seed <= last_seed; ++seed) {
       Scenario scenario = base;
       scenario.seed = seed;
       const Metrics m = RunScenario(scenario, false).metrics;
