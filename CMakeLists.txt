@@ -122,6 +122,7 @@ find_package(PNG REQUIRED)
 add_library(safetrack_render STATIC
   render/animation.cc
   render/animation_output.cc
+  render/frame_pipeline.cc
   render/cairo_canvas.cc
   render/cairo_renderer.cc
   render/cairo_vector_renderer.cc

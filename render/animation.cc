@@ -1,23 +1,18 @@
 #include "animation.h"
 
-#include <pthread.h>
-#include <unistd.h>
-
 #include <algorithm>
-#include <condition_variable>
-#include <cstdio>
-#include <exception>
-#include <mutex>
+#include <memory>
 #include <thread>
+#include <utility>
 
 #include "cairo_renderer.h"
-#include "interrupt.h"
+#include "frame_pipeline.h"
 
 namespace safetrack {
 namespace {
 
 // A worker's renderer with the static layer drawn once.
-class FrameDrawer {
+class FrameDrawer final : public StepDrawer {
  public:
   FrameDrawer(const World& world, const TrajectoryRecord& record,
               const FrameStyle& style)
@@ -26,7 +21,7 @@ class FrameDrawer {
     static_layer_ = renderer_.SaveLayer();
   }
 
-  void Draw(int step, ImageRgba* image) {
+  void Draw(int step, ImageRgba* image) override {
     renderer_.RestoreLayer(static_layer_);
     RenderScene(BuildDynamicScene(world_, record_, step, style_), &renderer_,
                 /*clear=*/false);
@@ -48,16 +43,6 @@ std::vector<Color> KeyColors(const FrameStyle& style) {
 }
 
 }  // namespace
-
-void PrintProgress(int done, int total) {
-  const int width = 30;
-  const int filled = total > 0 ? done * width / total : width;
-  std::fprintf(stderr, "\rrendering [%.*s%*s] %d/%d frames", filled,
-               "##############################", width - filled, "", done,
-               total);
-  if (done == total) std::fputc('\n', stderr);
-  std::fflush(stderr);
-}
 
 FrameSetup MakeFrameSetup(const FrameStyle& style,
                           const AnimationOptions& options, int frame_count) {
@@ -92,89 +77,21 @@ void RenderAnimation(const World& world, const TrajectoryRecord& record,
                      FrameSink* sink) {
   const std::vector<int> steps =
       AnimationSteps(static_cast<int>(record.samples.size()), options.stride);
-  const int frame_count = static_cast<int>(steps.size());
-  FrameSetup setup = MakeFrameSetup(style, options, frame_count);
+  FrameSetup setup =
+      MakeFrameSetup(style, options, static_cast<int>(steps.size()));
   setup.key_colors = KeyColors(style);
-  const int previews = std::min(sink->PreviewFramesWanted(), frame_count);
-  if (previews > 0) {
-    FrameDrawer drawer(world, record, style);
-    for (int i = 0; i < previews; ++i) {
-      const int frame =
-          previews == 1 ? 0 : i * (frame_count - 1) / (previews - 1);
-      drawer.Draw(steps[frame], &setup.previews.emplace_back());
-    }
-  }
-  sink->Setup(setup);
-  setup.previews.clear();
-
-  int workers = options.threads > 0
-                    ? options.threads
-                    : static_cast<int>(std::thread::hardware_concurrency());
-  workers = std::clamp(workers, 1, std::max(1, frame_count));
-  // Workers draw frames i = w, w + workers, ... into a ring of slots; the
-  // calling thread hands the slots to the sink in order.
-  const int window = 2 * workers;
-  std::vector<ImageRgba> slots(window);
-  std::vector<int> ready(window, -1);
-  int consumed = 0;
-  bool stop = false;
-  std::exception_ptr failure;
-  std::mutex mutex;
-  std::condition_variable changed;
-
-  auto work = [&](int worker) {
-    pthread_setname_np(pthread_self(), "safetrack-draw");
-    try {
-      FrameDrawer drawer(world, record, style);
-      for (int i = worker; i < frame_count; i += workers) {
-        {
-          std::unique_lock<std::mutex> lock(mutex);
-          changed.wait(lock, [&] { return stop || i < consumed + window; });
-          if (stop) return;
-        }
-        drawer.Draw(steps[i], &slots[i % window]);
-        {
-          std::lock_guard<std::mutex> lock(mutex);
-          ready[i % window] = i;
-        }
-        changed.notify_all();
-      }
-    } catch (...) {
-      std::lock_guard<std::mutex> lock(mutex);
-      if (!failure) failure = std::current_exception();
-      stop = true;
-      changed.notify_all();
-    }
-  };
-  std::vector<std::thread> threads;
-  for (int w = 0; w < workers; ++w) threads.emplace_back(work, w);
-
-  const bool progress = options.progress && ::isatty(STDERR_FILENO);
-  try {
-    for (int i = 0; i < frame_count; ++i) {
-      {
-        std::unique_lock<std::mutex> lock(mutex);
-        changed.wait(lock, [&] { return stop || ready[i % window] == i; });
-        if (stop) break;
-      }
-      ThrowIfInterrupted();
-      sink->AddFrame(slots[i % window]);
-      {
-        std::lock_guard<std::mutex> lock(mutex);
-        consumed = i + 1;
-      }
-      changed.notify_all();
-      if (progress) PrintProgress(i + 1, frame_count);
-    }
-  } catch (...) {
-    std::lock_guard<std::mutex> lock(mutex);
-    if (!failure) failure = std::current_exception();
-    stop = true;
-    changed.notify_all();
-  }
-  for (std::thread& thread : threads) thread.join();
-  if (failure) std::rethrow_exception(failure);
-  sink->Finish();
+  PipelineOptions pipeline;
+  pipeline.workers =
+      options.threads > 0
+          ? options.threads
+          : static_cast<int>(std::thread::hardware_concurrency());
+  pipeline.progress = options.progress;
+  DrawIntoSink(
+      steps, std::move(setup),
+      [&]() -> std::unique_ptr<StepDrawer> {
+        return std::make_unique<FrameDrawer>(world, record, style);
+      },
+      pipeline, sink);
 }
 
 }  // namespace safetrack

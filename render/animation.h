@@ -33,8 +33,6 @@ std::vector<int> AnimationSteps(int sample_count, int stride);
 FrameSetup MakeFrameSetup(const FrameStyle& style,
                           const AnimationOptions& options, int frame_count);
 
-// A progress bar on stderr ("rendering [###   ] done/total frames").
-void PrintProgress(int done, int total);
 
 // Draws one complete frame (both layers).
 ImageRgba RenderFrame(const World& world, const TrajectoryRecord& record,

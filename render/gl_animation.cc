@@ -1,21 +1,15 @@
 #include "gl_animation.h"
 
-#include <pthread.h>
-#include <unistd.h>
-
 #include <algorithm>
-#include <condition_variable>
-#include <cstdio>
-#include <exception>
-#include <mutex>
-#include <thread>
+#include <memory>
+#include <utility>
 #include <vector>
 
 #include "cairo_renderer.h"
+#include "frame_pipeline.h"
 #include "frame_scene.h"
 #include "gl_scene.h"
 #include "input_error.h"
-#include "interrupt.h"
 
 namespace safetrack {
 namespace {
@@ -39,7 +33,7 @@ void BlendOver(const ImageRgba& top, ImageRgba* image) {
 }
 
 // The drawing thread's renderer with the static layer uploaded once.
-class FrameDrawer3d {
+class FrameDrawer3d final : public StepDrawer {
  public:
   FrameDrawer3d(const World& world, const TrajectoryRecord& record,
                 const FrameStyle& style, const View3dOptions& view)
@@ -53,7 +47,7 @@ class FrameDrawer3d {
     renderer_.SetStaticLayer(layers);
   }
 
-  void Draw(int step, ImageRgba* image) {
+  void Draw(int step, ImageRgba* image) override {
     BuildDynamicMeshes(world_, record_, step, style_, &dynamic_);
     renderer_.Render(cameras_.At(step), style_.background, dynamic_, image);
     if (!style_.show_hud) return;
@@ -123,93 +117,20 @@ void RenderAnimation3d(const World& world, const TrajectoryRecord& record,
                        const AnimationOptions& options, FrameSink* sink) {
   const std::vector<int> steps =
       AnimationSteps(static_cast<int>(record.samples.size()), options.stride);
-  const int frame_count = static_cast<int>(steps.size());
-  FrameSetup setup = MakeFrameSetup(style, options, frame_count);
+  FrameSetup setup =
+      MakeFrameSetup(style, options, static_cast<int>(steps.size()));
   setup.key_colors = KeyColors(style);
-  const int previews = std::min(sink->PreviewFramesWanted(), frame_count);
-
-  // The drawing thread fills a ring of slots in frame order, after the
-  // previews; the calling thread hands them to the sink.
-  constexpr int kWindow = 3;
-  std::vector<ImageRgba> slots(kWindow);
-  int drawn = 0;  // frames in slots so far
-  int consumed = 0;
-  bool previews_done = false;
-  bool stop = false;
-  std::exception_ptr failure;
-  std::mutex mutex;
-  std::condition_variable changed;
-  auto fail = [&](std::exception_ptr error) {
-    std::lock_guard<std::mutex> lock(mutex);
-    if (!failure) failure = error;
-    stop = true;
-    changed.notify_all();
-  };
-
-  std::thread drawer_thread([&] {
-    pthread_setname_np(pthread_self(), "safetrack-gl");
-    try {
-      FrameDrawer3d drawer(world, record, style, view);
-      for (int i = 0; i < previews; ++i) {
-        const int frame =
-            previews == 1 ? 0 : i * (frame_count - 1) / (previews - 1);
-        drawer.Draw(steps[frame], &setup.previews.emplace_back());
-      }
-      {
-        std::lock_guard<std::mutex> lock(mutex);
-        previews_done = true;
-      }
-      changed.notify_all();
-      for (int i = 0; i < frame_count; ++i) {
-        {
-          std::unique_lock<std::mutex> lock(mutex);
-          changed.wait(lock, [&] { return stop || i < consumed + kWindow; });
-          if (stop) return;
-        }
-        drawer.Draw(steps[i], &slots[i % kWindow]);
-        {
-          std::lock_guard<std::mutex> lock(mutex);
-          drawn = i + 1;
-        }
-        changed.notify_all();
-      }
-    } catch (...) {
-      fail(std::current_exception());
-    }
-  });
-
-  const bool progress = options.progress && ::isatty(STDERR_FILENO);
-  try {
-    bool ready = false;
-    {
-      std::unique_lock<std::mutex> lock(mutex);
-      changed.wait(lock, [&] { return stop || previews_done; });
-      ready = !stop;
-    }
-    if (ready) {
-      sink->Setup(setup);
-      for (int i = 0; i < frame_count; ++i) {
-        {
-          std::unique_lock<std::mutex> lock(mutex);
-          changed.wait(lock, [&] { return stop || drawn > i; });
-          if (stop) break;
-        }
-        ThrowIfInterrupted();
-        sink->AddFrame(slots[i % kWindow]);
-        {
-          std::lock_guard<std::mutex> lock(mutex);
-          consumed = i + 1;
-        }
-        changed.notify_all();
-        if (progress) PrintProgress(i + 1, frame_count);
-      }
-    }
-  } catch (...) {
-    fail(std::current_exception());
-  }
-  drawer_thread.join();
-  if (failure) std::rethrow_exception(failure);
-  sink->Finish();
+  // One drawing thread: an OpenGL context belongs to the thread that made
+  // it, and llvmpipe spreads each frame over the cores itself.
+  PipelineOptions pipeline;
+  pipeline.workers = 1;
+  pipeline.progress = options.progress;
+  DrawIntoSink(
+      steps, std::move(setup),
+      [&]() -> std::unique_ptr<StepDrawer> {
+        return std::make_unique<FrameDrawer3d>(world, record, style, view);
+      },
+      pipeline, sink);
 }
 
 }  // namespace safetrack
