@@ -102,6 +102,7 @@ add_library(safetrack_core STATIC
   src/trajectory.cc
   src/world.cc
   src/xml_escape.cc
+  src/number_format.cc
   ${CMAKE_CURRENT_BINARY_DIR}/embedded_scenario.cc)
 target_include_directories(safetrack_core PUBLIC src)
 target_compile_options(safetrack_core PRIVATE ${SAFETRACK_WARNINGS})

@@ -9,6 +9,7 @@
 #include "cairo_vector_renderer.h"
 #include "files.h"
 #include "input_error.h"
+#include "number_format.h"
 #include "png_io.h"
 #include "render_settings.h"
 
@@ -19,11 +20,7 @@ constexpr double kPointsPerInch = 72.0;
 constexpr double kMinDpi = 10.0;
 constexpr double kMaxDpi = 1200.0;
 
-std::string FormatNumber(double value) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%g", value);
-  return text;
-}
+std::string FormatNumber(double value) { return FormatSignificant(value, 6); }
 
 void CheckPageSize(const Scene& scene) {
   if (scene.width_px < 1 || scene.height_px < 1) {

@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "metrics.h"
+#include "number_format.h"
 #include "plot.h"
 #include "run_figures_internal.h"
 #include "scenario.h"
@@ -16,11 +17,7 @@ Color RunColor(std::size_t run) {
   return kSeriesColors[run % kSeriesColors.size()];
 }
 
-std::string FormatNumber(double value) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.3g", value);
-  return text;
-}
+std::string FormatNumber(double value) { return FormatSignificant(value, 3); }
 
 std::string FormatMicroseconds(double us) {
   char text[32];

@@ -12,6 +12,7 @@
 
 #include "files.h"
 #include "input_error.h"
+#include "number_format.h"
 #include "report_document.h"
 #include "report_output.h"
 #include "run_figures.h"
@@ -142,11 +143,7 @@ void AssignLabels(std::vector<LoadedRun>* runs) {
 
 // Six significant digits: enough to tell settings apart, short enough to
 // read (the exact values are in scenario.toml).
-std::string Short(double value) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.6g", value);
-  return text;
-}
+std::string Short(double value) { return FormatSignificant(value, 6); }
 
 std::string Weight(const Eigen::Matrix2d& m) {
   if (m(0, 1) == 0.0 && m(1, 0) == 0.0) {

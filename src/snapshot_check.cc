@@ -13,6 +13,7 @@
 
 #include "files.h"
 #include "input_error.h"
+#include "number_format.h"
 #include "scenario.h"
 #include "snapshot_compare.h"
 #include "snapshot_images.h"
@@ -24,11 +25,7 @@ namespace {
 
 constexpr std::string_view kDiffSuffix = ".snapshot-diff";
 
-std::string Short(double value) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.3g", value);
-  return text;
-}
+std::string Short(double value) { return FormatSignificant(value, 3); }
 
 std::string Percent(double fraction) {
   char text[32];

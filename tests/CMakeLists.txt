@@ -24,6 +24,7 @@ safetrack_gtests(safetrack_core
   gpi_solver_test
   metrics_test
   noise_test
+  number_format_test
   p_controller_test
   reference_test
   run_manifest_test
