@@ -14,6 +14,7 @@
 #include "gl_camera.h"
 #include "gl_renderer.h"
 #include "image.h"
+#include "surface_output.h"
 
 namespace safetrack {
 
@@ -59,6 +60,11 @@ SurfaceGrid ParseSurfaceCsv(const std::string& text, const std::string& source);
 // error. Throws InputError naming the file on a bad file or index.
 SurfaceGrid ReadGpiValueSurface(const std::string& path, int layer,
                                 int heading);
+// Writes `grid` as WriteSurfaceFigure (src/surface_output.h) does, taking
+// everything but request.input, layer and heading from `request`.
+void WriteSurfaceFigure(const SurfaceGrid& grid, const SurfaceRequest& request,
+                        const std::string& png_path);
+
 // The slice at one layer and heading node of a per-state GPI table (value or
 // policy) over the position-error nodes, states ordered as
 // GpiProblem::StateIndex orders them (layer, x, y, heading fastest); `at`

@@ -12,9 +12,14 @@ void WriteSurfaceFigure(const SurfaceRequest& request,
   const std::string& input = request.input;
   const bool policy =
       input.size() > 7 && input.compare(input.size() - 7, 7, ".policy") == 0;
-  const SurfaceGrid grid =
+  WriteSurfaceFigure(
       policy ? ReadGpiValueSurface(input, request.layer, request.heading)
-             : ParseSurfaceCsv(ReadFile(input), input);
+             : ParseSurfaceCsv(ReadFile(input), input),
+      request, png_path);
+}
+
+void WriteSurfaceFigure(const SurfaceGrid& grid, const SurfaceRequest& request,
+                        const std::string& png_path) {
   SurfaceOptions options;
   if (!ParseGlBackend(request.gl, &options.renderer.backend)) {
     throw InputError("--gl: expected auto, osmesa or egl, found '" +

@@ -7,6 +7,7 @@
 #ifndef SAFETRACK_RENDER_RUN_FIGURES_H_
 #define SAFETRACK_RENDER_RUN_FIGURES_H_
 
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -25,7 +26,16 @@ struct RunFigureInput {
   std::string label;  // e.g. the controller, or the run folder's name
   const Scenario* scenario = nullptr;
   const TrajectoryRecord* record = nullptr;
+  // A GPI run's solution when the caller has it in memory (see
+  // LoadGpiSolutions); the GPI figures otherwise obtain it themselves.
+  std::shared_ptr<const GpiSolution> gpi_solution;
 };
+
+// Obtains the solution of every GPI run once (runs with the same problem
+// share it; ObtainGpiSolution reads the cached policy, or solves) and sets
+// their gpi_solution, so the slice figures and the 3D value surface do not
+// each read a policy of tens of megabytes.
+void LoadGpiSolutions(std::vector<RunFigureInput>* runs);
 
 // A figure written as figures_dir/<name>.png, .svg and .pdf.
 struct WrittenFigure {

@@ -4,6 +4,7 @@
 #include <filesystem>
 
 #include "animation_output.h"
+#include "gl_surface.h"
 #include "gpi_job.h"
 #include "input_error.h"
 #include "surface_output.h"
@@ -49,17 +50,31 @@ std::vector<WrittenFigure> WriteRun3dFigures(const RunFigureInput& run,
   written.push_back({"view3d", "3D view", caption, false});
 
   if (scenario.controller != "gpi") return written;
+  const GpiProblem problem = MakeScenarioGpiProblem(scenario);
   SurfaceRequest surface;
   surface.input = scenario.gpi.policy_path.empty()
-                      ? GpiCachePath(scenario, MakeScenarioGpiProblem(scenario))
+                      ? GpiCachePath(scenario, problem)
                       : scenario.gpi.policy_path;
   surface.log_scale = true;
   surface.width_px = kWidthPx;
   surface.height_px = kHeightPx;
   surface.gl = scenario.render.gl;
   surface.msaa = scenario.render.msaa;
+  const std::string png = (folder / "gpi_surface.png").string();
   try {
-    WriteSurfaceFigure(surface, (folder / "gpi_surface.png").string());
+    if (run.gpi_solution != nullptr) {
+      // The value at phase 0 and zero heading error, as the policy file
+      // reader slices it.
+      const GpiSolution& solution = *run.gpi_solution;
+      WriteSurfaceFigure(
+          SliceGpiTable(
+              problem.x_axis.nodes(), problem.y_axis.nodes(),
+              problem.heading_axis.size(), 0, problem.heading_axis.size() / 2,
+              [&](std::uint64_t state) { return solution.value[state]; }),
+          surface, png);
+    } else {
+      WriteSurfaceFigure(surface, png);
+    }
   } catch (const InputError& error) {
     *note = std::string("No GPI value surface: ") + error.what();
     return written;

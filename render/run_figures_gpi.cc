@@ -5,6 +5,8 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <memory>
+#include <utility>
 
 #include "gl_surface.h"
 #include "gpi_job.h"
@@ -260,6 +262,26 @@ Figure GpiSliceFigure(const GpiProblem& problem, const GpiSolution& solution,
   return figure;
 }
 
+void LoadGpiSolutions(std::vector<RunFigureInput>* runs) {
+  std::vector<std::pair<std::uint64_t, std::shared_ptr<const GpiSolution>>>
+      loaded;
+  for (RunFigureInput& run : *runs) {
+    if (run.scenario->controller != "gpi" || run.gpi_solution) continue;
+    const GpiProblem problem = MakeScenarioGpiProblem(*run.scenario);
+    const std::uint64_t hash = ProblemHash(problem);
+    const auto same =
+        std::find_if(loaded.begin(), loaded.end(),
+                     [hash](const auto& l) { return l.first == hash; });
+    if (same != loaded.end()) {
+      run.gpi_solution = same->second;
+      continue;
+    }
+    run.gpi_solution = std::make_shared<const GpiSolution>(
+        ObtainGpiSolution(*run.scenario, problem, nullptr));
+    loaded.emplace_back(hash, run.gpi_solution);
+  }
+}
+
 std::vector<RunFigure> GpiRunFigures(const std::vector<RunFigureInput>& runs) {
   struct Distinct {
     const RunFigureInput* run;
@@ -277,8 +299,12 @@ std::vector<RunFigure> GpiRunFigures(const std::vector<RunFigureInput>& runs) {
   }
   std::vector<RunFigure> figures;
   for (const Distinct& gpi : distinct) {
-    const GpiSolution solution =
-        ObtainGpiSolution(*gpi.run->scenario, gpi.problem, nullptr);
+    std::shared_ptr<const GpiSolution> obtained = gpi.run->gpi_solution;
+    if (obtained == nullptr) {
+      obtained = std::make_shared<const GpiSolution>(
+          ObtainGpiSolution(*gpi.run->scenario, gpi.problem, nullptr));
+    }
+    const GpiSolution& solution = *obtained;
     const std::string suffix =
         distinct.size() > 1 ? NameSuffix(gpi.run->label) : "";
     const std::string of =

@@ -306,8 +306,9 @@ std::vector<std::string> WriteReport(const ReportRequest& request) {
 
   std::vector<RunFigureInput> inputs;
   for (const LoadedRun& run : runs) {
-    inputs.push_back({run.label, &run.scenario, &run.record});
+    inputs.push_back({run.label, &run.scenario, &run.record, nullptr});
   }
+  LoadGpiSolutions(&inputs);
   FigureFileOptions options;
   options.dpi = request.dpi;
   const fs::path figures_dir = out / "figures";

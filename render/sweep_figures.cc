@@ -191,8 +191,8 @@ Figure TrajectoryGridFigure(const SweepFigureRequest& request) {
     if (run.scenario == nullptr || run.record == nullptr) {
       throw std::invalid_argument("sweep figures: a case has no trajectory");
     }
-    Figure single =
-        TrajectoryFigure({{plan.cases[c].name, run.scenario, run.record}});
+    Figure single = TrajectoryFigure(
+        {{plan.cases[c].name, run.scenario, run.record, nullptr}});
     Axes panel = std::move(single.axes.front());
     panel.title = plan.cases[c].name;
     panel.legend = LegendPlace::kNone;

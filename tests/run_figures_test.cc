@@ -28,7 +28,7 @@ struct SimulatedRun {
   Scenario scenario;
   TrajectoryRecord record;
   RunFigureInput input(const std::string& label) const {
-    return {label, &scenario, &record};
+    return {label, &scenario, &record, nullptr};
   }
 };
 
