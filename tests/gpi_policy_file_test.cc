@@ -5,9 +5,9 @@
 #include <cstring>
 #include <filesystem>
 
+#include "circle_gpi_problem.h"
 #include "files.h"
 #include "input_error.h"
-#include "reference.h"
 
 namespace safetrack {
 namespace {
@@ -21,16 +21,7 @@ GpiProblem Problem(double gamma, double obstacle_radius) {
   options.w_points = 3;
   options.gamma = gamma;
   options.evaluation_sweeps = 2;
-  ReferenceConfig config;
-  config.kind = ReferenceKind::kCircle;
-  config.radius = 1.0;
-  config.period_s = 5.0;
-  config.phase_radians = 0.0;
-  const CircleReference reference(config, 0.5);
-  World world;
-  world.obstacles.push_back({0.0, 1.0, obstacle_radius});
-  return MakeGpiProblem(options, reference, world, ControlLimits{}, 0.5,
-                        {0.04, 0.04, 0.004});
+  return CircleGpiProblem(options, 5.0, obstacle_radius);
 }
 
 GpiSolution Solve(const GpiProblem& problem) {

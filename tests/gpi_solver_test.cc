@@ -6,6 +6,7 @@
 #include <cstring>
 #include <sstream>
 
+#include "circle_gpi_problem.h"
 #include "gpi_problem.h"
 #include "reference.h"
 
@@ -55,16 +56,7 @@ GpiProblem SmallPhaseProblem(int evaluation_sweeps, double threshold) {
   options.collision_cost = 1000.0;
   options.threshold = threshold;
   options.evaluation_sweeps = evaluation_sweeps;
-  ReferenceConfig config;
-  config.kind = ReferenceKind::kCircle;
-  config.radius = 1.0;
-  config.period_s = 10.0;
-  config.phase_radians = 0.0;
-  const CircleReference reference(config, 0.5);
-  World world;
-  world.obstacles.push_back({0.0, 1.0, 0.3});
-  return MakeGpiProblem(options, reference, world, ControlLimits{}, 0.5,
-                        {0.04, 0.04, 0.004});
+  return CircleGpiProblem(options, 10.0, 0.3);
 }
 
 TEST(GpiSolverTest, SingleIntegratorMatchesTheClosedForm) {

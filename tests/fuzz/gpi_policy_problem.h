@@ -3,10 +3,8 @@
 #ifndef SAFETRACK_TESTS_FUZZ_GPI_POLICY_PROBLEM_H_
 #define SAFETRACK_TESTS_FUZZ_GPI_POLICY_PROBLEM_H_
 
+#include "../circle_gpi_problem.h"
 #include "gpi_problem.h"
-#include "reference.h"
-#include "unicycle.h"
-#include "world.h"
 
 namespace safetrack {
 
@@ -20,16 +18,7 @@ inline GpiProblem FuzzGpiProblem() {
   options.v_points = 2;
   options.w_points = 2;
   options.evaluation_sweeps = 2;
-  ReferenceConfig config;
-  config.kind = ReferenceKind::kCircle;
-  config.radius = 1.0;
-  config.period_s = 2.0;
-  config.phase_radians = 0.0;
-  const CircleReference reference(config, 0.5);
-  World world;
-  world.obstacles.push_back({0.0, 1.0, 0.3});
-  return MakeGpiProblem(options, reference, world, ControlLimits{}, 0.5,
-                        {0.04, 0.04, 0.004});
+  return CircleGpiProblem(options, 2.0, 0.3);
 }
 
 }  // namespace safetrack
