@@ -5,31 +5,14 @@
 # figures of whole sweeps (none for shards; merged ones byte-identical to a
 # single run's). Needs SAFETRACK (the binary) in the environment.
 set -u
-work=$(mktemp -d)
+source "$(dirname "$0")/cli_lib.sh"
+# The lib's trap, plus the sweep a check may leave running.
 pid=
 cleanup() {
   [ -n "$pid" ] && kill -9 "$pid" 2>/dev/null
   rm -rf "$work"
 }
 trap cleanup EXIT
-failures=0
-
-fail() {
-  echo "FAIL: $*"
-  failures=$((failures + 1))
-}
-
-expect_exit() {
-  local code=$1 what=$2
-  shift 3
-  "$@" >"$work/stdout" 2>"$work/stderr"
-  local actual=$?
-  [ "$actual" -eq "$code" ] || fail "$what: exit $actual, expected $code ($(head -c 300 "$work/stderr"))"
-}
-
-expect_stderr() {
-  grep -qF -- "$1" "$work/stderr" || fail "stderr lacks '$1': $(cat "$work/stderr")"
-}
 
 expect_exit 0 "sweep --help" -- "$SAFETRACK" sweep --help
 for flag in --out --jobs --seeds --shard --keep-runs --no-timing \
@@ -145,8 +128,4 @@ expect_exit 2 "bad override" -- "$SAFETRACK" sweep "$work/bad.toml" --out "$work
 expect_stderr "bad.toml:4:"
 [ -e "$work/never" ] && fail "a refused sweep wrote its output folder"
 
-if [ "$failures" -gt 0 ]; then
-  echo "$failures sweep CLI check(s) failed"
-  exit 1
-fi
-echo "all sweep CLI checks passed"
+finish sweep_cli_test
