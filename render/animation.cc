@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <memory>
 #include <thread>
-#include <utility>
 
 #include "cairo_renderer.h"
 #include "frame_pipeline.h"
@@ -87,7 +86,7 @@ void RenderAnimation(const World& world, const TrajectoryRecord& record,
           : static_cast<int>(std::thread::hardware_concurrency());
   pipeline.progress = options.progress;
   DrawIntoSink(
-      steps, std::move(setup),
+      steps, setup,
       [&]() -> std::unique_ptr<StepDrawer> {
         return std::make_unique<FrameDrawer>(world, record, style);
       },

@@ -97,7 +97,7 @@ void DrawInOrder(const std::vector<int>& steps, int workers,
 
 }  // namespace
 
-void DrawIntoSink(const std::vector<int>& steps, FrameSetup setup,
+void DrawIntoSink(const std::vector<int>& steps, const FrameSetup& setup,
                   const StepDrawerFactory& make_drawer,
                   const PipelineOptions& options, FrameSink* sink) {
   const int frame_count = static_cast<int>(steps.size());
@@ -116,11 +116,8 @@ void DrawIntoSink(const std::vector<int>& steps, FrameSetup setup,
   DrawInOrder(order, options.workers, make_drawer,
               [&](int i, const ImageRgba& image) {
                 if (i < previews) {
-                  setup.previews.push_back(image);
-                  if (i + 1 == previews) {
-                    sink->Setup(setup);
-                    setup.previews.clear();
-                  }
+                  sink->AddPreview(image);
+                  if (i + 1 == previews) sink->Setup(setup);
                   return;
                 }
                 sink->AddFrame(image);

@@ -1,7 +1,7 @@
 // The part of a frame loop that does not depend on who draws: frames are
 // drawn on worker threads, each with its own drawer, into a small ring of
 // slots, and handed to a frame sink in order on the calling thread, first
-// the previews the sink asks for (to build its palette), then every frame.
+// the previews the sink asks for (to plan its palette), then every frame.
 // The top view (Cairo, several workers) and the 3D view (OpenGL, one
 // worker, whose context must stay on the thread that made it) both use it.
 #ifndef SAFETRACK_RENDER_FRAME_PIPELINE_H_
@@ -31,11 +31,11 @@ struct PipelineOptions {
   bool progress = false;  // a progress bar on stderr, if it is a terminal
 };
 
-// Draws `steps` with drawers from `make_drawer` and feeds `sink`: `setup`
-// plus the previews it wants (evenly spaced over the steps), every frame in
+// Draws `steps` with drawers from `make_drawer` and feeds `sink`: the
+// previews it wants (evenly spaced over the steps), `setup`, every frame in
 // order, then Finish. Stops at the first error (a drawer's, the sink's or
 // an interrupt, see interrupt.h), joins the workers and rethrows it.
-void DrawIntoSink(const std::vector<int>& steps, FrameSetup setup,
+void DrawIntoSink(const std::vector<int>& steps, const FrameSetup& setup,
                   const StepDrawerFactory& make_drawer,
                   const PipelineOptions& options, FrameSink* sink);
 

@@ -21,9 +21,6 @@ struct FrameSetup {
   double fps = 15.0;
   int loop_count = 0;   // plays this many times; 0 plays forever
   bool dither = false;  // ordered dithering where a sink quantizes colours
-  // Frames spread over the animation, for sinks that plan their encoding
-  // (the GIF palette) before the first frame; see PreviewFramesWanted().
-  std::vector<ImageRgba> previews;
   // The colours the scene is drawn with, for sinks that keep them exact.
   std::vector<Color> key_colors;
 };
@@ -31,7 +28,11 @@ struct FrameSetup {
 class FrameSink {
  public:
   virtual ~FrameSink() = default;
+  // Sinks that plan their encoding before the first frame (the GIF
+  // palette) are shown this many frames spread over the animation, one by
+  // one through AddPreview, before Setup; the images are not kept.
   virtual int PreviewFramesWanted() const { return 0; }
+  virtual void AddPreview(const ImageRgba& /*frame*/) {}
   virtual void Setup(const FrameSetup& setup) = 0;
   virtual void AddFrame(const ImageRgba& frame) = 0;
   virtual void Finish() = 0;

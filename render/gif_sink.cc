@@ -81,6 +81,8 @@ int GifSink::DelayOfFrame(int frame) const {
                           std::lround(100.0 * frame / setup_.fps));
 }
 
+void GifSink::AddPreview(const ImageRgba& frame) { preview_colors_.Add(frame); }
+
 void GifSink::Setup(const FrameSetup& setup) {
   setup_.width_px = setup.width_px;
   setup_.height_px = setup.height_px;
@@ -88,13 +90,13 @@ void GifSink::Setup(const FrameSetup& setup) {
   setup_.fps = setup.fps;
   setup_.loop_count = setup.loop_count;
   setup_.dither = setup.dither;
-  ColorHistogram histogram;
-  for (const ImageRgba& preview : setup.previews) histogram.Add(preview);
   std::vector<Rgb> exact;
   for (const Color& color : setup.key_colors) {
     if (color.a == 255) exact.push_back(PackRgb(color.r, color.g, color.b));
   }
-  std::vector<Rgb> palette = BuildPalette(histogram, exact, kMaxPaletteColors);
+  std::vector<Rgb> palette =
+      BuildPalette(preview_colors_, exact, kMaxPaletteColors);
+  preview_colors_ = ColorHistogram();
   if (palette.empty()) palette.push_back(0);
   transparent_ = static_cast<std::uint8_t>(palette.size());
   int map_size = 2;

@@ -28,6 +28,7 @@ class GifSink final : public FrameSink {
   ~GifSink() override;  // removes the temporary file if not finished
 
   int PreviewFramesWanted() const override { return 12; }
+  void AddPreview(const ImageRgba& frame) override;
   void Setup(const FrameSetup& setup) override;
   void AddFrame(const ImageRgba& frame) override;
   void Finish() override;
@@ -51,6 +52,7 @@ class GifSink final : public FrameSink {
   std::string temporary_path_;
   FrameSetup setup_;
   std::unique_ptr<Encoder> encoder_;
+  ColorHistogram preview_colors_;  // of the previews, until Setup
   std::unique_ptr<PaletteMapper> mapper_;
   std::uint8_t transparent_ = 0;
   ImageRgba previous_frame_;

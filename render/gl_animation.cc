@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <memory>
-#include <utility>
 #include <vector>
 
 #include "cairo_renderer.h"
@@ -126,7 +125,7 @@ void RenderAnimation3d(const World& world, const TrajectoryRecord& record,
   pipeline.workers = 1;
   pipeline.progress = options.progress;
   DrawIntoSink(
-      steps, std::move(setup),
+      steps, setup,
       [&]() -> std::unique_ptr<StepDrawer> {
         return std::make_unique<FrameDrawer3d>(world, record, style, view);
       },
