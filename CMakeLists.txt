@@ -133,6 +133,7 @@ add_library(safetrack_render STATIC
   render/frame_sink.cc
   render/freetype_face.cc
   render/gif_reader.cc
+  render/gif_encoder.cc
   render/gif_sink.cc
   render/palette.cc
   render/png_io.cc

@@ -1,7 +1,6 @@
 #include "gif_sink.h"
 
 #include <fcntl.h>
-#include <gif_lib.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -19,11 +18,6 @@ namespace safetrack {
 namespace {
 
 constexpr int kMaxPaletteColors = 255;  // one more entry is transparency
-
-std::string GifError(int code) {
-  const char* text = GifErrorString(code);
-  return text != nullptr ? text : "unknown giflib error";
-}
 
 std::uint32_t PixelAt(const ImageRgba& image, std::size_t index) {
   std::uint32_t value;
@@ -48,28 +42,10 @@ Rgb DitheredColor(const std::uint8_t* rgba, int x, int y) {
 
 }  // namespace
 
-struct GifSink::Encoder {
-  GifFileType* gif = nullptr;
-  std::string path;
-
-  void Check(int result, const char* what) const {
-    if (result != GIF_ERROR) return;
-    throw InputError(path + ": cannot write GIF (" + what +
-                     "): " + GifError(gif->Error));
-  }
-  ~Encoder() {
-    if (gif != nullptr) {
-      int error = 0;
-      EGifCloseFile(gif, &error);
-    }
-  }
-};
-
 GifSink::GifSink(std::string path)
     : path_(std::move(path)), temporary_path_(TemporaryPathFor(path_)) {}
 
 GifSink::~GifSink() {
-  StopWriter();
   if (!finished_ && encoder_ != nullptr) {
     encoder_.reset();
     std::remove(temporary_path_.c_str());
@@ -99,61 +75,31 @@ void GifSink::Setup(const FrameSetup& setup) {
   preview_colors_ = ColorHistogram();
   if (palette.empty()) palette.push_back(0);
   transparent_ = static_cast<std::uint8_t>(palette.size());
-  int map_size = 2;
-  while (map_size < static_cast<int>(palette.size()) + 1) map_size *= 2;
-
-  std::vector<GifColorType> colors(map_size, GifColorType{0, 0, 0});
-  for (std::size_t i = 0; i < palette.size(); ++i) {
-    colors[i] = {static_cast<GifByteType>(palette[i] >> 16),
-                 static_cast<GifByteType>(palette[i] >> 8),
-                 static_cast<GifByteType>(palette[i])};
-  }
+  GifStreamOptions stream;
+  stream.width_px = setup.width_px;
+  stream.height_px = setup.height_px;
+  stream.palette = palette;
+  stream.loop_count = setup.loop_count;
   mapper_ = std::make_unique<PaletteMapper>(std::move(palette));
 
   std::error_code error;
   const std::filesystem::path parent =
       std::filesystem::path(path_).parent_path();
   if (!parent.empty()) std::filesystem::create_directories(parent, error);
-  encoder_ = std::make_unique<Encoder>();
-  encoder_->path = path_;
-  // Opened here rather than by giflib so the file gets the usual 0666 &
-  // ~umask permissions.
+  // With the usual 0666 & ~umask permissions, as other output files.
   const int fd =
       ::open(temporary_path_.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0666);
   if (fd < 0) {
-    encoder_.reset();
     throw InputError(path_ + ": cannot write: " + std::strerror(errno));
   }
-  int open_error = 0;
-  encoder_->gif = EGifOpenFileHandle(fd, &open_error);
-  if (encoder_->gif == nullptr) {
-    ::close(fd);
+  try {
+    encoder_ = std::make_unique<GifEncoder>(fd, path_, stream);
+  } catch (...) {
     std::remove(temporary_path_.c_str());
-    encoder_.reset();
-    throw InputError(path_ + ": cannot write GIF: " + GifError(open_error));
-  }
-  GifFileType* gif = encoder_->gif;
-  EGifSetGifVersion(gif, true);
-  ColorMapObject* map = GifMakeMapObject(map_size, colors.data());
-  const int result =
-      EGifPutScreenDesc(gif, setup.width_px, setup.height_px, 8, 0, map);
-  GifFreeMapObject(map);
-  encoder_->Check(result, "screen descriptor");
-  if (setup.loop_count != 1) {
-    // NETSCAPE2.0 counts repetitions after the first play; 0 is forever.
-    const int repeats = setup.loop_count == 0 ? 0 : setup.loop_count - 1;
-    const GifByteType loop[3] = {1, static_cast<GifByteType>(repeats & 0xFF),
-                                 static_cast<GifByteType>(repeats >> 8)};
-    encoder_->Check(EGifPutExtensionLeader(gif, APPLICATION_EXT_FUNC_CODE),
-                    "loop extension");
-    encoder_->Check(EGifPutExtensionBlock(gif, 11, "NETSCAPE2.0"),
-                    "loop extension");
-    encoder_->Check(EGifPutExtensionBlock(gif, 3, loop), "loop extension");
-    encoder_->Check(EGifPutExtensionTrailer(gif), "loop extension");
+    throw;
   }
   displayed_.assign(static_cast<std::size_t>(setup.width_px) * setup.height_px,
                     transparent_);
-  writer_ = std::thread([this] { WriterLoop(); });
   previous_frame_ = ImageRgba();
   has_pending_ = false;
   frames_added_ = 0;
@@ -250,7 +196,7 @@ void GifSink::AddFrame(const ImageRgba& frame) {
   // it continues the run (better compression) and shows the same picture.
   // The previous frame's delay is final now; its buffer is reused.
   if (has_pending_) WritePending();
-  Pending& next = pending_;
+  GifImage& next = pending_;
   next.width = max_x - min_x + 1;
   next.height = max_y - min_y + 1;
   next.indices.resize(static_cast<std::size_t>(next.width) * next.height);
@@ -283,96 +229,25 @@ void GifSink::AddFrame(const ImageRgba& frame) {
   has_pending_ = true;
 }
 
-void GifSink::Encode(const Pending& frame) {
-  GifFileType* gif = encoder_->gif;
-  GraphicsControlBlock control;
-  control.DisposalMode = DISPOSE_DO_NOT;
-  control.UserInputFlag = false;
-  control.DelayTime = frame.delay_cs;
-  control.TransparentColor = transparent_;
-  GifByteType extension[4];
-  const std::size_t length = EGifGCBToExtension(&control, extension);
-  encoder_->Check(EGifPutExtension(gif, GRAPHICS_EXT_FUNC_CODE,
-                                   static_cast<int>(length), extension),
-                  "frame delay");
-  encoder_->Check(EGifPutImageDesc(gif, frame.left, frame.top, frame.width,
-                                   frame.height, false, nullptr),
-                  "image descriptor");
-  for (int y = 0; y < frame.height; ++y) {
-    encoder_->Check(
-        EGifPutLine(
-            gif,
-            const_cast<GifByteType*>(
-                &frame.indices[static_cast<std::size_t>(y) * frame.width]),
-            frame.width),
-        "pixels");
-  }
-}
-
-// The LZW encoding of one frame overlaps the quantization of the next: the
-// pending frame is handed to the writer thread, and the buffer the writer
-// finished with comes back for reuse.
+// Hands the pending frame to the encoder, which encodes frames on its
+// threads while the next ones are quantized here, and takes back a spare
+// buffer for the next.
 void GifSink::WritePending() {
-  {
-    std::unique_lock<std::mutex> lock(writer_mutex_);
-    writer_changed_.wait(lock, [this] { return !job_ready_; });
-    if (writer_error_) std::rethrow_exception(writer_error_);
-    std::swap(job_, pending_);
-    job_ready_ = true;
-  }
-  writer_changed_.notify_all();
+  encoder_->Add(&pending_);
   has_pending_ = false;
-}
-
-void GifSink::WriterLoop() {
-  while (true) {
-    {
-      std::unique_lock<std::mutex> lock(writer_mutex_);
-      writer_changed_.wait(lock, [this] { return job_ready_ || writer_stop_; });
-      if (!job_ready_) return;
-    }
-    try {
-      if (!writer_error_) Encode(job_);
-    } catch (...) {
-      std::lock_guard<std::mutex> lock(writer_mutex_);
-      writer_error_ = std::current_exception();
-    }
-    {
-      std::lock_guard<std::mutex> lock(writer_mutex_);
-      job_ready_ = false;
-    }
-    writer_changed_.notify_all();
-  }
-}
-
-void GifSink::StopWriter() {
-  if (!writer_.joinable()) return;
-  {
-    std::unique_lock<std::mutex> lock(writer_mutex_);
-    writer_changed_.wait(lock, [this] { return !job_ready_; });
-    writer_stop_ = true;
-  }
-  writer_changed_.notify_all();
-  writer_.join();
 }
 
 void GifSink::Finish() {
   if (encoder_ == nullptr) throw std::logic_error("GifSink: Setup() first");
-  if (has_pending_) WritePending();
-  StopWriter();
-  if (writer_error_) {
+  try {
+    if (has_pending_) WritePending();
+    encoder_->Finish();
+  } catch (...) {
     encoder_.reset();
     std::remove(temporary_path_.c_str());
-    std::rethrow_exception(writer_error_);
+    throw;
   }
-  int error = 0;
-  const int result = EGifCloseFile(encoder_->gif, &error);
-  encoder_->gif = nullptr;
   encoder_.reset();
-  if (result == GIF_ERROR) {
-    std::remove(temporary_path_.c_str());
-    throw InputError(path_ + ": cannot write GIF: " + GifError(error));
-  }
   MoveIntoPlace(temporary_path_, path_);
   finished_ = true;
 }

@@ -42,6 +42,7 @@ safetrack_gtests(safetrack_core
 safetrack_gtests(safetrack_render
   cairo_renderer_test
   frame_scene_test
+  gif_encoder_test
   gif_sink_test
   gl_renderer_test
   snapshot_check_test)
