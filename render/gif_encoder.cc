@@ -180,7 +180,6 @@ void GifEncoder::Add(GifImage* image) {
     job->sequence = next_sequence_++;
     std::swap(job->image, *image);
     queue_.push_back(std::move(job));
-    ++in_flight_;
   }
   changed_.notify_all();
 }
@@ -219,7 +218,6 @@ void GifEncoder::EncodeLoop(std::unique_ptr<MemoryGif> gif) {
       }
     }
     ++next_write_;
-    --in_flight_;
     spare_.push_back(std::move(job));
     lock.unlock();
     changed_.notify_all();
@@ -258,7 +256,8 @@ void GifEncoder::Stop(bool abandon) {
 void GifEncoder::Finish() {
   {
     std::unique_lock<std::mutex> lock(mutex_);
-    changed_.wait(lock, [this] { return error_ || in_flight_ == 0; });
+    changed_.wait(lock,
+                  [this] { return error_ || next_write_ == next_sequence_; });
   }
   Stop(/*abandon=*/false);
   if (error_) std::rethrow_exception(error_);

@@ -73,9 +73,9 @@ class GifEncoder {
   std::condition_variable changed_;
   std::vector<std::unique_ptr<Job>> spare_;
   std::deque<std::unique_ptr<Job>> queue_;
+  // Frames next_write_ ... next_sequence_ - 1 are queued or being encoded.
   long next_sequence_ = 0;  // the next frame Add queues
   long next_write_ = 0;     // the next frame to reach the file
-  int in_flight_ = 0;       // frames queued or being encoded
   bool stop_ = false;
   bool abandon_ = false;
   std::exception_ptr error_;

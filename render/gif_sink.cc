@@ -74,7 +74,6 @@ void GifSink::Setup(const FrameSetup& setup) {
       BuildPalette(preview_colors_, exact, kMaxPaletteColors);
   preview_colors_ = ColorHistogram();
   if (palette.empty()) palette.push_back(0);
-  transparent_ = static_cast<std::uint8_t>(palette.size());
   GifStreamOptions stream;
   stream.width_px = setup.width_px;
   stream.height_px = setup.height_px;
@@ -98,6 +97,7 @@ void GifSink::Setup(const FrameSetup& setup) {
     std::remove(temporary_path_.c_str());
     throw;
   }
+  transparent_ = encoder_->transparent_index();
   displayed_.assign(static_cast<std::size_t>(setup.width_px) * setup.height_px,
                     transparent_);
   previous_frame_ = ImageRgba();
