@@ -75,10 +75,8 @@ int RunReportCommand(const ReportFlags& flags) {
     FinishRunFolder(out_folder, previous, files, manifest);
   }
   if (!flags.quiet) {
-    const std::string out =
-        flags.out.empty() ? flags.run_folders[0] : flags.out;
-    std::cout << "safetrack report: " << out << "/report.html, " << out
-              << "/report.md\n";
+    std::cout << "safetrack report: " << out_folder << "/report.html, "
+              << out_folder << "/report.md\n";
   }
   return 0;
 }
