@@ -81,10 +81,12 @@ add_library(safetrack_core STATIC
   src/metrics.cc
   src/noise.cc
   src/p_controller.cc
+  src/random_starts.cc
   src/reference.cc
   src/render_settings.cc
   src/run_job.cc
   src/run_manifest.cc
+  src/safety_filter.cc
   src/scenario.cc
   src/simulator.cc
   src/sweep_merge.cc

@@ -1,7 +1,8 @@
 # Google Benchmark binaries: built with SAFETRACK_BUILD_BENCHMARKS, never run
 # by ctest. cec_benchmark times the CEC solve per step; cec_quality_benchmark
-# reports its tracking quality over seeds 1-20.
-foreach(bench cec_benchmark cec_quality_benchmark)
+# reports its tracking quality over seeds 1-20; safety_benchmark drives cec
+# and gpi from 1,000 random collision-free starts.
+foreach(bench cec_benchmark cec_quality_benchmark safety_benchmark)
   add_executable(${bench} ${bench}.cc)
   target_compile_options(${bench} PRIVATE ${SAFETRACK_WARNINGS})
   target_link_libraries(${bench} PRIVATE safetrack_core benchmark::benchmark)

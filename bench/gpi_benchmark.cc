@@ -26,6 +26,7 @@
 #include <string>
 #include <vector>
 
+#include "controllers.h"
 #include "gpi_controller.h"
 #include "gpi_job.h"
 #include "gpi_solver.h"
@@ -101,7 +102,8 @@ BENCHMARK(BM_GpiLargeGridIteration)
 void ReportQuality(const Scenario& base, benchmark::State& state) {
   GpiProblem problem = MakeScenarioGpiProblem(base);
   const GpiSolution solution = SolveGpi(problem);
-  const GpiController controller(std::move(problem), solution, base.limits);
+  const GpiController controller(std::move(problem), solution, base.limits,
+                                 MakeCecController(base));
   const std::unique_ptr<Reference> reference =
       MakeReference(base.reference, base.dt_seconds);
   double error_sum = 0.0;
@@ -116,7 +118,8 @@ void ReportQuality(const Scenario& base, benchmark::State& state) {
       scenario.seed = seed;
       const TrajectoryRecord record =
           Simulate(MakeSimulationOptions(scenario), *reference, controller);
-      const Metrics m = ComputeMetrics(record, scenario.world, scenario.cost);
+      const Metrics m = ComputeMetrics(record, scenario.world, scenario.limits,
+                                       scenario.cost);
       error_sum += m.position_error_mean;
       solve_us_sum += m.solve_us_mean;
       min_clearance = std::min(min_clearance, m.min_clearance);

@@ -144,6 +144,15 @@ void AddHudValues(const World& world, const TrajectorySample& s, bool colliding,
                                     TextAnchor::kTopRight,
                                     Space::kScreen});
   }
+  if (s.safety_intervened) {
+    scene->items.push_back(
+        TextItem{{style.width_px - kHudLeftPx, HudPoint(style, 1, 0).y},
+                 "SAFETY FILTER",
+                 style.font_size_px,
+                 style.safety,
+                 TextAnchor::kTopRight,
+                 Space::kScreen});
+  }
 }
 
 Color FromRgba(std::uint32_t rgba) {
@@ -167,6 +176,7 @@ Color* StyleColor(FrameStyle* style, std::string_view name) {
   if (name == "plan") return &style->plan;
   if (name == "hud_text") return &style->hud_text;
   if (name == "collision") return &style->collision;
+  if (name == "safety") return &style->safety;
   return nullptr;
 }
 
@@ -296,6 +306,13 @@ Scene BuildDynamicScene(const World& world, const TrajectoryRecord& record,
                                  Space::kWorld});
   scene.items.push_back(PathItem{Triangle(s.pose, style), true, style.robot,
                                  std::nullopt, Space::kWorld});
+  if (s.safety_intervened) {
+    scene.items.push_back(CircleItem{{s.pose.x, s.pose.y},
+                                     style.robot_length_m * 0.65,
+                                     std::nullopt,
+                                     Stroke{style.safety, 2.0, {}},
+                                     Space::kWorld});
+  }
   const bool colliding = world.InCollision(s.pose.x, s.pose.y);
   if (colliding) {
     scene.items.push_back(CircleItem{{s.pose.x, s.pose.y},

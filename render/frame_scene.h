@@ -4,7 +4,9 @@
 // (red triangle, base 0.25 m centred on the position, tip 0.5 m ahead, as in
 // the course starter's animation), the trail so far, the predicted plan
 // (dashed) and a heads-up text. A collision is shown by a red ring round
-// the robot, a red frame border and a red COLLISION label.
+// the robot, a red frame border and a red COLLISION label; a step whose
+// control the safety filter changed by an amber ring round the robot and an
+// amber SAFETY FILTER label.
 //
 // The frame splits into a static layer, the same on every step and drawn
 // once, and a dynamic layer drawn over it per step.
@@ -35,6 +37,7 @@ struct FrameStyle {
   Color plan{44, 160, 44, 255};
   Color hud_text{30, 30, 30, 255};
   Color collision{230, 0, 0, 255};
+  Color safety{230, 145, 0, 255};
   bool show_grid = true;
   bool show_reference_path = true;
   bool show_trail = true;

@@ -43,6 +43,8 @@ inline constexpr std::array<Color, 8> kSeriesColors = {{
 inline constexpr Color kReferenceColor{70, 70, 70, 255};
 inline constexpr Color kObstacleColor{150, 150, 150, 255};
 inline constexpr Color kCollisionColor{230, 0, 0, 255};
+// Steps whose control the safety filter changed (amber, as in the frames).
+inline constexpr Color kSafetyColor{230, 145, 0, 255};
 
 struct LineSeries {
   std::vector<double> x{};

@@ -190,6 +190,9 @@ Figure TrajectoryFigure(const std::vector<RunFigureInput>& runs) {
   ScatterSeries ends{{}, {}, kDarkGrey, "end", MarkerShape::kSquare, 5.0, true};
   ScatterSeries collisions{
       {}, {}, kCollisionColor, "collision", MarkerShape::kCross, 6.0, true};
+  ScatterSeries filtered{
+      {},  {},   kSafetyColor, "safety filter", MarkerShape::kTriangle,
+      5.0, false};
   for (std::size_t i = 0; i < runs.size(); ++i) {
     const auto& samples = runs[i].record->samples;
     if (samples.empty()) continue;
@@ -203,6 +206,10 @@ Figure TrajectoryFigure(const std::vector<RunFigureInput>& runs) {
         collisions.x.push_back(s.pose.x);
         collisions.y.push_back(s.pose.y);
       }
+      if (s.safety_intervened) {
+        filtered.x.push_back(s.pose.x);
+        filtered.y.push_back(s.pose.y);
+      }
     }
     axes.lines.push_back(std::move(path));
     starts.x.push_back(samples.front().pose.x);
@@ -212,6 +219,7 @@ Figure TrajectoryFigure(const std::vector<RunFigureInput>& runs) {
   }
   axes.scatters.push_back(std::move(starts));
   axes.scatters.push_back(std::move(ends));
+  if (!filtered.x.empty()) axes.scatters.push_back(std::move(filtered));
   if (!collisions.x.empty()) axes.scatters.push_back(std::move(collisions));
   return figure;
 }
@@ -273,12 +281,22 @@ Figure ControlsFigure(const std::vector<RunFigureInput>& runs) {
   w.y_label = "ω (rad/s)";
   w.legend = LegendPlace::kNone;
   AddBounds(w_bounds, &w);
+  // Where the safety filter lowered v: what the controller asked for.
+  ScatterSeries filtered{
+      {},  {},   kSafetyColor, "asked, filtered", MarkerShape::kTriangle,
+      5.0, false};
   for (std::size_t i = 0; i < runs.size(); ++i) {
     v.lines.push_back(
         ControlSteps(runs[i], i, [](const Control& u) { return u.v; }));
     w.lines.push_back(
         ControlSteps(runs[i], i, [](const Control& u) { return u.w_radians; }));
+    for (const TrajectorySample& s : runs[i].record->samples) {
+      if (!s.safety_intervened) continue;
+      filtered.x.push_back(s.t_seconds);
+      filtered.y.push_back(runs[i].scenario->limits.v.Clamp(s.requested.v));
+    }
   }
+  if (!filtered.x.empty()) v.scatters.push_back(std::move(filtered));
   return figure;
 }
 

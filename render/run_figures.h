@@ -50,13 +50,15 @@ struct WrittenFigure {
 
 // The arena with equal aspect: the reference path (dashed), each run's path,
 // start and end markers, obstacles with the drawn safety margin as a dashed
-// ring, and the samples in collision as red crosses.
+// ring, the samples in collision as red crosses and those whose control the
+// safety filter changed as amber triangles.
 Figure TrajectoryFigure(const std::vector<RunFigureInput>& runs);
 // Position error ||p - r|| over time above the wrapped heading error
 // wrap(theta - alpha), as src/metrics.h defines them.
 Figure TrackingErrorFigure(const std::vector<RunFigureInput>& runs);
 // The applied v above the applied w over time, each held over its step, with
-// the control bounds.
+// the control bounds, and amber triangles at the v the controller asked for
+// where the safety filter lowered it.
 Figure ControlsFigure(const std::vector<RunFigureInput>& runs);
 // Clearance to the nearest obstacle boundary (solid) and arena wall (dashed)
 // over time, with the zero line a collision crosses.

@@ -22,7 +22,8 @@ using run_figures_internal::SolveTimeEdges;
 using run_figures_internal::SolveTimeScaleTop;
 
 Metrics RunMetrics(const RunFigureInput& run) {
-  return ComputeMetrics(*run.record, run.scenario->world, run.scenario->cost);
+  return ComputeMetrics(*run.record, run.scenario->world,
+                        run.scenario->limits, run.scenario->cost);
 }
 
 std::string TrajectoryCaption(const std::vector<RunFigureInput>& runs,

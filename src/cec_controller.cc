@@ -8,6 +8,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <optional>
 #include <vector>
 
@@ -68,7 +69,9 @@ class CecWorkspace final : public ControllerWorkspace {
   ceres::Solver::Summary summary;
   std::vector<double> controls;  // the plan being solved for
   std::vector<double> previous;  // the last accepted plan
+  std::vector<double> best;      // the cheapest plan among the candidates
   bool has_previous = false;
+  double penalty_scale = 1.0;     // the exact-penalty rounds' factor
   Eigen::VectorXd unbounded;      // z, for the TinySolver
   std::vector<double> residuals;  // scratch for cost evaluations
   std::vector<Pose> references;   // (r_s, alpha_s), s = 1 ... T
@@ -198,6 +201,83 @@ SolverStatus SolveWithNormalLm(const CecOptions& options, double cost_0,
              : SolverStatus::kConverged;
 }
 
+// Where a plan comes closest to the free space's boundary: the smallest
+// clearance of its poses, the deepest violation of the margins m_s, and the
+// obstacle of the first pose inside its margin (-1 if none).
+struct PlanCheck {
+  double min_clearance_m = 0.0;
+  double max_violation_m = 0.0;
+  int obstacle = -1;
+};
+PlanCheck CheckPlan(const World& world, const std::vector<double>& margins_m,
+                    const std::vector<Pose>& poses) {
+  PlanCheck check;
+  check.min_clearance_m = std::numeric_limits<double>::infinity();
+  check.max_violation_m = -std::numeric_limits<double>::infinity();
+  for (std::size_t s = 0; s < poses.size(); ++s) {
+    const Pose& p = poses[s];
+    const double clearance = world.Clearance(p.x, p.y);
+    check.min_clearance_m = std::min(check.min_clearance_m, clearance);
+    check.max_violation_m =
+        std::max(check.max_violation_m, margins_m[s] - clearance);
+    if (check.obstacle >= 0) continue;
+    for (std::size_t i = 0; i < world.obstacles.size(); ++i) {
+      const CircleObstacle& o = world.obstacles[i];
+      if (std::hypot(p.x - o.center_x, p.y - o.center_y) - o.radius <
+          margins_m[s]) {
+        check.obstacle = static_cast<int>(i);
+        break;
+      }
+    }
+  }
+  return check;
+}
+
+// A guess that passes `obstacle` on one side (side +1: to the left of the
+// line from the robot to the horizon's last reference, -1: to the right):
+// the controls of a pursuit of the waypoint
+//   c + side (r + m + kDetourClearance) n,  n the left normal of that line,
+// until the robot is level with it, then of the references, with
+//   w = clamp(2 e),  v = clamp(min(|d| / dt, v_max) max(0, cos e)),
+// e the heading error to the target and d the distance to it.
+constexpr double kDetourClearance = 0.15;  // m beyond the margin
+void DetourGuess(const Pose& start, const std::vector<Pose>& references,
+                 const CircleObstacle& obstacle, double side, double margin_m,
+                 double dt_seconds, const ControlLimits& limits,
+                 std::vector<double>* controls) {
+  const Pose& goal = references.back();
+  double lx = goal.x - start.x, ly = goal.y - start.y;
+  const double length = std::hypot(lx, ly);
+  if (length > 0) {
+    lx /= length;
+    ly /= length;
+  } else {
+    lx = std::cos(start.theta_radians);
+    ly = std::sin(start.theta_radians);
+  }
+  const double reach = obstacle.radius + margin_m + kDetourClearance;
+  const double wx = obstacle.center_x - side * reach * ly;
+  const double wy = obstacle.center_y + side * reach * lx;
+  Pose pose = start;
+  bool passed = false;
+  for (std::size_t s = 0; s < references.size(); ++s) {
+    // Level with the waypoint along the line: on to the references.
+    passed = passed || (pose.x - wx) * lx + (pose.y - wy) * ly >= 0;
+    const double tx = passed ? references[s].x : wx;
+    const double ty = passed ? references[s].y : wy;
+    const double distance = std::hypot(tx - pose.x, ty - pose.y);
+    const double error =
+        WrapToPi(std::atan2(ty - pose.y, tx - pose.x) - pose.theta_radians);
+    const Control u =
+        limits.Clamp({std::min(distance / dt_seconds, limits.v.upper) *
+                          std::max(0.0, std::cos(error)),
+                      2.0 * error});
+    (*controls)[2 * s] = u.v;
+    (*controls)[2 * s + 1] = u.w_radians;
+    pose = EulerStep(pose, u, dt_seconds);
+  }
+}
+
 }  // namespace
 
 bool CecOptions::IsValid(std::string* error) const {
@@ -250,6 +330,9 @@ bool CecOptions::IsValid(std::string* error) const {
   if (!(time_budget_us >= 0 && std::isfinite(time_budget_us))) {
     return fail("time_budget_us: expected 0 (off) or a positive number");
   }
+  if (!(detour_trigger >= 0)) {
+    return fail("detour_trigger: expected a fraction >= 0 (inf: never)");
+  }
   return true;
 }
 
@@ -272,6 +355,13 @@ CecController::CecController(const CecOptions& options, const CecModel& model)
   solver.function_tolerance = options.function_tolerance;
   solver.gradient_tolerance = 1e-8;
   solver.parameter_tolerance = 1e-6;
+  // m_s = margin + k sigma_p sqrt(min(s, S)).
+  for (int s = 1; s <= options.horizon; ++s) {
+    const int steps = std::min(s, options.margin_growth_steps);
+    margins_m_.push_back(options.margin_m + options.margin_sigma_multiple *
+                                                model.position_sigma_m *
+                                                std::sqrt(steps));
+  }
   ceres::Problem::Options& problem = settings_->problem;
   problem.cost_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
   problem.loss_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
@@ -297,15 +387,92 @@ std::unique_ptr<ControllerWorkspace> CecController::MakeWorkspace() const {
   shape.limit_weight = options_.limit_weight;
   shape.limit_margin = options_.limit_margin;
   shape.world = model_.world;
-  // m_s = margin + k sigma_p sqrt(min(s, S)).
-  for (int s = 1; s <= options_.horizon; ++s) {
-    const int steps = std::min(s, options_.margin_growth_steps);
-    shape.margins_m.push_back(options_.margin_m +
-                              options_.margin_sigma_multiple *
-                                  model_.position_sigma_m * std::sqrt(steps));
-  }
+  shape.margins_m = margins_m_;
   return std::make_unique<CecWorkspace>(shape, model_.limits, options_.solver,
                                         settings_->problem);
+}
+
+SolverStatus CecController::Solve(std::chrono::steady_clock::time_point start,
+                                  ControllerWorkspace* workspace,
+                                  int* iterations) const {
+  auto* w = static_cast<CecWorkspace*>(workspace);
+  const double cost_0 = Cost(w);
+  int used = 0;
+  SolverStatus status = SolverStatus::kFailed;
+  if (!std::isfinite(cost_0)) {
+    std::fill(w->controls.begin(), w->controls.end(), std::nan(""));
+  } else if (options_.solver == CecSolver::kTinySolver) {
+    status = SolveWithTinySolver(options_, cost_0, start, w, &used);
+  } else if (options_.solver == CecSolver::kNormalLm) {
+    status = SolveWithNormalLm(options_, cost_0, start, w, &used);
+  } else {
+    ceres::Solve(settings_->solver, &*w->problem, &w->summary);
+    status = StatusOf(w->summary, options_.max_iterations);
+    used = w->summary.num_successful_steps + w->summary.num_unsuccessful_steps;
+  }
+  *iterations += used;
+  if (AllFinite(w->controls)) ClampControls(model_.limits, &w->controls);
+  return status;
+}
+
+void CecController::ImprovePlan(const Pose& pose,
+                                std::chrono::steady_clock::time_point start,
+                                ControllerWorkspace* workspace,
+                                SolverStatus* status, int* iterations) const {
+  auto* w = static_cast<CecWorkspace*>(workspace);
+  const double trigger_m = options_.detour_trigger * margins_m_.front();
+  w->cost.Rollout(w->controls.data(), w->poses.data());
+  PlanCheck check = CheckPlan(model_.world, margins_m_, w->poses);
+  double scale = w->penalty_scale;
+  if (check.max_violation_m > trigger_m) {
+    std::vector<double>& best = w->best;
+    best = w->controls;
+    // Detours: the plan runs deep into the margin, perhaps because the warm
+    // start went the wrong way round an obstacle, or because the tracking
+    // cost of a far reference outweighs the penalties. Solve from guesses
+    // that pass the obstacle on either side too and keep the cheapest plan;
+    // while the best still enters an obstacle or leaves the arena, make the
+    // penalties ten times heavier and choose again (an exact penalty: heavy
+    // enough, the penalized optimum is the constrained one).
+    for (int round = 0; round <= kPenaltyRounds; ++round) {
+      double best_cost = Cost(w);
+      if (check.obstacle >= 0) {
+        for (double side : {1.0, -1.0}) {
+          DetourGuess(pose, w->references,
+                      model_.world.obstacles[check.obstacle], side,
+                      margins_m_.front(), model_.dt_seconds, model_.limits,
+                      &w->controls);
+          ClampControls(model_.limits, &w->controls);
+          const SolverStatus detour = Solve(start, w, iterations);
+          const double cost = AllFinite(w->controls) ? Cost(w) : std::nan("");
+          if (cost < best_cost) {
+            best_cost = cost;
+            best = w->controls;
+            *status = detour;
+          }
+        }
+        w->controls = best;
+        w->cost.Rollout(w->controls.data(), w->poses.data());
+        check = CheckPlan(model_.world, margins_m_, w->poses);
+      }
+      if (check.min_clearance_m >= 0 || scale >= kMaxPenaltyScale) break;
+      scale *= 10.0;
+      w->cost.SetPenaltyScale(scale);
+      const SolverStatus heavier = Solve(start, w, iterations);
+      if (!AllFinite(w->controls)) {
+        w->controls = best;
+        break;
+      }
+      best = w->controls;
+      *status = heavier;
+      w->cost.Rollout(w->controls.data(), w->poses.data());
+      check = CheckPlan(model_.world, margins_m_, w->poses);
+    }
+  }
+  // The heavier penalty stays for the next step (its plan starts from this
+  // one) and relaxes tenfold per step once plans keep to the margin again.
+  w->penalty_scale =
+      check.max_violation_m > trigger_m ? scale : std::max(1.0, scale / 10.0);
 }
 
 void CecController::Compute(const ControlRequest& request,
@@ -349,22 +516,11 @@ void CecController::Compute(const ControlRequest& request,
   const Control warm_start_first{w->controls[0], w->controls[1]};
 
   w->cost.SetStage(request.pose, w->references.data());
-  const double cost_0 = Cost(w);
-  SolverStatus status = SolverStatus::kFailed;
+  w->cost.SetPenaltyScale(w->penalty_scale);
   decision->iterations = 0;
-  if (!std::isfinite(cost_0)) {
-    std::fill(w->controls.begin(), w->controls.end(), std::nan(""));
-  } else if (options_.solver == CecSolver::kTinySolver) {
-    status =
-        SolveWithTinySolver(options_, cost_0, start, w, &decision->iterations);
-  } else if (options_.solver == CecSolver::kNormalLm) {
-    status =
-        SolveWithNormalLm(options_, cost_0, start, w, &decision->iterations);
-  } else {
-    ceres::Solve(settings_->solver, &*w->problem, &w->summary);
-    status = StatusOf(w->summary, options_.max_iterations);
-    decision->iterations =
-        w->summary.num_successful_steps + w->summary.num_unsuccessful_steps;
+  SolverStatus status = Solve(start, w, &decision->iterations);
+  if (AllFinite(w->controls)) {
+    ImprovePlan(request.pose, start, w, &status, &decision->iterations);
   }
 
   if (!AllFinite(w->controls)) {

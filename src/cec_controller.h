@@ -26,8 +26,10 @@
 
 #include <Eigen/Cholesky>
 #include <Eigen/Core>
+#include <chrono>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "controller.h"
 #include "unicycle.h"
@@ -80,6 +82,14 @@ struct CecOptions {
   // each solve by max_iterations alone and runs are deterministic (same
   // seed, same trajectory). Set it for hard real-time use.
   double time_budget_us = 0.0;
+  // When a solved plan reaches deeper into the margin than this fraction
+  // of m_1, the controller also solves from two detour guesses (passing the
+  // first obstacle in the way on either side) and keeps the cheapest plan;
+  // a plan that then still enters an obstacle or leaves the arena is solved
+  // again with the penalties 10, 100 and 1000 times heavier (the factor
+  // carries to the next step and relaxes tenfold per step once plans keep
+  // to the margin). inf turns both off.
+  double detour_trigger = 0.5;
 
   // Checks ranges the TOML reader does not (for options built in code).
   bool IsValid(std::string* error) const;
@@ -107,9 +117,23 @@ class CecController final : public Controller {
 
  private:
   struct SolverSettings;
+  static constexpr int kPenaltyRounds = 3;
+  static constexpr double kMaxPenaltyScale = 1000.0;
+
+  // Solves from the workspace's controls and leaves the result there,
+  // clamped to the limits if finite; adds the iterations it took.
+  SolverStatus Solve(std::chrono::steady_clock::time_point start,
+                     ControllerWorkspace* workspace, int* iterations) const;
+  // The detour and exact-penalty rounds (CecOptions::detour_trigger) on the
+  // solved plan in the workspace.
+  void ImprovePlan(const Pose& pose,
+                   std::chrono::steady_clock::time_point start,
+                   ControllerWorkspace* workspace, SolverStatus* status,
+                   int* iterations) const;
 
   CecOptions options_;
   CecModel model_;
+  std::vector<double> margins_m_;  // m_s, s = 1 ... T
   std::unique_ptr<SolverSettings> settings_;
 };
 

@@ -154,6 +154,7 @@ void CecHorizonCost::StateRows(int s, double* residuals,
   };
   // The look-ahead point a = p + l (cos theta, sin theta), with
   // da/dtheta = l (-sin theta, cos theta).
+  const double obstacle_weight = penalty_scale_ * obstacle_weight_;
   const double ahead_dx = lookahead_m_ * cos_[s];
   const double ahead_dy = lookahead_m_ * sin_[s];
   for (const CircleObstacle& obstacle : world_.obstacles) {
@@ -163,20 +164,21 @@ void CecHorizonCost::StateRows(int s, double* residuals,
     // grad |p - c| = (p - c) / |p - c|; at the center any unit vector.
     const double nx = distance > 0 ? dx / distance : 1.0;
     const double ny = distance > 0 ? dy / distance : 0.0;
-    add(obstacle_weight_, obstacle.radius + margin - distance, -nx, -ny, 0.0);
+    add(obstacle_weight, obstacle.radius + margin - distance, -nx, -ny, 0.0);
     if (lookahead_m_ <= 0) continue;
     const double ax = dx + ahead_dx;
     const double ay = dy + ahead_dy;
     const double ahead = std::sqrt(ax * ax + ay * ay);
     const double mx = ahead > 0 ? ax / ahead : 1.0;
     const double my = ahead > 0 ? ay / ahead : 0.0;
-    add(obstacle_weight_, obstacle.radius + margin - ahead, -mx, -my,
+    add(obstacle_weight, obstacle.radius + margin - ahead, -mx, -my,
         mx * ahead_dy - my * ahead_dx);
   }
-  add(wall_weight_, world_.x_limits.lower + margin - x.x, -1.0, 0.0, 0.0);
-  add(wall_weight_, x.x - (world_.x_limits.upper - margin), 1.0, 0.0, 0.0);
-  add(wall_weight_, world_.y_limits.lower + margin - x.y, 0.0, -1.0, 0.0);
-  add(wall_weight_, x.y - (world_.y_limits.upper - margin), 0.0, 1.0, 0.0);
+  const double wall_weight = penalty_scale_ * wall_weight_;
+  add(wall_weight, world_.x_limits.lower + margin - x.x, -1.0, 0.0, 0.0);
+  add(wall_weight, x.x - (world_.x_limits.upper - margin), 1.0, 0.0, 0.0);
+  add(wall_weight, world_.y_limits.lower + margin - x.y, 0.0, -1.0, 0.0);
+  add(wall_weight, x.y - (world_.y_limits.upper - margin), 0.0, 1.0, 0.0);
   const double penalty = std::sqrt(squared);
   residuals[3] = penalty;
   gradients[3] = penalty > 0.0 ? Eigen::Vector3d(gx / penalty, gy / penalty,

@@ -121,6 +121,10 @@ class CecHorizonCost final : public ceres::CostFunction {
   // The predicted poses x_1 ... x_T of `controls` (2T values).
   void Rollout(const double* controls, Pose* poses) const;
 
+  // Multiplies the obstacle and wall weights for the following evaluations
+  // (1 restores them): the controller's exact-penalty rounds.
+  void SetPenaltyScale(double scale) { penalty_scale_ = scale; }
+
   bool Evaluate(double const* const* parameters, double* residuals,
                 double** jacobians) const override;
 
@@ -156,6 +160,7 @@ class CecHorizonCost final : public ceres::CostFunction {
   Eigen::Matrix2d sqrt_r_;  // S_R
   double obstacle_weight_;
   double wall_weight_;
+  double penalty_scale_ = 1.0;
   double smoothing_m_;
   double lookahead_m_;
   double limit_weight_;

@@ -9,7 +9,11 @@
 
 namespace safetrack {
 
+// The controller scenario.controller names; a gpi controller falls back on
+// the scenario's CEC off its grid.
 std::unique_ptr<Controller> MakeController(const Scenario& scenario);
+// The scenario's [cec] controller, whatever controller.kind says.
+std::unique_ptr<Controller> MakeCecController(const Scenario& scenario);
 
 }  // namespace safetrack
 

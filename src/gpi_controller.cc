@@ -1,5 +1,6 @@
 #include "gpi_controller.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -15,6 +16,10 @@ class GpiWorkspace final : public ControllerWorkspace {
   std::vector<GridBracket> x;
   std::vector<GridBracket> y;
   std::vector<GridBracket> heading;
+  // The fallback's own state, made afresh each time a run switches to it
+  // so that it never warm-starts from a stale plan.
+  std::unique_ptr<ControllerWorkspace> fallback;
+  bool on_fallback = false;
 };
 
 inline double Lerp(double low, double high, double fraction) {
@@ -24,7 +29,8 @@ inline double Lerp(double low, double high, double fraction) {
 }  // namespace
 
 GpiController::GpiController(GpiProblem problem, const GpiSolution& solution,
-                             const ControlLimits& limits)
+                             const ControlLimits& limits,
+                             std::unique_ptr<Controller> fallback)
     : problem_(std::move(problem)),
       smoothed_(SmoothValue(problem_, solution.value)),
       policy_(solution.policy),
@@ -34,7 +40,10 @@ GpiController::GpiController(GpiProblem problem, const GpiSolution& solution,
           UniformPoints(limits.v, problem_.options.lookahead_v_points)),
       lookahead_w_(
           UniformPoints(limits.w, problem_.options.lookahead_w_points)),
-      limits_(limits) {}
+      limits_(limits),
+      fallback_(std::move(fallback)) {}
+
+GpiController::~GpiController() = default;
 
 std::unique_ptr<ControllerWorkspace> GpiController::MakeWorkspace() const {
   auto workspace = std::make_unique<GpiWorkspace>();
@@ -65,9 +74,26 @@ void GpiController::Compute(const ControlRequest& request,
     decision->status = SolverStatus::kNonFiniteInput;
     return;
   }
-  const int layer = LayerFor(request.step, r.theta_radians);
   const double ex = x.x - r.x;
   const double ey = x.y - r.y;
+  auto* w = static_cast<GpiWorkspace*>(workspace);
+  if (fallback_ != nullptr && w != nullptr) {
+    // How far out the error is, as a fraction of the extent (1 at its edge).
+    const double out =
+        std::max(std::abs(ex) / problem_.options.error_extent_m[0],
+                 std::abs(ey) / problem_.options.error_extent_m[1]);
+    if (!w->on_fallback && out > 1.0) {
+      w->on_fallback = true;
+      w->fallback = fallback_->MakeWorkspace();
+    } else if (w->on_fallback && out <= kFallbackReturn) {
+      w->on_fallback = false;
+    }
+    if (w->on_fallback) {
+      fallback_->Compute(request, w->fallback.get(), decision);
+      return;
+    }
+  }
+  const int layer = LayerFor(request.step, r.theta_radians);
   const double eh = WrapToPi(x.theta_radians - r.theta_radians);
   if (problem_.options.lookup == GpiLookup::kNearest) {
     const std::size_t state = problem_.StateIndex(

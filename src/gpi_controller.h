@@ -14,6 +14,12 @@
 // the argmin. The look-ahead uses the solve's model of the next layer, the
 // exact reference for the phase variant and a still reference for the
 // heading variant.
+//
+// Beyond the grid (an error component past error_extent) the table says
+// nothing, so the controller hands the step to a fallback controller when it
+// has one (the scenario's CEC, which plans round obstacles from anywhere):
+// it switches when the error leaves the grid and back when it is again
+// within kFallbackReturn of the extent on both axes.
 #ifndef SAFETRACK_SRC_GPI_CONTROLLER_H_
 #define SAFETRACK_SRC_GPI_CONTROLLER_H_
 
@@ -32,8 +38,15 @@ class GpiController final : public Controller {
  public:
   // `solution` must be a solution of `problem` (SolveGpi, ReadGpiPolicy);
   // the look-ahead and lookup settings come from problem.options.
+  // `fallback` (may be null) takes the steps whose error is off the grid.
   GpiController(GpiProblem problem, const GpiSolution& solution,
-                const ControlLimits& limits);
+                const ControlLimits& limits,
+                std::unique_ptr<Controller> fallback = nullptr);
+  ~GpiController() override;
+
+  // The fraction of the error extent within which a run on the fallback
+  // returns to the table.
+  static constexpr double kFallbackReturn = 0.75;
 
   std::string_view name() const override { return "gpi"; }
   std::unique_ptr<ControllerWorkspace> MakeWorkspace() const override;
@@ -55,6 +68,7 @@ class GpiController final : public Controller {
   std::vector<double> lookahead_v_;
   std::vector<double> lookahead_w_;
   ControlLimits limits_;
+  std::unique_ptr<Controller> fallback_;
 };
 
 }  // namespace safetrack

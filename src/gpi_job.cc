@@ -67,11 +67,12 @@ GpiSolution ObtainGpiSolution(const Scenario& scenario,
   return SolveGpiToFile(scenario, problem, cache, progress).solution;
 }
 
-std::unique_ptr<Controller> MakeGpiController(const Scenario& scenario) {
+std::unique_ptr<Controller> MakeGpiController(
+    const Scenario& scenario, std::unique_ptr<Controller> fallback) {
   GpiProblem problem = MakeScenarioGpiProblem(scenario);
   const GpiSolution solution = ObtainGpiSolution(scenario, problem, &std::cerr);
   return std::make_unique<GpiController>(std::move(problem), solution,
-                                         scenario.limits);
+                                         scenario.limits, std::move(fallback));
 }
 
 std::string FormatGpiSolveSummary(const GpiProblem& problem,

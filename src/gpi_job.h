@@ -38,7 +38,10 @@ GpiSolution ObtainGpiSolution(const Scenario& scenario,
                               const GpiProblem& problem,
                               std::ostream* progress);
 
-std::unique_ptr<Controller> MakeGpiController(const Scenario& scenario);
+// The GPI controller; `fallback` (may be null) takes the steps whose error
+// is off the grid (GpiController).
+std::unique_ptr<Controller> MakeGpiController(
+    const Scenario& scenario, std::unique_ptr<Controller> fallback);
 
 // A short aligned summary of a solve for the terminal.
 std::string FormatGpiSolveSummary(const GpiProblem& problem,

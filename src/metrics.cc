@@ -36,7 +36,7 @@ double Percentile(const std::vector<double>& sorted, double percent) {
 }
 
 Metrics ComputeMetrics(const TrajectoryRecord& record, const World& world,
-                       const StageCost& cost) {
+                       const ControlLimits& limits, const StageCost& cost) {
   Metrics m;
   const auto& samples = record.samples;
   if (samples.empty()) return m;
@@ -73,10 +73,12 @@ Metrics ComputeMetrics(const TrajectoryRecord& record, const World& world,
     m.discounted_cost +=
         discount * (cost.Tracking(s.pose, s.reference) + effort);
     discount *= cost.gamma;
-    if (s.control.v != s.requested.v ||
-        s.control.w_radians != s.requested.w_radians) {
+    const Control clipped = limits.Clamp(s.requested);
+    if (clipped.v != s.requested.v ||
+        clipped.w_radians != s.requested.w_radians) {
       ++m.clipped_steps;
     }
+    if (s.safety_intervened) ++m.safety_interventions;
     ++m.status_counts[static_cast<int>(s.status)];
     iterations_sum += s.iterations;
     m.iterations_max = std::max(m.iterations_max, s.iterations);
@@ -119,6 +121,7 @@ std::string FormatMetricsJson(const Metrics& m) {
   json["control_effort"] = number(m.control_effort);
   json["discounted_cost"] = number(m.discounted_cost);
   json["clipped_steps"] = m.clipped_steps;
+  json["safety_interventions"] = m.safety_interventions;
   for (int i = 0; i < kSolverStatusCount; ++i) {
     json["status_" + std::string(ToString(static_cast<SolverStatus>(i)))] =
         m.status_counts[i];
@@ -161,6 +164,7 @@ std::string FormatMetricsTable(const Metrics& m) {
   row("heading_error mean", fixed(m.heading_error_mean, " rad"));
   row("collisions", std::to_string(m.collisions));
   row("min_clearance", fixed(m.min_clearance, " m"));
+  row("safety_interventions", std::to_string(m.safety_interventions));
   row("discounted_cost", fixed(m.discounted_cost, ""));
   row("solve time median/p99", fixed(m.solve_us_median, " us", 1) + " / " +
                                    fixed(m.solve_us_p99, " us", 1));

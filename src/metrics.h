@@ -33,6 +33,7 @@ struct Metrics {
   double control_effort = 0.0;   // sum_k u_k' R u_k
   double discounted_cost = 0.0;  // sum_k gamma^k l(e_k, u_k)
   int clipped_steps = 0;         // controls the simulator had to clip
+  int safety_interventions = 0;  // steps whose control the filter changed
   std::array<int, kSolverStatusCount> status_counts{};
   double iterations_mean = 0.0;
   int iterations_max = 0;
@@ -48,8 +49,9 @@ struct Metrics {
   std::string noise;
 };
 
+// `limits` tell clipped requests apart from the safety filter's changes.
 Metrics ComputeMetrics(const TrajectoryRecord& record, const World& world,
-                       const StageCost& cost);
+                       const ControlLimits& limits, const StageCost& cost);
 
 // The per-row errors the metrics summarize (figures plot them over time):
 // ||p_k - r_k|| in m, and wrap(theta_k - alpha_k) in rad, signed (the

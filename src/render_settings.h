@@ -30,10 +30,10 @@
 
 namespace safetrack {
 
-inline constexpr std::array<std::string_view, 13> kRenderColorNames = {
+inline constexpr std::array<std::string_view, 14> kRenderColorNames = {
     "background", "grid",           "wall",           "tick_text", "obstacle",
     "margin",     "reference_path", "reference_pose", "robot",     "trail",
-    "plan",       "hud_text",       "collision"};
+    "plan",       "hud_text",       "collision",      "safety"};
 
 inline constexpr int kMaxImageSide = 8192;
 

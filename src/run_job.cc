@@ -18,7 +18,8 @@ RunOutcome RunScenario(const Scenario& scenario, bool measure_time) {
   RunOutcome outcome;
   outcome.record = Simulate(options, *reference, *controller);
   outcome.metrics =
-      ComputeMetrics(outcome.record, scenario.world, scenario.cost);
+      ComputeMetrics(outcome.record, scenario.world, scenario.limits,
+                     scenario.cost);
   outcome.metrics.seed = scenario.seed;
   outcome.metrics.controller = std::string(controller->name());
   outcome.metrics.noise = std::string(ToString(scenario.noise));

@@ -255,12 +255,26 @@ void ApplyP(const TomlSection& s, Scenario* out) {
 }
 
 void ApplyCec(const TomlSection& s, Scenario* out) {
-  s.AllowOnly({"solver", "horizon", "gamma", "Q", "q", "R", "terminal_weight",
-               "obstacle_weight", "wall_weight", "margin",
-               "margin_sigma_multiple", "margin_growth_steps",
-               "penalty_smoothing", "obstacle_lookahead", "limit_weight",
-               "limit_margin", "max_iterations", "function_tolerance",
-               "time_budget_us"});
+  s.AllowOnly({"solver",
+               "horizon",
+               "gamma",
+               "Q",
+               "q",
+               "R",
+               "terminal_weight",
+               "obstacle_weight",
+               "wall_weight",
+               "margin",
+               "margin_sigma_multiple",
+               "margin_growth_steps",
+               "penalty_smoothing",
+               "obstacle_lookahead",
+               "limit_weight",
+               "limit_margin",
+               "max_iterations",
+               "function_tolerance",
+               "time_budget_us",
+               "detour_trigger"});
   CecOptions& cec = out->cec;
   if (s.Has("solver")) {
     const std::string solver =
@@ -333,6 +347,30 @@ void ApplyCec(const TomlSection& s, Scenario* out) {
   if (s.Has("time_budget_us")) {
     cec.time_budget_us = s.NumberAtLeast("time_budget_us", 0.0);
   }
+  if (s.Has("detour_trigger")) {
+    cec.detour_trigger = s.NumberAtLeast("detour_trigger", 0.0);
+  }
+}
+
+void ApplySafety(const TomlSection& s, Scenario* out) {
+  s.AllowOnly({"mode", "margin", "margin_sigma_multiple", "decay"});
+  SafetyOptions& safety = out->safety;
+  if (s.Has("mode")) {
+    ParseSafetyMode(s.Choice("mode", {"auto", "on", "off"}), &safety.mode);
+  }
+  if (s.Has("margin")) safety.margin_m = s.NumberAtLeast("margin", 0.0);
+  if (s.Has("margin_sigma_multiple")) {
+    safety.margin_sigma_multiple =
+        s.NumberAtLeast("margin_sigma_multiple", 0.0);
+  }
+  if (s.Has("decay")) {
+    const double decay = s.Number("decay");
+    if (!(decay > 0 && decay <= 1)) {
+      s.Fail("decay",
+             "expected a fraction in (0, 1], found " + FormatDouble(decay));
+    }
+    safety.decay = decay;
+  }
 }
 
 void ApplyCost(const TomlSection& s, Scenario* out) {
@@ -355,7 +393,7 @@ void ApplyTable(const toml::table& root, const std::string& source,
                 Scenario* out) {
   const TomlSection top(root, "", source, report_lines);
   top.AllowOnly({"name", "time", "robot", "noise", "arena", "obstacle",
-                 "reference", "controller", "p", "cec", "gpi", "cost",
+                 "reference", "controller", "p", "cec", "gpi", "safety", "cost",
                  "render"});
   if (top.Has("name")) {
     const std::string name = top.String("name");
@@ -387,6 +425,7 @@ void ApplyTable(const toml::table& root, const std::string& source,
   if (top.Has("p")) ApplyP(section("p"), out);
   if (top.Has("cec")) ApplyCec(section("cec"), out);
   if (top.Has("gpi")) ApplyGpiToml(section("gpi"), base_folder, &out->gpi);
+  if (top.Has("safety")) ApplySafety(section("safety"), out);
   if (top.Has("cost")) ApplyCost(section("cost"), out);
   if (top.Has("render")) ApplyRenderSettings(section("render"), &out->render);
 
@@ -600,8 +639,14 @@ std::string FormatScenarioToml(const Scenario& s) {
       << "\nlimit_margin = " << TomlDouble(c.limit_margin)
       << "\nmax_iterations = " << c.max_iterations
       << "\nfunction_tolerance = " << TomlDouble(c.function_tolerance)
-      << "\ntime_budget_us = " << TomlDouble(c.time_budget_us) << "\n\n";
+      << "\ntime_budget_us = " << TomlDouble(c.time_budget_us)
+      << "\ndetour_trigger = " << TomlDouble(c.detour_trigger) << "\n\n";
   out << FormatGpiToml(s.gpi) << "\n";
+  out << "[safety]\nmode = \"" << ToString(s.safety.mode)
+      << "\"\nmargin = " << TomlDouble(s.safety.margin_m)
+      << "\nmargin_sigma_multiple = "
+      << TomlDouble(s.safety.margin_sigma_multiple)
+      << "\ndecay = " << TomlDouble(s.safety.decay) << "\n\n";
   out << "[cost]\nQ = " << TomlWeight(s.cost.Q)
       << "\nq = " << TomlDouble(s.cost.q) << "\nR = " << TomlWeight(s.cost.R)
       << "\ngamma = " << TomlDouble(s.cost.gamma) << "\n";
@@ -618,7 +663,30 @@ SimulationOptions MakeSimulationOptions(const Scenario& scenario) {
   options.noise = scenario.noise;
   options.sigma = scenario.sigma;
   options.seed = scenario.seed;
+  if (SafetyFilterOn(scenario)) {
+    options.safety_filter.emplace(scenario.safety, scenario.world,
+                                  scenario.limits, scenario.dt_seconds,
+                                  PositionSigma(scenario));
+  }
   return options;
+}
+
+bool SafetyFilterOn(const Scenario& scenario) {
+  switch (scenario.safety.mode) {
+    case SafetyMode::kOn:
+      return true;
+    case SafetyMode::kOff:
+      return false;
+    case SafetyMode::kAuto:
+      break;
+  }
+  return scenario.controller == "cec" || scenario.controller == "gpi";
+}
+
+double PositionSigma(const Scenario& scenario) {
+  return scenario.noise == NoiseKind::kOff
+             ? 0.0
+             : std::max(scenario.sigma[0], scenario.sigma[1]);
 }
 
 double DrawnMargin(const Scenario& scenario) {

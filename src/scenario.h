@@ -18,6 +18,7 @@
 #include "p_controller.h"
 #include "reference.h"
 #include "render_settings.h"
+#include "safety_filter.h"
 #include "simulator.h"
 #include "unicycle.h"
 #include "world.h"
@@ -39,6 +40,7 @@ struct Scenario {
   PControllerOptions p;  // its limits are taken from `limits`
   CecOptions cec;
   GpiOptions gpi;
+  SafetyOptions safety;
   StageCost cost;
   RenderSettings render;
 
@@ -68,7 +70,16 @@ void SetSteps(int steps, Scenario* scenario);
 std::string FormatScenarioToml(const Scenario& scenario);
 
 std::string_view ToString(NoiseKind kind);
+// The simulation the scenario describes, with its safety filter when
+// SafetyFilterOn.
 SimulationOptions MakeSimulationOptions(const Scenario& scenario);
+
+// Whether the scenario's run filters controls ([safety] mode, with "auto"
+// on for cec and gpi).
+bool SafetyFilterOn(const Scenario& scenario);
+// The per-step position noise the controllers' and the filter's margins
+// allow for: the larger of sigma_x and sigma_y, 0 with the noise off.
+double PositionSigma(const Scenario& scenario);
 
 // The safety margin the scenario's controller keeps round obstacles, for
 // drawing (animation frames and figures).

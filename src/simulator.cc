@@ -67,6 +67,12 @@ TrajectoryRecord Simulate(const SimulationOptions& options,
     sample.requested =
         SanitizedControl(options.limits, decision.control, &sample.status);
     sample.control = options.limits.Clamp(sample.requested);
+    if (options.safety_filter) {
+      const SafetyFilterResult safe =
+          options.safety_filter->Filter(pose, sample.control);
+      sample.control = safe.control;
+      sample.safety_intervened = safe.intervened;
+    }
     sample.plan_poses = decision.plan_poses;
     sample.plan_controls = decision.plan_controls;
 

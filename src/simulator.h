@@ -1,16 +1,19 @@
 // The closed-loop simulator: it owns the loop and all mutable state (pose,
 // noise stream, controller workspace) and produces a trajectory record. Each
 // step k it asks the controller for u_k given x_k and the reference, clips
-// u_k to the limits, and advances x_{k+1} = EulerStep(x_k, u_k) + w_k.
+// u_k to the limits, passes it through the safety filter if there is
+// one, and advances x_{k+1} = EulerStep(x_k, u_k) + w_k.
 #ifndef SAFETRACK_SRC_SIMULATOR_H_
 #define SAFETRACK_SRC_SIMULATOR_H_
 
 #include <array>
 #include <cstdint>
+#include <optional>
 
 #include "controller.h"
 #include "noise.h"
 #include "reference.h"
+#include "safety_filter.h"
 #include "trajectory.h"
 #include "unicycle.h"
 
@@ -24,6 +27,9 @@ struct SimulationOptions {
   NoiseKind noise = NoiseKind::kDefault;
   std::array<double, 3> sigma{0.04, 0.04, 0.004};  // standard deviations
   std::uint64_t seed = 10;
+  // Applied to every clipped control before it moves the robot; none when
+  // empty.
+  std::optional<SafetyFilter> safety_filter;
   // Off for byte-reproducible output: solve times and wall time stay NaN.
   bool measure_time = true;
 };

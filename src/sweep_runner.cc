@@ -76,7 +76,8 @@ class PreparedCases {
     options.seed = plan.seed_of(run);
     const TrajectoryRecord trajectory =
         Simulate(options, *entry.reference, *entry.controller);
-    Metrics metrics = ComputeMetrics(trajectory, scenario.world, scenario.cost);
+    Metrics metrics = ComputeMetrics(trajectory, scenario.world,
+                                     scenario.limits, scenario.cost);
     metrics.seed = options.seed;
     metrics.controller = std::string(entry.controller->name());
     metrics.noise = std::string(ToString(scenario.noise));

@@ -12,10 +12,10 @@
 namespace safetrack {
 namespace {
 
-constexpr std::array<std::string_view, 15> kColumns = {
-    "step",     "t",      "x",          "y",     "theta",
-    "x_ref",    "y_ref",  "theta_ref",  "v",     "w",
-    "solve_us", "status", "iterations", "v_cmd", "w_cmd"};
+constexpr std::array<std::string_view, 16> kColumns = {
+    "step",       "t",         "x",     "y",     "theta",    "x_ref",
+    "y_ref",      "theta_ref", "v",     "w",     "solve_us", "status",
+    "iterations", "v_cmd",     "w_cmd", "safety"};
 constexpr int kRequiredColumns = 10;
 constexpr std::size_t kMaxLineBytes = 1 << 16;
 
@@ -34,7 +34,8 @@ enum Column {
   kStatus,
   kIterations,
   kVCmd,
-  kWCmd
+  kWCmd,
+  kSafety
 };
 
 void AppendDouble(double value, std::string* out) {
@@ -136,8 +137,9 @@ std::string FormatTrajectoryCsv(const TrajectoryRecord& record) {
       AppendDouble(s.requested.v, &out);
       out += ',';
       AppendDouble(s.requested.w_radians, &out);
+      out += s.safety_intervened ? ",1" : ",0";
     } else {
-      out += ",,,,,,,";
+      out += ",,,,,,,,";
     }
     out += '\n';
   }
@@ -209,6 +211,13 @@ TrajectoryRecord ParseTrajectoryCsv(const std::string& text,
       if (!row.Empty(kWCmd)) s.requested.w_radians = row.Number(kWCmd);
       if (!row.Empty(kSolveUs)) s.solve_us = row.Number(kSolveUs);
       if (!row.Empty(kIterations)) s.iterations = row.Integer(kIterations);
+      if (!row.Empty(kSafety)) {
+        const int safety = row.Integer(kSafety);
+        if (safety != 0 && safety != 1) {
+          row.Fail(kSafety, "expected 0 or 1, found " + std::to_string(safety));
+        }
+        s.safety_intervened = safety == 1;
+      }
       if (!row.Empty(kStatus) &&
           !ParseSolverStatus(row.Text(kStatus), &s.status)) {
         row.Fail(kStatus, "unknown solver status '" +

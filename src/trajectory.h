@@ -3,10 +3,11 @@
 // snapshot checks) reads. It is written as trajectory.csv, a public format:
 //
 //   step,t,x,y,theta,x_ref,y_ref,theta_ref,v,w,solve_us,status,iterations,
-//   v_cmd,w_cmd
+//   v_cmd,w_cmd,safety
 //
 // SI units and radians; theta as simulated (not wrapped); v, w the applied
-// (clipped) control and v_cmd, w_cmd what the controller asked for; the last
+// (clipped and safety-filtered) control, v_cmd, w_cmd what the controller
+// asked for and safety 1 where the safety filter changed it, else 0; the last
 // row is the final state with empty control cells. Numbers are written in
 // the shortest form that reads back to the same double. Readers need only the
 // first ten columns, so CSVs from other tools can be rendered too.
@@ -30,6 +31,8 @@ struct TrajectorySample {
   bool has_control = false;  // false on the final row
   Control control;           // applied, inside the limits
   Control requested;         // as the controller returned it
+  // The safety filter changed the (clipped) control before it was applied.
+  bool safety_intervened = false;
   double solve_us = NAN;     // NaN when not measured
   SolverStatus status = SolverStatus::kOk;
   int iterations = 0;

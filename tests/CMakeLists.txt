@@ -29,6 +29,8 @@ safetrack_gtests(safetrack_core
   reference_test
   run_manifest_test
   scenario_test
+  safety_filter_test
+  safety_closed_loop_test
   simulator_test
   sweep_plan_test
   sweep_run_test

@@ -45,7 +45,7 @@ Metrics RunSeed(const Scenario& base, const Controller& controller,
   SimulationOptions options = MakeSimulationOptions(scenario);
   options.measure_time = false;
   return ComputeMetrics(Simulate(options, *reference, controller),
-                        scenario.world, scenario.cost);
+                        scenario.world, scenario.limits, scenario.cost);
 }
 
 TEST(GpiControllerTest, ClosedLoopStaysOutOfObstacles) {

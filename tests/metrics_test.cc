@@ -32,7 +32,8 @@ TrajectoryRecord ThreeRows() {
 }
 
 TEST(MetricsTest, PositionAndHeadingErrors) {
-  const Metrics m = ComputeMetrics(ThreeRows(), World{}, StageCost{});
+  const Metrics m =
+      ComputeMetrics(ThreeRows(), World{}, ControlLimits{}, StageCost{});
   EXPECT_EQ(m.steps, 2);
   EXPECT_DOUBLE_EQ(m.position_error_mean, 5.0 / 3);
   EXPECT_DOUBLE_EQ(m.position_error_rms, std::sqrt(25.0 / 3));
@@ -42,7 +43,8 @@ TEST(MetricsTest, PositionAndHeadingErrors) {
 }
 
 TEST(MetricsTest, StarterErrorComparesTheNextStateWithThisReference) {
-  const Metrics m = ComputeMetrics(ThreeRows(), World{}, StageCost{});
+  const Metrics m =
+      ComputeMetrics(ThreeRows(), World{}, ControlLimits{}, StageCost{});
   // ||x_1 - ref_0|| = ||(-2, -3, 2 pi)||, ||x_2 - ref_1|| = ||(1, 1, 0.5)||.
   const double first = std::sqrt(4 + 9 + 4 * kPi * kPi);
   const double second = std::sqrt(1 + 1 + 0.25);
@@ -56,7 +58,7 @@ TEST(MetricsTest, CostsUseTheStageWeights) {
   cost.q = 3.0;
   cost.R = Eigen::Matrix2d::Identity();
   cost.gamma = 0.5;
-  const Metrics m = ComputeMetrics(ThreeRows(), World{}, cost);
+  const Metrics m = ComputeMetrics(ThreeRows(), World{}, ControlLimits{}, cost);
   const double effort = 0.25 + 1.0;
   EXPECT_DOUBLE_EQ(m.control_effort, 2 * effort);
   // Stage 0: 2 * 25 + 0 + effort; stage 1: 0 + 3 (1 - cos 2 pi)^2 ~ 0.
@@ -66,13 +68,15 @@ TEST(MetricsTest, CostsUseTheStageWeights) {
 TEST(MetricsTest, ClearanceAndCollisions) {
   World world;
   world.obstacles = {{2.0, 2.0, 0.5}};
-  const Metrics m = ComputeMetrics(ThreeRows(), world, StageCost{});
+  const Metrics m =
+      ComputeMetrics(ThreeRows(), world, ControlLimits{}, StageCost{});
   EXPECT_EQ(m.collisions, 1);  // the final row sits at the obstacle centre
   EXPECT_DOUBLE_EQ(m.min_clearance, -0.5);
 }
 
 TEST(MetricsTest, SolveTimeStatisticsSkipUnmeasuredSteps) {
-  const Metrics m = ComputeMetrics(ThreeRows(), World{}, StageCost{});
+  const Metrics m =
+      ComputeMetrics(ThreeRows(), World{}, ControlLimits{}, StageCost{});
   EXPECT_DOUBLE_EQ(m.solve_us_mean, 20.0);
   EXPECT_DOUBLE_EQ(m.solve_us_median, 20.0);
   EXPECT_DOUBLE_EQ(m.solve_us_p99, 10.0 + 0.99 * 20.0);  // numpy's linear
@@ -83,7 +87,7 @@ TEST(MetricsTest, SolveTimeStatisticsSkipUnmeasuredSteps) {
 TEST(MetricsTest, JsonIsFlatWithStableKeysAndNullForUnmeasured) {
   TrajectoryRecord record = ThreeRows();
   record.wall_seconds = NAN;
-  Metrics m = ComputeMetrics(record, World{}, StageCost{});
+  Metrics m = ComputeMetrics(record, World{}, ControlLimits{}, StageCost{});
   m.controller = "p";
   const nlohmann::json json = nlohmann::json::parse(FormatMetricsJson(m));
   for (const char* key :

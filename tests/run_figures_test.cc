@@ -188,8 +188,8 @@ TEST_F(RunFiguresTest, ErrorPanelsAreTheMetricsErrors) {
                                                 s.pose.y - s.reference.y));
     max_error = std::max(max_error, position->y[k]);
   }
-  const Metrics metrics =
-      ComputeMetrics(run.record, run.scenario.world, run.scenario.cost);
+  const Metrics metrics = ComputeMetrics(
+      run.record, run.scenario.world, run.scenario.limits, run.scenario.cost);
   EXPECT_EQ(max_error, metrics.position_error_max);
   // The heading panel: wrapped errors, broken by NaN where they wrap.
   for (double error : figure.axes[1].lines[0].y) {
@@ -283,8 +283,8 @@ TEST_F(RunFiguresTest, SolveTimeOnlyWhenMeasured) {
   ASSERT_EQ(figure.axes.size(), 2u);
   const Axes& histogram = figure.axes[1];
   ASSERT_EQ(histogram.histograms.size(), 1u);
-  const Metrics metrics =
-      ComputeMetrics(run.record, run.scenario.world, run.scenario.cost);
+  const Metrics metrics = ComputeMetrics(
+      run.record, run.scenario.world, run.scenario.limits, run.scenario.cost);
   ASSERT_EQ(histogram.reference_lines.size(), 2u);
   const ReferenceLine& median = histogram.reference_lines[0];
   EXPECT_TRUE(median.vertical);

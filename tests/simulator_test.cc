@@ -60,7 +60,8 @@ TEST(SimulatorTest, ReproducesThePythonStarterRun) {
     EXPECT_NEAR(pose.theta_radians, row.theta, 1e-13) << row.k;
   }
   // The starter prints "Final error: 2180.503369563635" for this run.
-  const Metrics metrics = ComputeMetrics(record, World{}, StageCost{});
+  const Metrics metrics =
+      ComputeMetrics(record, World{}, ControlLimits{}, StageCost{});
   EXPECT_NEAR(metrics.starter_error, 2180.503369563635, 1e-9);
 }
 
@@ -93,7 +94,8 @@ TEST(SimulatorTest, ClipsControlsAndRecordsTheRequest) {
   EXPECT_EQ(s.control.w_radians, -1.0);
   EXPECT_EQ(s.requested.v, 3.0);
   EXPECT_EQ(s.requested.w_radians, -2.0);
-  const Metrics metrics = ComputeMetrics(record, World{}, StageCost{});
+  const Metrics metrics =
+      ComputeMetrics(record, World{}, ControlLimits{}, StageCost{});
   EXPECT_EQ(metrics.clipped_steps, 2);
 }
 

@@ -67,13 +67,33 @@ TEST(TrajectoryCsvTest, HeaderStartsWithThePublicColumns) {
   const std::string text = FormatTrajectoryCsv(RandomRecord(1, 2));
   EXPECT_EQ(text.substr(0, text.find('\n')),
             "step,t,x,y,theta,x_ref,y_ref,theta_ref,v,w,solve_us,status,"
-            "iterations,v_cmd,w_cmd");
+            "iterations,v_cmd,w_cmd,safety");
+}
+
+TEST(TrajectoryCsvTest, SafetyColumnRoundTripsAndIsChecked) {
+  TrajectoryRecord record = RandomRecord(2, 4);
+  record.samples[1].safety_intervened = true;
+  const std::string text = FormatTrajectoryCsv(record);
+  const TrajectoryRecord back = ParseTrajectoryCsv(text, "t.csv");
+  EXPECT_FALSE(back.samples[0].safety_intervened);
+  EXPECT_TRUE(back.samples[1].safety_intervened);
+  const std::string header =
+      "step,t,x,y,theta,x_ref,y_ref,theta_ref,v,w,safety\n";
+  try {
+    ParseTrajectoryCsv(
+        header + "0,0,0,0,0,0,0,0,0.5,0,2\n1,0.5,0,0,0,0,0,0,,,\n", "t.csv");
+    ADD_FAILURE() << "safety 2 was accepted";
+  } catch (const InputError& error) {
+    EXPECT_STREQ(error.what(),
+                 "t.csv:2: column 11 ('safety'): expected 0 or 1, found 2");
+  }
 }
 
 TEST(TrajectoryCsvTest, FinalRowHasEmptyControlCells) {
   const std::string text = FormatTrajectoryCsv(RandomRecord(1, 3));
   const std::string last = text.substr(text.rfind('\n', text.size() - 2) + 1);
-  EXPECT_EQ(last.substr(last.size() - 8), ",,,,,,,\n");
+  // Eight empty cells after theta_ref: v ... safety.
+  EXPECT_EQ(last.substr(last.size() - 10), "3,,,,,,,,\n");
 }
 
 TEST(TrajectoryCsvTest, ReadsTheTenColumnsOtherToolsWrite) {
