@@ -330,8 +330,11 @@ bool CecOptions::IsValid(std::string* error) const {
   if (!(time_budget_us >= 0 && std::isfinite(time_budget_us))) {
     return fail("time_budget_us: expected 0 (off) or a positive number");
   }
+  if (!(penalty_distance_m > 0)) {
+    return fail("penalty_distance: expected a distance > 0");
+  }
   if (!(detour_trigger >= 0)) {
-    return fail("detour_trigger: expected a fraction >= 0 (inf: never)");
+    return fail("detour_trigger: expected a fraction >= 0");
   }
   return true;
 }
@@ -516,6 +519,13 @@ void CecController::Compute(const ControlRequest& request,
   const Control warm_start_first{w->controls[0], w->controls[1]};
 
   w->cost.SetStage(request.pose, w->references.data());
+  // Far from the reference the tracking cost grows as d^2, so the
+  // penalties do too: they keep holding the plan out of the margin.
+  const double distance_m =
+      std::hypot(request.pose.x - request.reference_pose.x,
+                 request.pose.y - request.reference_pose.y);
+  const double far = std::max(1.0, distance_m / options_.penalty_distance_m);
+  w->penalty_scale = std::max(w->penalty_scale, far * far);
   w->cost.SetPenaltyScale(w->penalty_scale);
   decision->iterations = 0;
   SolverStatus status = Solve(start, w, &decision->iterations);

@@ -88,8 +88,12 @@ struct CecOptions {
   // a plan that then still enters an obstacle or leaves the arena is solved
   // again with the penalties 10, 100 and 1000 times heavier (the factor
   // carries to the next step and relaxes tenfold per step once plans keep
-  // to the margin). inf turns both off.
+  // to the margin). A large value (1e9) turns both off.
   double detour_trigger = 0.5;
+  // Farther than this from the reference, the obstacle and wall weights
+  // grow as (distance / penalty_distance)^2, as the tracking cost does, so
+  // that a far reference does not pull the plan through the margin.
+  double penalty_distance_m = 0.5;
 
   // Checks ranges the TOML reader does not (for options built in code).
   bool IsValid(std::string* error) const;

@@ -274,7 +274,8 @@ void ApplyCec(const TomlSection& s, Scenario* out) {
                "max_iterations",
                "function_tolerance",
                "time_budget_us",
-               "detour_trigger"});
+               "detour_trigger",
+               "penalty_distance"});
   CecOptions& cec = out->cec;
   if (s.Has("solver")) {
     const std::string solver =
@@ -349,6 +350,14 @@ void ApplyCec(const TomlSection& s, Scenario* out) {
   }
   if (s.Has("detour_trigger")) {
     cec.detour_trigger = s.NumberAtLeast("detour_trigger", 0.0);
+  }
+  if (s.Has("penalty_distance")) {
+    const double distance = s.Number("penalty_distance");
+    if (!(distance > 0)) {
+      s.Fail("penalty_distance",
+             "expected a distance > 0, found " + FormatDouble(distance));
+    }
+    cec.penalty_distance_m = distance;
   }
 }
 
@@ -640,7 +649,8 @@ std::string FormatScenarioToml(const Scenario& s) {
       << "\nmax_iterations = " << c.max_iterations
       << "\nfunction_tolerance = " << TomlDouble(c.function_tolerance)
       << "\ntime_budget_us = " << TomlDouble(c.time_budget_us)
-      << "\ndetour_trigger = " << TomlDouble(c.detour_trigger) << "\n\n";
+      << "\ndetour_trigger = " << TomlDouble(c.detour_trigger)
+      << "\npenalty_distance = " << TomlDouble(c.penalty_distance_m) << "\n\n";
   out << FormatGpiToml(s.gpi) << "\n";
   out << "[safety]\nmode = \"" << ToString(s.safety.mode)
       << "\"\nmargin = " << TomlDouble(s.safety.margin_m)

@@ -226,6 +226,44 @@ TEST(ScenarioValidationTest, RejectsOutOfRangeValues) {
             std::string::npos);
 }
 
+TEST(ScenarioTest, SafetySectionReadsValidatesAndResolves) {
+  const SafetyOptions defaults;
+  const Scenario embedded = DefaultScenario();
+  EXPECT_EQ(embedded.safety.mode, defaults.mode);
+  EXPECT_EQ(embedded.safety.margin_m, defaults.margin_m);
+  EXPECT_EQ(embedded.safety.margin_sigma_multiple,
+            defaults.margin_sigma_multiple);
+  EXPECT_EQ(embedded.safety.decay, defaults.decay);
+  EXPECT_EQ(embedded.cec.detour_trigger, CecOptions{}.detour_trigger);
+  EXPECT_EQ(embedded.cec.penalty_distance_m, CecOptions{}.penalty_distance_m);
+  // "auto" filters the planning controllers, not the starter's.
+  Scenario s = embedded;
+  EXPECT_TRUE(SafetyFilterOn(s));
+  s.controller = "p";
+  EXPECT_FALSE(SafetyFilterOn(s));
+  ApplyOverride("safety.mode=on", &s);
+  EXPECT_TRUE(SafetyFilterOn(s));
+  ApplyOverride("safety.decay=0.25", &s);
+  ApplyOverride("cec.penalty_distance=2", &s);
+  Scenario back;
+  ApplyScenarioToml(FormatScenarioToml(s), "resolved.toml", "", &back);
+  EXPECT_EQ(back.safety.mode, SafetyMode::kOn);
+  EXPECT_EQ(back.safety.decay, 0.25);
+  EXPECT_EQ(back.cec.penalty_distance_m, 2.0);
+  EXPECT_EQ(ErrorOf("[safety]\nmode = \"always\"\n"),
+            "test.toml:2:8: safety.mode: expected one of \"auto\", \"on\", "
+            "\"off\", found \"always\"");
+  EXPECT_EQ(
+      ErrorOf("[safety]\ndecay = 0\n"),
+      "test.toml:2:9: safety.decay: expected a fraction in (0, 1], found 0");
+  EXPECT_NE(ErrorOf("[safety]\nmargin = -0.1\n")
+                .find("safety.margin: expected a number >= 0"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf("[cec]\npenalty_distance = 0\n")
+                .find("cec.penalty_distance: expected a distance > 0"),
+            std::string::npos);
+}
+
 TEST(ScenarioValidationTest, SyntaxErrorsNameTheLine) {
   EXPECT_NE(ErrorOf("[time]\ndt = = 3\n").find("test.toml:2:"),
             std::string::npos);
