@@ -434,9 +434,9 @@ void CecController::ImprovePlan(const Pose& pose,
     // start went the wrong way round an obstacle, or because the tracking
     // cost of a far reference outweighs the penalties. Solve from guesses
     // that pass the obstacle on either side too and keep the cheapest plan;
-    // while the best still enters an obstacle or leaves the arena, make the
-    // penalties ten times heavier and choose again (an exact penalty: heavy
-    // enough, the penalized optimum is the constrained one).
+    // while the best still reaches that deep, make the penalties ten times
+    // heavier and choose again (an exact penalty: heavy enough, the
+    // penalized optimum is the constrained one).
     for (int round = 0; round <= kPenaltyRounds; ++round) {
       double best_cost = Cost(w);
       if (check.obstacle >= 0) {
@@ -458,7 +458,8 @@ void CecController::ImprovePlan(const Pose& pose,
         w->cost.Rollout(w->controls.data(), w->poses.data());
         check = CheckPlan(model_.world, margins_m_, w->poses);
       }
-      if (check.min_clearance_m >= 0 || scale >= kMaxPenaltyScale) break;
+      if (check.max_violation_m <= trigger_m || scale >= kMaxPenaltyScale)
+        break;
       scale *= 10.0;
       w->cost.SetPenaltyScale(scale);
       const SolverStatus heavier = Solve(start, w, iterations);

@@ -17,7 +17,14 @@
 //
 // S = margin_growth_steps,
 //
-// so the noisy robot, not only its plan, keeps clear. The solve is warm
+// so the noisy robot, not only its plan, keeps clear. Far from the
+// reference the penalty weights grow as (d / penalty_distance)^2 with the
+// tracking cost; a plan that still runs deep into the margin is solved
+// again from detours round the obstacle in its way and, while it stays that
+// deep, with heavier penalties (CecOptions::detour_trigger), so that plans
+// respect the free space wherever a plan that does exists; the simulator's
+// safety filter (safety_filter.h) guards the applied control on top of it.
+// The solve is warm
 // started from the previous plan shifted by one step and bounded by an
 // iteration and time budget; whatever the solver returns, the control is finite
 // and inside the limits and the outcome is reported as a SolverStatus.
@@ -85,8 +92,8 @@ struct CecOptions {
   // When a solved plan reaches deeper into the margin than this fraction
   // of m_1, the controller also solves from two detour guesses (passing the
   // first obstacle in the way on either side) and keeps the cheapest plan;
-  // a plan that then still enters an obstacle or leaves the arena is solved
-  // again with the penalties 10, 100 and 1000 times heavier (the factor
+  // while the plan still reaches that deep it is solved again with the
+  // penalties 10, 100 and 1000 times heavier (the factor
   // carries to the next step and relaxes tenfold per step once plans keep
   // to the margin). A large value (1e9) turns both off.
   double detour_trigger = 0.5;

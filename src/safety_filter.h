@@ -51,7 +51,7 @@ bool ParseSafetyMode(std::string_view name, SafetyMode* mode);
 struct SafetyOptions {
   SafetyMode mode = SafetyMode::kAuto;
   double margin_m = 0.02;
-  double margin_sigma_multiple = 1.0;
+  double margin_sigma_multiple = 2.0;
   // alpha in (0, 1]: the fraction of the distance to the margin the robot
   // may close in one step; 1 lets it reach the margin in one step.
   double decay = 1.0;
