@@ -47,7 +47,8 @@ class CecWorkspace final : public ControllerWorkspace {
         unbounded(2 * shape.horizon),
         residuals(cost.num_residuals()),
         references(shape.horizon),
-        poses(shape.horizon) {
+        poses(shape.horizon),
+        limits(limits) {
     if (solver != CecSolver::kProblem) return;
     problem.emplace(problem_options);
     problem->AddResidualBlock(&cost, nullptr, controls.data());
@@ -76,6 +77,7 @@ class CecWorkspace final : public ControllerWorkspace {
   std::vector<double> residuals;  // scratch for cost evaluations
   std::vector<Pose> references;   // (r_s, alpha_s), s = 1 ... T
   std::vector<Pose> poses;        // the plan x_1 ... x_T
+  ControlLimits limits;
 };
 
 bool IsFinite(const Pose& pose) {
@@ -233,6 +235,30 @@ PlanCheck CheckPlan(const World& world, const std::vector<double>& margins_m,
   return check;
 }
 
+// Whether the step from `pose` at speed v (one Euler step) enters an
+// obstacle the robot is outside of or on the edge of: with e = p - c and d
+// the heading, the segment s in [0, dt v] meets |e + s d| < r when the
+// nearer root s_1 = gamma / (sqrt(beta^2 - gamma) - beta) of
+// s^2 + 2 beta s + gamma, beta = d'e, gamma = |e|^2 - r^2, is shorter.
+bool FirstStepCuts(const World& world, const Pose& pose, double v,
+                   double dt_seconds) {
+  const double length = dt_seconds * v;
+  if (!(length > 0)) return false;
+  const double dx = std::cos(pose.theta_radians);
+  const double dy = std::sin(pose.theta_radians);
+  for (const CircleObstacle& o : world.obstacles) {
+    const double ex = pose.x - o.center_x;
+    const double ey = pose.y - o.center_y;
+    const double gamma = ex * ex + ey * ey - o.radius * o.radius;
+    const double beta = dx * ex + dy * ey;
+    if (gamma < 0 || beta >= 0) continue;  // inside, or moving away
+    const double discriminant = beta * beta - gamma;
+    if (discriminant <= 0) continue;  // passes by
+    if (gamma / (std::sqrt(discriminant) - beta) < length) return true;
+  }
+  return false;
+}
+
 // A guess that passes `obstacle` on one side (side +1: to the left of the
 // line from the robot to the horizon's last reference, -1: to the right):
 // the controls of a pursuit of the waypoint
@@ -275,6 +301,26 @@ void DetourGuess(const Pose& start, const std::vector<Pose>& references,
     (*controls)[2 * s] = u.v;
     (*controls)[2 * s + 1] = u.w_radians;
     pose = EulerStep(pose, u, dt_seconds);
+  }
+}
+
+// Holds the plan's first v at `value` for the following solves (the sine
+// reparametrization's range, or Ceres bounds a hair apart: Ceres refuses
+// equal bounds), and frees it again.
+void SetFirstSpeed(double value, CecWorkspace* w) {
+  w->sine_cost.PinControl(0, value);
+  if (w->problem) {
+    w->problem->SetParameterLowerBound(w->controls.data(), 0, value);
+    w->problem->SetParameterUpperBound(w->controls.data(), 0, value + 1e-9);
+  }
+}
+void ReleaseFirstSpeed(CecWorkspace* w) {
+  w->sine_cost.ReleaseControl(0);
+  if (w->problem) {
+    w->problem->SetParameterLowerBound(w->controls.data(), 0,
+                                       w->limits.v.lower);
+    w->problem->SetParameterUpperBound(w->controls.data(), 0,
+                                       w->limits.v.upper);
   }
 }
 
@@ -530,9 +576,22 @@ void CecController::Compute(const ControlRequest& request,
   w->cost.SetPenaltyScale(w->penalty_scale);
   decision->iterations = 0;
   SolverStatus status = Solve(start, w, &decision->iterations);
+  // The penalties see only the ends of steps: a first step that cuts
+  // through an obstacle the robot stands at is replaced by turning in place
+  // and the rest planned from there.
+  const bool pin = AllFinite(w->controls) &&
+                   FirstStepCuts(model_.world, request.pose, w->controls[0],
+                                 model_.dt_seconds);
+  if (pin) {
+    const double stand = limits.v.Clamp(0.0);
+    SetFirstSpeed(stand, w);
+    w->controls[0] = stand;
+    status = Solve(start, w, &decision->iterations);
+  }
   if (AllFinite(w->controls)) {
     ImprovePlan(request.pose, start, w, &status, &decision->iterations);
   }
+  if (pin) ReleaseFirstSpeed(w);
 
   if (!AllFinite(w->controls)) {
     // Nothing usable came back: fall back on the warm start's first control

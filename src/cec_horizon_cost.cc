@@ -371,6 +371,18 @@ CecSineControlCost::CecSineControlCost(const CecHorizonCost* cost,
     mid_[2 * s + 1] = 0.5 * (limits.w.lower + limits.w.upper);
     half_[2 * s + 1] = 0.5 * (limits.w.upper - limits.w.lower);
   }
+  limit_mid_ = mid_;
+  limit_half_ = half_;
+}
+
+void CecSineControlCost::PinControl(int i, double value) {
+  mid_[i] = value;
+  half_[i] = 0.0;
+}
+
+void CecSineControlCost::ReleaseControl(int i) {
+  mid_[i] = limit_mid_[i];
+  half_[i] = limit_half_[i];
 }
 
 void CecSineControlCost::ToUnbounded(const double* u, double* z) const {

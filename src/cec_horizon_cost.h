@@ -208,6 +208,11 @@ class CecSineControlCost {
   void ToUnbounded(const double* u, double* z) const;
   void ToControls(const double* z, double* u) const;
 
+  // Holds control i at `value` (within its limits) for the following
+  // solves, or frees it again: its range becomes the single point.
+  void PinControl(int i, double value);
+  void ReleaseControl(int i);
+
   // From now on an evaluation later than `deadline` sets *iteration_cap to
   // zero and marks the budget spent.
   void SetDeadline(Clock::time_point deadline, int* iteration_cap);
@@ -228,6 +233,8 @@ class CecSineControlCost {
   const CecHorizonCost* cost_;
   std::vector<double> mid_;
   std::vector<double> half_;
+  std::vector<double> limit_mid_;  // mid_ and half_ of the limits
+  std::vector<double> limit_half_;
   mutable std::vector<double> controls_;
   mutable std::vector<double> slope_;  // du_i/dz_i
   Clock::time_point deadline_ = Clock::time_point::max();

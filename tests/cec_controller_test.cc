@@ -358,6 +358,29 @@ TEST_P(CecSolverTest, DetoursAroundAnObstacleOnTheReference) {
   EXPECT_NEAR(last.pose.y, 0.0, 0.05);
 }
 
+// At an obstacle's edge facing its centre with the reference straight
+// behind it (the report's row 13): the first step may not cut through the
+// obstacle, so the controller turns in place, then goes round it without
+// touching it (no safety filter here); every solver does the same.
+TEST_P(CecSolverTest, TurnsInPlaceAtAnObstaclesEdgeAndGoesRoundIt) {
+  CecModel model = OpenModel();
+  model.world.obstacles = {{4.0, 0.0, 0.5}};
+  CecOptions options;
+  options.solver = GetParam();
+  const CecController controller(options, model);
+  const LineReference reference(6.0, 0.0, 0.0, model.dt_seconds);
+  const TrajectoryRecord record =
+      Simulate(NoiseFree(40, {3.5, 0.0, 0.0}), reference, controller);
+  EXPECT_EQ(record.samples[0].control.v, 0.0);
+  EXPECT_GT(std::abs(record.samples[0].control.w_radians), 0.5);
+  for (const TrajectorySample& s : record.samples) {
+    EXPECT_GE(model.world.Clearance(s.pose.x, s.pose.y), 0.0)
+        << "step " << s.step;
+  }
+  const Pose& last = record.samples.back().pose;
+  EXPECT_LT(std::hypot(last.x - 6.0, last.y), 0.1);
+}
+
 TEST(CecControllerTest, NonFiniteStateGivesABoundedControl) {
   CecModel model = OpenModel();
   model.limits.v = {0.2, 1.0};
