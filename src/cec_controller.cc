@@ -525,6 +525,38 @@ void CecController::ImprovePlan(const Pose& pose,
       check.max_violation_m > trigger_m ? scale : std::max(1.0, scale / 10.0);
 }
 
+SolverStatus CecController::SolvePlan(
+    const ControlRequest& request, std::chrono::steady_clock::time_point start,
+    ControllerWorkspace* workspace, int* iterations) const {
+  auto* w = static_cast<CecWorkspace*>(workspace);
+  // Far from the reference the tracking cost grows as d^2, so the
+  // penalties do too: they keep holding the plan out of the margin.
+  const double distance_m =
+      std::hypot(request.pose.x - request.reference_pose.x,
+                 request.pose.y - request.reference_pose.y);
+  const double far = std::max(1.0, distance_m / options_.penalty_distance_m);
+  w->penalty_scale = std::max(w->penalty_scale, far * far);
+  w->cost.SetPenaltyScale(w->penalty_scale);
+  SolverStatus status = Solve(start, w, iterations);
+  // The penalties see only the ends of steps: a first step that cuts
+  // through an obstacle the robot stands at is replaced by turning in place
+  // and the rest planned from there.
+  const bool pin = AllFinite(w->controls) &&
+                   FirstStepCuts(model_.world, request.pose, w->controls[0],
+                                 model_.dt_seconds);
+  if (pin) {
+    const double stand = model_.limits.v.Clamp(0.0);
+    SetFirstSpeed(stand, w);
+    w->controls[0] = stand;
+    status = Solve(start, w, iterations);
+  }
+  if (AllFinite(w->controls)) {
+    ImprovePlan(request.pose, start, w, &status, iterations);
+  }
+  if (pin) ReleaseFirstSpeed(w);
+  return status;
+}
+
 void CecController::Compute(const ControlRequest& request,
                             ControllerWorkspace* workspace,
                             ControlDecision* decision) const {
@@ -566,32 +598,9 @@ void CecController::Compute(const ControlRequest& request,
   const Control warm_start_first{w->controls[0], w->controls[1]};
 
   w->cost.SetStage(request.pose, w->references.data());
-  // Far from the reference the tracking cost grows as d^2, so the
-  // penalties do too: they keep holding the plan out of the margin.
-  const double distance_m =
-      std::hypot(request.pose.x - request.reference_pose.x,
-                 request.pose.y - request.reference_pose.y);
-  const double far = std::max(1.0, distance_m / options_.penalty_distance_m);
-  w->penalty_scale = std::max(w->penalty_scale, far * far);
-  w->cost.SetPenaltyScale(w->penalty_scale);
   decision->iterations = 0;
-  SolverStatus status = Solve(start, w, &decision->iterations);
-  // The penalties see only the ends of steps: a first step that cuts
-  // through an obstacle the robot stands at is replaced by turning in place
-  // and the rest planned from there.
-  const bool pin = AllFinite(w->controls) &&
-                   FirstStepCuts(model_.world, request.pose, w->controls[0],
-                                 model_.dt_seconds);
-  if (pin) {
-    const double stand = limits.v.Clamp(0.0);
-    SetFirstSpeed(stand, w);
-    w->controls[0] = stand;
-    status = Solve(start, w, &decision->iterations);
-  }
-  if (AllFinite(w->controls)) {
-    ImprovePlan(request.pose, start, w, &status, &decision->iterations);
-  }
-  if (pin) ReleaseFirstSpeed(w);
+  const SolverStatus status =
+      SolvePlan(request, start, w, &decision->iterations);
 
   if (!AllFinite(w->controls)) {
     // Nothing usable came back: fall back on the warm start's first control

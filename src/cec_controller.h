@@ -131,6 +131,11 @@ class CecController final : public Controller {
   static constexpr int kPenaltyRounds = 3;
   static constexpr double kMaxPenaltyScale = 1000.0;
 
+  // The whole solve of one step from the warm start in the workspace: the
+  // penalty scale, the solve, the first-step rule and ImprovePlan.
+  SolverStatus SolvePlan(const ControlRequest& request,
+                         std::chrono::steady_clock::time_point start,
+                         ControllerWorkspace* workspace, int* iterations) const;
   // Solves from the workspace's controls and leaves the result there,
   // clamped to the limits if finite; adds the iterations it took.
   SolverStatus Solve(std::chrono::steady_clock::time_point start,

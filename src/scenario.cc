@@ -673,6 +673,8 @@ SimulationOptions MakeSimulationOptions(const Scenario& scenario) {
   options.noise = scenario.noise;
   options.sigma = scenario.sigma;
   options.seed = scenario.seed;
+  std::string error;
+  if (!scenario.safety.IsValid(&error)) throw InputError("safety." + error);
   if (SafetyFilterOn(scenario)) {
     options.safety_filter.emplace(scenario.safety, scenario.world,
                                   scenario.limits, scenario.dt_seconds,
