@@ -17,9 +17,6 @@
 //                               the reached runs
 //   BM_SafetyCraftedStarts/<controller>   the hand-made starts of
 //       CraftedStarts() with the noise off: the same counters.
-//   BM_SafetyEscapeBound   what noise alone does to a robot that leaves the
-//       nearest boundary as fast as it can, from the same starts and seeds
-//       (5 steps): deepest_m, runs_with_collisions.
 //   BM_SafetyFineStep   CEC with time.dt = 0.1 (1,200 steps) and the noise
 //       on, seeds 1-20: collision_steps_per_1000, deepest_m. (GPI's phase
 //       layers would number 500 at this step.)
@@ -266,92 +263,6 @@ BENCHMARK(BM_SafetyCraftedStarts)
     ->DenseRange(0, 1)
     ->Iterations(1)
     ->Unit(benchmark::kSecond);
-
-// A bound on what any controller can do from the random starts with the
-// noise on: the escape law that leaves the nearest boundary as fast as the
-// limits allow (turn at full rate, the shorter way, towards its outward
-// normal; full speed as soon as the heading points away from it; standing
-// still once 0.6 m clear) under the safety filter, run for the first 5
-// steps of the same starts with the same noise. The deepest
-// penetration it suffers comes from the noise alone.
-class EscapeController final : public Controller {
- public:
-  EscapeController(const World& world, const ControlLimits& limits)
-      : world_(world), limits_(limits) {}
-  std::string_view name() const override { return "escape"; }
-  void Compute(const ControlRequest& request, ControllerWorkspace*,
-               ControlDecision* decision) const override {
-    const Pose& p = request.pose;
-    // The outward normal of the nearest boundary.
-    double best = world_.WallClearance(p.x, p.y);
-    double nx = 0.0, ny = 0.0;
-    const double walls[4] = {
-        p.x - world_.x_limits.lower, world_.x_limits.upper - p.x,
-        p.y - world_.y_limits.lower, world_.y_limits.upper - p.y};
-    const double normals[4][2] = {{1, 0}, {-1, 0}, {0, 1}, {0, -1}};
-    for (int i = 0; i < 4; ++i) {
-      if (walls[i] == best) {
-        nx = normals[i][0];
-        ny = normals[i][1];
-      }
-    }
-    for (const CircleObstacle& o : world_.obstacles) {
-      const double d = std::hypot(p.x - o.center_x, p.y - o.center_y);
-      if (d - o.radius < best && d > 0) {
-        best = d - o.radius;
-        nx = (p.x - o.center_x) / d;
-        ny = (p.y - o.center_y) / d;
-      }
-    }
-    if (best > 0.6) {  // far enough: stand still
-      decision->control = {limits_.v.Clamp(0.0), limits_.w.Clamp(0.0)};
-      return;
-    }
-    const double error =
-        std::remainder(std::atan2(ny, nx) - p.theta_radians, 2 * M_PI);
-    const double outward = std::cos(error);
-    decision->control = {outward > 0 ? limits_.v.upper : limits_.v.lower,
-                         error > 0 ? limits_.w.upper : limits_.w.lower};
-  }
-
- private:
-  World world_;
-  ControlLimits limits_;
-};
-
-void BM_SafetyEscapeBound(benchmark::State& state) {
-  Scenario scenario = BaseScenario("cec", true, 5);
-  const std::vector<Pose> starts =
-      RandomFreeStarts(scenario.world, StartCount(), 1);
-  const std::unique_ptr<Reference> reference =
-      MakeReference(scenario.reference, scenario.dt_seconds);
-  const EscapeController escape(scenario.world, scenario.limits);
-  double deepest = 0.0;
-  int runs_with_collisions = 0;
-  for (auto _ : state) {
-    for (std::size_t i = 0; i < starts.size(); ++i) {
-      SimulationOptions options = MakeSimulationOptions(scenario);
-      options.measure_time = false;
-      options.start = starts[i];
-      options.seed = i + 1;
-      const Metrics m =
-          ComputeMetrics(Simulate(options, *reference, escape), scenario.world,
-                         scenario.limits, scenario.cost);
-      deepest = std::max(deepest, -m.min_clearance);
-      if (m.collisions > 0) ++runs_with_collisions;
-      if (std::getenv("SAFETRACK_SAFETY_VERBOSE") != nullptr &&
-          m.collisions > 0) {
-        std::fprintf(stderr,
-                     "  escape from [%.4f, %.4f, %.4f] seed %zu: %.4f m\n",
-                     starts[i].x, starts[i].y, starts[i].theta_radians, i + 1,
-                     m.min_clearance);
-      }
-    }
-  }
-  state.counters["deepest_m"] = deepest;
-  state.counters["runs_with_collisions"] = runs_with_collisions;
-}
-BENCHMARK(BM_SafetyEscapeBound)->Iterations(1)->Unit(benchmark::kSecond);
 
 void BM_SafetyFineStep(benchmark::State& state) {
   const Scenario scenario = BaseScenario("cec", true, 1200, 0.1);

@@ -197,7 +197,37 @@ SafetyFilterResult SafetyFilter::Filter(const Pose& pose,
   }
   result.control.v = best;
   result.intervened = best != requested.v;
+  if (result.intervened && best == limits_.v.Clamp(0.0)) {
+    double way_out;
+    if (WayOut(pose, &way_out)) {
+      // Held in place inside the margin: turn towards the way out, as fast
+      // as the limits allow without turning past it.
+      const double error =
+          std::remainder(way_out - pose.theta_radians, 2 * M_PI);
+      result.control.w_radians = limits_.w.Clamp(error / dt_seconds_);
+    }
+  }
   return result;
+}
+
+bool SafetyFilter::WayOut(const Pose& pose, double* heading_radians) const {
+  // The outward normals of the boundaries whose margin the robot is inside.
+  double nx = 0.0, ny = 0.0;
+  for (const CircleObstacle& o : world_.obstacles) {
+    const double ex = pose.x - o.center_x, ey = pose.y - o.center_y;
+    const double distance = std::hypot(ex, ey);
+    if (distance - o.radius < margin_m_ && distance > 0) {
+      nx += ex / distance;
+      ny += ey / distance;
+    }
+  }
+  if (pose.x - world_.x_limits.lower < margin_m_) nx += 1.0;
+  if (world_.x_limits.upper - pose.x < margin_m_) nx -= 1.0;
+  if (pose.y - world_.y_limits.lower < margin_m_) ny += 1.0;
+  if (world_.y_limits.upper - pose.y < margin_m_) ny -= 1.0;
+  if (std::hypot(nx, ny) < 1e-9) return false;  // none, or they cancel
+  *heading_radians = std::atan2(ny, nx);
+  return true;
 }
 
 }  // namespace safetrack

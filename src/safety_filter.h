@@ -21,11 +21,16 @@
 // (cos theta_k, sin theta_k) depends on v alone, so the conditions admit a
 // union of intervals of v (in closed form: the roots of a circle's and a
 // line's crossing along the heading) that always holds v = 0: turning in
-// place keeps p and is always admissible. The filter keeps w and returns
-// the admissible v closest to the requested one: the admissible control
-// closest in any norm, equal to the request when it is admissible. If the
-// limits exclude v = 0 (v_min > 0) and every admissible v, the filter
-// applies v_min, the least motion the limits allow.
+// place keeps p and is always admissible. The filter returns the
+// admissible v closest to the requested one, with w as requested: the
+// admissible control closest in any norm, equal to the request when it is
+// admissible. One exception: when it holds the robot in place (v = 0) while
+// the robot is inside the margin, it also turns it towards the way out (the
+// sum of the outward normals of the boundaries whose margin it is in), as
+// fast as the limits allow without turning past it, so that noise does not
+// walk a robot that waits there facing in. If the limits exclude v = 0
+// (v_min > 0) and every admissible v, the filter applies v_min, the least
+// motion the limits allow.
 #ifndef SAFETRACK_SRC_SAFETY_FILTER_H_
 #define SAFETRACK_SRC_SAFETY_FILTER_H_
 
@@ -81,6 +86,10 @@ class SafetyFilter {
   // The admissible values of v at `pose` as sorted disjoint intervals
   // inside the limits (one of them holds 0 when the limits do).
   std::vector<Interval> AdmissibleSpeeds(const Pose& pose) const;
+
+  // The heading out of the margins the robot is inside (the sum of their
+  // outward normals); false when it is inside none or they cancel.
+  bool WayOut(const Pose& pose, double* heading_radians) const;
 
   // `requested` must be inside the limits (the simulator clips first).
   SafetyFilterResult Filter(const Pose& pose, const Control& requested) const;

@@ -131,6 +131,39 @@ TEST(SafetyFilterTest, StopsAtTheMarginInFrontOfAnObstacle) {
   EXPECT_EQ(filter.Filter({-2.0, -2.5, M_PI / 2}, {0.7, 1.0}).control.v, 0.0);
 }
 
+// Held in place inside the margin, the robot turns towards the way out:
+// at the bottom wall facing it, up; in the corner, along the diagonal;
+// never past it.
+TEST(SafetyFilterTest, HeldInsideTheMarginTurnsTowardsTheWayOut) {
+  const SafetyFilter filter(Options(0.1, 1.0), CourseWorld(), ControlLimits{},
+                            0.5, 0);
+  const SafetyFilterResult wall =
+      filter.Filter({0.0, -2.95, -M_PI / 2 + 0.1}, {0.5, 0.2});
+  EXPECT_EQ(wall.control.v, 0.0);
+  EXPECT_EQ(wall.control.w_radians, 1.0);  // the short way, pi - 0.1
+  double heading = 0.0;
+  ASSERT_TRUE(filter.WayOut({2.95, 2.95, 0.0}, &heading));
+  EXPECT_NEAR(heading, -3 * M_PI / 4, 1e-12);
+  EXPECT_FALSE(filter.WayOut({0.0, 0.0, 0.0}, &heading));
+  // With a long step and fast turns it turns exactly onto the way out.
+  ControlLimits fast;
+  fast.w = {-3.0, 3.0};
+  const SafetyFilter slow_steps(Options(0.1, 1.0), CourseWorld(), fast, 2.0, 0);
+  const SafetyFilterResult onto =
+      slow_steps.Filter({0.0, -2.95, -M_PI / 2 - 0.1}, {0.5, 0.0});
+  EXPECT_EQ(onto.control.v, 0.0);
+  EXPECT_NEAR(onto.control.w_radians, -(M_PI - 0.1) / 2.0, 1e-12);
+  // Asking for nothing the filter refuses leaves w alone, inside too.
+  EXPECT_EQ(
+      filter.Filter({0.0, -2.95, -M_PI / 2}, {0.0, 0.3}).control.w_radians,
+      0.3);
+  // Out of the margin the filter never touches w.
+  const SafetyFilterResult outside =
+      SafetyFilter(Options(0.02, 1.0), CourseWorld(), ControlLimits{}, 0.5, 0)
+          .Filter({2.95, 0.0, 0.0}, {1.0, -0.4});
+  EXPECT_EQ(outside.control.w_radians, -0.4);
+}
+
 TEST(SafetyFilterTest, InsideTheMarginNoDeeperButOut) {
   const SafetyFilter filter(Options(0.1, 1.0), CourseWorld(), ControlLimits{},
                             0.5, 0);
@@ -163,7 +196,10 @@ TEST(SafetyFilterTest, FilteredControlIsTheClosestAdmissibleOne) {
     const Control requested{unit(engine), 2 * unit(engine) - 1};
     const SafetyFilterResult result = filter.Filter(pose, requested);
     ++checked;
-    EXPECT_EQ(result.control.w_radians, requested.w_radians);
+    // w changes only where the robot is held in place inside the margin.
+    const bool held_inside = result.control.v == 0.0 && result.intervened &&
+                             world.Clearance(pose.x, pose.y) < margin;
+    if (!held_inside) EXPECT_EQ(result.control.w_radians, requested.w_radians);
     EXPECT_GE(result.control.v, 0.0);
     EXPECT_LE(result.control.v, 1.0);
     ASSERT_TRUE(SatisfiesBarrier(world, margin, decay, pose, 0.0, dt, -1e-12));
