@@ -110,6 +110,16 @@ void ClampControls(const ControlLimits& limits, std::vector<double>* controls) {
   }
 }
 
+// The limits pulled in by `fraction` of each range: a guess for the solve
+// starts there, not on a bound, where the sine reparametrization's
+// gradient vanishes and a step may carry the control round to the far side.
+ControlLimits Inside(const ControlLimits& limits, double fraction) {
+  const double v = fraction * (limits.v.upper - limits.v.lower);
+  const double w = fraction * (limits.w.upper - limits.w.lower);
+  return {{limits.v.lower + v, limits.v.upper - v},
+          {limits.w.lower + w, limits.w.upper - w}};
+}
+
 // Half the squared residual norm of w->controls (Ceres' cost); NaN if
 // the cost function fails there.
 double Cost(CecWorkspace* w) {
@@ -240,13 +250,14 @@ PlanCheck CheckPlan(const World& world, const std::vector<double>& margins_m,
 // the heading, the segment s in [0, dt v] meets |e + s d| < r when the
 // nearer root s_1 = gamma / (sqrt(beta^2 - gamma) - beta) of
 // s^2 + 2 beta s + gamma, beta = d'e, gamma = |e|^2 - r^2, is shorter.
-bool FirstStepCuts(const World& world, const Pose& pose, double v,
-                   double dt_seconds) {
+int FirstStepCuts(const World& world, const Pose& pose, double v,
+                  double dt_seconds) {
   const double length = dt_seconds * v;
-  if (!(length > 0)) return false;
+  if (!(length > 0)) return -1;
   const double dx = std::cos(pose.theta_radians);
   const double dy = std::sin(pose.theta_radians);
-  for (const CircleObstacle& o : world.obstacles) {
+  for (std::size_t i = 0; i < world.obstacles.size(); ++i) {
+    const CircleObstacle& o = world.obstacles[i];
     const double ex = pose.x - o.center_x;
     const double ey = pose.y - o.center_y;
     const double gamma = ex * ex + ey * ey - o.radius * o.radius;
@@ -254,9 +265,26 @@ bool FirstStepCuts(const World& world, const Pose& pose, double v,
     if (gamma < 0 || beta >= 0) continue;  // inside, or moving away
     const double discriminant = beta * beta - gamma;
     if (discriminant <= 0) continue;  // passes by
-    if (gamma / (std::sqrt(discriminant) - beta) < length) return true;
+    if (gamma / (std::sqrt(discriminant) - beta) < length) {
+      return static_cast<int>(i);
+    }
   }
-  return false;
+  return -1;
+}
+
+// The turn rate towards the tangent of `obstacle` at the robot on the side
+// of the goal, the shorter way round it: with n the outward normal and g
+// the direction to the goal, the tangent n rotated by +90 degrees if
+// n x g > 0, else by -90 degrees.
+double TurnTowardsGoalSide(const Pose& pose, const Pose& goal,
+                           const CircleObstacle& obstacle, double dt_seconds,
+                           const ControlLimits& limits) {
+  const double normal =
+      std::atan2(pose.y - obstacle.center_y, pose.x - obstacle.center_x);
+  const double nx = std::cos(normal), ny = std::sin(normal);
+  const double cross = nx * (goal.y - pose.y) - ny * (goal.x - pose.x);
+  const double tangent = normal + (cross > 0 ? M_PI / 2 : -M_PI / 2);
+  return limits.w.Clamp(WrapToPi(tangent - pose.theta_radians) / dt_seconds);
 }
 
 // A guess that passes `obstacle` on one side (side +1: to the left of the
@@ -491,7 +519,8 @@ void CecController::ImprovePlan(const Pose& pose,
                       model_.world.obstacles[check.obstacle], side,
                       margins_m_.front(), model_.dt_seconds, model_.limits,
                       &w->controls);
-          ClampControls(model_.limits, &w->controls);
+          ClampControls(Inside(model_.limits, options_.limit_margin),
+                        &w->controls);
           const SolverStatus detour = Solve(start, w, iterations);
           const double cost = AllFinite(w->controls) ? Cost(w) : std::nan("");
           if (cost < best_cost) {
@@ -541,13 +570,18 @@ SolverStatus CecController::SolvePlan(
   // The penalties see only the ends of steps: a first step that cuts
   // through an obstacle the robot stands at is replaced by turning in place
   // and the rest planned from there.
-  const bool pin = AllFinite(w->controls) &&
-                   FirstStepCuts(model_.world, request.pose, w->controls[0],
-                                 model_.dt_seconds);
+  const int cut = AllFinite(w->controls)
+                      ? FirstStepCuts(model_.world, request.pose,
+                                      w->controls[0], model_.dt_seconds)
+                      : -1;
+  const bool pin = cut >= 0;
   if (pin) {
     const double stand = model_.limits.v.Clamp(0.0);
     SetFirstSpeed(stand, w);
     w->controls[0] = stand;
+    w->controls[1] = TurnTowardsGoalSide(
+        request.pose, w->references.back(), model_.world.obstacles[cut],
+        model_.dt_seconds, Inside(model_.limits, options_.limit_margin));
     status = Solve(start, w, iterations);
   }
   if (AllFinite(w->controls)) {

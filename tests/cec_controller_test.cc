@@ -381,6 +381,36 @@ TEST_P(CecSolverTest, TurnsInPlaceAtAnObstaclesEdgeAndGoesRoundIt) {
   EXPECT_LT(std::hypot(last.x - 6.0, last.y), 0.1);
 }
 
+// At an obstacle's edge facing its centre, with the goal a little to one
+// side of the line through it: the robot turns towards the goal's side and
+// passes the obstacle there, the shorter way round.
+TEST_P(CecSolverTest, TurnsTowardsTheGoalsSideOfAnObstacle) {
+  CecModel model = OpenModel();
+  model.world.obstacles = {{4.0, 0.0, 0.5}};
+  CecOptions options;
+  options.solver = GetParam();
+  const CecController controller(options, model);
+  for (double side : {1.0, -1.0}) {
+    const LineReference reference(6.0, 0.4 * side, 0.0, model.dt_seconds);
+    const TrajectoryRecord record =
+        Simulate(NoiseFree(40, {3.5, 0.0, 0.0}), reference, controller);
+    EXPECT_EQ(record.samples[0].control.v, 0.0) << "side " << side;
+    EXPECT_GT(side * record.samples[0].control.w_radians, 0.5)
+        << "side " << side;
+    for (const TrajectorySample& s : record.samples) {
+      EXPECT_GE(model.world.Clearance(s.pose.x, s.pose.y), 0.0)
+          << "side " << side << " step " << s.step;
+      if (std::abs(s.pose.x - 4.0) < 0.3) {
+        EXPECT_GT(side * s.pose.y, 0.0)
+            << "side " << side << " step " << s.step;
+      }
+    }
+    const Pose& last = record.samples.back().pose;
+    EXPECT_LT(std::hypot(last.x - 6.0, last.y - 0.4 * side), 0.1)
+        << "side " << side;
+  }
+}
+
 TEST(CecControllerTest, NonFiniteStateGivesABoundedControl) {
   CecModel model = OpenModel();
   model.limits.v = {0.2, 1.0};

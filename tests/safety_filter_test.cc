@@ -199,7 +199,9 @@ TEST(SafetyFilterTest, FilteredControlIsTheClosestAdmissibleOne) {
     // w changes only where the robot is held in place inside the margin.
     const bool held_inside = result.control.v == 0.0 && result.intervened &&
                              world.Clearance(pose.x, pose.y) < margin;
-    if (!held_inside) EXPECT_EQ(result.control.w_radians, requested.w_radians);
+    if (!held_inside) {
+      EXPECT_EQ(result.control.w_radians, requested.w_radians);
+    }
     EXPECT_GE(result.control.v, 0.0);
     EXPECT_LE(result.control.v, 1.0);
     ASSERT_TRUE(SatisfiesBarrier(world, margin, decay, pose, 0.0, dt, -1e-12));
