@@ -197,10 +197,10 @@ SafetyFilterResult SafetyFilter::Filter(const Pose& pose,
   }
   result.control.v = best;
   result.intervened = best != requested.v;
-  if (result.intervened && best == limits_.v.Clamp(0.0)) {
+  if (result.intervened) {
     double way_out;
     if (WayOut(pose, &way_out)) {
-      // Held in place inside the margin: turn towards the way out, as fast
+      // Held back inside the margin: turn towards the way out, as fast
       // as the limits allow without turning past it.
       const double error =
           std::remainder(way_out - pose.theta_radians, 2 * M_PI);

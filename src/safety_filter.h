@@ -24,7 +24,7 @@
 // place keeps p and is always admissible. The filter returns the
 // admissible v closest to the requested one, with w as requested: the
 // admissible control closest in any norm, equal to the request when it is
-// admissible. One exception: when it holds the robot in place (v = 0) while
+// admissible. One exception: when it holds the robot back (lowers v) while
 // the robot is inside the margin, it also turns it towards the way out (the
 // sum of the outward normals of the boundaries whose margin it is in), as
 // fast as the limits allow without turning past it, so that noise does not

@@ -131,7 +131,7 @@ TEST(SafetyFilterTest, StopsAtTheMarginInFrontOfAnObstacle) {
   EXPECT_EQ(filter.Filter({-2.0, -2.5, M_PI / 2}, {0.7, 1.0}).control.v, 0.0);
 }
 
-// Held in place inside the margin, the robot turns towards the way out:
+// Held back inside the margin, the robot turns towards the way out:
 // at the bottom wall facing it, up; in the corner, along the diagonal;
 // never past it.
 TEST(SafetyFilterTest, HeldInsideTheMarginTurnsTowardsTheWayOut) {
@@ -196,9 +196,9 @@ TEST(SafetyFilterTest, FilteredControlIsTheClosestAdmissibleOne) {
     const Control requested{unit(engine), 2 * unit(engine) - 1};
     const SafetyFilterResult result = filter.Filter(pose, requested);
     ++checked;
-    // w changes only where the robot is held in place inside the margin.
-    const bool held_inside = result.control.v == 0.0 && result.intervened &&
-                             world.Clearance(pose.x, pose.y) < margin;
+    // w changes only where the robot is held back inside the margin.
+    const bool held_inside =
+        result.intervened && world.Clearance(pose.x, pose.y) < margin;
     if (!held_inside) {
       EXPECT_EQ(result.control.w_radians, requested.w_radians);
     }
