@@ -55,58 +55,62 @@ set(SAFETRACK_WARNINGS -Wall -Wextra -ffp-contract=off)
 # The default scenario is compiled in from its asset file.
 file(READ ${CMAKE_CURRENT_SOURCE_DIR}/assets/scenarios/pr3.toml
      SAFETRACK_DEFAULT_SCENARIO)
-configure_file(src/embedded_scenario.cc.in
+configure_file(src/scenario/embedded_scenario.cc.in
                ${CMAKE_CURRENT_BINARY_DIR}/embedded_scenario.cc @ONLY)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
              assets/scenarios/pr3.toml)
 
+# src/ minus src/cli: the core, in layers; a folder includes only folders
+# before it (tests/layering_test.py): base, model, sim, control/{p,cec,gpi},
+# scenario, then run, sweep and snapshot side by side.
 add_library(safetrack_core STATIC
-  src/angles.cc
-  src/cec_controller.cc
-  src/cec_horizon_cost.cc
-  src/controller.cc
-  src/controllers.cc
-  src/cost.cc
-  src/csv.cc
-  src/files.cc
-  src/gpi_controller.cc
-  src/gpi_grid.cc
-  src/gpi_job.cc
-  src/gpi_options_toml.cc
-  src/gpi_policy_file.cc
-  src/gpi_problem.cc
-  src/gpi_solver.cc
-  src/gpi_threads.cc
-  src/interrupt.cc
-  src/metrics.cc
-  src/noise.cc
-  src/p_controller.cc
-  src/random_starts.cc
-  src/reference.cc
-  src/render_settings.cc
-  src/run_job.cc
-  src/run_manifest.cc
-  src/safety_filter.cc
-  src/scenario.cc
-  src/simulator.cc
-  src/sweep_merge.cc
-  src/sweep_plan.cc
-  src/sweep_records.cc
-  src/sweep_report.cc
-  src/sweep_runner.cc
-  src/sweep_shard.cc
-  src/sweep_stats.cc
-  src/snapshot_check.cc
-  src/snapshot_compare.cc
-  src/snapshot_options.cc
-  src/snapshot_report.cc
-  src/toml_section.cc
-  src/trajectory.cc
-  src/world.cc
-  src/xml_escape.cc
-  src/number_format.cc
+  src/base/angles.cc
+  src/base/csv.cc
+  src/base/files.cc
+  src/base/interrupt.cc
+  src/base/number_format.cc
+  src/base/xml_escape.cc
+  src/model/cost.cc
+  src/model/noise.cc
+  src/model/random_starts.cc
+  src/model/reference.cc
+  src/model/world.cc
+  src/sim/controller.cc
+  src/sim/metrics.cc
+  src/sim/safety_filter.cc
+  src/sim/simulator.cc
+  src/sim/trajectory.cc
+  src/control/p/p_controller.cc
+  src/control/cec/cec_controller.cc
+  src/control/cec/cec_horizon_cost.cc
+  src/control/gpi/gpi_controller.cc
+  src/control/gpi/gpi_grid.cc
+  src/control/gpi/gpi_policy_file.cc
+  src/control/gpi/gpi_problem.cc
+  src/control/gpi/gpi_solver.cc
+  src/control/gpi/gpi_threads.cc
+  src/scenario/controllers.cc
+  src/scenario/gpi_job.cc
+  src/scenario/gpi_options_toml.cc
+  src/scenario/render_settings.cc
+  src/scenario/scenario.cc
+  src/scenario/toml_section.cc
+  src/run/run_job.cc
+  src/run/run_manifest.cc
+  src/sweep/sweep_merge.cc
+  src/sweep/sweep_plan.cc
+  src/sweep/sweep_records.cc
+  src/sweep/sweep_report.cc
+  src/sweep/sweep_runner.cc
+  src/sweep/sweep_shard.cc
+  src/sweep/sweep_stats.cc
+  src/snapshot/snapshot_check.cc
+  src/snapshot/snapshot_compare.cc
+  src/snapshot/snapshot_options.cc
+  src/snapshot/snapshot_report.cc
   ${CMAKE_CURRENT_BINARY_DIR}/embedded_scenario.cc)
-target_include_directories(safetrack_core PUBLIC src)
+# Includes are relative to the repository's root: "src/sim/simulator.h".
+target_include_directories(safetrack_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_options(safetrack_core PRIVATE ${SAFETRACK_WARNINGS})
 target_compile_options(safetrack_core PUBLIC -ffp-contract=off)
 find_package(Threads REQUIRED)
@@ -123,55 +127,55 @@ find_package(Freetype REQUIRED)
 find_package(GIF 5 REQUIRED)
 find_package(PNG REQUIRED)
 add_library(safetrack_render STATIC
-  render/animation.cc
-  render/animation_output.cc
-  render/frame_pipeline.cc
-  render/cairo_canvas.cc
-  render/cairo_renderer.cc
-  render/cairo_vector_renderer.cc
-  render/embedded_font.cc
-  render/figure_file.cc
-  render/frame_scene.cc
-  render/frame_sink.cc
-  render/freetype_face.cc
-  render/gif_reader.cc
-  render/gif_encoder.cc
-  render/gif_sink.cc
-  render/palette.cc
-  render/png_io.cc
-  render/recording_renderer.cc
-  render/report_document.cc
-  render/run_figures.cc
-  render/run_figures_common.cc
-  render/run_figures_gpi.cc
-  render/run_figures_output.cc
-  render/run_report.cc
-  render/scene.cc
-  render/snapshot_diff.cc
-  render/snapshot_images.cc
-  render/snapshot_overlay.cc
-  render/svg_document.cc
-  render/sweep_figures.cc
-  render/text_metrics.cc)
-target_include_directories(safetrack_render PUBLIC render)
+  render/canvas/recording_renderer.cc
+  render/canvas/scene.cc
+  render/text/embedded_font.cc
+  render/text/freetype_face.cc
+  render/text/text_metrics.cc
+  render/cairo/cairo_canvas.cc
+  render/cairo/cairo_renderer.cc
+  render/cairo/cairo_vector_renderer.cc
+  render/cairo/svg_document.cc
+  render/codec/gif_encoder.cc
+  render/codec/gif_reader.cc
+  render/codec/palette.cc
+  render/codec/png_io.cc
+  render/animation/animation.cc
+  render/animation/animation_output.cc
+  render/animation/frame_pipeline.cc
+  render/animation/frame_scene.cc
+  render/animation/frame_sink.cc
+  render/animation/gif_sink.cc
+  render/figures/figure_file.cc
+  render/figures/run_figures.cc
+  render/figures/run_figures_common.cc
+  render/figures/run_figures_gpi.cc
+  render/figures/run_figures_output.cc
+  render/figures/sweep_figures.cc
+  render/report/report_document.cc
+  render/report/run_report.cc
+  render/snapshot/snapshot_diff.cc
+  render/snapshot/snapshot_image_files.cc
+  render/snapshot/snapshot_overlay.cc)
+target_include_directories(safetrack_render PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_options(safetrack_render PRIVATE ${SAFETRACK_WARNINGS})
 target_compile_definitions(safetrack_render PRIVATE
   SAFETRACK_FONT_PATH="${CMAKE_CURRENT_SOURCE_DIR}/assets/fonts/DejaVuSans.ttf")
-set_source_files_properties(render/embedded_font.cc PROPERTIES
+set_source_files_properties(render/text/embedded_font.cc PROPERTIES
   OBJECT_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/assets/fonts/DejaVuSans.ttf)
 find_package(Threads REQUIRED)
 target_link_libraries(safetrack_render PUBLIC safetrack_core
   PRIVATE PkgConfig::CAIRO Freetype::Freetype GIF::GIF PNG::PNG
   Threads::Threads)
 
-# The plotting layer (render/plot*): report figures, laid out in points.
+# The plotting layer (render/plot/): report figures, laid out in points.
 target_sources(safetrack_render PRIVATE
-  render/plot_draw.cc
-  render/plot_layout.cc
-  render/plot_legend.cc
-  render/plot_ticks.cc)
+  render/plot/plot_draw.cc
+  render/plot/plot_layout.cc
+  render/plot/plot_legend.cc
+  render/plot/plot_ticks.cc)
 
-# The OpenGL renderer (render/gl_*): a context through OSMesa and/or EGL on
+# The OpenGL renderer (render/gl/): a context through OSMesa and/or EGL on
 # Mesa's surfaceless platform, whichever pkg-config finds (at least one).
 # GL functions are looked up through the context, so no GL library is linked.
 pkg_check_modules(OSMESA IMPORTED_TARGET osmesa)
@@ -181,26 +185,26 @@ if(NOT OSMESA_FOUND AND NOT EGL_FOUND)
                       "EGL (libegl-dev); ./dev.sh installs both")
 endif()
 target_sources(safetrack_render PRIVATE
-  render/gl_animation.cc
-  render/gl_camera.cc
-  render/gl_context.cc
-  render/gl_functions.cc
-  render/gl_mesh.cc
-  render/gl_renderer.cc
-  render/gl_scene.cc
-  render/gl_surface.cc
-  render/gl_surface_input.cc
-  render/gl_surface_output.cc
-  render/run_figures_3d.cc)
+  render/gl/gl_animation.cc
+  render/gl/gl_camera.cc
+  render/gl/gl_context.cc
+  render/gl/gl_functions.cc
+  render/gl/gl_mesh.cc
+  render/gl/gl_renderer.cc
+  render/gl/gl_scene.cc
+  render/gl/gl_surface.cc
+  render/gl/gl_surface_input.cc
+  render/gl/gl_surface_output.cc
+  render/figures/run_figures_3d.cc)
 if(OSMESA_FOUND)
-  target_sources(safetrack_render PRIVATE render/gl_osmesa_context.cc)
+  target_sources(safetrack_render PRIVATE render/gl/gl_osmesa_context.cc)
   target_compile_definitions(safetrack_render PUBLIC SAFETRACK_HAVE_OSMESA)
   # Headers only: libOSMesa is opened at run time (gl_osmesa_context.cc).
   target_include_directories(safetrack_render PRIVATE ${OSMESA_INCLUDE_DIRS})
   target_link_libraries(safetrack_render PRIVATE ${CMAKE_DL_LIBS})
 endif()
 if(EGL_FOUND)
-  target_sources(safetrack_render PRIVATE render/gl_egl_context.cc)
+  target_sources(safetrack_render PRIVATE render/gl/gl_egl_context.cc)
   target_compile_definitions(safetrack_render PUBLIC SAFETRACK_HAVE_EGL)
   target_link_libraries(safetrack_render PRIVATE PkgConfig::EGL)
 endif()

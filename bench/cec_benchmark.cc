@@ -17,9 +17,9 @@
 #include <memory>
 #include <vector>
 
-#include "controllers.h"
-#include "scenario.h"
-#include "simulator.h"
+#include "src/scenario/controllers.h"
+#include "src/scenario/scenario.h"
+#include "src/sim/simulator.h"
 
 namespace safetrack {
 namespace {

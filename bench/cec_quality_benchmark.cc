@@ -16,13 +16,13 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
-#include <utility>
 #include <string>
+#include <utility>
 #include <vector>
 
-#include "run_job.h"
-#include "scenario.h"
-#include "scenario_overrides.h"
+#include "bench/scenario_overrides.h"
+#include "src/run/run_job.h"
+#include "src/scenario/scenario.h"
 
 namespace safetrack {
 namespace {

@@ -7,12 +7,12 @@
 
 #include <filesystem>
 
-#include "animation_output.h"
-#include "frame_scene.h"
-#include "gl_animation.h"
-#include "gl_scene.h"
-#include "run_job.h"
-#include "scenario.h"
+#include "render/animation/animation_output.h"
+#include "render/animation/frame_scene.h"
+#include "render/gl/gl_animation.h"
+#include "render/gl/gl_scene.h"
+#include "src/run/run_job.h"
+#include "src/scenario/scenario.h"
 
 namespace safetrack {
 namespace {

@@ -26,14 +26,14 @@
 #include <string>
 #include <vector>
 
-#include "controllers.h"
-#include "gpi_controller.h"
-#include "gpi_job.h"
-#include "gpi_solver.h"
-#include "metrics.h"
-#include "scenario.h"
-#include "scenario_overrides.h"
-#include "simulator.h"
+#include "bench/scenario_overrides.h"
+#include "src/control/gpi/gpi_controller.h"
+#include "src/control/gpi/gpi_solver.h"
+#include "src/scenario/controllers.h"
+#include "src/scenario/gpi_job.h"
+#include "src/scenario/scenario.h"
+#include "src/sim/metrics.h"
+#include "src/sim/simulator.h"
 
 namespace safetrack {
 namespace {

@@ -9,12 +9,12 @@
 #include <cstdio>
 #include <filesystem>
 
-#include "animation.h"
-#include "animation_output.h"
-#include "frame_sink.h"
-#include "gif_reader.h"
-#include "run_job.h"
-#include "scenario.h"
+#include "render/animation/animation.h"
+#include "render/animation/animation_output.h"
+#include "render/animation/frame_sink.h"
+#include "render/codec/gif_reader.h"
+#include "src/run/run_job.h"
+#include "src/scenario/scenario.h"
 
 namespace safetrack {
 namespace {

@@ -35,13 +35,13 @@
 #include <thread>
 #include <vector>
 
-#include "controllers.h"
-#include "metrics.h"
-#include "random_starts.h"
-#include "reference.h"
-#include "scenario.h"
-#include "scenario_overrides.h"
-#include "simulator.h"
+#include "bench/scenario_overrides.h"
+#include "src/model/random_starts.h"
+#include "src/model/reference.h"
+#include "src/scenario/controllers.h"
+#include "src/scenario/scenario.h"
+#include "src/sim/metrics.h"
+#include "src/sim/simulator.h"
 
 namespace safetrack {
 namespace {

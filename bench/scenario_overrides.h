@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include "scenario.h"
+#include "src/scenario/scenario.h"
 
 namespace safetrack {
 

@@ -1,11 +1,13 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-# safetrack_gtests(LIBRARY TEST...): one GoogleTest binary per TEST.cc,
-# linked with LIBRARY.
+# safetrack_gtests(LIBRARY PATH...): one GoogleTest binary per PATH.cc (the
+# tests mirror the tree: base/angles_test.cc tests src/base/angles.cc), named
+# after the file and linked with LIBRARY.
 function(safetrack_gtests library)
-  foreach(test ${ARGN})
-    add_executable(${test} ${test}.cc)
+  foreach(path ${ARGN})
+    get_filename_component(test ${path} NAME)
+    add_executable(${test} ${path}.cc)
     target_compile_options(${test} PRIVATE ${SAFETRACK_WARNINGS})
     target_link_libraries(${test} PRIVATE ${library} GTest::gtest_main)
     target_compile_definitions(${test} PRIVATE
@@ -15,68 +17,68 @@ function(safetrack_gtests library)
 endfunction()
 
 safetrack_gtests(safetrack_core
-  angles_test
-  cec_controller_test
-  gpi_controller_test
-  gpi_grid_test
-  gpi_policy_file_test
-  gpi_scenario_test
-  gpi_solver_test
-  metrics_test
-  noise_test
-  number_format_test
-  p_controller_test
-  reference_test
-  run_manifest_test
-  scenario_test
-  safety_filter_test
-  safety_closed_loop_test
-  simulator_test
-  sweep_plan_test
-  sweep_run_test
-  sweep_stats_test
-  snapshot_compare_test
-  trajectory_test
-  unicycle_test)
+  base/angles_test
+  base/number_format_test
+  control/cec/cec_controller_test
+  control/gpi/gpi_controller_test
+  control/gpi/gpi_grid_test
+  control/gpi/gpi_policy_file_test
+  control/gpi/gpi_solver_test
+  control/p/p_controller_test
+  model/noise_test
+  model/reference_test
+  model/unicycle_test
+  run/run_manifest_test
+  scenario/gpi_scenario_test
+  scenario/scenario_test
+  sim/metrics_test
+  sim/safety_closed_loop_test
+  sim/safety_filter_test
+  sim/simulator_test
+  sim/trajectory_test
+  snapshot/snapshot_compare_test
+  sweep/sweep_plan_test
+  sweep/sweep_run_test
+  sweep/sweep_stats_test)
 
 # The renderer's tests link render/ as well; gl_renderer_test runs through
 # OSMesa and EGL (a backend that is absent is skipped, saying why).
 safetrack_gtests(safetrack_render
-  cairo_renderer_test
-  frame_scene_test
-  gif_encoder_test
-  gif_sink_test
-  gl_renderer_test
-  snapshot_check_test)
+  render/animation/frame_scene_test
+  render/animation/gif_sink_test
+  render/cairo/cairo_renderer_test
+  render/codec/gif_encoder_test
+  render/gl/gl_renderer_test
+  snapshot/snapshot_check_test)
 
 # The Cairo backends for figures: vector output (SVG, PDF), text measured
 # without Cairo, and figure files. text_metrics_test measures with Cairo
 # directly to compare, so it sees Cairo's and FreeType's headers.
 safetrack_gtests(safetrack_render
-  cairo_vector_renderer_test
-  figure_file_test
-  text_metrics_test)
+  render/cairo/cairo_vector_renderer_test
+  render/figures/figure_file_test
+  render/text/text_metrics_test)
 target_link_libraries(text_metrics_test PRIVATE PkgConfig::CAIRO
   Freetype::Freetype)
 
 # The plotting layer: ticks, transforms and layout (no overlapping labels).
-safetrack_gtests(safetrack_render plot_test)
+safetrack_gtests(safetrack_render render/plot/plot_test)
 
 # The report page: escaping, side-by-side tables, embedded images.
-safetrack_gtests(safetrack_render report_document_test)
+safetrack_gtests(safetrack_render render/report/report_document_test)
 
 # The run figures: their data from real and crafted runs, and the files.
-safetrack_gtests(safetrack_render run_figures_test)
+safetrack_gtests(safetrack_render render/figures/run_figures_test)
 
 # The sweep figures: bars, intervals and panels from the plan and records.
-safetrack_gtests(safetrack_render sweep_figures_test)
+safetrack_gtests(safetrack_render render/figures/sweep_figures_test)
 
-# safetrack_shell_test(NAME): tests/NAME.sh with SAFETRACK set to the binary.
+# safetrack_shell_test(NAME): tests/cli/NAME.sh with SAFETRACK set to the binary.
 function(safetrack_shell_test name)
   add_test(NAME ${name}
     COMMAND ${CMAKE_COMMAND} -E env SAFETRACK=$<TARGET_FILE:safetrack>
             SOURCE_DIR=${PROJECT_SOURCE_DIR}
-            bash ${CMAKE_CURRENT_SOURCE_DIR}/${name}.sh)
+            bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/${name}.sh)
 endfunction()
 
 # The command line, end to end: exit codes, messages and written files.
@@ -117,3 +119,11 @@ safetrack_shell_test(manifest_cli_test)
 safetrack_shell_test(bad_inputs_test)
 set_tests_properties(slurm_sweep_test PROPERTIES SKIP_RETURN_CODE 77
   TIMEOUT 120 RUN_SERIAL TRUE)
+
+# Dependencies point one way: the core never includes render/, src/'s folders
+# include only the layers before them, render/ never obtains a controller's
+# solution, and no symbol the core uses is defined only in render/ (nm).
+add_test(NAME layering_test
+  COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/layering_test.py
+          ${PROJECT_SOURCE_DIR} $<TARGET_FILE:safetrack_core>
+          $<TARGET_FILE:safetrack_render>)

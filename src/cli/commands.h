@@ -8,8 +8,8 @@
 #include <string>
 #include <vector>
 
-#include "render_settings.h"
-#include "scenario.h"
+#include "src/scenario/render_settings.h"
+#include "src/scenario/scenario.h"
 
 namespace safetrack {
 

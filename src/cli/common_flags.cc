@@ -1,7 +1,7 @@
 #include <filesystem>
 
-#include "commands.h"
-#include "input_error.h"
+#include "src/base/input_error.h"
+#include "src/cli/commands.h"
 
 namespace safetrack {
 

@@ -1,7 +1,7 @@
 #include <iostream>
 
-#include "commands.h"
-#include "gpi_job.h"
+#include "src/cli/commands.h"
+#include "src/scenario/gpi_job.h"
 
 namespace safetrack {
 

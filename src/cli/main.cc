@@ -4,9 +4,9 @@
 #include <iostream>
 #include <string>
 
-#include "commands.h"
-#include "input_error.h"
-#include "interrupt.h"
+#include "src/base/input_error.h"
+#include "src/base/interrupt.h"
+#include "src/cli/commands.h"
 
 int main(int argc, char** argv) {
   CLI::App app{

@@ -2,11 +2,11 @@
 #include <filesystem>
 #include <iostream>
 
-#include "animation_output.h"
-#include "commands.h"
-#include "files.h"
-#include "input_error.h"
-#include "trajectory.h"
+#include "render/animation/animation_output.h"
+#include "src/base/files.h"
+#include "src/base/input_error.h"
+#include "src/cli/commands.h"
+#include "src/sim/trajectory.h"
 
 namespace safetrack {
 namespace fs = std::filesystem;

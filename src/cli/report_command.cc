@@ -1,14 +1,14 @@
 // `safetrack report`: the figures and report page of a run folder, or of
 // several run folders compared side by side. The work is WriteReport
-// (src/report_output.h); this file only maps flags onto its request.
+// (render/report/report_output.h); this file only maps flags onto its request.
 #include <unistd.h>
 
 #include <iostream>
 
-#include "commands.h"
-#include "input_error.h"
-#include "report_output.h"
-#include "run_manifest.h"
+#include "render/report/report_output.h"
+#include "src/base/input_error.h"
+#include "src/cli/commands.h"
+#include "src/run/run_manifest.h"
 
 namespace safetrack {
 

@@ -3,12 +3,12 @@
 #include <filesystem>
 #include <iostream>
 
-#include "animation_output.h"
-#include "commands.h"
-#include "files.h"
-#include "report_output.h"
-#include "run_job.h"
-#include "run_manifest.h"
+#include "render/animation/animation_output.h"
+#include "render/report/report_output.h"
+#include "src/base/files.h"
+#include "src/cli/commands.h"
+#include "src/run/run_job.h"
+#include "src/run/run_manifest.h"
 
 namespace safetrack {
 
@@ -69,7 +69,7 @@ int RunRunCommand(const RunFlags& flags) {
   const RunOutcome outcome = RunScenario(scenario, !flags.no_timing);
 
   // From here the folder is being written: it has no manifest until every
-  // file is complete (src/run_manifest.h).
+  // file is complete (src/run/run_manifest.h).
   const std::vector<std::string> previous = BeginRunFolder(folder);
   std::vector<std::string> files = WriteRunFiles(scenario, outcome, folder);
   const std::filesystem::path out(folder);

@@ -1,11 +1,12 @@
 #include <filesystem>
 #include <iostream>
 
-#include "commands.h"
-#include "files.h"
-#include "input_error.h"
-#include "snapshot_check.h"
-#include "snapshot_report.h"
+#include "render/snapshot/snapshot_image_files.h"
+#include "src/base/files.h"
+#include "src/base/input_error.h"
+#include "src/cli/commands.h"
+#include "src/snapshot/snapshot_check.h"
+#include "src/snapshot/snapshot_report.h"
 
 namespace safetrack {
 namespace fs = std::filesystem;
@@ -51,7 +52,7 @@ int RunCheck(const SnapshotFlags& flags) {
   options.diff_folder = flags.diff_folder;
   options.write_diffs = !flags.no_diff;
   const SnapshotCheckResult result =
-      CheckSnapshot(flags.golden, flags.run, options);
+      CheckSnapshot(flags.golden, flags.run, options, SnapshotImageFiles());
   const std::string report = FormatSnapshotReport(result, flags.verbose);
   if (!flags.junit.empty()) {
     WriteFileAtomically(flags.junit,

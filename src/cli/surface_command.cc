@@ -2,9 +2,9 @@
 #include <filesystem>
 #include <iostream>
 
-#include "commands.h"
-#include "input_error.h"
-#include "surface_output.h"
+#include "render/gl/surface_output.h"
+#include "src/base/input_error.h"
+#include "src/cli/commands.h"
 
 namespace safetrack {
 

@@ -1,7 +1,7 @@
 // `safetrack sweep` and `safetrack merge`. A whole sweep (not a shard of
 // one) ends with its figures: each case is simulated again at the figures'
 // seed, since the records keep metrics and not trajectories, and drawn with
-// the records (src/sweep_figures_output.h).
+// the records (render/figures/sweep_figures_output.h).
 #include <unistd.h>
 
 #include <algorithm>
@@ -13,15 +13,15 @@
 #include <string>
 #include <vector>
 
-#include "commands.h"
-#include "files.h"
-#include "input_error.h"
-#include "run_job.h"
-#include "sweep_figures_output.h"
-#include "sweep_merge.h"
-#include "sweep_plan.h"
-#include "sweep_runner.h"
-#include "sweep_shard.h"
+#include "render/figures/sweep_figures_output.h"
+#include "src/base/files.h"
+#include "src/base/input_error.h"
+#include "src/cli/commands.h"
+#include "src/run/run_job.h"
+#include "src/sweep/sweep_merge.h"
+#include "src/sweep/sweep_plan.h"
+#include "src/sweep/sweep_runner.h"
+#include "src/sweep/sweep_shard.h"
 
 namespace safetrack {
 namespace {

@@ -2,9 +2,9 @@
 // unchanged, checked against their run.json manifests.
 #include <iostream>
 
-#include "commands.h"
-#include "input_error.h"
-#include "run_manifest.h"
+#include "src/base/input_error.h"
+#include "src/cli/commands.h"
+#include "src/run/run_manifest.h"
 
 namespace safetrack {
 

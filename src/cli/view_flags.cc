@@ -1,8 +1,8 @@
 // The 3D view's flags (--view, --camera, ...) of `run` and `render`.
 #include <array>
 
-#include "commands.h"
-#include "input_error.h"
+#include "src/base/input_error.h"
+#include "src/cli/commands.h"
 
 namespace safetrack {
 

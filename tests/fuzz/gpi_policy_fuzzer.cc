@@ -10,9 +10,9 @@
 #include <cstdlib>
 #include <string>
 
-#include "gpi_policy_file.h"
-#include "gpi_policy_problem.h"
-#include "input_error.h"
+#include "src/base/input_error.h"
+#include "src/control/gpi/gpi_policy_file.h"
+#include "tests/fuzz/gpi_policy_problem.h"
 
 namespace {
 

@@ -4,7 +4,7 @@
 #define SAFETRACK_TESTS_FUZZ_GPI_POLICY_PROBLEM_H_
 
 #include "../circle_gpi_problem.h"
-#include "gpi_problem.h"
+#include "src/control/gpi/gpi_problem.h"
 
 namespace safetrack {
 

@@ -8,9 +8,9 @@
 #include <filesystem>
 #include <string>
 
-#include "gpi_policy_file.h"
-#include "gpi_policy_problem.h"
-#include "gpi_solver.h"
+#include "src/control/gpi/gpi_policy_file.h"
+#include "src/control/gpi/gpi_solver.h"
+#include "tests/fuzz/gpi_policy_problem.h"
 
 int main(int argc, char** argv) {
   if (argc != 2) {

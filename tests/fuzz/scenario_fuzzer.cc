@@ -8,8 +8,8 @@
 #include <cstdlib>
 #include <string>
 
-#include "input_error.h"
-#include "scenario.h"
+#include "src/base/input_error.h"
+#include "src/scenario/scenario.h"
 
 namespace {
 

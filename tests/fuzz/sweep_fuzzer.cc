@@ -9,8 +9,8 @@
 #include <cstdlib>
 #include <string>
 
-#include "input_error.h"
-#include "sweep_plan.h"
+#include "src/base/input_error.h"
+#include "src/sweep/sweep_plan.h"
 
 namespace {
 

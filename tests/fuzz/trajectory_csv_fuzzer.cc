@@ -9,8 +9,8 @@
 #include <cstdlib>
 #include <string>
 
-#include "input_error.h"
-#include "trajectory.h"
+#include "src/base/input_error.h"
+#include "src/sim/trajectory.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data,
                                       std::size_t size) {

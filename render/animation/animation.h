@@ -1,0 +1,46 @@
+// The frame loop: draws steps 0, stride, 2 stride, ... (and always the
+// last) of a trajectory record and feeds them, in order, to a frame sink.
+// Frames are drawn in parallel, each worker with its own renderer over a
+// cached static layer; every frame is a pure function of its inputs, so
+// the output does not depend on the thread count.
+#ifndef SAFETRACK_RENDER_ANIMATION_ANIMATION_H_
+#define SAFETRACK_RENDER_ANIMATION_ANIMATION_H_
+
+#include <vector>
+
+#include "render/animation/frame_scene.h"
+#include "render/animation/frame_sink.h"
+#include "render/canvas/image.h"
+#include "src/model/world.h"
+#include "src/sim/trajectory.h"
+
+namespace safetrack {
+
+struct AnimationOptions {
+  int stride = 1;
+  double fps = 15.0;
+  int loop_count = 0;  // plays this many times; 0 plays forever
+  bool dither = false;
+  int threads = 0;        // 0: one per hardware thread
+  bool progress = false;  // a progress bar on stderr
+};
+
+// The steps that become frames.
+std::vector<int> AnimationSteps(int sample_count, int stride);
+
+// What a sink is told before the first frame (without previews and key
+// colours, which each frame loop adds).
+FrameSetup MakeFrameSetup(const FrameStyle& style,
+                          const AnimationOptions& options, int frame_count);
+
+// Draws one complete frame (both layers).
+ImageRgba RenderFrame(const World& world, const TrajectoryRecord& record,
+                      int step, const FrameStyle& style);
+
+void RenderAnimation(const World& world, const TrajectoryRecord& record,
+                     const FrameStyle& style, const AnimationOptions& options,
+                     FrameSink* sink);
+
+}  // namespace safetrack
+
+#endif  // SAFETRACK_RENDER_ANIMATION_ANIMATION_H_

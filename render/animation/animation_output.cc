@@ -1,0 +1,65 @@
+// The renderer's side of render/animation/animation_output.h.
+#include "render/animation/animation_output.h"
+
+#include "render/animation/animation.h"
+#include "render/animation/frame_scene.h"
+#include "render/animation/frame_sink.h"
+#include "render/codec/png_io.h"
+#include "render/gl/gl_animation.h"
+#include "src/base/input_error.h"
+
+namespace safetrack {
+namespace {
+
+void CheckRecord(const AnimationRequest& request) {
+  if (request.record == nullptr || request.record->samples.empty()) {
+    throw InputError("the trajectory has no rows to draw");
+  }
+}
+
+}  // namespace
+
+std::vector<std::string> WriteAnimation(const AnimationRequest& request,
+                                        const std::string& path) {
+  CheckRecord(request);
+  AnimationOptions options;
+  options.stride = request.settings.stride;
+  options.fps = request.settings.fps;
+  options.loop_count = request.settings.loop;
+  options.dither = request.settings.dither;
+  options.threads = request.threads;
+  options.progress = request.progress;
+  const std::unique_ptr<FrameSink> sink = MakeFrameSink(path);
+  if (request.settings.view == "3d") {
+    RenderAnimation3d(*request.world, *request.record,
+                      MakeFrameStyle(request.settings, request.margin_m),
+                      MakeView3dOptions(request.settings), options, sink.get());
+  } else {
+    RenderAnimation(*request.world, *request.record,
+                    MakeFrameStyle(request.settings, request.margin_m), options,
+                    sink.get());
+  }
+  return sink->WrittenFiles();
+}
+
+void WriteFrame(const AnimationRequest& request, int step,
+                const std::string& png_path) {
+  CheckRecord(request);
+  const int last = static_cast<int>(request.record->samples.size()) - 1;
+  if (step < 0 || step > last) {
+    throw InputError("--step: expected a step from 0 to " +
+                     std::to_string(last) + ", found " + std::to_string(step));
+  }
+  if (request.settings.view == "3d") {
+    WritePng(png_path,
+             RenderFrame3d(*request.world, *request.record, step,
+                           MakeFrameStyle(request.settings, request.margin_m),
+                           MakeView3dOptions(request.settings)));
+    return;
+  }
+  WritePng(png_path,
+           RenderFrame(*request.world, *request.record, step,
+                       MakeFrameStyle(request.settings, request.margin_m)));
+}
+
+}  // namespace safetrack

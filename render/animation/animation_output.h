@@ -1,0 +1,36 @@
+// What the command line asks of the renderer. The core declares it and the
+// renderer (render/animation/animation_output.cc) implements it, so src/ never
+// includes render/; the safetrack executable links both.
+#ifndef SAFETRACK_RENDER_ANIMATION_ANIMATION_OUTPUT_H_
+#define SAFETRACK_RENDER_ANIMATION_ANIMATION_OUTPUT_H_
+
+#include <string>
+#include <vector>
+
+#include "src/model/world.h"
+#include "src/scenario/render_settings.h"
+#include "src/sim/trajectory.h"
+
+namespace safetrack {
+
+struct AnimationRequest {
+  const TrajectoryRecord* record = nullptr;
+  const World* world = nullptr;
+  RenderSettings settings;
+  double margin_m = 0.0;  // the controller's safety margin, drawn as a ring
+  bool progress = false;  // a progress bar on stderr when it is a terminal
+  int threads = 0;        // 0: one per hardware thread
+};
+
+// Writes the animation: a GIF for a `.gif` path, else a folder of PNG frames.
+// Returns the files written (the GIF, or the frames in order). Throws
+// InputError on bad input or an unwritable output.
+std::vector<std::string> WriteAnimation(const AnimationRequest& request,
+                                        const std::string& path);
+// Writes the frame of one step as PNG.
+void WriteFrame(const AnimationRequest& request, int step,
+                const std::string& png_path);
+
+}  // namespace safetrack
+
+#endif  // SAFETRACK_RENDER_ANIMATION_ANIMATION_OUTPUT_H_

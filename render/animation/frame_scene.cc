@@ -1,0 +1,367 @@
+#include "render/animation/frame_scene.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <iterator>
+#include <string>
+#include <string_view>
+
+namespace safetrack {
+namespace {
+
+constexpr double kSidePaddingM = 0.45;  // room for the tick labels
+constexpr double kTopPaddingM = 0.15;
+
+std::string Format(const char* format, double a) {
+  char text[64];
+  std::snprintf(text, sizeof text, format, a);
+  // A real minus sign reads better than a hyphen.
+  std::string out(text);
+  if (!out.empty() && out[0] == '-') out.replace(0, 1, "\u2212");
+  return out;
+}
+
+Scene EmptyScene(const World& world, const TrajectoryRecord& record,
+                 const FrameStyle& style) {
+  Scene scene;
+  scene.width_px = style.width_px;
+  scene.height_px = style.height_px;
+  scene.background = style.background;
+  scene.view = FrameViewport(world, record, style);
+  return scene;
+}
+
+void AddGrid(const World& world, const FrameStyle& style, Scene* scene) {
+  const Interval& xs = world.x_limits;
+  const Interval& ys = world.y_limits;
+  const ViewTransform transform(scene->view, style.width_px, style.height_px);
+  const double label_gap_px = 4.0;
+  for (double x = std::ceil(xs.lower); x <= xs.upper; x += 1.0) {
+    if (style.show_grid) {
+      scene->items.push_back(PathItem{{{x, ys.lower}, {x, ys.upper}},
+                                      false,
+                                      std::nullopt,
+                                      Stroke{style.grid, 1.0, {}},
+                                      Space::kWorld});
+    }
+    Point label = transform.ToPixel({x, ys.lower});
+    label.y += label_gap_px;
+    scene->items.push_back(TextItem{label, Format("%.0f", x),
+                                    style.font_size_px * 0.85, style.tick_text,
+                                    TextAnchor::kTopCenter, Space::kScreen});
+  }
+  for (double y = std::ceil(ys.lower); y <= ys.upper; y += 1.0) {
+    if (style.show_grid) {
+      scene->items.push_back(PathItem{{{xs.lower, y}, {xs.upper, y}},
+                                      false,
+                                      std::nullopt,
+                                      Stroke{style.grid, 1.0, {}},
+                                      Space::kWorld});
+    }
+    Point label = transform.ToPixel({xs.lower, y});
+    label.x -= label_gap_px;
+    scene->items.push_back(TextItem{label, Format("%.0f", y),
+                                    style.font_size_px * 0.85, style.tick_text,
+                                    TextAnchor::kCenterRight, Space::kScreen});
+  }
+}
+
+std::vector<Point> Triangle(const Pose& pose, const FrameStyle& style) {
+  return PoseTriangle(pose.x, pose.y, pose.theta_radians, style.robot_length_m,
+                      style.robot_width_m);
+}
+
+// The heads-up text is laid out in fields at fixed positions (in units of
+// the font size) with right-aligned values: the labels belong to the static
+// layer and only digits that change are redrawn, which keeps GIF frames
+// small. DejaVu Sans has tabular digits, so values do not jitter.
+struct HudField {
+  int row;
+  double label_em;  // where the label starts
+  double value_em;  // where the value ends
+  const char* label;
+  const char* unit;
+};
+constexpr HudField kHudFields[] = {
+    {0, 0.0, 4.6, "t =", "s"},
+    {0, 6.6, 11.0, "step", nullptr},
+    {0, 14.8, 19.4, "v =", "m/s"},
+    {0, 22.4, 27.7, "\u03c9 =", "rad/s"},
+    {1, 0.0, 11.2, "position error", "m"},
+    {1, 14.8, 23.9, "clearance", "m"},
+};
+constexpr double kHudLeftPx = 10.0;
+constexpr double kHudTopPx = 8.0;
+
+Point HudPoint(const FrameStyle& style, int row, double em) {
+  return {kHudLeftPx + em * style.font_size_px,
+          kHudTopPx + row * style.font_size_px * 1.35};
+}
+
+void AddHudLabels(const TrajectoryRecord& record, const FrameStyle& style,
+                  Scene* scene) {
+  const double unit_gap_em = 0.3;
+  for (const HudField& field : kHudFields) {
+    scene->items.push_back(TextItem{HudPoint(style, field.row, field.label_em),
+                                    field.label, style.font_size_px,
+                                    style.hud_text, TextAnchor::kTopLeft,
+                                    Space::kScreen});
+    std::string unit = field.unit != nullptr ? field.unit : "";
+    if (field.unit == nullptr && !record.samples.empty()) {
+      unit = "/ " + std::to_string(record.samples.back().step);
+    }
+    scene->items.push_back(
+        TextItem{HudPoint(style, field.row, field.value_em + unit_gap_em), unit,
+                 style.font_size_px, style.hud_text, TextAnchor::kTopLeft,
+                 Space::kScreen});
+  }
+}
+
+void AddHudValues(const World& world, const TrajectorySample& s, bool colliding,
+                  const FrameStyle& style, Scene* scene) {
+  const double error =
+      std::hypot(s.pose.x - s.reference.x, s.pose.y - s.reference.y);
+  const std::string values[] = {
+      Format("%.1f", s.t_seconds),
+      std::to_string(s.step),
+      s.has_control ? Format("%.2f", s.control.v) : "",
+      s.has_control ? Format("%.2f", s.control.w_radians) : "",
+      Format("%.3f", error),
+      Format("%.3f", world.Clearance(s.pose.x, s.pose.y))};
+  for (std::size_t i = 0; i < std::size(kHudFields); ++i) {
+    const HudField& field = kHudFields[i];
+    scene->items.push_back(TextItem{HudPoint(style, field.row, field.value_em),
+                                    values[i], style.font_size_px,
+                                    style.hud_text, TextAnchor::kTopRight,
+                                    Space::kScreen});
+  }
+  if (colliding) {
+    scene->items.push_back(TextItem{{style.width_px - kHudLeftPx, kHudTopPx},
+                                    "COLLISION",
+                                    style.font_size_px * 1.3,
+                                    style.collision,
+                                    TextAnchor::kTopRight,
+                                    Space::kScreen});
+  }
+  if (s.safety_intervened) {
+    scene->items.push_back(
+        TextItem{{style.width_px - kHudLeftPx, HudPoint(style, 1, 0).y},
+                 "SAFETY FILTER",
+                 style.font_size_px,
+                 style.safety,
+                 TextAnchor::kTopRight,
+                 Space::kScreen});
+  }
+}
+
+Color FromRgba(std::uint32_t rgba) {
+  return {static_cast<std::uint8_t>(rgba >> 24),
+          static_cast<std::uint8_t>(rgba >> 16),
+          static_cast<std::uint8_t>(rgba >> 8),
+          static_cast<std::uint8_t>(rgba)};
+}
+
+Color* StyleColor(FrameStyle* style, std::string_view name) {
+  if (name == "background") return &style->background;
+  if (name == "grid") return &style->grid;
+  if (name == "wall") return &style->wall;
+  if (name == "tick_text") return &style->tick_text;
+  if (name == "obstacle") return &style->obstacle;
+  if (name == "margin") return &style->margin;
+  if (name == "reference_path") return &style->reference_path;
+  if (name == "reference_pose") return &style->reference_pose;
+  if (name == "robot") return &style->robot;
+  if (name == "trail") return &style->trail;
+  if (name == "plan") return &style->plan;
+  if (name == "hud_text") return &style->hud_text;
+  if (name == "collision") return &style->collision;
+  if (name == "safety") return &style->safety;
+  return nullptr;
+}
+
+}  // namespace
+
+FrameStyle MakeFrameStyle(const RenderSettings& settings, double margin_m) {
+  FrameStyle style;
+  style.width_px = settings.width_px;
+  style.height_px = settings.height_px;
+  style.show_grid = settings.show_grid;
+  style.show_reference_path = settings.show_reference_path;
+  style.show_trail = settings.show_trail;
+  style.show_plan = settings.show_plan;
+  style.show_hud = settings.show_hud;
+  style.margin_m = margin_m;
+  // Sizes follow the image; the heads-up text (about 32 em wide) always
+  // fits its width.
+  const double scale = std::min(style.width_px, style.height_px) / 800.0;
+  style.font_size_px =
+      std::min(std::max(8.0, 14.0 * scale), style.width_px / 32.0);
+  style.line_width_px = std::max(1.0, 2.0 * scale);
+  for (const auto& [name, rgba] : settings.colors) {
+    if (Color* color = StyleColor(&style, name)) *color = FromRgba(rgba);
+  }
+  return style;
+}
+
+Viewport FrameViewport(const World& world, const TrajectoryRecord& record,
+                       const FrameStyle& style) {
+  Viewport view{world.x_limits.lower, world.x_limits.upper,
+                world.y_limits.lower, world.y_limits.upper};
+  for (const TrajectorySample& s : record.samples) {
+    if (!std::isfinite(s.pose.x) || !std::isfinite(s.pose.y)) continue;
+    view.x_min = std::min(view.x_min, s.pose.x);
+    view.x_max = std::max(view.x_max, s.pose.x);
+    view.y_min = std::min(view.y_min, s.pose.y);
+    view.y_max = std::max(view.y_max, s.pose.y);
+  }
+  view.x_min -= kSidePaddingM;
+  view.x_max += kSidePaddingM;
+  view.y_min -= kSidePaddingM;
+  view.y_max += kTopPaddingM;
+  // Reserve the heads-up strip in pixels: with s the scale that fits the
+  // view into the image below the strip, growing the view by strip / s
+  // keeps that scale when the whole image is fitted.
+  const double strip_px = style.show_hud ? HudHeightPx(style) : 0.0;
+  const double width_m = view.x_max - view.x_min;
+  const double height_m = view.y_max - view.y_min;
+  const double scale = std::min(style.width_px / width_m,
+                                (style.height_px - strip_px) / height_m);
+  if (scale > 0) view.y_max += strip_px / scale;
+  return view;
+}
+
+std::vector<Point> PoseTriangle(double x, double y, double theta_radians,
+                                double length_m, double width_m) {
+  const double c = std::cos(theta_radians);
+  const double s = std::sin(theta_radians);
+  const double half = width_m / 2;
+  return {{x + length_m * c, y + length_m * s},
+          {x - half * s, y + half * c},
+          {x + half * s, y - half * c}};
+}
+
+Scene BuildStaticScene(const World& world, const TrajectoryRecord& record,
+                       const FrameStyle& style) {
+  Scene scene = EmptyScene(world, record, style);
+  AddGrid(world, style, &scene);
+  const Interval& xs = world.x_limits;
+  const Interval& ys = world.y_limits;
+  scene.items.push_back(PathItem{{{xs.lower, ys.lower},
+                                  {xs.upper, ys.lower},
+                                  {xs.upper, ys.upper},
+                                  {xs.lower, ys.upper}},
+                                 true,
+                                 std::nullopt,
+                                 Stroke{style.wall, 2.5, {}},
+                                 Space::kWorld});
+  for (const CircleObstacle& o : world.obstacles) {
+    if (style.margin_m > 0) {
+      scene.items.push_back(CircleItem{{o.center_x, o.center_y},
+                                       o.radius + style.margin_m,
+                                       style.margin,
+                                       std::nullopt,
+                                       Space::kWorld});
+    }
+    scene.items.push_back(CircleItem{{o.center_x, o.center_y},
+                                     o.radius,
+                                     style.obstacle,
+                                     std::nullopt,
+                                     Space::kWorld});
+  }
+  if (style.show_reference_path && !record.samples.empty()) {
+    PathItem path;
+    for (const TrajectorySample& s : record.samples) {
+      path.points.push_back({s.reference.x, s.reference.y});
+    }
+    path.stroke = Stroke{style.reference_path, style.line_width_px, {}};
+    scene.items.push_back(std::move(path));
+  }
+  if (style.show_hud) AddHudLabels(record, style, &scene);
+  return scene;
+}
+
+Scene BuildDynamicScene(const World& world, const TrajectoryRecord& record,
+                        int step, const FrameStyle& style) {
+  Scene scene = EmptyScene(world, record, style);
+  const TrajectorySample& s = record.samples[step];
+  if (style.show_trail && step > 0) {
+    PathItem trail;
+    for (int k = 0; k <= step; ++k) {
+      trail.points.push_back(
+          {record.samples[k].pose.x, record.samples[k].pose.y});
+    }
+    trail.stroke = Stroke{style.trail, style.line_width_px, {}};
+    scene.items.push_back(std::move(trail));
+  }
+  if (style.show_plan && !s.plan_poses.empty()) {
+    PathItem plan;
+    plan.points.push_back({s.pose.x, s.pose.y});
+    for (const Pose& p : s.plan_poses) plan.points.push_back({p.x, p.y});
+    plan.stroke = Stroke{style.plan, style.line_width_px, {6.0, 4.0}};
+    scene.items.push_back(std::move(plan));
+  }
+  scene.items.push_back(PathItem{Triangle(s.reference, style), true,
+                                 style.reference_pose, std::nullopt,
+                                 Space::kWorld});
+  scene.items.push_back(PathItem{Triangle(s.pose, style), true, style.robot,
+                                 std::nullopt, Space::kWorld});
+  if (s.safety_intervened) {
+    scene.items.push_back(CircleItem{{s.pose.x, s.pose.y},
+                                     style.robot_length_m * 0.65,
+                                     std::nullopt,
+                                     Stroke{style.safety, 2.0, {}},
+                                     Space::kWorld});
+  }
+  const bool colliding = world.InCollision(s.pose.x, s.pose.y);
+  if (colliding) {
+    scene.items.push_back(CircleItem{{s.pose.x, s.pose.y},
+                                     style.robot_length_m * 0.8,
+                                     std::nullopt,
+                                     Stroke{style.collision, 3.0, {}},
+                                     Space::kWorld});
+    const double w = style.width_px, h = style.height_px;
+    scene.items.push_back(
+        PathItem{{{2, 2}, {w - 2, 2}, {w - 2, h - 2}, {2, h - 2}},
+                 true,
+                 std::nullopt,
+                 Stroke{style.collision, 4.0, {}},
+                 Space::kScreen});
+  }
+  if (style.show_hud) AddHudValues(world, s, colliding, style, &scene);
+  return scene;
+}
+
+double HudHeightPx(const FrameStyle& style) {
+  return kHudTopPx + 2.35 * 1.35 * style.font_size_px;
+}
+
+Scene BuildHudScene(const World& world, const TrajectoryRecord& record,
+                    int step, const FrameStyle& style) {
+  Scene scene;
+  scene.width_px = style.width_px;
+  scene.height_px = static_cast<int>(std::ceil(HudHeightPx(style)));
+  scene.background = Color{0, 0, 0, 0};
+  if (!style.show_hud) return scene;
+  // A light backing keeps the text readable over whatever is behind it.
+  const double w = scene.width_px, h = scene.height_px;
+  scene.items.push_back(PathItem{{{0, 0}, {w, 0}, {w, h}, {0, h}},
+                                 true,
+                                 style.background.WithAlpha(210),
+                                 std::nullopt,
+                                 Space::kScreen});
+  AddHudLabels(record, style, &scene);
+  const TrajectorySample& s = record.samples[step];
+  AddHudValues(world, s, world.InCollision(s.pose.x, s.pose.y), style, &scene);
+  return scene;
+}
+
+Scene BuildFrameScene(const World& world, const TrajectoryRecord& record,
+                      int step, const FrameStyle& style) {
+  Scene scene = BuildStaticScene(world, record, style);
+  Scene dynamic = BuildDynamicScene(world, record, step, style);
+  for (SceneItem& item : dynamic.items) scene.items.push_back(std::move(item));
+  return scene;
+}
+
+}  // namespace safetrack

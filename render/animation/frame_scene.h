@@ -1,0 +1,86 @@
+// Scene builders for the top-down animation frame: arena walls and a metre
+// grid, obstacles (with the controller's safety margin as a faint ring), the
+// reference path, the current reference pose (blue triangle) and the robot
+// (red triangle, base 0.25 m centred on the position, tip 0.5 m ahead, as in
+// the course starter's animation), the trail so far, the predicted plan
+// (dashed) and a heads-up text. A collision is shown by a red ring round
+// the robot, a red frame border and a red COLLISION label; a step whose
+// control the safety filter changed by an amber ring round the robot and an
+// amber SAFETY FILTER label.
+//
+// The frame splits into a static layer, the same on every step and drawn
+// once, and a dynamic layer drawn over it per step.
+#ifndef SAFETRACK_RENDER_ANIMATION_FRAME_SCENE_H_
+#define SAFETRACK_RENDER_ANIMATION_FRAME_SCENE_H_
+
+#include "render/canvas/image.h"
+#include "render/canvas/scene.h"
+#include "src/model/world.h"
+#include "src/scenario/render_settings.h"
+#include "src/sim/trajectory.h"
+
+namespace safetrack {
+
+struct FrameStyle {
+  int width_px = 800;
+  int height_px = 800;
+  Color background{255, 255, 255, 255};
+  Color grid{229, 229, 229, 255};
+  Color wall{40, 40, 40, 255};
+  Color tick_text{90, 90, 90, 255};
+  Color obstacle{127, 127, 127, 255};
+  Color margin{127, 127, 127, 60};
+  Color reference_path{31, 119, 180, 110};
+  Color reference_pose{31, 119, 180, 255};
+  Color robot{214, 39, 40, 255};
+  Color trail{255, 127, 14, 255};
+  Color plan{44, 160, 44, 255};
+  Color hud_text{30, 30, 30, 255};
+  Color collision{230, 0, 0, 255};
+  Color safety{230, 145, 0, 255};
+  bool show_grid = true;
+  bool show_reference_path = true;
+  bool show_trail = true;
+  bool show_plan = true;
+  bool show_hud = true;
+  double margin_m = 0.0;  // drawn as a ring round each obstacle when > 0
+  double robot_length_m = 0.5;
+  double robot_width_m = 0.25;
+  double line_width_px = 2.0;
+  double font_size_px = 14.0;
+};
+
+// The style a scenario's [render] section asks for; sizes scale with the
+// image so small frames stay legible.
+FrameStyle MakeFrameStyle(const RenderSettings& settings, double margin_m);
+
+// The view every frame of a run uses: the arena (grown to hold the whole
+// trajectory if the robot leaves it) with room for tick labels, and above it
+// a strip of the image kept free for the heads-up text.
+Viewport FrameViewport(const World& world, const TrajectoryRecord& record,
+                       const FrameStyle& style);
+
+// The triangle of a pose: tip, then the two base corners.
+std::vector<Point> PoseTriangle(double x, double y, double theta_radians,
+                                double length_m, double width_m);
+
+Scene BuildStaticScene(const World& world, const TrajectoryRecord& record,
+                       const FrameStyle& style);
+// The items of step `step` (0 ... samples - 1) only, with no background.
+Scene BuildDynamicScene(const World& world, const TrajectoryRecord& record,
+                        int step, const FrameStyle& style);
+// The height of the strip at the top of the image the heads-up text takes.
+double HudHeightPx(const FrameStyle& style);
+// The heads-up text of step `step` alone, labels and values over a light
+// translucent backing, in a scene HudHeightPx tall with a transparent
+// background: for views that draw everything else another way (3D).
+Scene BuildHudScene(const World& world, const TrajectoryRecord& record,
+                    int step, const FrameStyle& style);
+
+// Both layers in one scene.
+Scene BuildFrameScene(const World& world, const TrajectoryRecord& record,
+                      int step, const FrameStyle& style);
+
+}  // namespace safetrack
+
+#endif  // SAFETRACK_RENDER_ANIMATION_FRAME_SCENE_H_

@@ -1,0 +1,120 @@
+// The standard figures of a run, and of several runs compared: trajectory,
+// tracking error, controls, clearance, controller time, and for GPI runs the
+// value function and policy over slices of the error state. Builders turn
+// trajectory records into plot figures (render/plot/plot.h) and never see a
+// backend; WriteRunFigures lays them out and writes each as PNG, SVG and PDF
+// under a stable name.
+#ifndef SAFETRACK_RENDER_FIGURES_RUN_FIGURES_H_
+#define SAFETRACK_RENDER_FIGURES_RUN_FIGURES_H_
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "render/figures/figure_file.h"
+#include "render/plot/plot.h"
+#include "src/control/gpi/gpi_problem.h"
+#include "src/control/gpi/gpi_solver.h"
+#include "src/scenario/scenario.h"
+#include "src/sim/trajectory.h"
+
+namespace safetrack {
+
+// One run to draw. With several runs, run i is drawn in kSeriesColors[i]
+// and named by `label` in legends.
+struct RunFigureInput {
+  std::string label;  // e.g. the controller, or the run folder's name
+  const Scenario* scenario = nullptr;
+  const TrajectoryRecord* record = nullptr;
+  // A GPI run's solution when the caller has it in memory (see
+  // LoadGpiSolutions); the GPI figures otherwise obtain it themselves.
+  std::shared_ptr<const GpiSolution> gpi_solution;
+};
+
+// Obtains the solution of every GPI run once (runs with the same problem
+// share it; ObtainGpiSolution reads the cached policy, or solves) and sets
+// their gpi_solution, so the slice figures and the 3D value surface do not
+// each read a policy of tens of megabytes.
+void LoadGpiSolutions(std::vector<RunFigureInput>* runs);
+
+// A figure written as figures_dir/<name>.png, .svg and .pdf.
+struct WrittenFigure {
+  std::string name;     // stable file stem, e.g. "trajectory"
+  std::string title;    // e.g. "Trajectory"
+  std::string caption;  // one or two sentences for the report
+  bool vector = true;   // false: PNG only (the OpenGL figures)
+};
+
+// The builders. Each draws every run, run i in kSeriesColors[i] (cycling
+// past eight) and labelled by its label.
+
+// The arena with equal aspect: the reference path (dashed), each run's path,
+// start and end markers, obstacles with the drawn safety margin as a dashed
+// ring, the samples in collision as red crosses and those whose control the
+// safety filter changed as amber triangles.
+Figure TrajectoryFigure(const std::vector<RunFigureInput>& runs);
+// Position error ||p - r|| over time above the wrapped heading error
+// wrap(theta - alpha), as src/sim/metrics.h defines them.
+Figure TrackingErrorFigure(const std::vector<RunFigureInput>& runs);
+// The applied v above the applied w over time, each held over its step, with
+// the control bounds, and amber triangles at the v the controller asked for
+// where the safety filter lowered it.
+Figure ControlsFigure(const std::vector<RunFigureInput>& runs);
+// Clearance to the nearest obstacle boundary (solid) and arena wall (dashed)
+// over time, with the zero line a collision crosses.
+Figure ClearanceFigure(const std::vector<RunFigureInput>& runs);
+// Whether any run measured the controller's time per step.
+bool HasSolveTimes(const std::vector<RunFigureInput>& runs);
+// The time per step of the runs that measured it, over time (left) and as a
+// histogram (right) with each run's median and 99th percentile. The bins
+// reach past the 99th percentile by its distance from the median; slower
+// steps count in the last bin.
+Figure SolveTimeFigure(const std::vector<RunFigureInput>& runs);
+
+// What a GPI slice figure shows at each position-error node.
+enum class GpiSliceQuantity { kValue, kPolicyV, kPolicyW };
+// Heatmap cells per side, odd so one cell is centred on zero error.
+inline constexpr int kGpiSliceCells = 161;
+// The layers a GPI slice figure shows: four spread evenly from layer 0 (all
+// of them when there are fewer).
+std::vector<int> GpiSliceLayers(const GpiProblem& problem);
+// A grid of heatmaps over the position error (ex, ey) at zero heading
+// error, one per layer of GpiSliceLayers, on one colour scale with a colour
+// bar per row: the value V, interpolated bilinearly between nodes as the
+// solver reads it and drawn as log10(1 + V), or a control of the policy,
+// taken at the nearest node as the policy is defined there. On phase layers the
+// obstacles and walls are outlined where they sit relative to the reference
+// position.
+Figure GpiSliceFigure(const GpiProblem& problem, const GpiSolution& solution,
+                      GpiSliceQuantity quantity);
+
+// A figure and what it is written and reported as.
+struct RunFigure {
+  std::string name;
+  std::string title;
+  std::string caption;  // facts computed from the runs
+  Figure figure;
+};
+// Every figure that applies to the runs, in report order, without drawing
+// them: the four above, controller time when measured, and the GPI slices
+// of each distinct GPI problem among the runs (from ObtainGpiSolution: the
+// policy file, the cache or a solve). Throws InputError when a GPI policy
+// cannot be obtained.
+std::vector<RunFigure> BuildRunFigures(const std::vector<RunFigureInput>& runs);
+
+// The GPI slice figures (value, policy v, policy w) of each distinct GPI
+// problem among the runs, named gpi_value, gpi_policy_v and gpi_policy_w,
+// each with "_" and the run's label appended when there are several.
+std::vector<RunFigure> GpiRunFigures(const std::vector<RunFigureInput>& runs);
+
+// Writes every figure that applies to the runs (controller time only when
+// it was measured; GPI slices only for GPI runs) into figures_dir (created
+// if missing) and returns them in report order. Throws InputError when a
+// file cannot be written or a GPI policy cannot be obtained.
+std::vector<WrittenFigure> WriteRunFigures(
+    const std::vector<RunFigureInput>& runs, const std::string& figures_dir,
+    const FigureFileOptions& options);
+
+}  // namespace safetrack
+
+#endif  // SAFETRACK_RENDER_FIGURES_RUN_FIGURES_H_

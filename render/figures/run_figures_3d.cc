@@ -1,0 +1,91 @@
+#include "render/figures/run_figures_3d.h"
+
+#include <cstdio>
+#include <filesystem>
+
+#include "render/animation/animation_output.h"
+#include "render/gl/gl_surface.h"
+#include "render/gl/surface_output.h"
+#include "src/base/input_error.h"
+#include "src/scenario/gpi_job.h"
+
+namespace safetrack {
+namespace {
+
+// The size of the other figures' PNGs at 150 dpi (460 pt wide).
+constexpr int kWidthPx = 960;
+constexpr int kHeightPx = 720;
+
+}  // namespace
+
+std::vector<WrittenFigure> WriteRun3dFigures(const RunFigureInput& run,
+                                             const std::string& figures_dir,
+                                             std::string* note) {
+  std::vector<WrittenFigure> written;
+  const Scenario& scenario = *run.scenario;
+  const std::filesystem::path folder(figures_dir);
+  AnimationRequest request;
+  request.record = run.record;
+  request.world = &scenario.world;
+  request.settings = scenario.render;
+  request.settings.view = "3d";
+  request.settings.camera = "fixed";
+  request.settings.width_px = kWidthPx;
+  request.settings.height_px = kHeightPx;
+  request.margin_m = DrawnMargin(scenario);
+  const int last = static_cast<int>(run.record->samples.size()) - 1;
+  try {
+    WriteFrame(request, last, (folder / "view3d.png").string());
+  } catch (const InputError& error) {
+    *note = std::string("No 3D view: ") + error.what();
+    return written;
+  }
+  char caption[256];
+  std::snprintf(caption, sizeof caption,
+                "The run in 3D at its last step (t = %.1f s): the robot's "
+                "trail, the reference ribbon, obstacles as cylinders with "
+                "the safety margin as a translucent ring. OpenGL (Mesa "
+                "llvmpipe), PNG only.",
+                run.record->samples[last].t_seconds);
+  written.push_back({"view3d", "3D view", caption, false});
+
+  if (scenario.controller != "gpi") return written;
+  const GpiProblem problem = MakeScenarioGpiProblem(scenario);
+  SurfaceRequest surface;
+  surface.input = scenario.gpi.policy_path.empty()
+                      ? GpiCachePath(scenario, problem)
+                      : scenario.gpi.policy_path;
+  surface.log_scale = true;
+  surface.width_px = kWidthPx;
+  surface.height_px = kHeightPx;
+  surface.gl = scenario.render.gl;
+  surface.msaa = scenario.render.msaa;
+  const std::string png = (folder / "gpi_surface.png").string();
+  try {
+    if (run.gpi_solution != nullptr) {
+      // The value at phase 0 and zero heading error, as the policy file
+      // reader slices it.
+      const GpiSolution& solution = *run.gpi_solution;
+      WriteSurfaceFigure(
+          SliceGpiTable(
+              problem.x_axis.nodes(), problem.y_axis.nodes(),
+              problem.heading_axis.size(), 0, problem.heading_axis.size() / 2,
+              [&](std::uint64_t state) { return solution.value[state]; }),
+          surface, png);
+    } else {
+      WriteSurfaceFigure(surface, png);
+    }
+  } catch (const InputError& error) {
+    *note = std::string("No GPI value surface: ") + error.what();
+    return written;
+  }
+  written.push_back(
+      {"gpi_surface", "GPI value surface",
+       "The GPI value function over the position error at zero heading "
+       "error and phase 0, as a height surface on a log scale "
+       "(log10(1 + V)). OpenGL, PNG only.",
+       false});
+  return written;
+}
+
+}  // namespace safetrack

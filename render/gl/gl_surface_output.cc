@@ -1,0 +1,37 @@
+// The renderer's side of render/gl/surface_output.h.
+#include "render/codec/png_io.h"
+#include "render/gl/gl_surface.h"
+#include "render/gl/surface_output.h"
+#include "src/base/files.h"
+#include "src/base/input_error.h"
+
+namespace safetrack {
+
+void WriteSurfaceFigure(const SurfaceRequest& request,
+                        const std::string& png_path) {
+  const std::string& input = request.input;
+  const bool policy =
+      input.size() > 7 && input.compare(input.size() - 7, 7, ".policy") == 0;
+  WriteSurfaceFigure(
+      policy ? ReadGpiValueSurface(input, request.layer, request.heading)
+             : ParseSurfaceCsv(ReadFile(input), input),
+      request, png_path);
+}
+
+void WriteSurfaceFigure(const SurfaceGrid& grid, const SurfaceRequest& request,
+                        const std::string& png_path) {
+  SurfaceOptions options;
+  if (!ParseGlBackend(request.gl, &options.renderer.backend)) {
+    throw InputError("--gl: expected auto, osmesa or egl, found '" +
+                     request.gl + "'");
+  }
+  options.renderer.width_px = request.width_px;
+  options.renderer.height_px = request.height_px;
+  options.renderer.samples = request.msaa;
+  options.log_scale = request.log_scale;
+  options.azimuth_degrees = request.azimuth_degrees;
+  options.elevation_degrees = request.elevation_degrees;
+  WritePng(png_path, RenderSurface(grid, options));
+}
+
+}  // namespace safetrack

@@ -1,0 +1,32 @@
+// What `safetrack surface` asks of the renderer: a value-function surface
+// figure as PNG. The core declares it and the OpenGL renderer
+// (render/gl/gl_surface_output.cc) implements it, so src/ never includes
+// render/; the safetrack executable links both.
+#ifndef SAFETRACK_RENDER_GL_SURFACE_OUTPUT_H_
+#define SAFETRACK_RENDER_GL_SURFACE_OUTPUT_H_
+
+#include <string>
+
+namespace safetrack {
+
+struct SurfaceRequest {
+  // A GPI policy file (*.policy) or a CSV of numbers, one array row a line.
+  std::string input;
+  int layer = 0;     // policy files: the layer (reference phase or heading)
+  int heading = -1;  // policy files: heading node; -1 the zero-error node
+  bool log_scale = false;
+  int width_px = 800;
+  int height_px = 600;
+  std::string gl = "auto";  // "auto", "osmesa" or "egl"
+  int msaa = 4;
+  double azimuth_degrees = -60.0;
+  double elevation_degrees = 35.0;
+};
+
+// Writes the figure; throws InputError on bad input or no OpenGL context.
+void WriteSurfaceFigure(const SurfaceRequest& request,
+                        const std::string& png_path);
+
+}  // namespace safetrack
+
+#endif  // SAFETRACK_RENDER_GL_SURFACE_OUTPUT_H_

@@ -1,0 +1,34 @@
+// What `safetrack report` and `safetrack run` ask of the renderer: the
+// figures of one run or of runs compared, and a report page (report.md and
+// a self-contained report.html) that shows them. The core declares it and
+// the renderer (render/report/run_report.cc) implements it, so src/ never
+// includes render/; the safetrack executable links both.
+#ifndef SAFETRACK_RENDER_REPORT_REPORT_OUTPUT_H_
+#define SAFETRACK_RENDER_REPORT_REPORT_OUTPUT_H_
+
+#include <string>
+#include <vector>
+
+namespace safetrack {
+
+struct ReportRequest {
+  // Run folders, each with trajectory.csv, metrics.json and scenario.toml
+  // (plan.csv and animation.gif when present). One folder: its report;
+  // several: the runs compared.
+  std::vector<std::string> run_folders;
+  // Where figures/, report.md and report.html go; empty means the run folder
+  // (required when comparing).
+  std::string out_folder;
+  double dpi = 150.0;
+  bool progress = false;  // a line per stage on stderr
+};
+
+// Writes out_folder/figures/*.{png,svg,pdf}, report.md and report.html and
+// returns their paths relative to out_folder ('/'-separated). Throws
+// InputError naming the folder and file when a run folder is missing a file
+// or holds a bad one.
+std::vector<std::string> WriteReport(const ReportRequest& request);
+
+}  // namespace safetrack
+
+#endif  // SAFETRACK_RENDER_REPORT_REPORT_OUTPUT_H_

@@ -1,0 +1,372 @@
+// WriteReport (render/report/report_output.h): reads run folders, draws their
+// figures and writes report.md and report.html. Every input is read and checked
+// before anything is written, so a bad run folder leaves no figures or
+// half a report behind; the report holds no dates or absolute paths, so the
+// same run folders give the same bytes.
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <map>
+#include <nlohmann/json.hpp>
+
+#include "render/figures/run_figures.h"
+#include "render/figures/run_figures_3d.h"
+#include "render/report/report_document.h"
+#include "render/report/report_output.h"
+#include "src/base/files.h"
+#include "src/base/input_error.h"
+#include "src/base/number_format.h"
+#include "src/scenario/scenario.h"
+#include "src/sim/trajectory.h"
+
+namespace safetrack {
+namespace {
+namespace fs = std::filesystem;
+
+struct LoadedRun {
+  std::string folder;  // as given
+  std::string label;
+  Scenario scenario;
+  TrajectoryRecord record;
+  nlohmann::ordered_json metrics;
+  std::string animation_gif;  // empty when the folder has none
+};
+
+// The folder's own name, also for "." or a trailing slash.
+std::string FolderName(const std::string& folder) {
+  fs::path path = fs::absolute(folder).lexically_normal();
+  if (!path.has_filename()) path = path.parent_path();
+  const std::string name = path.filename().string();
+  return name.empty() ? path.string() : name;
+}
+
+// The path of a file every run folder has, or InputError saying it lacks it.
+std::string RequiredFile(const std::string& folder, const char* name) {
+  const fs::path path = fs::path(folder) / name;
+  std::error_code error;
+  if (!fs::exists(path, error)) {
+    throw InputError(folder + ": no " + name +
+                     " (is this a safetrack run folder?)");
+  }
+  if (!fs::is_regular_file(path, error)) {
+    throw InputError(path.string() + ": expected a file");
+  }
+  return path.string();
+}
+
+nlohmann::ordered_json ReadMetrics(const std::string& path) {
+  const std::string text = ReadFile(path);
+  nlohmann::ordered_json metrics;
+  try {
+    metrics = nlohmann::ordered_json::parse(text);
+  } catch (const nlohmann::json::parse_error& error) {
+    throw InputError(path + ": not valid JSON (at byte " +
+                     std::to_string(error.byte) +
+                     "); expected the metrics object `safetrack run` writes");
+  }
+  if (!metrics.is_object() || metrics.empty()) {
+    throw InputError(path +
+                     ": expected a JSON object of metrics, as `safetrack run` "
+                     "writes");
+  }
+  return metrics;
+}
+
+LoadedRun LoadRun(const std::string& folder) {
+  std::error_code error;
+  if (!fs::exists(folder, error)) {
+    throw InputError(folder +
+                     ": no such folder (expected a safetrack run "
+                     "folder)");
+  }
+  if (!fs::is_directory(folder, error)) {
+    throw InputError(folder +
+                     ": not a folder (expected a safetrack run "
+                     "folder)");
+  }
+  // Checked before any is parsed, so a folder that is not a run folder is
+  // told so rather than about its first odd file.
+  const std::string trajectory = RequiredFile(folder, "trajectory.csv");
+  const std::string metrics = RequiredFile(folder, "metrics.json");
+  const std::string scenario = RequiredFile(folder, "scenario.toml");
+
+  LoadedRun run;
+  run.folder = folder;
+  run.scenario = LoadScenario(scenario);
+  run.record = ReadTrajectoryCsv(trajectory);
+  if (run.record.samples.empty()) {
+    throw InputError(trajectory + ": the trajectory has no rows");
+  }
+  const fs::path plans = fs::path(folder) / "plan.csv";
+  if (fs::is_regular_file(plans, error)) {
+    ParsePlanCsv(ReadFile(plans.string()), plans.string(), &run.record);
+  }
+  run.metrics = ReadMetrics(metrics);
+  const fs::path gif = fs::path(folder) / "animation.gif";
+  if (fs::is_regular_file(gif, error)) {
+    run.animation_gif = ReadFile(gif.string());
+    if (run.animation_gif.compare(0, 4, "GIF8") != 0) {
+      throw InputError(gif.string() + ": expected a GIF image");
+    }
+  }
+  return run;
+}
+
+// A single run is named by its controller, so its figures do not depend on
+// where the folder is (a snapshot check compares them across folders).
+// Runs compared are named by their folders; equal names get " (2)",
+// " (3)" ... in order.
+void AssignLabels(std::vector<LoadedRun>* runs) {
+  if (runs->size() == 1) {
+    runs->front().label = runs->front().scenario.controller;
+    return;
+  }
+  std::map<std::string, int> taken;
+  for (const LoadedRun& run : *runs) ++taken[FolderName(run.folder)];
+  std::map<std::string, int> seen;
+  for (LoadedRun& run : *runs) {
+    const std::string name = FolderName(run.folder);
+    if (taken[name] == 1 || ++seen[name] == 1) {
+      run.label = name;
+      continue;
+    }
+    int n = seen[name];
+    std::string label;
+    do {
+      label = name + " (" + std::to_string(n++) + ")";
+    } while (taken.count(label) > 0);
+    taken[label] = 1;
+    run.label = label;
+  }
+}
+
+// Six significant digits: enough to tell settings apart, short enough to
+// read (the exact values are in scenario.toml).
+std::string Short(double value) { return FormatSignificant(value, 6); }
+
+std::string Weight(const Eigen::Matrix2d& m) {
+  if (m(0, 1) == 0.0 && m(1, 0) == 0.0) {
+    if (m(0, 0) == m(1, 1)) return Short(m(0, 0));
+    return "diag(" + Short(m(0, 0)) + ", " + Short(m(1, 1)) + ")";
+  }
+  return "[[" + Short(m(0, 0)) + ", " + Short(m(0, 1)) + "], [" +
+         Short(m(1, 0)) + ", " + Short(m(1, 1)) + "]]";
+}
+
+const char* ReferenceName(ReferenceKind kind) {
+  switch (kind) {
+    case ReferenceKind::kLissajous:
+      return "lissajous";
+    case ReferenceKind::kCircle:
+      return "circle";
+    case ReferenceKind::kFigure8:
+      return "figure8";
+    case ReferenceKind::kCsv:
+      return "csv";
+  }
+  return "?";
+}
+
+const char* SolverName(CecSolver solver) {
+  switch (solver) {
+    case CecSolver::kNormalLm:
+      return "normal_lm";
+    case CecSolver::kTinySolver:
+      return "tiny_solver";
+    case CecSolver::kProblem:
+      return "problem";
+  }
+  return "?";
+}
+
+// The scenario keys a reader needs to tell runs apart; names are the
+// scenario file's keys.
+std::vector<ReportValue> Parameters(const Scenario& s) {
+  std::vector<ReportValue> out;
+  const auto add = [&out](const std::string& name, const std::string& value) {
+    out.push_back({name, value, false});
+  };
+  add("name", s.name);
+  add("time.dt", Short(s.dt_seconds) + " s");
+  add("steps", std::to_string(s.steps()));
+  add("robot.start", "x " + Short(s.start.x) + " m, y " + Short(s.start.y) +
+                         " m, θ " + Short(s.start.theta_radians) + " rad");
+  add("robot.limits", "v [" + Short(s.limits.v.lower) + ", " +
+                          Short(s.limits.v.upper) + "] m/s, ω [" +
+                          Short(s.limits.w.lower) + ", " +
+                          Short(s.limits.w.upper) + "] rad/s");
+  add("noise.stream", std::string(ToString(s.noise)));
+  add("noise.sigma", "x " + Short(s.sigma[0]) + " m, y " + Short(s.sigma[1]) +
+                         " m, θ " + Short(s.sigma[2]) + " rad");
+  add("noise.seed", std::to_string(s.seed));
+  add("reference.kind", ReferenceName(s.reference.kind));
+  std::string obstacles;
+  for (const CircleObstacle& o : s.world.obstacles) {
+    if (!obstacles.empty()) obstacles += "; ";
+    obstacles += "(" + Short(o.center_x) + ", " + Short(o.center_y) + ") r " +
+                 Short(o.radius) + " m";
+  }
+  add("obstacles", obstacles.empty() ? "none" : obstacles);
+  add("controller.kind", s.controller);
+  if (s.controller == "p") {
+    add("p.k_v", Short(s.p.k_v) + " 1/s");
+    add("p.k_w", Short(s.p.k_w) + " 1/s");
+  } else if (s.controller == "cec") {
+    const CecOptions& c = s.cec;
+    add("cec.solver", SolverName(c.solver));
+    add("cec.horizon", std::to_string(c.horizon) + " steps");
+    add("cec.gamma", Short(c.gamma));
+    add("cec.Q, q, R", Weight(c.Q) + ", " + Short(c.q) + ", " + Weight(c.R));
+    add("cec.margin",
+        Short(c.margin_m) + " m + " + Short(c.margin_sigma_multiple) + " σ");
+    add("cec.max_iterations", std::to_string(c.max_iterations));
+  } else if (s.controller == "gpi") {
+    const GpiOptions& g = s.gpi;
+    add("gpi.layers", std::string(ToString(g.layers)));
+    add("gpi.grid", std::to_string(g.error_points[0]) + " × " +
+                        std::to_string(g.error_points[1]) + " × " +
+                        std::to_string(g.heading_points) + " states, " +
+                        std::to_string(g.v_points) + " × " +
+                        std::to_string(g.w_points) + " controls");
+    add("gpi.gamma", Short(g.gamma));
+    add("gpi.Q, q, R", Weight(g.Q) + ", " + Short(g.q) + ", " + Weight(g.R));
+    add("gpi.lookup", std::string(ToString(g.lookup)));
+  }
+  return out;
+}
+
+std::string MetricText(const nlohmann::ordered_json& value) {
+  if (value.is_null()) return "n/a";  // not measured (--no-timing)
+  if (value.is_string()) return value.get<std::string>();
+  if (value.is_number_integer() || value.is_boolean()) return value.dump();
+  if (!value.is_number()) return value.dump();
+  const double x = value.get<double>();
+  const double magnitude = std::abs(x);
+  char text[32];
+  if (x == 0.0 || (magnitude >= 1e-3 && magnitude < 1e9)) {
+    std::snprintf(text, sizeof text, "%.4f", x);
+  } else {
+    std::snprintf(text, sizeof text, "%.3e", x);
+  }
+  return text;
+}
+
+std::vector<ReportValue> Metrics(const nlohmann::ordered_json& metrics) {
+  std::vector<ReportValue> out;
+  for (const auto& [key, value] : metrics.items()) {
+    ReportValue row;
+    row.name = key;
+    row.value = MetricText(value);
+    // Right-aligned whatever the type, so a column reads as one.
+    row.numeric = true;
+    out.push_back(row);
+  }
+  return out;
+}
+
+std::string Title(const std::vector<LoadedRun>& runs) {
+  if (runs.size() == 1) {
+    return "Run report: " + runs[0].scenario.name + ", controller " +
+           runs[0].scenario.controller;
+  }
+  std::string title = "Comparison: ";
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    title += (i > 0 ? " vs " : "") + runs[i].label;
+  }
+  return title;
+}
+
+}  // namespace
+
+std::vector<std::string> WriteReport(const ReportRequest& request) {
+  if (request.run_folders.empty()) {
+    throw InputError("report: expected at least one run folder");
+  }
+  if (request.run_folders.size() > 1 && request.out_folder.empty()) {
+    throw InputError(
+        "report: comparing several runs needs --out DIR for the report");
+  }
+  if (!(request.dpi >= 10.0 && request.dpi <= 1200.0)) {
+    throw InputError("report: --dpi: expected a number in [10, 1200], found " +
+                     Short(request.dpi));
+  }
+  const auto progress = [&request](const std::string& line) {
+    if (request.progress) std::cerr << "safetrack report: " << line << "\n";
+  };
+  std::vector<LoadedRun> runs;
+  for (const std::string& folder : request.run_folders) {
+    progress("reading " + folder);
+    runs.push_back(LoadRun(folder));
+  }
+  AssignLabels(&runs);
+  const std::string out_folder =
+      request.out_folder.empty() ? request.run_folders[0] : request.out_folder;
+  const fs::path out(out_folder);
+
+  std::vector<RunFigureInput> inputs;
+  for (const LoadedRun& run : runs) {
+    inputs.push_back({run.label, &run.scenario, &run.record, nullptr});
+  }
+  // A single run's GPI solution serves both the slice figures and the 3D
+  // surface; a comparison has no 3D figures and loads one at a time.
+  if (inputs.size() == 1) LoadGpiSolutions(&inputs);
+  FigureFileOptions options;
+  options.dpi = request.dpi;
+  const fs::path figures_dir = out / "figures";
+  progress("drawing figures into " + figures_dir.string());
+  std::vector<WrittenFigure> written =
+      WriteRunFigures(inputs, figures_dir.string(), options);
+  std::string note_3d;
+  if (runs.size() == 1) {
+    progress("drawing the 3D view");
+    for (WrittenFigure& figure :
+         WriteRun3dFigures(inputs[0], figures_dir.string(), &note_3d)) {
+      written.push_back(std::move(figure));
+    }
+    if (!note_3d.empty()) progress(note_3d);
+  }
+
+  ReportDocument document;
+  document.title = Title(runs);
+  for (const LoadedRun& run : runs) {
+    ReportRun& entry = document.runs.emplace_back();
+    entry.label = run.label;
+    entry.folder = FolderName(run.folder);
+    entry.parameters = Parameters(run.scenario);
+    entry.metrics = Metrics(run.metrics);
+    if (!run.animation_gif.empty()) {
+      const fs::path gif = fs::absolute(fs::path(run.folder) / "animation.gif");
+      entry.animation_path =
+          fs::relative(gif, fs::absolute(out)).generic_string();
+      entry.animation_gif = run.animation_gif;
+    }
+  }
+  for (const WrittenFigure& figure : written) {
+    const std::string png = (figures_dir / (figure.name + ".png")).string();
+    document.figures.push_back({figure.name, figure.title, figure.caption,
+                                ReadFile(png), figure.vector});
+  }
+  if (!note_3d.empty()) document.notes.push_back(note_3d);
+  progress("writing " + (out / "report.md").string() + " and report.html");
+  WriteFileAtomically((out / "report.md").string(),
+                      FormatReportMarkdown(document));
+  WriteFileAtomically((out / "report.html").string(),
+                      FormatReportHtml(document));
+  std::vector<std::string> files;
+  for (const WrittenFigure& figure : written) {
+    if (!figure.vector) {
+      files.push_back("figures/" + figure.name + ".png");
+      continue;
+    }
+    for (FigureFormat format : options.formats) {
+      files.push_back("figures/" + figure.name + "." +
+                      FigureFormatExtension(format));
+    }
+  }
+  files.push_back("report.md");
+  files.push_back("report.html");
+  return files;
+}
+
+}  // namespace safetrack

@@ -1,0 +1,29 @@
+// Whole-file reads and complete-or-absent writes: a file is written under a
+// temporary name in its folder and renamed into place once complete, so no
+// reader ever sees a half-written file under its final name.
+#ifndef SAFETRACK_SRC_BASE_FILES_H_
+#define SAFETRACK_SRC_BASE_FILES_H_
+
+#include <string>
+
+namespace safetrack {
+
+// Throws InputError if the file cannot be read or exceeds max_bytes.
+std::string ReadFile(const std::string& path,
+                     std::size_t max_bytes = std::size_t{1} << 30);
+
+// The temporary name a file is written under before it is moved into place:
+// a hidden name in the same folder, unique to this process.
+std::string TemporaryPathFor(const std::string& path);
+
+// Moves a complete temporary file to its final name; on failure removes it
+// and throws InputError naming `path`.
+void MoveIntoPlace(const std::string& temporary_path, const std::string& path);
+
+// Writes `content` to `path` atomically, creating parent folders; throws
+// InputError (naming the path and the system's reason) on failure.
+void WriteFileAtomically(const std::string& path, const std::string& content);
+
+}  // namespace safetrack
+
+#endif  // SAFETRACK_SRC_BASE_FILES_H_

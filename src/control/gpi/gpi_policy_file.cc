@@ -1,0 +1,258 @@
+#include "src/control/gpi/gpi_policy_file.h"
+
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+
+#include "src/base/files.h"
+#include "src/base/input_error.h"
+
+namespace safetrack {
+namespace {
+
+constexpr char kMagic[8] = {'S', 'T', 'G', 'P', 'I', 'P', 'O', 'L'};
+constexpr std::size_t kHeaderBytes = 288;
+constexpr int kHeaderDoubles = 26;
+
+class Writer {
+ public:
+  void U16(std::uint16_t v) { Bytes(v, 2); }
+  void U32(std::uint32_t v) { Bytes(v, 4); }
+  void U64(std::uint64_t v) { Bytes(v, 8); }
+  void F64(double v) {
+    std::uint64_t bits;
+    std::memcpy(&bits, &v, sizeof bits);
+    U64(bits);
+  }
+  std::string& bytes() { return bytes_; }
+
+ private:
+  void Bytes(std::uint64_t v, int count) {
+    for (int i = 0; i < count; ++i) {
+      bytes_.push_back(static_cast<char>((v >> (8 * i)) & 0xff));
+    }
+  }
+  std::string bytes_;
+};
+
+class Reader {
+ public:
+  Reader(const std::string& bytes, std::size_t offset)
+      : bytes_(bytes), offset_(offset) {}
+  std::uint16_t U16() { return static_cast<std::uint16_t>(Bytes(2)); }
+  std::uint32_t U32() { return static_cast<std::uint32_t>(Bytes(4)); }
+  std::uint64_t U64() { return Bytes(8); }
+  double F64() {
+    const std::uint64_t bits = U64();
+    double v;
+    std::memcpy(&v, &bits, sizeof v);
+    return v;
+  }
+
+ private:
+  std::uint64_t Bytes(int count) {
+    std::uint64_t v = 0;
+    for (int i = 0; i < count; ++i) {
+      v |= static_cast<std::uint64_t>(
+               static_cast<unsigned char>(bytes_[offset_ + i]))
+           << (8 * i);
+    }
+    offset_ += count;
+    return v;
+  }
+  const std::string& bytes_;
+  std::size_t offset_;
+};
+
+// The 26 header doubles of a problem, in file order.
+std::vector<double> HeaderDoubles(const GpiProblem& p, double residual) {
+  const GpiOptions& o = p.options;
+  return {p.dt_seconds,
+          p.gamma,
+          p.Q(0, 0),
+          p.Q(0, 1),
+          p.Q(1, 0),
+          p.Q(1, 1),
+          p.q,
+          p.R(0, 0),
+          p.R(0, 1),
+          p.R(1, 0),
+          p.R(1, 1),
+          p.collision_cost,
+          p.collision_margin_m,
+          p.sigma[0],
+          p.sigma[1],
+          p.sigma[2],
+          p.threshold,
+          residual,
+          o.error_extent_m[0],
+          o.error_extent_m[1],
+          o.error_power,
+          o.heading_power,
+          p.v_values.front(),
+          p.v_values.back(),
+          p.w_values.front(),
+          p.w_values.back()};
+}
+
+std::string Hex(std::uint64_t value) {
+  char text[19];
+  std::snprintf(text, sizeof text, "%016llx",
+                static_cast<unsigned long long>(value));
+  return text;
+}
+
+std::string Describe(std::uint32_t kind, std::uint32_t layers,
+                     const std::uint32_t counts[5], double gamma,
+                     const double sigma[3]) {
+  char text[200];
+  std::snprintf(text, sizeof text,
+                "%u %s layers, %u x %u x %u grid, %u x %u controls, gamma "
+                "%.6g, sigma (%.6g, %.6g, %.6g)",
+                layers, kind == 0 ? "phase" : "heading", counts[0], counts[1],
+                counts[2], counts[3], counts[4], gamma, sigma[0], sigma[1],
+                sigma[2]);
+  return text;
+}
+
+}  // namespace
+
+std::string FormatGpiPolicy(const GpiProblem& problem,
+                            const GpiSolution& solution) {
+  Writer payload;
+  payload.bytes().reserve(solution.value.size() * 10);
+  for (double v : solution.value) payload.F64(v);
+  for (std::uint16_t u : solution.policy) payload.U16(u);
+
+  Writer out;
+  out.bytes().append(kMagic, sizeof kMagic);
+  out.U32(kGpiPolicyFormatVersion);
+  out.U32(kHeaderBytes);
+  out.U64(ProblemHash(problem));
+  out.U64(Fnv1a64(payload.bytes().data(), payload.bytes().size()));
+  out.U32(problem.kind == GpiLayerKind::kPhase ? 0 : 1);
+  out.U32(problem.layer_count());
+  out.U32(problem.x_axis.size());
+  out.U32(problem.y_axis.size());
+  out.U32(problem.heading_axis.size());
+  out.U32(static_cast<std::uint32_t>(problem.v_values.size()));
+  out.U32(static_cast<std::uint32_t>(problem.w_values.size()));
+  out.U32(problem.evaluation_sweeps);
+  out.U32(problem.max_iterations);
+  out.U32(solution.iterations);
+  out.U32(solution.sweeps);
+  out.U32(solution.converged ? 1 : 0);
+  for (double v : HeaderDoubles(problem, solution.residual)) out.F64(v);
+  out.bytes() += payload.bytes();
+  return std::move(out.bytes());
+}
+
+GpiSolution ParseGpiPolicy(const std::string& bytes, const std::string& source,
+                           const GpiProblem& problem) {
+  auto fail = [&](const std::string& what) {
+    throw InputError(source + ": " + what);
+  };
+  if (bytes.size() < 16 || std::memcmp(bytes.data(), kMagic, 8) != 0) {
+    fail(
+        "not a safetrack GPI policy file (it does not start with "
+        "\"STGPIPOL\")");
+  }
+  Reader header(bytes, 8);
+  const std::uint32_t version = header.U32();
+  if (version != kGpiPolicyFormatVersion) {
+    fail("policy file format version " + std::to_string(version) +
+         ", but this safetrack reads version " +
+         std::to_string(kGpiPolicyFormatVersion) +
+         "; solve it again with "
+         "'safetrack gpi'");
+  }
+  const std::uint32_t header_bytes = header.U32();
+  if (header_bytes != kHeaderBytes || bytes.size() < kHeaderBytes) {
+    fail("truncated or damaged policy file header");
+  }
+  const std::uint64_t hash = header.U64();
+  const std::uint64_t checksum = header.U64();
+  const std::uint32_t kind = header.U32();
+  const std::uint32_t layers = header.U32();
+  std::uint32_t counts[5];
+  for (std::uint32_t& count : counts) count = header.U32();
+  header.U32();  // evaluation sweeps
+  header.U32();  // max iterations
+  GpiSolution solution;
+  solution.iterations = static_cast<int>(header.U32());
+  solution.sweeps = static_cast<int>(header.U32());
+  solution.converged = header.U32() == 1;
+  double doubles[kHeaderDoubles];
+  for (double& v : doubles) v = header.F64();
+  solution.residual = doubles[17];
+
+  const std::uint32_t expected_counts[5] = {
+      static_cast<std::uint32_t>(problem.x_axis.size()),
+      static_cast<std::uint32_t>(problem.y_axis.size()),
+      static_cast<std::uint32_t>(problem.heading_axis.size()),
+      static_cast<std::uint32_t>(problem.v_values.size()),
+      static_cast<std::uint32_t>(problem.w_values.size())};
+  const std::uint64_t expected_hash = ProblemHash(problem);
+  if (hash != expected_hash) {
+    const double file_sigma[3] = {doubles[13], doubles[14], doubles[15]};
+    fail("this policy file was solved for another scenario (problem hash " +
+         Hex(hash) + ", this scenario's is " + Hex(expected_hash) +
+         ").\n  file:     " +
+         Describe(kind, layers, counts, doubles[1], file_sigma) +
+         "\n  scenario: " +
+         Describe(problem.kind == GpiLayerKind::kPhase ? 0 : 1,
+                  problem.layer_count(), expected_counts, problem.gamma,
+                  problem.sigma.data()) +
+         "\nSolve it again with 'safetrack gpi' (with the same --scenario "
+         "and --set), or run without --policy to solve and cache it.");
+  }
+  const std::size_t states = problem.state_count();
+  if (bytes.size() != kHeaderBytes + states * 10) {
+    fail("expected " + std::to_string(kHeaderBytes + states * 10) +
+         " bytes for " + std::to_string(states) + " states, found " +
+         std::to_string(bytes.size()) + " (truncated or damaged)");
+  }
+  if (Fnv1a64(bytes.data() + kHeaderBytes, bytes.size() - kHeaderBytes) !=
+      checksum) {
+    fail("the payload checksum does not match (damaged file)");
+  }
+  Reader payload(bytes, kHeaderBytes);
+  solution.value.resize(states);
+  solution.policy.resize(states);
+  for (double& v : solution.value) v = payload.F64();
+  const int controls = problem.control_count();
+  for (std::uint16_t& u : solution.policy) {
+    u = payload.U16();
+    if (u >= controls) fail("a control index is out of range (damaged file)");
+  }
+  return solution;
+}
+
+void WriteGpiPolicy(const std::string& path, const GpiProblem& problem,
+                    const GpiSolution& solution) {
+  WriteFileAtomically(path, FormatGpiPolicy(problem, solution));
+}
+
+// Reads the whole file in one copy (policy files run to tens of MB).
+GpiSolution ReadGpiPolicy(const std::string& path, const GpiProblem& problem) {
+  std::error_code error;
+  if (std::filesystem::is_directory(path, error)) {
+    throw InputError(path + ": is a folder, expected a policy file");
+  }
+  std::ifstream in(path, std::ios::binary);
+  if (!in) {
+    throw InputError(path +
+                     ": cannot open for reading: " + std::strerror(errno));
+  }
+  in.seekg(0, std::ios::end);
+  const std::streamoff size = in.tellg();
+  in.seekg(0, std::ios::beg);
+  if (size < 0) throw InputError(path + ": cannot tell its size");
+  std::string bytes(static_cast<std::size_t>(size), '\0');
+  if (!in.read(bytes.data(), size)) throw InputError(path + ": read failed");
+  return ParseGpiPolicy(bytes, path, problem);
+}
+
+}  // namespace safetrack

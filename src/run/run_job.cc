@@ -1,0 +1,48 @@
+#include "src/run/run_job.h"
+
+#include <filesystem>
+#include <memory>
+
+#include "src/base/files.h"
+#include "src/scenario/controllers.h"
+#include "src/sim/simulator.h"
+
+namespace safetrack {
+
+RunOutcome RunScenario(const Scenario& scenario, bool measure_time) {
+  const std::unique_ptr<Reference> reference =
+      MakeReference(scenario.reference, scenario.dt_seconds);
+  const std::unique_ptr<Controller> controller = MakeController(scenario);
+  SimulationOptions options = MakeSimulationOptions(scenario);
+  options.measure_time = measure_time;
+  RunOutcome outcome;
+  outcome.record = Simulate(options, *reference, *controller);
+  outcome.metrics = ComputeMetrics(outcome.record, scenario.world,
+                                   scenario.limits, scenario.cost);
+  outcome.metrics.seed = scenario.seed;
+  outcome.metrics.controller = std::string(controller->name());
+  outcome.metrics.noise = std::string(ToString(scenario.noise));
+  return outcome;
+}
+
+std::vector<std::string> WriteRunFiles(const Scenario& scenario,
+                                       const RunOutcome& outcome,
+                                       const std::string& out_folder) {
+  const std::filesystem::path folder(out_folder);
+  std::vector<std::string> files = {"trajectory.csv", "scenario.toml",
+                                    "metrics.json"};
+  WriteFileAtomically((folder / files[0]).string(),
+                      FormatTrajectoryCsv(outcome.record));
+  WriteFileAtomically((folder / files[1]).string(),
+                      FormatScenarioToml(scenario));
+  WriteFileAtomically((folder / files[2]).string(),
+                      FormatMetricsJson(outcome.metrics));
+  if (HasPlans(outcome.record)) {
+    files.push_back("plan.csv");
+    WriteFileAtomically((folder / files.back()).string(),
+                        FormatPlanCsv(outcome.record));
+  }
+  return files;
+}
+
+}  // namespace safetrack

@@ -1,0 +1,34 @@
+// One closed-loop run from a resolved scenario to a run folder:
+// trajectory.csv, metrics.json and the resolved scenario.toml, each written
+// complete-or-absent.
+#ifndef SAFETRACK_SRC_RUN_RUN_JOB_H_
+#define SAFETRACK_SRC_RUN_RUN_JOB_H_
+
+#include <string>
+#include <vector>
+
+#include "src/scenario/scenario.h"
+#include "src/sim/metrics.h"
+#include "src/sim/trajectory.h"
+
+namespace safetrack {
+
+struct RunOutcome {
+  TrajectoryRecord record;
+  Metrics metrics;
+};
+
+// Simulates the scenario; with measure_time false the output carries no
+// timing and is byte-identical for the same scenario.
+RunOutcome RunScenario(const Scenario& scenario, bool measure_time);
+
+// Writes the run's files into out_folder (created if missing):
+// trajectory.csv, metrics.json, the resolved scenario.toml, and plan.csv
+// when the controller planned. Returns their names.
+std::vector<std::string> WriteRunFiles(const Scenario& scenario,
+                                       const RunOutcome& outcome,
+                                       const std::string& out_folder);
+
+}  // namespace safetrack
+
+#endif  // SAFETRACK_SRC_RUN_RUN_JOB_H_

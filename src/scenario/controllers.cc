@@ -1,0 +1,36 @@
+#include "src/scenario/controllers.h"
+
+#include "src/base/input_error.h"
+#include "src/control/cec/cec_controller.h"
+#include "src/control/p/p_controller.h"
+#include "src/scenario/gpi_job.h"
+
+namespace safetrack {
+
+std::unique_ptr<Controller> MakeController(const Scenario& scenario) {
+  if (scenario.controller == "p") {
+    PControllerOptions options = scenario.p;
+    options.limits = scenario.limits;
+    return std::make_unique<PController>(options);
+  }
+  if (scenario.controller == "cec") return MakeCecController(scenario);
+  if (scenario.controller == "gpi") {
+    return MakeGpiController(scenario, MakeCecController(scenario));
+  }
+  throw InputError("controller.kind: unknown controller \"" +
+                   scenario.controller + "\"");
+}
+
+std::unique_ptr<Controller> MakeCecController(const Scenario& scenario) {
+  std::string error;
+  if (!scenario.cec.IsValid(&error)) throw InputError("cec." + error);
+  CecModel model;
+  model.dt_seconds = scenario.dt_seconds;
+  model.limits = scenario.limits;
+  model.world = scenario.world;
+  // The position noise per step the margin allows for.
+  model.position_sigma_m = PositionSigma(scenario);
+  return std::make_unique<CecController>(scenario.cec, model);
+}
+
+}  // namespace safetrack

@@ -1,0 +1,75 @@
+// How a run is drawn: the [render] section of a scenario. Plain data, read
+// by the renderer (render/); the core only validates and stores it.
+//
+//   [render]
+//   width = 800            # px
+//   height = 800
+//   fps = 15.0             # GIF frames per second
+//   stride = 1             # draw every n-th step
+//   loop = 0               # plays this many times; 0 forever
+//   show_grid = true       # also show_reference_path, show_trail,
+//                          # show_plan, show_hud
+//   dither = false         # ordered (Bayer) dithering in GIFs
+//   view = "top"           # "top" (Cairo, 2D) or "3d" (OpenGL)
+//   camera = "orbit"       # 3d: "orbit", "chase" or "fixed"
+//   fov = 45.0             # 3d: vertical field of view, degrees
+//   camera_eye = [0.0, -6.5, 6.0]    # 3d fixed camera: where it is (m)
+//   camera_target = [0.0, 0.0, 0.0]  # and what it looks at
+//   gl = "auto"            # 3d: "auto", "osmesa" or "egl"
+//   msaa = 4               # 3d: samples per pixel (1: no antialiasing)
+//   [render.colors]
+//   robot = "#d62728"      # "#rrggbb" or "#rrggbbaa"; see kRenderColorNames
+#ifndef SAFETRACK_SRC_SCENARIO_RENDER_SETTINGS_H_
+#define SAFETRACK_SRC_SCENARIO_RENDER_SETTINGS_H_
+
+#include <array>
+#include <cstdint>
+#include <map>
+#include <string>
+#include <string_view>
+
+namespace safetrack {
+
+inline constexpr std::array<std::string_view, 14> kRenderColorNames = {
+    "background", "grid",           "wall",           "tick_text", "obstacle",
+    "margin",     "reference_path", "reference_pose", "robot",     "trail",
+    "plan",       "hud_text",       "collision",      "safety"};
+
+inline constexpr int kMaxImageSide = 8192;
+
+struct RenderSettings {
+  int width_px = 800;
+  int height_px = 800;
+  double fps = 15.0;
+  int stride = 1;
+  int loop = 0;
+  bool show_grid = true;
+  bool show_reference_path = true;
+  bool show_trail = true;
+  bool show_plan = true;
+  bool show_hud = true;
+  bool dither = false;  // ordered dithering in the GIF palette
+  // The 3D view (render/gl/); written to TOML only when not the default.
+  std::string view = "top";
+  std::string camera = "orbit";
+  double fov_degrees = 45.0;
+  std::array<double, 3> camera_eye{0.0, -6.5, 6.0};
+  std::array<double, 3> camera_target{0.0, 0.0, 0.0};
+  std::string gl = "auto";
+  int msaa = 4;
+  // Colour overrides by name, as 0xRRGGBBAA.
+  std::map<std::string, std::uint32_t> colors;
+};
+
+class TomlSection;
+void ApplyRenderSettings(const TomlSection& section, RenderSettings* out);
+std::string FormatRenderSettingsToml(const RenderSettings& settings);
+
+// Parses "#rrggbb" or "#rrggbbaa"; returns false if `text` is neither.
+bool ParseHexColor(std::string_view text, std::uint32_t* rgba);
+// Parses "WxH" (e.g. "600x600") within 1 ... kMaxImageSide.
+bool ParseImageSize(std::string_view text, int* width_px, int* height_px);
+
+}  // namespace safetrack
+
+#endif  // SAFETRACK_SRC_SCENARIO_RENDER_SETTINGS_H_

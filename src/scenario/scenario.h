@@ -1,0 +1,90 @@
+// A scenario is one whole experiment: time step and length, robot and
+// limits, noise, free space, reference, controller and cost. Scenario files
+// are TOML (a public format); a file may give only some keys and the rest
+// come from the embedded default (assets/scenarios/pr3.toml, compiled in).
+// Every value is validated when read; a bad value throws InputError naming
+// the file, line and key.
+#ifndef SAFETRACK_SRC_SCENARIO_SCENARIO_H_
+#define SAFETRACK_SRC_SCENARIO_SCENARIO_H_
+
+#include <array>
+#include <cstdint>
+#include <string>
+
+#include "src/control/cec/cec_controller.h"
+#include "src/control/gpi/gpi_problem.h"
+#include "src/control/p/p_controller.h"
+#include "src/model/cost.h"
+#include "src/model/noise.h"
+#include "src/model/reference.h"
+#include "src/model/unicycle.h"
+#include "src/model/world.h"
+#include "src/scenario/render_settings.h"
+#include "src/sim/safety_filter.h"
+#include "src/sim/simulator.h"
+
+namespace safetrack {
+
+struct Scenario {
+  std::string name;
+  double dt_seconds = 0.0;
+  double duration_seconds = 0.0;
+  Pose start;
+  ControlLimits limits;
+  NoiseKind noise = NoiseKind::kDefault;
+  std::array<double, 3> sigma{};
+  std::uint64_t seed = 0;
+  World world;
+  ReferenceConfig reference;
+  std::string controller;
+  PControllerOptions p;  // its limits are taken from `limits`
+  CecOptions cec;
+  GpiOptions gpi;
+  SafetyOptions safety;
+  StageCost cost;
+  RenderSettings render;
+
+  // Steps k = 0, 1, ... with k dt < duration, as the starter's loop counts.
+  int steps() const;
+};
+
+// The embedded default scenario.
+Scenario DefaultScenario();
+// The text of the embedded default (equal to assets/scenarios/pr3.toml).
+const std::string& DefaultScenarioText();
+
+// Applies the keys of a TOML document to `scenario`; `source` names the
+// document in errors. Paths in it are resolved against `base_folder`.
+void ApplyScenarioToml(const std::string& text, const std::string& source,
+                       const std::string& base_folder, Scenario* scenario);
+// The default scenario with a file's keys applied.
+Scenario LoadScenario(const std::string& path);
+// Applies one `section.key=value` assignment; value is TOML, or a bare word
+// taken as a string (`--set reference.kind=circle`).
+void ApplyOverride(const std::string& assignment, Scenario* scenario);
+// Sets the number of steps (changes the duration to steps * dt).
+void SetSteps(int steps, Scenario* scenario);
+
+// The fully resolved scenario as TOML; reading it back gives the same
+// scenario.
+std::string FormatScenarioToml(const Scenario& scenario);
+
+std::string_view ToString(NoiseKind kind);
+// The simulation the scenario describes, with its safety filter when
+// SafetyFilterOn.
+SimulationOptions MakeSimulationOptions(const Scenario& scenario);
+
+// Whether the scenario's run filters controls ([safety] mode, with "auto"
+// on for cec and gpi).
+bool SafetyFilterOn(const Scenario& scenario);
+// The per-step position noise the controllers' and the filter's margins
+// allow for: the larger of sigma_x and sigma_y, 0 with the noise off.
+double PositionSigma(const Scenario& scenario);
+
+// The safety margin the scenario's controller keeps round obstacles, for
+// drawing (animation frames and figures).
+double DrawnMargin(const Scenario& scenario);
+
+}  // namespace safetrack
+
+#endif  // SAFETRACK_SRC_SCENARIO_SCENARIO_H_

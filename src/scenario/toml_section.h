@@ -1,0 +1,87 @@
+// Typed, validated reads from one table of a TOML document. Every failure
+// throws InputError with one message naming the source, the line and column
+// where the parser recorded them, the full key, what was expected and what
+// was found. Unknown keys are refused with the closest valid key suggested.
+#ifndef SAFETRACK_SRC_SCENARIO_TOML_SECTION_H_
+#define SAFETRACK_SRC_SCENARIO_TOML_SECTION_H_
+
+#include <toml++/toml.h>
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <initializer_list>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "src/model/unicycle.h"
+
+namespace safetrack {
+
+// The closest candidate within a small edit distance, or "" if none is.
+std::string ClosestMatch(std::string_view word,
+                         const std::vector<std::string>& candidates);
+
+class TomlSection {
+ public:
+  // `prefix` is the dotted path of the table ("" at the top level, "robot",
+  // "obstacle[1]"); `source` names the document ("pr3.toml", "--set").
+  // Line numbers are left out of messages when !report_lines (for
+  // documents that are not files, such as --set assignments).
+  TomlSection(const toml::table& table, std::string prefix, std::string source,
+              bool report_lines = true);
+
+  const toml::table& table() const { return table_; }
+  // A section for a sub-table, with the same source.
+  TomlSection Child(const toml::table& table, std::string prefix) const {
+    return TomlSection(table, std::move(prefix), source_, report_lines_);
+  }
+  bool Has(std::string_view key) const { return table_.contains(key); }
+  // Refuses any key of the table not in `allowed`.
+  void AllowOnly(std::initializer_list<std::string_view> allowed) const;
+
+  // A finite number (TOML integer or float).
+  double Number(std::string_view key) const;
+  double NumberAtLeast(std::string_view key, double minimum) const;
+  double PositiveNumber(std::string_view key) const;
+  std::int64_t Integer(std::string_view key, std::int64_t minimum,
+                       std::int64_t maximum) const;
+  bool Bool(std::string_view key) const;
+  std::string String(std::string_view key) const;
+  // A string that must be one of `choices`.
+  std::string Choice(std::string_view key,
+                     std::initializer_list<std::string_view> choices) const;
+  // An array of exactly `count` finite numbers.
+  std::vector<double> Numbers(std::string_view key, std::size_t count) const;
+  // [lower, upper] with lower <= upper (lower < upper if strict).
+  Interval Range(std::string_view key, bool strict) const;
+  // A weight: a non-negative scalar s (meaning s I) or a 2x2 array of arrays,
+  // symmetric and positive semidefinite (positive definite if `definite`).
+  Eigen::Matrix2d Weight(std::string_view key, bool definite) const;
+  // A sub-table, for sections and array-of-table entries.
+  const toml::table& Table(std::string_view key) const;
+
+  [[noreturn]] void Fail(std::string_view key, const std::string& what) const;
+  [[noreturn]] void FailAt(const toml::node& node, std::string_view key,
+                           const std::string& what) const {
+    FailAt(node.source(), key, what);
+  }
+  [[noreturn]] void FailAt(const toml::source_region& region,
+                           std::string_view key, const std::string& what) const;
+  std::string FullKey(std::string_view key) const;
+
+ private:
+  const toml::node& Get(std::string_view key) const;
+
+  const toml::table& table_;
+  std::string prefix_;
+  std::string source_;
+  bool report_lines_;
+};
+
+// A short description of a node for "found ..." messages.
+std::string Describe(const toml::node& node);
+
+}  // namespace safetrack
+
+#endif  // SAFETRACK_SRC_SCENARIO_TOML_SECTION_H_

@@ -1,0 +1,543 @@
+#include "src/sweep/sweep_plan.h"
+
+#include <toml++/toml.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <set>
+
+#include "src/base/files.h"
+#include "src/base/input_error.h"
+#include "src/base/number_format.h"
+#include "src/control/gpi/gpi_problem.h"
+#include "src/scenario/toml_section.h"
+#include "src/sim/metrics.h"
+#include "src/sim/trajectory.h"
+
+namespace safetrack {
+namespace {
+
+using Json = nlohmann::ordered_json;
+
+constexpr std::int64_t kMaxSeedCount = 10'000'000;
+constexpr std::size_t kMaxRuns = 100'000'000;
+// Every case is a resolved scenario held in memory and written into
+// plan.json, so a few grid lines must not expand into millions of them.
+constexpr std::size_t kMaxCases = 10'000;
+constexpr std::uint64_t kMaxNumpySeed = 0xFFFFFFFFull;
+
+std::string QuotedTomlString(const std::string& text) {
+  std::string out = "\"";
+  for (const char c : text) {
+    const auto byte = static_cast<unsigned char>(c);
+    if (c == '"' || c == '\\') {
+      out += '\\';
+      out += c;
+    } else if (byte < 0x20 || byte == 0x7f) {
+      char escape[8];
+      std::snprintf(escape, sizeof escape, "\\u%04x", byte);
+      out += escape;
+    } else {
+      out += c;
+    }
+  }
+  return out + "\"";
+}
+
+// The node as TOML value text, for a --set assignment; `plain` leaves a
+// top-level string unquoted (for case names). Empty for inline tables.
+std::string ValueText(const toml::node& node, bool plain) {
+  if (const auto* text = node.as_string()) {
+    return plain ? text->get() : QuotedTomlString(text->get());
+  }
+  if (const auto* integer = node.as_integer()) {
+    return std::to_string(integer->get());
+  }
+  if (const auto* number = node.as_floating_point()) {
+    return FormatDouble(number->get());
+  }
+  if (const auto* flag = node.as_boolean()) {
+    return flag->get() ? "true" : "false";
+  }
+  if (const auto* array = node.as_array()) {
+    std::string out = "[";
+    for (std::size_t i = 0; i < array->size(); ++i) {
+      const std::string item = ValueText(*array->get(i), false);
+      if (item.empty()) return "";
+      out += (i > 0 ? "," : "") + item;
+    }
+    return out + "]";
+  }
+  return "";
+}
+
+// Applies "key=value" overrides, naming the sweep file's line on error.
+void ApplyAssignment(const TomlSection& section, const toml::node& where,
+                     std::string_view key, const std::string& assignment,
+                     Scenario* scenario) {
+  try {
+    ApplyOverride(assignment, scenario);
+  } catch (const InputError& error) {
+    section.FailAt(where, key, error.what());
+  }
+}
+
+std::vector<std::pair<std::string, const toml::node*>> Assignments(
+    const TomlSection& section, std::string_view key) {
+  std::vector<std::pair<std::string, const toml::node*>> out;
+  if (!section.Has(key)) return out;
+  const toml::node& node = *section.table().get(key);
+  const toml::array* array = node.as_array();
+  if (array == nullptr) {
+    section.FailAt(node, key,
+                   "expected an array of \"section.key=value\" strings, "
+                   "found " +
+                       Describe(node));
+  }
+  for (const toml::node& item : *array) {
+    const auto* text = item.as_string();
+    if (text == nullptr || text->get().find('=') == std::string::npos) {
+      section.FailAt(item, key,
+                     "expected \"section.key=value\" strings (as --set), "
+                     "found " +
+                         Describe(item));
+    }
+    out.emplace_back(text->get(), &item);
+  }
+  return out;
+}
+
+struct SweepAxis {
+  std::vector<std::string> keys;
+  // Per point: the assignments and the label used in case names.
+  std::vector<std::vector<std::string>> assignments;
+  std::vector<std::string> labels;
+  const toml::node* where = nullptr;
+};
+
+SweepAxis ReadAxis(const TomlSection& s) {
+  s.AllowOnly({"key", "keys", "values", "name", "labels"});
+  SweepAxis axis;
+  axis.where = s.table().get("values");
+  if (s.Has("key") == s.Has("keys")) {
+    s.Fail("key", "a grid axis needs exactly one of key or keys");
+  }
+  if (s.Has("key")) {
+    axis.keys.push_back(s.String("key"));
+  } else {
+    const toml::node& node = *s.table().get("keys");
+    const toml::array* keys = node.as_array();
+    if (keys == nullptr || keys->empty()) {
+      s.FailAt(node, "keys", "expected a non-empty array of keys");
+    }
+    for (const toml::node& key : *keys) {
+      if (!key.is_string()) {
+        s.FailAt(key, "keys", "expected key strings, found " + Describe(key));
+      }
+      axis.keys.push_back(key.as_string()->get());
+    }
+  }
+  if (axis.where == nullptr) s.Fail("values", "missing; a grid axis needs it");
+  const toml::array* values = axis.where->as_array();
+  if (values == nullptr || values->empty()) {
+    s.FailAt(*axis.where, "values", "expected a non-empty array");
+  }
+  const bool several = axis.keys.size() > 1;
+  std::string name = s.Has("name") ? s.String("name") : "";
+  if (name.empty()) {
+    for (std::size_t k = 0; k < axis.keys.size(); ++k) {
+      name += (k > 0 ? "," : "") + axis.keys[k];
+    }
+  }
+  for (const toml::node& value : *values) {
+    std::vector<const toml::node*> parts;
+    if (several) {
+      const toml::array* tuple = value.as_array();
+      if (tuple == nullptr || tuple->size() != axis.keys.size()) {
+        s.FailAt(value, "values",
+                 "expected an array of " + std::to_string(axis.keys.size()) +
+                     " values (one per key) per point, found " +
+                     Describe(value));
+      }
+      for (const toml::node& part : *tuple) parts.push_back(&part);
+    } else {
+      parts.push_back(&value);
+    }
+    std::vector<std::string> point;
+    for (std::size_t k = 0; k < parts.size(); ++k) {
+      const std::string text = ValueText(*parts[k], false);
+      if (text.empty()) {
+        s.FailAt(value, "values",
+                 "expected numbers, strings, booleans or "
+                 "arrays of them, found a table");
+      }
+      point.push_back(axis.keys[k] + "=" + text);
+    }
+    axis.assignments.push_back(point);
+    axis.labels.push_back(name + "=" + ValueText(value, true));
+  }
+  if (s.Has("labels")) {
+    const toml::node& node = *s.table().get("labels");
+    const toml::array* labels = node.as_array();
+    if (labels == nullptr || labels->size() != values->size()) {
+      s.FailAt(node, "labels",
+               "expected " + std::to_string(values->size()) +
+                   " strings, one per value");
+    }
+    for (std::size_t i = 0; i < labels->size(); ++i) {
+      const auto* label = labels->get(i)->as_string();
+      if (label == nullptr || label->get().empty()) {
+        s.FailAt(*labels->get(i), "labels", "expected non-empty strings");
+      }
+      axis.labels[i] = label->get();
+    }
+  }
+  return axis;
+}
+
+std::vector<std::uint64_t> ReadSeeds(const TomlSection& s) {
+  if (!s.Has("seeds")) return {1};
+  const toml::node& node = *s.table().get("seeds");
+  std::vector<std::uint64_t> seeds;
+  if (node.is_integer()) {
+    const std::int64_t count = s.Integer("seeds", 1, kMaxSeedCount);
+    for (std::int64_t i = 1; i <= count; ++i) seeds.push_back(i);
+  } else if (node.is_table()) {
+    const TomlSection range = s.Child(*node.as_table(), "seeds");
+    range.AllowOnly({"first", "count"});
+    const std::int64_t first =
+        range.Has("first") ? range.Integer("first", 0, 1LL << 53) : 1;
+    const std::int64_t count = range.Integer("count", 1, kMaxSeedCount);
+    for (std::int64_t i = 0; i < count; ++i) seeds.push_back(first + i);
+  } else if (const toml::array* list = node.as_array()) {
+    std::set<std::uint64_t> seen;
+    for (const toml::node& item : *list) {
+      const auto* seed = item.as_integer();
+      if (seed == nullptr || seed->get() < 0) {
+        s.FailAt(item, "seeds",
+                 "expected integers >= 0, found " + Describe(item));
+      }
+      if (!seen.insert(seed->get()).second) {
+        s.FailAt(item, "seeds",
+                 "seed " + std::to_string(seed->get()) + " is listed twice");
+      }
+      seeds.push_back(seed->get());
+    }
+    if (seeds.empty()) s.FailAt(node, "seeds", "expected at least one seed");
+  } else {
+    s.FailAt(node, "seeds",
+             "expected a count, a list of seeds or {first, count}, found " +
+                 Describe(node));
+  }
+  return seeds;
+}
+
+std::string MetricName(const TomlSection& s, const toml::node& node,
+                       std::string_view key) {
+  const auto* text = node.as_string();
+  const std::vector<std::string>& names = NumericMetricNames();
+  if (text == nullptr) {
+    s.FailAt(node, key, "expected a metric name, found " + Describe(node));
+  }
+  if (std::find(names.begin(), names.end(), text->get()) == names.end()) {
+    const std::string close = ClosestMatch(text->get(), names);
+    s.FailAt(node, key,
+             "unknown metric \"" + text->get() + "\"" +
+                 (close.empty() ? " (the numbers of metrics.json)"
+                                : "; did you mean \"" + close + "\"?"));
+  }
+  return text->get();
+}
+
+Json PlanContentJson(const SweepPlan& plan) {
+  Json json;
+  json["format"] = "safetrack-sweep-plan";
+  json["version"] = 1;
+  json["name"] = plan.name;
+  json["notes"] = plan.notes;
+  json["measure_time"] = plan.measure_time;
+  json["seeds"] = plan.seeds;
+  json["metrics"] = plan.metrics;
+  json["reported_metric"] = plan.reported_metric;
+  Json cases = Json::array();
+  for (const SweepCase& c : plan.cases) {
+    Json entry;
+    entry["name"] = c.name;
+    entry["reported"] =
+        std::isnan(c.reported) ? Json(nullptr) : Json(c.reported);
+    entry["scenario"] = c.scenario_toml;
+    cases.push_back(entry);
+  }
+  json["cases"] = cases;
+  return json;
+}
+
+}  // namespace
+
+const std::vector<std::string>& NumericMetricNames() {
+  static const std::vector<std::string>* names = [] {
+    auto* out = new std::vector<std::string>;
+    const Json json = Json::parse(FormatMetricsJson(Metrics{}));
+    for (auto item = json.begin(); item != json.end(); ++item) {
+      if (item.key() != "seed" &&
+          (item.value().is_number() || item.value().is_null())) {
+        out->push_back(item.key());
+      }
+    }
+    return out;
+  }();
+  return *names;
+}
+
+std::vector<std::string> DefaultSweepMetrics() {
+  return {"starter_error_wrapped", "position_error_mean",
+          "position_error_max",    "collisions",
+          "min_clearance",         "solve_us_mean"};
+}
+
+ExpandedSweep ParseSweep(const std::string& text, const std::string& source,
+                         const std::string& base_folder,
+                         const SweepLoadOptions& options) {
+  toml::table root;
+  try {
+    root = toml::parse(text, source);
+  } catch (const toml::parse_error& error) {
+    throw InputError(source + ":" + std::to_string(error.source().begin.line) +
+                     ":" + std::to_string(error.source().begin.column) + ": " +
+                     std::string(error.description()));
+  }
+  const TomlSection s(root, "", source);
+  s.AllowOnly({"name", "scenario", "set", "seeds", "metrics", "reported_metric",
+               "notes", "case", "grid"});
+  ExpandedSweep out;
+  SweepPlan& plan = out.plan;
+  plan.measure_time = options.measure_time;
+  plan.name = s.Has("name") ? s.String("name") : "sweep";
+  if (plan.name.empty() || plan.name.size() > 64 ||
+      plan.name.find_first_not_of("ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnop"
+                                  "qrstuvwxyz0123456789_-.") !=
+          std::string::npos) {
+    s.Fail("name", "expected 1-64 of A-Z a-z 0-9 _ - .");
+  }
+  plan.notes = s.Has("notes") ? s.String("notes") : "";
+
+  Scenario base = DefaultScenario();
+  if (s.Has("scenario")) {
+    const std::filesystem::path path =
+        std::filesystem::path(base_folder) / s.String("scenario");
+    base = LoadScenario(path.lexically_normal().string());
+  }
+  for (const auto& [assignment, node] : Assignments(s, "set")) {
+    ApplyAssignment(s, *node, "set", assignment, &base);
+  }
+
+  plan.seeds = ReadSeeds(s);
+  if (options.seed_count > 0) {
+    plan.seeds.clear();
+    for (int i = 1; i <= options.seed_count; ++i) plan.seeds.push_back(i);
+  }
+  if (s.Has("metrics")) {
+    const toml::node& node = *root.get("metrics");
+    const toml::array* list = node.as_array();
+    if (list == nullptr || list->empty()) {
+      s.FailAt(node, "metrics", "expected a non-empty array of metric names");
+    }
+    for (const toml::node& item : *list) {
+      const std::string name = MetricName(s, item, "metrics");
+      if (std::find(plan.metrics.begin(), plan.metrics.end(), name) !=
+          plan.metrics.end()) {
+        s.FailAt(item, "metrics", "\"" + name + "\" is listed twice");
+      }
+      plan.metrics.push_back(name);
+    }
+  } else {
+    plan.metrics = DefaultSweepMetrics();
+  }
+  if (s.Has("reported_metric")) {
+    plan.reported_metric =
+        MetricName(s, *root.get("reported_metric"), "reported_metric");
+    if (std::find(plan.metrics.begin(), plan.metrics.end(),
+                  plan.reported_metric) == plan.metrics.end()) {
+      s.Fail("reported_metric", "must be one of the summarized metrics");
+    }
+  }
+
+  // The file's cases, each a name, overrides and a reported value.
+  struct FileCase {
+    std::string name;
+    double reported = NAN;
+    Scenario scenario;
+  };
+  std::vector<FileCase> file_cases;
+  if (const toml::node* cases = root.get("case")) {
+    const toml::array* list = cases->as_array();
+    if (list == nullptr || !list->is_array_of_tables()) {
+      s.FailAt(*cases, "case", "expected [[case]] tables");
+    }
+    for (std::size_t i = 0; i < list->size(); ++i) {
+      const TomlSection c = s.Child(*list->get(i)->as_table(),
+                                    "case[" + std::to_string(i + 1) + "]");
+      c.AllowOnly({"name", "set", "reported"});
+      FileCase entry;
+      entry.name = c.String("name");
+      if (entry.name.empty() ||
+          entry.name.find_first_of("\r\n\t") != std::string::npos) {
+        c.Fail("name", "expected a non-empty name on one line");
+      }
+      if (c.Has("reported")) {
+        if (plan.reported_metric.empty()) {
+          c.Fail("reported", "needs reported_metric at the top level");
+        }
+        entry.reported = c.Number("reported");
+      }
+      entry.scenario = base;
+      for (const auto& [assignment, node] : Assignments(c, "set")) {
+        ApplyAssignment(c, *node, "set", assignment, &entry.scenario);
+      }
+      file_cases.push_back(std::move(entry));
+    }
+  }
+  if (file_cases.empty()) file_cases.push_back({"", NAN, base});
+
+  std::vector<SweepAxis> axes;
+  if (const toml::node* grid = root.get("grid")) {
+    const toml::array* list = grid->as_array();
+    if (list == nullptr || !list->is_array_of_tables()) {
+      s.FailAt(*grid, "grid", "expected [[grid]] tables");
+    }
+    for (std::size_t i = 0; i < list->size(); ++i) {
+      axes.push_back(ReadAxis(s.Child(*list->get(i)->as_table(),
+                                      "grid[" + std::to_string(i + 1) + "]")));
+    }
+  }
+
+  // Stops as soon as the limit is passed, so the product cannot overflow.
+  std::size_t case_count = file_cases.size();
+  for (const SweepAxis& axis : axes) {
+    if (case_count > kMaxCases) break;
+    case_count *= axis.labels.size();
+  }
+  if (case_count > kMaxCases) {
+    s.Fail("grid", "the sweep has more than " + std::to_string(kMaxCases) +
+                       " cases (file cases times grid points)");
+  }
+  std::size_t points = 1;
+  for (const SweepAxis& axis : axes) points *= axis.labels.size();
+  if (file_cases.size() * points * plan.seeds.size() > kMaxRuns) {
+    s.Fail("grid",
+           "the sweep has more than " + std::to_string(kMaxRuns) + " runs");
+  }
+  std::set<std::string> names;
+  for (const FileCase& file_case : file_cases) {
+    for (std::size_t point = 0; point < points; ++point) {
+      SweepCase sweep_case;
+      sweep_case.name = file_case.name;
+      sweep_case.reported = file_case.reported;
+      Scenario scenario = file_case.scenario;
+      // The first axis varies slowest.
+      std::size_t stride = points;
+      for (std::size_t a = 0; a < axes.size(); ++a) {
+        const SweepAxis& axis = axes[a];
+        stride /= axis.labels.size();
+        const std::size_t index = point / stride % axis.labels.size();
+        const TomlSection axis_section =
+            s.Child(root, "grid[" + std::to_string(a + 1) + "]");
+        for (const std::string& assignment : axis.assignments[index]) {
+          ApplyAssignment(axis_section, *axis.where, "values", assignment,
+                          &scenario);
+        }
+        sweep_case.name +=
+            (sweep_case.name.empty() ? "" : " ") + axis.labels[index];
+      }
+      if (sweep_case.name.empty()) sweep_case.name = plan.name;
+      if (!names.insert(sweep_case.name).second) {
+        s.Fail("case", "two cases are named \"" + sweep_case.name + "\"");
+      }
+      if (scenario.noise == NoiseKind::kNumpyLegacy &&
+          *std::max_element(plan.seeds.begin(), plan.seeds.end()) >
+              kMaxNumpySeed) {
+        s.Fail("seeds", "the numpy-legacy noise of case \"" + sweep_case.name +
+                            "\" takes seeds up to " +
+                            std::to_string(kMaxNumpySeed));
+      }
+      scenario.seed = 0;  // set per run
+      sweep_case.scenario_toml = FormatScenarioToml(scenario);
+      plan.cases.push_back(std::move(sweep_case));
+      out.scenarios.push_back(std::move(scenario));
+    }
+  }
+  return out;
+}
+
+ExpandedSweep LoadSweep(const std::string& path,
+                        const SweepLoadOptions& options) {
+  return ParseSweep(ReadFile(path, std::size_t{1} << 24), path,
+                    std::filesystem::path(path).parent_path().string(),
+                    options);
+}
+
+std::uint64_t PlanHash(const SweepPlan& plan) {
+  const std::string text = PlanContentJson(plan).dump();
+  return Fnv1a64(text.data(), text.size());
+}
+
+std::string HashText(std::uint64_t hash) {
+  char text[17];
+  std::snprintf(text, sizeof text, "%016llx",
+                static_cast<unsigned long long>(hash));
+  return text;
+}
+
+std::string FormatPlanJson(const SweepPlan& plan, int shard_index,
+                           int shard_count) {
+  Json json = PlanContentJson(plan);
+  json["hash"] = HashText(PlanHash(plan));
+  json["shard"] = {{"index", shard_index}, {"count", shard_count}};
+  return json.dump(2) + "\n";
+}
+
+PlanFile ParsePlanJson(const std::string& text, const std::string& source) {
+  PlanFile out;
+  try {
+    const Json json = Json::parse(text);
+    if (json.at("format") != "safetrack-sweep-plan" ||
+        json.at("version") != 1) {
+      throw InputError(source + ": not a safetrack sweep plan (version 1)");
+    }
+    SweepPlan& plan = out.plan;
+    plan.name = json.at("name").get<std::string>();
+    plan.notes = json.at("notes").get<std::string>();
+    plan.measure_time = json.at("measure_time").get<bool>();
+    plan.seeds = json.at("seeds").get<std::vector<std::uint64_t>>();
+    plan.metrics = json.at("metrics").get<std::vector<std::string>>();
+    plan.reported_metric = json.at("reported_metric").get<std::string>();
+    for (const Json& entry : json.at("cases")) {
+      SweepCase c;
+      c.name = entry.at("name").get<std::string>();
+      c.reported = entry.at("reported").is_null()
+                       ? NAN
+                       : entry.at("reported").get<double>();
+      c.scenario_toml = entry.at("scenario").get<std::string>();
+      plan.cases.push_back(std::move(c));
+    }
+    out.shard_index = json.at("shard").at("index").get<int>();
+    out.shard_count = json.at("shard").at("count").get<int>();
+    out.hash = PlanHash(plan);
+    if (json.at("hash").get<std::string>() != HashText(out.hash)) {
+      throw InputError(source +
+                       ": the plan does not match its hash (the "
+                       "file was changed or damaged)");
+    }
+    if (plan.seeds.empty() || plan.cases.empty() || out.shard_count < 1 ||
+        out.shard_index < 0 || out.shard_index >= out.shard_count) {
+      throw InputError(source + ": invalid plan");
+    }
+  } catch (const nlohmann::json::exception& error) {
+    throw InputError(source + ": not a valid sweep plan: " + error.what());
+  }
+  return out;
+}
+
+}  // namespace safetrack

@@ -1,0 +1,114 @@
+// A sweep is many closed-loop runs of one scenario with its parameters
+// varied and the noise seed repeated, summarized per setting. It is read from
+// a sweep file (TOML, a public format):
+//
+//   name = "pr3-table"                  # names the default output folder
+//   scenario = "../scenarios/pr3.toml"  # the base; default: the embedded one
+//   set = ["controller.kind=cec"]       # --set overrides for every case
+//   seeds = 100                         # 1 ... 100; or [3, 7]; or
+//                                       # {first = 1, count = 100}
+//   metrics = ["position_error_mean"]   # summarized (metrics.json names)
+//   reported_metric = "starter_error_wrapped"  # what `reported` values are
+//   notes = "..."                       # copied into the summary
+//
+//   [[case]]                            # zero or more, in order
+//   name = "1"
+//   set = ["cec.horizon=3", "robot.start=[2, 0, 1.5707963267948966]"]
+//   reported = 92.516                   # optional, shown beside the mean
+//
+//   [[grid]]                            # zero or more axes: every case is
+//   key = "cec.gamma"                   # run at every point of their
+//   values = [0.8, 0.9]                 # Cartesian product (the first axis
+//                                       # varies slowest)
+//   [[grid]]                            # an axis may set several keys
+//   keys = ["cec.Q", "cec.q"]           # together, one value list per point
+//   values = [[100, 50], [300, 150]]
+//
+// Overrides are applied in order: the base, the file's `set`, the case's,
+// then each grid axis. Expanding gives the sweep plan: the resolved scenario
+// of every case (a case of the file at a grid point) and the seeds; the runs
+// are every case x seed, numbered case-major (run = case * seeds + seed
+// index), which is the order of every output. The plan, written as
+// plan.json, identifies a sweep: its hash is FNV-1a over its canonical JSON,
+// so records from another sweep file, other seeds or other settings are
+// never mixed in.
+#ifndef SAFETRACK_SRC_SWEEP_SWEEP_PLAN_H_
+#define SAFETRACK_SRC_SWEEP_SWEEP_PLAN_H_
+
+#include <cmath>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "src/scenario/scenario.h"
+
+namespace safetrack {
+
+// One varied setting of the sweep.
+struct SweepCase {
+  std::string name;           // the file's case name and the grid point, e.g.
+                              // "1 cec.gamma=0.9"; unique within the plan
+  double reported = NAN;      // the reported value, NaN if none
+  std::string scenario_toml;  // the resolved scenario (FormatScenarioToml)
+};
+
+struct SweepPlan {
+  std::string name;
+  std::string notes;
+  std::vector<SweepCase> cases;
+  std::vector<std::uint64_t> seeds;
+  std::vector<std::string> metrics;  // summarized, metrics.json names
+  std::string reported_metric;       // "" if no case has a reported value
+  bool measure_time = true;          // off: timing metrics are null
+
+  std::size_t run_count() const { return cases.size() * seeds.size(); }
+  std::size_t case_of(std::size_t run) const { return run / seeds.size(); }
+  std::uint64_t seed_of(std::size_t run) const {
+    return seeds[run % seeds.size()];
+  }
+};
+
+// The plan with the scenarios themselves, ready to run.
+struct ExpandedSweep {
+  SweepPlan plan;
+  std::vector<Scenario> scenarios;  // one per case; the seed is set per run
+};
+
+struct SweepLoadOptions {
+  int seed_count = 0;  // > 0: seeds 1 ... seed_count instead of the file's
+  bool measure_time = true;
+};
+
+// Reads and expands a sweep file; throws InputError naming the file, line
+// and key of the first problem (including any case's invalid override).
+ExpandedSweep LoadSweep(const std::string& path,
+                        const SweepLoadOptions& options = {});
+// The same from text; paths in it are relative to `base_folder`.
+ExpandedSweep ParseSweep(const std::string& text, const std::string& source,
+                         const std::string& base_folder,
+                         const SweepLoadOptions& options = {});
+
+// The metrics.json keys that are numbers, in file order: what `metrics` may
+// name and what runs.csv has after case and seed.
+const std::vector<std::string>& NumericMetricNames();
+
+// The summary's metrics when the file names none.
+std::vector<std::string> DefaultSweepMetrics();
+
+// plan.json: canonical JSON of the plan, its hash, and which shard of it a
+// folder holds. ParsePlanJson checks the hash against the content.
+std::uint64_t PlanHash(const SweepPlan& plan);
+std::string HashText(std::uint64_t hash);  // 16 hex digits
+std::string FormatPlanJson(const SweepPlan& plan, int shard_index,
+                           int shard_count);
+struct PlanFile {
+  SweepPlan plan;
+  std::uint64_t hash = 0;
+  int shard_index = 0;
+  int shard_count = 1;
+};
+PlanFile ParsePlanJson(const std::string& text, const std::string& source);
+
+}  // namespace safetrack
+
+#endif  // SAFETRACK_SRC_SWEEP_SWEEP_PLAN_H_

@@ -1,0 +1,165 @@
+#include "src/sweep/sweep_records.h"
+
+#include <fcntl.h>
+#include <sys/file.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <set>
+
+#include "src/base/files.h"
+#include "src/base/input_error.h"
+#include "src/control/gpi/gpi_problem.h"
+
+namespace safetrack {
+namespace {
+
+using Json = nlohmann::ordered_json;
+
+constexpr std::size_t kHashDigits = 16;
+
+}  // namespace
+
+std::string FormatRecordLine(const RunRecord& record) {
+  Json json;
+  json["run"] = record.run;
+  json["case"] = record.case_name;
+  json["seed"] = record.seed;
+  json["metrics"] = Json::parse(record.metrics_json);
+  const std::string text = json.dump();
+  return HashText(Fnv1a64(text.data(), text.size())) + " " + text + "\n";
+}
+
+bool ParseRecordLine(std::string_view line, RunRecord* record) {
+  if (line.size() < kHashDigits + 3 || line[kHashDigits] != ' ') return false;
+  const std::string_view text = line.substr(kHashDigits + 1);
+  if (line.substr(0, kHashDigits) !=
+      HashText(Fnv1a64(text.data(), text.size()))) {
+    return false;
+  }
+  try {
+    const Json json = Json::parse(text);
+    if (!json.is_object() || !json.at("run").is_number_unsigned() ||
+        !json.at("case").is_string() || !json.at("seed").is_number_unsigned() ||
+        !json.at("metrics").is_object()) {
+      return false;
+    }
+    record->run = json.at("run").get<std::size_t>();
+    record->case_name = json.at("case").get<std::string>();
+    record->seed = json.at("seed").get<std::uint64_t>();
+    record->metrics_json = json.at("metrics").dump();
+  } catch (const nlohmann::json::exception&) {
+    return false;
+  }
+  return true;
+}
+
+RecordLog ReadRecordLog(const std::string& path, const SweepPlan& plan,
+                        int shard_index, int shard_count) {
+  RecordLog log;
+  std::error_code error;
+  if (!std::filesystem::exists(path, error)) return log;
+  const std::string text = ReadFile(path, std::size_t{1} << 34);
+  std::set<std::size_t> seen;
+  std::size_t begin = 0;
+  while (begin < text.size()) {
+    std::size_t end = text.find('\n', begin);
+    if (end == std::string::npos) {
+      log.clean = false;  // a half-written last line
+      ++log.damaged;
+      break;
+    }
+    RunRecord record;
+    if (!ParseRecordLine(std::string_view(text).substr(begin, end - begin),
+                         &record)) {
+      ++log.damaged;
+    } else if (record.run >= plan.run_count() ||
+               record.run % shard_count !=
+                   static_cast<std::size_t>(shard_index) ||
+               record.case_name != plan.cases[plan.case_of(record.run)].name ||
+               record.seed != plan.seed_of(record.run)) {
+      ++log.mismatched;
+    } else if (!seen.insert(record.run).second) {
+      ++log.duplicates;
+    } else {
+      log.records.push_back(std::move(record));
+    }
+    begin = end + 1;
+  }
+  if (log.damaged > 0 || log.mismatched > 0 || log.duplicates > 0) {
+    log.clean = false;
+  }
+  return log;
+}
+
+RecordWriter::RecordWriter(const std::string& path,
+                           std::chrono::milliseconds sync_interval)
+    : path_(path),
+      sync_interval_(sync_interval),
+      last_sync_(std::chrono::steady_clock::now()) {
+  fd_ = ::open(path.c_str(), O_WRONLY | O_APPEND | O_CREAT | O_CLOEXEC, 0644);
+  if (fd_ < 0) {
+    throw InputError(path +
+                     ": cannot open for appending: " + std::strerror(errno));
+  }
+}
+
+RecordWriter::~RecordWriter() {
+  if (fd_ >= 0) {
+    ::fdatasync(fd_);
+    ::close(fd_);
+  }
+}
+
+void RecordWriter::Append(const RunRecord& record) {
+  const std::string line = FormatRecordLine(record);
+  std::size_t written = 0;
+  while (written < line.size()) {
+    const ssize_t count =
+        ::write(fd_, line.data() + written, line.size() - written);
+    if (count < 0 && errno == EINTR) continue;
+    if (count <= 0) {
+      throw InputError(path_ + ": write failed: " + std::strerror(errno));
+    }
+    written += static_cast<std::size_t>(count);
+  }
+  const auto now = std::chrono::steady_clock::now();
+  if (now - last_sync_ >= sync_interval_) {
+    ::fdatasync(fd_);
+    last_sync_ = now;
+  }
+}
+
+void RecordWriter::Close() {
+  if (fd_ < 0) return;
+  const bool synced = ::fdatasync(fd_) == 0 || errno == EINVAL;
+  const bool closed = ::close(fd_) == 0;
+  fd_ = -1;
+  if (!synced || !closed) {
+    throw InputError(path_ + ": cannot write to disk: " + std::strerror(errno));
+  }
+}
+
+FolderLock::FolderLock(const std::string& folder) {
+  const std::string path = (std::filesystem::path(folder) / ".lock").string();
+  fd_ = ::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+  if (fd_ < 0) {
+    throw InputError(path + ": cannot open: " + std::strerror(errno));
+  }
+  if (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
+    ::close(fd_);
+    fd_ = -1;
+    throw InputError(folder +
+                     ": another safetrack sweep or merge is writing this "
+                     "folder");
+  }
+}
+
+FolderLock::~FolderLock() {
+  if (fd_ >= 0) ::close(fd_);
+}
+
+}  // namespace safetrack

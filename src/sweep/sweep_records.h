@@ -1,0 +1,89 @@
+// The durable record of a sweep's finished runs: records.log in the output
+// folder, one line per run appended as soon as the run ends,
+//
+//   <FNV-1a 64 of the JSON, 16 hex digits> {"run":7,"case":"1","seed":8,
+//                                           "metrics":{...metrics.json...}}
+//
+// so a sweep killed at any moment loses at most the runs in progress. On
+// reading, a line whose checksum, JSON, run number, case name or seed does
+// not match the plan (a half-written last line, a damaged disk block, a
+// record of another shard) is not trusted: its run is run again, and the
+// file is rewritten without it before anything is appended. A lock file
+// keeps two processes from writing one folder at once.
+#ifndef SAFETRACK_SRC_SWEEP_SWEEP_RECORDS_H_
+#define SAFETRACK_SRC_SWEEP_SWEEP_RECORDS_H_
+
+#include <chrono>
+#include <cstddef>
+#include <cstdint>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "src/sweep/sweep_plan.h"
+
+namespace safetrack {
+
+struct RunRecord {
+  std::size_t run = 0;
+  std::string case_name;
+  std::uint64_t seed = 0;
+  std::string metrics_json;  // the run's metrics.json as one-line JSON
+};
+
+// The line for a record, with its checksum and the final newline.
+std::string FormatRecordLine(const RunRecord& record);
+// Parses a line without its newline; false if it is damaged.
+bool ParseRecordLine(std::string_view line, RunRecord* record);
+
+struct RecordLog {
+  std::vector<RunRecord> records;  // valid and first of their run, file order
+  int damaged = 0;     // lines that failed the checksum or did not parse
+  int mismatched = 0;  // valid lines that do not fit the plan or shard
+  int duplicates = 0;  // later records of a run already recorded
+  bool clean = true;   // nothing of the above and a final newline
+};
+
+// Reads `path` (an absent file is an empty log) against the plan and the
+// runs of shard `index` of `count`.
+RecordLog ReadRecordLog(const std::string& path, const SweepPlan& plan,
+                        int shard_index, int shard_count);
+
+// Appends records to a log. Each line is written with one write(2) as soon as
+// Append is called, so it survives the process being killed; the file is
+// flushed to disk (fdatasync) at most every `sync_interval` and on Close.
+class RecordWriter {
+ public:
+  explicit RecordWriter(const std::string& path,
+                        std::chrono::milliseconds sync_interval =
+                            std::chrono::milliseconds(1000));
+  ~RecordWriter();
+  RecordWriter(const RecordWriter&) = delete;
+  RecordWriter& operator=(const RecordWriter&) = delete;
+
+  void Append(const RunRecord& record);
+  void Close();
+
+ private:
+  std::string path_;
+  int fd_ = -1;
+  std::chrono::milliseconds sync_interval_;
+  std::chrono::steady_clock::time_point last_sync_;
+};
+
+// An exclusive advisory lock on a folder's lock file, held while alive;
+// throws InputError naming the folder if another process holds it.
+class FolderLock {
+ public:
+  explicit FolderLock(const std::string& folder);
+  ~FolderLock();
+  FolderLock(const FolderLock&) = delete;
+  FolderLock& operator=(const FolderLock&) = delete;
+
+ private:
+  int fd_ = -1;
+};
+
+}  // namespace safetrack
+
+#endif  // SAFETRACK_SRC_SWEEP_SWEEP_RECORDS_H_

@@ -1,0 +1,235 @@
+#include "src/sweep/sweep_report.h"
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+
+#include "src/base/files.h"
+#include "src/base/number_format.h"
+#include "src/sim/trajectory.h"
+
+namespace safetrack {
+namespace {
+
+using Json = nlohmann::ordered_json;
+
+const char* const kStatNames[] = {"mean", "std",      "min",
+                                  "max",  "ci95_low", "ci95_high"};
+
+std::vector<double> StatValues(const SampleStats& s) {
+  return {s.mean, s.std, s.min, s.max, s.ci95_low, s.ci95_high};
+}
+
+std::string Cell(double value) {
+  return std::isfinite(value) ? FormatDouble(value) : "";
+}
+
+Json JsonNumber(double value) {
+  return std::isfinite(value) ? Json(value) : Json(nullptr);
+}
+
+double NumberOf(const Json& value) {
+  return value.is_number() ? value.get<double>() : NAN;
+}
+
+std::string CellOf(const Json& value) {
+  if (value.is_null()) return "";
+  if (value.is_number_integer()) return value.dump();
+  if (value.is_number()) return FormatDouble(value.get<double>());
+  if (value.is_string()) return CsvField(value.get<std::string>());
+  return CsvField(value.dump());
+}
+
+// "mean ± half-width", with the half-width to two significant digits and the
+// mean to the same decimal place.
+std::string MeanWithInterval(const SampleStats& s) {
+  if (!std::isfinite(s.mean)) return "n/a";
+  char text[96];
+  const double half = s.ci95_high - s.mean;
+  if (!std::isfinite(half) || half <= 0.0) {
+    std::snprintf(text, sizeof text, "%.4g", s.mean);
+    return text;
+  }
+  int decimals = 1 - static_cast<int>(std::floor(std::log10(half)));
+  decimals = std::max(0, std::min(decimals, 9));
+  std::snprintf(text, sizeof text, "%.*f ± %.*f", decimals, s.mean, decimals,
+                half);
+  return text;
+}
+
+std::string Escaped(const std::string& text) {
+  std::string out;
+  for (const char c : text) {
+    if (c == '|') out += '\\';
+    out += c;
+  }
+  return out;
+}
+
+}  // namespace
+
+std::string CsvField(const std::string& text) {
+  if (text.find_first_of(",\"\r\n") == std::string::npos) return text;
+  std::string out = "\"";
+  for (const char c : text) {
+    if (c == '"') out += '"';
+    out += c;
+  }
+  return out + "\"";
+}
+
+std::vector<CaseSummary> Summarize(const SweepPlan& plan,
+                                   const std::vector<RunRecord>& records) {
+  std::vector<std::vector<std::vector<double>>> values(
+      plan.cases.size(), std::vector<std::vector<double>>(plan.metrics.size()));
+  for (const RunRecord& record : records) {
+    const Json metrics = Json::parse(record.metrics_json);
+    auto& per_case = values[plan.case_of(record.run)];
+    for (std::size_t m = 0; m < plan.metrics.size(); ++m) {
+      const auto found = metrics.find(plan.metrics[m]);
+      per_case[m].push_back(found == metrics.end() ? NAN : NumberOf(*found));
+    }
+  }
+  std::vector<CaseSummary> summary;
+  for (std::size_t c = 0; c < plan.cases.size(); ++c) {
+    if (values[c].empty() || values[c][0].empty()) continue;
+    CaseSummary entry;
+    entry.case_index = c;
+    entry.runs = values[c][0].size();
+    for (const std::vector<double>& metric : values[c]) {
+      entry.stats.push_back(ComputeStats(metric));
+    }
+    summary.push_back(std::move(entry));
+  }
+  return summary;
+}
+
+std::string FormatRunsCsv(const std::vector<RunRecord>& records) {
+  std::vector<std::string> columns;
+  if (!records.empty()) {
+    const Json first = Json::parse(records.front().metrics_json);
+    for (auto item = first.begin(); item != first.end(); ++item) {
+      if (item.key() != "seed") columns.push_back(item.key());
+    }
+  }
+  std::string out = "case,seed";
+  for (const std::string& column : columns) out += "," + column;
+  out += "\n";
+  for (const RunRecord& record : records) {
+    const Json metrics = Json::parse(record.metrics_json);
+    out += CsvField(record.case_name) + "," + std::to_string(record.seed);
+    for (const std::string& column : columns) {
+      const auto found = metrics.find(column);
+      out += "," + (found == metrics.end() ? std::string() : CellOf(*found));
+    }
+    out += "\n";
+  }
+  return out;
+}
+
+std::string FormatSummaryCsv(const SweepPlan& plan,
+                             const std::vector<CaseSummary>& summary) {
+  const bool reported = !plan.reported_metric.empty();
+  std::string out = "case,runs";
+  for (const std::string& metric : plan.metrics) {
+    for (const char* stat : kStatNames) out += "," + metric + "_" + stat;
+  }
+  if (reported) out += ",reported";
+  out += "\n";
+  for (const CaseSummary& entry : summary) {
+    out += CsvField(plan.cases[entry.case_index].name) + "," +
+           std::to_string(entry.runs);
+    for (const SampleStats& stats : entry.stats) {
+      for (double value : StatValues(stats)) out += "," + Cell(value);
+    }
+    if (reported) out += "," + Cell(plan.cases[entry.case_index].reported);
+    out += "\n";
+  }
+  return out;
+}
+
+std::string FormatSummaryJson(const SweepPlan& plan,
+                              const std::vector<CaseSummary>& summary) {
+  Json json;
+  json["sweep"] = plan.name;
+  json["plan_hash"] = HashText(PlanHash(plan));
+  json["notes"] = plan.notes;
+  json["seeds"] = plan.seeds.size();
+  json["reported_metric"] =
+      plan.reported_metric.empty() ? Json(nullptr) : Json(plan.reported_metric);
+  Json cases = Json::array();
+  for (const CaseSummary& entry : summary) {
+    Json row;
+    row["case"] = plan.cases[entry.case_index].name;
+    row["runs"] = entry.runs;
+    row["reported"] = JsonNumber(plan.cases[entry.case_index].reported);
+    Json metrics;
+    for (std::size_t m = 0; m < plan.metrics.size(); ++m) {
+      Json stats;
+      const std::vector<double> values = StatValues(entry.stats[m]);
+      for (std::size_t s = 0; s < values.size(); ++s) {
+        stats[kStatNames[s]] = JsonNumber(values[s]);
+      }
+      metrics[plan.metrics[m]] = stats;
+    }
+    row["metrics"] = metrics;
+    cases.push_back(row);
+  }
+  json["cases"] = cases;
+  return json.dump(2) + "\n";
+}
+
+std::string FormatSummaryMarkdown(const SweepPlan& plan,
+                                  const std::vector<CaseSummary>& summary) {
+  std::size_t runs = 0;
+  for (const CaseSummary& entry : summary) runs += entry.runs;
+  std::string out = "Sweep " + plan.name + ": " +
+                    std::to_string(summary.size()) + " cases, " +
+                    std::to_string(runs) +
+                    " runs; each cell is the mean over seeds ± the half-width "
+                    "of its 95% confidence interval.\n";
+  if (!plan.notes.empty()) out += "\n" + plan.notes + "\n";
+  out += "\n| case | runs |";
+  std::string rule = "\n|---|---:|";
+  for (const std::string& metric : plan.metrics) {
+    out += " " + metric + " |";
+    rule += "---:|";
+    if (metric == plan.reported_metric) {
+      out += " reported |";
+      rule += "---:|";
+    }
+  }
+  out += rule + "\n";
+  for (const CaseSummary& entry : summary) {
+    const SweepCase& c = plan.cases[entry.case_index];
+    out += "| " + Escaped(c.name) + " | " + std::to_string(entry.runs) + " |";
+    for (std::size_t m = 0; m < plan.metrics.size(); ++m) {
+      out += " " + MeanWithInterval(entry.stats[m]) + " |";
+      if (plan.metrics[m] == plan.reported_metric) {
+        out += " " +
+               (std::isfinite(c.reported) ? FormatDouble(c.reported)
+                                          : std::string()) +
+               " |";
+      }
+    }
+    out += "\n";
+  }
+  return out;
+}
+
+std::string WriteSweepOutputs(const std::string& folder, const SweepPlan& plan,
+                              const std::vector<RunRecord>& records) {
+  const std::filesystem::path out(folder);
+  const std::vector<CaseSummary> summary = Summarize(plan, records);
+  const std::string markdown = FormatSummaryMarkdown(plan, summary);
+  WriteFileAtomically((out / "runs.csv").string(), FormatRunsCsv(records));
+  WriteFileAtomically((out / "summary.csv").string(),
+                      FormatSummaryCsv(plan, summary));
+  WriteFileAtomically((out / "summary.json").string(),
+                      FormatSummaryJson(plan, summary));
+  WriteFileAtomically((out / "summary.md").string(), markdown);
+  return markdown;
+}
+
+}  // namespace safetrack

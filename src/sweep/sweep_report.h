@@ -1,0 +1,49 @@
+// What a sweep writes from its records: runs.csv (one row per case and seed,
+// `case`, `seed`, then every number of metrics.json under its own name) and
+// the per-case summary of the chosen metrics (mean, sample standard
+// deviation, min, max and the 95% confidence interval of the mean) beside
+// the reported values, as summary.csv, summary.json and summary.md (a
+// Markdown table, also printed). All of them are in plan order and depend
+// only on the records, so a merged sweep writes the same bytes as one run on
+// one machine. Public formats, described in the README.
+#ifndef SAFETRACK_SRC_SWEEP_SWEEP_REPORT_H_
+#define SAFETRACK_SRC_SWEEP_SWEEP_REPORT_H_
+
+#include <string>
+#include <vector>
+
+#include "src/sweep/sweep_plan.h"
+#include "src/sweep/sweep_records.h"
+#include "src/sweep/sweep_stats.h"
+
+namespace safetrack {
+
+struct CaseSummary {
+  std::size_t case_index = 0;
+  std::size_t runs = 0;
+  std::vector<SampleStats> stats;  // one per plan.metrics entry
+};
+
+// `records` in run order; cases without records are left out.
+std::vector<CaseSummary> Summarize(const SweepPlan& plan,
+                                   const std::vector<RunRecord>& records);
+
+std::string FormatRunsCsv(const std::vector<RunRecord>& records);
+std::string FormatSummaryCsv(const SweepPlan& plan,
+                             const std::vector<CaseSummary>& summary);
+std::string FormatSummaryJson(const SweepPlan& plan,
+                              const std::vector<CaseSummary>& summary);
+std::string FormatSummaryMarkdown(const SweepPlan& plan,
+                                  const std::vector<CaseSummary>& summary);
+
+// A CSV field, quoted if it holds a comma, quote or line break.
+std::string CsvField(const std::string& text);
+
+// Writes runs.csv and the three summaries into `folder` (each complete or
+// absent) and returns the Markdown table.
+std::string WriteSweepOutputs(const std::string& folder, const SweepPlan& plan,
+                              const std::vector<RunRecord>& records);
+
+}  // namespace safetrack
+
+#endif  // SAFETRACK_SRC_SWEEP_SWEEP_REPORT_H_

@@ -1,0 +1,313 @@
+#include "src/sweep/sweep_runner.h"
+
+#include <sched.h>
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cstdio>
+#include <exception>
+#include <filesystem>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <nlohmann/json.hpp>
+#include <thread>
+
+#include "src/base/files.h"
+#include "src/base/input_error.h"
+#include "src/control/gpi/gpi_controller.h"
+#include "src/scenario/controllers.h"
+#include "src/scenario/gpi_job.h"
+#include "src/sim/metrics.h"
+#include "src/sim/simulator.h"
+#include "src/sweep/sweep_report.h"
+#include "src/sweep/sweep_shard.h"
+
+namespace safetrack {
+namespace {
+
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+
+double SecondsSince(Clock::time_point start) {
+  return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+// Each case's reference, controller and simulation settings, built once.
+class PreparedCases {
+ public:
+  PreparedCases(const ExpandedSweep& sweep, std::ostream* log)
+      : sweep_(sweep), log_(log), cases_(sweep.scenarios.size()) {}
+
+  void Need(std::size_t c) {
+    Case& entry = cases_[c];
+    if (entry.controller != nullptr) return;
+    const Scenario& scenario = sweep_.scenarios[c];
+    entry.reference = MakeReference(scenario.reference, scenario.dt_seconds);
+    if (scenario.controller == "gpi") {
+      // One solve per distinct problem, whatever the cases and seeds.
+      GpiProblem problem = MakeScenarioGpiProblem(scenario);
+      const std::uint64_t hash = ProblemHash(problem);
+      auto solution = gpi_solutions_.find(hash);
+      if (solution == gpi_solutions_.end()) {
+        solution =
+            gpi_solutions_
+                .emplace(hash, ObtainGpiSolution(scenario, problem, log_))
+                .first;
+      }
+      entry.controller = std::make_unique<GpiController>(
+          std::move(problem), solution->second, scenario.limits);
+    } else {
+      entry.controller = MakeController(scenario);
+    }
+    entry.simulation = MakeSimulationOptions(scenario);
+    entry.simulation.measure_time = sweep_.plan.measure_time;
+  }
+
+  // One closed-loop run, as RunScenario makes it but with the shared
+  // controller; writes the run's folder under `keep_folder` if not empty.
+  RunRecord Run(std::size_t run, const std::string& keep_folder) const {
+    const SweepPlan& plan = sweep_.plan;
+    const std::size_t c = plan.case_of(run);
+    const Case& entry = cases_[c];
+    const Scenario& scenario = sweep_.scenarios[c];
+    SimulationOptions options = entry.simulation;
+    options.seed = plan.seed_of(run);
+    const TrajectoryRecord trajectory =
+        Simulate(options, *entry.reference, *entry.controller);
+    Metrics metrics = ComputeMetrics(trajectory, scenario.world,
+                                     scenario.limits, scenario.cost);
+    metrics.seed = options.seed;
+    metrics.controller = std::string(entry.controller->name());
+    metrics.noise = std::string(ToString(scenario.noise));
+    const std::string metrics_json = FormatMetricsJson(metrics);
+    if (!keep_folder.empty()) {
+      const fs::path folder =
+          fs::path(keep_folder) / "runs" /
+          (std::to_string(c) + "-" + std::to_string(options.seed));
+      Scenario resolved = scenario;
+      resolved.seed = options.seed;
+      WriteFileAtomically((folder / "trajectory.csv").string(),
+                          FormatTrajectoryCsv(trajectory));
+      if (HasPlans(trajectory)) {
+        WriteFileAtomically((folder / "plan.csv").string(),
+                            FormatPlanCsv(trajectory));
+      }
+      WriteFileAtomically((folder / "scenario.toml").string(),
+                          FormatScenarioToml(resolved));
+      WriteFileAtomically((folder / "metrics.json").string(), metrics_json);
+    }
+    RunRecord record;
+    record.run = run;
+    record.case_name = plan.cases[c].name;
+    record.seed = options.seed;
+    record.metrics_json = nlohmann::ordered_json::parse(metrics_json).dump();
+    return record;
+  }
+
+ private:
+  struct Case {
+    std::unique_ptr<Reference> reference;
+    std::unique_ptr<Controller> controller;
+    SimulationOptions simulation;
+  };
+  const ExpandedSweep& sweep_;
+  std::ostream* log_;
+  std::vector<Case> cases_;
+  std::map<std::uint64_t, GpiSolution> gpi_solutions_;
+};
+
+// A line "523/1400 runs, 12 s, about 20 s left", redrawn at most 5 times a
+// second.
+class ProgressLine {
+ public:
+  ProgressLine(std::ostream* out, std::size_t total, std::size_t done)
+      : out_(out), total_(total), done_before_(done) {}
+
+  void Update(std::size_t done, bool last) {
+    if (out_ == nullptr) return;
+    const double elapsed = SecondsSince(start_);
+    if (!last && elapsed - drawn_at_ < 0.2) return;
+    drawn_at_ = elapsed;
+    const std::size_t made = done - done_before_;
+    char text[160];
+    if (made > 0 && !last) {
+      const double left = elapsed / made * (total_ - done);
+      std::snprintf(text, sizeof text,
+                    "\rsafetrack sweep: %zu/%zu runs, %.0f s, about %.0f s "
+                    "left   ",
+                    done, total_, elapsed, left);
+    } else {
+      std::snprintf(text, sizeof text,
+                    "\rsafetrack sweep: %zu/%zu runs, %.1f s%s", done, total_,
+                    elapsed, last ? "                    \n" : "   ");
+    }
+    *out_ << text << std::flush;
+  }
+
+ private:
+  std::ostream* out_;
+  std::size_t total_;
+  std::size_t done_before_;
+  Clock::time_point start_ = Clock::now();
+  double drawn_at_ = -1.0;
+};
+
+void CheckFolderPlan(const std::string& path, const SweepPlan& plan,
+                     const SweepRunOptions& options) {
+  std::error_code error;
+  if (!fs::exists(path, error)) return;
+  const PlanFile existing = ParsePlanJson(ReadFile(path), path);
+  if (existing.hash != PlanHash(plan)) {
+    throw InputError(
+        path + ": the folder holds another sweep (\"" + existing.plan.name +
+        "\", plan " + HashText(existing.hash) + "; this one is \"" + plan.name +
+        "\", plan " + HashText(PlanHash(plan)) +
+        "): use another --out, or remove the folder to start over");
+  }
+  if (existing.shard_index != options.shard_index ||
+      existing.shard_count != options.shard_count) {
+    throw InputError(path + ": the folder holds shard " +
+                     std::to_string(existing.shard_index) + "/" +
+                     std::to_string(existing.shard_count) +
+                     " of this sweep, not " +
+                     std::to_string(options.shard_index) + "/" +
+                     std::to_string(options.shard_count));
+  }
+}
+
+std::vector<std::size_t> PendingRuns(const std::vector<std::size_t>& shard,
+                                     const RecordLog& log,
+                                     std::size_t run_count) {
+  std::vector<bool> done(run_count, false);
+  for (const RunRecord& record : log.records) done[record.run] = true;
+  std::vector<std::size_t> pending;
+  for (std::size_t run : shard) {
+    if (!done[run]) pending.push_back(run);
+  }
+  return pending;
+}
+
+}  // namespace
+
+int AvailableCores() {
+  cpu_set_t set;
+  if (sched_getaffinity(0, sizeof set, &set) == 0) {
+    return std::max(1, CPU_COUNT(&set));
+  }
+  return std::max(1u, std::thread::hardware_concurrency());
+}
+
+SweepRunReport RunSweep(const ExpandedSweep& sweep, const std::string& folder,
+                        const SweepRunOptions& options) {
+  const Clock::time_point start = Clock::now();
+  const SweepPlan& plan = sweep.plan;
+  if (options.shard_count < 1 || options.shard_index < 0 ||
+      options.shard_index >= options.shard_count) {
+    throw InputError("--shard: expected I/N with 0 <= I < N");
+  }
+  const fs::path dir(folder);
+  const std::string plan_path = (dir / "plan.json").string();
+  const std::string log_path = (dir / "records.log").string();
+  const std::vector<std::size_t> shard_runs =
+      ShardRuns(plan.run_count(), options.shard_index, options.shard_count);
+
+  // A first, read-only look, so that bad input fails before anything is
+  // written.
+  CheckFolderPlan(plan_path, plan, options);
+  PreparedCases cases(sweep, options.log);
+  RecordLog log =
+      ReadRecordLog(log_path, plan, options.shard_index, options.shard_count);
+  for (std::size_t run : PendingRuns(shard_runs, log, plan.run_count())) {
+    cases.Need(plan.case_of(run));
+  }
+
+  std::error_code error;
+  fs::create_directories(dir, error);
+  if (error) {
+    throw InputError(folder + ": cannot create folder: " + error.message());
+  }
+  const FolderLock lock(folder);
+  CheckFolderPlan(plan_path, plan, options);
+  if (!fs::exists(plan_path, error)) {
+    WriteFileAtomically(plan_path, FormatPlanJson(plan, options.shard_index,
+                                                  options.shard_count));
+  }
+  log = ReadRecordLog(log_path, plan, options.shard_index, options.shard_count);
+  SweepRunReport report;
+  report.shard_runs = shard_runs.size();
+  report.recorded = log.records.size();
+  report.discarded_records = log.damaged + log.mismatched + log.duplicates;
+  if (!log.clean) {
+    // Drop what cannot be trusted before appending to it.
+    std::string text;
+    for (const RunRecord& record : log.records) {
+      text += FormatRecordLine(record);
+    }
+    WriteFileAtomically(log_path, text);
+  }
+  const std::vector<std::size_t> pending =
+      PendingRuns(shard_runs, log, plan.run_count());
+  for (std::size_t run : pending) cases.Need(plan.case_of(run));
+  if (options.log != nullptr && (report.recorded > 0 || !log.clean)) {
+    *options.log << "safetrack sweep: resuming in " << folder << ": "
+                 << report.recorded << " of " << report.shard_runs
+                 << " runs already recorded";
+    if (report.discarded_records > 0) {
+      *options.log << "; " << report.discarded_records
+                   << " damaged or foreign record(s) dropped, their runs "
+                      "are run again";
+    }
+    *options.log << "\n";
+  }
+
+  std::vector<RunRecord> made;
+  if (!pending.empty()) {
+    RecordWriter writer(log_path);
+    const int jobs = static_cast<int>(std::min<std::size_t>(
+        options.jobs > 0 ? options.jobs : AvailableCores(), pending.size()));
+    std::atomic<std::size_t> next{0};
+    std::atomic<bool> failed{false};
+    std::mutex mutex;  // guards writer, made, progress and first_error
+    std::exception_ptr first_error;
+    ProgressLine progress(options.progress, shard_runs.size(), report.recorded);
+    const std::string keep_folder = options.keep_runs ? folder : "";
+    auto work = [&] {
+      while (!failed) {
+        const std::size_t i = next++;
+        if (i >= pending.size()) return;
+        try {
+          RunRecord record = cases.Run(pending[i], keep_folder);
+          const std::lock_guard<std::mutex> guard(mutex);
+          writer.Append(record);
+          made.push_back(std::move(record));
+          progress.Update(report.recorded + made.size(), false);
+        } catch (...) {
+          const std::lock_guard<std::mutex> guard(mutex);
+          if (!first_error) first_error = std::current_exception();
+          failed = true;
+        }
+      }
+    };
+    std::vector<std::thread> threads;
+    for (int t = 1; t < jobs; ++t) threads.emplace_back(work);
+    work();
+    for (std::thread& thread : threads) thread.join();
+    if (first_error) std::rethrow_exception(first_error);
+    writer.Close();
+    progress.Update(report.recorded + made.size(), true);
+  }
+  report.executed = made.size();
+
+  report.records = std::move(log.records);
+  for (RunRecord& record : made) report.records.push_back(std::move(record));
+  std::sort(
+      report.records.begin(), report.records.end(),
+      [](const RunRecord& a, const RunRecord& b) { return a.run < b.run; });
+  report.summary_markdown = WriteSweepOutputs(folder, plan, report.records);
+  report.seconds = SecondsSince(start);
+  return report;
+}
+
+}  // namespace safetrack

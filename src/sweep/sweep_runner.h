@@ -1,0 +1,57 @@
+// Runs a sweep plan, or one shard of it, into an output folder: every run
+// not yet recorded in the folder's records.log, in parallel over worker
+// threads, each record appended as soon as its run ends; then runs.csv and
+// the summaries from all of the shard's records. Runs are independent and
+// seeded by their plan entry, so the records, and every output, do not
+// depend on the number of threads or the order runs finish in (timing
+// metrics aside, which are off with plan.measure_time false). Each case's
+// reference and controller are built once and shared by all its runs
+// (controllers are const); GPI policies are solved once per distinct
+// problem (by ProblemHash) and shared by every case that has it.
+//
+// The folder holds plan.json (the plan and the shard), records.log, .lock
+// and the outputs; a folder with another plan or shard is refused.
+#ifndef SAFETRACK_SRC_SWEEP_SWEEP_RUNNER_H_
+#define SAFETRACK_SRC_SWEEP_SWEEP_RUNNER_H_
+
+#include <ostream>
+#include <string>
+#include <vector>
+
+#include "src/sweep/sweep_plan.h"
+#include "src/sweep/sweep_records.h"
+
+namespace safetrack {
+
+struct SweepRunOptions {
+  int jobs = 0;  // worker threads; 0: every core this process may use
+  int shard_index = 0;
+  int shard_count = 1;
+  // Also write each run's trajectory.csv, metrics.json and scenario.toml
+  // into runs/<case number>_<seed>/ (for runs made by this invocation).
+  bool keep_runs = false;
+  // A progress line with the time left, redrawn in place (for terminals).
+  std::ostream* progress = nullptr;
+  // One-line notes: resuming, damaged records, GPI solves.
+  std::ostream* log = nullptr;
+};
+
+struct SweepRunReport {
+  std::size_t shard_runs = 0;      // runs in this shard
+  std::size_t recorded = 0;        // of them already in records.log
+  std::size_t executed = 0;        // run by this call
+  int discarded_records = 0;       // damaged, mismatched or duplicate lines
+  double seconds = 0.0;            // wall time of this call
+  std::vector<RunRecord> records;  // the shard's, in run order
+  std::string summary_markdown;
+};
+
+// The number of cores this process may run on.
+int AvailableCores();
+
+SweepRunReport RunSweep(const ExpandedSweep& sweep, const std::string& folder,
+                        const SweepRunOptions& options = {});
+
+}  // namespace safetrack
+
+#endif  // SAFETRACK_SRC_SWEEP_SWEEP_RUNNER_H_

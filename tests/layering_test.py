@@ -1,0 +1,118 @@
+#!/usr/bin/env python3
+"""Fails when a dependency points the wrong way.
+
+  layering_test.py SOURCE_DIR CORE_LIBRARY RENDER_LIBRARY
+
+Includes are relative to the repository's root. The core (src/ minus
+src/cli) never includes render/, and within src/ a folder includes only
+itself and the layers before it:
+
+  base <- model <- sim <- control/{p,cec,gpi} <- scenario
+       <- {run, sweep, snapshot} <- cli
+
+(the three controllers and run, sweep and snapshot are side by side: none
+includes another). render/ reads the core but never obtains a controller's
+solution itself. And the core defines every symbol it uses: nothing it
+needs may be defined only in the render library (checked with nm).
+"""
+import os
+import re
+import subprocess
+import sys
+
+LAYERS = [
+    ("src/base",),
+    ("src/model",),
+    ("src/sim",),
+    ("src/control/p", "src/control/cec", "src/control/gpi"),
+    ("src/scenario",),
+    ("src/run", "src/sweep", "src/snapshot"),
+    ("src/cli",),
+]
+
+# render/ may not include these: they solve or run controllers.
+RENDER_FORBIDDEN = ("src/scenario/gpi_job.h", "src/scenario/controllers.h",
+                    "src/cli/")
+
+# Known to point the wrong way, each with the work that removes it (issue
+# #15, item 3: figures receive the GPI solution instead of obtaining it).
+# A listed include that is gone fails too, so the list only shrinks.
+KNOWN = {
+    ("render/figures/run_figures_3d.cc", "src/scenario/gpi_job.h"),
+    ("render/figures/run_figures_gpi.cc", "src/scenario/gpi_job.h"),
+}
+
+INCLUDE = re.compile(r'^\s*#\s*include\s+"([^"]+)"', re.M)
+
+
+def folder_of(path):
+    for rank, group in enumerate(LAYERS):
+        for folder in group:
+            if path.startswith(folder + "/"):
+                return rank, folder
+    return None, None
+
+
+def main():
+    root, core_library, render_library = sys.argv[1:4]
+    problems = []
+    seen_known = set()
+    checked = 0
+    for top in ("src", "render"):
+        for directory, _, names in os.walk(os.path.join(root, top)):
+            for name in sorted(names):
+                if not re.search(r"\.(h|cc|cc\.in)$", name):
+                    continue
+                path = os.path.relpath(os.path.join(directory, name), root)
+                with open(os.path.join(root, path), encoding="utf-8") as f:
+                    text = f.read()
+                checked += 1
+                rank, folder = folder_of(path)
+                for target in INCLUDE.findall(text):
+                    if not os.path.exists(os.path.join(root, target)):
+                        problems.append(f"{path}: includes \"{target}\", which is "
+                                        "not a path from the repository's root")
+                        continue
+                    if (path, target) in KNOWN:
+                        seen_known.add((path, target))
+                        continue
+                    if path.startswith("render/"):
+                        if target.startswith(RENDER_FORBIDDEN):
+                            problems.append(f"{path}: render/ includes {target}")
+                        continue
+                    if target.startswith("render/"):
+                        if folder != "src/cli":
+                            problems.append(f"{path}: the core includes {target}")
+                        continue
+                    target_rank, target_folder = folder_of(target)
+                    if target_rank is None or target_folder == folder:
+                        continue
+                    if target_rank >= rank:
+                        problems.append(
+                            f"{path}: {folder} includes {target} "
+                            f"({target_folder} is not a layer before it)")
+    for path, target in sorted(KNOWN - seen_known):
+        problems.append(f"{path} no longer includes {target}: take it off "
+                        "KNOWN in tests/layering_test.py")
+
+    def symbols(library, *flags):
+        out = subprocess.run(["nm", "--format=posix", *flags, library],
+                             check=True, capture_output=True, text=True).stdout
+        return {line.split()[0] for line in out.splitlines()
+                if line and not line.endswith(":") and len(line.split()) >= 2}
+
+    core_defined = symbols(core_library, "--defined-only")
+    core_undefined = symbols(core_library, "--undefined-only")
+    render_defined = symbols(render_library, "--defined-only")
+    for symbol in sorted((core_undefined - core_defined) & render_defined):
+        problems.append(f"the core uses {symbol}, defined only in render/")
+
+    for problem in problems:
+        print(problem)
+    print(f"layering_test: {checked} files, {len(core_undefined)} undefined "
+          f"core symbols checked, {len(problems)} problems")
+    return 1 if problems else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,181 @@
+#include "render/animation/frame_scene.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "render/canvas/recording_renderer.h"
+
+namespace safetrack {
+namespace {
+
+TrajectoryRecord TwoStepRecord(Pose start) {
+  TrajectoryRecord record;
+  for (int k = 0; k < 3; ++k) {
+    TrajectorySample s;
+    s.step = k;
+    s.t_seconds = 0.5 * k;
+    s.pose = {start.x + 0.1 * k, start.y, start.theta_radians};
+    s.reference = {start.x + 0.1 * k + 0.2, start.y, 0.0};
+    s.has_control = k < 2;
+    record.samples.push_back(s);
+  }
+  return record;
+}
+
+World DefaultWorld() {
+  World world;
+  world.obstacles = {{-2.0, -2.0, 0.5}, {1.0, 2.0, 0.5}};
+  return world;
+}
+
+std::vector<RecordedCall> Calls(const Scene& scene) {
+  RecordingRenderer renderer;
+  RenderScene(scene, &renderer, /*clear=*/false);
+  return renderer.calls();
+}
+
+TEST(PoseTriangleTest, TipAheadAndBaseCentredOnThePosition) {
+  // The starter's triangle: tip 0.5 m ahead, base 0.25 m wide at the pose.
+  const std::vector<Point> t = PoseTriangle(1.0, 2.0, M_PI / 2, 0.5, 0.25);
+  ASSERT_EQ(t.size(), 3u);
+  EXPECT_NEAR(t[0].x, 1.0, 1e-12);
+  EXPECT_NEAR(t[0].y, 2.5, 1e-12);
+  EXPECT_NEAR(t[1].x, 0.875, 1e-12);
+  EXPECT_NEAR(t[1].y, 2.0, 1e-12);
+  EXPECT_NEAR(t[2].x, 1.125, 1e-12);
+  EXPECT_NEAR(t[2].y, 2.0, 1e-12);
+}
+
+TEST(FrameSceneTest, RobotTriangleIsDrawnAtThePoseInPixels) {
+  const World world = DefaultWorld();
+  const TrajectoryRecord record = TwoStepRecord({0.0, 0.0, 0.0});
+  FrameStyle style;
+  const Scene scene = BuildDynamicScene(world, record, 1, style);
+  const ViewTransform transform(scene.view, style.width_px, style.height_px);
+  const Point tip = transform.ToPixel({0.1 + 0.5, 0.0});
+  bool found = false;
+  for (const RecordedCall& call : Calls(scene)) {
+    if (call.kind != RecordedCall::Kind::kPath || !call.fill ||
+        *call.fill != style.robot) {
+      continue;
+    }
+    found = true;
+    ASSERT_EQ(call.points.size(), 3u);
+    EXPECT_NEAR(call.points[0].x, tip.x, 1e-9);
+    EXPECT_NEAR(call.points[0].y, tip.y, 1e-9);
+    EXPECT_TRUE(call.closed);
+  }
+  EXPECT_TRUE(found);
+}
+
+int DashedPaths(const std::vector<RecordedCall>& calls) {
+  int count = 0;
+  for (const RecordedCall& call : calls) {
+    if (call.kind == RecordedCall::Kind::kPath && call.stroke &&
+        !call.stroke->dash_px.empty()) {
+      ++count;
+    }
+  }
+  return count;
+}
+
+TEST(FrameSceneTest, PlanIsDashedAndOnlyDrawnWhenThereIsOne) {
+  const World world = DefaultWorld();
+  TrajectoryRecord record = TwoStepRecord({0.0, 0.0, 0.0});
+  FrameStyle style;
+  EXPECT_EQ(DashedPaths(Calls(BuildDynamicScene(world, record, 1, style))), 0);
+  record.samples[1].plan_poses = {{0.3, 0.0, 0.0}, {0.5, 0.1, 0.2}};
+  const std::vector<RecordedCall> calls =
+      Calls(BuildDynamicScene(world, record, 1, style));
+  ASSERT_EQ(DashedPaths(calls), 1);
+  for (const RecordedCall& call : calls) {
+    if (call.kind == RecordedCall::Kind::kPath && call.stroke &&
+        !call.stroke->dash_px.empty()) {
+      EXPECT_EQ(call.points.size(), 3u);  // the pose, then the plan
+    }
+  }
+  style.show_plan = false;
+  EXPECT_EQ(DashedPaths(Calls(BuildDynamicScene(world, record, 1, style))), 0);
+}
+
+TEST(FrameSceneTest, CollisionIsShownUnmistakably) {
+  const World world = DefaultWorld();
+  FrameStyle style;
+  auto collision_items = [&](const TrajectoryRecord& record) {
+    int count = 0;
+    for (const RecordedCall& call :
+         Calls(BuildDynamicScene(world, record, 0, style))) {
+      if ((call.stroke && call.stroke->color == style.collision) ||
+          call.text == "COLLISION") {
+        ++count;
+      }
+    }
+    return count;
+  };
+  EXPECT_EQ(collision_items(TwoStepRecord({0.0, 0.0, 0.0})), 0);
+  // Inside the obstacle at (1, 2): ring, frame border and label.
+  EXPECT_EQ(collision_items(TwoStepRecord({1.0, 2.1, 0.0})), 3);
+}
+
+TEST(FrameSceneTest, StaticLayerHasArenaObstaclesAndReferencePath) {
+  const World world = DefaultWorld();
+  const TrajectoryRecord record = TwoStepRecord({0.0, 0.0, 0.0});
+  FrameStyle style;
+  style.margin_m = 0.2;
+  int obstacle_discs = 0, margin_rings = 0, reference_paths = 0;
+  for (const RecordedCall& call :
+       Calls(BuildStaticScene(world, record, style))) {
+    if (call.kind == RecordedCall::Kind::kCircle &&
+        call.fill == style.obstacle) {
+      ++obstacle_discs;
+    }
+    if (call.kind == RecordedCall::Kind::kCircle && call.fill == style.margin) {
+      ++margin_rings;
+    }
+    if (call.kind == RecordedCall::Kind::kPath && call.stroke &&
+        call.stroke->color == style.reference_path) {
+      ++reference_paths;
+      EXPECT_EQ(call.points.size(), record.samples.size());
+    }
+  }
+  EXPECT_EQ(obstacle_discs, 2);
+  EXPECT_EQ(margin_rings, 2);
+  EXPECT_EQ(reference_paths, 1);
+}
+
+TEST(FrameSceneTest, ViewKeepsEqualAspectAndTheWholeTrajectory) {
+  const World world = DefaultWorld();
+  const TrajectoryRecord record = TwoStepRecord({-4.5, 0.0, 0.0});
+  const Viewport view = FrameViewport(world, record, FrameStyle{});
+  EXPECT_LT(view.x_min, -4.5);
+  const ViewTransform transform(view, 800, 400);
+  const Point a = transform.ToPixel({0.0, 0.0});
+  const Point b = transform.ToPixel({1.0, 1.0});
+  EXPECT_NEAR(b.x - a.x, a.y - b.y, 1e-9);  // one metre is as wide as high
+  const Point back = transform.ToWorld(transform.ToPixel({0.3, -1.7}));
+  EXPECT_NEAR(back.x, 0.3, 1e-12);
+  EXPECT_NEAR(back.y, -1.7, 1e-12);
+}
+
+TEST(FrameSceneTest, HudShowsTheStepValues) {
+  const World world = DefaultWorld();
+  const TrajectoryRecord record = TwoStepRecord({0.0, 0.0, 0.0});
+  FrameStyle style;
+  std::vector<std::string> texts;
+  for (const RecordedCall& call :
+       Calls(BuildDynamicScene(world, record, 2, style))) {
+    if (call.kind == RecordedCall::Kind::kText) texts.push_back(call.text);
+  }
+  EXPECT_NE(std::find(texts.begin(), texts.end(), "1.0"), texts.end());  // t
+  EXPECT_NE(std::find(texts.begin(), texts.end(), "2"), texts.end());    // step
+  EXPECT_NE(std::find(texts.begin(), texts.end(), "0.200"), texts.end());
+  style.show_hud = false;
+  for (const RecordedCall& call :
+       Calls(BuildDynamicScene(world, record, 2, style))) {
+    EXPECT_NE(call.kind, RecordedCall::Kind::kText);
+  }
+}
+
+}  // namespace
+}  // namespace safetrack

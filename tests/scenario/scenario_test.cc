@@ -1,0 +1,300 @@
+#include "src/scenario/scenario.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+
+#include "src/base/files.h"
+#include "src/base/input_error.h"
+
+namespace safetrack {
+namespace {
+
+Scenario Apply(const std::string& text) {
+  Scenario scenario = DefaultScenario();
+  ApplyScenarioToml(text, "test.toml", "", &scenario);
+  return scenario;
+}
+
+std::string ErrorOf(const std::string& text) {
+  try {
+    Apply(text);
+  } catch (const InputError& error) {
+    return error.what();
+  }
+  return "no error";
+}
+
+std::string OverrideErrorOf(const std::string& assignment) {
+  Scenario scenario = DefaultScenario();
+  try {
+    ApplyOverride(assignment, &scenario);
+  } catch (const InputError& error) {
+    return error.what();
+  }
+  return "no error";
+}
+
+TEST(ScenarioTest, DefaultIsTheProjectProblem) {
+  const Scenario s = DefaultScenario();
+  EXPECT_EQ(s.name, "pr3");
+  EXPECT_EQ(s.dt_seconds, 0.5);
+  EXPECT_EQ(s.steps(), 240);
+  EXPECT_EQ(s.start.x, 1.5);
+  EXPECT_EQ(s.start.theta_radians, 1.5707963267948966);
+  EXPECT_EQ(s.limits.v.lower, 0.0);
+  EXPECT_EQ(s.limits.w.lower, -1.0);
+  EXPECT_EQ(s.sigma, (std::array<double, 3>{0.04, 0.04, 0.004}));
+  EXPECT_EQ(s.seed, 10u);
+  ASSERT_EQ(s.world.obstacles.size(), 2u);
+  EXPECT_EQ(s.world.obstacles[0].center_x, -2.0);
+  EXPECT_EQ(s.world.obstacles[1].center_y, 2.0);
+  EXPECT_EQ(s.world.obstacles[1].radius, 0.5);
+  EXPECT_EQ(s.reference.kind, ReferenceKind::kLissajous);
+  EXPECT_EQ(s.p.k_v, PControllerOptions{}.k_v);
+  EXPECT_EQ(s.p.k_w, PControllerOptions{}.k_w);
+}
+
+TEST(ScenarioTest, EmbeddedDefaultEqualsTheAssetFile) {
+  EXPECT_EQ(DefaultScenarioText(),
+            ReadFile(SAFETRACK_SOURCE_DIR "/assets/scenarios/pr3.toml"));
+}
+
+TEST(ScenarioTest, ResolvedTomlReadsBackToTheSameScenario) {
+  Scenario s = Apply(
+      "name = \"x\"\n[cost]\nQ = [[2.0, 0.5], [0.5, 1.0]]\n"
+      "[reference]\nkind = \"circle\"\nradius = 1.25\ndirection = -1\n");
+  const std::string text = FormatScenarioToml(s);
+  Scenario back;
+  ApplyScenarioToml(text, "resolved.toml", "", &back);
+  EXPECT_EQ(FormatScenarioToml(back), text);
+  EXPECT_EQ(back.cost.Q(0, 1), 0.5);
+  EXPECT_EQ(back.reference.radius, 1.25);
+  // The default resolves to itself as well.
+  Scenario fresh;
+  ApplyScenarioToml(FormatScenarioToml(DefaultScenario()), "r", "", &fresh);
+  EXPECT_EQ(FormatScenarioToml(fresh), FormatScenarioToml(DefaultScenario()));
+}
+
+// Found by tests/fuzz/scenario_fuzzer: `obstacle = []` was written after
+// the [arena] header, so it read back as the unknown key arena.obstacle.
+TEST(ScenarioTest, ResolvedTomlWithoutObstaclesReadsBack) {
+  const Scenario s = Apply("obstacle = []\n");
+  const std::string text = FormatScenarioToml(s);
+  Scenario back = DefaultScenario();
+  ApplyScenarioToml(text, "resolved.toml", "", &back);
+  EXPECT_TRUE(back.world.obstacles.empty());
+  EXPECT_EQ(FormatScenarioToml(back), text);
+}
+
+TEST(ScenarioTest, PartialFileKeepsTheRest) {
+  const Scenario s = Apply(
+      "[noise]\nseed = 3\n[[obstacle]]\ncenter = [0, 0]\n"
+      "radius = 1\n");
+  EXPECT_EQ(s.seed, 3u);
+  EXPECT_EQ(s.sigma[0], 0.04);
+  ASSERT_EQ(s.world.obstacles.size(), 1u);  // a list replaces the default
+  EXPECT_EQ(s.world.obstacles[0].radius, 1.0);
+  EXPECT_EQ(Apply("obstacle = []\n").world.obstacles.size(), 0u);
+}
+
+TEST(ScenarioTest, ChangingTheReferenceKindStartsFromItsDefaults) {
+  const Scenario s = Apply("[reference]\nkind = \"figure8\"\n");
+  EXPECT_EQ(s.reference.kind, ReferenceKind::kFigure8);
+  EXPECT_EQ(s.reference.frequency_ratio, 2.0);
+  EXPECT_EQ(s.reference.phase_radians, 0.0);
+}
+
+TEST(ScenarioTest, StepsCountLikeTheStarterLoop) {
+  Scenario s = DefaultScenario();
+  s.duration_seconds = 120.2;
+  EXPECT_EQ(s.steps(), 241);
+  s.duration_seconds = 0.1;
+  EXPECT_EQ(s.steps(), 1);
+  SetSteps(17, &s);
+  EXPECT_EQ(s.steps(), 17);
+  EXPECT_THROW(SetSteps(0, &s), InputError);
+}
+
+TEST(ScenarioTest, WaypointReferenceLoadsRelativeToTheFile) {
+  const std::filesystem::path folder =
+      std::filesystem::temp_directory_path() / "safetrack_scenario_test";
+  std::filesystem::create_directories(folder);
+  std::ofstream(folder / "path.csv") << "x,y,theta\n0,0,0\n1,0.5,0.25\n";
+  std::ofstream(folder / "s.toml")
+      << "[reference]\nkind = \"csv\"\npath = \"path.csv\"\nloop = false\n";
+  const Scenario s = LoadScenario((folder / "s.toml").string());
+  ASSERT_EQ(s.reference.waypoints.size(), 2u);
+  EXPECT_EQ(s.reference.waypoints[1].y, 0.5);
+  EXPECT_FALSE(s.reference.loop);
+  std::ofstream(folder / "bad.csv") << "x,y,theta\n0,zero,0\n";
+  std::ofstream(folder / "t.toml")
+      << "[reference]\nkind = \"csv\"\npath = \"bad.csv\"\n";
+  try {
+    LoadScenario((folder / "t.toml").string());
+    ADD_FAILURE();
+  } catch (const InputError& error) {
+    EXPECT_NE(std::string(error.what()).find("bad.csv:2: column 2"),
+              std::string::npos)
+        << error.what();
+  }
+  std::filesystem::remove_all(folder);
+}
+
+// A waypoint file without a size (a device or pipe) was read to its end,
+// and /dev/zero has none: this 60-byte file timed out scenario_fuzzer.
+TEST(ScenarioTest, WaypointFileWithoutAnEndIsRefusedAtTheLimit) {
+  const std::string error =
+      ErrorOf("[reference]\nkind = \"csv\"\npath = \"/dev/zero\"\n");
+  EXPECT_NE(error.find("/dev/zero: more than the limit of 268435456 bytes"),
+            std::string::npos)
+      << error;
+}
+
+// Every message names the file, the line and column, the key, and what was
+// expected.
+TEST(ScenarioValidationTest, ReportsFileLineKeyAndExpectation) {
+  EXPECT_EQ(ErrorOf("[noise]\nsigma = [0.04, -0.1, 0.004]\n"),
+            "test.toml:2:9: noise.sigma: expected standard deviations >= 0, "
+            "found -0.1");
+  EXPECT_EQ(ErrorOf("[time]\ndt = 0\n"),
+            "test.toml:2:6: time.dt: expected a positive number, found 0");
+  EXPECT_EQ(ErrorOf("[time]\ndt = -0.5\n"),
+            "test.toml:2:6: time.dt: expected a positive number, found -0.5");
+  EXPECT_EQ(ErrorOf("[robot]\nv_limits = [1.0, 0.0]\n"),
+            "test.toml:2:12: robot.v_limits: expected [lower, upper] with "
+            "lower <= upper, found [1, 0]");
+  EXPECT_EQ(ErrorOf("[[obstacle]]\ncenter = [0, 0]\nradius = -0.5\n"),
+            "test.toml:3:10: obstacle[1].radius: expected a positive number, "
+            "found -0.5");
+  EXPECT_EQ(ErrorOf("[robot]\nstart = [nan, 0, 0]\n"),
+            "test.toml:2:10: robot.start: expected an array of 3 numbers "
+            "(finite), found nan");
+  EXPECT_EQ(ErrorOf("[time]\ndt = \"fast\"\n"),
+            "test.toml:2:6: time.dt: expected a number, found the string "
+            "\"fast\"");
+  EXPECT_EQ(ErrorOf("[robot]\nstart = [1, 2]\n"),
+            "test.toml:2:9: robot.start: expected an array of 3 numbers, "
+            "found an array of 2 elements");
+}
+
+TEST(ScenarioValidationTest, UnknownKeysSuggestTheClosest) {
+  EXPECT_EQ(ErrorOf("[noise]\nsigm = [1, 1, 1]\n"),
+            "test.toml:2:1: noise.sigm: unknown key (did you mean "
+            "'noise.sigma'?)");
+  EXPECT_EQ(ErrorOf("[robots]\nstart = [0, 0, 0]\n"),
+            "test.toml:1:2: robots: unknown key (did you mean 'robot'?)");
+  EXPECT_EQ(ErrorOf("[time]\nbananas = 1\n"),
+            "test.toml:2:1: time.bananas: unknown key");
+  // Keys of another reference kind are unknown for this one.
+  EXPECT_NE(ErrorOf("[reference]\nradius = 1\n")
+                .find("reference.radius: "
+                      "unknown key"),
+            std::string::npos);
+}
+
+TEST(ScenarioValidationTest, RejectsOutOfRangeValues) {
+  EXPECT_NE(ErrorOf("[cost]\ngamma = 1.5\n")
+                .find("cost.gamma: expected a "
+                      "discount in (0, 1]"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf("[cost]\nQ = [[1, 2], [2, 1]]\n").find("eigenvalue -1"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf("[cost]\nR = [[1, 2], [0, 1]]\n").find("unsymmetric"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf("[cost]\nR = 0\n").find("cost.R: expected a positive"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf("[arena]\nx_limits = [1, 1]\n").find("lower < upper"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf("[noise]\nstream = \"gauss\"\n")
+                .find("expected one of \"default\", \"numpy-legacy\", "
+                      "\"off\", found \"gauss\""),
+            std::string::npos);
+  EXPECT_NE(ErrorOf("[noise]\nstream = \"numpy-legacy\"\nseed = 4294967296\n")
+                .find("seeds from 0 to 4294967295"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf("[noise]\nseed = -1\n").find("expected an integer from 0"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf("[time]\nduration = 1e9\n").find("more than the limit"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf("name = \"../etc\"\n").find("name: expected 1 to 64"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf("[reference]\nkind = \"csv\"\n")
+                .find("a csv reference needs reference.path"),
+            std::string::npos);
+}
+
+TEST(ScenarioTest, SafetySectionReadsValidatesAndResolves) {
+  const SafetyOptions defaults;
+  const Scenario embedded = DefaultScenario();
+  EXPECT_EQ(embedded.safety.mode, defaults.mode);
+  EXPECT_EQ(embedded.safety.margin_m, defaults.margin_m);
+  EXPECT_EQ(embedded.safety.margin_sigma_multiple,
+            defaults.margin_sigma_multiple);
+  EXPECT_EQ(embedded.safety.decay, defaults.decay);
+  EXPECT_EQ(embedded.cec.detour_trigger, CecOptions{}.detour_trigger);
+  EXPECT_EQ(embedded.cec.penalty_distance_m, CecOptions{}.penalty_distance_m);
+  // "auto" filters the planning controllers, not the starter's.
+  Scenario s = embedded;
+  EXPECT_TRUE(SafetyFilterOn(s));
+  s.controller = "p";
+  EXPECT_FALSE(SafetyFilterOn(s));
+  ApplyOverride("safety.mode=on", &s);
+  EXPECT_TRUE(SafetyFilterOn(s));
+  ApplyOverride("safety.decay=0.25", &s);
+  ApplyOverride("cec.penalty_distance=2", &s);
+  Scenario back;
+  ApplyScenarioToml(FormatScenarioToml(s), "resolved.toml", "", &back);
+  EXPECT_EQ(back.safety.mode, SafetyMode::kOn);
+  EXPECT_EQ(back.safety.decay, 0.25);
+  EXPECT_EQ(back.cec.penalty_distance_m, 2.0);
+  EXPECT_EQ(ErrorOf("[safety]\nmode = \"always\"\n"),
+            "test.toml:2:8: safety.mode: expected one of \"auto\", \"on\", "
+            "\"off\", found \"always\"");
+  EXPECT_EQ(
+      ErrorOf("[safety]\ndecay = 0\n"),
+      "test.toml:2:9: safety.decay: expected a fraction in (0, 1], found 0");
+  EXPECT_NE(ErrorOf("[safety]\nmargin = -0.1\n")
+                .find("safety.margin: expected a number >= 0"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf("[cec]\npenalty_distance = 0\n")
+                .find("cec.penalty_distance: expected a distance > 0"),
+            std::string::npos);
+}
+
+TEST(ScenarioValidationTest, SyntaxErrorsNameTheLine) {
+  EXPECT_NE(ErrorOf("[time]\ndt = = 3\n").find("test.toml:2:"),
+            std::string::npos);
+}
+
+TEST(ScenarioOverrideTest, SetsAnyKey) {
+  Scenario s = DefaultScenario();
+  ApplyOverride("robot.start=[2,0,0]", &s);
+  ApplyOverride("noise.seed=99", &s);
+  ApplyOverride("reference.kind=circle", &s);  // bare word as a string
+  ApplyOverride("name=other", &s);
+  ApplyOverride("obstacle=[]", &s);
+  EXPECT_EQ(s.start.x, 2.0);
+  EXPECT_EQ(s.seed, 99u);
+  EXPECT_EQ(s.reference.kind, ReferenceKind::kCircle);
+  EXPECT_EQ(s.name, "other");
+  EXPECT_TRUE(s.world.obstacles.empty());
+}
+
+TEST(ScenarioOverrideTest, ValidatesLikeTheFile) {
+  EXPECT_EQ(OverrideErrorOf("noise.sigma=[1,-1,1]"),
+            "--set noise.sigma: noise.sigma: expected standard deviations "
+            ">= 0, found -1");
+  EXPECT_EQ(OverrideErrorOf("time.dtt=1"),
+            "--set time.dtt: time.dtt: unknown key (did you mean "
+            "'time.dt'?)");
+  EXPECT_NE(OverrideErrorOf("robot.start").find("expected section.key=value"),
+            std::string::npos);
+  EXPECT_NE(OverrideErrorOf("controller.kind=bogus").find("expected one of"),
+            std::string::npos);
+}
+
+}  // namespace
+}  // namespace safetrack

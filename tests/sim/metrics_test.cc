@@ -1,0 +1,109 @@
+#include "src/sim/metrics.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <nlohmann/json.hpp>
+
+#include "src/base/angles.h"
+
+namespace safetrack {
+namespace {
+
+// Three rows with hand-computable errors against a fixed reference.
+TrajectoryRecord ThreeRows() {
+  TrajectoryRecord record;
+  auto add = [&record](Pose pose, Pose ref, bool control, double us) {
+    TrajectorySample s;
+    s.step = static_cast<int>(record.samples.size());
+    s.pose = pose;
+    s.reference = ref;
+    s.has_control = control;
+    s.control = {0.5, -1.0};
+    s.requested = s.control;
+    s.solve_us = us;
+    record.samples.push_back(s);
+  };
+  add({0.0, 0.0, 0.0}, {3.0, 4.0, 0.0}, true, 10.0);      // error 5
+  add({1.0, 1.0, 2 * kPi}, {1.0, 1.0, 0.0}, true, 30.0);  // 0, heading 2pi
+  add({2.0, 2.0, 0.5}, {2.0, 2.0, 0.0}, false, NAN);      // final row
+  record.wall_seconds = 0.25;
+  return record;
+}
+
+TEST(MetricsTest, PositionAndHeadingErrors) {
+  const Metrics m =
+      ComputeMetrics(ThreeRows(), World{}, ControlLimits{}, StageCost{});
+  EXPECT_EQ(m.steps, 2);
+  EXPECT_DOUBLE_EQ(m.position_error_mean, 5.0 / 3);
+  EXPECT_DOUBLE_EQ(m.position_error_rms, std::sqrt(25.0 / 3));
+  EXPECT_DOUBLE_EQ(m.position_error_max, 5.0);
+  EXPECT_NEAR(m.heading_error_mean, 0.5 / 3, 1e-12);  // 2 pi wraps to 0
+  EXPECT_DOUBLE_EQ(m.heading_error_max, 0.5);
+}
+
+TEST(MetricsTest, StarterErrorComparesTheNextStateWithThisReference) {
+  const Metrics m =
+      ComputeMetrics(ThreeRows(), World{}, ControlLimits{}, StageCost{});
+  // ||x_1 - ref_0|| = ||(-2, -3, 2 pi)||, ||x_2 - ref_1|| = ||(1, 1, 0.5)||.
+  const double first = std::sqrt(4 + 9 + 4 * kPi * kPi);
+  const double second = std::sqrt(1 + 1 + 0.25);
+  EXPECT_NEAR(m.starter_error, first + second, 1e-12);
+  EXPECT_NEAR(m.starter_error_wrapped, std::sqrt(13.0) + second, 1e-12);
+}
+
+TEST(MetricsTest, CostsUseTheStageWeights) {
+  StageCost cost;
+  cost.Q = 2.0 * Eigen::Matrix2d::Identity();
+  cost.q = 3.0;
+  cost.R = Eigen::Matrix2d::Identity();
+  cost.gamma = 0.5;
+  const Metrics m = ComputeMetrics(ThreeRows(), World{}, ControlLimits{}, cost);
+  const double effort = 0.25 + 1.0;
+  EXPECT_DOUBLE_EQ(m.control_effort, 2 * effort);
+  // Stage 0: 2 * 25 + 0 + effort; stage 1: 0 + 3 (1 - cos 2 pi)^2 ~ 0.
+  EXPECT_NEAR(m.discounted_cost, (50 + effort) + 0.5 * effort, 1e-12);
+}
+
+TEST(MetricsTest, ClearanceAndCollisions) {
+  World world;
+  world.obstacles = {{2.0, 2.0, 0.5}};
+  const Metrics m =
+      ComputeMetrics(ThreeRows(), world, ControlLimits{}, StageCost{});
+  EXPECT_EQ(m.collisions, 1);  // the final row sits at the obstacle centre
+  EXPECT_DOUBLE_EQ(m.min_clearance, -0.5);
+}
+
+TEST(MetricsTest, SolveTimeStatisticsSkipUnmeasuredSteps) {
+  const Metrics m =
+      ComputeMetrics(ThreeRows(), World{}, ControlLimits{}, StageCost{});
+  EXPECT_DOUBLE_EQ(m.solve_us_mean, 20.0);
+  EXPECT_DOUBLE_EQ(m.solve_us_median, 20.0);
+  EXPECT_DOUBLE_EQ(m.solve_us_p99, 10.0 + 0.99 * 20.0);  // numpy's linear
+  EXPECT_DOUBLE_EQ(m.solve_us_max, 30.0);
+  EXPECT_EQ(m.status_counts[static_cast<int>(SolverStatus::kOk)], 2);
+}
+
+TEST(MetricsTest, JsonIsFlatWithStableKeysAndNullForUnmeasured) {
+  TrajectoryRecord record = ThreeRows();
+  record.wall_seconds = NAN;
+  Metrics m = ComputeMetrics(record, World{}, ControlLimits{}, StageCost{});
+  m.controller = "p";
+  const nlohmann::json json = nlohmann::json::parse(FormatMetricsJson(m));
+  for (const char* key :
+       {"starter_error", "starter_error_wrapped", "position_error_mean",
+        "position_error_rms", "position_error_max", "heading_error_mean",
+        "heading_error_max", "collisions", "min_clearance", "control_effort",
+        "discounted_cost", "solve_us_mean", "solve_us_median", "solve_us_p99",
+        "solve_us_max", "wall_s", "steps", "seed", "controller"}) {
+    EXPECT_TRUE(json.contains(key)) << key;
+  }
+  EXPECT_TRUE(json["wall_s"].is_null());
+  EXPECT_EQ(json["controller"], "p");
+  for (const auto& item : json.items()) {
+    EXPECT_FALSE(item.value().is_object() || item.value().is_array());
+  }
+}
+
+}  // namespace
+}  // namespace safetrack

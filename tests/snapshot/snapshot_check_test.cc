@@ -1,0 +1,252 @@
+#include "src/snapshot/snapshot_check.h"
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <random>
+
+#include "render/animation/animation.h"
+#include "render/animation/frame_scene.h"
+#include "render/animation/frame_sink.h"
+#include "render/cairo/cairo_renderer.h"
+#include "render/codec/png_io.h"
+#include "render/snapshot/snapshot_diff.h"
+#include "render/snapshot/snapshot_image_files.h"
+#include "src/base/files.h"
+#include "src/base/input_error.h"
+#include "src/base/xml_escape.h"
+#include "src/run/run_job.h"
+#include "src/scenario/scenario.h"
+#include "src/sim/metrics.h"
+#include "src/sim/trajectory.h"
+#include "src/snapshot/snapshot_report.h"
+
+namespace safetrack {
+namespace {
+namespace fs = std::filesystem;
+
+const SnapshotImages& Images() {
+  static const SnapshotImageFiles images;
+  return images;
+}
+
+class SnapshotCheckTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    root_ = fs::temp_directory_path() /
+            ("snapshot_check_test." + std::to_string(::getpid()) + "." +
+             ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(root_);
+    scenario_ = DefaultScenario();
+    scenario_.controller = "p";
+    SetSteps(40, &scenario_);
+    run_ = RunScenario(scenario_, false);
+    settings_.width_px = 240;
+    settings_.height_px = 240;
+  }
+  void TearDown() override { fs::remove_all(root_); }
+
+  ImageRgba Frame(const TrajectoryRecord& record) const {
+    return RenderFrame(scenario_.world, record, 20,
+                       MakeFrameStyle(settings_, 0.0));
+  }
+  // A run folder with the trajectory, metrics and the frame of step 20.
+  std::string WriteRun(const std::string& name, const TrajectoryRecord& record,
+                       const Metrics& metrics) const {
+    const fs::path folder = root_ / name;
+    WriteFileAtomically((folder / "trajectory.csv").string(),
+                        FormatTrajectoryCsv(record));
+    WriteFileAtomically((folder / "metrics.json").string(),
+                        FormatMetricsJson(metrics));
+    WritePng((folder / "frame_0020.png").string(), Frame(record));
+    return folder.string();
+  }
+
+  fs::path root_;
+  Scenario scenario_;
+  RunOutcome run_;
+  RenderSettings settings_;
+};
+
+TEST_F(SnapshotCheckTest, IdenticalFoldersMatch) {
+  const std::string golden = WriteRun("golden", run_.record, run_.metrics);
+  const std::string fresh = WriteRun("new", run_.record, run_.metrics);
+  const SnapshotCheckResult result =
+      CheckSnapshot(golden, fresh, SnapshotCheckOptions(), Images());
+  EXPECT_EQ(result.status(), SnapshotStatus::kMatch);
+  ASSERT_EQ(result.files.size(), 3u);
+  EXPECT_EQ(result.files[0].name, "frame_0020.png");
+  EXPECT_TRUE(result.diff_folder.empty());
+  EXPECT_FALSE(fs::exists(fresh + ".snapshot-diff"));
+}
+
+TEST_F(SnapshotCheckTest, MovedRobotFailsAndWritesTheDiffFigures) {
+  TrajectoryRecord moved = run_.record;
+  moved.samples[20].pose.x += 0.05;  // 5 cm: under two pixels at 240 px
+  const ImageDifference d =
+      MeasureImageDifference(Frame(run_.record), Frame(moved), 48);
+  EXPECT_GT(d.differing_fraction, ImageTolerance().max_differing_fraction);
+
+  const std::string golden = WriteRun("golden", run_.record, run_.metrics);
+  const std::string fresh = WriteRun("new", moved, run_.metrics);
+  const SnapshotCheckResult result =
+      CheckSnapshot(golden, fresh, SnapshotCheckOptions(), Images());
+  EXPECT_EQ(result.status(), SnapshotStatus::kDiffer);
+  EXPECT_EQ(result.diff_folder, fresh + ".snapshot-diff");
+  for (const char* file :
+       {"frame_0020.png.diff.png", "frame_0020.png.side_by_side.png",
+        "trajectory.csv.overlay.png"}) {
+    EXPECT_TRUE(fs::is_regular_file(fs::path(result.diff_folder) / file))
+        << file;
+  }
+  const ImageRgba side =
+      ReadPng((fs::path(result.diff_folder) / "frame_0020.png.side_by_side.png")
+                  .string());
+  EXPECT_GT(side.width, 3 * 240);
+  EXPECT_EQ(result.files[2].name, "trajectory.csv");
+  EXPECT_NE(result.files[2].summary.find("step 20 in x"), std::string::npos)
+      << result.files[2].summary;
+}
+
+TEST_F(SnapshotCheckTest, AntialiasingJitterPasses) {
+  // Every world edge of the frame moved by an eighth of a pixel changes the
+  // coverage of every antialiased pixel by up to 32 levels, more than
+  // another Cairo or pixman build does (their sampling grids differ by a
+  // few levels); and random noise of up to 20 levels on every edge pixel.
+  const ImageRgba golden = Frame(run_.record);
+  FrameStyle style = MakeFrameStyle(settings_, 0.0);
+  Scene scene = BuildFrameScene(scenario_.world, run_.record, 20, style);
+  const double metres_per_pixel =
+      1.0 / ViewTransform(scene.view, scene.width_px, scene.height_px)
+                .pixels_per_metre();
+  scene.view.x_min -= 0.125 * metres_per_pixel;
+  scene.view.x_max -= 0.125 * metres_per_pixel;
+  CairoRenderer renderer;
+  RenderScene(scene, &renderer);  // text stays: it is in screen space
+  const ImageRgba shifted = renderer.TakeImage();
+  const ImageDifference shift =
+      MeasureImageDifference(golden, shifted, ImageTolerance().pixel_threshold);
+  EXPECT_LE(shift.differing_fraction, ImageTolerance().max_differing_fraction)
+      << "largest " << shift.largest;
+  EXPECT_GT(shift.largest, 0);
+
+  ImageRgba noisy = golden;
+  std::mt19937 random(3);
+  std::uniform_int_distribution<int> level(-20, 20);
+  for (int y = 1; y + 1 < golden.height; ++y) {
+    for (int x = 1; x + 1 < golden.width; ++x) {
+      if (golden.At(x, y) == golden.At(x + 1, y) &&
+          golden.At(x, y) == golden.At(x, y + 1)) {
+        continue;
+      }
+      for (int c = 0; c < 3; ++c) {
+        std::uint8_t& v = noisy.pixels[4u * (y * golden.width + x) + c];
+        v = static_cast<std::uint8_t>(std::clamp(v + level(random), 0, 255));
+      }
+    }
+  }
+  const ImageDifference noise =
+      MeasureImageDifference(golden, noisy, ImageTolerance().pixel_threshold);
+  EXPECT_EQ(noise.differing_pixels, 0);
+  EXPECT_GT(noise.largest, 0);
+}
+
+TEST_F(SnapshotCheckTest, MissingFileCannotBeCompared) {
+  const std::string golden = WriteRun("golden", run_.record, run_.metrics);
+  const std::string fresh = WriteRun("new", run_.record, run_.metrics);
+  fs::remove(fs::path(fresh) / "metrics.json");
+  const SnapshotCheckResult result =
+      CheckSnapshot(golden, fresh, SnapshotCheckOptions(), Images());
+  EXPECT_EQ(result.status(), SnapshotStatus::kError);
+  EXPECT_NE(result.files[1].summary.find("missing file"), std::string::npos);
+  EXPECT_THROW(CheckSnapshot((root_ / "nothing").string(), fresh,
+                             SnapshotCheckOptions(), Images()),
+               InputError);
+}
+
+TEST_F(SnapshotCheckTest, GifFramesAreCompared) {
+  const fs::path golden = root_ / "golden.gif";
+  const fs::path fresh = root_ / "new.gif";
+  TrajectoryRecord moved = run_.record;
+  for (int k = 30; k <= 40; ++k) moved.samples[k].pose.y += 0.3;
+  const AnimationOptions options{10, 15.0, 0, 1, false};
+  for (const auto& [path, record] :
+       {std::pair{golden, &run_.record}, std::pair{fresh, &moved}}) {
+    const auto sink = MakeFrameSink(path.string());
+    RenderAnimation(scenario_.world, *record, MakeFrameStyle(settings_, 0.0),
+                    options, sink.get());
+  }
+  std::vector<std::string> written;
+  const ImageFileComparison same = Images().CompareImageFiles(
+      golden.string(), golden.string(), ImageTolerance(), "", &written);
+  EXPECT_TRUE(same.matches);
+  EXPECT_EQ(same.golden_frames, 5);
+  const ImageFileComparison c = Images().CompareImageFiles(
+      golden.string(), fresh.string(), ImageTolerance(),
+      (root_ / "diff" / "a.gif").string(), &written);
+  EXPECT_FALSE(c.matches);
+  EXPECT_GE(c.worst_frame, 3);
+  EXPECT_EQ(written.size(), 2u);
+}
+
+TEST_F(SnapshotCheckTest, UpdateThenCheckPasses) {
+  TrajectoryRecord timed = run_.record;
+  for (TrajectorySample& s : timed.samples) s.solve_us = 3.0;
+  Metrics metrics = run_.metrics;
+  metrics.wall_s = 0.5;
+  TrajectoryRecord moved = run_.record;
+  moved.samples[5].pose.x += 0.2;
+  const std::string golden = WriteRun("golden", moved, run_.metrics);
+  WriteFileAtomically((fs::path(golden) / "snapshot.toml").string(),
+                      "[image]\npixel_threshold = 40\n");
+  const std::string fresh = WriteRun("new", timed, metrics);
+  EXPECT_EQ(
+      CheckSnapshot(golden, fresh, SnapshotCheckOptions(), Images()).status(),
+      SnapshotStatus::kDiffer);
+  const std::vector<std::string> written = UpdateSnapshot(golden, fresh);
+  EXPECT_EQ(written.size(), 3u);
+  EXPECT_EQ(
+      CheckSnapshot(golden, fresh, SnapshotCheckOptions(), Images()).status(),
+      SnapshotStatus::kMatch);
+  EXPECT_TRUE(fs::is_regular_file(fs::path(golden) / "snapshot.toml"));
+  const std::string csv =
+      ReadFile((fs::path(golden) / "trajectory.csv").string());
+  EXPECT_EQ(csv, FormatTrajectoryCsv(run_.record));  // no timing
+  EXPECT_EQ(ReadFile((fs::path(golden) / "metrics.json").string()),
+            FormatMetricsJson(run_.metrics));
+  for (const auto& entry : fs::directory_iterator(root_)) {
+    EXPECT_EQ(entry.path().filename().string().find(".golden.update"),
+              std::string::npos);
+  }
+}
+
+TEST(SnapshotReportTest, JunitCountsAndEscapes) {
+  SnapshotCheckResult result;
+  result.golden = "g";
+  result.fresh = "n";
+  SnapshotFileResult ok;
+  ok.name = "a.csv";
+  SnapshotFileResult differs;
+  differs.name = "b<&>.png";
+  differs.kind = SnapshotKind::kImage;
+  differs.status = SnapshotStatus::kDiffer;
+  differs.summary = "0.5% \"differ\"";
+  SnapshotFileResult error;
+  error.name = "c.json";
+  error.status = SnapshotStatus::kError;
+  error.summary = "missing file: n/c.json";
+  result.files = {ok, differs, error};
+  const std::string xml = FormatJunitXml(result, "snapshot g");
+  EXPECT_NE(xml.find("tests=\"3\" failures=\"1\" errors=\"1\""),
+            std::string::npos);
+  EXPECT_NE(xml.find("name=\"b&lt;&amp;&gt;.png\""), std::string::npos);
+  EXPECT_NE(xml.find("message=\"0.5% &quot;differ&quot;\""), std::string::npos);
+  EXPECT_EQ(xml.find("b<&>"), std::string::npos);
+  EXPECT_EQ(EscapeXml(std::string("a\x01'b")), "a?&apos;b");
+}
+
+}  // namespace
+}  // namespace safetrack

@@ -1,0 +1,202 @@
+#include "src/snapshot/snapshot_compare.h"
+
+#include <gtest/gtest.h>
+
+#include "src/base/input_error.h"
+#include "src/run/run_job.h"
+#include "src/scenario/scenario.h"
+#include "src/sim/trajectory.h"
+#include "src/snapshot/snapshot_options.h"
+
+namespace safetrack {
+namespace {
+
+RunOutcome ShortRun(bool measure_time) {
+  Scenario scenario = DefaultScenario();
+  scenario.controller = "p";
+  SetSteps(40, &scenario);
+  return RunScenario(scenario, measure_time);
+}
+
+TrajectoryComparison Compare(const TrajectoryRecord& golden,
+                             const TrajectoryRecord& fresh,
+                             const SnapshotOptions& options = {}) {
+  return CompareTrajectoryCsv(FormatTrajectoryCsv(golden), "golden.csv",
+                              FormatTrajectoryCsv(fresh), "new.csv", options);
+}
+
+const ColumnDeviation& Column(const TrajectoryComparison& c,
+                              const std::string& name) {
+  for (const ColumnDeviation& d : c.columns) {
+    if (d.column == name) return d;
+  }
+  throw std::runtime_error("no column " + name);
+}
+
+TEST(SnapshotCompareTest, IdenticalTrajectoriesMatch) {
+  const RunOutcome run = ShortRun(false);
+  const TrajectoryComparison c = Compare(run.record, run.record);
+  EXPECT_TRUE(c.matches());
+  EXPECT_EQ(c.first_diverging_step, -1);
+  EXPECT_EQ(c.golden_rows, 41);
+}
+
+TEST(SnapshotCompareTest, OneMillimetreFailsAndNamesStepAndColumn) {
+  const RunOutcome run = ShortRun(false);
+  TrajectoryRecord moved = run.record;
+  moved.samples[12].pose.y += 1e-3;
+  const TrajectoryComparison c = Compare(run.record, moved);
+  EXPECT_FALSE(c.matches());
+  EXPECT_EQ(c.first_diverging_step, 12);
+  EXPECT_EQ(c.first_diverging_column, "y");
+  const ColumnDeviation& y = Column(c, "y");
+  EXPECT_EQ(y.largest_step, 12);
+  EXPECT_NEAR(y.largest, 1e-3, 1e-12);
+  EXPECT_EQ(y.exceeding_rows, 1);
+  EXPECT_EQ(Column(c, "x").exceeding_rows, 0);
+}
+
+TEST(SnapshotCompareTest, DriftAtRoundingLevelPasses) {
+  const RunOutcome run = ShortRun(false);
+  TrajectoryRecord drifted = run.record;
+  for (TrajectorySample& s : drifted.samples) {
+    s.pose.x += 2e-5;
+    s.pose.theta_radians -= 3e-5;
+    s.control.w_radians += 1e-5;
+  }
+  EXPECT_TRUE(Compare(run.record, drifted).matches());
+}
+
+TEST(SnapshotCompareTest, TimingOnlyChangesPass) {
+  const RunOutcome untimed = ShortRun(false);
+  TrajectoryRecord timed = untimed.record;
+  for (TrajectorySample& s : timed.samples) s.solve_us = 17.5 + s.step;
+  EXPECT_TRUE(Compare(untimed.record, timed).matches());
+  SnapshotOptions strict;
+  strict.ignored_columns.clear();
+  EXPECT_FALSE(Compare(untimed.record, timed, strict).matches());
+
+  Metrics metrics = untimed.metrics;
+  metrics.solve_us_mean = 12.0;
+  metrics.wall_s = 0.25;
+  const MetricsComparison m = CompareMetricsJson(
+      FormatMetricsJson(untimed.metrics), "golden.json",
+      FormatMetricsJson(metrics), "new.json", SnapshotOptions());
+  EXPECT_TRUE(m.matches());
+  EXPECT_EQ(m.ignored_keys, 5);
+}
+
+TEST(SnapshotCompareTest, MetricsThatMovedAreListedOldToNew) {
+  const RunOutcome run = ShortRun(false);
+  Metrics moved = run.metrics;
+  moved.position_error_mean += 0.01;
+  moved.collisions += 1;
+  const MetricsComparison m = CompareMetricsJson(
+      FormatMetricsJson(run.metrics), "golden.json", FormatMetricsJson(moved),
+      "new.json", SnapshotOptions());
+  EXPECT_FALSE(m.matches());
+  ASSERT_EQ(m.changes.size(), 2u);
+  EXPECT_EQ(m.changes[0].key, "position_error_mean");
+  EXPECT_NEAR(m.changes[0].difference, 0.01, 1e-12);
+  EXPECT_EQ(m.changes[1].key, "collisions");
+  EXPECT_EQ(m.changes[1].fresh, std::to_string(moved.collisions));
+}
+
+TEST(SnapshotCompareTest, DifferentColumnsOrKeysCannotBeCompared) {
+  const std::string golden = "step,x,y\n0,1,2\n";
+  EXPECT_THROW(CompareTrajectoryCsv(golden, "g.csv", "step,x,z\n0,1,2\n",
+                                    "n.csv", SnapshotOptions()),
+               InputError);
+  EXPECT_THROW(CompareTrajectoryCsv(golden, "g.csv", "step,x,y\n0,1\n", "n.csv",
+                                    SnapshotOptions()),
+               InputError);
+  EXPECT_THROW(CompareMetricsJson(R"({"a": 1, "b": 2})", "g.json",
+                                  R"({"a": 1})", "n.json", SnapshotOptions()),
+               InputError);
+  EXPECT_THROW(
+      CompareMetricsJson("[1]", "g.json", "{}", "n.json", SnapshotOptions()),
+      InputError);
+}
+
+TEST(SnapshotCompareTest, DifferentLengthsDivergeAtTheFirstExtraRow) {
+  const TrajectoryComparison c = CompareTrajectoryCsv(
+      "step,x\n0,1\n1,2\n", "g.csv", "step,x\n0,1\n1,2\n2,3\n", "n.csv",
+      SnapshotOptions());
+  EXPECT_FALSE(c.matches());
+  EXPECT_EQ(c.first_diverging_step, 2);
+}
+
+TEST(SnapshotOptionsTest, TomlSetsTolerancesAndRefusesUnknownKeys) {
+  SnapshotOptions options;
+  ApplySnapshotToml(
+      "[trajectory]\nabs = 0.01\nignore = [\"v*\"]\n"
+      "[trajectory.columns.theta]\nrel = 0.5\n"
+      "[metrics.keys.collisions]\nabs = 2\n"
+      "[image]\npixel_threshold = 10\nmax_differing_fraction = 0.5\n",
+      "snapshot.toml", &options);
+  EXPECT_EQ(options.ColumnTolerance("x").abs, 0.01);
+  EXPECT_EQ(options.ColumnTolerance("theta").abs, 0.01);
+  EXPECT_EQ(options.ColumnTolerance("theta").rel, 0.5);
+  EXPECT_TRUE(options.IgnoresColumn("v_cmd"));
+  EXPECT_FALSE(options.IgnoresColumn("solve_us"));  // the list was replaced
+  EXPECT_EQ(options.MetricTolerance("collisions").abs, 2);
+  EXPECT_EQ(options.image.pixel_threshold, 10);
+  try {
+    ApplySnapshotToml("[image]\npixel_treshold = 3\n", "snapshot.toml",
+                      &options);
+    FAIL() << "accepted an unknown key";
+  } catch (const InputError& error) {
+    EXPECT_STREQ(error.what(),
+                 "snapshot.toml:2:1: image.pixel_treshold: unknown key (did "
+                 "you mean 'image.pixel_threshold'?)");
+  }
+  EXPECT_THROW(ApplySnapshotToml("[metrics]\nabs = -1\n", "s.toml", &options),
+               InputError);
+  EXPECT_THROW(ApplySnapshotToml("[image]\nmax_differing_fraction = 2\n",
+                                 "s.toml", &options),
+               InputError);
+  EXPECT_THROW(ApplySnapshotToml("image = 3\n", "s.toml", &options),
+               InputError);
+}
+
+TEST(SnapshotOptionsTest, OverridesAndPatterns) {
+  SnapshotOptions options;
+  ApplySnapshotOverride("trajectory.columns.x.abs=1e-2", &options);
+  ApplySnapshotOverride("metrics.ignore=[]", &options);
+  EXPECT_EQ(options.ColumnTolerance("x").abs, 1e-2);
+  EXPECT_EQ(options.ColumnTolerance("x").rel, options.trajectory.rel);
+  EXPECT_FALSE(options.IgnoresMetric("wall_s"));
+  EXPECT_THROW(ApplySnapshotOverride("image.bogus=1", &options), InputError);
+  EXPECT_THROW(ApplySnapshotOverride("no equals sign", &options), InputError);
+  EXPECT_TRUE(MatchesPattern("solve_us_*", "solve_us_p99"));
+  EXPECT_TRUE(MatchesPattern("*_max", "heading_error_max"));
+  EXPECT_FALSE(MatchesPattern("solve_us_*", "solve_us"));
+  EXPECT_TRUE(MatchesPattern("a*b*c", "aXbYbZc"));
+}
+
+TEST(SnapshotCompareTest, ColumnOverridesMustNameAColumn) {
+  SnapshotOptions options;
+  options.columns["thetta"] = Tolerance{1.0, 0.0};
+  try {
+    CompareTrajectoryCsv("step,theta\n0,1\n", "g.csv", "step,theta\n0,1\n",
+                         "n.csv", options);
+    FAIL() << "accepted an unknown column";
+  } catch (const InputError& error) {
+    EXPECT_NE(std::string(error.what()).find("did you mean 'theta'"),
+              std::string::npos)
+        << error.what();
+  }
+}
+
+TEST(SnapshotCompareTest, GoldenCopiesCarryNoTiming) {
+  const RunOutcome timed = ShortRun(true);
+  const RunOutcome untimed = ShortRun(false);
+  EXPECT_EQ(StripTimingFromCsv(FormatTrajectoryCsv(timed.record), "t.csv"),
+            FormatTrajectoryCsv(untimed.record));
+  EXPECT_EQ(
+      StripTimingFromMetricsJson(FormatMetricsJson(timed.metrics), "m.json"),
+      FormatMetricsJson(untimed.metrics));
+}
+
+}  // namespace
+}  // namespace safetrack

@@ -1,0 +1,274 @@
+#include "src/sweep/sweep_plan.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <set>
+
+#include "src/base/input_error.h"
+#include "src/sweep/sweep_shard.h"
+
+namespace safetrack {
+namespace {
+
+ExpandedSweep Parse(const std::string& text,
+                    const SweepLoadOptions& options = {}) {
+  return ParseSweep(text, "test.toml", "", options);
+}
+
+std::string ErrorOf(const std::string& text) {
+  try {
+    Parse(text);
+  } catch (const InputError& error) {
+    return error.what();
+  }
+  return "no error";
+}
+
+constexpr const char* kGridSweep = R"(
+name = "grid"
+set = ["controller.kind=p", "time.duration=5"]
+seeds = [4, 2, 9]
+
+[[case]]
+name = "slow"
+set = ["p.k_v=0.3"]
+
+[[case]]
+name = "fast"
+set = ["p.k_v=0.9"]
+
+[[grid]]
+key = "p.k_w"
+values = [0.5, 1, 2]
+
+[[grid]]
+keys = ["noise.stream", "robot.start"]
+values = [["off", [1, 0, 0]], ["default", [2, 0, 0.5]]]
+labels = ["quiet", "noisy"]
+)";
+
+TEST(SweepPlanTest, ExpandsCasesTimesGridTimesSeedsInOrder) {
+  const ExpandedSweep sweep = Parse(kGridSweep);
+  const SweepPlan& plan = sweep.plan;
+  ASSERT_EQ(plan.cases.size(), 2u * 3u * 2u);
+  ASSERT_EQ(sweep.scenarios.size(), plan.cases.size());
+  EXPECT_EQ(plan.seeds, (std::vector<std::uint64_t>{4, 2, 9}));
+  EXPECT_EQ(plan.run_count(), 36u);
+  // File cases slowest, then the first axis, then the second.
+  const std::vector<std::string> names = {
+      "slow p.k_w=0.5 quiet", "slow p.k_w=0.5 noisy", "slow p.k_w=1 quiet",
+      "slow p.k_w=1 noisy",   "slow p.k_w=2 quiet",   "slow p.k_w=2 noisy",
+      "fast p.k_w=0.5 quiet", "fast p.k_w=0.5 noisy", "fast p.k_w=1 quiet",
+      "fast p.k_w=1 noisy",   "fast p.k_w=2 quiet",   "fast p.k_w=2 noisy"};
+  for (std::size_t c = 0; c < names.size(); ++c) {
+    EXPECT_EQ(plan.cases[c].name, names[c]);
+  }
+  // The overrides reached each case's scenario.
+  const Scenario& first = sweep.scenarios[0];
+  EXPECT_EQ(first.controller, "p");
+  EXPECT_EQ(first.steps(), 10);
+  EXPECT_DOUBLE_EQ(first.p.k_v, 0.3);
+  EXPECT_DOUBLE_EQ(first.p.k_w, 0.5);
+  EXPECT_EQ(first.noise, NoiseKind::kOff);
+  EXPECT_DOUBLE_EQ(first.start.x, 1.0);
+  const Scenario& last = sweep.scenarios[11];
+  EXPECT_DOUBLE_EQ(last.p.k_v, 0.9);
+  EXPECT_DOUBLE_EQ(last.p.k_w, 2.0);
+  EXPECT_EQ(last.noise, NoiseKind::kDefault);
+  EXPECT_DOUBLE_EQ(last.start.x, 2.0);
+  EXPECT_DOUBLE_EQ(last.start.theta_radians, 0.5);
+  // Runs are case-major, seeds in the file's order.
+  EXPECT_EQ(plan.case_of(0), 0u);
+  EXPECT_EQ(plan.seed_of(0), 4u);
+  EXPECT_EQ(plan.seed_of(1), 2u);
+  EXPECT_EQ(plan.case_of(5), 1u);
+  EXPECT_EQ(plan.seed_of(5), 9u);
+  EXPECT_EQ(plan.case_of(35), 11u);
+}
+
+TEST(SweepPlanTest, SeedsAsCountOrRangeAndTheSeedsFlag) {
+  EXPECT_EQ(Parse("seeds = 3").plan.seeds,
+            (std::vector<std::uint64_t>{1, 2, 3}));
+  EXPECT_EQ(Parse("seeds = {first = 10, count = 2}").plan.seeds,
+            (std::vector<std::uint64_t>{10, 11}));
+  SweepLoadOptions options;
+  options.seed_count = 4;
+  EXPECT_EQ(Parse("seeds = [7]", options).plan.seeds,
+            (std::vector<std::uint64_t>{1, 2, 3, 4}));
+  // No cases and no grid: one case named after the sweep.
+  const ExpandedSweep single = Parse("name = \"solo\"\nseeds = 2");
+  ASSERT_EQ(single.plan.cases.size(), 1u);
+  EXPECT_EQ(single.plan.cases[0].name, "solo");
+}
+
+TEST(SweepPlanTest, RefusesBadFilesNamingTheLineAndKey) {
+  EXPECT_NE(ErrorOf("sedes = 3").find("did you mean"), std::string::npos);
+  EXPECT_NE(ErrorOf("seeds = [1, 2, 1]").find("seed 1 is listed twice"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf("metrics = [\"position_eror_mean\"]")
+                .find("did you mean \"position_error_mean\""),
+            std::string::npos);
+  const std::string bad_set =
+      ErrorOf("[[case]]\nname = \"a\"\nset = [\"time.dt=-1\"]");
+  EXPECT_NE(bad_set.find("test.toml:3:"), std::string::npos) << bad_set;
+  EXPECT_NE(bad_set.find("time.dt: expected a positive number"),
+            std::string::npos)
+      << bad_set;
+  EXPECT_NE(ErrorOf("[[case]]\nname = \"a\"\n[[case]]\nname = \"a\"")
+                .find("two cases are named \"a\""),
+            std::string::npos);
+  EXPECT_NE(ErrorOf("[[case]]\nname = \"a\"\nreported = 3")
+                .find("needs reported_metric"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf("[[grid]]\nkeys = [\"p.k_v\", \"p.k_w\"]\nvalues = [1]")
+                .find("expected an array of 2 values"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf("set = [\"noise.stream=numpy-legacy\"]\n"
+                    "seeds = [5000000000]")
+                .find("takes seeds up to 4294967295"),
+            std::string::npos);
+}
+
+// A few hundred bytes of grid expanded into 10^8 resolved scenarios
+// (minutes, then out of memory), and 64 axes of 2 values overflowed the
+// point count to 0, accepting a plan without cases; the first timed out
+// sweep_fuzzer, the second failed its check that a plan has cases.
+TEST(SweepPlanTest, RefusesGridsOfMoreThanTenThousandCases) {
+  auto grid = [](int axes, const std::string& values) {
+    std::string text;
+    for (int a = 0; a < axes; ++a) {
+      text += "[[grid]]\nname = \"a" + std::to_string(a) +
+              "\"\nkey = \"p.k_v\"\nvalues = " + values + "\n";
+    }
+    return text;
+  };
+  const std::string ten = "[0, 1, 2, 3, 4, 5, 6, 7, 8, 9]";
+  for (const std::string& text :
+       {grid(8, ten), grid(64, "[0, 1]"),
+        "[[case]]\nname = \"a\"\n[[case]]\nname = \"b\"\n" + grid(4, ten)}) {
+    EXPECT_NE(ErrorOf(text).find("more than 10000 cases"), std::string::npos)
+        << ErrorOf(text);
+  }
+}
+
+TEST(SweepPlanTest, ReportTableFileHasTheReportsFourteenRows) {
+  const ExpandedSweep sweep = LoadSweep(std::string(SAFETRACK_SOURCE_DIR) +
+                                        "/assets/sweeps/pr3-table.toml");
+  const SweepPlan& plan = sweep.plan;
+  ASSERT_EQ(plan.cases.size(), 14u);
+  EXPECT_EQ(plan.seeds.size(), 100u);
+  EXPECT_EQ(plan.reported_metric, "starter_error_wrapped");
+  EXPECT_NE(std::find(plan.metrics.begin(), plan.metrics.end(),
+                      "position_error_mean"),
+            plan.metrics.end());
+  struct Row {
+    double gamma;
+    int horizon;
+    double Q, q, R, x0, y0, reported;
+  };
+  const Row rows[14] = {{0.9, 3, 100, 50, 8, 1.5, 0, 92.516},
+                        {0.9, 5, 100, 50, 8, 1.5, 0, 108},
+                        {0.9, 7, 100, 50, 8, 1.5, 0, 110.57},
+                        {0.9, 10, 100, 50, 8, 1.5, 0, 111.96},
+                        {0.9, 3, 1, 50, 8, 1.5, 0, 364},
+                        {0.9, 3, 100, 1, 8, 1.5, 0, 969},
+                        {0.9, 3, 100, 50, 1, 1.5, 0, 107},
+                        {0.9, 3, 300, 150, 24, 1.5, 0, 94},
+                        {0.95, 3, 100, 50, 8, 1.5, 0, 94},
+                        {1, 3, 100, 50, 8, 1.5, 0, 96.59},
+                        {0.8, 3, 100, 50, 8, 1.5, 0, 88},
+                        {0.9, 3, 100, 50, 8, 2, 0, 91.103},
+                        {0.9, 3, 100, 50, 8, -2, -2.5, 107},
+                        {0.9, 3, 100, 50, 8, 3, -3, 107}};
+  for (int i = 0; i < 14; ++i) {
+    SCOPED_TRACE(i + 1);
+    const Scenario& s = sweep.scenarios[i];
+    EXPECT_EQ(plan.cases[i].name, std::to_string(i + 1));
+    EXPECT_EQ(s.controller, "cec");
+    EXPECT_DOUBLE_EQ(s.cec.gamma, rows[i].gamma);
+    EXPECT_EQ(s.cec.horizon, rows[i].horizon);
+    EXPECT_DOUBLE_EQ(s.cec.Q(0, 0), rows[i].Q);
+    EXPECT_DOUBLE_EQ(s.cec.Q(1, 1), rows[i].Q);
+    EXPECT_DOUBLE_EQ(s.cec.q, rows[i].q);
+    EXPECT_DOUBLE_EQ(s.cec.R(0, 0), rows[i].R);
+    EXPECT_DOUBLE_EQ(s.start.x, rows[i].x0);
+    EXPECT_DOUBLE_EQ(s.start.y, rows[i].y0);
+    EXPECT_DOUBLE_EQ(plan.cases[i].reported, rows[i].reported);
+  }
+}
+
+TEST(SweepPlanTest, ControllerComparisonFileParses) {
+  const ExpandedSweep sweep = LoadSweep(std::string(SAFETRACK_SOURCE_DIR) +
+                                        "/assets/sweeps/controllers.toml");
+  std::set<std::string> controllers;
+  for (const Scenario& s : sweep.scenarios) controllers.insert(s.controller);
+  EXPECT_EQ(controllers, (std::set<std::string>{"p", "cec", "gpi"}));
+}
+
+TEST(SweepPlanTest, ShardsAreDisjointAndCoverEveryRun) {
+  for (std::size_t runs : {0u, 1u, 7u, 36u, 1400u}) {
+    for (int count : {1, 2, 3, 4, 7, 50}) {
+      std::vector<int> owners(runs, 0);
+      for (int index = 0; index < count; ++index) {
+        const std::vector<std::size_t> shard = ShardRuns(runs, index, count);
+        EXPECT_TRUE(std::is_sorted(shard.begin(), shard.end()));
+        for (std::size_t run : shard) {
+          ASSERT_LT(run, runs);
+          ++owners[run];
+        }
+        // Balanced: sizes differ by at most one.
+        EXPECT_LE(shard.size(), runs / count + 1);
+        EXPECT_GE(shard.size(), runs / count);
+      }
+      for (std::size_t run = 0; run < runs; ++run) {
+        EXPECT_EQ(owners[run], 1) << runs << " runs, " << count << " shards";
+      }
+    }
+  }
+}
+
+TEST(SweepPlanTest, ParsesShardsAndSlurmArrays) {
+  int index = -1;
+  int count = -1;
+  ParseShard("2/4", &index, &count);
+  EXPECT_EQ(index, 2);
+  EXPECT_EQ(count, 4);
+  for (const char* bad : {"4/4", "-1/3", "1/0", "1", "a/b", "1/2x", "/2"}) {
+    EXPECT_THROW(ParseShard(bad, &index, &count), InputError) << bad;
+  }
+  EXPECT_FALSE(SlurmArrayShard(nullptr, "4", nullptr, nullptr, &index, &count));
+  ASSERT_TRUE(SlurmArrayShard("3", "4", "0", "1", &index, &count));
+  EXPECT_EQ(index, 3);
+  EXPECT_EQ(count, 4);
+  ASSERT_TRUE(SlurmArrayShard("5", "4", "2", nullptr, &index, &count));
+  EXPECT_EQ(index, 3);
+  ASSERT_TRUE(SlurmArrayShard("4", "3", "0", "2", &index, &count));
+  EXPECT_EQ(index, 2);
+  EXPECT_THROW(SlurmArrayShard("3", nullptr, nullptr, nullptr, &index, &count),
+               InputError);
+  EXPECT_THROW(SlurmArrayShard("9", "4", "0", "1", &index, &count), InputError);
+}
+
+TEST(SweepPlanTest, PlanJsonRoundTripsAndDetectsChanges) {
+  const SweepPlan plan = Parse(kGridSweep).plan;
+  const std::string text = FormatPlanJson(plan, 1, 3);
+  const PlanFile file = ParsePlanJson(text, "plan.json");
+  EXPECT_EQ(file.hash, PlanHash(plan));
+  EXPECT_EQ(file.shard_index, 1);
+  EXPECT_EQ(file.shard_count, 3);
+  EXPECT_EQ(FormatPlanJson(file.plan, 1, 3), text);
+  std::string changed = text;
+  changed.replace(changed.find("\"slow p.k_w=0.5 quiet\""), 6, "\"SLOW");
+  EXPECT_THROW(ParsePlanJson(changed, "plan.json"), InputError);
+  // Any change to the file gives another plan.
+  SweepLoadOptions options;
+  options.seed_count = 2;
+  EXPECT_NE(PlanHash(Parse(kGridSweep, options).plan), PlanHash(plan));
+  options = {};
+  options.measure_time = false;
+  EXPECT_NE(PlanHash(Parse(kGridSweep, options).plan), PlanHash(plan));
+}
+
+}  // namespace
+}  // namespace safetrack

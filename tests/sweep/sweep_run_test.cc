@@ -1,0 +1,339 @@
+// The sweep runner, its records and resuming, the summaries, and merging
+// shards, on small sweeps of short runs.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include "src/base/files.h"
+#include "src/base/input_error.h"
+#include "src/base/number_format.h"
+#include "src/run/run_job.h"
+#include "src/sweep/sweep_merge.h"
+#include "src/sweep/sweep_report.h"
+#include "src/sweep/sweep_runner.h"
+
+namespace safetrack {
+namespace {
+
+namespace fs = std::filesystem;
+
+// Three cases x 4 seeds of 30-step runs; the CEC time budget is lifted so
+// the results do not depend on the machine's load.
+constexpr const char* kSmallSweep = R"(
+name = "small"
+set = ["time.duration=15", "cec.time_budget_us=1e9", "cec.horizon=4"]
+seeds = [3, 1, 4, 7]
+metrics = ["starter_error_wrapped", "position_error_mean", "collisions"]
+reported_metric = "starter_error_wrapped"
+
+[[case]]
+name = "p"
+set = ["controller.kind=p"]
+reported = 12.5
+
+[[case]]
+name = "p, slow"
+set = ["controller.kind=p", "p.k_v=0.3"]
+
+[[case]]
+name = "cec"
+set = ["controller.kind=cec"]
+)";
+
+ExpandedSweep Small(int seeds = 0) {
+  SweepLoadOptions options;
+  options.measure_time = false;
+  options.seed_count = seeds;
+  return ParseSweep(kSmallSweep, "small.toml", "", options);
+}
+
+class SweepRunTest : public testing::Test {
+ protected:
+  void SetUp() override {
+    root_ = fs::temp_directory_path() /
+            ("safetrack_sweep_test_" + std::to_string(::getpid()) + "_" +
+             testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(root_);
+  }
+  void TearDown() override { fs::remove_all(root_); }
+  std::string Dir(const std::string& name) const {
+    return (root_ / name).string();
+  }
+  static std::string Read(const std::string& folder, const char* file) {
+    return ReadFile((fs::path(folder) / file).string());
+  }
+  static std::vector<std::string> Lines(const std::string& text) {
+    std::vector<std::string> lines;
+    std::istringstream in(text);
+    for (std::string line; std::getline(in, line);) lines.push_back(line);
+    return lines;
+  }
+
+  fs::path root_;
+};
+
+TEST_F(SweepRunTest, RunsEveryCaseAndSeedAsRunDoes) {
+  const ExpandedSweep sweep = Small();
+  SweepRunOptions options;
+  options.jobs = 2;
+  const SweepRunReport report = RunSweep(sweep, Dir("a"), options);
+  EXPECT_EQ(report.shard_runs, 12u);
+  EXPECT_EQ(report.executed, 12u);
+  EXPECT_EQ(report.recorded, 0u);
+  const std::vector<std::string> rows = Lines(Read(Dir("a"), "runs.csv"));
+  ASSERT_EQ(rows.size(), 13u);
+  EXPECT_EQ(rows[0].rfind("case,seed,starter_error,starter_error_wrapped,", 0),
+            0u);
+  EXPECT_EQ(rows[0].find(",seed,", 10), std::string::npos);
+  // Case-major in the file's order, seeds in the file's order; a name with
+  // a comma is quoted.
+  EXPECT_EQ(rows[1].rfind("p,3,", 0), 0u);
+  EXPECT_EQ(rows[2].rfind("p,1,", 0), 0u);
+  EXPECT_EQ(rows[5].rfind("\"p, slow\",3,", 0), 0u);
+  EXPECT_EQ(rows[12].rfind("cec,7,", 0), 0u);
+  // Each row holds the metrics `safetrack run` computes for that scenario.
+  for (std::size_t run : {0u, 3u, 8u, 11u}) {
+    Scenario scenario = sweep.scenarios[sweep.plan.case_of(run)];
+    scenario.seed = sweep.plan.seed_of(run);
+    const Metrics expected = RunScenario(scenario, false).metrics;
+    const std::string prefix = sweep.plan.cases[sweep.plan.case_of(run)].name +
+                               "," + std::to_string(scenario.seed) + "," +
+                               FormatDouble(expected.starter_error) + "," +
+                               FormatDouble(expected.starter_error_wrapped) +
+                               ",";
+    EXPECT_EQ(rows[run + 1].rfind(prefix, 0), 0u) << rows[run + 1];
+  }
+  for (const char* file : {"summary.csv", "summary.json", "summary.md",
+                           "plan.json", "records.log"}) {
+    EXPECT_TRUE(fs::is_regular_file(fs::path(Dir("a")) / file)) << file;
+  }
+  const std::vector<std::string> summary = Lines(Read(Dir("a"), "summary.csv"));
+  ASSERT_EQ(summary.size(), 4u);
+  EXPECT_EQ(summary[0].rfind("case,runs,starter_error_wrapped_mean,"
+                             "starter_error_wrapped_std,"
+                             "starter_error_wrapped_min,"
+                             "starter_error_wrapped_max,"
+                             "starter_error_wrapped_ci95_low,"
+                             "starter_error_wrapped_ci95_high,",
+                             0),
+            0u);
+  EXPECT_EQ(summary[0].substr(summary[0].size() - 9), ",reported");
+  EXPECT_EQ(summary[1].substr(summary[1].size() - 5), ",12.5");
+  EXPECT_EQ(summary[2].back(), ',');  // no reported value
+}
+
+TEST_F(SweepRunTest, ResultsDoNotDependOnTheNumberOfJobs) {
+  const ExpandedSweep sweep = Small();
+  SweepRunOptions one;
+  one.jobs = 1;
+  SweepRunOptions four;
+  four.jobs = 4;
+  RunSweep(sweep, Dir("one"), one);
+  RunSweep(sweep, Dir("four"), four);
+  for (const char* file :
+       {"runs.csv", "summary.csv", "summary.json", "summary.md", "plan.json"}) {
+    EXPECT_EQ(Read(Dir("one"), file), Read(Dir("four"), file)) << file;
+  }
+}
+
+TEST_F(SweepRunTest, KilledSweepResumesWithoutRerunningOrDuplicates) {
+  const ExpandedSweep sweep = Small();
+  const SweepRunReport full = RunSweep(sweep, Dir("full"));
+  const std::string expected_runs = Read(Dir("full"), "runs.csv");
+  const std::vector<std::string> lines =
+      Lines(Read(Dir("full"), "records.log"));
+  ASSERT_EQ(lines.size(), 12u);
+
+  // What a kill leaves: five finished records, one of them damaged on disk,
+  // and the next one half written.
+  fs::create_directories(Dir("killed"));
+  fs::copy_file(fs::path(Dir("full")) / "plan.json",
+                fs::path(Dir("killed")) / "plan.json");
+  std::string log;
+  for (int i = 0; i < 5; ++i) log += lines[i] + "\n";
+  const std::size_t digit = log.find("\"seed\":", lines[0].size() + 1) + 7;
+  log[digit] = log[digit] == '9' ? '8' : '9';  // damages the second line
+  log += lines[5].substr(0, lines[5].size() / 2);
+  {
+    std::ofstream out(fs::path(Dir("killed")) / "records.log",
+                      std::ios::binary);
+    out << log;
+  }
+  const SweepRunReport resumed = RunSweep(sweep, Dir("killed"));
+  EXPECT_EQ(resumed.recorded, 4u);
+  EXPECT_EQ(resumed.discarded_records, 2);
+  EXPECT_EQ(resumed.executed, 8u);
+  EXPECT_EQ(Read(Dir("killed"), "runs.csv"), expected_runs);
+  const std::vector<std::string> after =
+      Lines(Read(Dir("killed"), "records.log"));
+  EXPECT_EQ(after.size(), 12u);
+  std::set<std::size_t> runs;
+  for (const std::string& line : after) {
+    RunRecord record;
+    ASSERT_TRUE(ParseRecordLine(line, &record)) << line;
+    runs.insert(record.run);
+  }
+  EXPECT_EQ(runs.size(), 12u);
+  // Once finished, running again runs nothing and writes the same files.
+  const SweepRunReport again = RunSweep(sweep, Dir("killed"));
+  EXPECT_EQ(again.executed, 0u);
+  EXPECT_EQ(again.recorded, 12u);
+  EXPECT_EQ(Read(Dir("killed"), "runs.csv"), expected_runs);
+  EXPECT_EQ(full.executed, 12u);
+}
+
+TEST_F(SweepRunTest, RefusesAFolderOfAnotherSweepOrShard) {
+  RunSweep(Small(), Dir("a"));
+  try {
+    RunSweep(Small(2), Dir("a"));
+    FAIL() << "another plan was accepted";
+  } catch (const InputError& error) {
+    EXPECT_NE(std::string(error.what()).find("holds another sweep"),
+              std::string::npos)
+        << error.what();
+  }
+  SweepRunOptions shard;
+  shard.shard_index = 1;
+  shard.shard_count = 2;
+  EXPECT_THROW(RunSweep(Small(), Dir("a"), shard), InputError);
+}
+
+TEST_F(SweepRunTest, MergedShardsEqualASingleRun) {
+  const ExpandedSweep sweep = Small();
+  RunSweep(sweep, Dir("single"));
+  std::vector<std::string> shards;
+  std::set<std::size_t> seen;
+  for (int i = 0; i < 3; ++i) {
+    SweepRunOptions options;
+    options.shard_index = i;
+    options.shard_count = 3;
+    options.jobs = 1 + i;
+    const SweepRunReport report =
+        RunSweep(sweep, Dir("shard" + std::to_string(i)), options);
+    EXPECT_EQ(report.executed, 4u);
+    for (const RunRecord& record : report.records) {
+      EXPECT_TRUE(seen.insert(record.run).second);
+    }
+    shards.push_back(Dir("shard" + std::to_string(i)));
+  }
+  const MergeReport merged = MergeShards(shards, Dir("merged"));
+  EXPECT_EQ(merged.records.size(), 12u);
+  for (const char* file :
+       {"runs.csv", "summary.csv", "summary.json", "summary.md", "plan.json"}) {
+    EXPECT_EQ(Read(Dir("merged"), file), Read(Dir("single"), file)) << file;
+  }
+  // The merged folder is a finished sweep.
+  EXPECT_EQ(RunSweep(sweep, Dir("merged")).executed, 0u);
+}
+
+std::string MergeErrorOf(const std::vector<std::string>& folders,
+                         const std::string& out) {
+  try {
+    MergeShards(folders, out);
+  } catch (const InputError& error) {
+    return error.what();
+  }
+  return "no error";
+}
+
+TEST_F(SweepRunTest, MergeRefusesBadShardSetsNamingThem) {
+  const ExpandedSweep sweep = Small();
+  for (int i = 0; i < 2; ++i) {
+    SweepRunOptions options;
+    options.shard_index = i;
+    options.shard_count = 2;
+    RunSweep(sweep, Dir("s" + std::to_string(i)), options);
+  }
+  SweepRunOptions other;
+  other.shard_index = 1;
+  other.shard_count = 2;
+  RunSweep(Small(2), Dir("other"), other);
+
+  const std::string missing = MergeErrorOf({Dir("s0")}, Dir("out"));
+  EXPECT_NE(missing.find("6 of 12 runs are missing"), std::string::npos)
+      << missing;
+  EXPECT_NE(missing.find("case \"p\" seed 1"), std::string::npos) << missing;
+  EXPECT_NE(missing.find("no folder holds shard 1/2"), std::string::npos)
+      << missing;
+  const std::string duplicated =
+      MergeErrorOf({Dir("s0"), Dir("s1"), Dir("s0")}, Dir("out"));
+  EXPECT_NE(duplicated.find("in more than one folder"), std::string::npos)
+      << duplicated;
+  EXPECT_NE(duplicated.find("case \"p\" seed 3 in " + Dir("s0") + " and " +
+                            Dir("s0")),
+            std::string::npos)
+      << duplicated;
+  const std::string different =
+      MergeErrorOf({Dir("s0"), Dir("other")}, Dir("out"));
+  EXPECT_NE(different.find("different sweeps"), std::string::npos) << different;
+  EXPECT_NE(different.find(Dir("other")), std::string::npos) << different;
+  EXPECT_FALSE(fs::exists(Dir("out")));
+
+  // A damaged record leaves its run missing, by name.
+  const fs::path log = fs::path(Dir("s1")) / "records.log";
+  std::string text = ReadFile(log.string());
+  text[20] = text[20] == '1' ? '2' : '1';
+  WriteFileAtomically(log.string(), text);
+  const std::string damaged = MergeErrorOf({Dir("s0"), Dir("s1")}, Dir("out"));
+  EXPECT_NE(damaged.find("1 of 12 runs are missing"), std::string::npos)
+      << damaged;
+  EXPECT_NE(damaged.find("has 5 of 6 runs"), std::string::npos) << damaged;
+}
+
+TEST_F(SweepRunTest, SummaryOfHandMadeRecords) {
+  SweepPlan plan;
+  plan.name = "hand";
+  plan.seeds = {1, 2, 3};
+  plan.metrics = {"position_error_mean", "collisions"};
+  plan.reported_metric = "position_error_mean";
+  plan.cases = {{"a", 0.25, ""}, {"b", NAN, ""}};
+  const double values[6] = {0.1, 0.2, 0.6, 1.0, 1.0, 1.0};
+  const int collisions[6] = {0, 1, 2, 3, 3, 3};
+  std::vector<RunRecord> records;
+  for (std::size_t run = 0; run < 6; ++run) {
+    RunRecord record;
+    record.run = run;
+    record.case_name = plan.cases[plan.case_of(run)].name;
+    record.seed = plan.seed_of(run);
+    record.metrics_json =
+        "{\"position_error_mean\":" + FormatDouble(values[run]) +
+        ",\"collisions\":" + std::to_string(collisions[run]) +
+        ",\"solve_us_mean\":null,\"seed\":" + std::to_string(record.seed) + "}";
+    records.push_back(record);
+  }
+  const std::vector<CaseSummary> summary = Summarize(plan, records);
+  ASSERT_EQ(summary.size(), 2u);
+  // Case a: 0.1, 0.2, 0.6: mean 0.3, variance (0.04 + 0.01 + 0.09) / 2.
+  EXPECT_NEAR(summary[0].stats[0].mean, 0.3, 1e-15);
+  EXPECT_NEAR(summary[0].stats[0].std, std::sqrt(0.07), 1e-15);
+  EXPECT_DOUBLE_EQ(summary[0].stats[0].min, 0.1);
+  EXPECT_DOUBLE_EQ(summary[0].stats[0].max, 0.6);
+  EXPECT_NEAR(summary[0].stats[0].ci95_high - 0.3,
+              4.302652729749464 * std::sqrt(0.07 / 3.0), 1e-12);
+  EXPECT_DOUBLE_EQ(summary[0].stats[1].mean, 1.0);
+  EXPECT_DOUBLE_EQ(summary[1].stats[0].std, 0.0);
+  EXPECT_EQ(FormatRunsCsv(records),
+            "case,seed,position_error_mean,collisions,solve_us_mean\n"
+            "a,1,0.1,0,\na,2,0.2,1,\na,3,0.6,2,\n"
+            "b,1,1,3,\nb,2,1,3,\nb,3,1,3,\n");
+  const std::vector<std::string> csv = Lines(FormatSummaryCsv(plan, summary));
+  EXPECT_EQ(csv[1].rfind("a,3,0.3,", 0), 0u) << csv[1];
+  EXPECT_EQ(csv[1].substr(csv[1].size() - 5), ",0.25");
+  const std::string markdown = FormatSummaryMarkdown(plan, summary);
+  EXPECT_NE(markdown.find("| case | runs | position_error_mean | reported | "
+                          "collisions |"),
+            std::string::npos)
+      << markdown;
+  EXPECT_NE(markdown.find("| a | 3 | 0.30 ± 0.66 | 0.25 | 1.0 ± 2.5 |"),
+            std::string::npos)
+      << markdown;
+  EXPECT_NE(markdown.find("| b | 3 | 1 |  | 3 |"), std::string::npos)
+      << markdown;
+}
+
+}  // namespace
+}  // namespace safetrack
