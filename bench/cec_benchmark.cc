@@ -61,7 +61,7 @@ class CpuTimedController final : public Controller {
 
 void BM_CecClosedLoopStep(benchmark::State& state) {
   Scenario scenario = DefaultScenario();
-  scenario.controller = "cec";
+  scenario.controller = ControllerKind::kCec;
   scenario.cec.horizon = static_cast<int>(state.range(0));
   scenario.cec.solver =
       state.range(1) == 1 ? CecSolver::kTinySolver : CecSolver::kNormalLm;

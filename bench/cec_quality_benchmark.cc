@@ -29,7 +29,7 @@ namespace {
 
 Scenario CecScenario() {
   Scenario scenario = DefaultScenario();
-  scenario.controller = "cec";
+  scenario.controller = ControllerKind::kCec;
   ApplyBenchmarkOverrides(&scenario);
   return scenario;
 }

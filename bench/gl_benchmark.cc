@@ -74,9 +74,9 @@ void BM_Gl3dGif(benchmark::State& state) {
   request.record = &f.run.record;
   request.world = &f.scenario.world;
   request.settings = f.scenario.render;
-  request.settings.view = "3d";
+  request.settings.view = RenderView::k3d;
   request.settings.msaa = static_cast<int>(state.range(0));
-  request.settings.gl = state.range(1) == 2 ? "egl" : "osmesa";
+  request.settings.gl = BackendArg(state);
   const std::string path =
       (std::filesystem::temp_directory_path() / "safetrack_bench_3d.gif")
           .string();

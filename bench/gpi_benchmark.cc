@@ -43,7 +43,7 @@ Scenario GpiScenario(const std::string& file = "") {
                           ? DefaultScenario()
                           : LoadScenario(std::string(SAFETRACK_SOURCE_DIR) +
                                          "/assets/scenarios/" + file);
-  scenario.controller = "gpi";
+  scenario.controller = ControllerKind::kGpi;
   ApplyBenchmarkOverrides(&scenario);
   return scenario;
 }

@@ -36,7 +36,7 @@ AnimationRequest Request(int size, int threads) {
   request.settings = Shared().scenario.render;
   request.settings.width_px = size;
   request.settings.height_px = size;
-  request.margin_m = Shared().scenario.controller == "cec"
+  request.margin_m = Shared().scenario.controller == ControllerKind::kCec
                          ? Shared().scenario.cec.margin_m
                          : 0.0;
   request.threads = threads;

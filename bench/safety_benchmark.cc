@@ -180,7 +180,7 @@ void Report(const std::vector<RunSummary>& runs, benchmark::State& state) {
       reached > 0 ? error_after / reached : NAN;
 }
 
-Scenario BaseScenario(const char* controller, bool noise, int steps,
+Scenario BaseScenario(ControllerKind controller, bool noise, int steps,
                       double dt_seconds = 0.5) {
   Scenario scenario = DefaultScenario();
   scenario.controller = controller;
@@ -191,11 +191,13 @@ Scenario BaseScenario(const char* controller, bool noise, int steps,
   return scenario;
 }
 
-const char* ControllerName(int index) { return index == 0 ? "cec" : "gpi"; }
+ControllerKind KindOf(int index) {
+  return index == 0 ? ControllerKind::kCec : ControllerKind::kGpi;
+}
 
 void BM_SafetyRandomStarts(benchmark::State& state) {
   const Scenario scenario =
-      BaseScenario(ControllerName(state.range(0)), state.range(1) != 0, 100);
+      BaseScenario(KindOf(state.range(0)), state.range(1) != 0, 100);
   std::vector<StartRun> runs;
   const std::vector<Pose> starts =
       RandomFreeStarts(scenario.world, StartCount(), 1);
@@ -241,8 +243,7 @@ std::vector<Pose> CraftedStarts(const Scenario& scenario) {
 }
 
 void BM_SafetyCraftedStarts(benchmark::State& state) {
-  const Scenario scenario =
-      BaseScenario(ControllerName(state.range(0)), false, 100);
+  const Scenario scenario = BaseScenario(KindOf(state.range(0)), false, 100);
   std::vector<StartRun> runs;
   for (const Pose& start : CraftedStarts(scenario)) runs.push_back({start, 1});
   std::vector<RunSummary> summaries;
@@ -252,8 +253,8 @@ void BM_SafetyCraftedStarts(benchmark::State& state) {
     std::fprintf(stderr,
                  "%s start %zu (%.3f, %.3f, %.3f): collisions %d, min "
                  "clearance %.4f m, reached at %d, interventions %d\n",
-                 ControllerName(state.range(0)), i, runs[i].start.x,
-                 runs[i].start.y, runs[i].start.theta_radians,
+                 std::string(ToString(KindOf(state.range(0)))).c_str(), i,
+                 runs[i].start.x, runs[i].start.y, runs[i].start.theta_radians,
                  summaries[i].collision_steps, summaries[i].min_clearance,
                  summaries[i].reach_step, summaries[i].interventions);
   }
@@ -265,7 +266,7 @@ BENCHMARK(BM_SafetyCraftedStarts)
     ->Unit(benchmark::kSecond);
 
 void BM_SafetyFineStep(benchmark::State& state) {
-  const Scenario scenario = BaseScenario("cec", true, 1200, 0.1);
+  const Scenario scenario = BaseScenario(ControllerKind::kCec, true, 1200, 0.1);
   std::vector<StartRun> runs;
   for (std::uint64_t seed = 1; seed <= 20; ++seed) {
     runs.push_back({scenario.start, seed});

@@ -30,7 +30,7 @@ std::vector<std::string> WriteAnimation(const AnimationRequest& request,
   options.threads = request.threads;
   options.progress = request.progress;
   const std::unique_ptr<FrameSink> sink = MakeFrameSink(path);
-  if (request.settings.view == "3d") {
+  if (request.settings.view == RenderView::k3d) {
     RenderAnimation3d(*request.world, *request.record,
                       MakeFrameStyle(request.settings, request.margin_m),
                       MakeView3dOptions(request.settings), options, sink.get());
@@ -50,7 +50,7 @@ void WriteFrame(const AnimationRequest& request, int step,
     throw InputError("--step: expected a step from 0 to " +
                      std::to_string(last) + ", found " + std::to_string(step));
   }
-  if (request.settings.view == "3d") {
+  if (request.settings.view == RenderView::k3d) {
     WritePng(png_path,
              RenderFrame3d(*request.world, *request.record, step,
                            MakeFrameStyle(request.settings, request.margin_m),

@@ -1,6 +1,5 @@
-// What the command line asks of the renderer. The core declares it and the
-// renderer (render/animation/animation_output.cc) implements it, so src/ never
-// includes render/; the safetrack executable links both.
+// What the command line asks of the renderer for a run's animation: the
+// GIF and PNG frames of the top or the 3D view (animation_output.cc).
 #ifndef SAFETRACK_RENDER_ANIMATION_ANIMATION_OUTPUT_H_
 #define SAFETRACK_RENDER_ANIMATION_ANIMATION_OUTPUT_H_
 

@@ -28,8 +28,8 @@ std::vector<WrittenFigure> WriteRun3dFigures(const RunFigureInput& run,
   request.record = run.record;
   request.world = &scenario.world;
   request.settings = scenario.render;
-  request.settings.view = "3d";
-  request.settings.camera = "fixed";
+  request.settings.view = RenderView::k3d;
+  request.settings.camera = CameraMode::kFixed;
   request.settings.width_px = kWidthPx;
   request.settings.height_px = kHeightPx;
   request.margin_m = DrawnMargin(scenario);
@@ -49,7 +49,7 @@ std::vector<WrittenFigure> WriteRun3dFigures(const RunFigureInput& run,
                 run.record->samples[last].t_seconds);
   written.push_back({"view3d", "3D view", caption, false});
 
-  if (scenario.controller != "gpi") return written;
+  if (scenario.controller != ControllerKind::kGpi) return written;
   const GpiProblem problem = MakeScenarioGpiProblem(scenario);
   SurfaceRequest surface;
   surface.input = scenario.gpi.policy_path.empty()

@@ -266,7 +266,9 @@ void LoadGpiSolutions(std::vector<RunFigureInput>* runs) {
   std::vector<std::pair<std::uint64_t, std::shared_ptr<const GpiSolution>>>
       loaded;
   for (RunFigureInput& run : *runs) {
-    if (run.scenario->controller != "gpi" || run.gpi_solution) continue;
+    if (run.scenario->controller != ControllerKind::kGpi || run.gpi_solution) {
+      continue;
+    }
     const GpiProblem problem = MakeScenarioGpiProblem(*run.scenario);
     const std::uint64_t hash = ProblemHash(problem);
     const auto same =
@@ -290,7 +292,7 @@ std::vector<RunFigure> GpiRunFigures(const std::vector<RunFigureInput>& runs) {
   std::vector<Distinct> distinct;
   std::vector<std::uint64_t> hashes;
   for (const RunFigureInput& run : runs) {
-    if (run.scenario->controller != "gpi") continue;
+    if (run.scenario->controller != ControllerKind::kGpi) continue;
     GpiProblem problem = MakeScenarioGpiProblem(*run.scenario);
     const std::uint64_t hash = ProblemHash(problem);
     if (std::find(hashes.begin(), hashes.end(), hash) != hashes.end()) continue;

@@ -10,10 +10,9 @@
 //                   the sweep measured time)
 //   trajectories    one small trajectory panel per case, all at one seed
 //
-// The core declares it and the renderer (render/figures/sweep_figures.cc)
-// implements it, so src/ never includes render/. The figures depend only on the
-// plan, the records and the trajectories given, so a merged sweep draws the
-// same bytes as one run on one machine.
+// Drawn in sweep_figures.cc. The figures depend only on the plan, the
+// records and the trajectories given, so a merged sweep draws the same bytes
+// as one run on one machine.
 #ifndef SAFETRACK_RENDER_FIGURES_SWEEP_FIGURES_OUTPUT_H_
 #define SAFETRACK_RENDER_FIGURES_SWEEP_FIGURES_OUTPUT_H_
 

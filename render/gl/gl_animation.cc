@@ -85,14 +85,8 @@ std::vector<Color> KeyColors(const FrameStyle& style) {
 
 View3dOptions MakeView3dOptions(const RenderSettings& settings) {
   View3dOptions view;
-  if (!ParseGlBackend(settings.gl, &view.renderer.backend)) {
-    throw InputError("render.gl: expected auto, osmesa or egl, found '" +
-                     settings.gl + "'");
-  }
-  if (!ParseCameraMode(settings.camera, &view.camera.mode)) {
-    throw InputError("render.camera: expected orbit, chase or fixed, found '" +
-                     settings.camera + "'");
-  }
+  view.renderer.backend = settings.gl;
+  view.camera.mode = settings.camera;
   view.renderer.samples = settings.msaa;
   view.camera.fov_y_degrees = settings.fov_degrees;
   const auto& e = settings.camera_eye;

@@ -67,19 +67,6 @@ Point CameraView::ToPixel(const Vec3& world, int width, int height,
   return {(ndc_x + 1) / 2 * width, (1 - ndc_y) / 2 * height};
 }
 
-bool ParseCameraMode(std::string_view text, CameraMode* mode) {
-  if (text == "orbit") {
-    *mode = CameraMode::kOrbit;
-  } else if (text == "chase") {
-    *mode = CameraMode::kChase;
-  } else if (text == "fixed") {
-    *mode = CameraMode::kFixed;
-  } else {
-    return false;
-  }
-  return true;
-}
-
 CameraPath::CameraPath(const World& world, const TrajectoryRecord& record,
                        const CameraSettings& settings)
     : settings_(settings) {

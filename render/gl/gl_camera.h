@@ -16,6 +16,7 @@
 #include "render/canvas/scene.h"
 #include "render/gl/gl_mesh.h"
 #include "src/model/world.h"
+#include "src/scenario/render_settings.h"
 #include "src/sim/trajectory.h"
 
 namespace safetrack {
@@ -37,9 +38,6 @@ struct CameraView {
   Point ToPixel(const Vec3& world, int width, int height,
                 double* depth = nullptr) const;
 };
-
-enum class CameraMode { kOrbit, kChase, kFixed };
-bool ParseCameraMode(std::string_view text, CameraMode* mode);
 
 struct CameraSettings {
   CameraMode mode = CameraMode::kOrbit;

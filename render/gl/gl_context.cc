@@ -6,31 +6,6 @@
 
 namespace safetrack {
 
-bool ParseGlBackend(std::string_view text, GlBackend* backend) {
-  if (text == "auto") {
-    *backend = GlBackend::kAuto;
-  } else if (text == "osmesa") {
-    *backend = GlBackend::kOsMesa;
-  } else if (text == "egl") {
-    *backend = GlBackend::kEgl;
-  } else {
-    return false;
-  }
-  return true;
-}
-
-const char* GlBackendName(GlBackend backend) {
-  switch (backend) {
-    case GlBackend::kOsMesa:
-      return "osmesa";
-    case GlBackend::kEgl:
-      return "egl";
-    case GlBackend::kAuto:
-      break;
-  }
-  return "auto";
-}
-
 std::vector<GlBackend> CompiledGlBackends() {
   std::vector<GlBackend> backends;
 #ifdef SAFETRACK_HAVE_OSMESA
@@ -52,7 +27,7 @@ std::unique_ptr<GlContext> CreateCompiled(GlBackend backend) {
   if (backend == GlBackend::kEgl) return CreateEglContext();
 #endif
   throw InputError(
-      std::string("OpenGL through ") + GlBackendName(backend) +
+      "OpenGL through " + std::string(ToString(backend)) +
       ": this safetrack was built without it (install " +
       (backend == GlBackend::kOsMesa ? "libosmesa6-dev" : "libegl-dev") +
       " and rebuild)");

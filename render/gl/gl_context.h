@@ -16,13 +16,10 @@
 #include <string_view>
 #include <vector>
 
+#include "src/scenario/render_settings.h"
+
 namespace safetrack {
 
-enum class GlBackend { kAuto, kOsMesa, kEgl };
-
-// "auto", "osmesa", "egl"; false for anything else.
-bool ParseGlBackend(std::string_view text, GlBackend* backend);
-const char* GlBackendName(GlBackend backend);
 // The backends this build was compiled with, in the order kAuto tries them.
 std::vector<GlBackend> CompiledGlBackends();
 

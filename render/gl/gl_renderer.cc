@@ -53,7 +53,7 @@ std::string GlInfo::Describe() const {
                        ? std::to_string(supersampling) + "x" +
                              std::to_string(supersampling) + " supersampling"
                        : "no antialiasing";
-  return std::string(GlBackendName(backend)) + ": " + renderer + ", OpenGL " +
+  return std::string(ToString(backend)) + ": " + renderer + ", OpenGL " +
          version + ", " + aa;
 }
 

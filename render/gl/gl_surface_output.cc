@@ -21,10 +21,7 @@ void WriteSurfaceFigure(const SurfaceRequest& request,
 void WriteSurfaceFigure(const SurfaceGrid& grid, const SurfaceRequest& request,
                         const std::string& png_path) {
   SurfaceOptions options;
-  if (!ParseGlBackend(request.gl, &options.renderer.backend)) {
-    throw InputError("--gl: expected auto, osmesa or egl, found '" +
-                     request.gl + "'");
-  }
+  options.renderer.backend = request.gl;
   options.renderer.width_px = request.width_px;
   options.renderer.height_px = request.height_px;
   options.renderer.samples = request.msaa;

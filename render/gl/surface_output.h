@@ -1,11 +1,11 @@
 // What `safetrack surface` asks of the renderer: a value-function surface
-// figure as PNG. The core declares it and the OpenGL renderer
-// (render/gl/gl_surface_output.cc) implements it, so src/ never includes
-// render/; the safetrack executable links both.
+// figure as PNG, drawn by the OpenGL renderer (gl_surface_output.cc).
 #ifndef SAFETRACK_RENDER_GL_SURFACE_OUTPUT_H_
 #define SAFETRACK_RENDER_GL_SURFACE_OUTPUT_H_
 
 #include <string>
+
+#include "src/scenario/render_settings.h"
 
 namespace safetrack {
 
@@ -17,7 +17,7 @@ struct SurfaceRequest {
   bool log_scale = false;
   int width_px = 800;
   int height_px = 600;
-  std::string gl = "auto";  // "auto", "osmesa" or "egl"
+  GlBackend gl = GlBackend::kAuto;
   int msaa = 4;
   double azimuth_degrees = -60.0;
   double elevation_degrees = 35.0;

@@ -1,8 +1,6 @@
 // What `safetrack report` and `safetrack run` ask of the renderer: the
 // figures of one run or of runs compared, and a report page (report.md and
-// a self-contained report.html) that shows them. The core declares it and
-// the renderer (render/report/run_report.cc) implements it, so src/ never
-// includes render/; the safetrack executable links both.
+// a self-contained report.html) that shows them (run_report.cc).
 #ifndef SAFETRACK_RENDER_REPORT_REPORT_OUTPUT_H_
 #define SAFETRACK_RENDER_REPORT_REPORT_OUTPUT_H_
 

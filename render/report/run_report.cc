@@ -119,7 +119,7 @@ LoadedRun LoadRun(const std::string& folder) {
 // " (3)" ... in order.
 void AssignLabels(std::vector<LoadedRun>* runs) {
   if (runs->size() == 1) {
-    runs->front().label = runs->front().scenario.controller;
+    runs->front().label = ToString(runs->front().scenario.controller);
     return;
   }
   std::map<std::string, int> taken;
@@ -154,32 +154,6 @@ std::string Weight(const Eigen::Matrix2d& m) {
          Short(m(1, 0)) + ", " + Short(m(1, 1)) + "]]";
 }
 
-const char* ReferenceName(ReferenceKind kind) {
-  switch (kind) {
-    case ReferenceKind::kLissajous:
-      return "lissajous";
-    case ReferenceKind::kCircle:
-      return "circle";
-    case ReferenceKind::kFigure8:
-      return "figure8";
-    case ReferenceKind::kCsv:
-      return "csv";
-  }
-  return "?";
-}
-
-const char* SolverName(CecSolver solver) {
-  switch (solver) {
-    case CecSolver::kNormalLm:
-      return "normal_lm";
-    case CecSolver::kTinySolver:
-      return "tiny_solver";
-    case CecSolver::kProblem:
-      return "problem";
-  }
-  return "?";
-}
-
 // The scenario keys a reader needs to tell runs apart; names are the
 // scenario file's keys.
 std::vector<ReportValue> Parameters(const Scenario& s) {
@@ -200,7 +174,7 @@ std::vector<ReportValue> Parameters(const Scenario& s) {
   add("noise.sigma", "x " + Short(s.sigma[0]) + " m, y " + Short(s.sigma[1]) +
                          " m, θ " + Short(s.sigma[2]) + " rad");
   add("noise.seed", std::to_string(s.seed));
-  add("reference.kind", ReferenceName(s.reference.kind));
+  add("reference.kind", std::string(ToString(s.reference.kind)));
   std::string obstacles;
   for (const CircleObstacle& o : s.world.obstacles) {
     if (!obstacles.empty()) obstacles += "; ";
@@ -208,20 +182,20 @@ std::vector<ReportValue> Parameters(const Scenario& s) {
                  Short(o.radius) + " m";
   }
   add("obstacles", obstacles.empty() ? "none" : obstacles);
-  add("controller.kind", s.controller);
-  if (s.controller == "p") {
+  add("controller.kind", std::string(ToString(s.controller)));
+  if (s.controller == ControllerKind::kP) {
     add("p.k_v", Short(s.p.k_v) + " 1/s");
     add("p.k_w", Short(s.p.k_w) + " 1/s");
-  } else if (s.controller == "cec") {
+  } else if (s.controller == ControllerKind::kCec) {
     const CecOptions& c = s.cec;
-    add("cec.solver", SolverName(c.solver));
+    add("cec.solver", std::string(ToString(c.solver)));
     add("cec.horizon", std::to_string(c.horizon) + " steps");
     add("cec.gamma", Short(c.gamma));
     add("cec.Q, q, R", Weight(c.Q) + ", " + Short(c.q) + ", " + Weight(c.R));
     add("cec.margin",
         Short(c.margin_m) + " m + " + Short(c.margin_sigma_multiple) + " σ");
     add("cec.max_iterations", std::to_string(c.max_iterations));
-  } else if (s.controller == "gpi") {
+  } else if (s.controller == ControllerKind::kGpi) {
     const GpiOptions& g = s.gpi;
     add("gpi.layers", std::string(ToString(g.layers)));
     add("gpi.grid", std::to_string(g.error_points[0]) + " × " +
@@ -268,7 +242,7 @@ std::vector<ReportValue> Metrics(const nlohmann::ordered_json& metrics) {
 std::string Title(const std::vector<LoadedRun>& runs) {
   if (runs.size() == 1) {
     return "Run report: " + runs[0].scenario.name + ", controller " +
-           runs[0].scenario.controller;
+           std::string(ToString(runs[0].scenario.controller));
   }
   std::string title = "Comparison: ";
   for (std::size_t i = 0; i < runs.size(); ++i) {

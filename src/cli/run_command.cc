@@ -63,9 +63,9 @@ int RunRunCommand(const RunFlags& flags) {
   flags.view.ApplyTo(&scenario.render);
 
   const std::string folder =
-      flags.out_folder.empty()
-          ? "out/" + scenario.name + "-" + scenario.controller
-          : flags.out_folder;
+      flags.out_folder.empty() ? "out/" + scenario.name + "-" +
+                                     std::string(ToString(scenario.controller))
+                               : flags.out_folder;
   const RunOutcome outcome = RunScenario(scenario, !flags.no_timing);
 
   // From here the folder is being written: it has no manifest until every
@@ -100,7 +100,7 @@ int RunRunCommand(const RunFlags& flags) {
   manifest.safetrack_version = SAFETRACK_VERSION;
   manifest.command = flags.command_line;
   manifest.scenario = scenario.name;
-  manifest.controller = scenario.controller;
+  manifest.controller = ToString(scenario.controller);
   manifest.seed = scenario.seed;
   manifest.scenario_sha256 = Sha256Hex(FormatScenarioToml(scenario));
   FinishRunFolder(folder, previous, files, manifest);

@@ -31,7 +31,7 @@ CLI::App* AddSurfaceCommand(CLI::App* app, SurfaceFlags* flags) {
                     "Height by log(1 + value - minimum)");
   surface->add_option("--size", flags->size, "Image size WxH (800x600)");
   surface->add_option("--gl", flags->gl, "OpenGL context: osmesa or egl")
-      ->check(CLI::IsMember({"auto", "osmesa", "egl"}));
+      ->check(CLI::IsMember(NamesOf(kGlBackendNames)));
   surface->add_option("--msaa", flags->msaa, "Samples per pixel (4)")
       ->check(CLI::Range(1, 16));
   surface->add_option("--azimuth", flags->azimuth,
@@ -50,7 +50,7 @@ int RunSurfaceCommand(const SurfaceFlags& flags) {
   request.layer = flags.layer;
   request.heading = flags.heading;
   request.log_scale = flags.log_scale;
-  request.gl = flags.gl;
+  request.gl = *ValueOf(kGlBackendNames, flags.gl);
   request.msaa = flags.msaa;
   request.azimuth_degrees = flags.azimuth;
   request.elevation_degrees = flags.elevation;

@@ -10,11 +10,11 @@ void ViewFlags::AddTo(CLI::App* command) {
   command
       ->add_option("--view", view,
                    "top (Cairo, the default) or 3d (OpenGL) (render.view)")
-      ->check(CLI::IsMember({"top", "3d"}));
+      ->check(CLI::IsMember(NamesOf(kRenderViewNames)));
   command
       ->add_option("--camera", camera,
                    "3d camera: orbit, chase or fixed (render.camera)")
-      ->check(CLI::IsMember({"orbit", "chase", "fixed"}));
+      ->check(CLI::IsMember(NamesOf(kCameraModeNames)));
   command
       ->add_option("--fov", fov,
                    "3d vertical field of view in degrees (render.fov)")
@@ -32,7 +32,7 @@ void ViewFlags::AddTo(CLI::App* command) {
       ->add_option("--gl", gl,
                    "3d OpenGL context: osmesa or egl (default: whichever "
                    "works) (render.gl)")
-      ->check(CLI::IsMember({"auto", "osmesa", "egl"}));
+      ->check(CLI::IsMember(NamesOf(kGlBackendNames)));
   command
       ->add_option("--msaa", msaa,
                    "3d samples per pixel, 1 for none (render.msaa)")
@@ -43,13 +43,14 @@ void ViewFlags::AddTo(CLI::App* command) {
 }
 
 void ViewFlags::ApplyTo(RenderSettings* settings) const {
-  if (!view.empty()) settings->view = view;
-  if (!camera.empty()) settings->camera = camera;
+  // The values were checked against the tables when parsed.
+  if (!view.empty()) settings->view = *ValueOf(kRenderViewNames, view);
+  if (!camera.empty()) settings->camera = *ValueOf(kCameraModeNames, camera);
   if (fov > 0) settings->fov_degrees = fov;
   if (!eye.empty()) settings->camera_eye = {eye[0], eye[1], eye[2]};
   if (!target.empty())
     settings->camera_target = {target[0], target[1], target[2]};
-  if (!gl.empty()) settings->gl = gl;
+  if (!gl.empty()) settings->gl = *ValueOf(kGlBackendNames, gl);
   if (msaa > 0) settings->msaa = msaa;
   if (!background.empty()) {
     std::uint32_t rgba = 0;

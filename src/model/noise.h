@@ -16,10 +16,21 @@
 #include <cstdint>
 #include <memory>
 #include <random>
+#include <string_view>
+
+#include "src/base/name_table.h"
 
 namespace safetrack {
 
 enum class NoiseKind { kDefault, kNumpyLegacy, kOff };
+inline constexpr NameTable<NoiseKind, 3> kNoiseKindNames{{
+    {NoiseKind::kDefault, "default"},
+    {NoiseKind::kNumpyLegacy, "numpy-legacy"},
+    {NoiseKind::kOff, "off"},
+}};
+inline std::string_view ToString(NoiseKind kind) {
+  return NameOf(kNoiseKindNames, kind);
+}
 
 class NoiseStream {
  public:

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "src/base/name_table.h"
 #include "src/model/unicycle.h"
 
 namespace safetrack {
@@ -23,6 +24,15 @@ class Reference {
 };
 
 enum class ReferenceKind { kLissajous, kCircle, kFigure8, kCsv };
+inline constexpr NameTable<ReferenceKind, 4> kReferenceKindNames{{
+    {ReferenceKind::kLissajous, "lissajous"},
+    {ReferenceKind::kCircle, "circle"},
+    {ReferenceKind::kFigure8, "figure8"},
+    {ReferenceKind::kCsv, "csv"},
+}};
+inline std::string_view ToString(ReferenceKind kind) {
+  return NameOf(kReferenceKindNames, kind);
+}
 
 // Parameters of every reference kind; each kind reads only its own fields.
 struct ReferenceConfig {

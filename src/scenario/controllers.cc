@@ -8,17 +8,18 @@
 namespace safetrack {
 
 std::unique_ptr<Controller> MakeController(const Scenario& scenario) {
-  if (scenario.controller == "p") {
-    PControllerOptions options = scenario.p;
-    options.limits = scenario.limits;
-    return std::make_unique<PController>(options);
+  switch (scenario.controller) {
+    case ControllerKind::kP: {
+      PControllerOptions options = scenario.p;
+      options.limits = scenario.limits;
+      return std::make_unique<PController>(options);
+    }
+    case ControllerKind::kCec:
+      return MakeCecController(scenario);
+    case ControllerKind::kGpi:
+      return MakeGpiController(scenario, MakeCecController(scenario));
   }
-  if (scenario.controller == "cec") return MakeCecController(scenario);
-  if (scenario.controller == "gpi") {
-    return MakeGpiController(scenario, MakeCecController(scenario));
-  }
-  throw InputError("controller.kind: unknown controller \"" +
-                   scenario.controller + "\"");
+  throw InputError("controller.kind: unknown controller");
 }
 
 std::unique_ptr<Controller> MakeCecController(const Scenario& scenario) {

@@ -86,10 +86,8 @@ void ApplyRenderSettings(const TomlSection& s, RenderSettings* out) {
   if (s.Has("show_plan")) out->show_plan = s.Bool("show_plan");
   if (s.Has("show_hud")) out->show_hud = s.Bool("show_hud");
   if (s.Has("dither")) out->dither = s.Bool("dither");
-  if (s.Has("view")) out->view = s.Choice("view", {"top", "3d"});
-  if (s.Has("camera")) {
-    out->camera = s.Choice("camera", {"orbit", "chase", "fixed"});
-  }
+  if (s.Has("view")) out->view = s.Choice("view", kRenderViewNames);
+  if (s.Has("camera")) out->camera = s.Choice("camera", kCameraModeNames);
   if (s.Has("fov")) {
     const double fov = s.PositiveNumber("fov");
     if (fov >= 170) s.Fail("fov", "expected less than 170 degrees");
@@ -101,7 +99,7 @@ void ApplyRenderSettings(const TomlSection& s, RenderSettings* out) {
     const std::vector<double> xyz = s.Numbers(key, 3);
     std::copy(xyz.begin(), xyz.end(), point->begin());
   }
-  if (s.Has("gl")) out->gl = s.Choice("gl", {"auto", "osmesa", "egl"});
+  if (s.Has("gl")) out->gl = s.Choice("gl", kGlBackendNames);
   if (s.Has("msaa")) out->msaa = static_cast<int>(s.Integer("msaa", 1, 16));
   if (s.Has("colors")) {
     const TomlSection colors = s.Child(s.Table("colors"), s.FullKey("colors"));
@@ -151,9 +149,9 @@ std::string FormatRenderSettingsToml(const RenderSettings& r) {
     return "[" + FormatDouble(p[0]) + ", " + FormatDouble(p[1]) + ", " +
            FormatDouble(p[2]) + "]";
   };
-  if (r.view != defaults.view) out << "view = \"" << r.view << "\"\n";
+  if (r.view != defaults.view) out << "view = \"" << ToString(r.view) << "\"\n";
   if (r.camera != defaults.camera) {
-    out << "camera = \"" << r.camera << "\"\n";
+    out << "camera = \"" << ToString(r.camera) << "\"\n";
   }
   if (r.fov_degrees != defaults.fov_degrees) {
     out << "fov = " << FormatDouble(r.fov_degrees) << "\n";
@@ -164,7 +162,7 @@ std::string FormatRenderSettingsToml(const RenderSettings& r) {
   if (r.camera_target != defaults.camera_target) {
     out << "camera_target = " << point(r.camera_target) << "\n";
   }
-  if (r.gl != defaults.gl) out << "gl = \"" << r.gl << "\"\n";
+  if (r.gl != defaults.gl) out << "gl = \"" << ToString(r.gl) << "\"\n";
   if (r.msaa != defaults.msaa) out << "msaa = " << r.msaa << "\n";
   if (!r.colors.empty()) {
     out << "\n[render.colors]\n";

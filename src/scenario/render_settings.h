@@ -28,6 +28,8 @@
 #include <string>
 #include <string_view>
 
+#include "src/base/name_table.h"
+
 namespace safetrack {
 
 inline constexpr std::array<std::string_view, 14> kRenderColorNames = {
@@ -36,6 +38,38 @@ inline constexpr std::array<std::string_view, 14> kRenderColorNames = {
     "plan",       "hud_text",       "collision",      "safety"};
 
 inline constexpr int kMaxImageSide = 8192;
+
+// How a run is drawn: the top view (Cairo) or the 3D view (OpenGL).
+enum class RenderView { kTop, k3d };
+inline constexpr NameTable<RenderView, 2> kRenderViewNames{{
+    {RenderView::kTop, "top"},
+    {RenderView::k3d, "3d"},
+}};
+inline std::string_view ToString(RenderView view) {
+  return NameOf(kRenderViewNames, view);
+}
+
+// The 3D view's camera: circling the arena, behind the robot, or fixed.
+enum class CameraMode { kOrbit, kChase, kFixed };
+inline constexpr NameTable<CameraMode, 3> kCameraModeNames{{
+    {CameraMode::kOrbit, "orbit"},
+    {CameraMode::kChase, "chase"},
+    {CameraMode::kFixed, "fixed"},
+}};
+inline std::string_view ToString(CameraMode mode) {
+  return NameOf(kCameraModeNames, mode);
+}
+
+// The OpenGL context: OSMesa, EGL, or the first of them that works.
+enum class GlBackend { kAuto, kOsMesa, kEgl };
+inline constexpr NameTable<GlBackend, 3> kGlBackendNames{{
+    {GlBackend::kAuto, "auto"},
+    {GlBackend::kOsMesa, "osmesa"},
+    {GlBackend::kEgl, "egl"},
+}};
+inline std::string_view ToString(GlBackend backend) {
+  return NameOf(kGlBackendNames, backend);
+}
 
 struct RenderSettings {
   int width_px = 800;
@@ -50,12 +84,12 @@ struct RenderSettings {
   bool show_hud = true;
   bool dither = false;  // ordered dithering in the GIF palette
   // The 3D view (render/gl/); written to TOML only when not the default.
-  std::string view = "top";
-  std::string camera = "orbit";
+  RenderView view = RenderView::kTop;
+  CameraMode camera = CameraMode::kOrbit;
   double fov_degrees = 45.0;
   std::array<double, 3> camera_eye{0.0, -6.5, 6.0};
   std::array<double, 3> camera_target{0.0, 0.0, 0.0};
-  std::string gl = "auto";
+  GlBackend gl = GlBackend::kAuto;
   int msaa = 4;
   // Colour overrides by name, as 0xRRGGBBAA.
   std::map<std::string, std::uint32_t> colors;

@@ -21,23 +21,6 @@ namespace {
 constexpr int kMaxSteps = 1'000'000;
 constexpr std::uint64_t kMaxNumpySeed = 0xFFFFFFFFull;
 
-struct ReferenceKindName {
-  ReferenceKind kind;
-  std::string_view name;
-};
-constexpr ReferenceKindName kReferenceKinds[] = {
-    {ReferenceKind::kLissajous, "lissajous"},
-    {ReferenceKind::kCircle, "circle"},
-    {ReferenceKind::kFigure8, "figure8"},
-    {ReferenceKind::kCsv, "csv"}};
-
-std::string_view ToString(ReferenceKind kind) {
-  for (const auto& entry : kReferenceKinds) {
-    if (entry.kind == kind) return entry.name;
-  }
-  return "?";
-}
-
 ReferenceConfig DefaultReferenceConfig(ReferenceKind kind) {
   ReferenceConfig config;
   config.kind = kind;
@@ -115,11 +98,7 @@ void ApplyRobot(const TomlSection& s, Scenario* out) {
 void ApplyNoise(const TomlSection& s, Scenario* out) {
   s.AllowOnly({"stream", "sigma", "seed"});
   if (s.Has("stream")) {
-    const std::string stream =
-        s.Choice("stream", {"default", "numpy-legacy", "off"});
-    out->noise = stream == "default"        ? NoiseKind::kDefault
-                 : stream == "numpy-legacy" ? NoiseKind::kNumpyLegacy
-                                            : NoiseKind::kOff;
+    out->noise = s.Choice("stream", kNoiseKindNames);
   }
   if (s.Has("sigma")) {
     const std::vector<double> sigma = s.Numbers("sigma", 3);
@@ -181,13 +160,8 @@ void ApplyReference(const TomlSection& s, const std::string& base_folder,
                     Scenario* out) {
   ReferenceConfig& config = out->reference;
   if (s.Has("kind")) {
-    const std::string kind =
-        s.Choice("kind", {"lissajous", "circle", "figure8", "csv"});
-    for (const auto& entry : kReferenceKinds) {
-      if (entry.name == kind && entry.kind != config.kind) {
-        config = DefaultReferenceConfig(entry.kind);
-      }
-    }
+    const ReferenceKind kind = s.Choice("kind", kReferenceKindNames);
+    if (kind != config.kind) config = DefaultReferenceConfig(kind);
   }
   switch (config.kind) {
     case ReferenceKind::kLissajous:
@@ -246,7 +220,7 @@ void ApplyReference(const TomlSection& s, const std::string& base_folder,
 
 void ApplyController(const TomlSection& s, Scenario* out) {
   s.AllowOnly({"kind"});
-  if (s.Has("kind")) out->controller = s.Choice("kind", {"p", "cec", "gpi"});
+  if (s.Has("kind")) out->controller = s.Choice("kind", kControllerKindNames);
 }
 
 void ApplyP(const TomlSection& s, Scenario* out) {
@@ -279,11 +253,7 @@ void ApplyCec(const TomlSection& s, Scenario* out) {
                "penalty_distance"});
   CecOptions& cec = out->cec;
   if (s.Has("solver")) {
-    const std::string solver =
-        s.Choice("solver", {"normal_lm", "tiny_solver", "problem"});
-    cec.solver = solver == "problem"       ? CecSolver::kProblem
-                 : solver == "tiny_solver" ? CecSolver::kTinySolver
-                                           : CecSolver::kNormalLm;
+    cec.solver = s.Choice("solver", kCecSolverNames);
   }
   if (s.Has("horizon")) {
     cec.horizon = static_cast<int>(s.Integer("horizon", 1, 500));
@@ -566,18 +536,6 @@ void SetSteps(int steps, Scenario* scenario) {
   scenario->duration_seconds = steps * scenario->dt_seconds;
 }
 
-std::string_view ToString(NoiseKind kind) {
-  switch (kind) {
-    case NoiseKind::kDefault:
-      return "default";
-    case NoiseKind::kNumpyLegacy:
-      return "numpy-legacy";
-    case NoiseKind::kOff:
-      return "off";
-  }
-  return "?";
-}
-
 std::string FormatScenarioToml(const Scenario& s) {
   std::ostringstream out;
   out << "name = " << TomlString(s.name) << "\n\n";
@@ -626,14 +584,12 @@ std::string FormatScenarioToml(const Scenario& s) {
           << "\nloop = " << (r.loop ? "true" : "false") << "\n";
       break;
   }
-  out << "\n[controller]\nkind = " << TomlString(s.controller) << "\n\n";
+  out << "\n[controller]\nkind = "
+      << TomlString(std::string(ToString(s.controller))) << "\n\n";
   out << "[p]\nk_v = " << TomlDouble(s.p.k_v)
       << "\nk_w = " << TomlDouble(s.p.k_w) << "\n\n";
   const CecOptions& c = s.cec;
-  out << "[cec]\nsolver = "
-      << (c.solver == CecSolver::kProblem      ? "\"problem\""
-          : c.solver == CecSolver::kTinySolver ? "\"tiny_solver\""
-                                               : "\"normal_lm\"")
+  out << "[cec]\nsolver = " << TomlString(std::string(ToString(c.solver)))
       << "\nhorizon = " << c.horizon << "\ngamma = " << TomlDouble(c.gamma)
       << "\nQ = " << TomlWeight(c.Q) << "\nq = " << TomlDouble(c.q)
       << "\nR = " << TomlWeight(c.R)
@@ -693,7 +649,8 @@ bool SafetyFilterOn(const Scenario& scenario) {
     case SafetyMode::kAuto:
       break;
   }
-  return scenario.controller == "cec" || scenario.controller == "gpi";
+  return scenario.controller == ControllerKind::kCec ||
+         scenario.controller == ControllerKind::kGpi;
 }
 
 double PositionSigma(const Scenario& scenario) {
@@ -703,7 +660,8 @@ double PositionSigma(const Scenario& scenario) {
 }
 
 double DrawnMargin(const Scenario& scenario) {
-  return scenario.controller == "cec" ? scenario.cec.margin_m : 0.0;
+  return scenario.controller == ControllerKind::kCec ? scenario.cec.margin_m
+                                                     : 0.0;
 }
 
 }  // namespace safetrack

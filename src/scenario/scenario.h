@@ -36,7 +36,7 @@ struct Scenario {
   std::uint64_t seed = 0;
   World world;
   ReferenceConfig reference;
-  std::string controller;
+  ControllerKind controller = ControllerKind::kCec;
   PControllerOptions p;  // its limits are taken from `limits`
   CecOptions cec;
   GpiOptions gpi;
@@ -69,7 +69,6 @@ void SetSteps(int steps, Scenario* scenario);
 // scenario.
 std::string FormatScenarioToml(const Scenario& scenario);
 
-std::string_view ToString(NoiseKind kind);
 // The simulation the scenario describes, with its safety filter when
 // SafetyFilterOn.
 SimulationOptions MakeSimulationOptions(const Scenario& scenario);

@@ -177,9 +177,8 @@ std::string TomlSection::String(std::string_view key) const {
   return *node.value<std::string>();
 }
 
-std::string TomlSection::Choice(
-    std::string_view key,
-    std::initializer_list<std::string_view> choices) const {
+std::string TomlSection::Choice(std::string_view key,
+                                const std::vector<std::string>& choices) const {
   const std::string value = String(key);
   if (std::find(choices.begin(), choices.end(), value) != choices.end()) {
     return value;

@@ -14,6 +14,7 @@
 #include <string_view>
 #include <vector>
 
+#include "src/base/name_table.h"
 #include "src/model/unicycle.h"
 
 namespace safetrack {
@@ -50,7 +51,12 @@ class TomlSection {
   std::string String(std::string_view key) const;
   // A string that must be one of `choices`.
   std::string Choice(std::string_view key,
-                     std::initializer_list<std::string_view> choices) const;
+                     const std::vector<std::string>& choices) const;
+  // A string that must be one of the table's names, as its value.
+  template <typename Enum, std::size_t N>
+  Enum Choice(std::string_view key, const NameTable<Enum, N>& table) const {
+    return *ValueOf(table, Choice(key, NamesOf(table)));
+  }
   // An array of exactly `count` finite numbers.
   std::vector<double> Numbers(std::string_view key, std::size_t count) const;
   // [lower, upper] with lower <= upper (lower < upper if strict).

@@ -10,6 +10,7 @@
 #include <string_view>
 #include <vector>
 
+#include "src/base/name_table.h"
 #include "src/model/reference.h"
 #include "src/model/unicycle.h"
 
@@ -54,10 +55,21 @@ class ControllerWorkspace {
   virtual ~ControllerWorkspace() = default;
 };
 
+// The controllers safetrack builds ([controller] kind, --controller).
+enum class ControllerKind { kP, kCec, kGpi };
+inline constexpr NameTable<ControllerKind, 3> kControllerKindNames{{
+    {ControllerKind::kP, "p"},
+    {ControllerKind::kCec, "cec"},
+    {ControllerKind::kGpi, "gpi"},
+}};
+inline std::string_view ToString(ControllerKind kind) {
+  return NameOf(kControllerKindNames, kind);
+}
+
 class Controller {
  public:
   virtual ~Controller() = default;
-  // The name used on the command line and in metrics ("p", "cec", "gpi").
+  // The name used on the command line and in metrics (kControllerKindNames).
   virtual std::string_view name() const = 0;
   // Mutable per-run state; nullptr if the controller needs none.
   virtual std::unique_ptr<ControllerWorkspace> MakeWorkspace() const {

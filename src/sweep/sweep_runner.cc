@@ -45,7 +45,7 @@ class PreparedCases {
     if (entry.controller != nullptr) return;
     const Scenario& scenario = sweep_.scenarios[c];
     entry.reference = MakeReference(scenario.reference, scenario.dt_seconds);
-    if (scenario.controller == "gpi") {
+    if (scenario.controller == ControllerKind::kGpi) {
       // One solve per distinct problem, whatever the cases and seeds.
       GpiProblem problem = MakeScenarioGpiProblem(scenario);
       const std::uint64_t hash = ProblemHash(problem);

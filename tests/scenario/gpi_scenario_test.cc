@@ -60,7 +60,7 @@ TEST(GpiScenarioTest, ResolvedScenarioReadsBackToTheSameProblem) {
   Scenario read = DefaultScenario();
   ApplyScenarioToml(FormatScenarioToml(scenario), "resolved.toml", "", &read);
   EXPECT_EQ(FormatScenarioToml(read), FormatScenarioToml(scenario));
-  EXPECT_EQ(read.controller, "gpi");
+  EXPECT_EQ(read.controller, ControllerKind::kGpi);
   EXPECT_EQ(read.gpi.layers, GpiLayerKind::kHeading);
   EXPECT_EQ(read.gpi.error_points[1], 9);
   EXPECT_EQ(read.gpi.Q(0, 1), 10.0);

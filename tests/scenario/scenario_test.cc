@@ -239,7 +239,7 @@ TEST(ScenarioTest, SafetySectionReadsValidatesAndResolves) {
   // "auto" filters the planning controllers, not the starter's.
   Scenario s = embedded;
   EXPECT_TRUE(SafetyFilterOn(s));
-  s.controller = "p";
+  s.controller = ControllerKind::kP;
   EXPECT_FALSE(SafetyFilterOn(s));
   ApplyOverride("safety.mode=on", &s);
   EXPECT_TRUE(SafetyFilterOn(s));

@@ -26,7 +26,7 @@ constexpr int kSteps = 100;
 constexpr int kReachWithinSteps = 80;
 constexpr double kReachedM = 0.2;
 
-Scenario NoiseFree(const std::string& controller) {
+Scenario NoiseFree(ControllerKind controller) {
   Scenario scenario = DefaultScenario();
   scenario.controller = controller;
   scenario.noise = NoiseKind::kOff;
@@ -108,7 +108,7 @@ void ExpectSafeAndReached(const Scenario& scenario,
 }
 
 TEST(SafetyClosedLoopTest, CecFromCraftedStarts) {
-  const Scenario scenario = NoiseFree("cec");
+  const Scenario scenario = NoiseFree(ControllerKind::kCec);
   ASSERT_TRUE(SafetyFilterOn(scenario));
   ExpectSafeAndReached(scenario, *MakeController(scenario),
                        CraftedStarts(scenario));
@@ -117,7 +117,7 @@ TEST(SafetyClosedLoopTest, CecFromCraftedStarts) {
 // The report's rows 13 and 14 with their own weights (T 3, Q 100, q 50,
 // R 8, gamma 0.9).
 TEST(SafetyClosedLoopTest, CecReportRowsWithTheirWeights) {
-  Scenario scenario = NoiseFree("cec");
+  Scenario scenario = NoiseFree(ControllerKind::kCec);
   for (const char* assignment :
        {"cec.gamma=0.9", "cec.horizon=3", "cec.Q=100", "cec.q=50", "cec.R=8"}) {
     ApplyOverride(assignment, &scenario);
@@ -127,7 +127,7 @@ TEST(SafetyClosedLoopTest, CecReportRowsWithTheirWeights) {
 }
 
 TEST(SafetyClosedLoopTest, CecFromRandomStarts) {
-  const Scenario scenario = NoiseFree("cec");
+  const Scenario scenario = NoiseFree(ControllerKind::kCec);
   ExpectSafeAndReached(scenario, *MakeController(scenario),
                        RandomFreeStarts(scenario.world, 60, 2026));
 }
@@ -136,7 +136,7 @@ TEST(SafetyClosedLoopTest, CecFromRandomStarts) {
 // second), with the CEC as its fallback off the grid, as MakeController
 // builds it.
 TEST(SafetyClosedLoopTest, GpiFromCraftedAndRandomStarts) {
-  Scenario scenario = NoiseFree("gpi");
+  Scenario scenario = NoiseFree(ControllerKind::kGpi);
   for (const char* assignment :
        {"gpi.error_points=[25, 25]", "gpi.heading_points=16"}) {
     ApplyOverride(assignment, &scenario);
@@ -153,7 +153,7 @@ TEST(SafetyClosedLoopTest, GpiFromCraftedAndRandomStarts) {
 // Without the filter the same starts collide: the test above is not
 // passing by luck of the starts.
 TEST(SafetyClosedLoopTest, WithoutTheFilterTheCraftedStartsAreHard) {
-  Scenario scenario = NoiseFree("gpi");
+  Scenario scenario = NoiseFree(ControllerKind::kGpi);
   scenario.safety.mode = SafetyMode::kOff;
   for (const char* assignment :
        {"gpi.error_points=[25, 25]", "gpi.heading_points=16"}) {
@@ -173,7 +173,7 @@ TEST(SafetyClosedLoopTest, WithoutTheFilterTheCraftedStartsAreHard) {
 // the Python starter stays exact; asked to, the filter keeps it safe.
 TEST(SafetyClosedLoopTest, PIsUnfilteredUnlessAsked) {
   Scenario scenario = DefaultScenario();
-  scenario.controller = "p";
+  scenario.controller = ControllerKind::kP;
   EXPECT_FALSE(SafetyFilterOn(scenario));
   const RunOutcome automatic = RunScenario(scenario, false);
   EXPECT_EQ(automatic.metrics.safety_interventions, 0);

@@ -41,7 +41,7 @@ class SnapshotCheckTest : public ::testing::Test {
              ::testing::UnitTest::GetInstance()->current_test_info()->name());
     fs::remove_all(root_);
     scenario_ = DefaultScenario();
-    scenario_.controller = "p";
+    scenario_.controller = ControllerKind::kP;
     SetSteps(40, &scenario_);
     run_ = RunScenario(scenario_, false);
     settings_.width_px = 240;

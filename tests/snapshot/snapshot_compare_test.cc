@@ -13,7 +13,7 @@ namespace {
 
 RunOutcome ShortRun(bool measure_time) {
   Scenario scenario = DefaultScenario();
-  scenario.controller = "p";
+  scenario.controller = ControllerKind::kP;
   SetSteps(40, &scenario);
   return RunScenario(scenario, measure_time);
 }

@@ -66,7 +66,7 @@ TEST(SweepPlanTest, ExpandsCasesTimesGridTimesSeedsInOrder) {
   }
   // The overrides reached each case's scenario.
   const Scenario& first = sweep.scenarios[0];
-  EXPECT_EQ(first.controller, "p");
+  EXPECT_EQ(first.controller, ControllerKind::kP);
   EXPECT_EQ(first.steps(), 10);
   EXPECT_DOUBLE_EQ(first.p.k_v, 0.3);
   EXPECT_DOUBLE_EQ(first.p.k_w, 0.5);
@@ -185,7 +185,7 @@ TEST(SweepPlanTest, ReportTableFileHasTheReportsFourteenRows) {
     SCOPED_TRACE(i + 1);
     const Scenario& s = sweep.scenarios[i];
     EXPECT_EQ(plan.cases[i].name, std::to_string(i + 1));
-    EXPECT_EQ(s.controller, "cec");
+    EXPECT_EQ(s.controller, ControllerKind::kCec);
     EXPECT_DOUBLE_EQ(s.cec.gamma, rows[i].gamma);
     EXPECT_EQ(s.cec.horizon, rows[i].horizon);
     EXPECT_DOUBLE_EQ(s.cec.Q(0, 0), rows[i].Q);
@@ -202,7 +202,9 @@ TEST(SweepPlanTest, ControllerComparisonFileParses) {
   const ExpandedSweep sweep = LoadSweep(std::string(SAFETRACK_SOURCE_DIR) +
                                         "/assets/sweeps/controllers.toml");
   std::set<std::string> controllers;
-  for (const Scenario& s : sweep.scenarios) controllers.insert(s.controller);
+  for (const Scenario& s : sweep.scenarios) {
+    controllers.insert(std::string(ToString(s.controller)));
+  }
   EXPECT_EQ(controllers, (std::set<std::string>{"p", "cec", "gpi"}));
 }
 

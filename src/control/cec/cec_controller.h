@@ -38,6 +38,7 @@
 #include <string>
 #include <vector>
 
+#include "src/base/name_table.h"
 #include "src/model/unicycle.h"
 #include "src/model/world.h"
 #include "src/sim/controller.h"
@@ -54,6 +55,14 @@ namespace safetrack {
 // kProblem: ceres::Solve on a reused ceres::Problem with the bounds as Ceres
 // parameter bounds.
 enum class CecSolver { kTinySolver, kNormalLm, kProblem };
+inline constexpr NameTable<CecSolver, 3> kCecSolverNames{{
+    {CecSolver::kNormalLm, "normal_lm"},
+    {CecSolver::kTinySolver, "tiny_solver"},
+    {CecSolver::kProblem, "problem"},
+}};
+inline std::string_view ToString(CecSolver solver) {
+  return NameOf(kCecSolverNames, solver);
+}
 
 // The [cec] scenario keys; the defaults equal assets/scenarios/pr3.toml.
 struct CecOptions {
@@ -121,7 +130,9 @@ class CecController final : public Controller {
   CecController(const CecOptions& options, const CecModel& model);
   ~CecController() override;
 
-  std::string_view name() const override { return "cec"; }
+  std::string_view name() const override {
+    return ToString(ControllerKind::kCec);
+  }
   std::unique_ptr<ControllerWorkspace> MakeWorkspace() const override;
   void Compute(const ControlRequest& request, ControllerWorkspace* workspace,
                ControlDecision* decision) const override;

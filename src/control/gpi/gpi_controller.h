@@ -48,7 +48,9 @@ class GpiController final : public Controller {
   // returns to the table.
   static constexpr double kFallbackReturn = 0.75;
 
-  std::string_view name() const override { return "gpi"; }
+  std::string_view name() const override {
+    return ToString(ControllerKind::kGpi);
+  }
   std::unique_ptr<ControllerWorkspace> MakeWorkspace() const override;
   void Compute(const ControlRequest& request, ControllerWorkspace* workspace,
                ControlDecision* decision) const override;

@@ -21,7 +21,9 @@ struct PControllerOptions {
 class PController final : public Controller {
  public:
   explicit PController(const PControllerOptions& options) : options_(options) {}
-  std::string_view name() const override { return "p"; }
+  std::string_view name() const override {
+    return ToString(ControllerKind::kP);
+  }
   void Compute(const ControlRequest& request, ControllerWorkspace* workspace,
                ControlDecision* decision) const override;
 

@@ -455,7 +455,7 @@ TEST_P(CecSolverTest, TracksAStraightLineToNearZeroError) {
 // wall-clock safety net, ends every solve of the default scenario.
 TEST(CecControllerTest, SameSeedGivesTheSameTrajectory) {
   Scenario scenario = DefaultScenario();
-  scenario.controller = "cec";
+  scenario.controller = ControllerKind::kCec;
   SetSteps(40, &scenario);
   const std::unique_ptr<Reference> reference =
       MakeReference(scenario.reference, scenario.dt_seconds);
@@ -482,7 +482,7 @@ TEST(CecControllerTest, SameSeedGivesTheSameTrajectory) {
 TEST(CecControllerTest, BindingTimeBudgetIsReportedAndStaysBounded) {
   for (const char* solver : {"normal_lm", "tiny_solver", "problem"}) {
     Scenario scenario = DefaultScenario();
-    scenario.controller = "cec";
+    scenario.controller = ControllerKind::kCec;
     ApplyOverride(std::string("cec.solver=") + solver, &scenario);
     ApplyOverride("cec.time_budget_us=0.001", &scenario);
     SetSteps(5, &scenario);
@@ -522,7 +522,7 @@ TEST(CecScenarioTest, KeysReadBackFromTheResolvedToml) {
   ApplyScenarioToml(text, "resolved", "", &read_back);
   EXPECT_EQ(FormatScenarioToml(read_back), text);
   EXPECT_EQ(read_back.cec.Q, scenario.cec.Q);
-  EXPECT_EQ(read_back.controller, "cec");
+  EXPECT_EQ(read_back.controller, ControllerKind::kCec);
 }
 
 TEST(CecScenarioTest, DefaultsEqualTheAssetFile) {

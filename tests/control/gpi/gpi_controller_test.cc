@@ -17,7 +17,7 @@ namespace {
 Scenario ReportGridScenario() {
   Scenario scenario = LoadScenario(SAFETRACK_SOURCE_DIR
                                    "/assets/scenarios/pr3-report-grid.toml");
-  EXPECT_EQ(scenario.controller, "gpi");
+  EXPECT_EQ(scenario.controller, ControllerKind::kGpi);
   return scenario;
 }
 

@@ -32,7 +32,7 @@ struct SimulatedRun {
   }
 };
 
-SimulatedRun ShortRun(const std::string& controller, int steps) {
+SimulatedRun ShortRun(ControllerKind controller, int steps) {
   SimulatedRun run;
   run.scenario = DefaultScenario();
   run.scenario.controller = controller;
@@ -70,7 +70,7 @@ class RunFiguresTest : public ::testing::Test {
   // milliseconds), its policy in the test folder rather than the cache.
   Scenario TinyGpiScenario() const {
     Scenario scenario = DefaultScenario();
-    scenario.controller = "gpi";
+    scenario.controller = ControllerKind::kGpi;
     scenario.gpi.error_points = {9, 9};
     scenario.gpi.heading_points = 8;
     scenario.gpi.v_points = 3;
@@ -87,7 +87,7 @@ class RunFiguresTest : public ::testing::Test {
 };
 
 TEST_F(RunFiguresTest, TrajectoryDrawsTheSamplesPositions) {
-  const SimulatedRun run = ShortRun("cec", 30);
+  const SimulatedRun run = ShortRun(ControllerKind::kCec, 30);
   const Figure figure = TrajectoryFigure({run.input("CEC")});
   ASSERT_EQ(figure.axes.size(), 1u);
   const Axes& axes = figure.axes[0];
@@ -110,13 +110,13 @@ TEST_F(RunFiguresTest, TrajectoryDrawsTheSamplesPositions) {
   EXPECT_EQ(reference->x.back(), run.record.samples.back().reference.x);
   EXPECT_EQ(axes.circles[0].fill, kObstacleColor);
   // The P controller keeps no margin: obstacles without rings.
-  const SimulatedRun p = ShortRun("p", 5);
+  const SimulatedRun p = ShortRun(ControllerKind::kP, 5);
   EXPECT_EQ(TrajectoryFigure({p.input("P")}).axes[0].circles.size(),
             p.scenario.world.obstacles.size());
 }
 
 TEST_F(RunFiguresTest, TrajectoryDrawsTheMarginOfACecRun) {
-  const SimulatedRun run = ShortRun("cec", 4);
+  const SimulatedRun run = ShortRun(ControllerKind::kCec, 4);
   const Figure figure = TrajectoryFigure({run.input("CEC")});
   const auto& circles = figure.axes[0].circles;
   const std::size_t obstacles = run.scenario.world.obstacles.size();
@@ -133,7 +133,7 @@ TEST_F(RunFiguresTest, TrajectoryDrawsTheMarginOfACecRun) {
 }
 
 TEST_F(RunFiguresTest, CollisionMarkersAreExactlyTheCollidingSamples) {
-  SimulatedRun run = ShortRun("cec", 30);
+  SimulatedRun run = ShortRun(ControllerKind::kCec, 30);
   const CircleObstacle& obstacle = run.scenario.world.obstacles[0];
   const std::vector<std::size_t> colliding = {3, 7, 12};
   run.record.samples[3].pose = {obstacle.center_x, obstacle.center_y, 0.0};
@@ -159,7 +159,7 @@ TEST_F(RunFiguresTest, CollisionMarkersAreExactlyTheCollidingSamples) {
   EXPECT_NE(caption.find("Red crosses mark the 3 steps"), std::string::npos)
       << caption;
 
-  const SimulatedRun clean = ShortRun("cec", 4);
+  const SimulatedRun clean = ShortRun(ControllerKind::kCec, 4);
   const Figure clean_figure = TrajectoryFigure({clean.input("CEC")});
   const Axes& clean_axes = clean_figure.axes[0];
   EXPECT_TRUE(
@@ -171,7 +171,7 @@ TEST_F(RunFiguresTest, CollisionMarkersAreExactlyTheCollidingSamples) {
 }
 
 TEST_F(RunFiguresTest, ErrorPanelsAreTheMetricsErrors) {
-  const SimulatedRun run = ShortRun("p", 30);
+  const SimulatedRun run = ShortRun(ControllerKind::kP, 30);
   const Figure figure = TrackingErrorFigure({run.input("P")});
   ASSERT_EQ(figure.axes.size(), 2u);
   EXPECT_EQ(figure.rows, 2);
@@ -203,7 +203,7 @@ TEST_F(RunFiguresTest, ErrorPanelsAreTheMetricsErrors) {
 TEST_F(RunFiguresTest, ControlsAreStaircasesBetweenTheLimits) {
   SimulatedRun run;
   run.scenario = DefaultScenario();
-  run.scenario.controller = "p";
+  run.scenario.controller = ControllerKind::kP;
   run.scenario.limits.v = {0.1, 0.8};
   run.scenario.limits.w = {-0.6, 0.7};
   SetSteps(30, &run.scenario);
@@ -241,7 +241,7 @@ TEST_F(RunFiguresTest, ControlsAreStaircasesBetweenTheLimits) {
 }
 
 TEST_F(RunFiguresTest, ClearanceEmphasizesTheZeroLine) {
-  const SimulatedRun run = ShortRun("p", 30);
+  const SimulatedRun run = ShortRun(ControllerKind::kP, 30);
   const Figure figure = ClearanceFigure({run.input("P")});
   const Axes& axes = figure.axes[0];
   EXPECT_EQ(axes.y_label, "clearance (m)");
@@ -264,7 +264,7 @@ TEST_F(RunFiguresTest, ClearanceEmphasizesTheZeroLine) {
 }
 
 TEST_F(RunFiguresTest, SolveTimeOnlyWhenMeasured) {
-  SimulatedRun run = ShortRun("p", 200);
+  SimulatedRun run = ShortRun(ControllerKind::kP, 200);
   EXPECT_FALSE(HasSolveTimes({run.input("P")}));
   EXPECT_EQ(Names(BuildRunFigures({run.input("P")})),
             (std::vector<std::string>{"trajectory", "tracking_error",
@@ -307,8 +307,8 @@ TEST_F(RunFiguresTest, SolveTimeOnlyWhenMeasured) {
 }
 
 TEST_F(RunFiguresTest, ComparisonKeepsEachRunsColourInEveryFigure) {
-  const SimulatedRun p = ShortRun("p", 20);
-  const SimulatedRun cec = ShortRun("cec", 20);
+  const SimulatedRun p = ShortRun(ControllerKind::kP, 20);
+  const SimulatedRun cec = ShortRun(ControllerKind::kCec, 20);
   const std::vector<RunFigureInput> runs = {p.input("P"), cec.input("CEC")};
   const std::vector<Figure> figures = {
       TrajectoryFigure(runs), TrackingErrorFigure(runs), ControlsFigure(runs)};
@@ -421,7 +421,7 @@ TEST_F(RunFiguresTest, GpiSlicesAreTheSolutionAtZeroHeadingError) {
 }
 
 TEST_F(RunFiguresTest, WritesEveryFigureInEveryFormat) {
-  SimulatedRun run = ShortRun("cec", 30);
+  SimulatedRun run = ShortRun(ControllerKind::kCec, 30);
   for (std::size_t k = 0; k + 1 < run.record.samples.size(); ++k) {
     run.record.samples[k].solve_us = 20.0 + (k % 7);
   }
@@ -442,7 +442,7 @@ TEST_F(RunFiguresTest, WritesEveryFigureInEveryFormat) {
 }
 
 TEST_F(RunFiguresTest, RefusesAFolderThatCannotBeCreated) {
-  const SimulatedRun run = ShortRun("p", 5);
+  const SimulatedRun run = ShortRun(ControllerKind::kP, 5);
   const std::string file = (root_ / "a-file").string();
   WriteFileAtomically(file, "not a folder");
   try {

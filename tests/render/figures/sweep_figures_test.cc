@@ -174,7 +174,7 @@ CaseRuns ShortRuns(std::size_t count) {
   CaseRuns runs;
   for (std::size_t c = 0; c < count; ++c) {
     Scenario scenario = DefaultScenario();
-    scenario.controller = "p";
+    scenario.controller = ControllerKind::kP;
     scenario.start.x = c % 2 == 0 ? 1.5 : 2.0;
     SetSteps(30, &scenario);
     runs.records.push_back(RunScenario(scenario, false).record);

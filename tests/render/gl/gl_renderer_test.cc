@@ -371,14 +371,11 @@ TEST(GlCameraTest, ToPixelAgreesWithTheMatrix) {
 }
 
 TEST(GlCameraTest, ParsesNames) {
-  CameraMode mode;
-  EXPECT_TRUE(ParseCameraMode("chase", &mode));
-  EXPECT_EQ(mode, CameraMode::kChase);
-  EXPECT_FALSE(ParseCameraMode("side", &mode));
-  GlBackend backend;
-  EXPECT_TRUE(ParseGlBackend("egl", &backend));
-  EXPECT_EQ(backend, GlBackend::kEgl);
-  EXPECT_FALSE(ParseGlBackend("glx", &backend));
+  EXPECT_EQ(ValueOf(kCameraModeNames, "chase"), CameraMode::kChase);
+  EXPECT_EQ(ValueOf(kCameraModeNames, "side"), std::nullopt);
+  EXPECT_EQ(ValueOf(kGlBackendNames, "egl"), GlBackend::kEgl);
+  EXPECT_EQ(ValueOf(kGlBackendNames, "glx"), std::nullopt);
+  EXPECT_EQ(ToString(GlBackend::kOsMesa), "osmesa");
 }
 
 TEST(GlSurfaceTest, ParsesCsvArrays) {
