@@ -34,13 +34,9 @@ LAYERS = [
 RENDER_FORBIDDEN = ("src/scenario/gpi_job.h", "src/scenario/controllers.h",
                     "src/cli/")
 
-# Known to point the wrong way, each with the work that removes it (issue
-# #15, item 3: figures receive the GPI solution instead of obtaining it).
-# A listed include that is gone fails too, so the list only shrinks.
-KNOWN = {
-    ("render/figures/run_figures_3d.cc", "src/scenario/gpi_job.h"),
-    ("render/figures/run_figures_gpi.cc", "src/scenario/gpi_job.h"),
-}
+# Known to point the wrong way, each with the work that removes it. A
+# listed include that is gone fails too, so the list only shrinks.
+KNOWN = set()
 
 INCLUDE = re.compile(r'^\s*#\s*include\s+"([^"]+)"', re.M)
 

@@ -26,16 +26,11 @@ struct RunFigureInput {
   std::string label;  // e.g. the controller, or the run folder's name
   const Scenario* scenario = nullptr;
   const TrajectoryRecord* record = nullptr;
-  // A GPI run's solution when the caller has it in memory (see
-  // LoadGpiSolutions); the GPI figures otherwise obtain it themselves.
+  // A GPI run's solution, obtained by the caller (GpiSolutions); figures
+  // never solve or read policy files. A GPI run without one gets no value
+  // or policy figures.
   std::shared_ptr<const GpiSolution> gpi_solution;
 };
-
-// Obtains the solution of every GPI run once (runs with the same problem
-// share it; ObtainGpiSolution reads the cached policy, or solves) and sets
-// their gpi_solution, so the slice figures and the 3D value surface do not
-// each read a policy of tens of megabytes.
-void LoadGpiSolutions(std::vector<RunFigureInput>* runs);
 
 // A figure written as figures_dir/<name>.png, .svg and .pdf.
 struct WrittenFigure {

@@ -7,7 +7,7 @@
 #include "render/gl/gl_surface.h"
 #include "render/gl/surface_output.h"
 #include "src/base/input_error.h"
-#include "src/scenario/gpi_job.h"
+#include "src/scenario/scenario.h"
 
 namespace safetrack {
 namespace {
@@ -49,12 +49,12 @@ std::vector<WrittenFigure> WriteRun3dFigures(const RunFigureInput& run,
                 run.record->samples[last].t_seconds);
   written.push_back({"view3d", "3D view", caption, false});
 
-  if (scenario.controller != ControllerKind::kGpi) return written;
+  if (scenario.controller != ControllerKind::kGpi ||
+      run.gpi_solution == nullptr) {
+    return written;
+  }
   const GpiProblem problem = MakeScenarioGpiProblem(scenario);
   SurfaceRequest surface;
-  surface.input = scenario.gpi.policy_path.empty()
-                      ? GpiCachePath(scenario, problem)
-                      : scenario.gpi.policy_path;
   surface.log_scale = true;
   surface.width_px = kWidthPx;
   surface.height_px = kHeightPx;
@@ -62,19 +62,15 @@ std::vector<WrittenFigure> WriteRun3dFigures(const RunFigureInput& run,
   surface.msaa = scenario.render.msaa;
   const std::string png = (folder / "gpi_surface.png").string();
   try {
-    if (run.gpi_solution != nullptr) {
-      // The value at phase 0 and zero heading error, as the policy file
-      // reader slices it.
-      const GpiSolution& solution = *run.gpi_solution;
-      WriteSurfaceFigure(
-          SliceGpiTable(
-              problem.x_axis.nodes(), problem.y_axis.nodes(),
-              problem.heading_axis.size(), 0, problem.heading_axis.size() / 2,
-              [&](std::uint64_t state) { return solution.value[state]; }),
-          surface, png);
-    } else {
-      WriteSurfaceFigure(surface, png);
-    }
+    // The value at phase 0 and zero heading error, as the policy file
+    // reader slices it.
+    const GpiSolution& solution = *run.gpi_solution;
+    WriteSurfaceFigure(
+        SliceGpiTable(
+            problem.x_axis.nodes(), problem.y_axis.nodes(),
+            problem.heading_axis.size(), 0, problem.heading_axis.size() / 2,
+            [&](std::uint64_t state) { return solution.value[state]; }),
+        surface, png);
   } catch (const InputError& error) {
     *note = std::string("No GPI value surface: ") + error.what();
     return written;

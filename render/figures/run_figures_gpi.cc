@@ -11,7 +11,7 @@
 #include "render/figures/run_figures.h"
 #include "render/figures/run_figures_internal.h"
 #include "render/gl/gl_surface.h"
-#include "src/scenario/gpi_job.h"
+#include "src/scenario/scenario.h"
 
 namespace safetrack {
 namespace {
@@ -262,28 +262,6 @@ Figure GpiSliceFigure(const GpiProblem& problem, const GpiSolution& solution,
   return figure;
 }
 
-void LoadGpiSolutions(std::vector<RunFigureInput>* runs) {
-  std::vector<std::pair<std::uint64_t, std::shared_ptr<const GpiSolution>>>
-      loaded;
-  for (RunFigureInput& run : *runs) {
-    if (run.scenario->controller != ControllerKind::kGpi || run.gpi_solution) {
-      continue;
-    }
-    const GpiProblem problem = MakeScenarioGpiProblem(*run.scenario);
-    const std::uint64_t hash = ProblemHash(problem);
-    const auto same =
-        std::find_if(loaded.begin(), loaded.end(),
-                     [hash](const auto& l) { return l.first == hash; });
-    if (same != loaded.end()) {
-      run.gpi_solution = same->second;
-      continue;
-    }
-    run.gpi_solution = std::make_shared<const GpiSolution>(
-        ObtainGpiSolution(*run.scenario, problem, nullptr));
-    loaded.emplace_back(hash, run.gpi_solution);
-  }
-}
-
 std::vector<RunFigure> GpiRunFigures(const std::vector<RunFigureInput>& runs) {
   struct Distinct {
     const RunFigureInput* run;
@@ -292,7 +270,10 @@ std::vector<RunFigure> GpiRunFigures(const std::vector<RunFigureInput>& runs) {
   std::vector<Distinct> distinct;
   std::vector<std::uint64_t> hashes;
   for (const RunFigureInput& run : runs) {
-    if (run.scenario->controller != ControllerKind::kGpi) continue;
+    if (run.scenario->controller != ControllerKind::kGpi ||
+        run.gpi_solution == nullptr) {
+      continue;
+    }
     GpiProblem problem = MakeScenarioGpiProblem(*run.scenario);
     const std::uint64_t hash = ProblemHash(problem);
     if (std::find(hashes.begin(), hashes.end(), hash) != hashes.end()) continue;
@@ -301,12 +282,7 @@ std::vector<RunFigure> GpiRunFigures(const std::vector<RunFigureInput>& runs) {
   }
   std::vector<RunFigure> figures;
   for (const Distinct& gpi : distinct) {
-    std::shared_ptr<const GpiSolution> obtained = gpi.run->gpi_solution;
-    if (obtained == nullptr) {
-      obtained = std::make_shared<const GpiSolution>(
-          ObtainGpiSolution(*gpi.run->scenario, gpi.problem, nullptr));
-    }
-    const GpiSolution& solution = *obtained;
+    const GpiSolution& solution = *gpi.run->gpi_solution;
     const std::string suffix =
         distinct.size() > 1 ? NameSuffix(gpi.run->label) : "";
     const std::string of =

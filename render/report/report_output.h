@@ -4,10 +4,15 @@
 #ifndef SAFETRACK_RENDER_REPORT_REPORT_OUTPUT_H_
 #define SAFETRACK_RENDER_REPORT_REPORT_OUTPUT_H_
 
+#include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
 namespace safetrack {
+
+struct GpiSolution;
+struct Scenario;
 
 struct ReportRequest {
   // Run folders, each with trajectory.csv, metrics.json and scenario.toml
@@ -19,6 +24,10 @@ struct ReportRequest {
   std::string out_folder;
   double dpi = 150.0;
   bool progress = false;  // a line per stage on stderr
+  // The solution of a GPI run's scenario, for its value and policy figures
+  // (the command line's GpiSolutions); unset, GPI runs get none.
+  std::function<std::shared_ptr<const GpiSolution>(const Scenario&)>
+      gpi_solution;
 };
 
 // Writes out_folder/figures/*.{png,svg,pdf}, report.md and report.html and

@@ -282,9 +282,12 @@ std::vector<std::string> WriteReport(const ReportRequest& request) {
   for (const LoadedRun& run : runs) {
     inputs.push_back({run.label, &run.scenario, &run.record, nullptr});
   }
-  // A single run's GPI solution serves both the slice figures and the 3D
-  // surface; a comparison has no 3D figures and loads one at a time.
-  if (inputs.size() == 1) LoadGpiSolutions(&inputs);
+  for (RunFigureInput& input : inputs) {
+    if (input.scenario->controller == ControllerKind::kGpi &&
+        request.gpi_solution) {
+      input.gpi_solution = request.gpi_solution(*input.scenario);
+    }
+  }
   FigureFileOptions options;
   options.dpi = request.dpi;
   const fs::path figures_dir = out / "figures";

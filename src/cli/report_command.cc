@@ -9,6 +9,7 @@
 #include "src/base/input_error.h"
 #include "src/cli/commands.h"
 #include "src/run/run_manifest.h"
+#include "src/scenario/gpi_job.h"
 
 namespace safetrack {
 
@@ -47,6 +48,10 @@ int RunReportCommand(const ReportFlags& flags) {
   // Stage lines only on a terminal, so an error is the only line a script
   // sees.
   request.progress = !flags.quiet && isatty(STDERR_FILENO);
+  GpiSolutions gpi_solutions(nullptr);
+  request.gpi_solution = [&gpi_solutions](const Scenario& s) {
+    return gpi_solutions.For(s);
+  };
   const std::string out_folder =
       flags.out.empty() ? flags.run_folders[0] : flags.out;
   RunManifest manifest;

@@ -66,7 +66,10 @@ int RunRunCommand(const RunFlags& flags) {
       flags.out_folder.empty() ? "out/" + scenario.name + "-" +
                                      std::string(ToString(scenario.controller))
                                : flags.out_folder;
-  const RunOutcome outcome = RunScenario(scenario, !flags.no_timing);
+  // A GPI run obtains its solution once, for the controller and the report.
+  GpiSolutions gpi_solutions(&std::cerr);
+  const RunOutcome outcome =
+      RunScenario(scenario, !flags.no_timing, &gpi_solutions);
 
   // From here the folder is being written: it has no manifest until every
   // file is complete (src/run/run_manifest.h).
@@ -93,6 +96,9 @@ int RunRunCommand(const RunFlags& flags) {
     ReportRequest report;
     report.run_folders = {folder};
     report.progress = !flags.quiet && isatty(STDERR_FILENO);
+    report.gpi_solution = [&gpi_solutions](const Scenario& s) {
+      return gpi_solutions.For(s);
+    };
     const std::vector<std::string> report_files = WriteReport(report);
     files.insert(files.end(), report_files.begin(), report_files.end());
   }

@@ -9,10 +9,12 @@
 
 namespace safetrack {
 
-RunOutcome RunScenario(const Scenario& scenario, bool measure_time) {
+RunOutcome RunScenario(const Scenario& scenario, bool measure_time,
+                       GpiSolutions* solutions) {
   const std::unique_ptr<Reference> reference =
       MakeReference(scenario.reference, scenario.dt_seconds);
-  const std::unique_ptr<Controller> controller = MakeController(scenario);
+  const std::unique_ptr<Controller> controller =
+      MakeController(scenario, solutions);
   SimulationOptions options = MakeSimulationOptions(scenario);
   options.measure_time = measure_time;
   RunOutcome outcome;

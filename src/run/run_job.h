@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "src/scenario/gpi_job.h"
 #include "src/scenario/scenario.h"
 #include "src/sim/metrics.h"
 #include "src/sim/trajectory.h"
@@ -19,8 +20,10 @@ struct RunOutcome {
 };
 
 // Simulates the scenario; with measure_time false the output carries no
-// timing and is byte-identical for the same scenario.
-RunOutcome RunScenario(const Scenario& scenario, bool measure_time);
+// timing and is byte-identical for the same scenario. A GPI controller takes
+// its solution from `solutions` when given (MakeController).
+RunOutcome RunScenario(const Scenario& scenario, bool measure_time,
+                       GpiSolutions* solutions = nullptr);
 
 // Writes the run's files into out_folder (created if missing):
 // trajectory.csv, metrics.json, the resolved scenario.toml, and plan.csv

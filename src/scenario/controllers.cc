@@ -7,7 +7,8 @@
 
 namespace safetrack {
 
-std::unique_ptr<Controller> MakeController(const Scenario& scenario) {
+std::unique_ptr<Controller> MakeController(const Scenario& scenario,
+                                           GpiSolutions* solutions) {
   switch (scenario.controller) {
     case ControllerKind::kP: {
       PControllerOptions options = scenario.p;
@@ -17,7 +18,8 @@ std::unique_ptr<Controller> MakeController(const Scenario& scenario) {
     case ControllerKind::kCec:
       return MakeCecController(scenario);
     case ControllerKind::kGpi:
-      return MakeGpiController(scenario, MakeCecController(scenario));
+      return MakeGpiController(scenario, MakeCecController(scenario),
+                               solutions);
   }
   throw InputError("controller.kind: unknown controller");
 }

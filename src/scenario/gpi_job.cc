@@ -10,18 +10,6 @@
 
 namespace safetrack {
 
-GpiProblem MakeScenarioGpiProblem(const Scenario& scenario) {
-  std::string error;
-  if (!scenario.gpi.IsValid(&error)) throw InputError("gpi." + error);
-  const std::unique_ptr<Reference> reference =
-      MakeReference(scenario.reference, scenario.dt_seconds);
-  const std::array<double, 3> sigma = scenario.noise == NoiseKind::kOff
-                                          ? std::array<double, 3>{}
-                                          : scenario.sigma;
-  return MakeGpiProblem(scenario.gpi, *reference, scenario.world,
-                        scenario.limits, scenario.dt_seconds, sigma);
-}
-
 std::string GpiCachePath(const Scenario& scenario, const GpiProblem& problem) {
   char hash[17];
   std::snprintf(hash, sizeof hash, "%016llx",
@@ -68,11 +56,28 @@ GpiSolution ObtainGpiSolution(const Scenario& scenario,
 }
 
 std::unique_ptr<Controller> MakeGpiController(
-    const Scenario& scenario, std::unique_ptr<Controller> fallback) {
+    const Scenario& scenario, std::unique_ptr<Controller> fallback,
+    GpiSolutions* solutions) {
   GpiProblem problem = MakeScenarioGpiProblem(scenario);
+  if (solutions != nullptr) {
+    const std::shared_ptr<const GpiSolution> solution =
+        solutions->For(scenario, problem);
+    return std::make_unique<GpiController>(
+        std::move(problem), *solution, scenario.limits, std::move(fallback));
+  }
   const GpiSolution solution = ObtainGpiSolution(scenario, problem, &std::cerr);
   return std::make_unique<GpiController>(std::move(problem), solution,
                                          scenario.limits, std::move(fallback));
+}
+
+std::shared_ptr<const GpiSolution> GpiSolutions::For(
+    const Scenario& scenario, const GpiProblem& problem) {
+  std::shared_ptr<const GpiSolution>& solution = by_hash_[ProblemHash(problem)];
+  if (solution == nullptr) {
+    solution = std::make_shared<const GpiSolution>(
+        ObtainGpiSolution(scenario, problem, progress_));
+  }
+  return solution;
 }
 
 std::string FormatGpiSolveSummary(const GpiProblem& problem,

@@ -5,6 +5,8 @@
 #ifndef SAFETRACK_SRC_SCENARIO_GPI_JOB_H_
 #define SAFETRACK_SRC_SCENARIO_GPI_JOB_H_
 
+#include <cstdint>
+#include <map>
 #include <memory>
 #include <ostream>
 #include <string>
@@ -15,11 +17,6 @@
 #include "src/sim/controller.h"
 
 namespace safetrack {
-
-// The problem of the scenario's [gpi] section, reference, free space,
-// limits, dt and noise (sigma is zero with the noise off). Throws
-// InputError for invalid options.
-GpiProblem MakeScenarioGpiProblem(const Scenario& scenario);
 
 // Where the cache keeps a problem's policy: out/gpi/<name>-<hash>.policy.
 std::string GpiCachePath(const Scenario& scenario, const GpiProblem& problem);
@@ -38,10 +35,30 @@ GpiSolution ObtainGpiSolution(const Scenario& scenario,
                               const GpiProblem& problem,
                               std::ostream* progress);
 
+// Solutions for many scenarios, each distinct problem obtained once
+// (ObtainGpiSolution): runs, sweep cases and report figures that share a
+// problem share its solution.
+class GpiSolutions {
+ public:
+  // `progress` (may be null) gets a line for each solve.
+  explicit GpiSolutions(std::ostream* progress) : progress_(progress) {}
+  std::shared_ptr<const GpiSolution> For(const Scenario& scenario,
+                                         const GpiProblem& problem);
+  std::shared_ptr<const GpiSolution> For(const Scenario& scenario) {
+    return For(scenario, MakeScenarioGpiProblem(scenario));
+  }
+
+ private:
+  std::ostream* progress_;
+  std::map<std::uint64_t, std::shared_ptr<const GpiSolution>> by_hash_;
+};
+
 // The GPI controller; `fallback` (may be null) takes the steps whose error
-// is off the grid (GpiController).
+// is off the grid (GpiController). The solution comes from `solutions` when
+// given, else from ObtainGpiSolution (progress on stderr).
 std::unique_ptr<Controller> MakeGpiController(
-    const Scenario& scenario, std::unique_ptr<Controller> fallback);
+    const Scenario& scenario, std::unique_ptr<Controller> fallback,
+    GpiSolutions* solutions = nullptr);
 
 // A short aligned summary of a solve for the terminal.
 std::string FormatGpiSolveSummary(const GpiProblem& problem,

@@ -621,6 +621,18 @@ std::string FormatScenarioToml(const Scenario& s) {
   return out.str();
 }
 
+GpiProblem MakeScenarioGpiProblem(const Scenario& scenario) {
+  std::string error;
+  if (!scenario.gpi.IsValid(&error)) throw InputError("gpi." + error);
+  const std::unique_ptr<Reference> reference =
+      MakeReference(scenario.reference, scenario.dt_seconds);
+  const std::array<double, 3> sigma = scenario.noise == NoiseKind::kOff
+                                          ? std::array<double, 3>{}
+                                          : scenario.sigma;
+  return MakeGpiProblem(scenario.gpi, *reference, scenario.world,
+                        scenario.limits, scenario.dt_seconds, sigma);
+}
+
 SimulationOptions MakeSimulationOptions(const Scenario& scenario) {
   SimulationOptions options;
   options.dt_seconds = scenario.dt_seconds;

@@ -69,6 +69,11 @@ void SetSteps(int steps, Scenario* scenario);
 // scenario.
 std::string FormatScenarioToml(const Scenario& scenario);
 
+// The problem of the scenario's [gpi] section, reference, free space,
+// limits, dt and noise (sigma is zero with the noise off). Throws
+// InputError for invalid options.
+GpiProblem MakeScenarioGpiProblem(const Scenario& scenario);
+
 // The simulation the scenario describes, with its safety filter when
 // SafetyFilterOn.
 SimulationOptions MakeSimulationOptions(const Scenario& scenario);

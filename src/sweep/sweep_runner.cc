@@ -45,22 +45,9 @@ class PreparedCases {
     if (entry.controller != nullptr) return;
     const Scenario& scenario = sweep_.scenarios[c];
     entry.reference = MakeReference(scenario.reference, scenario.dt_seconds);
-    if (scenario.controller == ControllerKind::kGpi) {
-      // One solve per distinct problem, whatever the cases and seeds.
-      GpiProblem problem = MakeScenarioGpiProblem(scenario);
-      const std::uint64_t hash = ProblemHash(problem);
-      auto solution = gpi_solutions_.find(hash);
-      if (solution == gpi_solutions_.end()) {
-        solution =
-            gpi_solutions_
-                .emplace(hash, ObtainGpiSolution(scenario, problem, log_))
-                .first;
-      }
-      entry.controller = std::make_unique<GpiController>(
-          std::move(problem), solution->second, scenario.limits);
-    } else {
-      entry.controller = MakeController(scenario);
-    }
+    // The controller a run of the case would use; one GPI solve per
+    // distinct problem, whatever the cases and seeds.
+    entry.controller = MakeController(scenario, &gpi_solutions_);
     entry.simulation = MakeSimulationOptions(scenario);
     entry.simulation.measure_time = sweep_.plan.measure_time;
   }
@@ -115,7 +102,7 @@ class PreparedCases {
   const ExpandedSweep& sweep_;
   std::ostream* log_;
   std::vector<Case> cases_;
-  std::map<std::uint64_t, GpiSolution> gpi_solutions_;
+  GpiSolutions gpi_solutions_{log_};
 };
 
 // A line "523/1400 runs, 12 s, about 20 s left", redrawn at most 5 times a

@@ -27,8 +27,9 @@ namespace fs = std::filesystem;
 struct SimulatedRun {
   Scenario scenario;
   TrajectoryRecord record;
+  std::shared_ptr<const GpiSolution> gpi_solution;
   RunFigureInput input(const std::string& label) const {
-    return {label, &scenario, &record, nullptr};
+    return {label, &scenario, &record, gpi_solution};
   }
 };
 
@@ -339,7 +340,13 @@ TEST_F(RunFiguresTest, ComparisonKeepsEachRunsColourInEveryFigure) {
 TEST_F(RunFiguresTest, GpiRunsAddTheirSlices) {
   SimulatedRun run;
   run.scenario = TinyGpiScenario();
-  run.record = RunScenario(run.scenario, false).record;
+  GpiSolutions solutions(nullptr);
+  run.record = RunScenario(run.scenario, false, &solutions).record;
+  // Figures never obtain a solution themselves: without one, none of GPI's.
+  EXPECT_EQ(Names(BuildRunFigures({run.input("GPI")})),
+            (std::vector<std::string>{"trajectory", "tracking_error",
+                                      "controls", "clearance"}));
+  run.gpi_solution = solutions.For(run.scenario);
   EXPECT_EQ(Names(BuildRunFigures({run.input("GPI")})),
             (std::vector<std::string>{"trajectory", "tracking_error",
                                       "controls", "clearance", "gpi_value",
