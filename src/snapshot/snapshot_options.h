@@ -28,7 +28,7 @@
 //   pixel_threshold = 48         # per channel, 0 ... 255
 //   max_differing_fraction = 3e-4
 //
-// Why these defaults (measured, README "Snapshot tests"): the CEC
+// Why these defaults (measured, docs/snapshots.md): the CEC
 // controller stops its solve at a tolerance, so a last-bit difference in
 // one state (another compiler, another CPU's libm) moves a 40-step CEC run
 // by up to 2.2e-4 in w and 1.1e-4 in theta, and its metrics by up to 2e-5

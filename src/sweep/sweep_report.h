@@ -5,7 +5,7 @@
 // the reported values, as summary.csv, summary.json and summary.md (a
 // Markdown table, also printed). All of them are in plan order and depend
 // only on the records, so a merged sweep writes the same bytes as one run on
-// one machine. Public formats, described in the README.
+// one machine. Public formats, described in docs/sweeps.md.
 #ifndef SAFETRACK_SRC_SWEEP_SWEEP_REPORT_H_
 #define SAFETRACK_SRC_SWEEP_SWEEP_REPORT_H_
 

@@ -2,8 +2,8 @@
 # Ctrl-C end to end: SIGINT stops a sweep, a long run and a GIF with exit
 # code 130, leaves no file under a final name that is not complete, and a
 # rerun of the interrupted sweep gives the same results as one that was
-# never interrupted. They stop within a second on a quiet machine (see the
-# README); the bound asserted here is 5 s, so that a loaded CI machine does
+# never interrupted. They stop within a second on a quiet machine (see
+# docs/cli.md); the bound asserted here is 5 s, so that a loaded CI machine does
 # not fail the test while a command that ignores the signal (and would run
 # for minutes) still does.
 set -u
