@@ -54,7 +54,7 @@ def main():
     problems = []
     seen_known = set()
     checked = 0
-    for top in ("src", "render"):
+    for top in ("src", "render", "tests", "bench"):
         for directory, _, names in os.walk(os.path.join(root, top)):
             for name in sorted(names):
                 if not re.search(r"\.(h|cc|cc\.in)$", name):
@@ -69,6 +69,8 @@ def main():
                         problems.append(f"{path}: includes \"{target}\", which is "
                                         "not a path from the repository's root")
                         continue
+                    if top in ("tests", "bench"):
+                        continue  # tests and benchmarks may use anything
                     if (path, target) in KNOWN:
                         seen_known.add((path, target))
                         continue

@@ -18,15 +18,6 @@
 
 namespace safetrack {
 
-struct SurfaceGrid {
-  std::vector<double> x;       // column coordinates, increasing
-  std::vector<double> y;       // row coordinates, increasing
-  std::vector<double> values;  // row-major: values[r * x.size() + c]
-  double At(int column, int row) const {
-    return values[row * x.size() + column];
-  }
-};
-
 struct SurfaceOptions {
   GlRendererOptions renderer;
   Color background{255, 255, 255, 255};
@@ -50,30 +41,6 @@ CameraView SurfaceCamera(const SurfaceGrid& grid,
 // Throws InputError on a grid of fewer than 2 x 2 nodes or without a finite
 // value.
 ImageRgba RenderSurface(const SurfaceGrid& grid, const SurfaceOptions& options);
-
-// A CSV of numbers, one row of the array per line (commas or whitespace
-// between values, lines starting with # skipped); nodes at their indices.
-SurfaceGrid ParseSurfaceCsv(const std::string& text, const std::string& source);
-// The value function V(layer, x, y, heading) of a GPI policy file (the
-// format of src/control/gpi/gpi_policy_file.h) as a surface over the position
-// errors at one layer and heading node; heading < 0 takes the node at zero
-// heading error. Throws InputError naming the file on a bad file or index.
-SurfaceGrid ReadGpiValueSurface(const std::string& path, int layer,
-                                int heading);
-// Writes `grid` as WriteSurfaceFigure (render/gl/surface_output.h) does, taking
-// everything but request.input, layer and heading from `request`.
-void WriteSurfaceFigure(const SurfaceGrid& grid, const SurfaceRequest& request,
-                        const std::string& png_path);
-
-// The slice at one layer and heading node of a per-state GPI table (value or
-// policy) over the position-error nodes, states ordered as
-// GpiProblem::StateIndex orders them (layer, x, y, heading fastest); `at`
-// reads the table's entry of a state index. Shared by the policy-file reader
-// above and the GPI figures, which slice a solution in memory.
-SurfaceGrid SliceGpiTable(std::vector<double> x_nodes,
-                          std::vector<double> y_nodes, int heading_points,
-                          int layer, int heading,
-                          const std::function<double(std::uint64_t)>& at);
 
 }  // namespace safetrack
 

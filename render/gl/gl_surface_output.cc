@@ -1,4 +1,3 @@
-// The renderer's side of render/gl/surface_output.h.
 #include "render/codec/png_io.h"
 #include "render/gl/gl_surface.h"
 #include "render/gl/surface_output.h"
@@ -6,17 +5,6 @@
 #include "src/base/input_error.h"
 
 namespace safetrack {
-
-void WriteSurfaceFigure(const SurfaceRequest& request,
-                        const std::string& png_path) {
-  const std::string& input = request.input;
-  const bool policy =
-      input.size() > 7 && input.compare(input.size() - 7, 7, ".policy") == 0;
-  WriteSurfaceFigure(
-      policy ? ReadGpiValueSurface(input, request.layer, request.heading)
-             : ParseSurfaceCsv(ReadFile(input), input),
-      request, png_path);
-}
 
 void WriteSurfaceFigure(const SurfaceGrid& grid, const SurfaceRequest& request,
                         const std::string& png_path) {

@@ -1,19 +1,43 @@
-// What `safetrack surface` asks of the renderer: a value-function surface
-// figure as PNG, drawn by the OpenGL renderer (gl_surface_output.cc).
+// What `safetrack surface` and the report ask of the renderer: a surface
+// figure (a value function, or any 2-D array) as PNG, drawn by the OpenGL
+// renderer (gl_surface_output.cc). The caller reads the data: the renderer
+// never reads policy files.
 #ifndef SAFETRACK_RENDER_GL_SURFACE_OUTPUT_H_
 #define SAFETRACK_RENDER_GL_SURFACE_OUTPUT_H_
 
+#include <cstdint>
+#include <functional>
 #include <string>
+#include <vector>
 
 #include "src/scenario/render_settings.h"
 
 namespace safetrack {
 
+// A surface over a grid of nodes.
+struct SurfaceGrid {
+  std::vector<double> x;       // column coordinates, increasing
+  std::vector<double> y;       // row coordinates, increasing
+  std::vector<double> values;  // row-major: values[r * x.size() + c]
+  double At(int column, int row) const {
+    return values[row * x.size() + column];
+  }
+};
+
+// A CSV of numbers, one row of the array per line (commas or whitespace
+// between values, lines starting with # skipped); nodes at their indices.
+SurfaceGrid ParseSurfaceCsv(const std::string& text, const std::string& source);
+
+// The slice at one layer and heading node of a per-state GPI table (value or
+// policy) over the position-error nodes, states ordered as
+// GpiProblem::StateIndex orders them (layer, x, y, heading fastest); `at`
+// reads the table's entry of a state index.
+SurfaceGrid SliceGpiTable(std::vector<double> x_nodes,
+                          std::vector<double> y_nodes, int heading_points,
+                          int layer, int heading,
+                          const std::function<double(std::uint64_t)>& at);
+
 struct SurfaceRequest {
-  // A GPI policy file (*.policy) or a CSV of numbers, one array row a line.
-  std::string input;
-  int layer = 0;     // policy files: the layer (reference phase or heading)
-  int heading = -1;  // policy files: heading node; -1 the zero-error node
   bool log_scale = false;
   int width_px = 800;
   int height_px = 600;
@@ -23,8 +47,9 @@ struct SurfaceRequest {
   double elevation_degrees = 35.0;
 };
 
-// Writes the figure; throws InputError on bad input or no OpenGL context.
-void WriteSurfaceFigure(const SurfaceRequest& request,
+// Writes the figure as PNG; throws InputError on a grid it cannot draw or
+// no OpenGL context.
+void WriteSurfaceFigure(const SurfaceGrid& grid, const SurfaceRequest& request,
                         const std::string& png_path);
 
 }  // namespace safetrack

@@ -3,8 +3,10 @@
 #include <iostream>
 
 #include "render/gl/surface_output.h"
+#include "src/base/files.h"
 #include "src/base/input_error.h"
 #include "src/cli/commands.h"
+#include "src/control/gpi/gpi_policy_file.h"
 
 namespace safetrack {
 
@@ -44,11 +46,37 @@ CLI::App* AddSurfaceCommand(CLI::App* app, SurfaceFlags* flags) {
   return surface;
 }
 
+namespace {
+
+// The value function V(layer, x, y, heading) of a GPI policy file as a
+// surface over the position errors at one layer and heading node; heading
+// < 0 takes the node at zero heading error.
+SurfaceGrid PolicyValueSurface(const std::string& path, int layer,
+                               int heading) {
+  const GpiPolicyContents contents = ReadGpiPolicyContents(path);
+  const std::uint32_t layers = contents.layers;
+  const std::uint32_t headings = contents.counts[2];
+  if (layer < 0 || static_cast<std::uint32_t>(layer) >= layers) {
+    throw InputError(path + ": --layer: expected 0 to " +
+                     std::to_string(layers - 1) + ", found " +
+                     std::to_string(layer));
+  }
+  if (heading < 0) heading = static_cast<int>(headings / 2);  // error 0
+  if (static_cast<std::uint32_t>(heading) >= headings) {
+    throw InputError(path + ": --heading: expected 0 to " +
+                     std::to_string(headings - 1) + ", found " +
+                     std::to_string(heading));
+  }
+  return SliceGpiTable(
+      contents.x_axis.nodes(), contents.y_axis.nodes(),
+      static_cast<int>(headings), layer, heading,
+      [&](std::uint64_t state) { return contents.solution.value[state]; });
+}
+
+}  // namespace
+
 int RunSurfaceCommand(const SurfaceFlags& flags) {
   SurfaceRequest request;
-  request.input = flags.input;
-  request.layer = flags.layer;
-  request.heading = flags.heading;
   request.log_scale = flags.log_scale;
   request.gl = *ValueOf(kGlBackendNames, flags.gl);
   request.msaa = flags.msaa;
@@ -63,7 +91,13 @@ int RunSurfaceCommand(const SurfaceFlags& flags) {
                                                   .replace_extension(".png")
                                                   .string()
                                             : flags.out;
-  WriteSurfaceFigure(request, out);
+  const std::string& input = flags.input;
+  const bool policy =
+      input.size() > 7 && input.compare(input.size() - 7, 7, ".policy") == 0;
+  WriteSurfaceFigure(policy
+                         ? PolicyValueSurface(input, flags.layer, flags.heading)
+                         : ParseSurfaceCsv(ReadFile(input), input),
+                     request, out);
   if (!flags.quiet) std::cout << "safetrack surface: " << out << "\n";
   return 0;
 }

@@ -1,10 +1,10 @@
-// libFuzzer target for the GPI policy-file reader: ParseGpiPolicy for a
-// small fixed problem (gpi_policy_problem.h), as `safetrack run --policy`
-// reads a file. Bad input may only throw InputError; any other exception,
-// crash, leak, undefined behaviour or hang is a finding. Each input is read
-// twice: as it is, and with its problem hash and payload checksum set to
-// match, so that mutated payloads get past the checksum to the checks
-// behind it.
+// libFuzzer target for the GPI policy-file reader: ParseGpiPolicyContents,
+// as `safetrack surface` reads a file, and ParseGpiPolicy for a small fixed
+// problem (gpi_policy_problem.h), as `safetrack run --policy` reads one. Bad
+// input may only throw InputError; any other exception, crash, leak, undefined
+// behaviour or hang is a finding. Each input is read twice: as it is, and with
+// its problem hash and payload checksum set to match, so that mutated payloads
+// get past the checksum to the checks behind it.
 #include <cstddef>
 #include <cstdint>
 #include <cstdlib>
@@ -34,7 +34,33 @@ void PutU64(std::uint64_t value, std::size_t offset, std::string* bytes) {
   }
 }
 
+// As `safetrack surface` reads a file on its own: whatever is accepted
+// holds a table the size of its grid, with control indices in range.
+void ParseContents(const std::string& bytes) {
+  safetrack::GpiPolicyContents contents;
+  try {
+    contents = safetrack::ParseGpiPolicyContents(bytes, "fuzz.policy");
+  } catch (const safetrack::InputError&) {
+    return;
+  }
+  const std::uint64_t states = std::uint64_t{contents.layers} *
+                               contents.counts[0] * contents.counts[1] *
+                               contents.counts[2];
+  if (contents.solution.value.size() != states ||
+      contents.solution.policy.size() != states ||
+      contents.x_axis.size() != static_cast<int>(contents.counts[0]) ||
+      contents.heading_axis.size() != static_cast<int>(contents.counts[2])) {
+    std::abort();
+  }
+  for (const std::uint16_t u : contents.solution.policy) {
+    if (u >= std::uint64_t{contents.counts[3]} * contents.counts[4]) {
+      std::abort();
+    }
+  }
+}
+
 void Parse(const std::string& bytes) {
+  ParseContents(bytes);
   const safetrack::GpiProblem& problem = Problem();
   safetrack::GpiSolution solution;
   try {

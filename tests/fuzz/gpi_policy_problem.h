@@ -3,7 +3,7 @@
 #ifndef SAFETRACK_TESTS_FUZZ_GPI_POLICY_PROBLEM_H_
 #define SAFETRACK_TESTS_FUZZ_GPI_POLICY_PROBLEM_H_
 
-#include "../circle_gpi_problem.h"
+#include "tests/control/gpi/circle_gpi_problem.h"
 #include "src/control/gpi/gpi_problem.h"
 
 namespace safetrack {

@@ -5,6 +5,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <stdexcept>
 
 #include "src/base/files.h"
 #include "src/base/input_error.h"
@@ -149,8 +150,8 @@ std::string FormatGpiPolicy(const GpiProblem& problem,
   return std::move(out.bytes());
 }
 
-GpiSolution ParseGpiPolicy(const std::string& bytes, const std::string& source,
-                           const GpiProblem& problem) {
+GpiPolicyContents ParseGpiPolicyContents(const std::string& bytes,
+                                         const std::string& source) {
   auto fail = [&](const std::string& what) {
     throw InputError(source + ": " + what);
   };
@@ -172,62 +173,96 @@ GpiSolution ParseGpiPolicy(const std::string& bytes, const std::string& source,
   if (header_bytes != kHeaderBytes || bytes.size() < kHeaderBytes) {
     fail("truncated or damaged policy file header");
   }
-  const std::uint64_t hash = header.U64();
+  GpiPolicyContents contents;
+  contents.problem_hash = header.U64();
   const std::uint64_t checksum = header.U64();
-  const std::uint32_t kind = header.U32();
-  const std::uint32_t layers = header.U32();
-  std::uint32_t counts[5];
-  for (std::uint32_t& count : counts) count = header.U32();
+  contents.layer_kind = header.U32();
+  contents.layers = header.U32();
+  for (std::uint32_t& count : contents.counts) count = header.U32();
   header.U32();  // evaluation sweeps
   header.U32();  // max iterations
-  GpiSolution solution;
+  GpiSolution& solution = contents.solution;
   solution.iterations = static_cast<int>(header.U32());
   solution.sweeps = static_cast<int>(header.U32());
   solution.converged = header.U32() == 1;
-  double doubles[kHeaderDoubles];
-  for (double& v : doubles) v = header.F64();
-  solution.residual = doubles[17];
+  for (double& v : contents.parameters) v = header.F64();
+  solution.residual = contents.parameters[17];
 
-  const std::uint32_t expected_counts[5] = {
-      static_cast<std::uint32_t>(problem.x_axis.size()),
-      static_cast<std::uint32_t>(problem.y_axis.size()),
-      static_cast<std::uint32_t>(problem.heading_axis.size()),
-      static_cast<std::uint32_t>(problem.v_values.size()),
-      static_cast<std::uint32_t>(problem.w_values.size())};
-  const std::uint64_t expected_hash = ProblemHash(problem);
-  if (hash != expected_hash) {
-    const double file_sigma[3] = {doubles[13], doubles[14], doubles[15]};
-    fail("this policy file was solved for another scenario (problem hash " +
-         Hex(hash) + ", this scenario's is " + Hex(expected_hash) +
-         ").\n  file:     " +
-         Describe(kind, layers, counts, doubles[1], file_sigma) +
-         "\n  scenario: " +
-         Describe(problem.kind == GpiLayerKind::kPhase ? 0 : 1,
-                  problem.layer_count(), expected_counts, problem.gamma,
-                  problem.sigma.data()) +
-         "\nSolve it again with 'safetrack gpi' (with the same --scenario "
-         "and --set), or run without --policy to solve and cache it.");
+  // states = layers x nx x ny x nh, 10 bytes each; computed so that a
+  // hostile header cannot overflow it.
+  const std::size_t room = (bytes.size() - kHeaderBytes) / 10;
+  std::size_t states = 1;
+  for (std::uint32_t factor : {contents.layers, contents.counts[0],
+                               contents.counts[1], contents.counts[2]}) {
+    if (factor == 0 || states > room / factor) {
+      states = 0;
+      break;
+    }
+    states *= factor;
   }
-  const std::size_t states = problem.state_count();
-  if (bytes.size() != kHeaderBytes + states * 10) {
-    fail("expected " + std::to_string(kHeaderBytes + states * 10) +
-         " bytes for " + std::to_string(states) + " states, found " +
-         std::to_string(bytes.size()) + " (truncated or damaged)");
+  if (states == 0 || bytes.size() != kHeaderBytes + states * 10) {
+    fail("the payload (" + std::to_string(bytes.size() - kHeaderBytes) +
+         " bytes) does not hold the grid the header gives (truncated or "
+         "damaged)");
   }
   if (Fnv1a64(bytes.data() + kHeaderBytes, bytes.size() - kHeaderBytes) !=
       checksum) {
     fail("the payload checksum does not match (damaged file)");
   }
+  try {
+    const double* p = contents.parameters.data();
+    contents.x_axis =
+        MakeErrorAxis(p[18], static_cast<int>(contents.counts[0]), p[20]);
+    contents.y_axis =
+        MakeErrorAxis(p[19], static_cast<int>(contents.counts[1]), p[20]);
+    contents.heading_axis =
+        MakeHeadingAxis(static_cast<int>(contents.counts[2]), p[21]);
+  } catch (const std::invalid_argument& error) {
+    fail(std::string("its grid's extents or powers make no axis (damaged "
+                     "file): ") +
+         error.what());
+  }
   Reader payload(bytes, kHeaderBytes);
   solution.value.resize(states);
   solution.policy.resize(states);
   for (double& v : solution.value) v = payload.F64();
-  const int controls = problem.control_count();
+  const std::uint64_t controls =
+      std::uint64_t{contents.counts[3]} * contents.counts[4];
   for (std::uint16_t& u : solution.policy) {
     u = payload.U16();
     if (u >= controls) fail("a control index is out of range (damaged file)");
   }
-  return solution;
+  return contents;
+}
+
+GpiSolution ParseGpiPolicy(const std::string& bytes, const std::string& source,
+                           const GpiProblem& problem) {
+  GpiPolicyContents contents = ParseGpiPolicyContents(bytes, source);
+  const std::uint64_t expected_hash = ProblemHash(problem);
+  if (contents.problem_hash != expected_hash) {
+    const std::uint32_t expected_counts[5] = {
+        static_cast<std::uint32_t>(problem.x_axis.size()),
+        static_cast<std::uint32_t>(problem.y_axis.size()),
+        static_cast<std::uint32_t>(problem.heading_axis.size()),
+        static_cast<std::uint32_t>(problem.v_values.size()),
+        static_cast<std::uint32_t>(problem.w_values.size())};
+    const double* p = contents.parameters.data();
+    const double file_sigma[3] = {p[13], p[14], p[15]};
+    throw InputError(
+        source +
+        ": this policy file was solved for another scenario (problem hash " +
+        Hex(contents.problem_hash) + ", this scenario's is " +
+        Hex(expected_hash) + ").\n  file:     " +
+        Describe(contents.layer_kind, contents.layers, contents.counts.data(),
+                 p[1], file_sigma) +
+        "\n  scenario: " +
+        Describe(problem.kind == GpiLayerKind::kPhase ? 0 : 1,
+                 problem.layer_count(), expected_counts, problem.gamma,
+                 problem.sigma.data()) +
+        "\nSolve it again with 'safetrack gpi' (with the same --scenario "
+        "and --set), or run without --policy to solve and cache it.");
+  }
+  return std::move(contents.solution);
 }
 
 void WriteGpiPolicy(const std::string& path, const GpiProblem& problem,
@@ -235,8 +270,10 @@ void WriteGpiPolicy(const std::string& path, const GpiProblem& problem,
   WriteFileAtomically(path, FormatGpiPolicy(problem, solution));
 }
 
-// Reads the whole file in one copy (policy files run to tens of MB).
-GpiSolution ReadGpiPolicy(const std::string& path, const GpiProblem& problem) {
+namespace {
+
+// The whole file in one copy (policy files run to tens of MB).
+std::string ReadPolicyBytes(const std::string& path) {
   std::error_code error;
   if (std::filesystem::is_directory(path, error)) {
     throw InputError(path + ": is a folder, expected a policy file");
@@ -252,7 +289,17 @@ GpiSolution ReadGpiPolicy(const std::string& path, const GpiProblem& problem) {
   if (size < 0) throw InputError(path + ": cannot tell its size");
   std::string bytes(static_cast<std::size_t>(size), '\0');
   if (!in.read(bytes.data(), size)) throw InputError(path + ": read failed");
-  return ParseGpiPolicy(bytes, path, problem);
+  return bytes;
+}
+
+}  // namespace
+
+GpiSolution ReadGpiPolicy(const std::string& path, const GpiProblem& problem) {
+  return ParseGpiPolicy(ReadPolicyBytes(path), path, problem);
+}
+
+GpiPolicyContents ReadGpiPolicyContents(const std::string& path) {
+  return ParseGpiPolicyContents(ReadPolicyBytes(path), path);
 }
 
 }  // namespace safetrack

@@ -36,9 +36,11 @@
 #ifndef SAFETRACK_SRC_CONTROL_GPI_GPI_POLICY_FILE_H_
 #define SAFETRACK_SRC_CONTROL_GPI_GPI_POLICY_FILE_H_
 
+#include <array>
 #include <cstdint>
 #include <string>
 
+#include "src/control/gpi/gpi_grid.h"
 #include "src/control/gpi/gpi_problem.h"
 #include "src/control/gpi/gpi_solver.h"
 
@@ -58,6 +60,28 @@ GpiSolution ParseGpiPolicy(const std::string& bytes, const std::string& source,
 void WriteGpiPolicy(const std::string& path, const GpiProblem& problem,
                     const GpiSolution& solution);
 GpiSolution ReadGpiPolicy(const std::string& path, const GpiProblem& problem);
+
+// Everything a policy file holds, read without a problem to check it
+// against, for tools that show a file on its own (`safetrack surface`).
+// The one reader of the format: ParseGpiPolicy is this plus the check that
+// the file was solved for the problem.
+struct GpiPolicyContents {
+  std::uint64_t problem_hash = 0;
+  std::uint32_t layer_kind = 0;  // 0 phase, 1 reference heading
+  std::uint32_t layers = 0;
+  std::array<std::uint32_t, 5> counts{};  // x, y, heading, v, w points
+  std::array<double, 26> parameters{};    // the header's doubles, in order
+  GpiSolution solution;
+  // The grid's axes, as the counts and parameters define them.
+  GridAxis x_axis;
+  GridAxis y_axis;
+  GridAxis heading_axis;
+};
+// Throws InputError (naming `source`) if the bytes are not a whole,
+// undamaged policy file of this version.
+GpiPolicyContents ParseGpiPolicyContents(const std::string& bytes,
+                                         const std::string& source);
+GpiPolicyContents ReadGpiPolicyContents(const std::string& path);
 
 }  // namespace safetrack
 

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cstring>
 #include <filesystem>
 
@@ -121,6 +122,44 @@ TEST(GpiPolicyFileTest, RefusesDamagedFiles) {
   version[8] = 2;
   EXPECT_NE(ExpectRefused(version, problem).find("format version 2"),
             std::string::npos);
+}
+
+// Read on its own (as `safetrack surface` does), a file gives back its
+// grid, axes and table; a hostile header is refused, not trusted.
+TEST(GpiPolicyFileTest, ContentsReadWithoutAProblem) {
+  const GpiProblem problem = Problem(0.9, 0.3);
+  const GpiSolution solution = Solve(problem);
+  const std::string bytes = FormatGpiPolicy(problem, solution);
+  const GpiPolicyContents contents = ParseGpiPolicyContents(bytes, "p.policy");
+  EXPECT_EQ(contents.problem_hash, ProblemHash(problem));
+  EXPECT_EQ(contents.layers, 10u);
+  EXPECT_EQ(contents.counts, (std::array<std::uint32_t, 5>{9, 7, 8, 3, 3}));
+  EXPECT_EQ(contents.parameters[1], 0.9);
+  EXPECT_EQ(contents.x_axis.nodes(), problem.x_axis.nodes());
+  EXPECT_EQ(contents.y_axis.nodes(), problem.y_axis.nodes());
+  EXPECT_EQ(contents.heading_axis.nodes(), problem.heading_axis.nodes());
+  EXPECT_EQ(contents.solution.value, solution.value);
+  EXPECT_EQ(contents.solution.policy, solution.policy);
+
+  auto refused = [](const std::string& damaged) -> std::string {
+    try {
+      ParseGpiPolicyContents(damaged, "p.policy");
+    } catch (const InputError& error) {
+      return error.what();
+    }
+    ADD_FAILURE() << "the file was accepted";
+    return "";
+  };
+  std::string extent = bytes;
+  const double zero = 0.0;  // every node at 0
+  std::memcpy(extent.data() + 80 + 8 * 18, &zero, 8);
+  EXPECT_NE(refused(extent).find("make no axis"), std::string::npos);
+  // Counts whose product overflows 64 bits cannot pass for the payload.
+  std::string layers = bytes;
+  for (int offset : {36, 40, 44, 48}) {
+    std::memset(layers.data() + offset, 0xff, 4);
+  }
+  EXPECT_NE(refused(layers).find("does not hold the grid"), std::string::npos);
 }
 
 TEST(GpiPolicyFileTest, HashCoversTheSolveInputs) {

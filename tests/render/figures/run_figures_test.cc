@@ -13,6 +13,7 @@
 #include "src/base/angles.h"
 #include "src/base/files.h"
 #include "src/base/input_error.h"
+#include "src/control/gpi/gpi_policy_file.h"
 #include "src/run/run_job.h"
 #include "src/scenario/gpi_job.h"
 #include "src/scenario/scenario.h"
@@ -416,9 +417,13 @@ TEST_F(RunFiguresTest, GpiSlicesAreTheSolutionAtZeroHeadingError) {
     }
   }
 
-  // The policy file reader slices the same way.
-  const SurfaceGrid from_file =
-      ReadGpiValueSurface(scenario.gpi.policy_path, layers[2], -1);
+  // The policy file, read on its own, slices the same way.
+  const GpiPolicyContents contents =
+      ReadGpiPolicyContents(scenario.gpi.policy_path);
+  const SurfaceGrid from_file = SliceGpiTable(
+      contents.x_axis.nodes(), contents.y_axis.nodes(),
+      static_cast<int>(contents.counts[2]), layers[2], heading,
+      [&](std::uint64_t state) { return contents.solution.value[state]; });
   for (int ix = 0; ix < problem.x_axis.size(); ++ix) {
     for (int iy = 0; iy < problem.y_axis.size(); ++iy) {
       EXPECT_EQ(from_file.At(ix, iy),
