@@ -1,7 +1,11 @@
 cmake_minimum_required(VERSION 3.18)
 project(safetrack VERSION 0.1.0 LANGUAGES CXX)
+include(GNUInstallDirs)
 
-if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+# Release by default, but only when safetrack is the top-level project: as a
+# subproject it takes the parent's settings.
+if(CMAKE_SOURCE_DIR STREQUAL PROJECT_SOURCE_DIR AND NOT CMAKE_BUILD_TYPE
+   AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 set(CMAKE_CXX_STANDARD 17)
@@ -109,14 +113,22 @@ add_library(safetrack_core STATIC
   src/snapshot/snapshot_options.cc
   src/snapshot/snapshot_report.cc
   ${CMAKE_CURRENT_BINARY_DIR}/embedded_scenario.cc)
-# Includes are relative to the repository's root: "src/sim/simulator.h".
-target_include_directories(safetrack_core PUBLIC ${PROJECT_SOURCE_DIR})
+# Includes are relative to the repository's root: "src/sim/simulator.h"
+# (installed under include/safetrack/, so the same lines work there).
+target_include_directories(safetrack_core PUBLIC
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/safetrack>)
 target_compile_options(safetrack_core PRIVATE ${SAFETRACK_WARNINGS})
+# Results depend on this flag (no fused multiply-add: the same bits on every
+# CPU and the numpy-exact noise), so it is public: code that includes the
+# core's inline functions compiles them the same way.
 target_compile_options(safetrack_core PUBLIC -ffp-contract=off)
 find_package(Threads REQUIRED)
-target_link_libraries(safetrack_core PUBLIC
-  Eigen3::Eigen tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json
-  Ceres::ceres OpenSSL::Crypto Threads::Threads)
+# Public: the libraries whose headers the core's headers include.
+target_link_libraries(safetrack_core
+  PUBLIC Eigen3::Eigen tomlplusplus::tomlplusplus Ceres::ceres
+  PRIVATE nlohmann_json::nlohmann_json OpenSSL::Crypto Threads::Threads)
+set_target_properties(safetrack_core PROPERTIES EXPORT_NAME core)
 
 # render/: everything that draws. It reads trajectory records from the core;
 # the core never includes it.
@@ -157,16 +169,20 @@ add_library(safetrack_render STATIC
   render/snapshot/snapshot_diff.cc
   render/snapshot/snapshot_image_files.cc
   render/snapshot/snapshot_overlay.cc)
-target_include_directories(safetrack_render PUBLIC ${PROJECT_SOURCE_DIR})
+target_include_directories(safetrack_render PUBLIC
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/safetrack>)
+set_target_properties(safetrack_render PROPERTIES EXPORT_NAME render)
 target_compile_options(safetrack_render PRIVATE ${SAFETRACK_WARNINGS})
 target_compile_definitions(safetrack_render PRIVATE
   SAFETRACK_FONT_PATH="${CMAKE_CURRENT_SOURCE_DIR}/assets/fonts/DejaVuSans.ttf")
 set_source_files_properties(render/text/embedded_font.cc PROPERTIES
   OBJECT_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/assets/fonts/DejaVuSans.ttf)
 find_package(Threads REQUIRED)
-target_link_libraries(safetrack_render PUBLIC safetrack_core
-  PRIVATE PkgConfig::CAIRO Freetype::Freetype GIF::GIF PNG::PNG
-  Threads::Threads)
+# Cairo and FreeType types appear in render/'s headers; the codecs do not.
+target_link_libraries(safetrack_render
+  PUBLIC safetrack_core PkgConfig::CAIRO Freetype::Freetype
+  PRIVATE GIF::GIF PNG::PNG Threads::Threads)
 
 # The plotting layer (render/plot/): report figures, laid out in points.
 target_sources(safetrack_render PRIVATE
@@ -226,6 +242,33 @@ target_compile_definitions(safetrack PRIVATE
 target_compile_options(safetrack PRIVATE ${SAFETRACK_WARNINGS})
 target_link_libraries(safetrack PRIVATE safetrack_core safetrack_render
   CLI11::CLI11)
+
+# cmake --install: the binary, the two static libraries, their headers
+# under include/safetrack/ (src/... and render/..., as they are included),
+# and a package config: find_package(safetrack) gives safetrack::core and
+# safetrack::render (tests/consumer is such a project).
+install(TARGETS safetrack RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(TARGETS safetrack_core safetrack_render EXPORT safetrackTargets
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+foreach(tree src render)
+  install(DIRECTORY ${tree}/
+    DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/safetrack/${tree}
+    FILES_MATCHING PATTERN "*.h" PATTERN "cli" EXCLUDE)
+endforeach()
+set(SAFETRACK_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/safetrack)
+install(EXPORT safetrackTargets NAMESPACE safetrack::
+  DESTINATION ${SAFETRACK_CMAKE_DIR})
+include(CMakePackageConfigHelpers)
+set(SAFETRACK_CONFIG_HAVE_EGL ${EGL_FOUND})
+configure_package_config_file(assets/cmake/safetrackConfig.cmake.in
+  ${CMAKE_CURRENT_BINARY_DIR}/safetrackConfig.cmake
+  INSTALL_DESTINATION ${SAFETRACK_CMAKE_DIR})
+write_basic_package_version_file(
+  ${CMAKE_CURRENT_BINARY_DIR}/safetrackConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/safetrackConfig.cmake
+  ${CMAKE_CURRENT_BINARY_DIR}/safetrackConfigVersion.cmake
+  DESTINATION ${SAFETRACK_CMAKE_DIR})
 
 if(SAFETRACK_BUILD_TESTS)
   enable_testing()

@@ -128,3 +128,19 @@ add_test(NAME layering_test
   COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/layering_test.py
           ${PROJECT_SOURCE_DIR} $<TARGET_FILE:safetrack_core>
           $<TARGET_FILE:safetrack_render>)
+
+# safetrack as a library: `cmake --install` into a temporary prefix, a tiny
+# find_package(safetrack) project built against it (tests/consumer), whose
+# 40-step trajectory must equal `safetrack run`'s byte for byte. In the
+# sanitized build the consumer is compiled with the same sanitizers.
+set(SAFETRACK_CONSUMER_FLAGS "")
+if(SAFETRACK_SANITIZE)
+  set(SAFETRACK_CONSUMER_FLAGS
+      "-fsanitize=address,undefined -DEIGEN_MALLOC_ALREADY_ALIGNED=1")
+endif()
+add_test(NAME consumer_test
+  COMMAND ${CMAKE_COMMAND} -E env SAFETRACK=$<TARGET_FILE:safetrack>
+          SOURCE_DIR=${PROJECT_SOURCE_DIR} BUILD_DIR=${PROJECT_BINARY_DIR}
+          "CONSUMER_FLAGS=${SAFETRACK_CONSUMER_FLAGS}"
+          bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/consumer_test.sh)
+set_tests_properties(consumer_test PROPERTIES TIMEOUT 300)

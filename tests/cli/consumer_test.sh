@@ -1,0 +1,37 @@
+#!/usr/bin/env bash
+# safetrack as a library: installs the build into a temporary prefix,
+# configures and builds tests/consumer against it with find_package, runs it
+# (40 steps of the default scenario and a PNG frame) and checks that its
+# trajectory is byte for byte the one `safetrack run` writes. Needs
+# SAFETRACK, SOURCE_DIR and BUILD_DIR in the environment; CONSUMER_FLAGS
+# (compiler flags, the sanitizers' in the sanitized build) is optional.
+set -uo pipefail
+source "$(dirname "$0")/cli_lib.sh"
+stop() {
+  fail "$1"
+  finish consumer_test
+}
+
+cmake --install "$BUILD_DIR" --prefix "$work/prefix" >/dev/null ||
+  stop "cmake --install failed"
+[ -f "$work/prefix/lib/cmake/safetrack/safetrackConfig.cmake" ] ||
+  fail "no package config installed"
+[ -f "$work/prefix/include/safetrack/src/sim/simulator.h" ] ||
+  fail "the core's headers are not installed under include/safetrack/"
+[ ! -e "$work/prefix/include/safetrack/src/cli" ] ||
+  fail "the command line's headers were installed"
+cmake -S "$SOURCE_DIR/tests/consumer" -B "$work/build" \
+  -DCMAKE_PREFIX_PATH="$work/prefix" -DCMAKE_BUILD_TYPE=Release \
+  -DCMAKE_CXX_FLAGS="${CONSUMER_FLAGS:-}" >"$work/configure.log" 2>&1 ||
+  { cat "$work/configure.log"; stop "the consumer did not configure"; }
+cmake --build "$work/build" >"$work/build.log" 2>&1 ||
+  { cat "$work/build.log"; stop "the consumer did not build"; }
+mkdir "$work/out"
+"$work/build/consumer" "$work/out" >/dev/null || stop "the consumer failed"
+"$SAFETRACK" run --steps 40 --no-timing --no-gif --no-report -q \
+  --out "$work/cli" || stop "safetrack run failed"
+cmp "$work/out/trajectory.csv" "$work/cli/trajectory.csv" ||
+  fail "the installed library's trajectory differs from safetrack run's"
+[ "$(head -c 8 "$work/out/frame_0040.png" | od -An -tx1 | tr -d ' ')" = \
+  "89504e470d0a1a0a" ] || fail "frame_0040.png is not a PNG"
+finish consumer_test
