@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 
+#include "render/plot/plot.h"
 #include "src/base/input_error.h"
 
 namespace safetrack {
@@ -74,21 +75,6 @@ MeshVertex Vertex(const Vec3& p, const Vec3& n, Color c) {
 
 }  // namespace
 
-Color Viridis(double t) {
-  static constexpr std::uint8_t kStops[9][3] = {
-      {68, 1, 84},    {71, 44, 122},  {59, 81, 139},
-      {44, 113, 142}, {33, 144, 141}, {39, 173, 129},
-      {92, 200, 99},  {170, 220, 50}, {253, 231, 37}};
-  t = std::clamp(std::isfinite(t) ? t : 1.0, 0.0, 1.0) * 8;
-  const int i = std::min(static_cast<int>(t), 7);
-  const double f = t - i;
-  auto mix = [&](int c) {
-    return static_cast<std::uint8_t>(
-        std::lround(kStops[i][c] + f * (kStops[i + 1][c] - kStops[i][c])));
-  };
-  return {mix(0), mix(1), mix(2), 255};
-}
-
 Vec3 SurfacePoint(const SurfaceGrid& grid, const SurfaceOptions& options,
                   int column, int row) {
   const double scale = Scale(grid);
@@ -115,7 +101,9 @@ void BuildSurfaceMeshes(const SurfaceGrid& grid, const SurfaceOptions& options,
       points[r * columns + c] = {(grid.x[c] - center.x) * scale,
                                  (grid.y[r] - center.y) * scale,
                                  options.height * f};
-      colors[r * columns + c] = Viridis(f);
+      // The 2D figures' viridis, so a value has one colour in both.
+      colors[r * columns + c] =
+          ColormapColor(Colormap::kViridis, std::isfinite(f) ? f : 1.0);
     }
   }
   // Smooth shading: a vertex normal from central differences.

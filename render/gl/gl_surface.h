@@ -29,8 +29,6 @@ struct SurfaceOptions {
   double fov_y_degrees = 35.0;
 };
 
-// The viridis colour at t in [0, 1].
-Color Viridis(double t);
 // Where node (column, row) of the surface is drawn.
 Vec3 SurfacePoint(const SurfaceGrid& grid, const SurfaceOptions& options,
                   int column, int row);

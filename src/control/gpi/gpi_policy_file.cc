@@ -1,5 +1,6 @@
 #include "src/control/gpi/gpi_policy_file.h"
 
+#include <algorithm>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
@@ -239,13 +240,13 @@ GpiSolution ParseGpiPolicy(const std::string& bytes, const std::string& source,
                            const GpiProblem& problem) {
   GpiPolicyContents contents = ParseGpiPolicyContents(bytes, source);
   const std::uint64_t expected_hash = ProblemHash(problem);
+  const std::uint32_t expected_counts[5] = {
+      static_cast<std::uint32_t>(problem.x_axis.size()),
+      static_cast<std::uint32_t>(problem.y_axis.size()),
+      static_cast<std::uint32_t>(problem.heading_axis.size()),
+      static_cast<std::uint32_t>(problem.v_values.size()),
+      static_cast<std::uint32_t>(problem.w_values.size())};
   if (contents.problem_hash != expected_hash) {
-    const std::uint32_t expected_counts[5] = {
-        static_cast<std::uint32_t>(problem.x_axis.size()),
-        static_cast<std::uint32_t>(problem.y_axis.size()),
-        static_cast<std::uint32_t>(problem.heading_axis.size()),
-        static_cast<std::uint32_t>(problem.v_values.size()),
-        static_cast<std::uint32_t>(problem.w_values.size())};
     const double* p = contents.parameters.data();
     const double file_sigma[3] = {p[13], p[14], p[15]};
     throw InputError(
@@ -261,6 +262,15 @@ GpiSolution ParseGpiPolicy(const std::string& bytes, const std::string& source,
                  problem.sigma.data()) +
         "\nSolve it again with 'safetrack gpi' (with the same --scenario "
         "and --set), or run without --policy to solve and cache it.");
+  }
+  // The hash is the problem's, but the header's grid is not checksummed:
+  // a file whose grid differs from the problem it claims is damaged.
+  if (contents.layers != static_cast<std::uint32_t>(problem.layer_count()) ||
+      !std::equal(contents.counts.begin(), contents.counts.end(),
+                  expected_counts)) {
+    throw InputError(source +
+                     ": the header's grid does not match the problem its "
+                     "hash names (damaged file)");
   }
   return std::move(contents.solution);
 }

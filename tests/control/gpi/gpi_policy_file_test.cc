@@ -118,6 +118,12 @@ TEST(GpiPolicyFileTest, RefusesDamagedFiles) {
   EXPECT_NE(ExpectRefused("name = \"pr3\"\n", problem)
                 .find("not a safetrack GPI policy file"),
             std::string::npos);
+  // The problem's hash with another grid in the header (the header is not
+  // checksummed): refused, not trusted (found by the policy fuzzer).
+  std::string grid = bytes;
+  grid[52] = 4;  // v points, 3 in the problem
+  EXPECT_NE(ExpectRefused(grid, problem).find("does not match the problem"),
+            std::string::npos);
   std::string version = bytes;
   version[8] = 2;
   EXPECT_NE(ExpectRefused(version, problem).find("format version 2"),
