@@ -31,7 +31,7 @@ interrupt_after() {
 
 cat >"$work/sweep.toml" <<'TOML'
 name = "interrupted"
-set = ["controller.kind=cec", "time.duration=60"]
+set = ["controller.kind=cec", "time.duration=600"]
 seeds = 40
 metrics = ["position_error_mean", "collisions"]
 
