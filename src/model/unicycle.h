@@ -11,6 +11,8 @@
 
 #include <cmath>
 
+#include "src/base/interval.h"
+
 namespace safetrack {
 
 struct Pose {
@@ -22,15 +24,6 @@ struct Pose {
 struct Control {
   double v = 0.0;          // linear velocity, m/s
   double w_radians = 0.0;  // angular velocity, rad/s
-};
-
-struct Interval {
-  double lower = 0.0;
-  double upper = 0.0;
-  double Clamp(double value) const {
-    return value < lower ? lower : (value > upper ? upper : value);
-  }
-  bool Contains(double value) const { return value >= lower && value <= upper; }
 };
 
 struct ControlLimits {

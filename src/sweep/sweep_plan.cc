@@ -9,6 +9,7 @@
 #include <set>
 
 #include "src/base/files.h"
+#include "src/base/hash.h"
 #include "src/base/input_error.h"
 #include "src/base/number_format.h"
 #include "src/control/gpi/gpi_problem.h"

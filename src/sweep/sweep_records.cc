@@ -11,6 +11,7 @@
 #include <set>
 
 #include "src/base/files.h"
+#include "src/base/hash.h"
 #include "src/base/input_error.h"
 #include "src/control/gpi/gpi_problem.h"
 

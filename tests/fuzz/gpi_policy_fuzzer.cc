@@ -10,6 +10,7 @@
 #include <cstdlib>
 #include <string>
 
+#include "src/base/hash.h"
 #include "src/base/input_error.h"
 #include "src/control/gpi/gpi_policy_file.h"
 #include "tests/fuzz/gpi_policy_problem.h"

@@ -9,6 +9,7 @@
 #include <stdexcept>
 
 #include "src/base/files.h"
+#include "src/base/hash.h"
 #include "src/base/input_error.h"
 
 namespace safetrack {

@@ -5,6 +5,7 @@
 #include <cstring>
 
 #include "src/base/angles.h"
+#include "src/base/hash.h"
 #include "src/base/input_error.h"
 
 namespace safetrack {
@@ -53,14 +54,6 @@ std::vector<double> UniformPoints(const Interval& range, int points) {
     values[i] = range.lower + (range.upper - range.lower) * i / (points - 1);
   }
   return values;
-}
-
-std::uint64_t Fnv1a64(const void* data, std::size_t size, std::uint64_t hash) {
-  const auto* bytes = static_cast<const unsigned char*>(data);
-  for (std::size_t i = 0; i < size; ++i) {
-    hash = (hash ^ bytes[i]) * 0x100000001b3ull;
-  }
-  return hash;
 }
 
 bool GpiOptions::IsValid(std::string* error) const {

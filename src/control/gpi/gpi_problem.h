@@ -163,11 +163,6 @@ GpiProblem MakeGpiProblem(const GpiOptions& options, const Reference& reference,
 // the middle. The control grids.
 std::vector<double> UniformPoints(const Interval& range, int points);
 
-// FNV-1a, 64 bit, of `size` bytes, continuing from `hash`.
-inline constexpr std::uint64_t kFnv1aOffsetBasis = 0xcbf29ce484222325ull;
-std::uint64_t Fnv1a64(const void* data, std::size_t size,
-                      std::uint64_t hash = kFnv1aOffsetBasis);
-
 // FNV-1a (64 bit) over every number the solve reads: layer kind and layers,
 // grid nodes, controls, dt, noise, costs, free space and solver settings.
 // Two problems with the same hash have the same solution.
