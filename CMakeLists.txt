@@ -100,6 +100,7 @@ add_library(safetrack_core STATIC
   src/scenario/render_settings.cc
   src/scenario/scenario.cc
   src/scenario/toml_section.cc
+  src/run/run_folder.cc
   src/run/run_job.cc
   src/run/run_manifest.cc
   src/sweep/sweep_merge.cc
@@ -183,7 +184,7 @@ find_package(Threads REQUIRED)
 # Cairo and FreeType types appear in render/'s headers; the codecs do not.
 target_link_libraries(safetrack_render
   PUBLIC safetrack_core PkgConfig::CAIRO Freetype::Freetype
-  PRIVATE GIF::GIF PNG::PNG Threads::Threads)
+  PRIVATE GIF::GIF PNG::PNG nlohmann_json::nlohmann_json Threads::Threads)
 
 # The plotting layer (render/plot/): report figures, laid out in points.
 target_sources(safetrack_render PRIVATE

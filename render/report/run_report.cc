@@ -17,6 +17,7 @@
 #include "src/base/files.h"
 #include "src/base/input_error.h"
 #include "src/base/number_format.h"
+#include "src/run/run_folder.h"
 #include "src/scenario/scenario.h"
 #include "src/sim/trajectory.h"
 
@@ -41,75 +42,14 @@ std::string FolderName(const std::string& folder) {
   return name.empty() ? path.string() : name;
 }
 
-// The path of a file every run folder has, or InputError saying it lacks it.
-std::string RequiredFile(const std::string& folder, const char* name) {
-  const fs::path path = fs::path(folder) / name;
-  std::error_code error;
-  if (!fs::exists(path, error)) {
-    throw InputError(folder + ": no " + name +
-                     " (is this a safetrack run folder?)");
-  }
-  if (!fs::is_regular_file(path, error)) {
-    throw InputError(path.string() + ": expected a file");
-  }
-  return path.string();
-}
-
-nlohmann::ordered_json ReadMetrics(const std::string& path) {
-  const std::string text = ReadFile(path);
-  nlohmann::ordered_json metrics;
-  try {
-    metrics = nlohmann::ordered_json::parse(text);
-  } catch (const nlohmann::json::parse_error& error) {
-    throw InputError(path + ": not valid JSON (at byte " +
-                     std::to_string(error.byte) +
-                     "); expected the metrics object `safetrack run` writes");
-  }
-  if (!metrics.is_object() || metrics.empty()) {
-    throw InputError(path +
-                     ": expected a JSON object of metrics, as `safetrack run` "
-                     "writes");
-  }
-  return metrics;
-}
-
 LoadedRun LoadRun(const std::string& folder) {
-  std::error_code error;
-  if (!fs::exists(folder, error)) {
-    throw InputError(folder +
-                     ": no such folder (expected a safetrack run "
-                     "folder)");
-  }
-  if (!fs::is_directory(folder, error)) {
-    throw InputError(folder +
-                     ": not a folder (expected a safetrack run "
-                     "folder)");
-  }
-  // Checked before any is parsed, so a folder that is not a run folder is
-  // told so rather than about its first odd file.
-  const std::string trajectory = RequiredFile(folder, "trajectory.csv");
-  const std::string metrics = RequiredFile(folder, "metrics.json");
-  const std::string scenario = RequiredFile(folder, "scenario.toml");
-
+  RunFolder files = LoadRunFolder(folder);
   LoadedRun run;
-  run.folder = folder;
-  run.scenario = LoadScenario(scenario);
-  run.record = ReadTrajectoryCsv(trajectory);
-  if (run.record.samples.empty()) {
-    throw InputError(trajectory + ": the trajectory has no rows");
-  }
-  const fs::path plans = fs::path(folder) / "plan.csv";
-  if (fs::is_regular_file(plans, error)) {
-    ParsePlanCsv(ReadFile(plans.string()), plans.string(), &run.record);
-  }
-  run.metrics = ReadMetrics(metrics);
-  const fs::path gif = fs::path(folder) / "animation.gif";
-  if (fs::is_regular_file(gif, error)) {
-    run.animation_gif = ReadFile(gif.string());
-    if (run.animation_gif.compare(0, 4, "GIF8") != 0) {
-      throw InputError(gif.string() + ": expected a GIF image");
-    }
-  }
+  run.folder = std::move(files.folder);
+  run.scenario = std::move(files.scenario);
+  run.record = std::move(files.record);
+  run.metrics = nlohmann::ordered_json::parse(files.metrics_json);
+  run.animation_gif = std::move(files.animation_gif);
   return run;
 }
 

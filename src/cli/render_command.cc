@@ -6,6 +6,7 @@
 #include "src/base/files.h"
 #include "src/base/input_error.h"
 #include "src/cli/commands.h"
+#include "src/run/run_folder.h"
 #include "src/sim/trajectory.h"
 
 namespace safetrack {
@@ -39,14 +40,7 @@ int RunRenderCommand(const RenderCommandFlags& flags) {
       flags.scenario.Resolve((folder / "scenario.toml").string());
   flags.render.ApplyTo(&scenario.render);
   flags.view.ApplyTo(&scenario.render);
-  TrajectoryRecord record = ReadTrajectoryCsv(csv.string());
-  if (record.samples.empty()) {
-    throw InputError(csv.string() + ": the trajectory has no rows");
-  }
-  const fs::path plans = folder / "plan.csv";
-  if (fs::is_regular_file(plans)) {
-    ParsePlanCsv(ReadFile(plans.string()), plans.string(), &record);
-  }
+  const TrajectoryRecord record = LoadTrajectoryWithPlans(csv.string());
   AnimationRequest request;
   request.record = &record;
   request.world = &scenario.world;
