@@ -1,15 +1,12 @@
 // The inputs of surfaces: a CSV array, and a slice of a GPI table.
-#include <cmath>
 #include <cstdint>
 #include <cstdlib>
-#include <cstring>
 #include <sstream>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include "render/gl/gl_surface.h"
-#include "src/base/files.h"
 #include "src/base/input_error.h"
 
 namespace safetrack {

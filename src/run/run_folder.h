@@ -1,6 +1,6 @@
 // A run folder read back: what `safetrack run` wrote there, for the
-// commands that work from a finished run (report, render, snapshot). The
-// one loader of run folders.
+// commands that work from a finished run (`report`, `render`). The one
+// loader of run folders.
 #ifndef SAFETRACK_SRC_RUN_RUN_FOLDER_H_
 #define SAFETRACK_SRC_RUN_RUN_FOLDER_H_
 

@@ -59,14 +59,10 @@ std::unique_ptr<Controller> MakeGpiController(
     const Scenario& scenario, std::unique_ptr<Controller> fallback,
     GpiSolutions* solutions) {
   GpiProblem problem = MakeScenarioGpiProblem(scenario);
-  if (solutions != nullptr) {
-    const std::shared_ptr<const GpiSolution> solution =
-        solutions->For(scenario, problem);
-    return std::make_unique<GpiController>(
-        std::move(problem), *solution, scenario.limits, std::move(fallback));
-  }
-  const GpiSolution solution = ObtainGpiSolution(scenario, problem, &std::cerr);
-  return std::make_unique<GpiController>(std::move(problem), solution,
+  GpiSolutions own(&std::cerr);
+  const std::shared_ptr<const GpiSolution> solution =
+      (solutions != nullptr ? *solutions : own).For(scenario, problem);
+  return std::make_unique<GpiController>(std::move(problem), *solution,
                                          scenario.limits, std::move(fallback));
 }
 

@@ -8,7 +8,6 @@
 #include <cstdio>
 #include <exception>
 #include <filesystem>
-#include <map>
 #include <memory>
 #include <mutex>
 #include <nlohmann/json.hpp>
@@ -16,7 +15,6 @@
 
 #include "src/base/files.h"
 #include "src/base/input_error.h"
-#include "src/control/gpi/gpi_controller.h"
 #include "src/scenario/controllers.h"
 #include "src/scenario/gpi_job.h"
 #include "src/sim/metrics.h"

@@ -17,7 +17,6 @@ namespace {
 
 constexpr char kMagic[8] = {'S', 'T', 'G', 'P', 'I', 'P', 'O', 'L'};
 constexpr std::size_t kHeaderBytes = 288;
-constexpr int kHeaderDoubles = 26;
 
 class Writer {
  public:

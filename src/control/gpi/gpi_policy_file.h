@@ -47,6 +47,8 @@
 namespace safetrack {
 
 inline constexpr std::uint32_t kGpiPolicyFormatVersion = 1;
+// The header's doubles (offset 80), in the order listed above.
+inline constexpr int kGpiPolicyHeaderDoubles = 26;
 
 // The file's bytes.
 std::string FormatGpiPolicy(const GpiProblem& problem,
@@ -70,7 +72,7 @@ struct GpiPolicyContents {
   std::uint32_t layer_kind = 0;  // 0 phase, 1 reference heading
   std::uint32_t layers = 0;
   std::array<std::uint32_t, 5> counts{};  // x, y, heading, v, w points
-  std::array<double, 26> parameters{};    // the header's doubles, in order
+  std::array<double, kGpiPolicyHeaderDoubles> parameters{};
   GpiSolution solution;
   // The grid's axes, as the counts and parameters define them.
   GridAxis x_axis;
