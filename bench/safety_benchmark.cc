@@ -17,9 +17,11 @@
 //                               the reached runs
 //   BM_SafetyCraftedStarts/<controller>   the hand-made starts of
 //       CraftedStarts() with the noise off: the same counters.
-//   BM_SafetyFineStep   CEC with time.dt = 0.1 (1,200 steps) and the noise
-//       on, seeds 1-20: collision_steps_per_1000, deepest_m. (GPI's phase
-//       layers would number 500 at this step.)
+//   BM_SafetyFineStep   CEC with time.dt = 0.1 (1,200 steps; the horizon,
+//       margin growth and look-ahead scaled to the step as a scenario that
+//       sets time.dt gets them) and the noise on, seeds 1-20:
+//       collision_steps_per_1000, deepest_m. (GPI's phase layers would
+//       number 500 at this step.)
 //
 // Scenario overrides may be given before the benchmark flags, as
 //   safety_benchmark --set safety.decay=0.3 --benchmark_filter=Crafted
@@ -180,12 +182,14 @@ void Report(const std::vector<RunSummary>& runs, benchmark::State& state) {
       reached > 0 ? error_after / reached : NAN;
 }
 
+// `dt` as a --set value ("" keeps the default's): through the scenario's
+// own path, so the CEC's step-counted defaults follow it.
 Scenario BaseScenario(ControllerKind controller, bool noise, int steps,
-                      double dt_seconds = 0.5) {
+                      const std::string& dt = "") {
   Scenario scenario = DefaultScenario();
   scenario.controller = controller;
   if (!noise) scenario.noise = NoiseKind::kOff;
-  scenario.dt_seconds = dt_seconds;
+  if (!dt.empty()) ApplyOverride("time.dt=" + dt, &scenario);
   SetSteps(steps, &scenario);
   ApplyBenchmarkOverrides(&scenario);
   return scenario;
@@ -266,7 +270,8 @@ BENCHMARK(BM_SafetyCraftedStarts)
     ->Unit(benchmark::kSecond);
 
 void BM_SafetyFineStep(benchmark::State& state) {
-  const Scenario scenario = BaseScenario(ControllerKind::kCec, true, 1200, 0.1);
+  const Scenario scenario =
+      BaseScenario(ControllerKind::kCec, true, 1200, "0.1");
   std::vector<StartRun> runs;
   for (std::uint64_t seed = 1; seed <= 20; ++seed) {
     runs.push_back({scenario.start, seed});

@@ -1,5 +1,6 @@
 #include "src/scenario/scenario.h"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <sstream>
@@ -255,8 +256,10 @@ void ApplyCec(const TomlSection& s, Scenario* out) {
   if (s.Has("solver")) {
     cec.solver = s.Choice("solver", kCecSolverNames);
   }
+  StepScaledCecDefaults& given = out->cec_step_defaults;
   if (s.Has("horizon")) {
     cec.horizon = static_cast<int>(s.Integer("horizon", 1, 500));
+    given.horizon_given = true;
   }
   if (s.Has("gamma")) {
     const double gamma = s.Number("gamma");
@@ -285,12 +288,14 @@ void ApplyCec(const TomlSection& s, Scenario* out) {
   if (s.Has("margin_growth_steps")) {
     cec.margin_growth_steps =
         static_cast<int>(s.Integer("margin_growth_steps", 1, 500));
+    given.margin_growth_steps_given = true;
   }
   if (s.Has("penalty_smoothing")) {
     cec.penalty_smoothing_m = s.NumberAtLeast("penalty_smoothing", 0.0);
   }
   if (s.Has("obstacle_lookahead")) {
     cec.obstacle_lookahead_m = s.NumberAtLeast("obstacle_lookahead", 0.0);
+    given.obstacle_lookahead_given = true;
   }
   if (s.Has("limit_weight")) {
     cec.limit_weight = s.NumberAtLeast("limit_weight", 0.0);
@@ -368,6 +373,25 @@ void ApplyCost(const TomlSection& s, Scenario* out) {
   }
 }
 
+// See StepScaledCecDefaults. At the default's own step the factor is
+// exactly 1 and the values are the default's to the bit.
+void ScaleCecDefaultsToStep(Scenario* out) {
+  const StepScaledCecDefaults& d = out->cec_step_defaults;
+  if (!(d.dt_seconds > 0 && out->dt_seconds > 0)) return;
+  const double factor = d.dt_seconds / out->dt_seconds;
+  auto steps = [factor](int at_default) {
+    const double scaled = std::round(at_default * factor);
+    return static_cast<int>(std::clamp(scaled, 1.0, 500.0));
+  };
+  if (!d.horizon_given) out->cec.horizon = steps(d.horizon);
+  if (!d.margin_growth_steps_given) {
+    out->cec.margin_growth_steps = steps(d.margin_growth_steps);
+  }
+  if (!d.obstacle_lookahead_given) {
+    out->cec.obstacle_lookahead_m = d.obstacle_lookahead_m * factor;
+  }
+}
+
 void ApplyTable(const toml::table& root, const std::string& source,
                 bool report_lines, const std::string& base_folder,
                 Scenario* out) {
@@ -408,6 +432,7 @@ void ApplyTable(const toml::table& root, const std::string& source,
   if (top.Has("safety")) ApplySafety(section("safety"), out);
   if (top.Has("cost")) ApplyCost(section("cost"), out);
   if (top.Has("render")) ApplyRenderSettings(section("render"), &out->render);
+  ScaleCecDefaultsToStep(out);
 
   const double steps = out->duration_seconds / out->dt_seconds;
   if (!(steps <= kMaxSteps)) {
@@ -465,6 +490,12 @@ Scenario DefaultScenario() {
   Scenario scenario;
   ApplyScenarioToml(DefaultScenarioText(), "<embedded default scenario>", "",
                     &scenario);
+  StepScaledCecDefaults& defaults = scenario.cec_step_defaults;
+  defaults = StepScaledCecDefaults{};
+  defaults.dt_seconds = scenario.dt_seconds;
+  defaults.horizon = scenario.cec.horizon;
+  defaults.margin_growth_steps = scenario.cec.margin_growth_steps;
+  defaults.obstacle_lookahead_m = scenario.cec.obstacle_lookahead_m;
   return scenario;
 }
 

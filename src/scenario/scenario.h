@@ -25,6 +25,23 @@
 
 namespace safetrack {
 
+// The CEC keys that count steps (horizon, margin_growth_steps) or that must
+// grow as the step shrinks (obstacle_lookahead: turning away takes more
+// steps, each with its own noise) are set by the default scenario for its
+// own step. A scenario that changes time.dt and leaves them unset gets them
+// scaled by default_dt / dt, so that they cover the same time: the horizon
+// rounded to the nearest step count, the margin growth to at least 1. A key
+// that a scenario file or --set gives is used as given.
+struct StepScaledCecDefaults {
+  double dt_seconds = 0.0;  // 0: nothing to scale (not a DefaultScenario)
+  int horizon = 0;
+  int margin_growth_steps = 0;
+  double obstacle_lookahead_m = 0.0;
+  bool horizon_given = false;
+  bool margin_growth_steps_given = false;
+  bool obstacle_lookahead_given = false;
+};
+
 struct Scenario {
   std::string name;
   double dt_seconds = 0.0;
@@ -39,6 +56,7 @@ struct Scenario {
   ControllerKind controller = ControllerKind::kCec;
   PControllerOptions p;  // its limits are taken from `limits`
   CecOptions cec;
+  StepScaledCecDefaults cec_step_defaults;
   GpiOptions gpi;
   SafetyOptions safety;
   StageCost cost;

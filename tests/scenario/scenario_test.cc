@@ -107,6 +107,44 @@ TEST(ScenarioTest, ChangingTheReferenceKindStartsFromItsDefaults) {
   EXPECT_EQ(s.reference.phase_radians, 0.0);
 }
 
+// The CEC's step-counted defaults cover the same time at another step; keys
+// a scenario gives are kept, whatever the order.
+TEST(ScenarioTest, CecStepDefaultsFollowTheStep) {
+  const Scenario base = DefaultScenario();
+  EXPECT_EQ(base.cec.horizon, 10);
+  EXPECT_EQ(base.cec.margin_growth_steps, 1);
+  EXPECT_EQ(base.cec.obstacle_lookahead_m, 0.05);
+  Scenario fine = DefaultScenario();
+  ApplyOverride("time.dt=0.1", &fine);
+  EXPECT_EQ(fine.cec.horizon, 50);
+  EXPECT_EQ(fine.cec.margin_growth_steps, 5);
+  EXPECT_DOUBLE_EQ(fine.cec.obstacle_lookahead_m, 0.25);
+  // Back at the default's step: the default's values to the bit.
+  ApplyOverride("time.dt=0.5", &fine);
+  EXPECT_EQ(FormatScenarioToml(fine), FormatScenarioToml(base));
+  // Coarser: at least one step of margin growth.
+  const Scenario coarse = Apply("[time]\ndt = 2.0\n");
+  EXPECT_EQ(coarse.cec.horizon, 3);  // 2.5 rounds away from zero
+  EXPECT_EQ(coarse.cec.margin_growth_steps, 1);
+  EXPECT_DOUBLE_EQ(coarse.cec.obstacle_lookahead_m, 0.0125);
+  // Given keys stay as given, before or after the step changes.
+  const Scenario file = Apply(
+      "[time]\ndt = 0.1\n[cec]\nhorizon = 12\nobstacle_lookahead = 0.1\n");
+  EXPECT_EQ(file.cec.horizon, 12);
+  EXPECT_EQ(file.cec.margin_growth_steps, 5);
+  EXPECT_EQ(file.cec.obstacle_lookahead_m, 0.1);
+  Scenario set_first = DefaultScenario();
+  ApplyOverride("cec.margin_growth_steps=2", &set_first);
+  ApplyOverride("time.dt=0.1", &set_first);
+  EXPECT_EQ(set_first.cec.margin_growth_steps, 2);
+  EXPECT_EQ(set_first.cec.horizon, 50);
+  // The resolved file holds the scaled values and reads back to them.
+  Scenario back = DefaultScenario();
+  ApplyScenarioToml(FormatScenarioToml(fine), "resolved.toml", "", &back);
+  ApplyScenarioToml(FormatScenarioToml(file), "resolved.toml", "", &back);
+  EXPECT_EQ(FormatScenarioToml(back), FormatScenarioToml(file));
+}
+
 TEST(ScenarioTest, StepsCountLikeTheStarterLoop) {
   Scenario s = DefaultScenario();
   s.duration_seconds = 120.2;
