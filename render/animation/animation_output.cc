@@ -6,6 +6,7 @@
 #include "render/animation/frame_sink.h"
 #include "render/codec/png_io.h"
 #include "render/gl/gl_animation.h"
+#include "src/base/files.h"
 #include "src/base/input_error.h"
 
 namespace safetrack {
@@ -29,7 +30,8 @@ std::vector<std::string> WriteAnimation(const AnimationRequest& request,
   options.dither = request.settings.dither;
   options.threads = request.threads;
   options.progress = request.progress;
-  const std::unique_ptr<FrameSink> sink = MakeFrameSink(path);
+  const std::unique_ptr<FrameSink> sink =
+      MakeFrameSink(path, request.gif_bytes);
   if (request.settings.view == RenderView::k3d) {
     RenderAnimation3d(*request.world, *request.record,
                       MakeFrameStyle(request.settings, request.margin_m),
@@ -42,8 +44,7 @@ std::vector<std::string> WriteAnimation(const AnimationRequest& request,
   return sink->WrittenFiles();
 }
 
-void WriteFrame(const AnimationRequest& request, int step,
-                const std::string& png_path) {
+std::string RenderFramePng(const AnimationRequest& request, int step) {
   CheckRecord(request);
   const int last = static_cast<int>(request.record->samples.size()) - 1;
   if (step < 0 || step > last) {
@@ -51,15 +52,19 @@ void WriteFrame(const AnimationRequest& request, int step,
                      std::to_string(last) + ", found " + std::to_string(step));
   }
   if (request.settings.view == RenderView::k3d) {
-    WritePng(png_path,
-             RenderFrame3d(*request.world, *request.record, step,
-                           MakeFrameStyle(request.settings, request.margin_m),
-                           MakeView3dOptions(request.settings)));
-    return;
+    return EncodePng(
+        RenderFrame3d(*request.world, *request.record, step,
+                      MakeFrameStyle(request.settings, request.margin_m),
+                      MakeView3dOptions(request.settings)));
   }
-  WritePng(png_path,
-           RenderFrame(*request.world, *request.record, step,
-                       MakeFrameStyle(request.settings, request.margin_m)));
+  return EncodePng(
+      RenderFrame(*request.world, *request.record, step,
+                  MakeFrameStyle(request.settings, request.margin_m)));
+}
+
+void WriteFrame(const AnimationRequest& request, int step,
+                const std::string& png_path) {
+  WriteFileAtomically(png_path, RenderFramePng(request, step));
 }
 
 }  // namespace safetrack

@@ -19,6 +19,9 @@ struct AnimationRequest {
   double margin_m = 0.0;  // the controller's safety margin, drawn as a ring
   bool progress = false;  // a progress bar on stderr when it is a terminal
   int threads = 0;        // 0: one per hardware thread
+  // When set and the output is a GIF, receives its bytes (for a report
+  // that embeds it without reading the file back).
+  std::string* gif_bytes = nullptr;
 };
 
 // Writes the animation: a GIF for a `.gif` path, else a folder of PNG frames.
@@ -26,7 +29,8 @@ struct AnimationRequest {
 // InputError on bad input or an unwritable output.
 std::vector<std::string> WriteAnimation(const AnimationRequest& request,
                                         const std::string& path);
-// Writes the frame of one step as PNG.
+// The frame of one step as PNG bytes; WriteFrame writes them to a file.
+std::string RenderFramePng(const AnimationRequest& request, int step);
 void WriteFrame(const AnimationRequest& request, int step,
                 const std::string& png_path);
 

@@ -18,10 +18,11 @@ void PngSequenceSink::AddFrame(const ImageRgba& frame) {
   written_.push_back(path);
 }
 
-std::unique_ptr<FrameSink> MakeFrameSink(const std::string& path) {
+std::unique_ptr<FrameSink> MakeFrameSink(const std::string& path,
+                                         std::string* gif_copy) {
   const std::string extension = std::filesystem::path(path).extension();
   if (extension == ".gif" || extension == ".GIF") {
-    return std::make_unique<GifSink>(path);
+    return std::make_unique<GifSink>(path, gif_copy);
   }
   return std::make_unique<PngSequenceSink>(path);
 }

@@ -53,8 +53,10 @@ class PngSequenceSink final : public FrameSink {
   std::vector<std::string> written_;
 };
 
-// A `.gif` path gives a GifSink, anything else a PngSequenceSink folder.
-std::unique_ptr<FrameSink> MakeFrameSink(const std::string& path);
+// A `.gif` path gives a GifSink (with `gif_copy` receiving its bytes when
+// set), anything else a PngSequenceSink folder.
+std::unique_ptr<FrameSink> MakeFrameSink(const std::string& path,
+                                         std::string* gif_copy = nullptr);
 
 }  // namespace safetrack
 

@@ -42,8 +42,10 @@ Rgb DitheredColor(const std::uint8_t* rgba, int x, int y) {
 
 }  // namespace
 
-GifSink::GifSink(std::string path)
-    : path_(std::move(path)), temporary_path_(TemporaryPathFor(path_)) {}
+GifSink::GifSink(std::string path, std::string* copy)
+    : path_(std::move(path)),
+      temporary_path_(TemporaryPathFor(path_)),
+      copy_(copy) {}
 
 GifSink::~GifSink() {
   if (!finished_ && encoder_ != nullptr) {
@@ -79,6 +81,8 @@ void GifSink::Setup(const FrameSetup& setup) {
   stream.height_px = setup.height_px;
   stream.palette = palette;
   stream.loop_count = setup.loop_count;
+  stream.copy = copy_;
+  if (copy_ != nullptr) copy_->clear();
   mapper_ = std::make_unique<PaletteMapper>(std::move(palette));
 
   std::error_code error;

@@ -21,7 +21,8 @@ namespace safetrack {
 
 class GifSink final : public FrameSink {
  public:
-  explicit GifSink(std::string path);
+  // `copy`, when set, receives the GIF's bytes (complete after Finish).
+  explicit GifSink(std::string path, std::string* copy = nullptr);
   ~GifSink() override;  // removes the temporary file if not finished
 
   int PreviewFramesWanted() const override { return 12; }
@@ -37,6 +38,7 @@ class GifSink final : public FrameSink {
 
   std::string path_;
   std::string temporary_path_;
+  std::string* copy_ = nullptr;
   FrameSetup setup_;
   std::unique_ptr<GifEncoder> encoder_;
   ColorHistogram preview_colors_;  // of the previews, until Setup

@@ -116,7 +116,7 @@ struct GifEncoder::MemoryGif {
 
 GifEncoder::GifEncoder(int fd, std::string path,
                        const GifStreamOptions& options)
-    : fd_(fd), path_(std::move(path)) {
+    : fd_(fd), path_(std::move(path)), copy_(options.copy) {
   int threads = options.threads > 0
                     ? options.threads
                     : static_cast<int>(std::thread::hardware_concurrency());
@@ -225,6 +225,7 @@ void GifEncoder::EncodeLoop(std::unique_ptr<MemoryGif> gif) {
 }
 
 void GifEncoder::WriteAll(const std::string& bytes) {
+  if (copy_ != nullptr) copy_->append(bytes);
   const char* data = bytes.data();
   std::size_t left = bytes.size();
   while (left > 0) {

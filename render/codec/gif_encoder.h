@@ -36,6 +36,9 @@ struct GifStreamOptions {
                              // transparency
   int loop_count = 0;        // plays this many times; 0 forever
   int threads = 0;           // encoding threads; 0 picks from the cores
+  // When set, receives every byte written, in order (complete once Finish
+  // returns): for a caller that also needs the file's contents.
+  std::string* copy = nullptr;
 };
 
 class GifEncoder {
@@ -66,6 +69,7 @@ class GifEncoder {
 
   int fd_ = -1;
   std::string path_;
+  std::string* copy_ = nullptr;
   std::uint8_t transparent_ = 0;
   std::unique_ptr<MemoryGif> header_;  // kept open for the trailer
   std::vector<std::thread> threads_;

@@ -85,7 +85,8 @@ std::string RenderFigureBytes(const Scene& scene, FigureFormat format,
 
 std::vector<std::string> WriteFigureFiles(const Scene& scene,
                                           const std::string& path_stem,
-                                          const FigureFileOptions& options) {
+                                          const FigureFileOptions& options,
+                                          std::string* png_bytes) {
   std::vector<FigureFormat> formats;
   for (const FigureFormat format : options.formats) {
     if (std::find(formats.begin(), formats.end(), format) == formats.end()) {
@@ -104,6 +105,9 @@ std::vector<std::string> WriteFigureFiles(const Scene& scene,
         path_stem + "." + FigureFormatExtension(formats[i]);
     WriteFileAtomically(path, contents[i]);  // InputError names the path
     paths.push_back(path);
+    if (png_bytes != nullptr && formats[i] == FigureFormat::kPng) {
+      *png_bytes = std::move(contents[i]);
+    }
   }
   return paths;
 }

@@ -41,10 +41,12 @@ std::string RenderFigureBytes(const Scene& scene, FigureFormat format,
 // (once each, in the order given), each complete-or-absent; returns the
 // paths written. Every file is rendered before the first is written, so a
 // figure that cannot be drawn writes nothing. Throws InputError naming the
-// path when a file cannot be written.
+// path when a file cannot be written. `png_bytes`, when set and PNG is among
+// the formats, receives the PNG's bytes.
 std::vector<std::string> WriteFigureFiles(const Scene& scene,
                                           const std::string& path_stem,
-                                          const FigureFileOptions& options);
+                                          const FigureFileOptions& options,
+                                          std::string* png_bytes = nullptr);
 
 }  // namespace safetrack
 

@@ -38,6 +38,7 @@ struct WrittenFigure {
   std::string title;    // e.g. "Trajectory"
   std::string caption;  // one or two sentences for the report
   bool vector = true;   // false: PNG only (the OpenGL figures)
+  std::string png;      // the PNG's bytes, for a page that embeds it
 };
 
 // The builders. Each draws every run, run i in kSeriesColors[i] (cycling

@@ -6,6 +6,7 @@
 #include "render/animation/animation_output.h"
 #include "render/gl/gl_surface.h"
 #include "render/gl/surface_output.h"
+#include "src/base/files.h"
 #include "src/base/input_error.h"
 #include "src/scenario/scenario.h"
 
@@ -34,8 +35,10 @@ std::vector<WrittenFigure> WriteRun3dFigures(const RunFigureInput& run,
   request.settings.height_px = kHeightPx;
   request.margin_m = DrawnMargin(scenario);
   const int last = static_cast<int>(run.record->samples.size()) - 1;
+  std::string view_png;
   try {
-    WriteFrame(request, last, (folder / "view3d.png").string());
+    view_png = RenderFramePng(request, last);
+    WriteFileAtomically((folder / "view3d.png").string(), view_png);
   } catch (const InputError& error) {
     *note = std::string("No 3D view: ") + error.what();
     return written;
@@ -47,7 +50,7 @@ std::vector<WrittenFigure> WriteRun3dFigures(const RunFigureInput& run,
                 "the safety margin as a translucent ring. OpenGL (Mesa "
                 "llvmpipe), PNG only.",
                 run.record->samples[last].t_seconds);
-  written.push_back({"view3d", "3D view", caption, false});
+  written.push_back({"view3d", "3D view", caption, false, std::move(view_png)});
 
   if (scenario.controller != ControllerKind::kGpi ||
       run.gpi_solution == nullptr) {
@@ -60,17 +63,18 @@ std::vector<WrittenFigure> WriteRun3dFigures(const RunFigureInput& run,
   surface.height_px = kHeightPx;
   surface.gl = scenario.render.gl;
   surface.msaa = scenario.render.msaa;
-  const std::string png = (folder / "gpi_surface.png").string();
+  std::string surface_png;
   try {
     // The value at phase 0 and zero heading error, as the policy file
     // reader slices it.
     const GpiSolution& solution = *run.gpi_solution;
-    WriteSurfaceFigure(
+    surface_png = RenderSurfaceFigurePng(
         SliceGpiTable(
             problem.x_axis.nodes(), problem.y_axis.nodes(),
             problem.heading_axis.size(), 0, problem.heading_axis.size() / 2,
             [&](std::uint64_t state) { return solution.value[state]; }),
-        surface, png);
+        surface);
+    WriteFileAtomically((folder / "gpi_surface.png").string(), surface_png);
   } catch (const InputError& error) {
     *note = std::string("No GPI value surface: ") + error.what();
     return written;
@@ -80,7 +84,7 @@ std::vector<WrittenFigure> WriteRun3dFigures(const RunFigureInput& run,
        "The GPI value function over the position error at zero heading "
        "error and phase 0, as a height surface on a log scale "
        "(log10(1 + V)). OpenGL, PNG only.",
-       false});
+       false, std::move(surface_png)});
   return written;
 }
 

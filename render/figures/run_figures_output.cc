@@ -190,9 +190,10 @@ std::vector<WrittenFigure> WriteRunFigures(
   for (const RunFigure& figure : BuildRunFigures(runs)) {
     FigureFileOptions file_options = options;
     file_options.title = figure.figure.title;
+    WrittenFigure& entry = written.emplace_back(
+        WrittenFigure{figure.name, figure.title, figure.caption, true, ""});
     WriteFigureFiles(BuildFigureScene(figure.figure),
-                     figures_dir + "/" + figure.name, file_options);
-    written.push_back({figure.name, figure.title, figure.caption});
+                     figures_dir + "/" + figure.name, file_options, &entry.png);
   }
   return written;
 }

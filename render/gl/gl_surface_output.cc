@@ -6,8 +6,8 @@
 
 namespace safetrack {
 
-void WriteSurfaceFigure(const SurfaceGrid& grid, const SurfaceRequest& request,
-                        const std::string& png_path) {
+std::string RenderSurfaceFigurePng(const SurfaceGrid& grid,
+                                   const SurfaceRequest& request) {
   SurfaceOptions options;
   options.renderer.backend = request.gl;
   options.renderer.width_px = request.width_px;
@@ -16,7 +16,12 @@ void WriteSurfaceFigure(const SurfaceGrid& grid, const SurfaceRequest& request,
   options.log_scale = request.log_scale;
   options.azimuth_degrees = request.azimuth_degrees;
   options.elevation_degrees = request.elevation_degrees;
-  WritePng(png_path, RenderSurface(grid, options));
+  return EncodePng(RenderSurface(grid, options));
+}
+
+void WriteSurfaceFigure(const SurfaceGrid& grid, const SurfaceRequest& request,
+                        const std::string& png_path) {
+  WriteFileAtomically(png_path, RenderSurfaceFigurePng(grid, request));
 }
 
 }  // namespace safetrack

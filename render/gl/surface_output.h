@@ -47,8 +47,10 @@ struct SurfaceRequest {
   double elevation_degrees = 35.0;
 };
 
-// Writes the figure as PNG; throws InputError on a grid it cannot draw or
-// no OpenGL context.
+// The figure as PNG bytes; throws InputError on a grid it cannot draw or
+// no OpenGL context. WriteSurfaceFigure writes them to a file.
+std::string RenderSurfaceFigurePng(const SurfaceGrid& grid,
+                                   const SurfaceRequest& request);
 void WriteSurfaceFigure(const SurfaceGrid& grid, const SurfaceRequest& request,
                         const std::string& png_path);
 

@@ -1,6 +1,8 @@
 // What `safetrack report` and `safetrack run` ask of the renderer: the
 // figures of one run or of runs compared, and a report page (report.md and
-// a self-contained report.html) that shows them (run_report.cc).
+// a self-contained report.html) that shows them (run_report.cc). The runs
+// come in memory: `safetrack run` hands over what it has just simulated and
+// written, `safetrack report` what LoadRunFolder read.
 #ifndef SAFETRACK_RENDER_REPORT_REPORT_OUTPUT_H_
 #define SAFETRACK_RENDER_REPORT_REPORT_OUTPUT_H_
 
@@ -9,18 +11,18 @@
 #include <string>
 #include <vector>
 
+#include "src/run/run_folder.h"
+
 namespace safetrack {
 
 struct GpiSolution;
-struct Scenario;
 
 struct ReportRequest {
-  // Run folders, each with trajectory.csv, metrics.json and scenario.toml
-  // (plan.csv and animation.gif when present). One folder: its report;
-  // several: the runs compared.
-  std::vector<std::string> run_folders;
-  // Where figures/, report.md and report.html go; empty means the run folder
-  // (required when comparing).
+  // The runs: one, its report; several, the runs compared. Each names its
+  // folder (the labels of runs compared, the link to its animation.gif).
+  std::vector<RunFolder> runs;
+  // Where figures/, report.md and report.html go; empty means the first
+  // run's folder (required when comparing).
   std::string out_folder;
   double dpi = 150.0;
   bool progress = false;  // a line per stage on stderr
@@ -32,8 +34,7 @@ struct ReportRequest {
 
 // Writes out_folder/figures/*.{png,svg,pdf}, report.md and report.html and
 // returns their paths relative to out_folder ('/'-separated). Throws
-// InputError naming the folder and file when a run folder is missing a file
-// or holds a bad one.
+// InputError on a bad request or an unwritable output.
 std::vector<std::string> WriteReport(const ReportRequest& request);
 
 }  // namespace safetrack

@@ -1,8 +1,7 @@
-// WriteReport (render/report/report_output.h): reads run folders, draws their
-// figures and writes report.md and report.html. Every input is read and checked
-// before anything is written, so a bad run folder leaves no figures or
-// half a report behind; the report holds no dates or absolute paths, so the
-// same run folders give the same bytes.
+// WriteReport (render/report/report_output.h): draws the runs' figures and
+// writes report.md and report.html, embedding the figures and animations it
+// has in memory. The report holds no dates or absolute paths, so the same
+// runs give the same bytes.
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -25,13 +24,11 @@ namespace safetrack {
 namespace {
 namespace fs = std::filesystem;
 
+// A run as the report uses it: the request's run, its label and metrics.
 struct LoadedRun {
-  std::string folder;  // as given
+  const RunFolder* files = nullptr;
   std::string label;
-  Scenario scenario;
-  TrajectoryRecord record;
   nlohmann::ordered_json metrics;
-  std::string animation_gif;  // empty when the folder has none
 };
 
 // The folder's own name, also for "." or a trailing slash.
@@ -42,31 +39,20 @@ std::string FolderName(const std::string& folder) {
   return name.empty() ? path.string() : name;
 }
 
-LoadedRun LoadRun(const std::string& folder) {
-  RunFolder files = LoadRunFolder(folder);
-  LoadedRun run;
-  run.folder = std::move(files.folder);
-  run.scenario = std::move(files.scenario);
-  run.record = std::move(files.record);
-  run.metrics = nlohmann::ordered_json::parse(files.metrics_json);
-  run.animation_gif = std::move(files.animation_gif);
-  return run;
-}
-
 // A single run is named by its controller, so its figures do not depend on
 // where the folder is (a snapshot check compares them across folders).
 // Runs compared are named by their folders; equal names get " (2)",
 // " (3)" ... in order.
 void AssignLabels(std::vector<LoadedRun>* runs) {
   if (runs->size() == 1) {
-    runs->front().label = ToString(runs->front().scenario.controller);
+    runs->front().label = ToString(runs->front().files->scenario.controller);
     return;
   }
   std::map<std::string, int> taken;
-  for (const LoadedRun& run : *runs) ++taken[FolderName(run.folder)];
+  for (const LoadedRun& run : *runs) ++taken[FolderName(run.files->folder)];
   std::map<std::string, int> seen;
   for (LoadedRun& run : *runs) {
-    const std::string name = FolderName(run.folder);
+    const std::string name = FolderName(run.files->folder);
     if (taken[name] == 1 || ++seen[name] == 1) {
       run.label = name;
       continue;
@@ -181,8 +167,8 @@ std::vector<ReportValue> Metrics(const nlohmann::ordered_json& metrics) {
 
 std::string Title(const std::vector<LoadedRun>& runs) {
   if (runs.size() == 1) {
-    return "Run report: " + runs[0].scenario.name + ", controller " +
-           std::string(ToString(runs[0].scenario.controller));
+    return "Run report: " + runs[0].files->scenario.name + ", controller " +
+           std::string(ToString(runs[0].files->scenario.controller));
   }
   std::string title = "Comparison: ";
   for (std::size_t i = 0; i < runs.size(); ++i) {
@@ -194,10 +180,10 @@ std::string Title(const std::vector<LoadedRun>& runs) {
 }  // namespace
 
 std::vector<std::string> WriteReport(const ReportRequest& request) {
-  if (request.run_folders.empty()) {
+  if (request.runs.empty()) {
     throw InputError("report: expected at least one run folder");
   }
-  if (request.run_folders.size() > 1 && request.out_folder.empty()) {
+  if (request.runs.size() > 1 && request.out_folder.empty()) {
     throw InputError(
         "report: comparing several runs needs --out DIR for the report");
   }
@@ -209,18 +195,18 @@ std::vector<std::string> WriteReport(const ReportRequest& request) {
     if (request.progress) std::cerr << "safetrack report: " << line << "\n";
   };
   std::vector<LoadedRun> runs;
-  for (const std::string& folder : request.run_folders) {
-    progress("reading " + folder);
-    runs.push_back(LoadRun(folder));
+  for (const RunFolder& run : request.runs) {
+    runs.push_back({&run, "", nlohmann::ordered_json::parse(run.metrics_json)});
   }
   AssignLabels(&runs);
   const std::string out_folder =
-      request.out_folder.empty() ? request.run_folders[0] : request.out_folder;
+      request.out_folder.empty() ? runs[0].files->folder : request.out_folder;
   const fs::path out(out_folder);
 
   std::vector<RunFigureInput> inputs;
   for (const LoadedRun& run : runs) {
-    inputs.push_back({run.label, &run.scenario, &run.record, nullptr});
+    inputs.push_back(
+        {run.label, &run.files->scenario, &run.files->record, nullptr});
   }
   for (RunFigureInput& input : inputs) {
     if (input.scenario->controller == ControllerKind::kGpi &&
@@ -249,20 +235,20 @@ std::vector<std::string> WriteReport(const ReportRequest& request) {
   for (const LoadedRun& run : runs) {
     ReportRun& entry = document.runs.emplace_back();
     entry.label = run.label;
-    entry.folder = FolderName(run.folder);
-    entry.parameters = Parameters(run.scenario);
+    entry.folder = FolderName(run.files->folder);
+    entry.parameters = Parameters(run.files->scenario);
     entry.metrics = Metrics(run.metrics);
-    if (!run.animation_gif.empty()) {
-      const fs::path gif = fs::absolute(fs::path(run.folder) / "animation.gif");
+    if (!run.files->animation_gif.empty()) {
+      const fs::path gif =
+          fs::absolute(fs::path(run.files->folder) / "animation.gif");
       entry.animation_path =
           fs::relative(gif, fs::absolute(out)).generic_string();
-      entry.animation_gif = run.animation_gif;
+      entry.animation_gif = run.files->animation_gif;
     }
   }
   for (const WrittenFigure& figure : written) {
-    const std::string png = (figures_dir / (figure.name + ".png")).string();
-    document.figures.push_back({figure.name, figure.title, figure.caption,
-                                ReadFile(png), figure.vector});
+    document.figures.push_back(
+        {figure.name, figure.title, figure.caption, figure.png, figure.vector});
   }
   if (!note_3d.empty()) document.notes.push_back(note_3d);
   progress("writing " + (out / "report.md").string() + " and report.html");

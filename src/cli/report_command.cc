@@ -8,6 +8,7 @@
 #include "render/report/report_output.h"
 #include "src/base/input_error.h"
 #include "src/cli/commands.h"
+#include "src/run/run_folder.h"
 #include "src/run/run_manifest.h"
 #include "src/scenario/gpi_job.h"
 
@@ -42,7 +43,6 @@ bool IsReportFile(const std::string& path) {
 
 int RunReportCommand(const ReportFlags& flags) {
   ReportRequest request;
-  request.run_folders = flags.run_folders;
   request.out_folder = flags.out;
   request.dpi = flags.dpi;
   // Stage lines only on a terminal, so an error is the only line a script
@@ -72,8 +72,13 @@ int RunReportCommand(const ReportFlags& flags) {
                        kRunManifestName +
                        " no longer matches the run; see `safetrack verify`)");
     }
-    BeginRunFolder(out_folder);
   }
+  // Every run is read and checked before anything is written, so a bad
+  // run folder leaves no figures or half a report behind.
+  for (const std::string& folder : flags.run_folders) {
+    request.runs.push_back(LoadRunFolder(folder));
+  }
+  if (in_run_folder) BeginRunFolder(out_folder);
   std::vector<std::string> files = WriteReport(request);
   if (in_run_folder) {
     for (const ManifestFile& file : run_files.files) files.push_back(file.path);

@@ -7,8 +7,10 @@
 #include "render/report/report_output.h"
 #include "src/base/files.h"
 #include "src/cli/commands.h"
+#include "src/run/run_folder.h"
 #include "src/run/run_job.h"
 #include "src/run/run_manifest.h"
+#include "src/sim/metrics.h"
 
 namespace safetrack {
 
@@ -68,8 +70,7 @@ int RunRunCommand(const RunFlags& flags) {
                                : flags.out_folder;
   // A GPI run obtains its solution once, for the controller and the report.
   GpiSolutions gpi_solutions(&std::cerr);
-  const RunOutcome outcome =
-      RunScenario(scenario, !flags.no_timing, &gpi_solutions);
+  RunOutcome outcome = RunScenario(scenario, !flags.no_timing, &gpi_solutions);
 
   // From here the folder is being written: it has no manifest until every
   // file is complete (src/run/run_manifest.h).
@@ -87,14 +88,24 @@ int RunRunCommand(const RunFlags& flags) {
   request.settings = scenario.render;
   request.margin_m = DrawnMargin(scenario);
   request.progress = !flags.quiet;
+  // The report embeds the GIF from memory.
+  std::string gif_bytes;
   if (!flags.no_gif) {
+    request.gif_bytes = flags.no_report ? nullptr : &gif_bytes;
     add_written(WriteAnimation(request, (out / "animation.gif").string()));
+    request.gif_bytes = nullptr;
   }
   if (flags.frames)
     add_written(WriteAnimation(request, (out / "frames").string()));
   if (!flags.no_report) {
     ReportRequest report;
-    report.run_folders = {folder};
+    // The run as written, handed over in memory rather than read back.
+    RunFolder& run = report.runs.emplace_back();
+    run.folder = folder;
+    run.scenario = scenario;
+    run.record = std::move(outcome.record);
+    run.metrics_json = FormatMetricsJson(outcome.metrics);
+    run.animation_gif = std::move(gif_bytes);
     report.progress = !flags.quiet && isatty(STDERR_FILENO);
     report.gpi_solution = [&gpi_solutions](const Scenario& s) {
       return gpi_solutions.For(s);
