@@ -13,6 +13,7 @@
 #include "render/figures/figure_file.h"
 #include "render/figures/run_figures.h"
 #include "src/base/input_error.h"
+#include "src/sim/metrics.h"
 #include "src/sweep/sweep_report.h"
 
 namespace safetrack {
@@ -25,16 +26,8 @@ const char* const kSolveTimeMetric = "solve_us_mean";
 // The metric's name as summary.csv spells it, with its unit where it has
 // one (the starter errors and costs mix units and have none).
 std::string MetricLabel(const std::string& metric) {
-  auto starts = [&](const char* prefix) {
-    return metric.rfind(prefix, 0) == 0;
-  };
-  const char* unit = nullptr;
-  if (starts("position_error") || metric == "min_clearance") unit = "m";
-  if (starts("heading_error")) unit = "rad";
-  if (starts("solve_us")) unit = "µs";
-  if (metric == "wall_s") unit = "s";
-  if (metric == "collisions" || metric == "clipped_steps") unit = "steps";
-  return unit == nullptr ? metric : metric + " (" + unit + ")";
+  const std::string unit = MetricUnit(metric);
+  return unit.empty() ? metric : metric + " (" + unit + ")";
 }
 
 // Per case with records: stats[0] of the request's metric, stats[1] of the

@@ -11,6 +11,7 @@
 #include <map>
 
 #include "src/base/xml_escape.h"
+#include "src/sim/metrics.h"
 
 namespace safetrack {
 namespace {
@@ -299,17 +300,6 @@ std::string FormatReportHtml(const ReportDocument& document) {
       "<footer>Written by <code>safetrack report</code>.</footer>\n"
       "</main>\n</body>\n</html>\n";
   return out;
-}
-
-std::string MetricUnit(const std::string& key) {
-  const auto starts = [&key](const char* prefix) {
-    return key.compare(0, std::strlen(prefix), prefix) == 0;
-  };
-  if (starts("position_error_") || key == "min_clearance") return "m";
-  if (starts("heading_error_")) return "rad";
-  if (starts("solve_us_")) return "µs";
-  if (key == "wall_s") return "s";
-  return "";
 }
 
 std::string EscapeHtml(const std::string& text) { return EscapeXml(text); }

@@ -51,10 +51,6 @@ struct ReportDocument {
 std::string FormatReportMarkdown(const ReportDocument& document);
 std::string FormatReportHtml(const ReportDocument& document);
 
-// The unit of a metrics.json key ("m", "rad", "µs", "s"), empty when it
-// has none or is not known.
-std::string MetricUnit(const std::string& key);
-
 // Text for HTML element content and attribute values: & < > " ' become
 // character references.
 std::string EscapeHtml(const std::string& text);

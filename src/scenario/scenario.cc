@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <limits>
 #include <sstream>
 
 #include "src/base/csv.h"
@@ -230,6 +231,19 @@ void ApplyP(const TomlSection& s, Scenario* out) {
   if (s.Has("k_w")) out->p.k_w = s.NumberAtLeast("k_w", 0.0);
 }
 
+// Reports an options struct's IsValid error, "key: expected ...", at that
+// key of the section: the section gave it, as every section is checked when
+// it is applied.
+[[noreturn]] void FailOptions(const TomlSection& s, const std::string& error) {
+  const std::size_t colon = error.find(": ");
+  if (colon == std::string::npos || !s.Has(error.substr(0, colon))) {
+    throw InputError(s.FullKey(error));  // "cec." + error
+  }
+  const std::string key = error.substr(0, colon);
+  s.Fail(key,
+         error.substr(colon + 2) + ", found " + Describe(*s.table().get(key)));
+}
+
 void ApplyCec(const TomlSection& s, Scenario* out) {
   s.AllowOnly({"solver",
                "horizon",
@@ -253,88 +267,51 @@ void ApplyCec(const TomlSection& s, Scenario* out) {
                "detour_trigger",
                "penalty_distance"});
   CecOptions& cec = out->cec;
-  if (s.Has("solver")) {
-    cec.solver = s.Choice("solver", kCecSolverNames);
-  }
+  // Types here; ranges once, in CecOptions::IsValid, below.
+  // Integers beyond int are clamped to its ends, which no range admits:
+  // IsValid refuses them with the range and the value as written.
+  auto integer = [&s](const char* key, int* value) {
+    if (!s.Has(key)) return false;
+    const std::int64_t read =
+        s.Integer(key, std::numeric_limits<std::int64_t>::min(),
+                  std::numeric_limits<std::int64_t>::max());
+    *value = static_cast<int>(
+        std::clamp<std::int64_t>(read, std::numeric_limits<int>::min(),
+                                 std::numeric_limits<int>::max()));
+    return true;
+  };
+  auto number = [&s](const char* key, double* value) {
+    if (s.Has(key)) *value = s.Number(key);
+    return s.Has(key);
+  };
+  if (s.Has("solver")) cec.solver = s.Choice("solver", kCecSolverNames);
   StepScaledCecDefaults& given = out->cec_step_defaults;
-  if (s.Has("horizon")) {
-    cec.horizon = static_cast<int>(s.Integer("horizon", 1, 500));
-    given.horizon_given = true;
-  }
-  if (s.Has("gamma")) {
-    const double gamma = s.Number("gamma");
-    if (!(gamma > 0 && gamma <= 1)) {
-      s.Fail("gamma",
-             "expected a discount in (0, 1], found " + FormatDouble(gamma));
-    }
-    cec.gamma = gamma;
-  }
+  if (integer("horizon", &cec.horizon)) given.horizon_given = true;
+  number("gamma", &cec.gamma);
   if (s.Has("Q")) cec.Q = s.Weight("Q", true);
-  if (s.Has("q")) cec.q = s.NumberAtLeast("q", 0.0);
+  number("q", &cec.q);
   if (s.Has("R")) cec.R = s.Weight("R", true);
-  if (s.Has("terminal_weight")) {
-    cec.terminal_weight = s.NumberAtLeast("terminal_weight", 0.0);
-  }
-  if (s.Has("obstacle_weight")) {
-    cec.obstacle_weight = s.NumberAtLeast("obstacle_weight", 0.0);
-  }
-  if (s.Has("wall_weight")) {
-    cec.wall_weight = s.NumberAtLeast("wall_weight", 0.0);
-  }
-  if (s.Has("margin")) cec.margin_m = s.NumberAtLeast("margin", 0.0);
-  if (s.Has("margin_sigma_multiple")) {
-    cec.margin_sigma_multiple = s.NumberAtLeast("margin_sigma_multiple", 0.0);
-  }
-  if (s.Has("margin_growth_steps")) {
-    cec.margin_growth_steps =
-        static_cast<int>(s.Integer("margin_growth_steps", 1, 500));
+  number("terminal_weight", &cec.terminal_weight);
+  number("obstacle_weight", &cec.obstacle_weight);
+  number("wall_weight", &cec.wall_weight);
+  number("margin", &cec.margin_m);
+  number("margin_sigma_multiple", &cec.margin_sigma_multiple);
+  if (integer("margin_growth_steps", &cec.margin_growth_steps)) {
     given.margin_growth_steps_given = true;
   }
-  if (s.Has("penalty_smoothing")) {
-    cec.penalty_smoothing_m = s.NumberAtLeast("penalty_smoothing", 0.0);
-  }
-  if (s.Has("obstacle_lookahead")) {
-    cec.obstacle_lookahead_m = s.NumberAtLeast("obstacle_lookahead", 0.0);
+  number("penalty_smoothing", &cec.penalty_smoothing_m);
+  if (number("obstacle_lookahead", &cec.obstacle_lookahead_m)) {
     given.obstacle_lookahead_given = true;
   }
-  if (s.Has("limit_weight")) {
-    cec.limit_weight = s.NumberAtLeast("limit_weight", 0.0);
-  }
-  if (s.Has("limit_margin")) {
-    const double margin = s.Number("limit_margin");
-    if (!(margin >= 0 && margin < 0.5)) {
-      s.Fail("limit_margin",
-             "expected a fraction of the control range in "
-             "[0, 0.5), found " +
-                 FormatDouble(margin));
-    }
-    cec.limit_margin = margin;
-  }
-  if (s.Has("max_iterations")) {
-    cec.max_iterations = static_cast<int>(s.Integer("max_iterations", 1, 1000));
-  }
-  if (s.Has("function_tolerance")) {
-    const double tolerance = s.Number("function_tolerance");
-    if (!(tolerance > 0 && tolerance < 1)) {
-      s.Fail("function_tolerance",
-             "expected a fraction in (0, 1), found " + FormatDouble(tolerance));
-    }
-    cec.function_tolerance = tolerance;
-  }
-  if (s.Has("time_budget_us")) {
-    cec.time_budget_us = s.NumberAtLeast("time_budget_us", 0.0);
-  }
-  if (s.Has("detour_trigger")) {
-    cec.detour_trigger = s.NumberAtLeast("detour_trigger", 0.0);
-  }
-  if (s.Has("penalty_distance")) {
-    const double distance = s.Number("penalty_distance");
-    if (!(distance > 0)) {
-      s.Fail("penalty_distance",
-             "expected a distance > 0, found " + FormatDouble(distance));
-    }
-    cec.penalty_distance_m = distance;
-  }
+  number("limit_weight", &cec.limit_weight);
+  number("limit_margin", &cec.limit_margin);
+  integer("max_iterations", &cec.max_iterations);
+  number("function_tolerance", &cec.function_tolerance);
+  number("time_budget_us", &cec.time_budget_us);
+  number("detour_trigger", &cec.detour_trigger);
+  number("penalty_distance", &cec.penalty_distance_m);
+  std::string error;
+  if (!cec.IsValid(&error)) FailOptions(s, error);
 }
 
 void ApplySafety(const TomlSection& s, Scenario* out) {
@@ -343,19 +320,13 @@ void ApplySafety(const TomlSection& s, Scenario* out) {
   if (s.Has("mode")) {
     ParseSafetyMode(s.Choice("mode", {"auto", "on", "off"}), &safety.mode);
   }
-  if (s.Has("margin")) safety.margin_m = s.NumberAtLeast("margin", 0.0);
+  if (s.Has("margin")) safety.margin_m = s.Number("margin");
   if (s.Has("margin_sigma_multiple")) {
-    safety.margin_sigma_multiple =
-        s.NumberAtLeast("margin_sigma_multiple", 0.0);
+    safety.margin_sigma_multiple = s.Number("margin_sigma_multiple");
   }
-  if (s.Has("decay")) {
-    const double decay = s.Number("decay");
-    if (!(decay > 0 && decay <= 1)) {
-      s.Fail("decay",
-             "expected a fraction in (0, 1], found " + FormatDouble(decay));
-    }
-    safety.decay = decay;
-  }
+  if (s.Has("decay")) safety.decay = s.Number("decay");
+  std::string error;
+  if (!safety.IsValid(&error)) FailOptions(s, error);
 }
 
 void ApplyCost(const TomlSection& s, Scenario* out) {

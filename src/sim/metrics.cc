@@ -103,41 +103,127 @@ Metrics ComputeMetrics(const TrajectoryRecord& record, const World& world,
   return m;
 }
 
+const std::vector<MetricField>& MetricFields() {
+  static const std::vector<MetricField>* fields = [] {
+    auto* out = new std::vector<MetricField>;
+    auto number = [out](const char* name, const char* unit,
+                        double Metrics::*member) {
+      out->push_back({name, unit, false,
+                      [member](const Metrics& m) { return m.*member; },
+                      [member](Metrics* m, double x) { m->*member = x; }});
+    };
+    auto count = [out](const char* name, const char* unit,
+                       int Metrics::*member) {
+      out->push_back({name, unit, true,
+                      [member](const Metrics& m) {
+                        return static_cast<double>(m.*member);
+                      },
+                      [member](Metrics* m, double x) {
+                        m->*member = static_cast<int>(x);
+                      }});
+    };
+    number("starter_error", "", &Metrics::starter_error);
+    number("starter_error_wrapped", "", &Metrics::starter_error_wrapped);
+    number("position_error_mean", "m", &Metrics::position_error_mean);
+    number("position_error_rms", "m", &Metrics::position_error_rms);
+    number("position_error_max", "m", &Metrics::position_error_max);
+    number("heading_error_mean", "rad", &Metrics::heading_error_mean);
+    number("heading_error_max", "rad", &Metrics::heading_error_max);
+    count("collisions", "steps", &Metrics::collisions);
+    number("min_clearance", "m", &Metrics::min_clearance);
+    number("control_effort", "", &Metrics::control_effort);
+    number("discounted_cost", "", &Metrics::discounted_cost);
+    count("clipped_steps", "steps", &Metrics::clipped_steps);
+    count("safety_interventions", "steps", &Metrics::safety_interventions);
+    for (int i = 0; i < kSolverStatusCount; ++i) {
+      out->push_back(
+          {"status_" + std::string(ToString(static_cast<SolverStatus>(i))),
+           "steps", true,
+           [i](const Metrics& m) {
+             return static_cast<double>(m.status_counts[i]);
+           },
+           [i](Metrics* m, double x) {
+             m->status_counts[i] = static_cast<int>(x);
+           }});
+    }
+    number("iterations_mean", "", &Metrics::iterations_mean);
+    count("iterations_max", "", &Metrics::iterations_max);
+    number("solve_us_mean", "µs", &Metrics::solve_us_mean);
+    number("solve_us_median", "µs", &Metrics::solve_us_median);
+    number("solve_us_p99", "µs", &Metrics::solve_us_p99);
+    number("solve_us_max", "µs", &Metrics::solve_us_max);
+    number("wall_s", "s", &Metrics::wall_s);
+    count("steps", "steps", &Metrics::steps);
+    return out;
+  }();
+  return *fields;
+}
+
+const MetricField* FindMetricField(std::string_view name) {
+  for (const MetricField& field : MetricFields()) {
+    if (field.name == name) return &field;
+  }
+  return nullptr;
+}
+
+std::string MetricUnit(std::string_view name) {
+  const MetricField* field = FindMetricField(name);
+  return field == nullptr ? std::string() : field->unit;
+}
+
 std::string FormatMetricsJson(const Metrics& m) {
   nlohmann::ordered_json json;
-  auto number = [](double value) {
-    return std::isfinite(value) ? nlohmann::ordered_json(value)
-                                : nlohmann::ordered_json(nullptr);
-  };
-  json["starter_error"] = number(m.starter_error);
-  json["starter_error_wrapped"] = number(m.starter_error_wrapped);
-  json["position_error_mean"] = number(m.position_error_mean);
-  json["position_error_rms"] = number(m.position_error_rms);
-  json["position_error_max"] = number(m.position_error_max);
-  json["heading_error_mean"] = number(m.heading_error_mean);
-  json["heading_error_max"] = number(m.heading_error_max);
-  json["collisions"] = m.collisions;
-  json["min_clearance"] = number(m.min_clearance);
-  json["control_effort"] = number(m.control_effort);
-  json["discounted_cost"] = number(m.discounted_cost);
-  json["clipped_steps"] = m.clipped_steps;
-  json["safety_interventions"] = m.safety_interventions;
-  for (int i = 0; i < kSolverStatusCount; ++i) {
-    json["status_" + std::string(ToString(static_cast<SolverStatus>(i)))] =
-        m.status_counts[i];
+  for (const MetricField& field : MetricFields()) {
+    const double value = field.get(m);
+    if (field.integer) {
+      json[field.name] = static_cast<std::int64_t>(value);
+    } else if (std::isfinite(value)) {
+      json[field.name] = value;
+    } else {
+      json[field.name] = nullptr;
+    }
   }
-  json["iterations_mean"] = number(m.iterations_mean);
-  json["iterations_max"] = m.iterations_max;
-  json["solve_us_mean"] = number(m.solve_us_mean);
-  json["solve_us_median"] = number(m.solve_us_median);
-  json["solve_us_p99"] = number(m.solve_us_p99);
-  json["solve_us_max"] = number(m.solve_us_max);
-  json["wall_s"] = number(m.wall_s);
-  json["steps"] = m.steps;
   json["seed"] = m.seed;
   json["controller"] = m.controller;
   json["noise"] = m.noise;
   return json.dump(2) + "\n";
+}
+
+bool ParseMetricsJson(std::string_view text, Metrics* metrics) {
+  nlohmann::ordered_json json;
+  try {
+    json = nlohmann::ordered_json::parse(text);
+  } catch (const nlohmann::json::exception&) {
+    return false;
+  }
+  const std::vector<MetricField>& fields = MetricFields();
+  if (!json.is_object() || json.size() != fields.size() + 3) return false;
+  for (const MetricField& field : fields) {
+    const auto found = json.find(field.name);
+    if (found == json.end()) return false;
+    if (field.integer) {
+      if (!found->is_number_integer()) return false;
+      field.set(metrics, static_cast<double>(found->get<std::int64_t>()));
+    } else if (found->is_null()) {
+      field.set(metrics, NAN);
+    } else if (found->is_number()) {
+      field.set(metrics, found->get<double>());
+    } else {
+      return false;
+    }
+  }
+  const auto seed = json.find("seed");
+  const auto controller = json.find("controller");
+  const auto noise = json.find("noise");
+  if (seed == json.end() || !seed->is_number_unsigned() ||
+      controller == json.end() || !controller->is_string() ||
+      noise == json.end() || !noise->is_string()) {
+    return false;
+  }
+  metrics->seed = seed->get<std::uint64_t>();
+  metrics->controller = controller->get<std::string>();
+  metrics->noise = noise->get<std::string>();
+  return true;
 }
 
 std::string FormatMetricsTable(const Metrics& m) {

@@ -5,7 +5,9 @@
 
 #include <array>
 #include <cstdint>
+#include <functional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "src/model/cost.h"
@@ -49,6 +51,27 @@ struct Metrics {
   std::string noise;
 };
 
+// One number of metrics.json: its key, its unit ("" where it has none: the
+// starter errors and costs mix units) and how to read and set it in a
+// Metrics (NaN where it was not measured). MetricFields() is the one list
+// of metrics: metrics.json, the sweeps' columns and statistics, and the
+// units of reports and figures all come from it.
+struct MetricField {
+  std::string name;
+  std::string unit;
+  bool integer = false;  // a count, written as an integer
+  std::function<double(const Metrics&)> get;
+  std::function<void(Metrics*, double)> set;
+};
+
+// In metrics.json's order. The run's seed, controller and noise, which
+// name the run rather than measure it, are not among them.
+const std::vector<MetricField>& MetricFields();
+// The field of that name, or nullptr.
+const MetricField* FindMetricField(std::string_view name);
+// The unit of a metric; "" for none and for a name not in the list.
+std::string MetricUnit(std::string_view name);
+
 // `limits` tell clipped requests apart from the safety filter's changes.
 Metrics ComputeMetrics(const TrajectoryRecord& record, const World& world,
                        const ControlLimits& limits, const StageCost& cost);
@@ -66,6 +89,9 @@ double Percentile(const std::vector<double>& sorted, double percent);
 
 // The JSON object, keys in a fixed order; NaN values are written as null.
 std::string FormatMetricsJson(const Metrics& metrics);
+// Reads what FormatMetricsJson writes (every key, of its type, and no
+// other); false, leaving `metrics` unspecified, on anything else.
+bool ParseMetricsJson(std::string_view text, Metrics* metrics);
 // A short aligned table for the terminal.
 std::string FormatMetricsTable(const Metrics& metrics);
 

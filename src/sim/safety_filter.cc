@@ -116,12 +116,14 @@ bool SafetyOptions::IsValid(std::string* error) const {
     return false;
   };
   if (!(margin_m >= 0 && std::isfinite(margin_m))) {
-    return fail("margin: expected a finite number >= 0");
+    return fail("margin: expected a number >= 0");
   }
   if (!(margin_sigma_multiple >= 0 && std::isfinite(margin_sigma_multiple))) {
-    return fail("margin_sigma_multiple: expected a finite number >= 0");
+    return fail("margin_sigma_multiple: expected a number >= 0");
   }
-  if (!(decay > 0 && decay <= 1)) return fail("decay: expected (0, 1]");
+  if (!(decay > 0 && decay <= 1)) {
+    return fail("decay: expected a fraction in (0, 1]");
+  }
   return true;
 }
 

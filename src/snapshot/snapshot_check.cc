@@ -15,6 +15,7 @@
 #include "src/base/input_error.h"
 #include "src/base/number_format.h"
 #include "src/scenario/scenario.h"
+#include "src/sim/metrics.h"
 #include "src/sim/trajectory.h"
 #include "src/snapshot/snapshot_compare.h"
 #include "src/snapshot/snapshot_images.h"
@@ -163,8 +164,11 @@ void CompareMetrics(const fs::path& golden, const fs::path& fresh,
                                          " moved slightly)");
   if (exceeding == 0) return;
   for (const MetricChange& change : c.changes) {
+    const std::string unit = MetricUnit(change.key);
     std::string line =
-        Pad(change.key, 24) + Pad(change.golden + " → " + change.fresh, 48);
+        Pad(change.key, 24) + Pad(change.golden + " → " + change.fresh +
+                                      (unit.empty() ? "" : " " + unit),
+                                  48);
     if (!std::isnan(change.difference)) {
       double a = 0.0, b = 0.0;
       std::sscanf(change.golden.c_str(), "%lf", &a);

@@ -238,7 +238,8 @@ std::vector<std::uint64_t> ReadSeeds(const TomlSection& s) {
 std::string MetricName(const TomlSection& s, const toml::node& node,
                        std::string_view key) {
   const auto* text = node.as_string();
-  const std::vector<std::string>& names = NumericMetricNames();
+  std::vector<std::string> names;
+  for (const MetricField& field : MetricFields()) names.push_back(field.name);
   if (text == nullptr) {
     s.FailAt(node, key, "expected a metric name, found " + Describe(node));
   }
@@ -276,21 +277,6 @@ Json PlanContentJson(const SweepPlan& plan) {
 }
 
 }  // namespace
-
-const std::vector<std::string>& NumericMetricNames() {
-  static const std::vector<std::string>* names = [] {
-    auto* out = new std::vector<std::string>;
-    const Json json = Json::parse(FormatMetricsJson(Metrics{}));
-    for (auto item = json.begin(); item != json.end(); ++item) {
-      if (item.key() != "seed" &&
-          (item.value().is_number() || item.value().is_null())) {
-        out->push_back(item.key());
-      }
-    }
-    return out;
-  }();
-  return *names;
-}
 
 std::vector<std::string> DefaultSweepMetrics() {
   return {"starter_error_wrapped", "position_error_mean",

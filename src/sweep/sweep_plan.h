@@ -88,10 +88,6 @@ ExpandedSweep ParseSweep(const std::string& text, const std::string& source,
                          const std::string& base_folder,
                          const SweepLoadOptions& options = {});
 
-// The metrics.json keys that are numbers, in file order: what `metrics` may
-// name and what runs.csv has after case and seed.
-const std::vector<std::string>& NumericMetricNames();
-
 // The summary's metrics when the file names none.
 std::vector<std::string> DefaultSweepMetrics();
 

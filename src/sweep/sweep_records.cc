@@ -29,7 +29,7 @@ std::string FormatRecordLine(const RunRecord& record) {
   json["run"] = record.run;
   json["case"] = record.case_name;
   json["seed"] = record.seed;
-  json["metrics"] = Json::parse(record.metrics_json);
+  json["metrics"] = Json::parse(FormatMetricsJson(record.metrics));
   const std::string text = json.dump();
   return HashText(Fnv1a64(text.data(), text.size())) + " " + text + "\n";
 }
@@ -51,7 +51,9 @@ bool ParseRecordLine(std::string_view line, RunRecord* record) {
     record->run = json.at("run").get<std::size_t>();
     record->case_name = json.at("case").get<std::string>();
     record->seed = json.at("seed").get<std::uint64_t>();
-    record->metrics_json = json.at("metrics").dump();
+    if (!ParseMetricsJson(json.at("metrics").dump(), &record->metrics)) {
+      return false;
+    }
   } catch (const nlohmann::json::exception&) {
     return false;
   }

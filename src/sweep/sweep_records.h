@@ -20,6 +20,7 @@
 #include <string_view>
 #include <vector>
 
+#include "src/sim/metrics.h"
 #include "src/sweep/sweep_plan.h"
 
 namespace safetrack {
@@ -28,7 +29,7 @@ struct RunRecord {
   std::size_t run = 0;
   std::string case_name;
   std::uint64_t seed = 0;
-  std::string metrics_json;  // the run's metrics.json as one-line JSON
+  Metrics metrics;  // the run's metrics.json
 };
 
 // The line for a record, with its checksum and the final newline.

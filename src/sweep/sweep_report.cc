@@ -7,6 +7,7 @@
 
 #include "src/base/files.h"
 #include "src/base/number_format.h"
+#include "src/sim/metrics.h"
 #include "src/sim/trajectory.h"
 
 namespace safetrack {
@@ -27,18 +28,6 @@ std::string Cell(double value) {
 
 Json JsonNumber(double value) {
   return std::isfinite(value) ? Json(value) : Json(nullptr);
-}
-
-double NumberOf(const Json& value) {
-  return value.is_number() ? value.get<double>() : NAN;
-}
-
-std::string CellOf(const Json& value) {
-  if (value.is_null()) return "";
-  if (value.is_number_integer()) return value.dump();
-  if (value.is_number()) return FormatDouble(value.get<double>());
-  if (value.is_string()) return CsvField(value.get<std::string>());
-  return CsvField(value.dump());
 }
 
 // "mean ± half-width", with the half-width to two significant digits and the
@@ -83,12 +72,15 @@ std::vector<CaseSummary> Summarize(const SweepPlan& plan,
                                    const std::vector<RunRecord>& records) {
   std::vector<std::vector<std::vector<double>>> values(
       plan.cases.size(), std::vector<std::vector<double>>(plan.metrics.size()));
+  std::vector<const MetricField*> fields;
+  for (const std::string& name : plan.metrics) {
+    fields.push_back(FindMetricField(name));
+  }
   for (const RunRecord& record : records) {
-    const Json metrics = Json::parse(record.metrics_json);
     auto& per_case = values[plan.case_of(record.run)];
-    for (std::size_t m = 0; m < plan.metrics.size(); ++m) {
-      const auto found = metrics.find(plan.metrics[m]);
-      per_case[m].push_back(found == metrics.end() ? NAN : NumberOf(*found));
+    for (std::size_t m = 0; m < fields.size(); ++m) {
+      per_case[m].push_back(
+          fields[m] == nullptr ? NAN : fields[m]->get(record.metrics));
     }
   }
   std::vector<CaseSummary> summary;
@@ -105,25 +97,29 @@ std::vector<CaseSummary> Summarize(const SweepPlan& plan,
   return summary;
 }
 
+// Every metric, then the run's controller and noise, as metrics.json orders
+// them.
 std::string FormatRunsCsv(const std::vector<RunRecord>& records) {
-  std::vector<std::string> columns;
-  if (!records.empty()) {
-    const Json first = Json::parse(records.front().metrics_json);
-    for (auto item = first.begin(); item != first.end(); ++item) {
-      if (item.key() != "seed") columns.push_back(item.key());
-    }
-  }
+  const std::vector<MetricField>& fields = MetricFields();
   std::string out = "case,seed";
-  for (const std::string& column : columns) out += "," + column;
+  if (!records.empty()) {
+    for (const MetricField& field : fields) out += "," + field.name;
+    out += ",controller,noise";
+  }
   out += "\n";
   for (const RunRecord& record : records) {
-    const Json metrics = Json::parse(record.metrics_json);
     out += CsvField(record.case_name) + "," + std::to_string(record.seed);
-    for (const std::string& column : columns) {
-      const auto found = metrics.find(column);
-      out += "," + (found == metrics.end() ? std::string() : CellOf(*found));
+    for (const MetricField& field : fields) {
+      const double value = field.get(record.metrics);
+      out += ",";
+      if (field.integer) {
+        out += std::to_string(static_cast<std::int64_t>(value));
+      } else {
+        out += Cell(value);
+      }
     }
-    out += "\n";
+    out += "," + CsvField(record.metrics.controller) + "," +
+           CsvField(record.metrics.noise) + "\n";
   }
   return out;
 }

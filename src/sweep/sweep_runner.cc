@@ -87,7 +87,7 @@ class PreparedCases {
     record.run = run;
     record.case_name = plan.cases[c].name;
     record.seed = options.seed;
-    record.metrics_json = nlohmann::ordered_json::parse(metrics_json).dump();
+    record.metrics = std::move(metrics);
     return record;
   }
 

@@ -218,6 +218,32 @@ TEST(ScenarioValidationTest, ReportsFileLineKeyAndExpectation) {
             "found an array of 2 elements");
 }
 
+// The [cec] and [safety] ranges are checked in one place, the options'
+// IsValid: a file and options built in code are held to the same range.
+TEST(ScenarioValidationTest, OptionRangesAreCheckedOnce) {
+  EXPECT_EQ(ErrorOf("[cec]\nmax_iterations = 2000\n"),
+            "test.toml:2:18: cec.max_iterations: expected an integer from 1 "
+            "to 1000, found 2000");
+  CecOptions cec;
+  cec.max_iterations = 2000;
+  std::string error;
+  EXPECT_FALSE(cec.IsValid(&error));
+  EXPECT_EQ(error, "max_iterations: expected an integer from 1 to 1000");
+  EXPECT_EQ(ErrorOf("[cec]\ngamma = 1.5\n"),
+            "test.toml:2:9: cec.gamma: expected a discount in (0, 1], found "
+            "1.5");
+  EXPECT_EQ(ErrorOf("[cec]\nhorizon = 99999999999\n"),
+            "test.toml:2:11: cec.horizon: expected an integer from 1 to 500, "
+            "found 99999999999");
+  EXPECT_EQ(ErrorOf("[safety]\ndecay = 0\n"),
+            "test.toml:2:9: safety.decay: expected a fraction in (0, 1], "
+            "found 0");
+  SafetyOptions safety;
+  safety.decay = 0;
+  EXPECT_FALSE(safety.IsValid(&error));
+  EXPECT_EQ(error, "decay: expected a fraction in (0, 1]");
+}
+
 TEST(ScenarioValidationTest, UnknownKeysSuggestTheClosest) {
   EXPECT_EQ(ErrorOf("[noise]\nsigm = [1, 1, 1]\n"),
             "test.toml:2:1: noise.sigm: unknown key (did you mean "

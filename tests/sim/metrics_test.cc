@@ -105,5 +105,61 @@ TEST(MetricsTest, JsonIsFlatWithStableKeysAndNullForUnmeasured) {
   }
 }
 
+// The one list of metrics: it is metrics.json, key for key in order, and
+// what FormatMetricsJson writes reads back to the same numbers.
+TEST(MetricsTest, FieldsAreTheJsonKeysAndRoundTrip) {
+  Metrics m =
+      ComputeMetrics(ThreeRows(), World{}, ControlLimits{}, StageCost{});
+  m.collisions = 3;
+  m.status_counts[2] = 7;
+  m.seed = 12;
+  m.controller = "cec";
+  m.noise = "off";
+  m.solve_us_p99 = NAN;  // not measured: null
+  const std::string text = FormatMetricsJson(m);
+  const nlohmann::ordered_json json = nlohmann::ordered_json::parse(text);
+  const std::vector<MetricField>& fields = MetricFields();
+  ASSERT_EQ(json.size(), fields.size() + 3);
+  auto item = json.begin();
+  for (const MetricField& field : fields) {
+    EXPECT_EQ(item.key(), field.name);
+    EXPECT_EQ(item.value().is_number_integer(), field.integer) << field.name;
+    ++item;
+  }
+  EXPECT_EQ(item.key(), "seed");
+  EXPECT_EQ(FindMetricField("status_max_iterations")->get(m), 7.0);
+  EXPECT_EQ(FindMetricField("nonsense"), nullptr);
+
+  Metrics back;
+  ASSERT_TRUE(ParseMetricsJson(text, &back));
+  EXPECT_EQ(FormatMetricsJson(back), text);
+  EXPECT_TRUE(std::isnan(back.solve_us_p99));
+  EXPECT_EQ(back.wall_s, 0.25);
+  EXPECT_EQ(back.controller, "cec");
+  // Not what FormatMetricsJson writes: refused.
+  Metrics ignored;
+  EXPECT_FALSE(ParseMetricsJson("{\"collisions\": 1}", &ignored));
+  EXPECT_FALSE(ParseMetricsJson("[1, 2]", &ignored));
+  EXPECT_FALSE(ParseMetricsJson("{", &ignored));
+  nlohmann::ordered_json wrong = json;
+  wrong["collisions"] = 1.5;
+  EXPECT_FALSE(ParseMetricsJson(wrong.dump(), &ignored));
+  wrong = json;
+  wrong["extra"] = 1;
+  EXPECT_FALSE(ParseMetricsJson(wrong.dump(), &ignored));
+}
+
+TEST(MetricsTest, UnitsAreDefinedOnce) {
+  EXPECT_EQ(MetricUnit("position_error_mean"), "m");
+  EXPECT_EQ(MetricUnit("min_clearance"), "m");
+  EXPECT_EQ(MetricUnit("heading_error_max"), "rad");
+  EXPECT_EQ(MetricUnit("solve_us_p99"), "µs");
+  EXPECT_EQ(MetricUnit("wall_s"), "s");
+  EXPECT_EQ(MetricUnit("collisions"), "steps");
+  EXPECT_EQ(MetricUnit("safety_interventions"), "steps");
+  EXPECT_EQ(MetricUnit("starter_error"), "");
+  EXPECT_EQ(MetricUnit("controller"), "");
+}
+
 }  // namespace
 }  // namespace safetrack

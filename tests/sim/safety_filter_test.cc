@@ -85,11 +85,11 @@ TEST(SafetyFilterTest, OptionsValidateTheirRanges) {
   SafetyOptions options;
   options.decay = 0.0;
   EXPECT_FALSE(options.IsValid(&error));
-  EXPECT_EQ(error, "decay: expected (0, 1]");
+  EXPECT_EQ(error, "decay: expected a fraction in (0, 1]");
   options = SafetyOptions{};
   options.margin_m = -0.1;
   EXPECT_FALSE(options.IsValid(&error));
-  EXPECT_EQ(error, "margin: expected a finite number >= 0");
+  EXPECT_EQ(error, "margin: expected a number >= 0");
 }
 
 TEST(SafetyFilterTest, MarginAddsTheNoiseMultiple) {

@@ -299,10 +299,11 @@ TEST_F(SweepRunTest, SummaryOfHandMadeRecords) {
     record.run = run;
     record.case_name = plan.cases[plan.case_of(run)].name;
     record.seed = plan.seed_of(run);
-    record.metrics_json =
-        "{\"position_error_mean\":" + FormatDouble(values[run]) +
-        ",\"collisions\":" + std::to_string(collisions[run]) +
-        ",\"solve_us_mean\":null,\"seed\":" + std::to_string(record.seed) + "}";
+    record.metrics.position_error_mean = values[run];
+    record.metrics.collisions = collisions[run];
+    record.metrics.seed = record.seed;
+    record.metrics.controller = "cec";
+    record.metrics.noise = "default";
     records.push_back(record);
   }
   const std::vector<CaseSummary> summary = Summarize(plan, records);
@@ -316,10 +317,22 @@ TEST_F(SweepRunTest, SummaryOfHandMadeRecords) {
               4.302652729749464 * std::sqrt(0.07 / 3.0), 1e-12);
   EXPECT_DOUBLE_EQ(summary[0].stats[1].mean, 1.0);
   EXPECT_DOUBLE_EQ(summary[1].stats[0].std, 0.0);
-  EXPECT_EQ(FormatRunsCsv(records),
-            "case,seed,position_error_mean,collisions,solve_us_mean\n"
-            "a,1,0.1,0,\na,2,0.2,1,\na,3,0.6,2,\n"
-            "b,1,1,3,\nb,2,1,3,\nb,3,1,3,\n");
+  // Every metric in metrics.json's order, counts as integers, values not
+  // measured (the solve times here) empty.
+  const std::vector<std::string> runs = Lines(FormatRunsCsv(records));
+  ASSERT_EQ(runs.size(), 7u);
+  EXPECT_EQ(runs[0],
+            "case,seed,starter_error,starter_error_wrapped,position_error_mean,"
+            "position_error_rms,position_error_max,heading_error_mean,"
+            "heading_error_max,collisions,min_clearance,control_effort,"
+            "discounted_cost,clipped_steps,safety_interventions,status_ok,"
+            "status_converged,status_max_iterations,status_time_budget,"
+            "status_failed,status_non_finite_input,iterations_mean,"
+            "iterations_max,solve_us_mean,solve_us_median,solve_us_p99,"
+            "solve_us_max,wall_s,steps,controller,noise");
+  EXPECT_EQ(runs[3],
+            "a,3,0,0,0.6,0,0,0,0,2,0,0,0,0,0,0,0,0,0,0,0,0,0,,,,,,0,"
+            "cec,default");
   const std::vector<std::string> csv = Lines(FormatSummaryCsv(plan, summary));
   EXPECT_EQ(csv[1].rfind("a,3,0.3,", 0), 0u) << csv[1];
   EXPECT_EQ(csv[1].substr(csv[1].size() - 5), ",0.25");

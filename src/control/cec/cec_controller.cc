@@ -10,6 +10,8 @@
 #include <cstdint>
 #include <limits>
 #include <optional>
+#include <string>
+#include <utility>
 #include <vector>
 
 #include "src/base/angles.h"
@@ -355,60 +357,60 @@ void ReleaseFirstSpeed(CecWorkspace* w) {
 }  // namespace
 
 bool CecOptions::IsValid(std::string* error) const {
+  // Each message is "key: expected ...", the scenario key first: the
+  // scenario reader reports it at that key's line (scenario.cc).
   auto fail = [error](const std::string& what) {
     if (error != nullptr) *error = what;
     return false;
   };
-  auto positive_semidefinite = [](const Eigen::Matrix2d& m, bool definite) {
+  auto positive_definite = [](const Eigen::Matrix2d& m) {
     const double det = m(0, 0) * m(1, 1) - m(0, 1) * m(1, 0);
-    const bool finite = m.allFinite() && m(0, 1) == m(1, 0);
-    return finite && (definite ? m(0, 0) > 0 && det > 0
-                               : m(0, 0) >= 0 && m(1, 1) >= 0 && det >= 0);
+    return m.allFinite() && m(0, 1) == m(1, 0) && m(0, 0) > 0 && det > 0;
   };
-  if (horizon < 1 || horizon > 500) return fail("horizon: expected 1 to 500");
-  if (!(gamma > 0 && gamma <= 1)) return fail("gamma: expected (0, 1]");
-  if (!positive_semidefinite(Q, true)) {
-    return fail("Q: expected symmetric positive definite");
+  if (horizon < 1 || horizon > 500) {
+    return fail("horizon: expected an integer from 1 to 500");
   }
-  if (!positive_semidefinite(R, true)) {
-    return fail("R: expected symmetric positive definite");
+  if (!(gamma > 0 && gamma <= 1)) {
+    return fail("gamma: expected a discount in (0, 1]");
   }
-  const double non_negative[] = {q,
-                                 terminal_weight,
-                                 obstacle_weight,
-                                 wall_weight,
-                                 margin_m,
-                                 margin_sigma_multiple,
-                                 penalty_smoothing_m,
-                                 limit_weight,
-                                 obstacle_lookahead_m};
-  for (double value : non_negative) {
+  if (!positive_definite(Q)) {
+    return fail("Q: expected a symmetric positive definite weight");
+  }
+  if (!positive_definite(R)) {
+    return fail("R: expected a symmetric positive definite weight");
+  }
+  const std::pair<const char*, double> non_negative[] = {
+      {"q", q},
+      {"terminal_weight", terminal_weight},
+      {"obstacle_weight", obstacle_weight},
+      {"wall_weight", wall_weight},
+      {"margin", margin_m},
+      {"margin_sigma_multiple", margin_sigma_multiple},
+      {"penalty_smoothing", penalty_smoothing_m},
+      {"obstacle_lookahead", obstacle_lookahead_m},
+      {"limit_weight", limit_weight},
+      {"time_budget_us", time_budget_us},
+      {"detour_trigger", detour_trigger}};
+  for (const auto& [key, value] : non_negative) {
     if (!(value >= 0 && std::isfinite(value))) {
-      return fail(
-          "q, terminal_weight, obstacle_weight, wall_weight, margin, "
-          "margin_sigma_multiple, penalty_smoothing, limit_weight, "
-          "obstacle_lookahead: "
-          "expected finite values >= 0");
+      return fail(std::string(key) + ": expected a number >= 0");
     }
   }
-  if (!(limit_margin >= 0 && limit_margin < 0.5)) {
-    return fail("limit_margin: expected a fraction in [0, 0.5)");
+  if (margin_growth_steps < 1 || margin_growth_steps > 500) {
+    return fail("margin_growth_steps: expected an integer from 1 to 500");
   }
-  if (max_iterations < 1) return fail("max_iterations: expected >= 1");
-  if (margin_growth_steps < 1) {
-    return fail("margin_growth_steps: expected >= 1");
+  if (!(limit_margin >= 0 && limit_margin < 0.5)) {
+    return fail(
+        "limit_margin: expected a fraction of the control range in [0, 0.5)");
+  }
+  if (max_iterations < 1 || max_iterations > 1000) {
+    return fail("max_iterations: expected an integer from 1 to 1000");
   }
   if (!(function_tolerance > 0 && function_tolerance < 1)) {
-    return fail("function_tolerance: expected (0, 1)");
+    return fail("function_tolerance: expected a fraction in (0, 1)");
   }
-  if (!(time_budget_us >= 0 && std::isfinite(time_budget_us))) {
-    return fail("time_budget_us: expected 0 (off) or a positive number");
-  }
-  if (!(penalty_distance_m > 0)) {
+  if (!(penalty_distance_m > 0 && std::isfinite(penalty_distance_m))) {
     return fail("penalty_distance: expected a distance > 0");
-  }
-  if (!(detour_trigger >= 0)) {
-    return fail("detour_trigger: expected a fraction >= 0");
   }
   return true;
 }

@@ -47,11 +47,9 @@ HandSweep MakeHandSweep(bool timed) {
     record.run = run;
     record.case_name = plan.cases[plan.case_of(run)].name;
     record.seed = plan.seed_of(run);
-    record.metrics_json =
-        "{\"position_error_mean\":" + FormatDouble(c + s / 10) +
-        ",\"starter_error_wrapped\":" + FormatDouble(10 * c + s) +
-        ",\"solve_us_mean\":" +
-        (timed ? FormatDouble(100 * (c + 1) + s) : std::string("null")) + "}";
+    record.metrics.position_error_mean = c + s / 10;
+    record.metrics.starter_error_wrapped = 10 * c + s;
+    record.metrics.solve_us_mean = timed ? 100 * (c + 1) + s : NAN;
     sweep.records.push_back(record);
   }
   return sweep;

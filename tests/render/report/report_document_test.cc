@@ -146,7 +146,7 @@ TEST(ReportDocumentTest, MetricsSideBySide) {
   EXPECT_NE(markdown.find("| metric | unit | pr3-p | pr3-cec |\n"
                           "|---|---|---:|---:|\n"
                           "| `position_error_mean` | m | 0.3000 | 0.1019 |\n"
-                          "| `collisions` |  | 4 | 0 |\n"
+                          "| `collisions` | steps | 4 | 0 |\n"
                           "| `controller` |  | p | cec |\n"
                           "| `solve_us_median` | µs | — | 26.0100 |\n"),
             std::string::npos)
