@@ -114,62 +114,70 @@ void GifSink::AddFrame(const ImageRgba& frame) {
   if (frame.width != setup_.width_px || frame.height != setup_.height_px) {
     throw std::logic_error("GifSink: frame of another size");
   }
-  const int width = frame.width;
-  const int height = frame.height;
   const int delay = DelayOfFrame(frames_added_++);
   const bool first = previous_frame_.pixels.empty();
-
-  // The rectangle that changed since the previous frame.
-  int top = 0, bottom = height - 1, left = 0, right = width - 1;
-  if (!first) {
-    const std::size_t row_bytes = 4u * width;
-    auto row_same = [&](int y) {
-      return std::memcmp(&frame.pixels[y * row_bytes],
-                         &previous_frame_.pixels[y * row_bytes],
-                         row_bytes) == 0;
-    };
-    while (top < height && row_same(top)) ++top;
-    if (top == height) {
-      pending_.delay_cs += delay;
-      return;
-    }
-    while (row_same(bottom)) --bottom;
-    left = width;
-    right = -1;
-    for (int y = top; y <= bottom; ++y) {
-      const std::size_t base = static_cast<std::size_t>(y) * width;
-      int x0 = 0;
-      while (x0 < left &&
-             PixelAt(frame, base + x0) == PixelAt(previous_frame_, base + x0)) {
-        ++x0;
-      }
-      left = std::min(left, x0);
-      int x1 = width - 1;
-      while (x1 > right &&
-             PixelAt(frame, base + x1) == PixelAt(previous_frame_, base + x1)) {
-        --x1;
-      }
-      right = std::max(right, x1);
-    }
+  PixelRect rect{0, 0, frame.width - 1, frame.height - 1};
+  PixelRect changed;
+  if ((!first && !ChangedRect(frame, &rect)) ||
+      !QuantizeRect(frame, first, rect, &changed)) {
+    pending_.delay_cs += delay;  // shows the same picture for longer
+    return;
   }
+  // The previous frame's delay is final now; its buffer is reused.
+  if (has_pending_) WritePending();
+  FillPending(rect, changed, delay);
+}
 
-  // Quantize the rectangle and find the pixels whose shown index changes;
-  // the rectangle then shrinks to them.
-  const int rect_width = right - left + 1;
-  const int rect_height = bottom - top + 1;
+bool GifSink::ChangedRect(const ImageRgba& frame, PixelRect* rect) const {
+  const int width = frame.width;
+  const int height = frame.height;
+  const std::size_t row_bytes = 4u * width;
+  auto row_same = [&](int y) {
+    return std::memcmp(&frame.pixels[y * row_bytes],
+                       &previous_frame_.pixels[y * row_bytes], row_bytes) == 0;
+  };
+  int top = 0, bottom = height - 1;
+  while (top < height && row_same(top)) ++top;
+  if (top == height) return false;
+  while (row_same(bottom)) --bottom;
+  int left = width, right = -1;
+  for (int y = top; y <= bottom; ++y) {
+    const std::size_t base = static_cast<std::size_t>(y) * width;
+    int x0 = 0;
+    while (x0 < left &&
+           PixelAt(frame, base + x0) == PixelAt(previous_frame_, base + x0)) {
+      ++x0;
+    }
+    left = std::min(left, x0);
+    int x1 = width - 1;
+    while (x1 > right &&
+           PixelAt(frame, base + x1) == PixelAt(previous_frame_, base + x1)) {
+      --x1;
+    }
+    right = std::max(right, x1);
+  }
+  *rect = {left, top, right, bottom};
+  return true;
+}
+
+bool GifSink::QuantizeRect(const ImageRgba& frame, bool first,
+                           const PixelRect& rect, PixelRect* changed_rect) {
+  const int width = frame.width;
+  const int rect_width = rect.right - rect.left + 1;
+  const int rect_height = rect.bottom - rect.top + 1;
   changed_.resize(static_cast<std::size_t>(rect_width) * rect_height);
   if (first) previous_frame_ = frame;
-  int min_x = width, max_x = -1, min_y = height, max_y = -1;
+  int min_x = width, max_x = -1, min_y = frame.height, max_y = -1;
   Rgb last_color = 0xFFFFFFFF;
   std::uint8_t last_index = 0;
-  for (int y = top; y <= bottom; ++y) {
+  for (int y = rect.top; y <= rect.bottom; ++y) {
     const std::size_t row_start = static_cast<std::size_t>(y) * width;
     std::uint8_t* changed =
-        &changed_[static_cast<std::size_t>(y - top) * rect_width];
+        &changed_[static_cast<std::size_t>(y - rect.top) * rect_width];
     const std::uint8_t* shown = &displayed_[row_start];
-    for (int x = left; x <= right; ++x) {
+    for (int x = rect.left; x <= rect.right; ++x) {
       const std::size_t p = row_start + x;
-      changed[x - left] = transparent_;
+      changed[x - rect.left] = transparent_;
       if (!first && PixelAt(frame, p) == PixelAt(previous_frame_, p)) continue;
       const std::uint8_t* rgba = &frame.pixels[4 * p];
       const Rgb color = setup_.dither ? DitheredColor(rgba, x, y)
@@ -179,7 +187,7 @@ void GifSink::AddFrame(const ImageRgba& frame) {
         last_index = mapper_->Index(color);
       }
       if (last_index == shown[x]) continue;
-      changed[x - left] = last_index;
+      changed[x - rect.left] = last_index;
       min_x = std::min(min_x, x);
       max_x = std::max(max_x, x);
       min_y = std::min(min_y, y);
@@ -187,48 +195,51 @@ void GifSink::AddFrame(const ImageRgba& frame) {
     }
     // Only the rectangle can differ from the previous frame.
     if (!first) {
-      std::memcpy(&previous_frame_.pixels[4 * (row_start + left)],
-                  &frame.pixels[4 * (row_start + left)], 4u * rect_width);
+      std::memcpy(&previous_frame_.pixels[4 * (row_start + rect.left)],
+                  &frame.pixels[4 * (row_start + rect.left)], 4u * rect_width);
     }
   }
-  if (max_x < 0) {
-    pending_.delay_cs += delay;
-    return;
-  }
+  *changed_rect = {min_x, min_y, max_x, max_y};
+  return max_x >= 0;
+}
+
+void GifSink::FillPending(const PixelRect& rect, const PixelRect& changed,
+                          int delay) {
   // Unchanged pixels are written transparent, except in a gap between two
   // changed pixels of the same colour that the gap already shows: filling
   // it continues the run (better compression) and shows the same picture.
-  // The previous frame's delay is final now; its buffer is reused.
-  if (has_pending_) WritePending();
+  const int width = setup_.width_px;
+  const int rect_width = rect.right - rect.left + 1;
   GifImage& next = pending_;
-  next.width = max_x - min_x + 1;
-  next.height = max_y - min_y + 1;
+  next.width = changed.right - changed.left + 1;
+  next.height = changed.bottom - changed.top + 1;
   next.indices.resize(static_cast<std::size_t>(next.width) * next.height);
-  for (int y = min_y; y <= max_y; ++y) {
+  for (int y = changed.top; y <= changed.bottom; ++y) {
     const std::uint8_t* row =
-        &changed_[static_cast<std::size_t>(y - top) * rect_width];
+        &changed_[static_cast<std::size_t>(y - rect.top) * rect_width];
     std::uint8_t* out =
-        &next.indices[static_cast<std::size_t>(y - min_y) * next.width];
+        &next.indices[static_cast<std::size_t>(y - changed.top) * next.width];
     const std::size_t base = static_cast<std::size_t>(y) * width;
     int run_start = -1;  // first unchanged pixel after a changed one
     std::uint8_t run_color = transparent_;
-    for (int x = min_x; x <= max_x; ++x) {
-      const std::uint8_t value = row[x - left];
-      out[x - min_x] = value;
+    for (int x = changed.left; x <= changed.right; ++x) {
+      const std::uint8_t value = row[x - rect.left];
+      out[x - changed.left] = value;
       if (value == transparent_) {
         if (run_start >= 0 && displayed_[base + x] != run_color) run_start = -1;
         continue;
       }
       if (run_start >= 0 && value == run_color) {
-        std::fill(out + (run_start - min_x), out + (x - min_x), value);
+        std::fill(out + (run_start - changed.left), out + (x - changed.left),
+                  value);
       }
       displayed_[base + x] = value;
       run_color = value;
       run_start = x + 1;
     }
   }
-  next.left = min_x;
-  next.top = min_y;
+  next.left = changed.left;
+  next.top = changed.top;
   next.delay_cs = delay;
   has_pending_ = true;
 }

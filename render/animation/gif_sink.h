@@ -33,7 +33,23 @@ class GifSink final : public FrameSink {
   std::vector<std::string> WrittenFiles() const override;
 
  private:
+  // Inclusive pixel bounds.
+  struct PixelRect {
+    int left = 0, top = 0, right = -1, bottom = -1;
+  };
+
   int DelayOfFrame(int frame) const;
+  // The rectangle of `frame` that differs from the previous frame; false
+  // when none does.
+  bool ChangedRect(const ImageRgba& frame, PixelRect* rect) const;
+  // Quantizes `rect` into changed_ (the palette index of each pixel whose
+  // shown index changes, transparent elsewhere), updates previous_frame_
+  // and returns the bounds of the changed pixels; false when there are none.
+  bool QuantizeRect(const ImageRgba& frame, bool first, const PixelRect& rect,
+                    PixelRect* changed);
+  // Makes pending_ the frame image of the changed pixels and updates
+  // displayed_.
+  void FillPending(const PixelRect& rect, const PixelRect& changed, int delay);
   void WritePending();
 
   std::string path_;

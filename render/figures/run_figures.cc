@@ -105,25 +105,10 @@ LineSeries WallOutline(const World& world) {
   return wall;
 }
 
-}  // namespace
-
-Figure TrajectoryFigure(const std::vector<RunFigureInput>& runs) {
-  Figure figure;
-  figure.title = FigureTitle("Trajectory", runs);
-  figure.height_pt = 340.0;
-  Axes& axes = figure.AddAxes();
-  axes.x_label = "x (m)";
-  axes.y_label = "y (m)";
-  axes.equal_aspect = true;
-  axes.legend = LegendPlace::kOutsideRight;
-  // The arena and obstacles of the first run, the reference of the longest:
-  // runs compared share a scenario but for the controller.
-  const World& world = runs.front().scenario->world;
-  const TrajectoryRecord& longest =
-      *std::max_element(runs.begin(), runs.end(), [](auto& a, auto& b) {
-         return a.record->samples.size() < b.record->samples.size();
-       })->record;
-
+// The view: the arena, grown to every pose and reference point when a run
+// leaves it (padded, with the wall drawn, as it is no longer the frame).
+void SetTrajectoryView(const std::vector<RunFigureInput>& runs,
+                       const World& world, Axes* axes) {
   double x_lo = world.x_limits.lower, x_hi = world.x_limits.upper;
   double y_lo = world.y_limits.lower, y_hi = world.y_limits.upper;
   auto include = [&](double x, double y) {
@@ -140,22 +125,26 @@ Figure TrajectoryFigure(const std::vector<RunFigureInput>& runs) {
       x_lo < world.x_limits.lower || x_hi > world.x_limits.upper ||
       y_lo < world.y_limits.lower || y_hi > world.y_limits.upper;
   if (beyond_arena) {
-    // The wall is no longer the frame: pad the view and draw it.
     const double pad = 0.03 * std::max(x_hi - x_lo, y_hi - y_lo);
     x_lo -= pad, x_hi += pad, y_lo -= pad, y_hi += pad;
-    axes.lines.push_back(WallOutline(world));
+    axes->lines.push_back(WallOutline(world));
   }
-  axes.x_min = x_lo, axes.x_max = x_hi, axes.y_min = y_lo, axes.y_max = y_hi;
+  axes->x_min = x_lo, axes->x_max = x_hi, axes->y_min = y_lo,
+  axes->y_max = y_hi;
+}
 
+// The obstacles, and the margin each group of runs keeps as dashed rings.
+void AddObstaclesAndMargins(const std::vector<RunFigureInput>& runs,
+                            const World& world, Axes* axes) {
   for (const CircleObstacle& obstacle : world.obstacles) {
-    axes.circles.push_back({obstacle.center_x,
-                            obstacle.center_y,
-                            obstacle.radius,
-                            kObstacleColor,
-                            std::nullopt,
-                            1.0,
-                            {},
-                            axes.circles.empty() ? "obstacle" : ""});
+    axes->circles.push_back({obstacle.center_x,
+                             obstacle.center_y,
+                             obstacle.radius,
+                             kObstacleColor,
+                             std::nullopt,
+                             1.0,
+                             {},
+                             axes->circles.empty() ? "obstacle" : ""});
   }
   for (const DrawnMarginGroup& group : DrawnMargins(runs)) {
     const std::string label =
@@ -163,28 +152,21 @@ Figure TrajectoryFigure(const std::vector<RunFigureInput>& runs) {
         (runs.size() > 1 ? " (" + JoinedLabels(group.runs) + ")" : "");
     for (std::size_t i = 0; i < world.obstacles.size(); ++i) {
       const CircleObstacle& obstacle = world.obstacles[i];
-      axes.circles.push_back({obstacle.center_x,
-                              obstacle.center_y,
-                              obstacle.radius + group.margin_m,
-                              std::nullopt,
-                              kObstacleColor.WithAlpha(140),
-                              0.8,
-                              {3.0, 2.0},
-                              i == 0 ? label : ""});
+      axes->circles.push_back({obstacle.center_x,
+                               obstacle.center_y,
+                               obstacle.radius + group.margin_m,
+                               std::nullopt,
+                               kObstacleColor.WithAlpha(140),
+                               0.8,
+                               {3.0, 2.0},
+                               i == 0 ? label : ""});
     }
   }
+}
 
-  LineSeries reference;
-  reference.color = kReferenceColor.WithAlpha(170);
-  reference.label = "reference";
-  reference.width_pt = 1.0;
-  reference.dash_pt = kDashPt;
-  for (const TrajectorySample& s : longest.samples) {
-    reference.x.push_back(s.reference.x);
-    reference.y.push_back(s.reference.y);
-  }
-  axes.lines.push_back(std::move(reference));
-
+// Each run's path, its start and end, and the samples in collision or
+// whose control the safety filter changed.
+void AddPaths(const std::vector<RunFigureInput>& runs, Axes* axes) {
   ScatterSeries starts{{},  {},   kDarkGrey, "start", MarkerShape::kCircle,
                        6.0, false};
   ScatterSeries ends{{}, {}, kDarkGrey, "end", MarkerShape::kSquare, 5.0, true};
@@ -211,16 +193,49 @@ Figure TrajectoryFigure(const std::vector<RunFigureInput>& runs) {
         filtered.y.push_back(s.pose.y);
       }
     }
-    axes.lines.push_back(std::move(path));
+    axes->lines.push_back(std::move(path));
     starts.x.push_back(samples.front().pose.x);
     starts.y.push_back(samples.front().pose.y);
     ends.x.push_back(samples.back().pose.x);
     ends.y.push_back(samples.back().pose.y);
   }
-  axes.scatters.push_back(std::move(starts));
-  axes.scatters.push_back(std::move(ends));
-  if (!filtered.x.empty()) axes.scatters.push_back(std::move(filtered));
-  if (!collisions.x.empty()) axes.scatters.push_back(std::move(collisions));
+  axes->scatters.push_back(std::move(starts));
+  axes->scatters.push_back(std::move(ends));
+  if (!filtered.x.empty()) axes->scatters.push_back(std::move(filtered));
+  if (!collisions.x.empty()) axes->scatters.push_back(std::move(collisions));
+}
+
+}  // namespace
+
+Figure TrajectoryFigure(const std::vector<RunFigureInput>& runs) {
+  Figure figure;
+  figure.title = FigureTitle("Trajectory", runs);
+  figure.height_pt = 340.0;
+  Axes& axes = figure.AddAxes();
+  axes.x_label = "x (m)";
+  axes.y_label = "y (m)";
+  axes.equal_aspect = true;
+  axes.legend = LegendPlace::kOutsideRight;
+  // The arena and obstacles of the first run, the reference of the longest:
+  // runs compared share a scenario but for the controller.
+  const World& world = runs.front().scenario->world;
+  const TrajectoryRecord& longest =
+      *std::max_element(runs.begin(), runs.end(), [](auto& a, auto& b) {
+         return a.record->samples.size() < b.record->samples.size();
+       })->record;
+  SetTrajectoryView(runs, world, &axes);
+  AddObstaclesAndMargins(runs, world, &axes);
+  LineSeries reference;
+  reference.color = kReferenceColor.WithAlpha(170);
+  reference.label = "reference";
+  reference.width_pt = 1.0;
+  reference.dash_pt = kDashPt;
+  for (const TrajectorySample& s : longest.samples) {
+    reference.x.push_back(s.reference.x);
+    reference.y.push_back(s.reference.y);
+  }
+  axes.lines.push_back(std::move(reference));
+  AddPaths(runs, &axes);
   return figure;
 }
 

@@ -403,82 +403,138 @@ struct PassReport {
   double slack_height_pt = 0.0;
 };
 
+// The text sizes and line heights of a figure's font size.
+struct Type {
+  Sizes s;
+  double line_tick, line_label, line_title;
+};
+
+Type TypeOf(const Figure& figure, const TextMetrics& metrics) {
+  const double f = figure.font_size_pt;
+  Type t{{f * 0.9, f, f * 1.1, f * 0.35, f * 0.6}, 0, 0, 0};
+  t.line_tick = metrics.AscentPx(t.s.tick) + metrics.DescentPx(t.s.tick);
+  t.line_label = metrics.AscentPx(t.s.label) + metrics.DescentPx(t.s.label);
+  t.line_title = metrics.AscentPx(t.s.title) + metrics.DescentPx(t.s.title);
+  return t;
+}
+
+// The page's grid of cells, below the figure's title.
+struct Grid {
+  double outer, top, cell_w, cell_h;
+  int last_row;
+  bool all_equal_aspect;
+};
+
+// Draws the figure's title, if it has one, and lays out the cells below it.
+Grid LayOutGrid(const Figure& figure, const TextMetrics& metrics,
+                Scene* scene) {
+  const double f = figure.font_size_pt;
+  Grid g;
+  g.outer = f * 0.6;
+  g.top = g.outer;
+  if (!figure.title.empty()) {
+    double size = f * 1.25;
+    const std::string title =
+        FitText(figure.title, &size, figure.width_pt - 2 * g.outer, metrics);
+    AddText(&scene->items, {figure.width_pt / 2, g.outer}, title, size,
+            TextAnchor::kTopCenter);
+    g.top += (metrics.AscentPx(size) + metrics.DescentPx(size)) * 1.3;
+  }
+  g.cell_w = (figure.width_pt - 2 * g.outer) / figure.columns;
+  g.cell_h = (figure.height_pt - g.top - g.outer) / figure.rows;
+  g.last_row = (static_cast<int>(figure.axes.size()) - 1) / figure.columns;
+  g.all_equal_aspect =
+      !figure.axes.empty() &&
+      std::all_of(figure.axes.begin(), figure.axes.end(),
+                  [](const Axes& a) { return a.equal_aspect; });
+  return g;
+}
+
+// Axes i's cell, limits, tick-label choices and its own top and bottom
+// margins (before rows share theirs).
+Plan PlanVertically(const Figure& figure, std::size_t i, const Grid& g,
+                    const TextMetrics& metrics, const Type& type) {
+  const Sizes& s = type.s;
+  const Axes& a = figure.axes[i];
+  Plan p{};
+  const int row = static_cast<int>(i) / figure.columns;
+  const int column = static_cast<int>(i) % figure.columns;
+  p.cell = {g.outer + column * g.cell_w, g.top + row * g.cell_h, g.cell_w,
+            g.cell_h};
+  if (figure.share_x) {
+    Range shared_x;
+    std::optional<double> shared_x_min, shared_x_max;
+    for (const Axes& other : figure.axes) {
+      shared_x.Merge(DataRange(other, true));
+      if (other.x_min) shared_x_min = other.x_min;
+      if (other.x_max) shared_x_max = other.x_max;
+    }
+    Limits(shared_x, shared_x_min, shared_x_max, &p.x_min, &p.x_max);
+  } else {
+    Limits(DataRange(a, true), a.x_min, a.x_max, &p.x_min, &p.x_max);
+  }
+  Limits(DataRange(a, false), a.y_min, a.y_max, &p.y_min, &p.y_max);
+  const bool bottom_row = !figure.share_x || row == g.last_row;
+  p.x_tick_labels = a.show_x_tick_labels && bottom_row;
+  p.legend_may_go_outside = figure.columns == 1;
+  p.x_label = !a.x_label.empty() && bottom_row;
+  double category_width = 0.0;
+  for (const std::string& c : a.x_categories) {
+    category_width = std::max(category_width, metrics.WidthPx(c, s.tick));
+  }
+  const double slot =
+      a.x_categories.empty() ? 0.0 : g.cell_w * 0.8 / a.x_categories.size();
+  p.rotate_categories = category_width > 0.9 * slot && slot > 0;
+  // Upright category labels take at most a third of the cell's height.
+  p.category_length = p.rotate_categories
+                          ? std::min(category_width, g.cell_h / 3)
+                          : std::max(slot / 0.8, category_width);
+  p.top = a.title.empty() ? s.gap * 1.5 : type.line_title * 1.4 + s.gap;
+  p.bottom =
+      s.tick_length +
+      (p.x_tick_labels ? s.gap * 0.4 + (p.rotate_categories ? p.category_length
+                                                            : type.line_tick)
+                       : 0.0) +
+      (p.x_label ? s.gap + type.line_label : 0.0) + s.gap * 0.3;
+  return p;
+}
+
+// Axes a's y ticks for its box height and its own left and right margins
+// (before columns share theirs): tick labels, axis label, colour bar and a
+// legend outside.
+void PlanHorizontally(const Axes& a, double font_size_pt,
+                      const TextMetrics& metrics, const Type& type, Plan* p) {
+  const Sizes& s = type.s;
+  const double box_h = p->cell.height - p->top - p->bottom;
+  p->y_ticks = FittingTicks(p->y_min, p->y_max, box_h, false, metrics, s);
+  p->left = s.tick_length + s.gap * 0.5 + p->y_ticks.max_width + s.gap * 0.5 +
+            (a.y_label.empty() ? 0.0 : type.line_label + s.gap * 0.5);
+  p->right = s.gap * 2;
+  if (!a.heatmaps.empty() && !ColorbarLabel(a).empty()) {
+    double lo, hi;
+    HeatmapRange(a.heatmaps.front(), &lo, &hi);
+    p->colorbar_ticks = FittingTicks(lo, hi, box_h, false, metrics, s);
+    p->colorbar_width = s.gap * 1.5 + s.tick * 1.2 + s.tick_length + s.gap +
+                        p->colorbar_ticks.max_width + s.gap + type.line_label;
+  }
+  p->legend_width = OutsideLegendWidth(a, font_size_pt, metrics);
+  p->right += p->colorbar_width + p->legend_width;
+}
+
 Scene LayoutPass(const Figure& figure, const TextMetrics& metrics,
                  PassReport* report) {
-  const double f = figure.font_size_pt;
-  const Sizes s{f * 0.9, f, f * 1.1, f * 0.35, f * 0.6};
-  const double line_tick = metrics.AscentPx(s.tick) + metrics.DescentPx(s.tick);
-  const double line_label =
-      metrics.AscentPx(s.label) + metrics.DescentPx(s.label);
-  const double line_title =
-      metrics.AscentPx(s.title) + metrics.DescentPx(s.title);
-
+  const Type type = TypeOf(figure, metrics);
+  const Sizes& s = type.s;
   Scene scene;
   scene.width_px = static_cast<int>(std::ceil(figure.width_pt));
   scene.height_px = static_cast<int>(std::ceil(figure.height_pt));
   scene.background = figure.background;
-  const double outer = f * 0.6;
-  double top = outer;
-  if (!figure.title.empty()) {
-    double size = f * 1.25;
-    const std::string title =
-        FitText(figure.title, &size, figure.width_pt - 2 * outer, metrics);
-    AddText(&scene.items, {figure.width_pt / 2, outer}, title, size,
-            TextAnchor::kTopCenter);
-    top += (metrics.AscentPx(size) + metrics.DescentPx(size)) * 1.3;
-  }
-  const double cell_w = (figure.width_pt - 2 * outer) / figure.columns;
-  const double cell_h = (figure.height_pt - top - outer) / figure.rows;
-  const bool all_equal_aspect =
-      !figure.axes.empty() &&
-      std::all_of(figure.axes.begin(), figure.axes.end(),
-                  [](const Axes& a) { return a.equal_aspect; });
+  const Grid g = LayOutGrid(figure, metrics, &scene);
+  const bool all_equal_aspect = g.all_equal_aspect;
 
-  Range shared_x;
-  std::optional<double> shared_x_min, shared_x_max;
-  for (const Axes& a : figure.axes) {
-    shared_x.Merge(DataRange(a, true));
-    if (a.x_min) shared_x_min = a.x_min;
-    if (a.x_max) shared_x_max = a.x_max;
-  }
-  const int last_row =
-      (static_cast<int>(figure.axes.size()) - 1) / figure.columns;
-
-  std::vector<Plan> plans(figure.axes.size());
+  std::vector<Plan> plans;
   for (std::size_t i = 0; i < figure.axes.size(); ++i) {
-    const Axes& a = figure.axes[i];
-    Plan& p = plans[i];
-    const int row = static_cast<int>(i) / figure.columns;
-    const int column = static_cast<int>(i) % figure.columns;
-    p.cell = {outer + column * cell_w, top + row * cell_h, cell_w, cell_h};
-    if (figure.share_x) {
-      Limits(shared_x, shared_x_min, shared_x_max, &p.x_min, &p.x_max);
-    } else {
-      Limits(DataRange(a, true), a.x_min, a.x_max, &p.x_min, &p.x_max);
-    }
-    Limits(DataRange(a, false), a.y_min, a.y_max, &p.y_min, &p.y_max);
-    const bool bottom_row = !figure.share_x || row == last_row;
-    p.x_tick_labels = a.show_x_tick_labels && bottom_row;
-    p.legend_may_go_outside = figure.columns == 1;
-    p.x_label = !a.x_label.empty() && bottom_row;
-    double category_width = 0.0;
-    for (const std::string& c : a.x_categories) {
-      category_width = std::max(category_width, metrics.WidthPx(c, s.tick));
-    }
-    const double slot =
-        a.x_categories.empty() ? 0.0 : cell_w * 0.8 / a.x_categories.size();
-    p.rotate_categories = category_width > 0.9 * slot && slot > 0;
-    // Upright category labels take at most a third of the cell's height.
-    p.category_length = p.rotate_categories
-                            ? std::min(category_width, cell_h / 3)
-                            : std::max(slot / 0.8, category_width);
-    p.top = a.title.empty() ? s.gap * 1.5 : line_title * 1.4 + s.gap;
-    p.bottom = s.tick_length +
-               (p.x_tick_labels
-                    ? s.gap * 0.4 +
-                          (p.rotate_categories ? p.category_length : line_tick)
-                    : 0.0) +
-               (p.x_label ? s.gap + line_label : 0.0) + s.gap * 0.3;
+    plans.push_back(PlanVertically(figure, i, g, metrics, type));
   }
   // Rows share their top and bottom margins, columns their left and right,
   // so the boxes of a grid line up; a grid of equal-aspect panels shares
@@ -497,24 +553,10 @@ Scene LayoutPass(const Figure& figure, const TextMetrics& metrics,
     row_bottom[row_of(i)] = std::max(row_bottom[row_of(i)], plans[i].bottom);
   }
   for (std::size_t i = 0; i < plans.size(); ++i) {
-    const Axes& a = figure.axes[i];
-    Plan& p = plans[i];
-    p.top = row_top[row_of(i)];
-    p.bottom = row_bottom[row_of(i)];
-    const double box_h = p.cell.height - p.top - p.bottom;
-    p.y_ticks = FittingTicks(p.y_min, p.y_max, box_h, false, metrics, s);
-    p.left = s.tick_length + s.gap * 0.5 + p.y_ticks.max_width + s.gap * 0.5 +
-             (a.y_label.empty() ? 0.0 : line_label + s.gap * 0.5);
-    p.right = s.gap * 2;
-    if (!a.heatmaps.empty() && !ColorbarLabel(a).empty()) {
-      double lo, hi;
-      HeatmapRange(a.heatmaps.front(), &lo, &hi);
-      p.colorbar_ticks = FittingTicks(lo, hi, box_h, false, metrics, s);
-      p.colorbar_width = s.gap * 1.5 + s.tick * 1.2 + s.tick_length + s.gap +
-                         p.colorbar_ticks.max_width + s.gap + line_label;
-    }
-    p.legend_width = OutsideLegendWidth(a, f, metrics);
-    p.right += p.colorbar_width + p.legend_width;
+    plans[i].top = row_top[row_of(i)];
+    plans[i].bottom = row_bottom[row_of(i)];
+    PlanHorizontally(figure.axes[i], figure.font_size_pt, metrics, type,
+                     &plans[i]);
   }
   std::vector<double> column_left(columns, 0.0), column_right(columns, 0.0);
   for (std::size_t i = 0; i < plans.size(); ++i) {
@@ -563,7 +605,7 @@ Scene LayoutPass(const Figure& figure, const TextMetrics& metrics,
       p.y_ticks = FittingTicks(p.y_min, p.y_max, h, false, metrics, s);
     }
     report->legend_blocked[i] =
-        !DrawAxes(a, p, box, s, metrics, f, &scene.items);
+        !DrawAxes(a, p, box, s, metrics, figure.font_size_pt, &scene.items);
   }
   return scene;
 }

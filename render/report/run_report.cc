@@ -177,6 +177,53 @@ std::string Title(const std::vector<LoadedRun>& runs) {
   return title;
 }
 
+// The report page of the runs, their figures and a note on the 3D view.
+ReportDocument MakeDocument(const std::vector<LoadedRun>& runs,
+                            const std::vector<WrittenFigure>& written,
+                            const std::string& note_3d, const fs::path& out) {
+  ReportDocument document;
+  document.title = Title(runs);
+  for (const LoadedRun& run : runs) {
+    ReportRun& entry = document.runs.emplace_back();
+    entry.label = run.label;
+    entry.folder = FolderName(run.files->folder);
+    entry.parameters = Parameters(run.files->scenario);
+    entry.metrics = Metrics(run.metrics);
+    if (!run.files->animation_gif.empty()) {
+      const fs::path gif =
+          fs::absolute(fs::path(run.files->folder) / "animation.gif");
+      entry.animation_path =
+          fs::relative(gif, fs::absolute(out)).generic_string();
+      entry.animation_gif = run.files->animation_gif;
+    }
+  }
+  for (const WrittenFigure& figure : written) {
+    document.figures.push_back(
+        {figure.name, figure.title, figure.caption, figure.png, figure.vector});
+  }
+  if (!note_3d.empty()) document.notes.push_back(note_3d);
+  return document;
+}
+
+// The files a report writes, relative to its folder.
+std::vector<std::string> ReportFiles(const std::vector<WrittenFigure>& written,
+                                     const FigureFileOptions& options) {
+  std::vector<std::string> files;
+  for (const WrittenFigure& figure : written) {
+    if (!figure.vector) {
+      files.push_back("figures/" + figure.name + ".png");
+      continue;
+    }
+    for (FigureFormat format : options.formats) {
+      files.push_back("figures/" + figure.name + "." +
+                      FigureFormatExtension(format));
+    }
+  }
+  files.push_back("report.md");
+  files.push_back("report.html");
+  return files;
+}
+
 }  // namespace
 
 std::vector<std::string> WriteReport(const ReportRequest& request) {
@@ -230,46 +277,13 @@ std::vector<std::string> WriteReport(const ReportRequest& request) {
     if (!note_3d.empty()) progress(note_3d);
   }
 
-  ReportDocument document;
-  document.title = Title(runs);
-  for (const LoadedRun& run : runs) {
-    ReportRun& entry = document.runs.emplace_back();
-    entry.label = run.label;
-    entry.folder = FolderName(run.files->folder);
-    entry.parameters = Parameters(run.files->scenario);
-    entry.metrics = Metrics(run.metrics);
-    if (!run.files->animation_gif.empty()) {
-      const fs::path gif =
-          fs::absolute(fs::path(run.files->folder) / "animation.gif");
-      entry.animation_path =
-          fs::relative(gif, fs::absolute(out)).generic_string();
-      entry.animation_gif = run.files->animation_gif;
-    }
-  }
-  for (const WrittenFigure& figure : written) {
-    document.figures.push_back(
-        {figure.name, figure.title, figure.caption, figure.png, figure.vector});
-  }
-  if (!note_3d.empty()) document.notes.push_back(note_3d);
+  const ReportDocument document = MakeDocument(runs, written, note_3d, out);
   progress("writing " + (out / "report.md").string() + " and report.html");
   WriteFileAtomically((out / "report.md").string(),
                       FormatReportMarkdown(document));
   WriteFileAtomically((out / "report.html").string(),
                       FormatReportHtml(document));
-  std::vector<std::string> files;
-  for (const WrittenFigure& figure : written) {
-    if (!figure.vector) {
-      files.push_back("figures/" + figure.name + ".png");
-      continue;
-    }
-    for (FigureFormat format : options.formats) {
-      files.push_back("figures/" + figure.name + "." +
-                      FigureFormatExtension(format));
-    }
-  }
-  files.push_back("report.md");
-  files.push_back("report.html");
-  return files;
+  return ReportFiles(written, options);
 }
 
 }  // namespace safetrack

@@ -38,39 +38,53 @@ struct Shard {
   RecordLog log;
 };
 
-}  // namespace
+// The plan.json of a shard folder, failing when the folder has none.
+PlanFile ReadShardPlan(const std::string& folder) {
+  const std::string path = (fs::path(folder) / "plan.json").string();
+  std::error_code error;
+  if (!fs::is_regular_file(path, error)) {
+    throw InputError(folder +
+                     ": no plan.json; not the output folder of "
+                     "`safetrack sweep`");
+  }
+  return ParsePlanJson(ReadFile(path), path);
+}
 
-MergeReport MergeShards(const std::vector<std::string>& folders,
-                        const std::string& out_folder) {
-  if (folders.empty()) throw InputError("merge: no shard folders given");
+// Fails when `plan`, read from `folder`, is another sweep than the first
+// shard's.
+void CheckSameSweep(const Shard& first, const std::string& folder,
+                    const PlanFile& plan) {
+  if (plan.hash != first.plan.hash) {
+    throw InputError(
+        "merge: the folders hold different sweeps: " + first.folder +
+        " has \"" + first.plan.plan.name + "\" (plan " +
+        HashText(first.plan.hash) + "), " + folder + " has \"" +
+        plan.plan.name + "\" (plan " + HashText(plan.hash) +
+        "); shards must come from the same sweep file and options");
+  }
+}
+
+// Every folder's plan and records, in the order given; each plan is checked
+// against the first before that folder's records are read.
+std::vector<Shard> ReadShards(const std::vector<std::string>& folders) {
   std::vector<Shard> shards;
   for (const std::string& folder : folders) {
-    const std::string path = (fs::path(folder) / "plan.json").string();
-    std::error_code error;
-    if (!fs::is_regular_file(path, error)) {
-      throw InputError(folder +
-                       ": no plan.json; not the output folder of "
-                       "`safetrack sweep`");
-    }
     Shard shard;
     shard.folder = folder;
-    shard.plan = ParsePlanJson(ReadFile(path), path);
-    if (!shards.empty() && shard.plan.hash != shards.front().plan.hash) {
-      const Shard& first = shards.front();
-      throw InputError(
-          "merge: the folders hold different sweeps: " + first.folder +
-          " has \"" + first.plan.plan.name + "\" (plan " +
-          HashText(first.plan.hash) + "), " + folder + " has \"" +
-          shard.plan.plan.name + "\" (plan " + HashText(shard.plan.hash) +
-          "); shards must come from the same sweep file and options");
-    }
+    shard.plan = ReadShardPlan(folder);
+    if (!shards.empty()) CheckSameSweep(shards.front(), folder, shard.plan);
     shard.log = ReadRecordLog((fs::path(folder) / "records.log").string(),
                               shard.plan.plan, shard.plan.shard_index,
                               shard.plan.shard_count);
     shards.push_back(std::move(shard));
   }
+  return shards;
+}
 
-  const SweepPlan& plan = shards.front().plan.plan;
+// Per run, the index of the shard that holds it (-1: none); fails when a run
+// is in more than one folder.
+std::vector<int> RunOwners(const std::vector<Shard>& shards,
+                           const SweepPlan& plan) {
   std::vector<int> owner(plan.run_count(), -1);
   std::vector<std::string> duplicated;
   for (std::size_t s = 0; s < shards.size(); ++s) {
@@ -90,59 +104,83 @@ MergeReport MergeShards(const std::vector<std::string>& folders,
                      "given twice, or shards of different --shard counts): " +
                      ListOf(duplicated));
   }
+  return owner;
+}
+
+// Why runs are missing, for the error: the shards with fewer records than
+// runs, then the shards (of the first folder's count) that no folder holds.
+std::vector<std::string> IncompleteShards(const std::vector<Shard>& shards,
+                                          const SweepPlan& plan) {
+  std::vector<std::string> incomplete;
+  std::vector<bool> present(shards.front().plan.shard_count, false);
+  for (const Shard& shard : shards) {
+    const std::size_t expected =
+        ShardRuns(plan.run_count(), shard.plan.shard_index,
+                  shard.plan.shard_count)
+            .size();
+    if (shard.log.records.size() < expected) {
+      incomplete.push_back(shard.folder + " (shard " +
+                           std::to_string(shard.plan.shard_index) + "/" +
+                           std::to_string(shard.plan.shard_count) + ") has " +
+                           std::to_string(shard.log.records.size()) + " of " +
+                           std::to_string(expected) + " runs");
+    }
+    if (shard.plan.shard_count == shards.front().plan.shard_count) {
+      present[shard.plan.shard_index] = true;
+    }
+  }
+  for (std::size_t i = 0; i < present.size(); ++i) {
+    if (!present[i]) {
+      incomplete.push_back("no folder holds shard " + std::to_string(i) + "/" +
+                           std::to_string(present.size()));
+    }
+  }
+  return incomplete;
+}
+
+// Fails, naming the runs and the incomplete shards, when no shard holds some
+// run.
+void CheckNoRunMissing(const std::vector<Shard>& shards, const SweepPlan& plan,
+                       const std::vector<int>& owner) {
   std::vector<std::string> missing;
   for (std::size_t run = 0; run < plan.run_count(); ++run) {
     if (owner[run] < 0) missing.push_back(RunName(plan, run));
   }
-  if (!missing.empty()) {
-    std::vector<std::string> incomplete;
-    std::vector<bool> present(shards.front().plan.shard_count, false);
-    for (const Shard& shard : shards) {
-      const std::size_t expected =
-          ShardRuns(plan.run_count(), shard.plan.shard_index,
-                    shard.plan.shard_count)
-              .size();
-      if (shard.log.records.size() < expected) {
-        incomplete.push_back(shard.folder + " (shard " +
-                             std::to_string(shard.plan.shard_index) + "/" +
-                             std::to_string(shard.plan.shard_count) + ") has " +
-                             std::to_string(shard.log.records.size()) + " of " +
-                             std::to_string(expected) + " runs");
-      }
-      if (shard.plan.shard_count == shards.front().plan.shard_count) {
-        present[shard.plan.shard_index] = true;
-      }
-    }
-    for (std::size_t i = 0; i < present.size(); ++i) {
-      if (!present[i]) {
-        incomplete.push_back("no folder holds shard " + std::to_string(i) +
-                             "/" + std::to_string(present.size()));
-      }
-    }
-    throw InputError("merge: " + std::to_string(missing.size()) + " of " +
-                     std::to_string(plan.run_count()) + " runs are missing: " +
-                     ListOf(missing) + " (" + ListOf(incomplete) +
-                     "; rerun `safetrack sweep` with the same --shard and "
-                     "--out to complete a shard)");
-  }
+  if (missing.empty()) return;
+  throw InputError("merge: " + std::to_string(missing.size()) + " of " +
+                   std::to_string(plan.run_count()) +
+                   " runs are missing: " + ListOf(missing) + " (" +
+                   ListOf(IncompleteShards(shards, plan)) +
+                   "; rerun `safetrack sweep` with the same --shard and "
+                   "--out to complete a shard)");
+}
 
-  MergeReport report;
-  report.plan = plan;
-  for (Shard& shard : shards) {
+// Moves every shard's records out, sorted by run.
+std::vector<RunRecord> RecordsInRunOrder(std::vector<Shard>* shards) {
+  std::vector<RunRecord> records;
+  for (Shard& shard : *shards) {
     for (RunRecord& record : shard.log.records) {
-      report.records.push_back(std::move(record));
+      records.push_back(std::move(record));
     }
   }
   std::sort(
-      report.records.begin(), report.records.end(),
+      records.begin(), records.end(),
       [](const RunRecord& a, const RunRecord& b) { return a.run < b.run; });
+  return records;
+}
 
+// Writes the whole sweep's plan.json, records.log and outputs into
+// `out_folder` under its lock, failing first when the folder holds another
+// sweep; returns the summary's Markdown.
+std::string WriteMergedFolder(const std::string& out_folder,
+                              const SweepPlan& plan, std::uint64_t plan_hash,
+                              const std::vector<RunRecord>& records) {
   const fs::path out(out_folder);
   const std::string out_plan = (out / "plan.json").string();
   std::error_code error;
   if (fs::exists(out_plan, error)) {
     const PlanFile existing = ParsePlanJson(ReadFile(out_plan), out_plan);
-    if (existing.hash != shards.front().plan.hash) {
+    if (existing.hash != plan_hash) {
       throw InputError(out_folder + ": holds another sweep (\"" +
                        existing.plan.name + "\"); merge into another --out");
     }
@@ -153,12 +191,25 @@ MergeReport MergeShards(const std::vector<std::string>& folders,
   }
   const FolderLock lock(out_folder);
   WriteFileAtomically(out_plan, FormatPlanJson(plan, 0, 1));
-  std::string records;
-  for (const RunRecord& record : report.records) {
-    records += FormatRecordLine(record);
-  }
-  WriteFileAtomically((out / "records.log").string(), records);
-  report.summary_markdown = WriteSweepOutputs(out_folder, plan, report.records);
+  std::string lines;
+  for (const RunRecord& record : records) lines += FormatRecordLine(record);
+  WriteFileAtomically((out / "records.log").string(), lines);
+  return WriteSweepOutputs(out_folder, plan, records);
+}
+
+}  // namespace
+
+MergeReport MergeShards(const std::vector<std::string>& folders,
+                        const std::string& out_folder) {
+  if (folders.empty()) throw InputError("merge: no shard folders given");
+  std::vector<Shard> shards = ReadShards(folders);
+  const SweepPlan& plan = shards.front().plan.plan;
+  CheckNoRunMissing(shards, plan, RunOwners(shards, plan));
+  MergeReport report;
+  report.plan = plan;
+  report.records = RecordsInRunOrder(&shards);
+  report.summary_markdown = WriteMergedFolder(
+      out_folder, plan, shards.front().plan.hash, report.records);
   return report;
 }
 

@@ -276,6 +276,243 @@ Json PlanContentJson(const SweepPlan& plan) {
   return json;
 }
 
+// The sweep file's TOML, with parse errors as "file:line:column: what".
+toml::table ParseSweepToml(const std::string& text, const std::string& source) {
+  try {
+    return toml::parse(text, source);
+  } catch (const toml::parse_error& error) {
+    throw InputError(source + ":" + std::to_string(error.source().begin.line) +
+                     ":" + std::to_string(error.source().begin.column) + ": " +
+                     std::string(error.description()));
+  }
+}
+
+// The sweep's name, checked because it names the default output folder.
+std::string ReadSweepName(const TomlSection& s) {
+  const std::string name = s.Has("name") ? s.String("name") : "sweep";
+  if (name.empty() || name.size() > 64 ||
+      name.find_first_not_of("ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnop"
+                             "qrstuvwxyz0123456789_-.") != std::string::npos) {
+    s.Fail("name", "expected 1-64 of A-Z a-z 0-9 _ - .");
+  }
+  return name;
+}
+
+// The scenario every case starts from: the file's scenario (relative to the
+// sweep file's folder) or the default, with the top-level `set` applied.
+Scenario ReadBaseScenario(const TomlSection& s,
+                          const std::string& base_folder) {
+  Scenario base = DefaultScenario();
+  if (s.Has("scenario")) {
+    const std::filesystem::path path =
+        std::filesystem::path(base_folder) / s.String("scenario");
+    base = LoadScenario(path.lexically_normal().string());
+  }
+  for (const auto& [assignment, node] : Assignments(s, "set")) {
+    ApplyAssignment(s, *node, "set", assignment, &base);
+  }
+  return base;
+}
+
+// The file's seeds, checked even when `seed_count` > 0 replaces them with
+// 1..seed_count (as --seeds does).
+std::vector<std::uint64_t> ReadPlanSeeds(const TomlSection& s, int seed_count) {
+  std::vector<std::uint64_t> seeds = ReadSeeds(s);
+  if (seed_count > 0) {
+    seeds.clear();
+    for (int i = 1; i <= seed_count; ++i) seeds.push_back(i);
+  }
+  return seeds;
+}
+
+// The summarized metrics: the file's list, each once, or the defaults.
+std::vector<std::string> ReadMetrics(const TomlSection& s) {
+  if (!s.Has("metrics")) return DefaultSweepMetrics();
+  std::vector<std::string> metrics;
+  const toml::node& node = *s.table().get("metrics");
+  const toml::array* list = node.as_array();
+  if (list == nullptr || list->empty()) {
+    s.FailAt(node, "metrics", "expected a non-empty array of metric names");
+  }
+  for (const toml::node& item : *list) {
+    const std::string name = MetricName(s, item, "metrics");
+    if (std::find(metrics.begin(), metrics.end(), name) != metrics.end()) {
+      s.FailAt(item, "metrics", "\"" + name + "\" is listed twice");
+    }
+    metrics.push_back(name);
+  }
+  return metrics;
+}
+
+// The metric that `reported` values are, "" if the file names none; it must
+// be summarized, so that the report can set the two side by side.
+std::string ReadReportedMetric(const TomlSection& s,
+                               const std::vector<std::string>& metrics) {
+  if (!s.Has("reported_metric")) return "";
+  const std::string reported =
+      MetricName(s, *s.table().get("reported_metric"), "reported_metric");
+  if (std::find(metrics.begin(), metrics.end(), reported) == metrics.end()) {
+    s.Fail("reported_metric", "must be one of the summarized metrics");
+  }
+  return reported;
+}
+
+// A [[case]] of the file: a name, overrides and a reported value.
+struct FileCase {
+  std::string name;
+  double reported = NAN;
+  Scenario scenario;
+};
+
+// One [[case]] table, its `set` applied to a copy of `base`; `reported` is
+// allowed only when the file names the metric it is.
+FileCase ReadFileCase(const TomlSection& c, const Scenario& base,
+                      bool has_reported_metric) {
+  c.AllowOnly({"name", "set", "reported"});
+  FileCase entry;
+  entry.name = c.String("name");
+  if (entry.name.empty() ||
+      entry.name.find_first_of("\r\n\t") != std::string::npos) {
+    c.Fail("name", "expected a non-empty name on one line");
+  }
+  if (c.Has("reported")) {
+    if (!has_reported_metric) {
+      c.Fail("reported", "needs reported_metric at the top level");
+    }
+    entry.reported = c.Number("reported");
+  }
+  entry.scenario = base;
+  for (const auto& [assignment, node] : Assignments(c, "set")) {
+    ApplyAssignment(c, *node, "set", assignment, &entry.scenario);
+  }
+  return entry;
+}
+
+// The file's [[case]] tables in order, or one unnamed case of the base
+// scenario when there are none, so that the grid always has a case to vary.
+std::vector<FileCase> ReadFileCases(const TomlSection& s, const Scenario& base,
+                                    bool has_reported_metric) {
+  std::vector<FileCase> file_cases;
+  if (const toml::node* cases = s.table().get("case")) {
+    const toml::array* list = cases->as_array();
+    if (list == nullptr || !list->is_array_of_tables()) {
+      s.FailAt(*cases, "case", "expected [[case]] tables");
+    }
+    for (std::size_t i = 0; i < list->size(); ++i) {
+      const TomlSection c = s.Child(*list->get(i)->as_table(),
+                                    "case[" + std::to_string(i + 1) + "]");
+      file_cases.push_back(ReadFileCase(c, base, has_reported_metric));
+    }
+  }
+  if (file_cases.empty()) file_cases.push_back({"", NAN, base});
+  return file_cases;
+}
+
+// The file's [[grid]] axes in order (none when it has no grid).
+std::vector<SweepAxis> ReadGrid(const TomlSection& s) {
+  std::vector<SweepAxis> axes;
+  if (const toml::node* grid = s.table().get("grid")) {
+    const toml::array* list = grid->as_array();
+    if (list == nullptr || !list->is_array_of_tables()) {
+      s.FailAt(*grid, "grid", "expected [[grid]] tables");
+    }
+    for (std::size_t i = 0; i < list->size(); ++i) {
+      axes.push_back(ReadAxis(s.Child(*list->get(i)->as_table(),
+                                      "grid[" + std::to_string(i + 1) + "]")));
+    }
+  }
+  return axes;
+}
+
+// The number of grid points, the product of the axes' sizes (1 without
+// axes); call it only once CheckSweepSize has bounded the product.
+std::size_t GridPointCount(const std::vector<SweepAxis>& axes) {
+  std::size_t points = 1;
+  for (const SweepAxis& axis : axes) points *= axis.labels.size();
+  return points;
+}
+
+// Fails when the sweep expands into more than kMaxCases cases or kMaxRuns
+// runs, before any case is built.
+void CheckSweepSize(const TomlSection& s, std::size_t file_case_count,
+                    const std::vector<SweepAxis>& axes,
+                    std::size_t seed_count) {
+  // Stops as soon as the limit is passed, so the product cannot overflow.
+  std::size_t case_count = file_case_count;
+  for (const SweepAxis& axis : axes) {
+    if (case_count > kMaxCases) break;
+    case_count *= axis.labels.size();
+  }
+  if (case_count > kMaxCases) {
+    s.Fail("grid", "the sweep has more than " + std::to_string(kMaxCases) +
+                       " cases (file cases times grid points)");
+  }
+  if (file_case_count * GridPointCount(axes) * seed_count > kMaxRuns) {
+    s.Fail("grid",
+           "the sweep has more than " + std::to_string(kMaxRuns) + " runs");
+  }
+}
+
+// Applies grid point `point` of `points` to the scenario and appends its
+// labels to the case name; the first axis varies slowest.
+void ApplyGridPoint(const TomlSection& s, const std::vector<SweepAxis>& axes,
+                    std::size_t point, std::size_t points, Scenario* scenario,
+                    std::string* name) {
+  std::size_t stride = points;
+  for (std::size_t a = 0; a < axes.size(); ++a) {
+    const SweepAxis& axis = axes[a];
+    stride /= axis.labels.size();
+    const std::size_t index = point / stride % axis.labels.size();
+    const TomlSection axis_section =
+        s.Child(s.table(), "grid[" + std::to_string(a + 1) + "]");
+    for (const std::string& assignment : axis.assignments[index]) {
+      ApplyAssignment(axis_section, *axis.where, "values", assignment,
+                      scenario);
+    }
+    *name += (name->empty() ? "" : " ") + axis.labels[index];
+  }
+}
+
+// Fails when the case's numpy-legacy noise cannot take the plan's largest
+// seed.
+void CheckNumpySeeds(const TomlSection& s, const Scenario& scenario,
+                     const std::string& case_name,
+                     const std::vector<std::uint64_t>& seeds) {
+  if (scenario.noise == NoiseKind::kNumpyLegacy &&
+      *std::max_element(seeds.begin(), seeds.end()) > kMaxNumpySeed) {
+    s.Fail("seeds", "the numpy-legacy noise of case \"" + case_name +
+                        "\" takes seeds up to " +
+                        std::to_string(kMaxNumpySeed));
+  }
+}
+
+// Adds every file case times grid point to the plan's cases and the
+// scenarios, file case by file case, failing on a repeated case name.
+void ExpandCases(const TomlSection& s, const std::vector<FileCase>& file_cases,
+                 const std::vector<SweepAxis>& axes, ExpandedSweep* out) {
+  SweepPlan& plan = out->plan;
+  const std::size_t points = GridPointCount(axes);
+  std::set<std::string> names;
+  for (const FileCase& file_case : file_cases) {
+    for (std::size_t point = 0; point < points; ++point) {
+      SweepCase sweep_case;
+      sweep_case.name = file_case.name;
+      sweep_case.reported = file_case.reported;
+      Scenario scenario = file_case.scenario;
+      ApplyGridPoint(s, axes, point, points, &scenario, &sweep_case.name);
+      if (sweep_case.name.empty()) sweep_case.name = plan.name;
+      if (!names.insert(sweep_case.name).second) {
+        s.Fail("case", "two cases are named \"" + sweep_case.name + "\"");
+      }
+      CheckNumpySeeds(s, scenario, sweep_case.name, plan.seeds);
+      scenario.seed = 0;  // set per run
+      sweep_case.scenario_toml = FormatScenarioToml(scenario);
+      plan.cases.push_back(std::move(sweep_case));
+      out->scenarios.push_back(std::move(scenario));
+    }
+  }
+}
+
 }  // namespace
 
 std::vector<std::string> DefaultSweepMetrics() {
@@ -287,174 +524,24 @@ std::vector<std::string> DefaultSweepMetrics() {
 ExpandedSweep ParseSweep(const std::string& text, const std::string& source,
                          const std::string& base_folder,
                          const SweepLoadOptions& options) {
-  toml::table root;
-  try {
-    root = toml::parse(text, source);
-  } catch (const toml::parse_error& error) {
-    throw InputError(source + ":" + std::to_string(error.source().begin.line) +
-                     ":" + std::to_string(error.source().begin.column) + ": " +
-                     std::string(error.description()));
-  }
+  const toml::table root = ParseSweepToml(text, source);
   const TomlSection s(root, "", source);
   s.AllowOnly({"name", "scenario", "set", "seeds", "metrics", "reported_metric",
                "notes", "case", "grid"});
   ExpandedSweep out;
   SweepPlan& plan = out.plan;
   plan.measure_time = options.measure_time;
-  plan.name = s.Has("name") ? s.String("name") : "sweep";
-  if (plan.name.empty() || plan.name.size() > 64 ||
-      plan.name.find_first_not_of("ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnop"
-                                  "qrstuvwxyz0123456789_-.") !=
-          std::string::npos) {
-    s.Fail("name", "expected 1-64 of A-Z a-z 0-9 _ - .");
-  }
+  plan.name = ReadSweepName(s);
   plan.notes = s.Has("notes") ? s.String("notes") : "";
-
-  Scenario base = DefaultScenario();
-  if (s.Has("scenario")) {
-    const std::filesystem::path path =
-        std::filesystem::path(base_folder) / s.String("scenario");
-    base = LoadScenario(path.lexically_normal().string());
-  }
-  for (const auto& [assignment, node] : Assignments(s, "set")) {
-    ApplyAssignment(s, *node, "set", assignment, &base);
-  }
-
-  plan.seeds = ReadSeeds(s);
-  if (options.seed_count > 0) {
-    plan.seeds.clear();
-    for (int i = 1; i <= options.seed_count; ++i) plan.seeds.push_back(i);
-  }
-  if (s.Has("metrics")) {
-    const toml::node& node = *root.get("metrics");
-    const toml::array* list = node.as_array();
-    if (list == nullptr || list->empty()) {
-      s.FailAt(node, "metrics", "expected a non-empty array of metric names");
-    }
-    for (const toml::node& item : *list) {
-      const std::string name = MetricName(s, item, "metrics");
-      if (std::find(plan.metrics.begin(), plan.metrics.end(), name) !=
-          plan.metrics.end()) {
-        s.FailAt(item, "metrics", "\"" + name + "\" is listed twice");
-      }
-      plan.metrics.push_back(name);
-    }
-  } else {
-    plan.metrics = DefaultSweepMetrics();
-  }
-  if (s.Has("reported_metric")) {
-    plan.reported_metric =
-        MetricName(s, *root.get("reported_metric"), "reported_metric");
-    if (std::find(plan.metrics.begin(), plan.metrics.end(),
-                  plan.reported_metric) == plan.metrics.end()) {
-      s.Fail("reported_metric", "must be one of the summarized metrics");
-    }
-  }
-
-  // The file's cases, each a name, overrides and a reported value.
-  struct FileCase {
-    std::string name;
-    double reported = NAN;
-    Scenario scenario;
-  };
-  std::vector<FileCase> file_cases;
-  if (const toml::node* cases = root.get("case")) {
-    const toml::array* list = cases->as_array();
-    if (list == nullptr || !list->is_array_of_tables()) {
-      s.FailAt(*cases, "case", "expected [[case]] tables");
-    }
-    for (std::size_t i = 0; i < list->size(); ++i) {
-      const TomlSection c = s.Child(*list->get(i)->as_table(),
-                                    "case[" + std::to_string(i + 1) + "]");
-      c.AllowOnly({"name", "set", "reported"});
-      FileCase entry;
-      entry.name = c.String("name");
-      if (entry.name.empty() ||
-          entry.name.find_first_of("\r\n\t") != std::string::npos) {
-        c.Fail("name", "expected a non-empty name on one line");
-      }
-      if (c.Has("reported")) {
-        if (plan.reported_metric.empty()) {
-          c.Fail("reported", "needs reported_metric at the top level");
-        }
-        entry.reported = c.Number("reported");
-      }
-      entry.scenario = base;
-      for (const auto& [assignment, node] : Assignments(c, "set")) {
-        ApplyAssignment(c, *node, "set", assignment, &entry.scenario);
-      }
-      file_cases.push_back(std::move(entry));
-    }
-  }
-  if (file_cases.empty()) file_cases.push_back({"", NAN, base});
-
-  std::vector<SweepAxis> axes;
-  if (const toml::node* grid = root.get("grid")) {
-    const toml::array* list = grid->as_array();
-    if (list == nullptr || !list->is_array_of_tables()) {
-      s.FailAt(*grid, "grid", "expected [[grid]] tables");
-    }
-    for (std::size_t i = 0; i < list->size(); ++i) {
-      axes.push_back(ReadAxis(s.Child(*list->get(i)->as_table(),
-                                      "grid[" + std::to_string(i + 1) + "]")));
-    }
-  }
-
-  // Stops as soon as the limit is passed, so the product cannot overflow.
-  std::size_t case_count = file_cases.size();
-  for (const SweepAxis& axis : axes) {
-    if (case_count > kMaxCases) break;
-    case_count *= axis.labels.size();
-  }
-  if (case_count > kMaxCases) {
-    s.Fail("grid", "the sweep has more than " + std::to_string(kMaxCases) +
-                       " cases (file cases times grid points)");
-  }
-  std::size_t points = 1;
-  for (const SweepAxis& axis : axes) points *= axis.labels.size();
-  if (file_cases.size() * points * plan.seeds.size() > kMaxRuns) {
-    s.Fail("grid",
-           "the sweep has more than " + std::to_string(kMaxRuns) + " runs");
-  }
-  std::set<std::string> names;
-  for (const FileCase& file_case : file_cases) {
-    for (std::size_t point = 0; point < points; ++point) {
-      SweepCase sweep_case;
-      sweep_case.name = file_case.name;
-      sweep_case.reported = file_case.reported;
-      Scenario scenario = file_case.scenario;
-      // The first axis varies slowest.
-      std::size_t stride = points;
-      for (std::size_t a = 0; a < axes.size(); ++a) {
-        const SweepAxis& axis = axes[a];
-        stride /= axis.labels.size();
-        const std::size_t index = point / stride % axis.labels.size();
-        const TomlSection axis_section =
-            s.Child(root, "grid[" + std::to_string(a + 1) + "]");
-        for (const std::string& assignment : axis.assignments[index]) {
-          ApplyAssignment(axis_section, *axis.where, "values", assignment,
-                          &scenario);
-        }
-        sweep_case.name +=
-            (sweep_case.name.empty() ? "" : " ") + axis.labels[index];
-      }
-      if (sweep_case.name.empty()) sweep_case.name = plan.name;
-      if (!names.insert(sweep_case.name).second) {
-        s.Fail("case", "two cases are named \"" + sweep_case.name + "\"");
-      }
-      if (scenario.noise == NoiseKind::kNumpyLegacy &&
-          *std::max_element(plan.seeds.begin(), plan.seeds.end()) >
-              kMaxNumpySeed) {
-        s.Fail("seeds", "the numpy-legacy noise of case \"" + sweep_case.name +
-                            "\" takes seeds up to " +
-                            std::to_string(kMaxNumpySeed));
-      }
-      scenario.seed = 0;  // set per run
-      sweep_case.scenario_toml = FormatScenarioToml(scenario);
-      plan.cases.push_back(std::move(sweep_case));
-      out.scenarios.push_back(std::move(scenario));
-    }
-  }
+  const Scenario base = ReadBaseScenario(s, base_folder);
+  plan.seeds = ReadPlanSeeds(s, options.seed_count);
+  plan.metrics = ReadMetrics(s);
+  plan.reported_metric = ReadReportedMetric(s, plan.metrics);
+  const std::vector<FileCase> file_cases =
+      ReadFileCases(s, base, !plan.reported_metric.empty());
+  const std::vector<SweepAxis> axes = ReadGrid(s);
+  CheckSweepSize(s, file_cases.size(), axes, plan.seeds.size());
+  ExpandCases(s, file_cases, axes, &out);
   return out;
 }
 

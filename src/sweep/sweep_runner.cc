@@ -174,6 +174,122 @@ std::vector<std::size_t> PendingRuns(const std::vector<std::size_t>& shard,
   return pending;
 }
 
+// Fails on a --shard I/N outside 0 <= I < N.
+void CheckShardOptions(const SweepRunOptions& options) {
+  if (options.shard_count < 1 || options.shard_index < 0 ||
+      options.shard_index >= options.shard_count) {
+    throw InputError("--shard: expected I/N with 0 <= I < N");
+  }
+}
+
+// Builds the case of each run (once per case), so that a case that cannot
+// be built fails before any run.
+void PrepareCasesOf(const std::vector<std::size_t>& runs, const SweepPlan& plan,
+                    PreparedCases* cases) {
+  for (std::size_t run : runs) cases->Need(plan.case_of(run));
+}
+
+// Creates the output folder, failing with the reason when it cannot.
+void CreateFolder(const std::string& folder) {
+  std::error_code error;
+  fs::create_directories(fs::path(folder), error);
+  if (error) {
+    throw InputError(folder + ": cannot create folder: " + error.message());
+  }
+}
+
+// Writes plan.json unless the folder already has it (a resumed sweep).
+void WritePlanIfAbsent(const std::string& path, const SweepPlan& plan,
+                       const SweepRunOptions& options) {
+  std::error_code error;
+  if (!fs::exists(path, error)) {
+    WriteFileAtomically(
+        path, FormatPlanJson(plan, options.shard_index, options.shard_count));
+  }
+}
+
+// Rewrites the record log with only the records that were read back, to
+// drop what cannot be trusted before appending to it.
+void RewriteRecordLog(const std::string& path,
+                      const std::vector<RunRecord>& records) {
+  std::string text;
+  for (const RunRecord& record : records) text += FormatRecordLine(record);
+  WriteFileAtomically(path, text);
+}
+
+// Tells how much of the shard an earlier, interrupted sweep recorded.
+void LogResume(std::ostream& log, const std::string& folder,
+               const SweepRunReport& report) {
+  log << "safetrack sweep: resuming in " << folder << ": " << report.recorded
+      << " of " << report.shard_runs << " runs already recorded";
+  if (report.discarded_records > 0) {
+    log << "; " << report.discarded_records
+        << " damaged or foreign record(s) dropped, their runs "
+           "are run again";
+  }
+  log << "\n";
+}
+
+// Runs `pending` on options.jobs threads (default: every core), appending
+// each record to the log at `log_path` as it is made; the first failure stops
+// the others and is rethrown. `recorded` of the shard's `shard_run_count`
+// runs were done before, for the progress line.
+std::vector<RunRecord> RunPending(const PreparedCases& cases,
+                                  const std::vector<std::size_t>& pending,
+                                  const std::string& folder,
+                                  const std::string& log_path,
+                                  std::size_t shard_run_count,
+                                  std::size_t recorded,
+                                  const SweepRunOptions& options) {
+  std::vector<RunRecord> made;
+  if (pending.empty()) return made;
+  RecordWriter writer(log_path);
+  const int jobs = static_cast<int>(std::min<std::size_t>(
+      options.jobs > 0 ? options.jobs : AvailableCores(), pending.size()));
+  std::atomic<std::size_t> next{0};
+  std::atomic<bool> failed{false};
+  std::mutex mutex;  // guards writer, made, progress and first_error
+  std::exception_ptr first_error;
+  ProgressLine progress(options.progress, shard_run_count, recorded);
+  const std::string keep_folder = options.keep_runs ? folder : "";
+  auto work = [&] {
+    while (!failed) {
+      const std::size_t i = next++;
+      if (i >= pending.size()) return;
+      try {
+        RunRecord record = cases.Run(pending[i], keep_folder);
+        const std::lock_guard<std::mutex> guard(mutex);
+        writer.Append(record);
+        made.push_back(std::move(record));
+        progress.Update(recorded + made.size(), false);
+      } catch (...) {
+        const std::lock_guard<std::mutex> guard(mutex);
+        if (!first_error) first_error = std::current_exception();
+        failed = true;
+      }
+    }
+  };
+  std::vector<std::thread> threads;
+  for (int t = 1; t < jobs; ++t) threads.emplace_back(work);
+  work();
+  for (std::thread& thread : threads) thread.join();
+  if (first_error) std::rethrow_exception(first_error);
+  writer.Close();
+  progress.Update(recorded + made.size(), true);
+  return made;
+}
+
+// The records read back followed by the ones just made, sorted by run.
+std::vector<RunRecord> RecordsInRunOrder(std::vector<RunRecord> recorded,
+                                         std::vector<RunRecord> made) {
+  std::vector<RunRecord> records = std::move(recorded);
+  for (RunRecord& record : made) records.push_back(std::move(record));
+  std::sort(
+      records.begin(), records.end(),
+      [](const RunRecord& a, const RunRecord& b) { return a.run < b.run; });
+  return records;
+}
+
 }  // namespace
 
 int AvailableCores() {
@@ -188,10 +304,7 @@ SweepRunReport RunSweep(const ExpandedSweep& sweep, const std::string& folder,
                         const SweepRunOptions& options) {
   const Clock::time_point start = Clock::now();
   const SweepPlan& plan = sweep.plan;
-  if (options.shard_count < 1 || options.shard_index < 0 ||
-      options.shard_index >= options.shard_count) {
-    throw InputError("--shard: expected I/N with 0 <= I < N");
-  }
+  CheckShardOptions(options);
   const fs::path dir(folder);
   const std::string plan_path = (dir / "plan.json").string();
   const std::string log_path = (dir / "records.log").string();
@@ -204,92 +317,30 @@ SweepRunReport RunSweep(const ExpandedSweep& sweep, const std::string& folder,
   PreparedCases cases(sweep, options.log);
   RecordLog log =
       ReadRecordLog(log_path, plan, options.shard_index, options.shard_count);
-  for (std::size_t run : PendingRuns(shard_runs, log, plan.run_count())) {
-    cases.Need(plan.case_of(run));
-  }
+  PrepareCasesOf(PendingRuns(shard_runs, log, plan.run_count()), plan, &cases);
 
-  std::error_code error;
-  fs::create_directories(dir, error);
-  if (error) {
-    throw InputError(folder + ": cannot create folder: " + error.message());
-  }
+  CreateFolder(folder);
   const FolderLock lock(folder);
   CheckFolderPlan(plan_path, plan, options);
-  if (!fs::exists(plan_path, error)) {
-    WriteFileAtomically(plan_path, FormatPlanJson(plan, options.shard_index,
-                                                  options.shard_count));
-  }
+  WritePlanIfAbsent(plan_path, plan, options);
   log = ReadRecordLog(log_path, plan, options.shard_index, options.shard_count);
   SweepRunReport report;
   report.shard_runs = shard_runs.size();
   report.recorded = log.records.size();
   report.discarded_records = log.damaged + log.mismatched + log.duplicates;
-  if (!log.clean) {
-    // Drop what cannot be trusted before appending to it.
-    std::string text;
-    for (const RunRecord& record : log.records) {
-      text += FormatRecordLine(record);
-    }
-    WriteFileAtomically(log_path, text);
-  }
+  if (!log.clean) RewriteRecordLog(log_path, log.records);
   const std::vector<std::size_t> pending =
       PendingRuns(shard_runs, log, plan.run_count());
-  for (std::size_t run : pending) cases.Need(plan.case_of(run));
+  PrepareCasesOf(pending, plan, &cases);
   if (options.log != nullptr && (report.recorded > 0 || !log.clean)) {
-    *options.log << "safetrack sweep: resuming in " << folder << ": "
-                 << report.recorded << " of " << report.shard_runs
-                 << " runs already recorded";
-    if (report.discarded_records > 0) {
-      *options.log << "; " << report.discarded_records
-                   << " damaged or foreign record(s) dropped, their runs "
-                      "are run again";
-    }
-    *options.log << "\n";
+    LogResume(*options.log, folder, report);
   }
 
-  std::vector<RunRecord> made;
-  if (!pending.empty()) {
-    RecordWriter writer(log_path);
-    const int jobs = static_cast<int>(std::min<std::size_t>(
-        options.jobs > 0 ? options.jobs : AvailableCores(), pending.size()));
-    std::atomic<std::size_t> next{0};
-    std::atomic<bool> failed{false};
-    std::mutex mutex;  // guards writer, made, progress and first_error
-    std::exception_ptr first_error;
-    ProgressLine progress(options.progress, shard_runs.size(), report.recorded);
-    const std::string keep_folder = options.keep_runs ? folder : "";
-    auto work = [&] {
-      while (!failed) {
-        const std::size_t i = next++;
-        if (i >= pending.size()) return;
-        try {
-          RunRecord record = cases.Run(pending[i], keep_folder);
-          const std::lock_guard<std::mutex> guard(mutex);
-          writer.Append(record);
-          made.push_back(std::move(record));
-          progress.Update(report.recorded + made.size(), false);
-        } catch (...) {
-          const std::lock_guard<std::mutex> guard(mutex);
-          if (!first_error) first_error = std::current_exception();
-          failed = true;
-        }
-      }
-    };
-    std::vector<std::thread> threads;
-    for (int t = 1; t < jobs; ++t) threads.emplace_back(work);
-    work();
-    for (std::thread& thread : threads) thread.join();
-    if (first_error) std::rethrow_exception(first_error);
-    writer.Close();
-    progress.Update(report.recorded + made.size(), true);
-  }
+  std::vector<RunRecord> made =
+      RunPending(cases, pending, folder, log_path, shard_runs.size(),
+                 report.recorded, options);
   report.executed = made.size();
-
-  report.records = std::move(log.records);
-  for (RunRecord& record : made) report.records.push_back(std::move(record));
-  std::sort(
-      report.records.begin(), report.records.end(),
-      [](const RunRecord& a, const RunRecord& b) { return a.run < b.run; });
+  report.records = RecordsInRunOrder(std::move(log.records), std::move(made));
   report.summary_markdown = WriteSweepOutputs(folder, plan, report.records);
   report.seconds = SecondsSince(start);
   return report;
