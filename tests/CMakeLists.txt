@@ -18,6 +18,7 @@ endfunction()
 
 safetrack_gtests(safetrack_core
   base/angles_test
+  base/files_test
   base/name_table_test
   base/number_format_test
   control/cec/cec_controller_test

@@ -43,9 +43,7 @@ Rgb DitheredColor(const std::uint8_t* rgba, int x, int y) {
 }  // namespace
 
 GifSink::GifSink(std::string path, std::string* copy)
-    : path_(std::move(path)),
-      temporary_path_(TemporaryPathFor(path_)),
-      copy_(copy) {}
+    : path_(std::move(path)), copy_(copy) {}
 
 GifSink::~GifSink() {
   if (!finished_ && encoder_ != nullptr) {
@@ -89,12 +87,9 @@ void GifSink::Setup(const FrameSetup& setup) {
   const std::filesystem::path parent =
       std::filesystem::path(path_).parent_path();
   if (!parent.empty()) std::filesystem::create_directories(parent, error);
-  // With the usual 0666 & ~umask permissions, as other output files.
-  const int fd =
-      ::open(temporary_path_.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0666);
-  if (fd < 0) {
-    throw InputError(path_ + ": cannot write: " + std::strerror(errno));
-  }
+  const TemporaryFile temporary = CreateTemporaryFor(path_);
+  temporary_path_ = temporary.path;
+  const int fd = temporary.fd;
   try {
     encoder_ = std::make_unique<GifEncoder>(fd, path_, stream);
   } catch (...) {

@@ -1,5 +1,6 @@
 #include "src/base/files.h"
 
+#include <fcntl.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -7,6 +8,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <random>
 
 #include "src/base/input_error.h"
 
@@ -46,11 +48,47 @@ std::string ReadFile(const std::string& path, std::size_t max_bytes) {
   return content;
 }
 
-std::string TemporaryPathFor(const std::string& path) {
+namespace {
+
+constexpr char kTemporaryInfix[] = ".tmp.";
+constexpr int kTemporaryLetters = 12;
+
+}  // namespace
+
+TemporaryFile CreateTemporaryFor(const std::string& path) {
+  static constexpr char kLetters[] = "abcdefghijklmnopqrstuvwxyz0123456789";
   const fs::path target(path);
-  return (target.parent_path() / ("." + target.filename().string() + ".tmp." +
-                                  std::to_string(::getpid())))
-      .string();
+  std::random_device entropy;  // /dev/urandom: names no one can predict
+  std::uniform_int_distribution<int> letter(0, sizeof kLetters - 2);
+  for (int attempt = 0; attempt < 100; ++attempt) {
+    std::string name = "." + target.filename().string() + kTemporaryInfix;
+    for (int i = 0; i < kTemporaryLetters; ++i)
+      name += kLetters[letter(entropy)];
+    TemporaryFile file;
+    file.path = (target.parent_path() / name).string();
+    // With the usual 0666 & ~umask permissions, as other output files.
+    file.fd =
+        ::open(file.path.c_str(),
+               O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC, 0666);
+    if (file.fd >= 0) return file;
+    if (errno != EEXIST) {
+      throw InputError(path + ": cannot write: " + std::strerror(errno));
+    }
+  }
+  throw InputError(path + ": cannot write: no free temporary name");
+}
+
+bool IsTemporaryName(const std::string& file_name) {
+  const std::size_t infix = file_name.rfind(kTemporaryInfix);
+  if (file_name.empty() || file_name[0] != '.' || infix == std::string::npos ||
+      infix == 0) {
+    return false;
+  }
+  const std::string letters =
+      file_name.substr(infix + sizeof kTemporaryInfix - 1);
+  return letters.size() == kTemporaryLetters &&
+         letters.find_first_not_of("abcdefghijklmnopqrstuvwxyz0123456789") ==
+             std::string::npos;
 }
 
 void MoveIntoPlace(const std::string& temporary_path, const std::string& path) {
@@ -73,20 +111,28 @@ void WriteFileAtomically(const std::string& path, const std::string& content) {
                        ": cannot create folder: " + error.message());
     }
   }
-  const fs::path temporary = TemporaryPathFor(path);
-  FILE* file = std::fopen(temporary.c_str(), "wb");
-  if (file == nullptr) {
-    throw InputError(path + ": cannot write: " + std::strerror(errno));
+  const TemporaryFile temporary = CreateTemporaryFor(path);
+  const char* data = content.data();
+  std::size_t left = content.size();
+  bool written = true;
+  while (left > 0) {
+    const ssize_t count = ::write(temporary.fd, data, left);
+    if (count < 0 && errno == EINTR) continue;
+    if (count <= 0) {
+      written = false;
+      break;
+    }
+    data += count;
+    left -= static_cast<std::size_t>(count);
   }
-  const bool written =
-      std::fwrite(content.data(), 1, content.size(), file) == content.size();
-  const bool closed = std::fclose(file) == 0;
+  const int write_errno = errno;
+  const bool closed = ::close(temporary.fd) == 0;
   if (!written || !closed) {
-    const std::string reason = std::strerror(errno);
-    fs::remove(temporary, error);
+    const std::string reason = std::strerror(written ? errno : write_errno);
+    fs::remove(temporary.path, error);
     throw InputError(path + ": write failed: " + reason);
   }
-  MoveIntoPlace(temporary.string(), path);
+  MoveIntoPlace(temporary.path, path);
 }
 
 }  // namespace safetrack

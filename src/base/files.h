@@ -12,9 +12,20 @@ namespace safetrack {
 std::string ReadFile(const std::string& path,
                      std::size_t max_bytes = std::size_t{1} << 30);
 
-// The temporary name a file is written under before it is moved into place:
-// a hidden name in the same folder, unique to this process.
-std::string TemporaryPathFor(const std::string& path);
+// A file opened for writing under the temporary name a file is written
+// under before it is moved into place: a hidden name in the same folder,
+// ".NAME.tmp." and random letters, created with O_CREAT | O_EXCL |
+// O_NOFOLLOW, so neither a file nor a symbolic link planted there (in a
+// shared folder, say) is ever followed or reused. The caller owns fd.
+struct TemporaryFile {
+  int fd = -1;
+  std::string path;
+};
+// Throws InputError naming `path` when the folder cannot take the file.
+TemporaryFile CreateTemporaryFor(const std::string& path);
+// Whether a file name is one CreateTemporaryFor makes (for removing the
+// leftovers of a process that was killed while writing).
+bool IsTemporaryName(const std::string& file_name);
 
 // Moves a complete temporary file to its final name; on failure removes it
 // and throws InputError naming `path`.

@@ -26,7 +26,8 @@ void RenderFlags::ApplyTo(RenderSettings* settings) const {
   if (loop >= 0) settings->loop = loop;
   if (!size.empty() &&
       !ParseImageSize(size, &settings->width_px, &settings->height_px)) {
-    throw InputError("--size: expected WxH with sides from 1 to " +
+    throw InputError("--size: expected WxH with sides from " +
+                     std::to_string(kMinImageSide) + " to " +
                      std::to_string(kMaxImageSide) + ", found '" + size + "'");
   }
 }

@@ -83,7 +83,8 @@ int RunSurfaceCommand(const SurfaceFlags& flags) {
   request.azimuth_degrees = flags.azimuth;
   request.elevation_degrees = flags.elevation;
   if (!ParseImageSize(flags.size, &request.width_px, &request.height_px)) {
-    throw InputError("--size: expected WxH with sides from 1 to " +
+    throw InputError("--size: expected WxH with sides from " +
+                     std::to_string(kMinImageSide) + " to " +
                      std::to_string(kMaxImageSide) + ", found '" + flags.size +
                      "'");
   }

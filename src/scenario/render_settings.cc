@@ -48,8 +48,9 @@ bool ParseImageSize(std::string_view text, int* width_px, int* height_px) {
   const std::string copy(text);
   if (std::sscanf(copy.c_str(), "%d%c%d%c", &width, &separator, &height,
                   &extra) != 3 ||
-      (separator != 'x' && separator != 'X') || width < 1 || height < 1 ||
-      width > kMaxImageSide || height > kMaxImageSide) {
+      (separator != 'x' && separator != 'X') || width < kMinImageSide ||
+      height < kMinImageSide || width > kMaxImageSide ||
+      height > kMaxImageSide) {
     return false;
   }
   *width_px = width;
@@ -63,10 +64,12 @@ void ApplyRenderSettings(const TomlSection& s, RenderSettings* out) {
                "colors", "view", "camera", "fov", "camera_eye", "camera_target",
                "gl", "msaa", "dither"});
   if (s.Has("width")) {
-    out->width_px = static_cast<int>(s.Integer("width", 16, kMaxImageSide));
+    out->width_px =
+        static_cast<int>(s.Integer("width", kMinImageSide, kMaxImageSide));
   }
   if (s.Has("height")) {
-    out->height_px = static_cast<int>(s.Integer("height", 16, kMaxImageSide));
+    out->height_px =
+        static_cast<int>(s.Integer("height", kMinImageSide, kMaxImageSide));
   }
   if (s.Has("fps")) {
     const double fps = s.PositiveNumber("fps");

@@ -37,6 +37,8 @@ inline constexpr std::array<std::string_view, 14> kRenderColorNames = {
     "margin",     "reference_path", "reference_pose", "robot",     "trail",
     "plan",       "hud_text",       "collision",      "safety"};
 
+// Image sides in pixels, for [render] width and height and every --size.
+inline constexpr int kMinImageSide = 16;
 inline constexpr int kMaxImageSide = 8192;
 
 // How a run is drawn: the top view (Cairo) or the 3D view (OpenGL).
@@ -101,7 +103,7 @@ std::string FormatRenderSettingsToml(const RenderSettings& settings);
 
 // Parses "#rrggbb" or "#rrggbbaa"; returns false if `text` is neither.
 bool ParseHexColor(std::string_view text, std::uint32_t* rgba);
-// Parses "WxH" (e.g. "600x600") within 1 ... kMaxImageSide.
+// Parses "WxH" (e.g. "600x600") within kMinImageSide ... kMaxImageSide.
 bool ParseImageSize(std::string_view text, int* width_px, int* height_px);
 
 }  // namespace safetrack

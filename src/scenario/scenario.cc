@@ -472,14 +472,7 @@ Scenario DefaultScenario() {
 
 void ApplyScenarioToml(const std::string& text, const std::string& source,
                        const std::string& base_folder, Scenario* scenario) {
-  toml::table root;
-  try {
-    root = toml::parse(text, source);
-  } catch (const toml::parse_error& error) {
-    throw InputError(source + ":" + std::to_string(error.source().begin.line) +
-                     ":" + std::to_string(error.source().begin.column) + ": " +
-                     std::string(error.description()));
-  }
+  const toml::table root = ParseTomlDocument(text, source);
   ApplyTable(root, source, true, base_folder, scenario);
 }
 
@@ -515,6 +508,7 @@ void ApplyOverride(const std::string& assignment, Scenario* scenario) {
   }
   // Values are TOML; a bare word that is not TOML is taken as a string.
   const std::string header = section.empty() ? "" : "[" + section + "]\n";
+  CheckTomlNesting(name + " = " + value, "--set " + key, false);
   toml::table root;
   try {
     root = toml::parse(header + name + " = " + value, std::string("--set"));

@@ -48,6 +48,88 @@ std::string ClosestMatch(std::string_view word,
   return best;
 }
 
+void CheckTomlNesting(std::string_view text, const std::string& source,
+                      bool report_lines) {
+  int line = 1;
+  int brackets = 0;     // [ and { open outside strings and comments
+  std::string closers;  // the closing bracket of each, innermost last
+  int key_dots = 0;     // dots in the key being read: its parts - 1
+  bool in_key = true;   // reading a key (or a header) rather than a value
+  auto start_key = [&] {
+    in_key = true;
+    key_dots = 0;
+  };
+  auto fail = [&](const char* what) {
+    const std::string where =
+        report_lines ? source + ":" + std::to_string(line) : source;
+    throw InputError(where + ": " + what + " nested more than " +
+                     std::to_string(kMaxTomlNesting) + " levels deep");
+  };
+  std::size_t i = 0;
+  auto skip_string = [&](char quote) {
+    const bool multi = text.compare(i, 3, std::string(3, quote)) == 0;
+    i += multi ? 3 : 1;
+    while (i < text.size()) {
+      const char c = text[i];
+      if (c == '\n') {
+        if (!multi) return;  // the parser reports the unterminated string
+        ++line;
+      }
+      if (c == '\\' && quote == '"') {
+        i += 2;
+        continue;
+      }
+      if (c == quote &&
+          (!multi || text.compare(i, 3, std::string(3, quote)) == 0)) {
+        i += multi ? 3 : 1;
+        return;
+      }
+      ++i;
+    }
+  };
+  while (i < text.size()) {
+    const char c = text[i];
+    if (c == '"' || c == '\'') {
+      skip_string(c);
+      continue;
+    }
+    if (c == '#') {
+      while (i < text.size() && text[i] != '\n') ++i;
+      continue;
+    }
+    if (c == '\n') {
+      ++line;
+      if (brackets == 0) start_key();
+    } else if (c == '[' || c == '{') {
+      if (++brackets > kMaxTomlNesting) fail("arrays or tables");
+      closers += c == '[' ? ']' : '}';
+      if (c == '{') start_key();
+    } else if ((c == ']' || c == '}') && brackets > 0) {
+      --brackets;
+      closers.pop_back();
+    } else if (c == ',' && !closers.empty() && closers.back() == '}') {
+      start_key();
+    } else if (c == '=') {
+      in_key = false;
+    } else if (c == '.' && in_key) {
+      if (++key_dots >= kMaxTomlNesting) fail("keys");
+    }
+    ++i;
+  }
+}
+
+toml::table ParseTomlDocument(std::string_view text,
+                              const std::string& source) {
+  CheckTomlNesting(text, source);
+  try {
+    return toml::parse(text, source);
+  } catch (const toml::parse_error& error) {
+    throw InputError(source + ":" + std::to_string(error.source().begin.line) +
+                     ":" + std::to_string(error.source().begin.column) + ": " +
+                     std::string(error.description()));
+  }
+}
+
 std::string Describe(const toml::node& node) {
   if (node.is_table()) return "a table";
   if (node.is_array()) {

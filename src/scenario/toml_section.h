@@ -88,6 +88,20 @@ class TomlSection {
 // A short description of a node for "found ..." messages.
 std::string Describe(const toml::node& node);
 
+// toml++ reads nested tables and arrays by recursion, so a document deep
+// enough ([a.a.a...] headers or dotted keys of thousands of parts, arrays in
+// arrays) overflows the stack. Every TOML text is checked with this before
+// it is parsed: more than kMaxTomlNesting levels of brackets, or key parts,
+// throws InputError naming the source and (with report_lines) the line.
+// Real files need a handful.
+inline constexpr int kMaxTomlNesting = 64;
+void CheckTomlNesting(std::string_view text, const std::string& source,
+                      bool report_lines = true);
+
+// A TOML document, checked with CheckTomlNesting first; a syntax error
+// throws InputError "source:line:column: what".
+toml::table ParseTomlDocument(std::string_view text, const std::string& source);
+
 }  // namespace safetrack
 
 #endif  // SAFETRACK_SRC_SCENARIO_TOML_SECTION_H_

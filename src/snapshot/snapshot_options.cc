@@ -197,16 +197,7 @@ bool IsTimingMetric(std::string_view key) {
 
 void ApplySnapshotToml(const std::string& text, const std::string& source,
                        SnapshotOptions* options) {
-  toml::table root;
-  try {
-    root = toml::parse(text, source);
-  } catch (const toml::parse_error& error) {
-    const auto& begin = error.source().begin;
-    throw InputError(source + ":" + std::to_string(begin.line) + ":" +
-                     std::to_string(begin.column) + ": " +
-                     std::string(error.description()));
-  }
-  ApplyTable(root, source, true, options);
+  ApplyTable(ParseTomlDocument(text, source), source, true, options);
 }
 
 SnapshotOptions LoadSnapshotOptions(const std::string& folder) {
@@ -233,6 +224,7 @@ void ApplySnapshotOverride(const std::string& assignment,
   if (value.find_first_of("\r\n") != std::string::npos) {
     throw InputError("--set " + key + ": the value must be on one line");
   }
+  CheckTomlNesting(key + " = " + value, "--set " + key, false);
   toml::table root;
   try {
     root = toml::parse(key + " = " + value, std::string("--set"));

@@ -276,17 +276,6 @@ Json PlanContentJson(const SweepPlan& plan) {
   return json;
 }
 
-// The sweep file's TOML, with parse errors as "file:line:column: what".
-toml::table ParseSweepToml(const std::string& text, const std::string& source) {
-  try {
-    return toml::parse(text, source);
-  } catch (const toml::parse_error& error) {
-    throw InputError(source + ":" + std::to_string(error.source().begin.line) +
-                     ":" + std::to_string(error.source().begin.column) + ": " +
-                     std::string(error.description()));
-  }
-}
-
 // The sweep's name, checked because it names the default output folder.
 std::string ReadSweepName(const TomlSection& s) {
   const std::string name = s.Has("name") ? s.String("name") : "sweep";
@@ -524,7 +513,7 @@ std::vector<std::string> DefaultSweepMetrics() {
 ExpandedSweep ParseSweep(const std::string& text, const std::string& source,
                          const std::string& base_folder,
                          const SweepLoadOptions& options) {
-  const toml::table root = ParseSweepToml(text, source);
+  const toml::table root = ParseTomlDocument(text, source);
   const TomlSection s(root, "", source);
   s.AllowOnly({"name", "scenario", "set", "seeds", "metrics", "reported_metric",
                "notes", "case", "grid"});

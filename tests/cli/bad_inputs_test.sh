@@ -32,6 +32,7 @@ printf 'name = "s"\nseeds = 2\n[[grid]]\nkey = "cec.horizn"\nvalues = [3]\n' >"$
 printf 'name = "s"\nseeds = 2\n[[case]]\nname = "a"\n[[case]]\nname = "a"\n' >"$fx/sweep_twice.toml"
 printf 'name = "s"\nseeds = 2\nmetrics = ["collisions"]\n' >"$fx/sweep_good.toml"
 printf 'GARBAGE, not a policy file\n' >"$fx/garbage.policy"
+{ printf 'a'; for _ in $(seq 1 50000); do printf '.a'; done; printf ' = 1\n'; } >"$fx/deep.toml"
 gpi_grid=(--set 'gpi.error_points=[9,9]' --set gpi.heading_points=8
           --set gpi.lookahead_v_points=5 --set gpi.lookahead_w_points=5)
 "$SAFETRACK" gpi "${gpi_grid[@]}" --out "$fx/small.policy" -q || fail "fixture policy"
@@ -83,6 +84,8 @@ row "unknown controller" "controller.kind|lqr" run --controller lqr
 row "unknown noise stream" "noise.stream|loud" run --noise loud
 row "image size zero" "--size|0x10" run --size 0x10
 row "image size too large" "--size|8192" run --size 99999x10
+row "image size below the scenario's" "--size|16|1x1" run --size 1x1
+row "TOML nested too deep" "deep.toml:1|nested more than 64" run --scenario "$fx/deep.toml"
 row "zero steps" "--steps" run --steps 0
 row "too many steps" "--steps|1000000" run --steps 2000000
 row "negative seed" "--seed" run --seed -1

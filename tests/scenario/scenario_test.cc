@@ -8,6 +8,7 @@
 
 #include "src/base/files.h"
 #include "src/base/input_error.h"
+#include "src/scenario/toml_section.h"
 
 namespace safetrack {
 namespace {
@@ -242,6 +243,42 @@ TEST(ScenarioValidationTest, OptionRangesAreCheckedOnce) {
   safety.decay = 0;
   EXPECT_FALSE(safety.IsValid(&error));
   EXPECT_EQ(error, "decay: expected a fraction in (0, 1]");
+}
+
+// Found by a probe: a 100 KB file with a 50,000-level [a.a.a...] header
+// or dotted key overflowed the TOML parser's stack. Such nesting is refused
+// before the parser sees it; what real files hold is not.
+TEST(ScenarioValidationTest, DeepNestingIsRefusedBeforeTheParser) {
+  std::string key = "a";
+  for (int i = 0; i < 50000; ++i) key += ".a";
+  EXPECT_EQ(ErrorOf("name = \"x\"\n[" + key + "]\n"),
+            "test.toml:2: keys nested more than 64 levels deep");
+  EXPECT_EQ(ErrorOf(key + " = 1\n"),
+            "test.toml:1: keys nested more than 64 levels deep");
+  EXPECT_EQ(ErrorOf("x = " + std::string(50000, '[') + std::string(50000, ']') +
+                    "\n"),
+            "test.toml:1: arrays or tables nested more than 64 levels deep");
+  std::string inline_tables = "x = ";
+  for (int i = 0; i < 50000; ++i) inline_tables += "{a = ";
+  EXPECT_EQ(ErrorOf(inline_tables),
+            "test.toml:1: arrays or tables nested more than 64 levels deep");
+  EXPECT_EQ(OverrideErrorOf("robot.start=" + std::string(100, '[')),
+            "--set robot.start: arrays or tables nested more than 64 levels "
+            "deep");
+  // At the limit, floats in values, dots in strings and comments: parsed.
+  EXPECT_NO_THROW(CheckTomlNesting(DefaultScenarioText(), "pr3.toml"));
+  std::string deepest = "a";
+  for (int i = 1; i < 64; ++i) deepest += ".a";
+  EXPECT_NO_THROW(CheckTomlNesting(deepest + " = 1\n", "t"));
+  EXPECT_THROW(CheckTomlNesting(deepest + ".a = 1\n", "t"), InputError);
+  std::string floats = "x = [";
+  for (int i = 0; i < 1000; ++i) floats += "1.5, ";
+  EXPECT_NO_THROW(CheckTomlNesting(floats + "2.5]\ny = \"a.b.c.d\" # e.f.g\n"
+                                            "z = \"\"\"\n[[[[\n\"\"\"\n",
+                                   "t"));
+  EXPECT_NO_THROW(CheckTomlNesting(
+      "p = {q = [1.5, 2.5], r = {s = 3.5}}\n[[obstacle]]\nc = [0.5, 1.5]\n",
+      "t"));
 }
 
 TEST(ScenarioValidationTest, UnknownKeysSuggestTheClosest) {
