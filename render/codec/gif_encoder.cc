@@ -9,6 +9,7 @@
 #include <cstring>
 #include <utility>
 
+#include "src/base/files.h"
 #include "src/base/input_error.h"
 
 namespace safetrack {
@@ -226,16 +227,8 @@ void GifEncoder::EncodeLoop(std::unique_ptr<MemoryGif> gif) {
 
 void GifEncoder::WriteAll(const std::string& bytes) {
   if (copy_ != nullptr) copy_->append(bytes);
-  const char* data = bytes.data();
-  std::size_t left = bytes.size();
-  while (left > 0) {
-    const ssize_t written = ::write(fd_, data, left);
-    if (written < 0) {
-      if (errno == EINTR) continue;
-      throw InputError(path_ + ": cannot write: " + std::strerror(errno));
-    }
-    data += written;
-    left -= static_cast<std::size_t>(written);
+  if (!safetrack::WriteAll(fd_, bytes)) {
+    throw InputError(path_ + ": cannot write: " + std::strerror(errno));
   }
 }
 

@@ -51,19 +51,19 @@ std::string ReadFile(const std::string& path, std::size_t max_bytes) {
 namespace {
 
 constexpr char kTemporaryInfix[] = ".tmp.";
+constexpr char kTemporaryAlphabet[] = "abcdefghijklmnopqrstuvwxyz0123456789";
 constexpr int kTemporaryLetters = 12;
 
 }  // namespace
 
 TemporaryFile CreateTemporaryFor(const std::string& path) {
-  static constexpr char kLetters[] = "abcdefghijklmnopqrstuvwxyz0123456789";
   const fs::path target(path);
   std::random_device entropy;  // /dev/urandom: names no one can predict
-  std::uniform_int_distribution<int> letter(0, sizeof kLetters - 2);
+  std::uniform_int_distribution<int> letter(0, sizeof kTemporaryAlphabet - 2);
   for (int attempt = 0; attempt < 100; ++attempt) {
     std::string name = "." + target.filename().string() + kTemporaryInfix;
     for (int i = 0; i < kTemporaryLetters; ++i)
-      name += kLetters[letter(entropy)];
+      name += kTemporaryAlphabet[letter(entropy)];
     TemporaryFile file;
     file.path = (target.parent_path() / name).string();
     // With the usual 0666 & ~umask permissions, as other output files.
@@ -87,8 +87,17 @@ bool IsTemporaryName(const std::string& file_name) {
   const std::string letters =
       file_name.substr(infix + sizeof kTemporaryInfix - 1);
   return letters.size() == kTemporaryLetters &&
-         letters.find_first_not_of("abcdefghijklmnopqrstuvwxyz0123456789") ==
-             std::string::npos;
+         letters.find_first_not_of(kTemporaryAlphabet) == std::string::npos;
+}
+
+bool WriteAll(int fd, std::string_view bytes) {
+  while (!bytes.empty()) {
+    const ssize_t count = ::write(fd, bytes.data(), bytes.size());
+    if (count < 0 && errno == EINTR) continue;
+    if (count < 0) return false;
+    bytes.remove_prefix(static_cast<std::size_t>(count));
+  }
+  return true;
 }
 
 void MoveIntoPlace(const std::string& temporary_path, const std::string& path) {
@@ -112,25 +121,13 @@ void WriteFileAtomically(const std::string& path, const std::string& content) {
     }
   }
   const TemporaryFile temporary = CreateTemporaryFor(path);
-  const char* data = content.data();
-  std::size_t left = content.size();
-  bool written = true;
-  while (left > 0) {
-    const ssize_t count = ::write(temporary.fd, data, left);
-    if (count < 0 && errno == EINTR) continue;
-    if (count <= 0) {
-      written = false;
-      break;
-    }
-    data += count;
-    left -= static_cast<std::size_t>(count);
-  }
-  const int write_errno = errno;
+  const bool written = WriteAll(temporary.fd, content);
+  const std::string reason = std::strerror(errno);
   const bool closed = ::close(temporary.fd) == 0;
   if (!written || !closed) {
-    const std::string reason = std::strerror(written ? errno : write_errno);
     fs::remove(temporary.path, error);
-    throw InputError(path + ": write failed: " + reason);
+    throw InputError(
+        path + ": write failed: " + (written ? std::strerror(errno) : reason));
   }
   MoveIntoPlace(temporary.path, path);
 }

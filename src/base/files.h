@@ -5,6 +5,7 @@
 #define SAFETRACK_SRC_BASE_FILES_H_
 
 #include <string>
+#include <string_view>
 
 namespace safetrack {
 
@@ -26,6 +27,10 @@ TemporaryFile CreateTemporaryFor(const std::string& path);
 // Whether a file name is one CreateTemporaryFor makes (for removing the
 // leftovers of a process that was killed while writing).
 bool IsTemporaryName(const std::string& file_name);
+
+// Writes all of `bytes` to `fd`, resuming after signals; false on an error,
+// with errno saying which.
+bool WriteAll(int fd, std::string_view bytes);
 
 // Moves a complete temporary file to its final name; on failure removes it
 // and throws InputError naming `path`.

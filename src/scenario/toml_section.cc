@@ -51,10 +51,11 @@ std::string ClosestMatch(std::string_view word,
 void CheckTomlNesting(std::string_view text, const std::string& source,
                       bool report_lines) {
   int line = 1;
-  int brackets = 0;     // [ and { open outside strings and comments
-  std::string closers;  // the closing bracket of each, innermost last
-  int key_dots = 0;     // dots in the key being read: its parts - 1
-  bool in_key = true;   // reading a key (or a header) rather than a value
+  // The closing bracket of each [ and { open outside strings and comments,
+  // innermost last.
+  std::string closers;
+  int key_dots = 0;    // dots in the key being read: its parts - 1
+  bool in_key = true;  // reading a key (or a header) rather than a value
   auto start_key = [&] {
     in_key = true;
     key_dots = 0;
@@ -99,13 +100,14 @@ void CheckTomlNesting(std::string_view text, const std::string& source,
     }
     if (c == '\n') {
       ++line;
-      if (brackets == 0) start_key();
+      if (closers.empty()) start_key();
     } else if (c == '[' || c == '{') {
-      if (++brackets > kMaxTomlNesting) fail("arrays or tables");
       closers += c == '[' ? ']' : '}';
+      if (closers.size() > std::size_t{kMaxTomlNesting}) {
+        fail("arrays or tables");
+      }
       if (c == '{') start_key();
-    } else if ((c == ']' || c == '}') && brackets > 0) {
-      --brackets;
+    } else if ((c == ']' || c == '}') && !closers.empty()) {
       closers.pop_back();
     } else if (c == ',' && !closers.empty() && closers.back() == '}') {
       start_key();
