@@ -25,7 +25,9 @@
 //
 // Scenario overrides may be given before the benchmark flags, as
 //   safety_benchmark --set safety.decay=0.3 --benchmark_filter=Crafted
-// and the number of random starts with SAFETRACK_SAFETY_STARTS=N.
+// the number of random starts with SAFETRACK_SAFETY_STARTS=N and their
+// seed (1 by default; others check settings on starts they were not chosen
+// on) with SAFETRACK_SAFETY_START_SEED=S.
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -60,6 +62,17 @@ int StartCount() {
     std::exit(2);
   }
   return count;
+}
+
+std::uint64_t StartSeed() {
+  const char* text = std::getenv("SAFETRACK_SAFETY_START_SEED");
+  if (text == nullptr) return 1;
+  const long long seed = std::atoll(text);
+  if (seed < 1) {
+    std::fprintf(stderr, "SAFETRACK_SAFETY_START_SEED: expected a seed >= 1\n");
+    std::exit(2);
+  }
+  return static_cast<std::uint64_t>(seed);
 }
 
 struct StartRun {
@@ -136,13 +149,13 @@ void PrintProblems(const std::vector<StartRun>& starts,
     if (r.collision_steps == 0 && r.reach_step >= 0 && r.reach_step <= 80) {
       continue;
     }
-    std::fprintf(stderr,
-                 "  start [%.17g, %.17g, %.17g] seed %llu: %d collision "
-                 "steps, min clearance %.4f m, reached at %d\n",
-                 starts[i].start.x, starts[i].start.y,
-                 starts[i].start.theta_radians,
-                 static_cast<unsigned long long>(starts[i].seed),
-                 r.collision_steps, r.min_clearance, r.reach_step);
+    std::fprintf(
+        stderr,
+        "  start [%.17g, %.17g, %.17g] seed %llu: %d collision "
+        "steps, min clearance %.4f m, reached at %d, start clearance %.3f m\n",
+        starts[i].start.x, starts[i].start.y, starts[i].start.theta_radians,
+        static_cast<unsigned long long>(starts[i].seed), r.collision_steps,
+        r.min_clearance, r.reach_step, r.start_clearance);
   }
 }
 
@@ -204,7 +217,7 @@ void BM_SafetyRandomStarts(benchmark::State& state) {
       BaseScenario(KindOf(state.range(0)), state.range(1) != 0, 100);
   std::vector<StartRun> runs;
   const std::vector<Pose> starts =
-      RandomFreeStarts(scenario.world, StartCount(), 1);
+      RandomFreeStarts(scenario.world, StartCount(), StartSeed());
   for (std::size_t i = 0; i < starts.size(); ++i) {
     runs.push_back({starts[i], i + 1});
   }

@@ -265,7 +265,8 @@ void ApplyCec(const TomlSection& s, Scenario* out) {
                "function_tolerance",
                "time_budget_us",
                "detour_trigger",
-               "penalty_distance"});
+               "penalty_distance",
+               "recovery_margin"});
   CecOptions& cec = out->cec;
   // Types here; ranges once, in CecOptions::IsValid, below.
   // Integers beyond int are clamped to its ends, which no range admits:
@@ -310,6 +311,7 @@ void ApplyCec(const TomlSection& s, Scenario* out) {
   number("time_budget_us", &cec.time_budget_us);
   number("detour_trigger", &cec.detour_trigger);
   number("penalty_distance", &cec.penalty_distance_m);
+  number("recovery_margin", &cec.recovery_margin_m);
   std::string error;
   if (!cec.IsValid(&error)) FailOptions(s, error);
 }
@@ -603,7 +605,8 @@ std::string FormatScenarioToml(const Scenario& s) {
       << "\nfunction_tolerance = " << TomlDouble(c.function_tolerance)
       << "\ntime_budget_us = " << TomlDouble(c.time_budget_us)
       << "\ndetour_trigger = " << TomlDouble(c.detour_trigger)
-      << "\npenalty_distance = " << TomlDouble(c.penalty_distance_m) << "\n\n";
+      << "\npenalty_distance = " << TomlDouble(c.penalty_distance_m)
+      << "\nrecovery_margin = " << TomlDouble(c.recovery_margin_m) << "\n\n";
   out << FormatGpiToml(s.gpi) << "\n";
   out << "[safety]\nmode = \"" << ToString(s.safety.mode)
       << "\"\nmargin = " << TomlDouble(s.safety.margin_m)

@@ -46,6 +46,7 @@ class CecWorkspace final : public ControllerWorkspace {
         normal_lm(2 * shape.horizon, cost.num_residuals()),
         controls(2 * shape.horizon, 0.0),
         previous(2 * shape.horizon, 0.0),
+        margins_m(shape.margins_m),
         unbounded(2 * shape.horizon),
         residuals(cost.num_residuals()),
         references(shape.horizon),
@@ -75,6 +76,7 @@ class CecWorkspace final : public ControllerWorkspace {
   std::vector<double> best;      // the cheapest plan among the candidates
   bool has_previous = false;
   double penalty_scale = 1.0;     // the exact-penalty rounds' factor
+  std::vector<double> margins_m;  // this step's m_s, recovery margin included
   Eigen::VectorXd unbounded;      // z, for the TinySolver
   std::vector<double> residuals;  // scratch for cost evaluations
   std::vector<Pose> references;   // (r_s, alpha_s), s = 1 ... T
@@ -289,13 +291,44 @@ double TurnTowardsGoalSide(const Pose& pose, const Pose& goal,
   return limits.w.Clamp(WrapToPi(tangent - pose.theta_radians) / dt_seconds);
 }
 
+// A pursuit: the controls that steer the robot to `waypoint` until it is
+// level with it (along `waypoint.along`), then along the references, with
+//   w = clamp(2 e),  v = clamp(min(|d| / dt, v_max) max(0, cos e)),
+// e the heading error to the target and d the distance to it. Without a
+// waypoint it pursues the references from the start: it turns in place
+// until it faces them, then drives.
+struct Waypoint {
+  double x = 0.0, y = 0.0;
+  double along_x = 1.0, along_y = 0.0;  // unit; passed once level with it
+};
+void PursuitGuess(const Pose& start, const std::vector<Pose>& references,
+                  const std::optional<Waypoint>& waypoint, double dt_seconds,
+                  const ControlLimits& limits, std::vector<double>* controls) {
+  Pose pose = start;
+  bool passed = !waypoint;
+  for (std::size_t s = 0; s < references.size(); ++s) {
+    passed = passed || (pose.x - waypoint->x) * waypoint->along_x +
+                               (pose.y - waypoint->y) * waypoint->along_y >=
+                           0;
+    const double tx = passed ? references[s].x : waypoint->x;
+    const double ty = passed ? references[s].y : waypoint->y;
+    const double distance = std::hypot(tx - pose.x, ty - pose.y);
+    const double error =
+        WrapToPi(std::atan2(ty - pose.y, tx - pose.x) - pose.theta_radians);
+    const Control u =
+        limits.Clamp({std::min(distance / dt_seconds, limits.v.upper) *
+                          std::max(0.0, std::cos(error)),
+                      2.0 * error});
+    (*controls)[2 * s] = u.v;
+    (*controls)[2 * s + 1] = u.w_radians;
+    pose = EulerStep(pose, u, dt_seconds);
+  }
+}
+
 // A guess that passes `obstacle` on one side (side +1: to the left of the
 // line from the robot to the horizon's last reference, -1: to the right):
-// the controls of a pursuit of the waypoint
-//   c + side (r + m + kDetourClearance) n,  n the left normal of that line,
-// until the robot is level with it, then of the references, with
-//   w = clamp(2 e),  v = clamp(min(|d| / dt, v_max) max(0, cos e)),
-// e the heading error to the target and d the distance to it.
+// a pursuit of the waypoint
+//   c + side (r + m + kDetourClearance) n,  n the left normal of that line.
 constexpr double kDetourClearance = 0.15;  // m beyond the margin
 void DetourGuess(const Pose& start, const std::vector<Pose>& references,
                  const CircleObstacle& obstacle, double side, double margin_m,
@@ -312,26 +345,19 @@ void DetourGuess(const Pose& start, const std::vector<Pose>& references,
     ly = std::sin(start.theta_radians);
   }
   const double reach = obstacle.radius + margin_m + kDetourClearance;
-  const double wx = obstacle.center_x - side * reach * ly;
-  const double wy = obstacle.center_y + side * reach * lx;
-  Pose pose = start;
-  bool passed = false;
-  for (std::size_t s = 0; s < references.size(); ++s) {
-    // Level with the waypoint along the line: on to the references.
-    passed = passed || (pose.x - wx) * lx + (pose.y - wy) * ly >= 0;
-    const double tx = passed ? references[s].x : wx;
-    const double ty = passed ? references[s].y : wy;
-    const double distance = std::hypot(tx - pose.x, ty - pose.y);
-    const double error =
-        WrapToPi(std::atan2(ty - pose.y, tx - pose.x) - pose.theta_radians);
-    const Control u =
-        limits.Clamp({std::min(distance / dt_seconds, limits.v.upper) *
-                          std::max(0.0, std::cos(error)),
-                      2.0 * error});
-    (*controls)[2 * s] = u.v;
-    (*controls)[2 * s + 1] = u.w_radians;
-    pose = EulerStep(pose, u, dt_seconds);
+  PursuitGuess(start, references,
+               Waypoint{obstacle.center_x - side * reach * ly,
+                        obstacle.center_y + side * reach * lx, lx, ly},
+               dt_seconds, limits, controls);
+}
+
+// The length of the planned path, sum_s v_s dt.
+double PathLength(const std::vector<double>& controls, double dt_seconds) {
+  double length = 0.0;
+  for (std::size_t s = 0; s < controls.size(); s += 2) {
+    length += controls[s] * dt_seconds;
   }
+  return length;
 }
 
 // Holds the plan's first v at `value` for the following solves (the sine
@@ -390,7 +416,8 @@ bool CecOptions::IsValid(std::string* error) const {
       {"obstacle_lookahead", obstacle_lookahead_m},
       {"limit_weight", limit_weight},
       {"time_budget_us", time_budget_us},
-      {"detour_trigger", detour_trigger}};
+      {"detour_trigger", detour_trigger},
+      {"recovery_margin", recovery_margin_m}};
   for (const auto& [key, value] : non_negative) {
     if (!(value >= 0 && std::isfinite(value))) {
       return fail(std::string(key) + ": expected a number >= 0");
@@ -499,9 +526,10 @@ void CecController::ImprovePlan(const Pose& pose,
                                 ControllerWorkspace* workspace,
                                 SolverStatus* status, int* iterations) const {
   auto* w = static_cast<CecWorkspace*>(workspace);
-  const double trigger_m = options_.detour_trigger * margins_m_.front();
+  const std::vector<double>& margins_m = w->margins_m;
+  const double trigger_m = options_.detour_trigger * margins_m.front();
   w->cost.Rollout(w->controls.data(), w->poses.data());
-  PlanCheck check = CheckPlan(model_.world, margins_m_, w->poses);
+  PlanCheck check = CheckPlan(model_.world, margins_m, w->poses);
   double scale = w->penalty_scale;
   if (check.max_violation_m > trigger_m) {
     std::vector<double>& best = w->best;
@@ -519,7 +547,7 @@ void CecController::ImprovePlan(const Pose& pose,
         for (double side : {1.0, -1.0}) {
           DetourGuess(pose, w->references,
                       model_.world.obstacles[check.obstacle], side,
-                      margins_m_.front(), model_.dt_seconds, model_.limits,
+                      margins_m.front(), model_.dt_seconds, model_.limits,
                       &w->controls);
           ClampControls(Inside(model_.limits, options_.limit_margin),
                         &w->controls);
@@ -533,7 +561,7 @@ void CecController::ImprovePlan(const Pose& pose,
         }
         w->controls = best;
         w->cost.Rollout(w->controls.data(), w->poses.data());
-        check = CheckPlan(model_.world, margins_m_, w->poses);
+        check = CheckPlan(model_.world, margins_m, w->poses);
       }
       if (check.max_violation_m <= trigger_m || scale >= kMaxPenaltyScale)
         break;
@@ -547,7 +575,7 @@ void CecController::ImprovePlan(const Pose& pose,
       best = w->controls;
       *status = heavier;
       w->cost.Rollout(w->controls.data(), w->poses.data());
-      check = CheckPlan(model_.world, margins_m_, w->poses);
+      check = CheckPlan(model_.world, margins_m, w->poses);
     }
   }
   // The heavier penalty stays for the next step (its plan starts from this
@@ -568,6 +596,15 @@ SolverStatus CecController::SolvePlan(
   const double far = std::max(1.0, distance_m / options_.penalty_distance_m);
   w->penalty_scale = std::max(w->penalty_scale, far * far);
   w->cost.SetPenaltyScale(w->penalty_scale);
+  // Far from the reference the robot is making its way back, often past an
+  // obstacle or along a wall; a wider margin there keeps it from standing
+  // at the filter's edge, where one step of noise reaches the boundary.
+  const double recovery_m =
+      options_.recovery_margin_m * std::min(1.0, far - 1.0);
+  for (std::size_t s = 0; s < margins_m_.size(); ++s) {
+    w->margins_m[s] = margins_m_[s] + recovery_m;
+  }
+  w->cost.SetMarginOffset(recovery_m);
   SolverStatus status = Solve(start, w, iterations);
   // The penalties see only the ends of steps: a first step that cuts
   // through an obstacle the robot stands at is replaced by turning in place
@@ -590,6 +627,23 @@ SolverStatus CecController::SolvePlan(
     ImprovePlan(request.pose, start, w, &status, iterations);
   }
   if (pin) ReleaseFirstSpeed(w);
+  // A plan that stays put while the reference is far is a local minimum
+  // (facing a wall, every way forward costs penalty before it gains
+  // tracking): solve from turning to the references and driving too.
+  if (far > 2.0 && AllFinite(w->controls) &&
+      PathLength(w->controls, model_.dt_seconds) <
+          model_.limits.v.upper * model_.dt_seconds) {
+    w->best = w->controls;
+    const double stay_cost = Cost(w);
+    PursuitGuess(request.pose, w->references, std::nullopt, model_.dt_seconds,
+                 Inside(model_.limits, options_.limit_margin), &w->controls);
+    const SolverStatus pursued = Solve(start, w, iterations);
+    if (AllFinite(w->controls) && Cost(w) < stay_cost) {
+      status = pursued;
+    } else {
+      w->controls = w->best;
+    }
+  }
   return status;
 }
 

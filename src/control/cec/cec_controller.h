@@ -110,6 +110,9 @@ struct CecOptions {
   // grow as (distance / penalty_distance)^2, as the tracking cost does, so
   // that a far reference does not pull the plan through the margin.
   double penalty_distance_m = 0.5;
+  // Added to every m_s when the robot is farther than 2 penalty_distance
+  // from the reference, growing linearly from 0 at penalty_distance.
+  double recovery_margin_m = 0.06;
 
   // Checks ranges the TOML reader does not (for options built in code).
   bool IsValid(std::string* error) const;

@@ -116,7 +116,7 @@ void CecHorizonCost::StateRows(int s, double* residuals,
   const Pose& x = poses_[s];
   const Pose& r = references_[s - 1];
   const double c = state_scale_[s - 1];
-  const double margin = margins_m_[s - 1];
+  const double margin = margins_m_[s - 1] + margin_offset_m_;
 
   // Tracking: c S_Q (p - r).
   const Eigen::Vector2d error(x.x - r.x, x.y - r.y);

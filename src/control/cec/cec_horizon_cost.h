@@ -124,6 +124,8 @@ class CecHorizonCost final : public ceres::CostFunction {
   // Multiplies the obstacle and wall weights for the following evaluations
   // (1 restores them): the controller's exact-penalty rounds.
   void SetPenaltyScale(double scale) { penalty_scale_ = scale; }
+  // Widens every margin m_s by `offset_m` for the following evaluations.
+  void SetMarginOffset(double offset_m) { margin_offset_m_ = offset_m; }
 
   bool Evaluate(double const* const* parameters, double* residuals,
                 double** jacobians) const override;
@@ -161,6 +163,7 @@ class CecHorizonCost final : public ceres::CostFunction {
   double obstacle_weight_;
   double wall_weight_;
   double penalty_scale_ = 1.0;
+  double margin_offset_m_ = 0.0;
   double smoothing_m_;
   double lookahead_m_;
   double limit_weight_;

@@ -6,14 +6,17 @@
 
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <random>
 #include <vector>
 
 #include "src/base/input_error.h"
 #include "src/control/cec/cec_horizon_cost.h"
 #include "src/control/cec/cec_levenberg_marquardt.h"
+#include "src/model/reference.h"
 #include "src/scenario/controllers.h"
 #include "src/scenario/scenario.h"
+#include "src/sim/metrics.h"
 #include "src/sim/simulator.h"
 #include "src/sim/trajectory.h"
 
@@ -411,6 +414,70 @@ TEST_P(CecSolverTest, TurnsTowardsTheGoalsSideOfAnObstacle) {
   }
 }
 
+// Making its way back from far away, the plan keeps recovery_margin more
+// clearance: pressed against a wall by a still reference 12 m ahead and
+// 1 m beyond it, the robot holds off the wall by the margin, and by the
+// margin and the recovery margin with it (the penalty is soft: within
+// 0.02 m).
+TEST_P(CecSolverTest, KeepsTheRecoveryMarginFarFromTheReference) {
+  const CecModel model = OpenModel();
+  const LineReference reference(12.0, model.world.y_limits.upper + 1.0, 0.0,
+                                model.dt_seconds);
+  // The closest the robot comes to the wall over steps 20-30, once it
+  // drives along it.
+  auto off_the_wall = [&](double recovery_margin_m) {
+    CecOptions options;
+    options.solver = GetParam();
+    options.recovery_margin_m = recovery_margin_m;
+    const CecController controller(options, model);
+    const TrajectoryRecord record =
+        Simulate(NoiseFree(30, {0.0, 9.5, 0.0}), reference, controller);
+    double closest = std::numeric_limits<double>::infinity();
+    for (int step = 20; step <= 30; ++step) {
+      closest = std::min(
+          closest, model.world.y_limits.upper - record.samples[step].pose.y);
+    }
+    return closest;
+  };
+  const double margin_m = CecOptions{}.margin_m;
+  const double without = off_the_wall(0.0);
+  const double with = off_the_wall(0.06);
+  EXPECT_NEAR(without, margin_m, 0.02);
+  EXPECT_NEAR(with, margin_m + 0.06, 0.02);
+  EXPECT_GT(with - without, 0.04);
+}
+
+// Facing a wall 0.14 m away with the reference 5 m behind the robot, every
+// way forward costs wall penalty before it gains tracking, and a plan that
+// stays put is a local minimum; the controller also solves from turning to
+// the reference and driving, so it gets there.
+TEST_P(CecSolverTest, LeavesAWallItFacesForAFarReference) {
+  const Scenario scenario = [] {
+    Scenario s = DefaultScenario();
+    s.noise = NoiseKind::kOff;
+    return s;
+  }();
+  CecOptions options = scenario.cec;
+  options.solver = GetParam();
+  CecModel model = OpenModel();
+  model.world = scenario.world;
+  const CecController controller(options, model);
+  const std::unique_ptr<Reference> reference =
+      MakeReference(scenario.reference, scenario.dt_seconds);
+  const TrajectoryRecord record = Simulate(
+      NoiseFree(80,
+                {-2.636262856422257, 1.9439868374405762, 2.585458690350432}),
+      *reference, controller);
+  int reached = -1;
+  for (const TrajectorySample& s : record.samples) {
+    EXPECT_GE(scenario.world.Clearance(s.pose.x, s.pose.y), 0.0)
+        << "step " << s.step;
+    if (reached < 0 && PositionError(s) < 0.2) reached = s.step;
+  }
+  EXPECT_GE(reached, 0);
+  EXPECT_LE(reached, 40);
+}
+
 TEST(CecControllerTest, NonFiniteStateGivesABoundedControl) {
   CecModel model = OpenModel();
   model.limits.v = {0.2, 1.0};
@@ -511,12 +578,14 @@ TEST(CecScenarioTest, KeysReadBackFromTheResolvedToml) {
   ApplyOverride("cec.margin=0.125", &scenario);
   ApplyOverride("cec.solver=problem", &scenario);
   ApplyOverride("cec.obstacle_lookahead=0.25", &scenario);
+  ApplyOverride("cec.recovery_margin=0.1", &scenario);
   ApplyOverride("controller.kind=cec", &scenario);
   EXPECT_EQ(scenario.cec.horizon, 7);
   EXPECT_EQ(scenario.cec.Q(0, 1), 5.0);
   EXPECT_EQ(scenario.cec.margin_m, 0.125);
   EXPECT_EQ(scenario.cec.solver, CecSolver::kProblem);
   EXPECT_EQ(scenario.cec.obstacle_lookahead_m, 0.25);
+  EXPECT_EQ(scenario.cec.recovery_margin_m, 0.1);
   const std::string text = FormatScenarioToml(scenario);
   Scenario read_back;
   ApplyScenarioToml(text, "resolved", "", &read_back);
@@ -544,6 +613,8 @@ TEST(CecScenarioTest, RefusesBadValues) {
   EXPECT_THROW(ApplyOverride("cec.horizn=3", &scenario), InputError);
   EXPECT_THROW(ApplyOverride("cec.solver=ipopt", &scenario), InputError);
   EXPECT_THROW(ApplyOverride("cec.obstacle_lookahead=-1", &scenario),
+               InputError);
+  EXPECT_THROW(ApplyOverride("cec.recovery_margin=-0.01", &scenario),
                InputError);
   std::string error;
   CecOptions options;
