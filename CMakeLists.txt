@@ -15,6 +15,9 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 option(SAFETRACK_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(SAFETRACK_BUILD_BENCHMARKS "Build the Google Benchmark binaries" ON)
+option(SAFETRACK_GL
+       "Build the OpenGL 3D view (safetrack::gl); OFF builds the rest without it"
+       ON)
 option(SAFETRACK_SANITIZE
        "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(SAFETRACK_FUZZ "Build the libFuzzer targets of tests/fuzz (clang only)"
@@ -143,6 +146,7 @@ find_package(PNG REQUIRED)
 add_library(safetrack_render STATIC
   render/canvas/recording_renderer.cc
   render/canvas/scene.cc
+  render/canvas/surface_grid.cc
   render/text/embedded_font.cc
   render/text/freetype_face.cc
   render/text/text_metrics.cc
@@ -162,6 +166,7 @@ add_library(safetrack_render STATIC
   render/animation/gif_sink.cc
   render/figures/figure_file.cc
   render/figures/run_figures.cc
+  render/figures/run_figures_3d.cc
   render/figures/run_figures_common.cc
   render/figures/run_figures_gpi.cc
   render/figures/run_figures_output.cc
@@ -193,41 +198,50 @@ target_sources(safetrack_render PRIVATE
   render/plot/plot_legend.cc
   render/plot/plot_ticks.cc)
 
-# The OpenGL renderer (render/gl/): a context through OSMesa and/or EGL on
-# Mesa's surfaceless platform, whichever pkg-config finds (at least one).
-# GL functions are looked up through the context, so no GL library is linked.
-pkg_check_modules(OSMESA IMPORTED_TARGET osmesa)
-pkg_check_modules(EGL IMPORTED_TARGET egl)
-if(NOT OSMESA_FOUND AND NOT EGL_FOUND)
-  message(FATAL_ERROR "the OpenGL renderer needs OSMesa (libosmesa6-dev) or "
-                      "EGL (libegl-dev); ./dev.sh installs both")
-endif()
-target_sources(safetrack_render PRIVATE
-  render/gl/gl_animation.cc
-  render/gl/gl_camera.cc
-  render/gl/gl_context.cc
-  render/gl/gl_functions.cc
-  render/gl/gl_mesh.cc
-  render/gl/gl_renderer.cc
-  render/gl/gl_scene.cc
-  render/gl/gl_surface.cc
-  render/gl/gl_surface_input.cc
-  render/gl/gl_surface_output.cc
-  render/figures/run_figures_3d.cc)
-if(OSMESA_FOUND)
-  target_sources(safetrack_render PRIVATE render/gl/gl_osmesa_context.cc)
-  target_compile_definitions(safetrack_render PUBLIC SAFETRACK_HAVE_OSMESA)
-  # Headers only: libOSMesa is opened at run time (gl_osmesa_context.cc).
-  target_include_directories(safetrack_render PRIVATE ${OSMESA_INCLUDE_DIRS})
-  target_link_libraries(safetrack_render PRIVATE ${CMAKE_DL_LIBS})
-endif()
-if(EGL_FOUND)
-  target_sources(safetrack_render PRIVATE render/gl/gl_egl_context.cc)
-  target_compile_definitions(safetrack_render PUBLIC SAFETRACK_HAVE_EGL)
-  target_link_libraries(safetrack_render PRIVATE PkgConfig::EGL)
+# The OpenGL 3D view (render/gl/), a library of its own on top of render/:
+# a context through OSMesa and/or EGL on Mesa's surfaceless platform,
+# whichever pkg-config finds (at least one). GL functions are looked up
+# through the context, so no GL library is linked. render/ reaches it only
+# through the View3d interface (render/animation/view3d.h).
+if(SAFETRACK_GL)
+  pkg_check_modules(OSMESA IMPORTED_TARGET osmesa)
+  pkg_check_modules(EGL IMPORTED_TARGET egl)
+  if(NOT OSMESA_FOUND AND NOT EGL_FOUND)
+    message(FATAL_ERROR "the OpenGL 3D view needs OSMesa (libosmesa6-dev) or "
+                        "EGL (libegl-dev), which ./dev.sh installs; "
+                        "-DSAFETRACK_GL=OFF builds safetrack without it")
+  endif()
+  add_library(safetrack_gl STATIC
+    render/gl/gl_animation.cc
+    render/gl/gl_camera.cc
+    render/gl/gl_context.cc
+    render/gl/gl_functions.cc
+    render/gl/gl_mesh.cc
+    render/gl/gl_renderer.cc
+    render/gl/gl_scene.cc
+    render/gl/gl_surface.cc
+    render/gl/gl_view3d.cc)
+  set_target_properties(safetrack_gl PROPERTIES EXPORT_NAME gl)
+  target_compile_options(safetrack_gl PRIVATE ${SAFETRACK_WARNINGS})
+  target_link_libraries(safetrack_gl PUBLIC safetrack_render
+    PRIVATE Threads::Threads)
+  if(OSMESA_FOUND)
+    target_sources(safetrack_gl PRIVATE render/gl/gl_osmesa_context.cc)
+    target_compile_definitions(safetrack_gl PUBLIC SAFETRACK_HAVE_OSMESA)
+    # Headers only: libOSMesa is opened at run time (gl_osmesa_context.cc).
+    target_include_directories(safetrack_gl PRIVATE ${OSMESA_INCLUDE_DIRS})
+    target_link_libraries(safetrack_gl PRIVATE ${CMAKE_DL_LIBS})
+  endif()
+  if(EGL_FOUND)
+    target_sources(safetrack_gl PRIVATE render/gl/gl_egl_context.cc)
+    target_compile_definitions(safetrack_gl PUBLIC SAFETRACK_HAVE_EGL)
+    target_link_libraries(safetrack_gl PRIVATE PkgConfig::EGL)
+  endif()
 endif()
 
-add_executable(safetrack
+# The command line, once, for the program and for tests/'s build of it
+# without OpenGL (safetrack_without_gl).
+add_library(safetrack_cli OBJECT
   src/cli/common_flags.cc
   src/cli/gpi_command.cc
   src/cli/main.cc
@@ -239,29 +253,52 @@ add_executable(safetrack
   src/cli/view_flags.cc
   src/cli/sweep_command.cc
   src/cli/snapshot_command.cc)
-target_compile_definitions(safetrack PRIVATE
+target_compile_definitions(safetrack_cli PRIVATE
   SAFETRACK_VERSION="${PROJECT_VERSION}")
-target_compile_options(safetrack PRIVATE ${SAFETRACK_WARNINGS})
-target_link_libraries(safetrack PRIVATE safetrack_core safetrack_render
+target_compile_options(safetrack_cli PRIVATE ${SAFETRACK_WARNINGS})
+target_link_libraries(safetrack_cli PUBLIC safetrack_core safetrack_render
   CLI11::CLI11)
+
+add_executable(safetrack)
+if(SAFETRACK_GL)
+  target_sources(safetrack PRIVATE src/cli/view3d_gl.cc)
+  target_link_libraries(safetrack PRIVATE safetrack_gl)
+else()
+  target_sources(safetrack PRIVATE src/cli/view3d_none.cc)
+endif()
+target_compile_options(safetrack PRIVATE ${SAFETRACK_WARNINGS})
+target_link_libraries(safetrack PRIVATE safetrack_cli)
 
 # cmake --install: the binary, the two static libraries, their headers
 # under include/safetrack/ (src/... and render/..., as they are included),
-# and a package config: find_package(safetrack) gives safetrack::core and
-# safetrack::render (tests/consumer is such a project).
+# and a package config: find_package(safetrack) gives safetrack::core,
+# safetrack::render and, when built, safetrack::gl (tests/consumer is such a
+# project).
 install(TARGETS safetrack RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-install(TARGETS safetrack_core safetrack_render EXPORT safetrackTargets
+set(SAFETRACK_LIBRARIES safetrack_core safetrack_render)
+set(SAFETRACK_HEADERS_EXCLUDED PATTERN "cli" EXCLUDE)
+if(SAFETRACK_GL)
+  list(APPEND SAFETRACK_LIBRARIES safetrack_gl)
+else()
+  list(APPEND SAFETRACK_HEADERS_EXCLUDED PATTERN "gl" EXCLUDE)
+endif()
+install(TARGETS ${SAFETRACK_LIBRARIES} EXPORT safetrackTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 foreach(tree src render)
   install(DIRECTORY ${tree}/
     DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/safetrack/${tree}
-    FILES_MATCHING PATTERN "*.h" PATTERN "cli" EXCLUDE)
+    FILES_MATCHING PATTERN "*.h" ${SAFETRACK_HEADERS_EXCLUDED})
 endforeach()
 set(SAFETRACK_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/safetrack)
 install(EXPORT safetrackTargets NAMESPACE safetrack::
   DESTINATION ${SAFETRACK_CMAKE_DIR})
 include(CMakePackageConfigHelpers)
-set(SAFETRACK_CONFIG_HAVE_EGL ${EGL_FOUND})
+set(SAFETRACK_CONFIG_HAVE_GL ${SAFETRACK_GL})
+if(SAFETRACK_GL AND EGL_FOUND)
+  set(SAFETRACK_CONFIG_HAVE_EGL TRUE)
+else()
+  set(SAFETRACK_CONFIG_HAVE_EGL FALSE)
+endif()
 configure_package_config_file(assets/cmake/safetrackConfig.cmake.in
   ${CMAKE_CURRENT_BINARY_DIR}/safetrackConfig.cmake
   INSTALL_DESTINATION ${SAFETRACK_CMAKE_DIR})

@@ -25,7 +25,9 @@ target_link_libraries(gpi_benchmark PRIVATE safetrack_core
 
 # gl_benchmark: the 3D view per frame (with and without multisampling, OSMesa
 # and EGL) and the whole 240-step animation at 800 x 800 with GIF encoding.
-add_executable(gl_benchmark gl_benchmark.cc)
-target_compile_options(gl_benchmark PRIVATE ${SAFETRACK_WARNINGS})
-target_link_libraries(gl_benchmark PRIVATE safetrack_render
-  benchmark::benchmark)
+if(SAFETRACK_GL)
+  add_executable(gl_benchmark gl_benchmark.cc)
+  target_compile_options(gl_benchmark PRIVATE ${SAFETRACK_WARNINGS})
+  target_link_libraries(gl_benchmark PRIVATE safetrack_gl
+    benchmark::benchmark)
+endif()

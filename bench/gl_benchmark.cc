@@ -11,6 +11,7 @@
 #include "render/animation/frame_scene.h"
 #include "render/gl/gl_animation.h"
 #include "render/gl/gl_scene.h"
+#include "render/gl/gl_view3d.h"
 #include "src/run/run_job.h"
 #include "src/scenario/scenario.h"
 
@@ -77,6 +78,8 @@ void BM_Gl3dGif(benchmark::State& state) {
   request.settings.view = RenderView::k3d;
   request.settings.msaa = static_cast<int>(state.range(0));
   request.settings.gl = BackendArg(state);
+  const GlView3d view3d;
+  request.view3d = &view3d;
   const std::string path =
       (std::filesystem::temp_directory_path() / "safetrack_bench_3d.gif")
           .string();

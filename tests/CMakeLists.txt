@@ -43,15 +43,25 @@ safetrack_gtests(safetrack_core
   sweep/sweep_run_test
   sweep/sweep_stats_test)
 
-# The renderer's tests link render/ as well; gl_renderer_test runs through
-# OSMesa and EGL (a backend that is absent is skipped, saying why).
+# The renderer's tests link render/ as well.
 safetrack_gtests(safetrack_render
   render/animation/frame_scene_test
   render/animation/gif_sink_test
   render/cairo/cairo_renderer_test
   render/codec/gif_encoder_test
-  render/gl/gl_renderer_test
   snapshot/snapshot_check_test)
+
+# The OpenGL 3D view, through OSMesa and EGL (a backend that is absent is
+# skipped, saying why), and the command line built without it: everything
+# but the 3D view works and asking for it is refused with exit 2.
+if(SAFETRACK_GL)
+  safetrack_gtests(safetrack_gl render/gl/gl_renderer_test)
+  add_executable(safetrack_without_gl ${PROJECT_SOURCE_DIR}/src/cli/view3d_none.cc)
+  target_link_libraries(safetrack_without_gl PRIVATE safetrack_cli)
+  add_test(NAME no_gl_cli_test
+    COMMAND ${CMAKE_COMMAND} -E env SAFETRACK=$<TARGET_FILE:safetrack_without_gl>
+            bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/no_gl_cli_test.sh)
+endif()
 
 # The Cairo backends for figures: vector output (SVG, PDF), text measured
 # without Cairo, and figure files. text_metrics_test measures with Cairo
@@ -128,7 +138,8 @@ set_tests_properties(slurm_sweep_test PROPERTIES SKIP_RETURN_CODE 77
 add_test(NAME layering_test
   COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/layering_test.py
           ${PROJECT_SOURCE_DIR} $<TARGET_FILE:safetrack_core>
-          $<TARGET_FILE:safetrack_render>)
+          $<TARGET_FILE:safetrack_render>
+          $<$<BOOL:${SAFETRACK_GL}>:$<TARGET_FILE:safetrack_gl>>)
 
 # safetrack as a library: `cmake --install` into a temporary prefix, a tiny
 # find_package(safetrack) project built against it (tests/consumer), whose

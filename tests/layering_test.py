@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Fails when a dependency points the wrong way.
 
-  layering_test.py SOURCE_DIR CORE_LIBRARY RENDER_LIBRARY
+  layering_test.py SOURCE_DIR CORE_LIBRARY RENDER_LIBRARY [GL_LIBRARY]
 
 Includes are relative to the repository's root. The core (src/ minus
 src/cli) never includes render/, and within src/ a folder includes only
@@ -12,8 +12,11 @@ itself and the layers before it:
 
 (the three controllers and run, sweep and snapshot are side by side: none
 includes another). render/ reads the core but never obtains a controller's
-solution itself. And the core defines every symbol it uses: nothing it
-needs may be defined only in the render library (checked with nm).
+solution itself, and render/gl/ (the optional OpenGL library on top of
+render/) is included by nothing else in render/: the rest reaches the 3D
+view through render/animation/view3d.h. And the core defines every symbol
+it uses: nothing it needs may be defined only in the render library, nor
+anything render/ needs only in the GL library (checked with nm).
 """
 import os
 import re
@@ -51,6 +54,7 @@ def folder_of(path):
 
 def main():
     root, core_library, render_library = sys.argv[1:4]
+    gl_library = sys.argv[4] if len(sys.argv) > 4 else None
     problems = []
     seen_known = set()
     checked = 0
@@ -77,6 +81,10 @@ def main():
                     if path.startswith("render/"):
                         if target.startswith(RENDER_FORBIDDEN):
                             problems.append(f"{path}: render/ includes {target}")
+                        if (target.startswith("render/gl/") and
+                                not path.startswith("render/gl/")):
+                            problems.append(f"{path}: includes {target} of the "
+                                            "optional GL library")
                         continue
                     if target.startswith("render/"):
                         if folder != "src/cli":
@@ -104,6 +112,12 @@ def main():
     render_defined = symbols(render_library, "--defined-only")
     for symbol in sorted((core_undefined - core_defined) & render_defined):
         problems.append(f"the core uses {symbol}, defined only in render/")
+    if gl_library:
+        render_undefined = symbols(render_library, "--undefined-only")
+        gl_defined = symbols(gl_library, "--defined-only")
+        for symbol in sorted((render_undefined - render_defined) & gl_defined):
+            problems.append(f"render/ uses {symbol}, defined only in the GL "
+                            "library")
 
     for problem in problems:
         print(problem)

@@ -5,16 +5,18 @@
 #include "render/animation/frame_scene.h"
 #include "render/animation/frame_sink.h"
 #include "render/codec/png_io.h"
-#include "render/gl/gl_animation.h"
 #include "src/base/files.h"
 #include "src/base/input_error.h"
 
 namespace safetrack {
 namespace {
 
-void CheckRecord(const AnimationRequest& request) {
+void CheckRequest(const AnimationRequest& request) {
   if (request.record == nullptr || request.record->samples.empty()) {
     throw InputError("the trajectory has no rows to draw");
+  }
+  if (request.settings.view == RenderView::k3d && request.view3d == nullptr) {
+    throw InputError(kNoView3dMessage);
   }
 }
 
@@ -22,7 +24,7 @@ void CheckRecord(const AnimationRequest& request) {
 
 std::vector<std::string> WriteAnimation(const AnimationRequest& request,
                                         const std::string& path) {
-  CheckRecord(request);
+  CheckRequest(request);
   AnimationOptions options;
   options.stride = request.settings.stride;
   options.fps = request.settings.fps;
@@ -33,9 +35,10 @@ std::vector<std::string> WriteAnimation(const AnimationRequest& request,
   const std::unique_ptr<FrameSink> sink =
       MakeFrameSink(path, request.gif_bytes);
   if (request.settings.view == RenderView::k3d) {
-    RenderAnimation3d(*request.world, *request.record,
-                      MakeFrameStyle(request.settings, request.margin_m),
-                      MakeView3dOptions(request.settings), options, sink.get());
+    request.view3d->RenderAnimation(
+        *request.world, *request.record,
+        MakeFrameStyle(request.settings, request.margin_m), request.settings,
+        options, sink.get());
   } else {
     RenderAnimation(*request.world, *request.record,
                     MakeFrameStyle(request.settings, request.margin_m), options,
@@ -45,17 +48,16 @@ std::vector<std::string> WriteAnimation(const AnimationRequest& request,
 }
 
 std::string RenderFramePng(const AnimationRequest& request, int step) {
-  CheckRecord(request);
+  CheckRequest(request);
   const int last = static_cast<int>(request.record->samples.size()) - 1;
   if (step < 0 || step > last) {
     throw InputError("--step: expected a step from 0 to " +
                      std::to_string(last) + ", found " + std::to_string(step));
   }
   if (request.settings.view == RenderView::k3d) {
-    return EncodePng(
-        RenderFrame3d(*request.world, *request.record, step,
-                      MakeFrameStyle(request.settings, request.margin_m),
-                      MakeView3dOptions(request.settings)));
+    return EncodePng(request.view3d->RenderFrame(
+        *request.world, *request.record, step,
+        MakeFrameStyle(request.settings, request.margin_m), request.settings));
   }
   return EncodePng(
       RenderFrame(*request.world, *request.record, step,

@@ -1,11 +1,14 @@
 // What the command line asks of the renderer for a run's animation: the
 // GIF and PNG frames of the top or the 3D view (animation_output.cc).
+// The 3D view is drawn by the request's View3d (the optional OpenGL
+// library's); a request for it without one throws InputError.
 #ifndef SAFETRACK_RENDER_ANIMATION_ANIMATION_OUTPUT_H_
 #define SAFETRACK_RENDER_ANIMATION_ANIMATION_OUTPUT_H_
 
 #include <string>
 #include <vector>
 
+#include "render/animation/view3d.h"
 #include "src/model/world.h"
 #include "src/scenario/render_settings.h"
 #include "src/sim/trajectory.h"
@@ -22,6 +25,8 @@ struct AnimationRequest {
   // When set and the output is a GIF, receives its bytes (for a report
   // that embeds it without reading the file back).
   std::string* gif_bytes = nullptr;
+  // Draws settings.view == k3d; not owned, null in a build without OpenGL.
+  const View3d* view3d = nullptr;
 };
 
 // Writes the animation: a GIF for a `.gif` path, else a folder of PNG frames.

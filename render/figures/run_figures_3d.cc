@@ -4,8 +4,8 @@
 #include <filesystem>
 
 #include "render/animation/animation_output.h"
-#include "render/gl/gl_surface.h"
-#include "render/gl/surface_output.h"
+#include "render/canvas/surface_grid.h"
+#include "render/codec/png_io.h"
 #include "src/base/files.h"
 #include "src/base/input_error.h"
 #include "src/scenario/scenario.h"
@@ -21,6 +21,7 @@ constexpr int kHeightPx = 720;
 
 std::vector<WrittenFigure> WriteRun3dFigures(const RunFigureInput& run,
                                              const std::string& figures_dir,
+                                             const View3d* view3d,
                                              std::string* note) {
   std::vector<WrittenFigure> written;
   const Scenario& scenario = *run.scenario;
@@ -34,6 +35,7 @@ std::vector<WrittenFigure> WriteRun3dFigures(const RunFigureInput& run,
   request.settings.width_px = kWidthPx;
   request.settings.height_px = kHeightPx;
   request.margin_m = DrawnMargin(scenario);
+  request.view3d = view3d;
   const int last = static_cast<int>(run.record->samples.size()) - 1;
   std::string view_png;
   try {
@@ -68,12 +70,12 @@ std::vector<WrittenFigure> WriteRun3dFigures(const RunFigureInput& run,
     // The value at phase 0 and zero heading error, as the policy file
     // reader slices it.
     const GpiSolution& solution = *run.gpi_solution;
-    surface_png = RenderSurfaceFigurePng(
+    surface_png = EncodePng(view3d->RenderSurface(
         SliceGpiTable(
             problem.x_axis.nodes(), problem.y_axis.nodes(),
             problem.heading_axis.size(), 0, problem.heading_axis.size() / 2,
             [&](std::uint64_t state) { return solution.value[state]; }),
-        surface);
+        surface));
     WriteFileAtomically((folder / "gpi_surface.png").string(), surface_png);
   } catch (const InputError& error) {
     *note = std::string("No GPI value surface: ") + error.what();

@@ -8,9 +8,9 @@
 #include <memory>
 #include <utility>
 
+#include "render/canvas/surface_grid.h"
 #include "render/figures/run_figures.h"
 #include "render/figures/run_figures_internal.h"
-#include "render/gl/gl_surface.h"
 #include "src/scenario/scenario.h"
 
 namespace safetrack {

@@ -12,9 +12,9 @@
 #include <vector>
 
 #include "render/canvas/image.h"
+#include "render/canvas/surface_grid.h"
 #include "render/gl/gl_camera.h"
 #include "render/gl/gl_renderer.h"
-#include "render/gl/surface_output.h"
 
 namespace safetrack {
 

@@ -16,6 +16,7 @@
 namespace safetrack {
 
 struct GpiSolution;
+class View3d;
 
 struct ReportRequest {
   // The runs: one, its report; several, the runs compared. Each names its
@@ -30,6 +31,9 @@ struct ReportRequest {
   // (the command line's GpiSolutions); unset, GPI runs get none.
   std::function<std::shared_ptr<const GpiSolution>(const Scenario&)>
       gpi_solution;
+  // Draws the 3D figures; not owned, null in a build without OpenGL (the
+  // report then says the 3D view is not available).
+  const View3d* view3d = nullptr;
 };
 
 // Writes out_folder/figures/*.{png,svg,pdf}, report.md and report.html and

@@ -270,8 +270,8 @@ std::vector<std::string> WriteReport(const ReportRequest& request) {
   std::string note_3d;
   if (runs.size() == 1) {
     progress("drawing the 3D view");
-    for (WrittenFigure& figure :
-         WriteRun3dFigures(inputs[0], figures_dir.string(), &note_3d)) {
+    for (WrittenFigure& figure : WriteRun3dFigures(
+             inputs[0], figures_dir.string(), request.view3d, &note_3d)) {
       written.push_back(std::move(figure));
     }
     if (!note_3d.empty()) progress(note_3d);

@@ -47,6 +47,7 @@ int RunRenderCommand(const RenderCommandFlags& flags) {
   request.settings = scenario.render;
   request.margin_m = DrawnMargin(scenario);
   request.progress = !flags.quiet;
+  request.view3d = InstalledView3d();
   std::string out = flags.out;
   if (flags.step >= 0) {
     if (out.empty()) {

@@ -52,6 +52,7 @@ int RunReportCommand(const ReportFlags& flags) {
   request.gpi_solution = [&gpi_solutions](const Scenario& s) {
     return gpi_solutions.For(s);
   };
+  request.view3d = InstalledView3d();
   const std::string out_folder =
       flags.out.empty() ? flags.run_folders[0] : flags.out;
   RunManifest manifest;

@@ -6,6 +6,7 @@
 #include "render/animation/animation_output.h"
 #include "render/report/report_output.h"
 #include "src/base/files.h"
+#include "src/base/input_error.h"
 #include "src/cli/commands.h"
 #include "src/run/run_folder.h"
 #include "src/run/run_job.h"
@@ -63,6 +64,11 @@ int RunRunCommand(const RunFlags& flags) {
   if (!flags.policy.empty()) scenario.gpi.policy_path = flags.policy;
   flags.render.ApplyTo(&scenario.render);
   flags.view.ApplyTo(&scenario.render);
+  // Before anything is simulated or written.
+  if (scenario.render.view == RenderView::k3d &&
+      (!flags.no_gif || flags.frames) && InstalledView3d() == nullptr) {
+    throw InputError(kNoView3dMessage);
+  }
 
   const std::string folder =
       flags.out_folder.empty() ? "out/" + scenario.name + "-" +
@@ -88,6 +94,7 @@ int RunRunCommand(const RunFlags& flags) {
   request.settings = scenario.render;
   request.margin_m = DrawnMargin(scenario);
   request.progress = !flags.quiet;
+  request.view3d = InstalledView3d();
   // The report embeds the GIF from memory.
   std::string gif_bytes;
   if (!flags.no_gif) {
@@ -110,6 +117,7 @@ int RunRunCommand(const RunFlags& flags) {
     report.gpi_solution = [&gpi_solutions](const Scenario& s) {
       return gpi_solutions.For(s);
     };
+    report.view3d = InstalledView3d();
     const std::vector<std::string> report_files = WriteReport(report);
     files.insert(files.end(), report_files.begin(), report_files.end());
   }

@@ -2,7 +2,9 @@
 #include <filesystem>
 #include <iostream>
 
-#include "render/gl/surface_output.h"
+#include "render/animation/view3d.h"
+#include "render/canvas/surface_grid.h"
+#include "render/codec/png_io.h"
 #include "src/base/files.h"
 #include "src/base/input_error.h"
 #include "src/cli/commands.h"
@@ -76,6 +78,8 @@ SurfaceGrid PolicyValueSurface(const std::string& path, int layer,
 }  // namespace
 
 int RunSurfaceCommand(const SurfaceFlags& flags) {
+  const View3d* view3d = InstalledView3d();
+  if (view3d == nullptr) throw InputError(kNoView3dMessage);
   SurfaceRequest request;
   request.log_scale = flags.log_scale;
   request.gl = *ValueOf(kGlBackendNames, flags.gl);
@@ -95,10 +99,10 @@ int RunSurfaceCommand(const SurfaceFlags& flags) {
   const std::string& input = flags.input;
   const bool policy =
       input.size() > 7 && input.compare(input.size() - 7, 7, ".policy") == 0;
-  WriteSurfaceFigure(policy
-                         ? PolicyValueSurface(input, flags.layer, flags.heading)
-                         : ParseSurfaceCsv(ReadFile(input), input),
-                     request, out);
+  const SurfaceGrid grid =
+      policy ? PolicyValueSurface(input, flags.layer, flags.heading)
+             : ParseSurfaceCsv(ReadFile(input), input);
+  WriteFileAtomically(out, EncodePng(view3d->RenderSurface(grid, request)));
   if (!flags.quiet) std::cout << "safetrack surface: " << out << "\n";
   return 0;
 }

@@ -1,7 +1,9 @@
 #include "src/scenario/gpi_options_toml.h"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <limits>
 #include <sstream>
 
 #include "src/base/number_format.h"
@@ -10,36 +12,20 @@
 namespace safetrack {
 namespace {
 
-int IntegerIn(const TomlSection& s, std::string_view key, int minimum,
-              int maximum) {
-  return static_cast<int>(s.Integer(key, minimum, maximum));
-}
-
-// [a, b] of whole numbers in [minimum, maximum].
-std::array<int, 2> IntegerPair(const TomlSection& s, std::string_view key,
-                               int minimum, int maximum) {
+// [a, b] of whole numbers, clamped to int's ends (IsValid checks ranges).
+std::array<int, 2> IntegerPair(const TomlSection& s, std::string_view key) {
   const std::vector<double> values = s.Numbers(key, 2);
   std::array<int, 2> pair{};
   for (int i = 0; i < 2; ++i) {
-    if (!(std::floor(values[i]) == values[i] && values[i] >= minimum &&
-          values[i] <= maximum)) {
-      s.Fail(key, "expected two whole numbers from " + std::to_string(minimum) +
-                      " to " + std::to_string(maximum) + ", found " +
-                      FormatDouble(values[i]));
+    if (std::floor(values[i]) != values[i]) {
+      s.Fail(key,
+             "expected two whole numbers, found " + FormatDouble(values[i]));
     }
-    pair[i] = static_cast<int>(values[i]);
+    pair[i] = static_cast<int>(
+        std::clamp<double>(values[i], std::numeric_limits<int>::min(),
+                           std::numeric_limits<int>::max()));
   }
   return pair;
-}
-
-double NumberIn(const TomlSection& s, std::string_view key, double minimum,
-                double maximum) {
-  const double value = s.Number(key);
-  if (!(value >= minimum && value <= maximum)) {
-    s.Fail(key, "expected " + FormatDouble(minimum) + " to " +
-                    FormatDouble(maximum) + ", found " + FormatDouble(value));
-  }
-  return value;
 }
 
 std::string Number(double value) {
@@ -88,75 +74,45 @@ void ApplyGpiToml(const TomlSection& s, const std::string& base_folder,
                "lookahead_v_points",
                "lookahead_w_points",
                "policy"});
+  // Types here; ranges once, in GpiOptions::IsValid, below.
+  auto integer = [&s](const char* key, int* value) {
+    if (s.Has(key)) *value = s.IntegerClamped(key);
+  };
+  auto number = [&s](const char* key, double* value) {
+    if (s.Has(key)) *value = s.Number(key);
+  };
   if (s.Has("layers")) {
     g->layers = s.Choice("layers", {"phase", "heading"}) == "phase"
                     ? GpiLayerKind::kPhase
                     : GpiLayerKind::kHeading;
   }
-  if (s.Has("heading_layers")) {
-    g->heading_layers = IntegerIn(s, "heading_layers", 1, 3600);
-  }
+  integer("heading_layers", &g->heading_layers);
   if (s.Has("error_extent")) {
     const std::vector<double> extent = s.Numbers("error_extent", 2);
-    for (double e : extent) {
-      if (!(e > 0)) {
-        s.Fail("error_extent", "expected two positive half-widths (m), found " +
-                                   FormatDouble(e));
-      }
-    }
     g->error_extent_m = {extent[0], extent[1]};
   }
-  if (s.Has("error_points")) {
-    g->error_points = IntegerPair(s, "error_points", 1, 2001);
-  }
-  if (s.Has("error_power")) {
-    g->error_power = NumberIn(s, "error_power", 1.0, 10.0);
-  }
-  if (s.Has("heading_points")) {
-    g->heading_points = IntegerIn(s, "heading_points", 1, 2001);
-  }
-  if (s.Has("heading_power")) {
-    g->heading_power = NumberIn(s, "heading_power", 1.0, 10.0);
-  }
-  if (s.Has("v_points")) g->v_points = IntegerIn(s, "v_points", 1, 255);
-  if (s.Has("w_points")) g->w_points = IntegerIn(s, "w_points", 1, 255);
-  if (s.Has("gamma")) {
-    const double gamma = s.Number("gamma");
-    if (!(gamma > 0 && gamma < 1)) {
-      s.Fail("gamma",
-             "expected a discount in (0, 1) (the horizon is "
-             "infinite), found " +
-                 FormatDouble(gamma));
-    }
-    g->gamma = gamma;
-  }
+  if (s.Has("error_points")) g->error_points = IntegerPair(s, "error_points");
+  number("error_power", &g->error_power);
+  integer("heading_points", &g->heading_points);
+  number("heading_power", &g->heading_power);
+  integer("v_points", &g->v_points);
+  integer("w_points", &g->w_points);
+  number("gamma", &g->gamma);
   if (s.Has("Q")) g->Q = s.Weight("Q", true);
-  if (s.Has("q")) g->q = s.NumberAtLeast("q", 0.0);
+  number("q", &g->q);
   if (s.Has("R")) g->R = s.Weight("R", true);
-  if (s.Has("collision_cost")) {
-    g->collision_cost = s.NumberAtLeast("collision_cost", 0.0);
-  }
-  if (s.Has("collision_margin")) {
-    g->collision_margin_m = s.NumberAtLeast("collision_margin", 0.0);
-  }
-  if (s.Has("threshold")) g->threshold = s.PositiveNumber("threshold");
-  if (s.Has("evaluation_sweeps")) {
-    g->evaluation_sweeps = IntegerIn(s, "evaluation_sweeps", 1, 100000);
-  }
-  if (s.Has("max_iterations")) {
-    g->max_iterations = IntegerIn(s, "max_iterations", 1, 1000000);
-  }
+  number("collision_cost", &g->collision_cost);
+  number("collision_margin", &g->collision_margin_m);
+  number("threshold", &g->threshold);
+  integer("evaluation_sweeps", &g->evaluation_sweeps);
+  integer("max_iterations", &g->max_iterations);
   if (s.Has("lookup")) {
     g->lookup = s.Choice("lookup", {"lookahead", "nearest"}) == "nearest"
                     ? GpiLookup::kNearest
                     : GpiLookup::kLookahead;
   }
-  if (s.Has("lookahead_v_points")) {
-    g->lookahead_v_points = IntegerIn(s, "lookahead_v_points", 1, 1001);
-  }
-  if (s.Has("lookahead_w_points")) {
-    g->lookahead_w_points = IntegerIn(s, "lookahead_w_points", 1, 1001);
-  }
+  integer("lookahead_v_points", &g->lookahead_v_points);
+  integer("lookahead_w_points", &g->lookahead_w_points);
   if (s.Has("policy")) {
     std::filesystem::path path(s.String("policy"));
     if (!path.empty() && path.is_relative() && !base_folder.empty()) {
@@ -164,6 +120,8 @@ void ApplyGpiToml(const TomlSection& s, const std::string& base_folder,
     }
     g->policy_path = path.empty() ? "" : path.lexically_normal().string();
   }
+  std::string error;
+  if (!g->IsValid(&error)) s.FailValidation(error);
 }
 
 std::string FormatGpiToml(const GpiOptions& g) {

@@ -231,19 +231,6 @@ void ApplyP(const TomlSection& s, Scenario* out) {
   if (s.Has("k_w")) out->p.k_w = s.NumberAtLeast("k_w", 0.0);
 }
 
-// Reports an options struct's IsValid error, "key: expected ...", at that
-// key of the section: the section gave it, as every section is checked when
-// it is applied.
-[[noreturn]] void FailOptions(const TomlSection& s, const std::string& error) {
-  const std::size_t colon = error.find(": ");
-  if (colon == std::string::npos || !s.Has(error.substr(0, colon))) {
-    throw InputError(s.FullKey(error));  // "cec." + error
-  }
-  const std::string key = error.substr(0, colon);
-  s.Fail(key,
-         error.substr(colon + 2) + ", found " + Describe(*s.table().get(key)));
-}
-
 void ApplyCec(const TomlSection& s, Scenario* out) {
   s.AllowOnly({"solver",
                "horizon",
@@ -269,17 +256,9 @@ void ApplyCec(const TomlSection& s, Scenario* out) {
                "recovery_margin"});
   CecOptions& cec = out->cec;
   // Types here; ranges once, in CecOptions::IsValid, below.
-  // Integers beyond int are clamped to its ends, which no range admits:
-  // IsValid refuses them with the range and the value as written.
   auto integer = [&s](const char* key, int* value) {
-    if (!s.Has(key)) return false;
-    const std::int64_t read =
-        s.Integer(key, std::numeric_limits<std::int64_t>::min(),
-                  std::numeric_limits<std::int64_t>::max());
-    *value = static_cast<int>(
-        std::clamp<std::int64_t>(read, std::numeric_limits<int>::min(),
-                                 std::numeric_limits<int>::max()));
-    return true;
+    if (s.Has(key)) *value = s.IntegerClamped(key);
+    return s.Has(key);
   };
   auto number = [&s](const char* key, double* value) {
     if (s.Has(key)) *value = s.Number(key);
@@ -313,7 +292,7 @@ void ApplyCec(const TomlSection& s, Scenario* out) {
   number("penalty_distance", &cec.penalty_distance_m);
   number("recovery_margin", &cec.recovery_margin_m);
   std::string error;
-  if (!cec.IsValid(&error)) FailOptions(s, error);
+  if (!cec.IsValid(&error)) s.FailValidation(error);
 }
 
 void ApplySafety(const TomlSection& s, Scenario* out) {
@@ -328,7 +307,7 @@ void ApplySafety(const TomlSection& s, Scenario* out) {
   }
   if (s.Has("decay")) safety.decay = s.Number("decay");
   std::string error;
-  if (!safety.IsValid(&error)) FailOptions(s, error);
+  if (!safety.IsValid(&error)) s.FailValidation(error);
 }
 
 void ApplyCost(const TomlSection& s, Scenario* out) {

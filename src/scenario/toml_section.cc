@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <sstream>
 
 #include "src/base/input_error.h"
@@ -156,6 +157,26 @@ TomlSection::TomlSection(const toml::table& table, std::string prefix,
       source_(std::move(source)),
       report_lines_(report_lines) {}
 
+void TomlSection::FailValidation(const std::string& error) const {
+  const std::size_t colon = error.find(": ");
+  const toml::node* node =
+      colon == std::string::npos ? nullptr : table_.get(error.substr(0, colon));
+  if (node == nullptr) throw InputError(source_ + ": " + FullKey(error));
+  // A short array of numbers is shown as written: "found [41, 0]".
+  std::string found = Describe(*node);
+  const toml::array* array = node->as_array();
+  if (array != nullptr && !array->empty() && array->size() <= 4 &&
+      std::all_of(array->begin(), array->end(),
+                  [](const toml::node& n) { return n.is_number(); })) {
+    found = "[";
+    for (std::size_t i = 0; i < array->size(); ++i) {
+      found += (i > 0 ? ", " : "") + Describe(*array->get(i));
+    }
+    found += "]";
+  }
+  Fail(error.substr(0, colon), error.substr(colon + 2) + ", found " + found);
+}
+
 std::string TomlSection::FullKey(std::string_view key) const {
   return prefix_.empty() ? std::string(key) : prefix_ + "." + std::string(key);
 }
@@ -228,6 +249,14 @@ double TomlSection::PositiveNumber(std::string_view key) const {
     Fail(key, "expected a positive number, found " + FormatDouble(value));
   }
   return value;
+}
+
+int TomlSection::IntegerClamped(std::string_view key) const {
+  const std::int64_t value =
+      Integer(key, std::numeric_limits<std::int64_t>::min(),
+              std::numeric_limits<std::int64_t>::max());
+  return static_cast<int>(std::clamp<std::int64_t>(
+      value, std::numeric_limits<int>::min(), std::numeric_limits<int>::max()));
 }
 
 std::int64_t TomlSection::Integer(std::string_view key, std::int64_t minimum,

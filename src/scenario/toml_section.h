@@ -45,6 +45,9 @@ class TomlSection {
   double Number(std::string_view key) const;
   double NumberAtLeast(std::string_view key, double minimum) const;
   double PositiveNumber(std::string_view key) const;
+  // An integer, clamped to int's ends (which no option's range admits, so
+  // the range check after it refuses the value as written).
+  int IntegerClamped(std::string_view key) const;
   std::int64_t Integer(std::string_view key, std::int64_t minimum,
                        std::int64_t maximum) const;
   bool Bool(std::string_view key) const;
@@ -74,6 +77,11 @@ class TomlSection {
   }
   [[noreturn]] void FailAt(const toml::source_region& region,
                            std::string_view key, const std::string& what) const;
+  // An options struct's IsValid message, "key: expected ...", reported at
+  // the key's line with the value as written ("..., found 0"); a message
+  // naming a key the section does not have (a default that another key made
+  // invalid) is reported as the section's.
+  [[noreturn]] void FailValidation(const std::string& error) const;
   std::string FullKey(std::string_view key) const;
 
  private:

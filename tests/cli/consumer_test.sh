@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # safetrack as a library: installs the build into a temporary prefix,
 # configures and builds tests/consumer against it with find_package, runs it
-# (40 steps of the default scenario and a PNG frame) and checks that its
+# (40 steps of the default scenario and a PNG frame from above and in 3D) and checks that its
 # trajectory is byte for byte the one `safetrack run` writes. Needs
 # SAFETRACK, SOURCE_DIR and BUILD_DIR in the environment; CONSUMER_FLAGS
 # (compiler flags, the sanitizers' in the sanitized build) is optional.
@@ -32,6 +32,8 @@ mkdir "$work/out"
   --out "$work/cli" || stop "safetrack run failed"
 cmp "$work/out/trajectory.csv" "$work/cli/trajectory.csv" ||
   fail "the installed library's trajectory differs from safetrack run's"
-[ "$(head -c 8 "$work/out/frame_0040.png" | od -An -tx1 | tr -d ' ')" = \
-  "89504e470d0a1a0a" ] || fail "frame_0040.png is not a PNG"
+for frame in frame_0040.png frame_0040_3d.png; do
+  [ "$(head -c 8 "$work/out/$frame" | od -An -tx1 | tr -d ' ')" = \
+    "89504e470d0a1a0a" ] || fail "$frame is not a PNG"
+done
 finish consumer_test

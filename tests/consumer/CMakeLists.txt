@@ -6,4 +6,4 @@ set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 find_package(safetrack 0.1 REQUIRED)
 add_executable(consumer main.cc)
-target_link_libraries(consumer PRIVATE safetrack::render)
+target_link_libraries(consumer PRIVATE safetrack::gl)  # and so ::render

@@ -243,6 +243,24 @@ TEST(ScenarioValidationTest, OptionRangesAreCheckedOnce) {
   safety.decay = 0;
   EXPECT_FALSE(safety.IsValid(&error));
   EXPECT_EQ(error, "decay: expected a fraction in (0, 1]");
+  // [gpi] too: the reader checks types, GpiOptions::IsValid the ranges.
+  EXPECT_EQ(ErrorOf("[gpi]\nv_points = 0\n"),
+            "test.toml:2:12: gpi.v_points: expected an integer from 1 to 255, "
+            "found 0");
+  EXPECT_EQ(ErrorOf("[gpi]\nerror_points = [41, 5000]\n"),
+            "test.toml:2:16: gpi.error_points: expected two whole numbers from "
+            "1 to 2001, found [41, 5000]");
+  EXPECT_EQ(ErrorOf("[gpi]\nerror_points = [41.5, 3]\n"),
+            "test.toml:2:16: gpi.error_points: expected two whole numbers, "
+            "found 41.5");
+  EXPECT_EQ(ErrorOf("[gpi]\nmax_iterations = 99999999999\n"),
+            "test.toml:2:18: gpi.max_iterations: expected an integer from 1 to "
+            "1000000, found 99999999999");
+  GpiOptions gpi;
+  gpi.gamma = 1.0;
+  EXPECT_FALSE(gpi.IsValid(&error));
+  EXPECT_EQ(error,
+            "gamma: expected a discount in (0, 1) (the horizon is infinite)");
 }
 
 // Found by a probe: a 100 KB file with a 50,000-level [a.a.a...] header

@@ -3,6 +3,8 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <string>
+#include <utility>
 
 #include "src/base/angles.h"
 #include "src/base/hash.h"
@@ -61,50 +63,60 @@ bool GpiOptions::IsValid(std::string* error) const {
     *error = what;
     return false;
   };
-  if (heading_layers < 1 || heading_layers > 3600) {
-    return fail("heading_layers: expected 1 to 3600");
+  struct Count {
+    const char* key;
+    int value, minimum, maximum;
+  };
+  const Count counts[] = {{"heading_layers", heading_layers, 1, 3600},
+                          {"heading_points", heading_points, 1, 2001},
+                          {"v_points", v_points, 1, 255},
+                          {"w_points", w_points, 1, 255},
+                          {"evaluation_sweeps", evaluation_sweeps, 1, 100000},
+                          {"max_iterations", max_iterations, 1, 1000000},
+                          {"lookahead_v_points", lookahead_v_points, 1, 1001},
+                          {"lookahead_w_points", lookahead_w_points, 1, 1001}};
+  for (const Count& c : counts) {
+    if (c.value < c.minimum || c.value > c.maximum) {
+      return fail(std::string(c.key) + ": expected an integer from " +
+                  std::to_string(c.minimum) + " to " +
+                  std::to_string(c.maximum));
+    }
   }
   for (int i = 0; i < 2; ++i) {
     if (!(error_extent_m[i] > 0) || !std::isfinite(error_extent_m[i])) {
-      return fail("error_extent: expected positive extents");
+      return fail("error_extent: expected two positive half-widths (m)");
     }
     if (error_points[i] < 1 || error_points[i] > 2001) {
-      return fail("error_points: expected 1 to 2001 points per axis");
+      return fail("error_points: expected two whole numbers from 1 to 2001");
     }
   }
   if (!(error_power >= 1 && error_power <= 10)) {
     return fail("error_power: expected 1 to 10");
   }
-  if (heading_points < 1 || heading_points > 2001) {
-    return fail("heading_points: expected 1 to 2001");
-  }
   if (!(heading_power >= 1 && heading_power <= 10)) {
     return fail("heading_power: expected 1 to 10");
   }
-  if (v_points < 1 || v_points > 255 || w_points < 1 || w_points > 255) {
-    return fail("v_points, w_points: expected 1 to 255");
+  if (!(gamma > 0 && gamma < 1)) {
+    return fail(
+        "gamma: expected a discount in (0, 1) (the horizon is infinite)");
   }
-  if (!(gamma > 0 && gamma < 1)) return fail("gamma: expected (0, 1)");
-  if (!IsSymmetricPositiveDefinite(Q) || !IsSymmetricPositiveDefinite(R)) {
-    return fail("Q, R: expected symmetric positive definite weights");
+  if (!IsSymmetricPositiveDefinite(Q)) {
+    return fail("Q: expected a symmetric positive definite weight");
   }
-  if (!(q >= 0) || !std::isfinite(q)) return fail("q: expected >= 0");
-  if (!(collision_cost >= 0) || !std::isfinite(collision_cost) ||
-      !(collision_margin_m >= 0) || !std::isfinite(collision_margin_m)) {
-    return fail("collision_cost, collision_margin: expected >= 0");
+  if (!IsSymmetricPositiveDefinite(R)) {
+    return fail("R: expected a symmetric positive definite weight");
+  }
+  const std::pair<const char*, double> non_negative[] = {
+      {"q", q},
+      {"collision_cost", collision_cost},
+      {"collision_margin", collision_margin_m}};
+  for (const auto& [key, value] : non_negative) {
+    if (!(value >= 0 && std::isfinite(value))) {
+      return fail(std::string(key) + ": expected a number >= 0");
+    }
   }
   if (!(threshold > 0) || !std::isfinite(threshold)) {
-    return fail("threshold: expected > 0");
-  }
-  if (evaluation_sweeps < 1 || evaluation_sweeps > 100000) {
-    return fail("evaluation_sweeps: expected 1 to 100000");
-  }
-  if (max_iterations < 1 || max_iterations > 1000000) {
-    return fail("max_iterations: expected 1 to 1000000");
-  }
-  if (lookahead_v_points < 1 || lookahead_v_points > 1001 ||
-      lookahead_w_points < 1 || lookahead_w_points > 1001) {
-    return fail("lookahead_v_points, lookahead_w_points: expected 1 to 1001");
+    return fail("threshold: expected a number > 0");
   }
   return true;
 }

@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "render/gl/gl_surface.h"
+#include "render/canvas/surface_grid.h"
 #include "src/base/angles.h"
 #include "src/base/files.h"
 #include "src/base/input_error.h"

@@ -1,4 +1,5 @@
-// The inputs of surfaces: a CSV array, and a slice of a GPI table.
+#include "render/canvas/surface_grid.h"
+
 #include <cstdint>
 #include <cstdlib>
 #include <sstream>
@@ -6,7 +7,6 @@
 #include <utility>
 #include <vector>
 
-#include "render/gl/gl_surface.h"
 #include "src/base/input_error.h"
 
 namespace safetrack {

@@ -1,20 +1,17 @@
-// What `safetrack surface` and the report ask of the renderer: a surface
-// figure (a value function, or any 2-D array) as PNG, drawn by the OpenGL
-// renderer (gl_surface_output.cc). The caller reads the data: the renderer
-// never reads policy files.
-#ifndef SAFETRACK_RENDER_GL_SURFACE_OUTPUT_H_
-#define SAFETRACK_RENDER_GL_SURFACE_OUTPUT_H_
+// A surface over a grid of nodes (a GPI value-function slice, a cost map,
+// any 2-D array), the data of the surface figures: read from a CSV array or
+// sliced from a GPI table. Drawing it is the 3D view's (view3d.h); the 2-D
+// heatmaps of the report resample it too.
+#ifndef SAFETRACK_RENDER_CANVAS_SURFACE_GRID_H_
+#define SAFETRACK_RENDER_CANVAS_SURFACE_GRID_H_
 
 #include <cstdint>
 #include <functional>
 #include <string>
 #include <vector>
 
-#include "src/scenario/render_settings.h"
-
 namespace safetrack {
 
-// A surface over a grid of nodes.
 struct SurfaceGrid {
   std::vector<double> x;       // column coordinates, increasing
   std::vector<double> y;       // row coordinates, increasing
@@ -37,23 +34,6 @@ SurfaceGrid SliceGpiTable(std::vector<double> x_nodes,
                           int layer, int heading,
                           const std::function<double(std::uint64_t)>& at);
 
-struct SurfaceRequest {
-  bool log_scale = false;
-  int width_px = 800;
-  int height_px = 600;
-  GlBackend gl = GlBackend::kAuto;
-  int msaa = 4;
-  double azimuth_degrees = -60.0;
-  double elevation_degrees = 35.0;
-};
-
-// The figure as PNG bytes; throws InputError on a grid it cannot draw or
-// no OpenGL context. WriteSurfaceFigure writes them to a file.
-std::string RenderSurfaceFigurePng(const SurfaceGrid& grid,
-                                   const SurfaceRequest& request);
-void WriteSurfaceFigure(const SurfaceGrid& grid, const SurfaceRequest& request,
-                        const std::string& png_path);
-
 }  // namespace safetrack
 
-#endif  // SAFETRACK_RENDER_GL_SURFACE_OUTPUT_H_
+#endif  // SAFETRACK_RENDER_CANVAS_SURFACE_GRID_H_
