@@ -74,6 +74,7 @@ add_library(safetrack_core STATIC
   src/base/angles.cc
   src/base/csv.cc
   src/base/files.cc
+  src/base/folder_lock.cc
   src/base/hash.cc
   src/base/interrupt.cc
   src/base/number_format.cc

@@ -8,6 +8,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <random>
 
 #include "src/base/input_error.h"
@@ -88,6 +89,23 @@ bool IsTemporaryName(const std::string& file_name) {
       file_name.substr(infix + sizeof kTemporaryInfix - 1);
   return letters.size() == kTemporaryLetters &&
          letters.find_first_not_of(kTemporaryAlphabet) == std::string::npos;
+}
+
+bool IsPlainPathInside(const std::string& root, const std::string& relative) {
+  const std::filesystem::path path(relative);
+  if (path.empty() || path.is_absolute()) return false;
+  std::filesystem::path at(root);
+  for (auto part = path.begin(); part != path.end(); ++part) {
+    if (*part == ".." || *part == ".") return false;
+    at /= *part;
+    if (std::next(part) == path.end()) break;
+    std::error_code error;
+    if (!std::filesystem::is_directory(
+            std::filesystem::symlink_status(at, error))) {
+      return false;  // a link, a file or nothing: not a folder on the way
+    }
+  }
+  return true;
 }
 
 bool WriteAll(int fd, std::string_view bytes) {

@@ -28,6 +28,12 @@ TemporaryFile CreateTemporaryFor(const std::string& path);
 // leftovers of a process that was killed while writing).
 bool IsTemporaryName(const std::string& file_name);
 
+// Whether `relative` names a path inside `root` that no symbolic link
+// leads to: relative, without "..", and no folder on the way is a link
+// (the last component may be one: removing it removes the link). Only such
+// paths are removed on a manifest's word.
+bool IsPlainPathInside(const std::string& root, const std::string& relative);
+
 // Writes all of `bytes` to `fd`, resuming after signals; false on an error,
 // with errno saying which.
 bool WriteAll(int fd, std::string_view bytes);

@@ -3,9 +3,12 @@
 // (render/report/report_output.h); this file only maps flags onto its request.
 #include <unistd.h>
 
+#include <filesystem>
 #include <iostream>
+#include <optional>
 
 #include "render/report/report_output.h"
+#include "src/base/folder_lock.h"
 #include "src/base/input_error.h"
 #include "src/cli/commands.h"
 #include "src/run/run_folder.h"
@@ -55,6 +58,12 @@ int RunReportCommand(const ReportFlags& flags) {
   request.view3d = InstalledView3d();
   const std::string out_folder =
       flags.out.empty() ? flags.run_folders[0] : flags.out;
+  // The folder is checked and written by this report alone; one that does
+  // not exist yet is locked once the runs have been read.
+  std::optional<FolderLock> lock;
+  if (std::filesystem::is_directory(out_folder)) {
+    lock.emplace(out_folder, "report");
+  }
   RunManifest manifest;
   const bool in_run_folder = ReadRunManifest(out_folder, &manifest);
   // The run's own files must still match; the report files are replaced.
@@ -79,6 +88,8 @@ int RunReportCommand(const ReportFlags& flags) {
   for (const std::string& folder : flags.run_folders) {
     request.runs.push_back(LoadRunFolder(folder));
   }
+  if (!lock) lock.emplace(out_folder, "report");
+  RemoveLeftoverTemporaries(out_folder);
   if (in_run_folder) BeginRunFolder(out_folder);
   std::vector<std::string> files = WriteReport(request);
   if (in_run_folder) {

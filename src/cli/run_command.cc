@@ -6,6 +6,7 @@
 #include "render/animation/animation_output.h"
 #include "render/report/report_output.h"
 #include "src/base/files.h"
+#include "src/base/folder_lock.h"
 #include "src/base/input_error.h"
 #include "src/cli/commands.h"
 #include "src/run/run_folder.h"
@@ -78,8 +79,10 @@ int RunRunCommand(const RunFlags& flags) {
   GpiSolutions gpi_solutions(&std::cerr);
   RunOutcome outcome = RunScenario(scenario, !flags.no_timing, &gpi_solutions);
 
-  // From here the folder is being written: it has no manifest until every
-  // file is complete (src/run/run_manifest.h).
+  // From here the folder is being written, by this run alone: it has no
+  // manifest until every file is complete (src/run/run_manifest.h).
+  const FolderLock lock(folder, "run");
+  RemoveLeftoverTemporaries(folder);
   const std::vector<std::string> previous = BeginRunFolder(folder);
   std::vector<std::string> files = WriteRunFiles(scenario, outcome, folder);
   const std::filesystem::path out(folder);

@@ -11,6 +11,7 @@
 
 #include "src/base/files.h"
 #include "src/base/input_error.h"
+#include "src/scenario/scenario.h"
 
 namespace safetrack {
 namespace {
@@ -163,6 +164,9 @@ void FinishRunFolder(const std::string& folder,
   const fs::path root(folder);
   for (const std::string& old : previous) {
     if (std::find(files.begin(), files.end(), old) != files.end()) continue;
+    // A manifest planted with a path through a link to another folder
+    // would otherwise remove a file there.
+    if (!IsPlainPathInside(folder, old)) continue;
     std::error_code error;
     fs::remove(root / old, error);
     // Drop folders the stale files leave empty (frames/, figures/).
@@ -194,6 +198,46 @@ void FinishRunFolder(const std::string& folder,
                       FormatRunManifest(manifest));
 }
 
+namespace {
+
+// The manifest's own fields must describe the files it lists: the hash of
+// the scenario it names is that of its scenario.toml, whose name,
+// controller and seed are the ones it states.
+void CheckManifestFields(const std::string& folder, const RunManifest& manifest,
+                         std::vector<std::string>* problems) {
+  const auto scenario_file = std::find_if(
+      manifest.files.begin(), manifest.files.end(),
+      [](const ManifestFile& f) { return f.path == "scenario.toml"; });
+  if (scenario_file == manifest.files.end()) return;
+  if (scenario_file->sha256 != manifest.scenario_sha256) {
+    problems->push_back(std::string(kRunManifestName) +
+                        ": its scenario_sha256 is not the hash of the "
+                        "scenario.toml it lists");
+    return;
+  }
+  const std::string path = (fs::path(folder) / "scenario.toml").string();
+  Scenario scenario = DefaultScenario();
+  try {
+    ApplyScenarioToml(ReadFile(path), path, folder, &scenario);
+  } catch (const InputError& error) {
+    problems->push_back(std::string("scenario.toml: ") + error.what());
+    return;
+  }
+  auto disagree = [&](const char* what, const std::string& stated,
+                      const std::string& found) {
+    if (stated == found) return;
+    problems->push_back(std::string(kRunManifestName) + " says " + what + " " +
+                        stated + ", scenario.toml " + found);
+  };
+  disagree("scenario", manifest.scenario, scenario.name);
+  disagree("controller", manifest.controller,
+           std::string(ToString(scenario.controller)));
+  disagree("seed", std::to_string(manifest.seed),
+           std::to_string(scenario.seed));
+}
+
+}  // namespace
+
 std::vector<std::string> VerifyRunFolder(const std::string& folder,
                                          const RunManifest& manifest) {
   std::vector<std::string> problems;
@@ -211,6 +255,7 @@ std::vector<std::string> VerifyRunFolder(const std::string& folder,
       problems.push_back(f.path + ": contents differ from the manifest");
     }
   }
+  if (problems.empty()) CheckManifestFields(folder, manifest, &problems);
   return problems;
 }
 

@@ -10,8 +10,10 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
+#include <optional>
 
 #include "src/base/files.h"
+#include "src/base/folder_lock.h"
 #include "src/base/input_error.h"
 #include "src/base/number_format.h"
 #include "src/scenario/scenario.h"
@@ -432,7 +434,12 @@ std::vector<std::string> UpdateSnapshot(const std::string& golden_arg,
   if (names.empty()) {
     throw InputError(fresh + ": no files to store (.csv, .json, .png, .gif)");
   }
-  const fs::path target(golden);
+  // Through a link, the folder it names is updated (not the link replaced).
+  const fs::path target =
+      fs::is_symlink(golden) ? fs::canonical(golden) : fs::path(golden);
+  // One updater at a time; the lock goes with the old copy.
+  std::optional<FolderLock> lock;
+  if (fs::is_directory(target)) lock.emplace(target.string(), "snapshot");
   const fs::path parent =
       target.has_parent_path() ? target.parent_path() : fs::path(".");
   const fs::path staging = parent / ("." + target.filename().string() +
@@ -446,13 +453,15 @@ std::vector<std::string> UpdateSnapshot(const std::string& golden_arg,
   }
   try {
     // Everything of the old golden that is not compared stays.
-    if (fs::is_directory(golden)) {
-      for (auto it = fs::recursive_directory_iterator(golden);
+    if (fs::is_directory(target)) {
+      for (auto it = fs::recursive_directory_iterator(target);
            it != fs::recursive_directory_iterator(); ++it) {
-        const fs::path relative = fs::relative(it->path(), golden);
+        const fs::path relative = fs::relative(it->path(), target);
+        const std::string leaf = it->path().filename().string();
         if (it->is_directory()) {
           fs::create_directories(staging / relative);
-        } else if (!SnapshotKindOf(it->path().string())) {
+        } else if (!SnapshotKindOf(it->path().string()) &&
+                   leaf != kFolderLockName && !IsTemporaryName(leaf)) {
           fs::copy_file(it->path(), staging / relative);
         }
       }
@@ -468,7 +477,7 @@ std::vector<std::string> UpdateSnapshot(const std::string& golden_arg,
     fs::remove_all(staging, error);
     throw;
   }
-  if (fs::is_directory(golden)) {
+  if (fs::is_directory(target)) {
     // One atomic swap, then the old copy goes.
     if (::renameat2(AT_FDCWD, staging.c_str(), AT_FDCWD, target.c_str(),
                     RENAME_EXCHANGE) != 0) {

@@ -5,6 +5,7 @@
 #include <map>
 
 #include "src/base/files.h"
+#include "src/base/folder_lock.h"
 #include "src/base/input_error.h"
 #include "src/sweep/sweep_report.h"
 #include "src/sweep/sweep_shard.h"
@@ -189,7 +190,7 @@ std::string WriteMergedFolder(const std::string& out_folder,
   if (error) {
     throw InputError(out_folder + ": cannot create folder: " + error.message());
   }
-  const FolderLock lock(out_folder);
+  const FolderLock lock(out_folder, "merge");
   WriteFileAtomically(out_plan, FormatPlanJson(plan, 0, 1));
   std::string lines;
   for (const RunRecord& record : records) lines += FormatRecordLine(record);

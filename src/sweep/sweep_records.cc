@@ -1,7 +1,6 @@
 #include "src/sweep/sweep_records.h"
 
 #include <fcntl.h>
-#include <sys/file.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -144,25 +143,6 @@ void RecordWriter::Close() {
   if (!synced || !closed) {
     throw InputError(path_ + ": cannot write to disk: " + std::strerror(errno));
   }
-}
-
-FolderLock::FolderLock(const std::string& folder) {
-  const std::string path = (std::filesystem::path(folder) / ".lock").string();
-  fd_ = ::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
-  if (fd_ < 0) {
-    throw InputError(path + ": cannot open: " + std::strerror(errno));
-  }
-  if (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
-    ::close(fd_);
-    fd_ = -1;
-    throw InputError(folder +
-                     ": another safetrack sweep or merge is writing this "
-                     "folder");
-  }
-}
-
-FolderLock::~FolderLock() {
-  if (fd_ >= 0) ::close(fd_);
 }
 
 }  // namespace safetrack

@@ -72,19 +72,6 @@ class RecordWriter {
   std::chrono::steady_clock::time_point last_sync_;
 };
 
-// An exclusive advisory lock on a folder's lock file, held while alive;
-// throws InputError naming the folder if another process holds it.
-class FolderLock {
- public:
-  explicit FolderLock(const std::string& folder);
-  ~FolderLock();
-  FolderLock(const FolderLock&) = delete;
-  FolderLock& operator=(const FolderLock&) = delete;
-
- private:
-  int fd_ = -1;
-};
-
 }  // namespace safetrack
 
 #endif  // SAFETRACK_SRC_SWEEP_SWEEP_RECORDS_H_

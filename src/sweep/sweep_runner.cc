@@ -14,6 +14,7 @@
 #include <thread>
 
 #include "src/base/files.h"
+#include "src/base/folder_lock.h"
 #include "src/base/input_error.h"
 #include "src/scenario/controllers.h"
 #include "src/scenario/gpi_job.h"
@@ -320,7 +321,7 @@ SweepRunReport RunSweep(const ExpandedSweep& sweep, const std::string& folder,
   PrepareCasesOf(PendingRuns(shard_runs, log, plan.run_count()), plan, &cases);
 
   CreateFolder(folder);
-  const FolderLock lock(folder);
+  const FolderLock lock(folder, "sweep");
   CheckFolderPlan(plan_path, plan, options);
   WritePlanIfAbsent(plan_path, plan, options);
   log = ReadRecordLog(log_path, plan, options.shard_index, options.shard_count);
