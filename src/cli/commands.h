@@ -8,16 +8,11 @@
 #include <string>
 #include <vector>
 
+#include "src/cli/view3d.h"
 #include "src/scenario/render_settings.h"
 #include "src/scenario/scenario.h"
 
 namespace safetrack {
-
-class View3d;
-
-// The program's 3D view: the OpenGL one (view3d_gl.cc), or null in a build
-// without OpenGL (view3d_none.cc); the build links one of the two.
-const View3d* InstalledView3d();
 
 // Flags that change how a run is drawn, shared by `run` and `render`; they
 // override the scenario's [render] section.

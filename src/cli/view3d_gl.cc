@@ -1,6 +1,6 @@
 // The 3D view of a build with OpenGL (the safetrack::gl library).
 #include "render/gl/gl_view3d.h"
-#include "src/cli/commands.h"
+#include "src/cli/view3d.h"
 
 namespace safetrack {
 

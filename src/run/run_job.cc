@@ -1,13 +1,41 @@
 #include "src/run/run_job.h"
 
+#include <cmath>
 #include <filesystem>
 #include <memory>
+#include <string>
 
 #include "src/base/files.h"
+#include "src/base/input_error.h"
 #include "src/scenario/controllers.h"
 #include "src/sim/simulator.h"
 
 namespace safetrack {
+
+namespace {
+
+// Values in range can still be too large to simulate (noise.sigma of
+// 1e308, a period of 1e-300 s): such a run is refused before anything is
+// written, rather than written and refused by what reads it.
+void CheckFinite(const TrajectoryRecord& record) {
+  auto finite = [](const Pose& p) {
+    return std::isfinite(p.x) && std::isfinite(p.y) &&
+           std::isfinite(p.theta_radians);
+  };
+  for (const TrajectorySample& sample : record.samples) {
+    const char* what = !finite(sample.pose)        ? "the robot's pose"
+                       : !finite(sample.reference) ? "the reference"
+                                                   : nullptr;
+    if (what == nullptr) continue;
+    throw InputError(std::string(what) + " is not a finite number at step " +
+                     std::to_string(sample.step) +
+                     ": the scenario's values (noise.sigma, the reference's "
+                     "period or amplitude, the arena) are too large to "
+                     "simulate");
+  }
+}
+
+}  // namespace
 
 RunOutcome RunScenario(const Scenario& scenario, bool measure_time,
                        GpiSolutions* solutions) {
@@ -19,6 +47,7 @@ RunOutcome RunScenario(const Scenario& scenario, bool measure_time,
   options.measure_time = measure_time;
   RunOutcome outcome;
   outcome.record = Simulate(options, *reference, *controller);
+  CheckFinite(outcome.record);
   outcome.metrics = ComputeMetrics(outcome.record, scenario.world,
                                    scenario.limits, scenario.cost);
   outcome.metrics.seed = scenario.seed;

@@ -86,6 +86,11 @@ row "image size zero" "--size|0x10" run --size 0x10
 row "image size too large" "--size|8192" run --size 99999x10
 row "image size below the scenario's" "--size|16|1x1" run --size 1x1
 row "TOML nested too deep" "deep.toml:1|nested more than 64" run --scenario "$fx/deep.toml"
+row "noise too large to simulate" "robot's pose|at step|noise.sigma" run --steps 5 --set 'noise.sigma=[1e308, 1e308, 1e308]'
+row "period too short to simulate" "reference|step 0|period" run --steps 5 --set reference.period_s=1e-300
+cp "$csv" "$fx/own_input.csv"
+row "render over its own input" "--out|is the trajectory being drawn" render "$fx/own_input.csv" --step 0 --out "$fx/own_input.csv"
+cmp -s "$csv" "$fx/own_input.csv" || fail "render overwrote its own input"
 row "zero steps" "--steps" run --steps 0
 row "too many steps" "--steps|1000000" run --steps 2000000
 row "negative seed" "--seed" run --seed -1

@@ -76,6 +76,13 @@ expect_exit 0 "check after update" -- "$SAFETRACK" snapshot check "$work/golden"
 [ "$(awk -F, 'NR > 1 && $11 != ""' "$work/golden/trajectory.csv" | wc -l)" -eq 0 ] || fail "golden has solve_us values"
 grep -q '"wall_s": null' "$work/golden/metrics.json" || fail "golden has wall_s"
 ls -A "$work" | grep -q '\.update\.' && fail "update left a staging folder"
+# Through a link to the golden folder: the folder is updated, the link kept.
+ln -s "$work/golden" "$work/golden_link"
+expect_exit 0 "update through a link" -- "$SAFETRACK" snapshot update "$work/golden_link" "$work/timed"
+[ -L "$work/golden_link" ] || fail "update replaced the link to the golden folder"
+[ -f "$work/golden/snapshot.toml" ] || fail "update through a link dropped snapshot.toml"
+[ -e "$work/golden/.lock" ] && fail "update left its lock in the golden folder"
+ls -A "$work" | grep -q '\.update\.' && fail "update through a link left a staging folder"
 
 # The JUnit file: valid XML with the right counts.
 if command -v python3 >/dev/null; then
