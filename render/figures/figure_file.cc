@@ -10,6 +10,7 @@
 #include "render/codec/png_io.h"
 #include "src/base/files.h"
 #include "src/base/input_error.h"
+#include "src/base/interrupt.h"
 #include "src/base/number_format.h"
 #include "src/scenario/render_settings.h"
 
@@ -97,6 +98,7 @@ std::vector<std::string> WriteFigureFiles(const Scene& scene,
   // be drawn (a bad DPI, say) leaves no partial set of files behind.
   std::vector<std::string> contents;
   for (const FigureFormat format : formats) {
+    ThrowIfInterrupted();  // each format takes a fraction of a second
     contents.push_back(RenderFigureBytes(scene, format, options));
   }
   std::vector<std::string> paths;

@@ -7,6 +7,7 @@
 #include "render/figures/run_figures.h"
 #include "render/figures/run_figures_internal.h"
 #include "src/base/input_error.h"
+#include "src/base/interrupt.h"
 #include "src/sim/metrics.h"
 
 namespace safetrack {
@@ -188,6 +189,7 @@ std::vector<WrittenFigure> WriteRunFigures(
   }
   std::vector<WrittenFigure> written;
   for (const RunFigure& figure : BuildRunFigures(runs)) {
+    ThrowIfInterrupted();
     FigureFileOptions file_options = options;
     file_options.title = figure.figure.title;
     WrittenFigure& entry = written.emplace_back(

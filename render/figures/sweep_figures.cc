@@ -13,6 +13,7 @@
 #include "render/figures/figure_file.h"
 #include "render/figures/run_figures.h"
 #include "src/base/input_error.h"
+#include "src/base/interrupt.h"
 #include "src/sim/metrics.h"
 #include "src/sweep/sweep_report.h"
 
@@ -238,6 +239,7 @@ SweepFiguresReport WriteSweepFigures(const SweepFigureRequest& request,
   SweepFiguresReport report;
   FigureFileOptions options;
   for (const SweepFigure& figure : set.figures) {
+    ThrowIfInterrupted();
     options.title = figure.figure.title;
     WriteFigureFiles(BuildFigureScene(figure.figure),
                      (figures_dir / figure.name).string(), options);

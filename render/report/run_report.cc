@@ -15,6 +15,7 @@
 #include "render/report/report_output.h"
 #include "src/base/files.h"
 #include "src/base/input_error.h"
+#include "src/base/interrupt.h"
 #include "src/base/number_format.h"
 #include "src/run/run_folder.h"
 #include "src/scenario/scenario.h"
@@ -269,6 +270,7 @@ std::vector<std::string> WriteReport(const ReportRequest& request) {
       WriteRunFigures(inputs, figures_dir.string(), options);
   std::string note_3d;
   if (runs.size() == 1) {
+    ThrowIfInterrupted();
     progress("drawing the 3D view");
     for (WrittenFigure& figure : WriteRun3dFigures(
              inputs[0], figures_dir.string(), request.view3d, &note_3d)) {
@@ -278,6 +280,7 @@ std::vector<std::string> WriteReport(const ReportRequest& request) {
   }
 
   const ReportDocument document = MakeDocument(runs, written, note_3d, out);
+  ThrowIfInterrupted();
   progress("writing " + (out / "report.md").string() + " and report.html");
   WriteFileAtomically((out / "report.md").string(),
                       FormatReportMarkdown(document));

@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
-# Ctrl-C end to end: SIGINT stops a sweep, a long run and a GIF with exit
-# code 130, leaves no file under a final name that is not complete, and a
-# rerun of the interrupted sweep gives the same results as one that was
-# never interrupted. They stop within a second on a quiet machine (see
+# Ctrl-C end to end: SIGINT stops a sweep, a long run, a GIF, a report and
+# a long CEC solve with exit code 130, leaves no file under a final name
+# that is not complete, and a rerun of the interrupted sweep gives the same
+# results as one that was never interrupted. They stop within a second on a quiet machine (see
 # docs/cli.md); the bound asserted here is 5 s, so that a loaded CI machine does
 # not fail the test while a command that ignores the signal (and would run
 # for minutes) still does.
@@ -74,5 +74,28 @@ interrupt_after 'sleep 1; true'
 [ "$stop_ms" -lt 5000 ] || fail "the render took $stop_ms ms to stop after SIGINT"
 leftovers=$(ls -A "$work/draw" | grep -v -e '^trajectory.csv$' -e '^metrics.json$' -e '^scenario.toml$' -e '^run.json$')
 [ -z "$leftovers" ] || fail "an interrupted render left: $leftovers"
+
+# Interrupted while the report draws its figures: it stops, and writes no
+# report.md, report.html or temporary file.
+"$SAFETRACK" report "$work/draw" --out "$work/rep" --dpi 1200 -q 2>"$work/rep.err" &
+pid=$!
+interrupt_after '[ -n "$(ls -A "$work/rep/figures" 2>/dev/null)" ]'
+[ "$code" -eq 130 ] || fail "interrupted report: exit $code, expected 130 ($(cat "$work/rep.err"))"
+[ "$stop_ms" -lt 5000 ] || fail "the report took $stop_ms ms to stop after SIGINT"
+[ -e "$work/rep/report.md" ] || [ -e "$work/rep/report.html" ] &&
+  fail "an interrupted report wrote its page"
+find "$work/rep" -name '.*.tmp.*' | grep -q . && fail "an interrupted report left temporaries"
+
+# Interrupted inside a long CEC solve (a 500-step horizon at up to 1,000
+# iterations per solve): the solvers see it between iterations.
+for solver in normal_lm problem; do
+  "$SAFETRACK" run --steps 3 --set cec.horizon=500 --set cec.max_iterations=1000 \
+    --set cec.solver=$solver --no-gif --no-report --out "$work/cec_$solver" -q 2>"$work/cec.err" &
+  pid=$!
+  interrupt_after 'sleep 1; true'
+  [ "$code" -eq 130 ] || fail "interrupted $solver solve: exit $code, expected 130 ($(cat "$work/cec.err"))"
+  # Before the solvers looked, ceres::Solve took over 5 s to stop here.
+  [ "$stop_ms" -lt 2500 ] || fail "the $solver solve took $stop_ms ms to stop after SIGINT"
+done
 
 finish interrupt_cli_test

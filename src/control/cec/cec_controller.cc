@@ -15,14 +15,26 @@
 #include <vector>
 
 #include "src/base/angles.h"
+#include "src/base/interrupt.h"
 #include "src/control/cec/cec_horizon_cost.h"
 #include "src/control/cec/cec_levenberg_marquardt.h"
 
 namespace safetrack {
 
+// Ctrl-C reaches a long ceres::Solve between its iterations (the other
+// solvers see it in the cost's deadline check).
+class InterruptCallback final : public ceres::IterationCallback {
+ public:
+  ceres::CallbackReturnType operator()(
+      const ceres::IterationSummary&) override {
+    return InterruptRequested() ? ceres::SOLVER_ABORT : ceres::SOLVER_CONTINUE;
+  }
+};
+
 struct CecController::SolverSettings {
   ceres::Solver::Options solver;
   ceres::Problem::Options problem;
+  InterruptCallback interrupt;
 };
 
 namespace {
@@ -459,6 +471,7 @@ CecController::CecController(const CecOptions& options, const CecModel& model)
     solver.max_solver_time_in_seconds = options.time_budget_us * 1e-6;
   }
   solver.function_tolerance = options.function_tolerance;
+  solver.callbacks.push_back(&settings_->interrupt);
   solver.gradient_tolerance = 1e-8;
   solver.parameter_tolerance = 1e-6;
   // m_s = margin + k sigma_p sqrt(min(s, S)).
@@ -502,6 +515,8 @@ SolverStatus CecController::Solve(std::chrono::steady_clock::time_point start,
                                   ControllerWorkspace* workspace,
                                   int* iterations) const {
   auto* w = static_cast<CecWorkspace*>(workspace);
+  // Interrupted: no more solves this step (the simulator stops after it).
+  if (InterruptRequested()) return SolverStatus::kTimeBudget;
   const double cost_0 = Cost(w);
   int used = 0;
   SolverStatus status = SolverStatus::kFailed;

@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "src/base/interrupt.h"
+
 namespace safetrack {
 namespace {
 
@@ -408,7 +410,10 @@ void CecSineControlCost::SetDeadline(Clock::time_point deadline,
 }
 
 void CecSineControlCost::CheckDeadline() const {
-  if (iteration_cap_ != nullptr && !budget_spent_ && Clock::now() > deadline_) {
+  // Ctrl-C ends the solve as a spent budget does; the simulator then stops
+  // at the end of the step.
+  if (iteration_cap_ != nullptr && !budget_spent_ &&
+      (Clock::now() > deadline_ || InterruptRequested())) {
     *iteration_cap_ = 0;
     budget_spent_ = true;
   }
