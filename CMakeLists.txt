@@ -78,7 +78,8 @@ add_library(safetrack_core STATIC
   src/base/hash.cc
   src/base/interrupt.cc
   src/base/number_format.cc
-  src/base/xml_escape.cc
+  src/base/terminal_text.cc
+  src/base/markup_escape.cc
   src/model/cost.cc
   src/model/noise.cc
   src/model/random_starts.cc

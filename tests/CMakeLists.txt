@@ -20,6 +20,8 @@ safetrack_gtests(safetrack_core
   base/angles_test
   base/files_test
   base/folder_lock_test
+  base/markup_escape_test
+  base/terminal_text_test
   base/name_table_test
   base/number_format_test
   control/cec/cec_controller_test

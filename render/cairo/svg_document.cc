@@ -4,7 +4,7 @@
 #include <map>
 #include <stdexcept>
 
-#include "src/base/xml_escape.h"
+#include "src/base/markup_escape.h"
 
 namespace safetrack {
 namespace {

@@ -1,5 +1,6 @@
 #include "render/canvas/surface_grid.h"
 
+#include <cmath>
 #include <cstdint>
 #include <cstdlib>
 #include <sstream>
@@ -32,9 +33,9 @@ SurfaceGrid ParseSurfaceCsv(const std::string& text,
     while (cells >> cell) {
       char* end = nullptr;
       const double value = std::strtod(cell.c_str(), &end);
-      if (end == cell.c_str() || *end != 0) {
+      if (end == cell.c_str() || *end != 0 || !std::isfinite(value)) {
         throw InputError(source + ":" + std::to_string(line_number) +
-                         ": expected a number, found '" + cell + "'");
+                         ": expected a finite number, found '" + cell + "'");
       }
       grid.values.push_back(value);
       ++count;

@@ -10,7 +10,7 @@
 #include <cstring>
 #include <map>
 
-#include "src/base/xml_escape.h"
+#include "src/base/markup_escape.h"
 #include "src/sim/metrics.h"
 
 namespace safetrack {
@@ -303,23 +303,6 @@ std::string FormatReportHtml(const ReportDocument& document) {
 }
 
 std::string EscapeHtml(const std::string& text) { return EscapeXml(text); }
-
-std::string EscapeMarkdown(const std::string& text) {
-  // CommonMark lets any ASCII punctuation be backslash-escaped; these are the
-  // characters that can change meaning in the middle of a line or a cell.
-  static constexpr char kSpecial[] = "\\`*_[]<>&|~#!";
-  std::string out;
-  out.reserve(text.size());
-  for (const char c : text) {
-    if (c == '\n' || c == '\r' || c == '\t') {
-      out += ' ';
-    } else {
-      if (std::strchr(kSpecial, c) != nullptr && c != '\0') out += '\\';
-      out += c;
-    }
-  }
-  return out;
-}
 
 std::string EncodeUrlPath(const std::string& path) {
   std::string out;

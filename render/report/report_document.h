@@ -54,11 +54,6 @@ std::string FormatReportHtml(const ReportDocument& document);
 // Text for HTML element content and attribute values: & < > " ' become
 // character references.
 std::string EscapeHtml(const std::string& text);
-// Text for inline Markdown, table cells included: characters that would
-// start emphasis, code, links, raw HTML, entities, headings' closing
-// sequences or table cells are backslash-escaped and line breaks become
-// spaces, so the text renders literally on one line.
-std::string EscapeMarkdown(const std::string& text);
 // A relative path as a URL path: bytes other than unreserved characters and
 // '/' are percent-encoded.
 std::string EncodeUrlPath(const std::string& path);

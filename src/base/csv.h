@@ -15,9 +15,14 @@ std::vector<std::string_view> SplitCsvFields(std::string_view line);
 bool ParseCsvNumber(std::string_view field, double* value);
 
 // Calls `line_fn(line_number, line)` for each line of `text`, line ending
-// removed, counting from 1.
+// removed, counting from 1. A UTF-8 byte order mark before the first line
+// (as spreadsheet programs write) is not part of it.
 template <typename LineFn>
 void ForEachCsvLine(std::string_view text, LineFn&& line_fn) {
+  constexpr std::string_view kByteOrderMark = "\xEF\xBB\xBF";
+  if (text.substr(0, kByteOrderMark.size()) == kByteOrderMark) {
+    text.remove_prefix(kByteOrderMark.size());
+  }
   std::size_t start = 0;
   int line_number = 0;
   while (start < text.size()) {

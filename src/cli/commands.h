@@ -14,6 +14,11 @@
 
 namespace safetrack {
 
+// A check for floating-point flags: CLI11's Range lets NaN through (every
+// comparison with it is false), and an infinite position or angle draws
+// nothing. Use it before a Range.
+const CLI::Validator& FiniteNumber();
+
 // Flags that change how a run is drawn, shared by `run` and `render`; they
 // override the scenario's [render] section.
 struct RenderFlags {

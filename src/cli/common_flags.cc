@@ -1,12 +1,28 @@
+#include <cmath>
 #include <filesystem>
+#include <string>
 
 #include "src/base/input_error.h"
 #include "src/cli/commands.h"
 
 namespace safetrack {
 
+const CLI::Validator& FiniteNumber() {
+  static const CLI::Validator finite(
+      [](std::string& text) {
+        double value = 0.0;
+        if (!CLI::detail::lexical_cast(text, value) || !std::isfinite(value)) {
+          return "expected a finite number, found " + text;
+        }
+        return std::string();
+      },
+      "FINITE");
+  return finite;
+}
+
 void RenderFlags::AddTo(CLI::App* command) {
   command->add_option("--fps", fps, "GIF frames per second (render.fps)")
+      ->check(FiniteNumber())
       ->check(CLI::Range(0.01, 100.0));
   command
       ->add_option("--stride", stride, "Draw every n-th step (render.stride)")

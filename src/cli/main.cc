@@ -6,6 +6,7 @@
 
 #include "src/base/input_error.h"
 #include "src/base/interrupt.h"
+#include "src/base/terminal_text.h"
 #include "src/cli/commands.h"
 
 int main(int argc, char** argv) {
@@ -51,11 +52,12 @@ int main(int argc, char** argv) {
       for (const CLI::App* command : app.get_subcommands({})) {
         commands += (commands.empty() ? "" : ", ") + command->get_name();
       }
-      std::cerr << "safetrack: error: unknown command '" << argv[1]
+      std::cerr << "safetrack: error: unknown command '"
+                << safetrack::ForTerminal(argv[1])
                 << "' (commands: " << commands << ")\n";
       return 2;
     }
-    std::cerr << "safetrack: error: " << error.what()
+    std::cerr << "safetrack: error: " << safetrack::ForTerminal(error.what())
               << "\nRun 'safetrack --help' for usage.\n";
     return 2;
   }
@@ -75,14 +77,16 @@ int main(int argc, char** argv) {
       return safetrack::RunSnapshotCommand(snapshot_flags);
     }
   } catch (const safetrack::InputError& error) {
-    std::cerr << "safetrack: error: " << error.what() << "\n";
+    std::cerr << "safetrack: error: " << safetrack::ForTerminal(error.what())
+              << "\n";
     return 2;
   } catch (const safetrack::Interrupted&) {
     // 128 + SIGINT, as a shell reports a command killed by Ctrl-C.
     std::cerr << "safetrack: interrupted; finished work is kept\n";
     return 130;
   } catch (const std::exception& error) {
-    std::cerr << "safetrack: internal error: " << error.what() << "\n";
+    std::cerr << "safetrack: internal error: "
+              << safetrack::ForTerminal(error.what()) << "\n";
     return 1;
   }
   return 0;

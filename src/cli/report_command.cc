@@ -27,6 +27,7 @@ CLI::App* AddReportCommand(CLI::App* app, ReportFlags* flags) {
                      "Where figures/, report.md and report.html go (default: "
                      "the run folder; required with several runs)");
   report->add_option("--dpi", flags->dpi, "Resolution of the PNG figures")
+      ->check(FiniteNumber())
       ->check(CLI::Range(10.0, 1200.0));
   report->add_flag("-q,--quiet", flags->quiet, "Print nothing on success");
   return report;

@@ -31,7 +31,7 @@ CLI::App* AddRunCommand(CLI::App* app, RunFlags* flags) {
                   "Noise stream: default, numpy-legacy or off (noise.stream)");
   run->add_option("--steps", flags->steps,
                   "Number of steps (sets time.duration = steps * dt)")
-      ->check(CLI::PositiveNumber);
+      ->check(CLI::Range(1, kMaxSteps));
   run->add_option("--out", flags->out_folder,
                   "Output folder (default: out/<scenario>-<controller>)");
   run->add_flag("--no-timing", flags->no_timing,

@@ -38,11 +38,14 @@ CLI::App* AddSurfaceCommand(CLI::App* app, SurfaceFlags* flags) {
       ->check(CLI::IsMember(NamesOf(kGlBackendNames)));
   surface->add_option("--msaa", flags->msaa, "Samples per pixel (4)")
       ->check(CLI::Range(1, 16));
-  surface->add_option("--azimuth", flags->azimuth,
-                      "Camera azimuth in degrees (-60)");
+  surface
+      ->add_option("--azimuth", flags->azimuth,
+                   "Camera azimuth in degrees (-60)")
+      ->check(FiniteNumber());
   surface
       ->add_option("--elevation", flags->elevation,
                    "Camera elevation in degrees (35)")
+      ->check(FiniteNumber())
       ->check(CLI::Range(-89.0, 89.0));
   surface->add_flag("-q,--quiet", flags->quiet, "Print nothing on success");
   return surface;

@@ -18,16 +18,19 @@ void ViewFlags::AddTo(CLI::App* command) {
   command
       ->add_option("--fov", fov,
                    "3d vertical field of view in degrees (render.fov)")
+      ->check(FiniteNumber())
       ->check(CLI::Range(1.0, 169.0));
   command
       ->add_option("--eye", eye,
                    "3d fixed camera position X Y Z in metres "
                    "(render.camera_eye)")
-      ->expected(3);
+      ->expected(3)
+      ->check(FiniteNumber());
   command
       ->add_option("--target", target,
                    "3d fixed camera target X Y Z (render.camera_target)")
-      ->expected(3);
+      ->expected(3)
+      ->check(FiniteNumber());
   command
       ->add_option("--gl", gl,
                    "3d OpenGL context: osmesa or egl (default: whichever "

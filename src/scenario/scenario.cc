@@ -20,7 +20,6 @@ const char* EmbeddedDefaultScenarioToml();  // generated from pr3.toml
 
 namespace {
 
-constexpr int kMaxSteps = 1'000'000;
 constexpr std::uint64_t kMaxNumpySeed = 0xFFFFFFFFull;
 
 ReferenceConfig DefaultReferenceConfig(ReferenceKind kind) {

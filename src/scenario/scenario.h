@@ -80,6 +80,8 @@ Scenario LoadScenario(const std::string& path);
 // Applies one `section.key=value` assignment; value is TOML, or a bare word
 // taken as a string (`--set reference.kind=circle`).
 void ApplyOverride(const std::string& assignment, Scenario* scenario);
+// The most steps a scenario may run (its duration / dt).
+inline constexpr int kMaxSteps = 1'000'000;
 // Sets the number of steps (changes the duration to steps * dt).
 void SetSteps(int steps, Scenario* scenario);
 

@@ -2,7 +2,7 @@
 
 #include <cstdio>
 
-#include "src/base/xml_escape.h"
+#include "src/base/markup_escape.h"
 
 namespace safetrack {
 namespace {

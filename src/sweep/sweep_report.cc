@@ -2,10 +2,12 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
 #include "src/base/files.h"
+#include "src/base/markup_escape.h"
 #include "src/base/number_format.h"
 #include "src/sim/metrics.h"
 #include "src/sim/trajectory.h"
@@ -47,21 +49,18 @@ std::string MeanWithInterval(const SampleStats& s) {
   return text;
 }
 
-std::string Escaped(const std::string& text) {
-  std::string out;
-  for (const char c : text) {
-    if (c == '|') out += '\\';
-    out += c;
-  }
-  return out;
-}
-
 }  // namespace
 
 std::string CsvField(const std::string& text) {
-  if (text.find_first_of(",\"\r\n") == std::string::npos) return text;
+  // A spreadsheet reads a cell that starts with = + - @ (or a tab or
+  // carriage return before them) as a formula: such text gets a leading
+  // apostrophe, which spreadsheets show as text.
+  const bool formula =
+      !text.empty() && std::strchr("=+-@\t\r", text.front()) != nullptr;
+  const std::string cell = formula ? "'" + text : text;
+  if (cell.find_first_of(",\"\r\n") == std::string::npos) return cell;
   std::string out = "\"";
-  for (const char c : text) {
+  for (const char c : cell) {
     if (c == '"') out += '"';
     out += c;
   }
@@ -180,12 +179,12 @@ std::string FormatSummaryMarkdown(const SweepPlan& plan,
                                   const std::vector<CaseSummary>& summary) {
   std::size_t runs = 0;
   for (const CaseSummary& entry : summary) runs += entry.runs;
-  std::string out = "Sweep " + plan.name + ": " +
+  std::string out = "Sweep " + EscapeMarkdown(plan.name) + ": " +
                     std::to_string(summary.size()) + " cases, " +
                     std::to_string(runs) +
                     " runs; each cell is the mean over seeds ± the half-width "
                     "of its 95% confidence interval.\n";
-  if (!plan.notes.empty()) out += "\n" + plan.notes + "\n";
+  if (!plan.notes.empty()) out += "\n" + EscapeMarkdown(plan.notes) + "\n";
   out += "\n| case | runs |";
   std::string rule = "\n|---|---:|";
   for (const std::string& metric : plan.metrics) {
@@ -199,7 +198,8 @@ std::string FormatSummaryMarkdown(const SweepPlan& plan,
   out += rule + "\n";
   for (const CaseSummary& entry : summary) {
     const SweepCase& c = plan.cases[entry.case_index];
-    out += "| " + Escaped(c.name) + " | " + std::to_string(entry.runs) + " |";
+    out += "| " + EscapeMarkdown(c.name) + " | " + std::to_string(entry.runs) +
+           " |";
     for (std::size_t m = 0; m < plan.metrics.size(); ++m) {
       out += " " + MeanWithInterval(entry.stats[m]) + " |";
       if (plan.metrics[m] == plan.reported_metric) {

@@ -36,7 +36,8 @@ std::string FormatSummaryJson(const SweepPlan& plan,
 std::string FormatSummaryMarkdown(const SweepPlan& plan,
                                   const std::vector<CaseSummary>& summary);
 
-// A CSV field, quoted if it holds a comma, quote or line break.
+// A CSV field, quoted if it holds a comma, quote or line break, and with a
+// leading apostrophe if a spreadsheet would read it as a formula.
 std::string CsvField(const std::string& text);
 
 // Writes runs.csv and the three summaries into `folder` (each complete or

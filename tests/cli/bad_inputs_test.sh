@@ -91,12 +91,20 @@ row "period too short to simulate" "reference|step 0|period" run --steps 5 --set
 cp "$csv" "$fx/own_input.csv"
 row "render over its own input" "--out|is the trajectory being drawn" render "$fx/own_input.csv" --step 0 --out "$fx/own_input.csv"
 cmp -s "$csv" "$fx/own_input.csv" || fail "render overwrote its own input"
-row "zero steps" "--steps" run --steps 0
+row "zero steps" "--steps|range 1 to 1000000" run --steps 0
 row "too many steps" "--steps|1000000" run --steps 2000000
 row "negative seed" "--seed" run --seed -1
 row "report without folders" "run_dirs" report
 row "report dpi out of range" "--dpi" report "$fx/run" --dpi 5
 row "render step out of range" "--step|0 to 12" render "$csv" --step 99 --out frame.png
+row "NaN camera position" "--eye|finite|nan" render "$csv" --view 3d --step 1 --eye nan 0 0 --out frame.png
+row "NaN frame rate" "--fps|finite|nan" render "$csv" --fps nan --out a.gif
+row "NaN report resolution" "--dpi|finite" report "$fx/run" --dpi nan --out rep
+printf '1,2\n3,nan\n' >"$fx/nan_surface.csv"
+row "NaN in a surface" "nan_surface.csv:2|finite|nan" surface "$fx/nan_surface.csv" --out s.png
+# Control characters in what a message quotes reach the terminal escaped.
+row "escape sequence in a key" 'robot.\x1b[31mstart' run --set $'robot.\x1b[31mstart=1'
+grep -q $'\x1b' "$work/stderr" && fail "a raw ESC reached the terminal"
 row "sweep shard malformed" "--shard" sweep "$fx/sweep_good.toml" --shard 3/2 --out s
 # --set overrides.
 row "misspelt key" "cec.horizn|did you mean 'cec.horizon'" run --set cec.horizn=3

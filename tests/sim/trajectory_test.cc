@@ -110,6 +110,18 @@ TEST(TrajectoryCsvTest, ReadsTheTenColumnsOtherToolsWrite) {
   EXPECT_FALSE(record.samples[1].has_control);
 }
 
+// Spreadsheet programs start a UTF-8 CSV with a byte order mark.
+TEST(TrajectoryCsvTest, ReadsAFileWithAByteOrderMark) {
+  const std::string text =
+      "\xEF\xBB\xBFstep,t,x,y,theta,x_ref,y_ref,theta_ref,v,w\r\n"
+      "0,0,1.5,0,1.57,2,0,1.57,0.5,0.1\r\n"
+      "1,0.5,1.6,0.2,1.6,1.99,0.37,1.59,,\r\n";
+  const TrajectoryRecord record = ParseTrajectoryCsv(text, "excel.csv");
+  ASSERT_EQ(record.samples.size(), 2u);
+  EXPECT_EQ(record.samples[0].pose.x, 1.5);
+  EXPECT_EQ(record.samples[1].step, 1);
+}
+
 void ExpectError(const std::string& text, const std::string& fragment) {
   try {
     ParseTrajectoryCsv(text, "bad.csv");

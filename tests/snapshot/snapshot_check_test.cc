@@ -17,7 +17,7 @@
 #include "render/snapshot/snapshot_image_files.h"
 #include "src/base/files.h"
 #include "src/base/input_error.h"
-#include "src/base/xml_escape.h"
+#include "src/base/markup_escape.h"
 #include "src/run/run_job.h"
 #include "src/scenario/scenario.h"
 #include "src/sim/metrics.h"

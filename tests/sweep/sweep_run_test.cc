@@ -284,6 +284,37 @@ TEST_F(SweepRunTest, MergeRefusesBadShardSetsNamingThem) {
   EXPECT_NE(damaged.find("has 5 of 6 runs"), std::string::npos) << damaged;
 }
 
+// Case names, the sweep's name and its notes come from the sweep file: in
+// summary.md they are text, never HTML, and in runs.csv never a formula.
+TEST_F(SweepRunTest, NamesFromTheSweepFileAreTextInEveryOutput) {
+  SweepPlan plan;
+  plan.name = "<script>alert(1)</script>";
+  plan.notes = "<img src=x onerror=alert(1)>";
+  plan.seeds = {1};
+  plan.metrics = {"collisions"};
+  plan.cases = {{"=HYPERLINK(\"http://x\")", NAN, ""}, {"-2+3", NAN, ""}};
+  std::vector<RunRecord> records;
+  for (std::size_t run = 0; run < 2; ++run) {
+    RunRecord record;
+    record.run = run;
+    record.case_name = plan.cases[run].name;
+    record.seed = 1;
+    records.push_back(record);
+  }
+  const std::string markdown =
+      FormatSummaryMarkdown(plan, Summarize(plan, records));
+  // Every < is escaped (a backslash before it), so none opens a tag.
+  for (std::size_t at = markdown.find('<'); at != std::string::npos;
+       at = markdown.find('<', at + 1)) {
+    EXPECT_TRUE(at > 0 && markdown[at - 1] == '\\') << markdown;
+  }
+  EXPECT_NE(markdown.find("\\<script"), std::string::npos) << markdown;
+  const std::vector<std::string> runs = Lines(FormatRunsCsv(records));
+  ASSERT_EQ(runs.size(), 3u);
+  EXPECT_EQ(runs[1].substr(0, 13), "\"'=HYPERLINK(");
+  EXPECT_EQ(runs[2].substr(0, 6), "'-2+3,");
+}
+
 TEST_F(SweepRunTest, SummaryOfHandMadeRecords) {
   SweepPlan plan;
   plan.name = "hand";

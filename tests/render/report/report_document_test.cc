@@ -9,6 +9,8 @@
 #include <regex>
 #include <string>
 
+#include "src/base/markup_escape.h"
+
 namespace safetrack {
 namespace {
 
@@ -47,16 +49,6 @@ TEST(EscapeTest, Html) {
   EXPECT_EQ(EscapeHtml("a & b < c > d \"e\" 'f'"),
             "a &amp; b &lt; c &gt; d &quot;e&quot; &apos;f&apos;");
   EXPECT_EQ(EscapeHtml("plain ünïcode"), "plain ünïcode");
-}
-
-TEST(EscapeTest, Markdown) {
-  EXPECT_EQ(EscapeMarkdown("a|b"), "a\\|b");
-  EXPECT_EQ(EscapeMarkdown("*x* _y_ `z` [l](u) <b> &amp; ~s~ #h !"),
-            "\\*x\\* \\_y\\_ \\`z\\` \\[l\\](u) \\<b\\> \\&amp; \\~s\\~ \\#h "
-            "\\!");
-  EXPECT_EQ(EscapeMarkdown("back\\slash"), "back\\\\slash");
-  EXPECT_EQ(EscapeMarkdown("two\nlines\r\tx"), "two lines  x");
-  EXPECT_EQ(EscapeMarkdown("pr3-cec 0.5"), "pr3-cec 0.5");
 }
 
 TEST(EscapeTest, UrlPath) {
