@@ -146,6 +146,7 @@ find_package(Freetype REQUIRED)
 find_package(GIF 5 REQUIRED)
 find_package(PNG REQUIRED)
 add_library(safetrack_render STATIC
+  render/canvas/arena_grid.cc
   render/canvas/recording_renderer.cc
   render/canvas/scene.cc
   render/canvas/surface_grid.cc

@@ -7,6 +7,8 @@
 #include <string>
 #include <string_view>
 
+#include "render/canvas/arena_grid.h"
+
 namespace safetrack {
 namespace {
 
@@ -37,7 +39,8 @@ void AddGrid(const World& world, const FrameStyle& style, Scene* scene) {
   const Interval& ys = world.y_limits;
   const ViewTransform transform(scene->view, style.width_px, style.height_px);
   const double label_gap_px = 4.0;
-  for (double x = std::ceil(xs.lower); x <= xs.upper; x += 1.0) {
+  const double step_m = ArenaGridStep(world);
+  for (const double x : GridLines(xs, step_m)) {
     if (style.show_grid) {
       scene->items.push_back(PathItem{{{x, ys.lower}, {x, ys.upper}},
                                       false,
@@ -51,7 +54,7 @@ void AddGrid(const World& world, const FrameStyle& style, Scene* scene) {
                                     style.font_size_px * 0.85, style.tick_text,
                                     TextAnchor::kTopCenter, Space::kScreen});
   }
-  for (double y = std::ceil(ys.lower); y <= ys.upper; y += 1.0) {
+  for (const double y : GridLines(ys, step_m)) {
     if (style.show_grid) {
       scene->items.push_back(PathItem{{{xs.lower, y}, {xs.upper, y}},
                                       false,

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <vector>
 
+#include "render/canvas/arena_grid.h"
+
 namespace safetrack {
 namespace {
 
@@ -40,12 +42,13 @@ void AddGround(const World& world, const FrameStyle& style, Mesh* mesh) {
   if (style.show_grid) {
     // Grid lines are lit like the ground, so they shade with it.
     const double half = 0.008;
-    for (double x = std::ceil(xs.lower); x <= xs.upper; x += 1.0) {
+    const double step_m = ArenaGridStep(world);
+    for (const double x : GridLines(xs, step_m)) {
       mesh->AddQuad({x - half, ys.lower, kGridZ}, {x + half, ys.lower, kGridZ},
                     {x + half, ys.upper, kGridZ}, {x - half, ys.upper, kGridZ},
                     kUp, style.grid);
     }
-    for (double y = std::ceil(ys.lower); y <= ys.upper; y += 1.0) {
+    for (const double y : GridLines(ys, step_m)) {
       mesh->AddQuad({xs.lower, y - half, kGridZ}, {xs.upper, y - half, kGridZ},
                     {xs.upper, y + half, kGridZ}, {xs.lower, y + half, kGridZ},
                     kUp, style.grid);

@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "render/canvas/arena_grid.h"
 #include "render/canvas/recording_renderer.h"
 
 namespace safetrack {
@@ -142,6 +143,34 @@ TEST(FrameSceneTest, StaticLayerHasArenaObstaclesAndReferencePath) {
   EXPECT_EQ(obstacle_discs, 2);
   EXPECT_EQ(margin_rings, 2);
   EXPECT_EQ(reference_paths, 1);
+}
+
+// A grid line per metre on the default arena; on a vast one a coarser step,
+// so that a frame's cost does not grow with the extent.
+TEST(FrameSceneTest, GridStepGrowsWithTheArenaNotTheLineCount) {
+  auto grid_lines = [](const World& world) {
+    FrameStyle style;
+    style.show_grid = true;
+    int lines = 0;
+    for (const RecordedCall& call : Calls(BuildStaticScene(
+             world, TwoStepRecord({0.0, 0.0, 0.0}), style))) {
+      if (call.kind == RecordedCall::Kind::kPath && call.stroke &&
+          call.stroke->color == style.grid) {
+        ++lines;
+      }
+    }
+    return lines;
+  };
+  const World world = DefaultWorld();
+  EXPECT_EQ(ArenaGridStep(world), 1.0);
+  EXPECT_EQ(grid_lines(world), 14);  // -3 ... 3 on each axis
+  World vast = DefaultWorld();
+  vast.x_limits = {-1e7, 1e7};
+  EXPECT_EQ(ArenaGridStep(vast), 2e6);
+  EXPECT_EQ(GridLines(vast.x_limits, 2e6).size(), 11u);
+  EXPECT_LE(grid_lines(vast), 2 * kMaxGridLines);
+  EXPECT_EQ(GridLines({-3.0, 3.0}, 1.0),
+            (std::vector<double>{-3, -2, -1, 0, 1, 2, 3}));
 }
 
 TEST(FrameSceneTest, ViewKeepsEqualAspectAndTheWholeTrajectory) {
