@@ -77,6 +77,12 @@ target_link_libraries(text_metrics_test PRIVATE PkgConfig::CAIRO
   Freetype::Freetype)
 
 # The plotting layer: ticks, transforms and layout (no overlapping labels).
+# The GIF reader, against GIFs the test writes with giflib itself, and the
+# PNG codec.
+safetrack_gtests(safetrack_render render/codec/gif_reader_test
+  render/codec/png_io_test)
+target_link_libraries(gif_reader_test PRIVATE GIF::GIF)
+
 safetrack_gtests(safetrack_render render/plot/plot_test)
 
 # The report page: escaping, side-by-side tables, embedded images.

@@ -3,8 +3,10 @@
 #include <gif_lib.h>
 
 #include <algorithm>
+#include <cstdint>
 #include <cstring>
 #include <memory>
+#include <string>
 
 #include "src/base/input_error.h"
 
@@ -12,6 +14,9 @@ namespace safetrack {
 namespace {
 
 constexpr long kMaxCanvasPixels = 64L << 20;
+// Every frame is held decoded (4 bytes a pixel of the canvas): a small file
+// of tiny frames on a vast canvas would otherwise take gigabytes.
+constexpr std::uint64_t kMaxDecodedBytes = std::uint64_t{1} << 30;
 
 struct GifCloser {
   void operator()(GifFileType* gif) const {
@@ -38,6 +43,17 @@ DecodedGif ReadGif(const std::string& path) {
     const char* reason = GifErrorString(gif->Error);
     throw InputError(path + ": corrupt GIF: " +
                      (reason != nullptr ? reason : "unknown error"));
+  }
+  const std::uint64_t frame_bytes =
+      4 * static_cast<std::uint64_t>(gif->SWidth) * gif->SHeight;
+  if (frame_bytes * static_cast<std::uint64_t>(gif->ImageCount) >
+      kMaxDecodedBytes) {
+    throw InputError(path + ": " + std::to_string(gif->ImageCount) +
+                     " frames of " + std::to_string(gif->SWidth) + " x " +
+                     std::to_string(gif->SHeight) +
+                     " pixels would take over 1 GiB decoded (at most " +
+                     std::to_string(kMaxDecodedBytes / frame_bytes) +
+                     " frames of that size)");
   }
   DecodedGif out;
   out.width = gif->SWidth;

@@ -7,11 +7,14 @@
 
 #include "src/base/files.h"
 #include "src/base/input_error.h"
+#include "src/scenario/render_settings.h"
 
 namespace safetrack {
 namespace {
 
-constexpr int kMaxSide = 16384;
+// The largest image safetrack draws (kMaxImageSide) on each side: a 50 KB
+// PNG can declare 16384 x 16384, a gigabyte once decoded.
+constexpr int kMaxSide = kMaxImageSide;
 
 void AppendToString(png_structp png, png_bytep data, png_size_t length) {
   auto* out = static_cast<std::string*>(png_get_io_ptr(png));
@@ -97,8 +100,9 @@ ImageRgba DecodePng(const std::string& bytes, const std::string& source) {
   ReadCursor cursor{&bytes, 0};
   if (setjmp(png_jmpbuf(png))) {
     png_destroy_read_struct(&png, &info, nullptr);
-    throw InputError(source + ": corrupt or truncated PNG (" + libpng_message +
-                     ")");
+    throw InputError(source + ": corrupt, truncated or too large PNG (" +
+                     libpng_message + "; at most " + std::to_string(kMaxSide) +
+                     " x " + std::to_string(kMaxSide) + " pixels)");
   }
   png_set_read_fn(png, &cursor, ReadFromString);
   png_set_user_limits(png, kMaxSide, kMaxSide);
