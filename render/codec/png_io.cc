@@ -7,6 +7,7 @@
 
 #include "src/base/files.h"
 #include "src/base/input_error.h"
+#include "src/base/interrupt.h"
 #include "src/scenario/render_settings.h"
 
 namespace safetrack {
@@ -49,32 +50,36 @@ void RecordError(png_structp png, png_const_charp message) {
 }  // namespace
 
 std::string EncodePng(const ImageRgba& image) {
+  struct WriteStructs {
+    png_structp png = nullptr;
+    png_infop info = nullptr;
+    ~WriteStructs() { png_destroy_write_struct(&png, &info); }
+  } structs;
   std::string out;
-  png_structp png =
+  structs.png =
       png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
-  png_infop info = png ? png_create_info_struct(png) : nullptr;
-  if (png == nullptr || info == nullptr) {
-    png_destroy_write_struct(&png, &info);
+  png_structp png = structs.png;
+  structs.info = png ? png_create_info_struct(png) : nullptr;
+  if (png == nullptr || structs.info == nullptr) {
     throw std::runtime_error("libpng: out of memory");
   }
-  std::vector<png_bytep> rows(image.height);
   if (setjmp(png_jmpbuf(png))) {
-    png_destroy_write_struct(&png, &info);
     throw std::runtime_error("libpng: encoding failed");
   }
   png_set_write_fn(png, &out, AppendToString, nullptr);
-  png_set_IHDR(png, info, image.width, image.height, 8, PNG_COLOR_TYPE_RGBA,
-               PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT,
-               PNG_FILTER_TYPE_DEFAULT);
+  png_set_IHDR(png, structs.info, image.width, image.height, 8,
+               PNG_COLOR_TYPE_RGBA, PNG_INTERLACE_NONE,
+               PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
   png_set_filter(png, PNG_FILTER_TYPE_BASE, PNG_FILTER_SUB);
   png_set_compression_level(png, 6);
-  png_write_info(png, info);
+  png_write_info(png, structs.info);
+  // Row by row, so that Ctrl-C stops a large figure (a 1200 dpi page is
+  // some 40 million pixels) within a fraction of a second.
   for (int y = 0; y < image.height; ++y) {
-    rows[y] = const_cast<png_bytep>(&image.pixels[4u * y * image.width]);
+    if (y % 256 == 0) ThrowIfInterrupted();
+    png_write_row(png, &image.pixels[4u * y * image.width]);
   }
-  png_write_image(png, rows.data());
   png_write_end(png, nullptr);
-  png_destroy_write_struct(&png, &info);
   return out;
 }
 

@@ -77,7 +77,7 @@ leftovers=$(ls -A "$work/draw" | grep -v -e '^trajectory.csv$' -e '^metrics.json
 
 # Interrupted while the report draws its figures: it stops, and writes no
 # report.md, report.html or temporary file.
-"$SAFETRACK" report "$work/draw" --out "$work/rep" --dpi 1200 -q 2>"$work/rep.err" &
+"$SAFETRACK" report "$work/draw" --out "$work/rep" --dpi 600 -q 2>"$work/rep.err" &
 pid=$!
 interrupt_after '[ -n "$(ls -A "$work/rep/figures" 2>/dev/null)" ]'
 [ "$code" -eq 130 ] || fail "interrupted report: exit $code, expected 130 ($(cat "$work/rep.err"))"

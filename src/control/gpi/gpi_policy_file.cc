@@ -282,7 +282,24 @@ void WriteGpiPolicy(const std::string& path, const GpiProblem& problem,
 
 namespace {
 
-// The whole file in one copy (policy files run to tens of MB).
+// The size of the file whose header is `header` (kHeaderBytes of it):
+// the header and 10 bytes per state of the grid it declares; 0 when the
+// grid's size overflows.
+std::uint64_t DeclaredFileBytes(const std::string& header) {
+  Reader reader(header, 36);  // magic, version, sizes, hash, checksum, kind
+  std::uint64_t states = 1;
+  for (int i = 0; i < 4; ++i) {  // layers, then the three axes' counts
+    const std::uint64_t factor = reader.U32();
+    if (factor == 0 || states > (std::uint64_t{1} << 56) / factor) return 0;
+    states *= factor;
+  }
+  return kHeaderBytes + states * 10;
+}
+
+// The whole file in one copy (policy files run to tens of MB), read only
+// once its header has said what it is and how large it must be: a file
+// that is not a policy file, or not the size its grid gives, is refused
+// without reading the rest (an 8 GiB file took two minutes to refuse).
 std::string ReadPolicyBytes(const std::string& path) {
   std::error_code error;
   if (std::filesystem::is_directory(path, error)) {
@@ -297,8 +314,31 @@ std::string ReadPolicyBytes(const std::string& path) {
   const std::streamoff size = in.tellg();
   in.seekg(0, std::ios::beg);
   if (size < 0) throw InputError(path + ": cannot tell its size");
-  std::string bytes(static_cast<std::size_t>(size), '\0');
-  if (!in.read(bytes.data(), size)) throw InputError(path + ": read failed");
+  const auto file_bytes = static_cast<std::uint64_t>(size);
+  std::string bytes(static_cast<std::size_t>(
+                        std::min<std::uint64_t>(file_bytes, kHeaderBytes)),
+                    '\0');
+  if (!in.read(bytes.data(), static_cast<std::streamsize>(bytes.size()))) {
+    throw InputError(path + ": read failed");
+  }
+  const bool magic =
+      bytes.size() >= 8 && std::memcmp(bytes.data(), kMagic, 8) == 0;
+  if (!magic || bytes.size() < kHeaderBytes ||
+      Reader(bytes, 8).U32() != kGpiPolicyFormatVersion) {
+    return bytes;  // the parser says what is wrong with it
+  }
+  const std::uint64_t declared = DeclaredFileBytes(bytes);
+  if (declared != file_bytes) {
+    throw InputError(path + ": the file (" + std::to_string(file_bytes) +
+                     " bytes) is not the size the grid of its header gives (" +
+                     std::to_string(declared) +
+                     " bytes): truncated or damaged");
+  }
+  bytes.resize(static_cast<std::size_t>(file_bytes));
+  if (!in.read(bytes.data() + kHeaderBytes,
+               static_cast<std::streamsize>(file_bytes - kHeaderBytes))) {
+    throw InputError(path + ": read failed");
+  }
   return bytes;
 }
 
