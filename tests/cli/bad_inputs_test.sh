@@ -37,6 +37,8 @@ gpi_grid=(--set 'gpi.error_points=[9,9]' --set gpi.heading_points=8
           --set gpi.lookahead_v_points=5 --set gpi.lookahead_w_points=5)
 "$SAFETRACK" gpi "${gpi_grid[@]}" --out "$fx/small.policy" -q || fail "fixture policy"
 head -c 2000 "$fx/small.policy" >"$fx/truncated.policy"
+cp "$fx/small.policy" "$fx/grown.policy"
+truncate -s 8G "$fx/grown.policy"  # sparse: read whole it took two minutes
 mkdir -p "$fx/not_a_run" "$fx/bad_metrics"
 cp "$fx/run/"{trajectory.csv,scenario.toml} "$fx/bad_metrics/"
 echo '{"collisions": ' >"$fx/bad_metrics/metrics.json"
@@ -144,6 +146,7 @@ row "missing policy" "nowhere.policy" run --controller gpi --policy "$fx/nowhere
 row "garbage policy" "garbage.policy" run --controller gpi --policy "$fx/garbage.policy"
 row "truncated policy" "truncated.policy" run --controller gpi "${gpi_grid[@]}" --policy "$fx/truncated.policy"
 row "policy of another problem" "small.policy" run --controller gpi --policy "$fx/small.policy"
+row "policy larger than its grid" "grown.policy|8589934592 bytes|not the size the grid" run --controller gpi "${gpi_grid[@]}" --policy "$fx/grown.policy"
 # Run folders.
 row "report on a folder that is not a run" "not_a_run|no trajectory.csv" report "$fx/not_a_run"
 row "report with corrupt metrics" "bad_metrics|metrics.json" report "$fx/bad_metrics" --out r
