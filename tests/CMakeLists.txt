@@ -49,6 +49,7 @@ safetrack_gtests(safetrack_core
 # The renderer's tests link render/ as well.
 safetrack_gtests(safetrack_render
   render/animation/frame_scene_test
+  render/canvas/surface_grid_test
   render/animation/gif_sink_test
   render/cairo/cairo_renderer_test
   render/codec/gif_encoder_test
@@ -138,6 +139,12 @@ safetrack_shell_test(manifest_cli_test)
 # One row per mistake a user makes (over 50, every entry point): exit 2, one
 # message with the row's key words, nothing left in the output folder.
 safetrack_shell_test(bad_inputs_test)
+
+# Small inputs that ask for huge work (a million frames, a CEC step of
+# minutes, a million-run sweep or merge, image headers promising gigabytes,
+# an 8 GiB policy, a 16-million-value surface): refused up front saying what
+# they would cost, or done at a bounded cost, each under prlimit --as.
+safetrack_shell_test(limits_cli_test)
 set_tests_properties(slurm_sweep_test PROPERTIES SKIP_RETURN_CODE 77
   TIMEOUT 120 RUN_SERIAL TRUE)
 

@@ -32,6 +32,9 @@ asan+=:check_initialization_order=1:detect_stack_use_after_return=1
 export ASAN_OPTIONS=$asan
 export UBSAN_OPTIONS=halt_on_error=1:exitcode=86:print_stacktrace=1
 export LSAN_OPTIONS=exitcode=87:suppressions=$suppressions:print_suppressions=0
+# Tests that bound a process's memory do it by RSS under the sanitizers
+# (see tests/cli/limits_cli_test.sh).
+export SAFETRACK_SANITIZER=1
 
 # Two kinds of test run without the leak check, with every other check:
 # - the OpenGL tests through EGL load Mesa's driver with dlopen and unload

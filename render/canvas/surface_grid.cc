@@ -1,5 +1,6 @@
 #include "render/canvas/surface_grid.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
@@ -37,6 +38,11 @@ SurfaceGrid ParseSurfaceCsv(const std::string& text,
         throw InputError(source + ":" + std::to_string(line_number) +
                          ": expected a finite number, found '" + cell + "'");
       }
+      if (grid.values.size() == kMaxSurfaceValues) {
+        throw InputError(source + ":" + std::to_string(line_number) +
+                         ": more than " + std::to_string(kMaxSurfaceValues) +
+                         " values (4096 x 4096), the most a surface may have");
+      }
       grid.values.push_back(value);
       ++count;
     }
@@ -55,6 +61,45 @@ SurfaceGrid ParseSurfaceCsv(const std::string& text,
   for (std::size_t c = 0; c < columns; ++c) grid.x.push_back(c);
   for (int r = 0; r < rows; ++r) grid.y.push_back(r);
   return grid;
+}
+
+namespace {
+
+// Indices 0, k, 2k, ... and n - 1: at most max_side of them.
+std::vector<std::size_t> ThinnedIndices(std::size_t n, int max_side) {
+  std::vector<std::size_t> kept;
+  const std::size_t limit = static_cast<std::size_t>(std::max(max_side, 2));
+  if (n <= limit) {
+    for (std::size_t i = 0; i < n; ++i) kept.push_back(i);
+    return kept;
+  }
+  // Kept: floor((n - 2) / k) + 2 nodes, at most limit for this k and not
+  // for k - 1.
+  const std::size_t k = (n - 2) / (limit - 1) + 1;
+  for (std::size_t i = 0; i + 1 < n; i += k) kept.push_back(i);
+  kept.push_back(n - 1);
+  return kept;
+}
+
+}  // namespace
+
+SurfaceGrid ThinSurfaceGrid(const SurfaceGrid& grid, int max_side) {
+  const std::vector<std::size_t> columns =
+      ThinnedIndices(grid.x.size(), max_side);
+  const std::vector<std::size_t> rows = ThinnedIndices(grid.y.size(), max_side);
+  if (columns.size() == grid.x.size() && rows.size() == grid.y.size()) {
+    return grid;
+  }
+  SurfaceGrid thin;
+  for (std::size_t c : columns) thin.x.push_back(grid.x[c]);
+  for (std::size_t r : rows) thin.y.push_back(grid.y[r]);
+  thin.values.reserve(columns.size() * rows.size());
+  for (std::size_t r : rows) {
+    for (std::size_t c : columns) {
+      thin.values.push_back(grid.values[r * grid.x.size() + c]);
+    }
+  }
+  return thin;
 }
 
 SurfaceGrid SliceGpiTable(std::vector<double> x_nodes,

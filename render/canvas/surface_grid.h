@@ -21,9 +21,23 @@ struct SurfaceGrid {
   }
 };
 
+// The most values a surface CSV may hold (4096 x 4096, 128 MiB as doubles),
+// and the largest such file read.
+inline constexpr std::size_t kMaxSurfaceValues = std::size_t{1} << 24;
+inline constexpr std::size_t kMaxSurfaceCsvBytes = std::size_t{512} << 20;
+// The most nodes a side of a drawn surface has: more than an image of a few
+// thousand pixels shows apart, and a mesh (six vertices a cell) of 60 MB.
+inline constexpr int kMaxDrawnSurfaceSide = 512;
+
 // A CSV of numbers, one row of the array per line (commas or whitespace
 // between values, lines starting with # skipped); nodes at their indices.
+// More than kMaxSurfaceValues values are refused as soon as they are read.
 SurfaceGrid ParseSurfaceCsv(const std::string& text, const std::string& source);
+
+// The grid with at most `max_side` nodes a side: every k-th column and row
+// (k the smallest that fits) and the last, so the corners stay; the grid
+// itself when it fits.
+SurfaceGrid ThinSurfaceGrid(const SurfaceGrid& grid, int max_side);
 
 // The slice at one layer and heading node of a per-state GPI table (value or
 // policy) over the position-error nodes, states ordered as

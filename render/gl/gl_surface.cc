@@ -169,12 +169,15 @@ CameraView SurfaceCamera(const SurfaceGrid& grid,
 
 ImageRgba RenderSurface(const SurfaceGrid& grid,
                         const SurfaceOptions& options) {
+  // A 4096 x 4096 array made a 4 GB mesh and crashed the GL library; more
+  // nodes than pixels show nothing more.
+  const SurfaceGrid drawn = ThinSurfaceGrid(grid, kMaxDrawnSurfaceSide);
   MeshLayers layers;
-  BuildSurfaceMeshes(grid, options, &layers);
+  BuildSurfaceMeshes(drawn, options, &layers);
   GlRenderer renderer(options.renderer);
   renderer.SetStaticLayer(layers);
   ImageRgba image;
-  renderer.Render(SurfaceCamera(grid, options), options.background,
+  renderer.Render(SurfaceCamera(drawn, options), options.background,
                   MeshLayers{}, &image);
   return image;
 }

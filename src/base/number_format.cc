@@ -23,4 +23,19 @@ std::string FormatSignificant(double value, int digits) {
   return text;
 }
 
+std::string FormatDuration(double seconds) {
+  const char* unit = " s";
+  if (seconds >= 7200) {
+    seconds /= 3600;
+    unit = " h";
+  } else if (seconds >= 120) {
+    seconds /= 60;
+    unit = " min";
+  }
+  // %g would write 610 as 6.1e+02: whole numbers from 10 on.
+  char text[64];
+  std::snprintf(text, sizeof text, seconds < 10 ? "%.2g" : "%.0f", seconds);
+  return text + std::string(unit);
+}
+
 }  // namespace safetrack

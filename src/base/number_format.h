@@ -17,6 +17,10 @@ std::string FormatDouble(double value);
 // `value` to `digits` significant digits (1 to 17), as printf's "%.*g".
 std::string FormatSignificant(double value, int digits);
 
+// A duration for messages, two significant digits in a fitting unit:
+// "0.62 s", "43 min", "1.7 h".
+std::string FormatDuration(double seconds);
+
 }  // namespace safetrack
 
 #endif  // SAFETRACK_SRC_BASE_NUMBER_FORMAT_H_

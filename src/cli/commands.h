@@ -11,6 +11,7 @@
 #include "src/cli/view3d.h"
 #include "src/scenario/render_settings.h"
 #include "src/scenario/scenario.h"
+#include "src/sweep/sweep_plan.h"
 
 namespace safetrack {
 
@@ -145,6 +146,7 @@ int RunSweepCommand(const SweepFlags& flags);
 struct MergeFlags {
   std::vector<std::string> folders;
   std::string out;
+  std::size_t max_runs = kDefaultMaxSweepRuns;
   bool quiet = false;
   SweepFigureFlags figures;
 };

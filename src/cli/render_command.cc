@@ -64,6 +64,10 @@ int RunRenderCommand(const RenderCommandFlags& flags) {
     throw InputError("--out: " + out +
                      " is the trajectory being drawn; choose another output");
   }
+  if (flags.step < 0) {
+    CheckAnimationCost(scenario.render, static_cast<int>(record.samples.size()),
+                       out);
+  }
   // One writer at a time in a run folder or a folder of frames.
   const bool frames = flags.step < 0 && fs::path(out).extension() != ".gif";
   fs::path into = frames ? fs::path(out) : fs::path(out).parent_path();

@@ -70,6 +70,10 @@ int RunRunCommand(const RunFlags& flags) {
       (!flags.no_gif || flags.frames) && InstalledView3d() == nullptr) {
     throw InputError(kNoView3dMessage);
   }
+  const int samples = scenario.steps() + 1;
+  if (!flags.no_gif)
+    CheckAnimationCost(scenario.render, samples, "animation.gif");
+  if (flags.frames) CheckAnimationCost(scenario.render, samples, "frames");
 
   const std::string folder =
       flags.out_folder.empty() ? "out/" + scenario.name + "-" +

@@ -104,7 +104,7 @@ int RunSurfaceCommand(const SurfaceFlags& flags) {
       input.size() > 7 && input.compare(input.size() - 7, 7, ".policy") == 0;
   const SurfaceGrid grid =
       policy ? PolicyValueSurface(input, flags.layer, flags.heading)
-             : ParseSurfaceCsv(ReadFile(input), input);
+             : ParseSurfaceCsv(ReadFile(input, kMaxSurfaceCsvBytes), input);
   WriteFileAtomically(out, EncodePng(view3d->RenderSurface(grid, request)));
   if (!flags.quiet) std::cout << "safetrack surface: " << out << "\n";
   return 0;

@@ -226,6 +226,11 @@ CLI::App* AddMergeCommand(CLI::App* app, MergeFlags* flags) {
   merge->add_option("folders", flags->folders, "Shard output folders")
       ->required();
   merge->add_option("--out", flags->out, "Output folder")->required();
+  merge
+      ->add_option("--max-runs", flags->max_runs,
+                   "Largest sweep merged, in runs (as the sweep file's "
+                   "max_runs; default 1000000)")
+      ->check(CLI::Range(std::size_t{1}, kMaxSweepRunsCeiling));
   flags->figures.AddTo(merge);
   merge->add_flag("-q,--quiet", flags->quiet, "Print nothing on success");
   return merge;
@@ -237,10 +242,10 @@ int RunMergeCommand(const MergeFlags& flags) {
   const std::string first_plan =
       (std::filesystem::path(flags.folders.front()) / "plan.json").string();
   if (std::filesystem::is_regular_file(first_plan)) {
-    CheckFigureFlags(ParsePlanJson(ReadFile(first_plan), first_plan).plan,
-                     flags.figures);
+    CheckFigureFlags(ReadPlanJson(first_plan).plan, flags.figures);
   }
-  const MergeReport report = MergeShards(flags.folders, flags.out);
+  const MergeReport report =
+      MergeShards(flags.folders, flags.out, flags.max_runs);
   if (!flags.quiet) {
     std::cout << "safetrack merge: " << report.plan.name << ": "
               << flags.folders.size() << " folders, " << report.records.size()

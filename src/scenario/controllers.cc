@@ -26,7 +26,9 @@ std::unique_ptr<Controller> MakeController(const Scenario& scenario,
 
 std::unique_ptr<Controller> MakeCecController(const Scenario& scenario) {
   std::string error;
-  if (!scenario.cec.IsValid(&error)) throw InputError("cec." + error);
+  if (!scenario.cec.IsValid(&error) || !scenario.cec.CheckStepCost(&error)) {
+    throw InputError("cec." + error);
+  }
   CecModel model;
   model.dt_seconds = scenario.dt_seconds;
   model.limits = scenario.limits;

@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <sstream>
 
+#include "src/base/input_error.h"
 #include "src/base/number_format.h"
 #include "src/scenario/toml_section.h"
 #include "src/sim/trajectory.h"
@@ -58,11 +59,63 @@ bool ParseImageSize(std::string_view text, int* width_px, int* height_px) {
   return true;
 }
 
+int AnimationFrameCount(int sample_count, int stride) {
+  if (sample_count <= 0) return 0;
+  stride = std::max(stride, 1);
+  const int every = (sample_count - 1) / stride + 1;
+  return (sample_count - 1) % stride == 0 ? every : every + 1;
+}
+
+double AnimationPixels(const RenderSettings& settings, int sample_count) {
+  const double samples = settings.view == RenderView::k3d ? settings.msaa : 1;
+  return static_cast<double>(settings.width_px) * settings.height_px *
+         AnimationFrameCount(sample_count, settings.stride) * samples;
+}
+
+void CheckAnimationCost(const RenderSettings& settings, int sample_count,
+                        const std::string& what) {
+  const double pixels = AnimationPixels(settings, sample_count);
+  if (pixels <= settings.max_pixels) return;
+  // The rate of `safetrack run` drawing and encoding the default GIF on the
+  // two-core machine of docs/performance.md.
+  constexpr double kPixelsPerSecond = 250e6;
+  std::string drawn =
+      std::to_string(AnimationFrameCount(sample_count, settings.stride)) +
+      " frames of " + std::to_string(settings.width_px) + " x " +
+      std::to_string(settings.height_px) + " px";
+  if (settings.view == RenderView::k3d) {
+    drawn += " at " + std::to_string(settings.msaa) + " samples a pixel";
+  }
+  throw InputError(what + ": " + drawn + " are " +
+                   FormatSignificant(pixels, 3) + " pixels (about " +
+                   FormatDuration(pixels / kPixelsPerSecond) +
+                   " to draw), more than render.max_pixels = " +
+                   FormatSignificant(settings.max_pixels, 3) +
+                   "; draw every n-th step (render.stride), a smaller --size, "
+                   "or raise render.max_pixels");
+}
+
 void ApplyRenderSettings(const TomlSection& s, RenderSettings* out) {
-  s.AllowOnly({"width", "height", "fps", "stride", "loop", "show_grid",
-               "show_reference_path", "show_trail", "show_plan", "show_hud",
-               "colors", "view", "camera", "fov", "camera_eye", "camera_target",
-               "gl", "msaa", "dither"});
+  s.AllowOnly({"width",
+               "height",
+               "fps",
+               "stride",
+               "loop",
+               "show_grid",
+               "show_reference_path",
+               "show_trail",
+               "show_plan",
+               "show_hud",
+               "colors",
+               "view",
+               "camera",
+               "fov",
+               "camera_eye",
+               "camera_target",
+               "gl",
+               "msaa",
+               "dither",
+               "max_pixels"});
   if (s.Has("width")) {
     out->width_px =
         static_cast<int>(s.Integer("width", kMinImageSide, kMaxImageSide));
@@ -104,6 +157,7 @@ void ApplyRenderSettings(const TomlSection& s, RenderSettings* out) {
   }
   if (s.Has("gl")) out->gl = s.Choice("gl", kGlBackendNames);
   if (s.Has("msaa")) out->msaa = static_cast<int>(s.Integer("msaa", 1, 16));
+  if (s.Has("max_pixels")) out->max_pixels = s.PositiveNumber("max_pixels");
   if (s.Has("colors")) {
     const TomlSection colors = s.Child(s.Table("colors"), s.FullKey("colors"));
     for (const auto& [key, node] : colors.table()) {
@@ -167,6 +221,11 @@ std::string FormatRenderSettingsToml(const RenderSettings& r) {
   }
   if (r.gl != defaults.gl) out << "gl = \"" << ToString(r.gl) << "\"\n";
   if (r.msaa != defaults.msaa) out << "msaa = " << r.msaa << "\n";
+  if (r.max_pixels != defaults.max_pixels) {
+    std::string pixels = FormatDouble(r.max_pixels);
+    if (pixels.find_first_of(".e") == std::string::npos) pixels += ".0";
+    out << "max_pixels = " << pixels << "\n";
+  }
   if (!r.colors.empty()) {
     out << "\n[render.colors]\n";
     for (const auto& [name, rgba] : r.colors) {

@@ -17,6 +17,7 @@
 //   camera_target = [0.0, 0.0, 0.0]  # and what it looks at
 //   gl = "auto"            # 3d: "auto", "osmesa" or "egl"
 //   msaa = 4               # 3d: samples per pixel (1: no antialiasing)
+//   max_pixels = 4e9       # the most pixels one animation may draw
 //   [render.colors]
 //   robot = "#d62728"      # "#rrggbb" or "#rrggbbaa"; see kRenderColorNames
 #ifndef SAFETRACK_SRC_SCENARIO_RENDER_SETTINGS_H_
@@ -93,9 +94,25 @@ struct RenderSettings {
   std::array<double, 3> camera_target{0.0, 0.0, 0.0};
   GlBackend gl = GlBackend::kAuto;
   int msaa = 4;
+  // The most pixels one animation (GIF or PNG frames) may draw, counted by
+  // AnimationPixels and checked before anything is simulated: at the
+  // measured 250 million a second on two cores, 4e9 is some 16 s.
+  double max_pixels = 4e9;
   // Colour overrides by name, as 0xRRGGBBAA.
   std::map<std::string, std::uint32_t> colors;
 };
+
+// The frames of an animation of `sample_count` samples (steps + 1): every
+// `stride`-th sample and the last, as render/animation draws them.
+int AnimationFrameCount(int sample_count, int stride);
+// Pixels an animation draws: width x height x frames, times the samples per
+// pixel in the 3D view (each is drawn).
+double AnimationPixels(const RenderSettings& settings, int sample_count);
+// Throws InputError when the animation of `sample_count` samples would draw
+// more than settings.max_pixels, saying what it would cost and how to draw
+// less; `what` names the output ("animation.gif").
+void CheckAnimationCost(const RenderSettings& settings, int sample_count,
+                        const std::string& what);
 
 class TomlSection;
 void ApplyRenderSettings(const TomlSection& section, RenderSettings* out);

@@ -252,7 +252,8 @@ void ApplyCec(const TomlSection& s, Scenario* out) {
                "time_budget_us",
                "detour_trigger",
                "penalty_distance",
-               "recovery_margin"});
+               "recovery_margin",
+               "max_step_seconds"});
   CecOptions& cec = out->cec;
   // Types here; ranges once, in CecOptions::IsValid, below.
   auto integer = [&s](const char* key, int* value) {
@@ -290,6 +291,7 @@ void ApplyCec(const TomlSection& s, Scenario* out) {
   number("detour_trigger", &cec.detour_trigger);
   number("penalty_distance", &cec.penalty_distance_m);
   number("recovery_margin", &cec.recovery_margin_m);
+  number("max_step_seconds", &cec.max_step_seconds);
   std::string error;
   if (!cec.IsValid(&error)) s.FailValidation(error);
 }
@@ -584,7 +586,13 @@ std::string FormatScenarioToml(const Scenario& s) {
       << "\ntime_budget_us = " << TomlDouble(c.time_budget_us)
       << "\ndetour_trigger = " << TomlDouble(c.detour_trigger)
       << "\npenalty_distance = " << TomlDouble(c.penalty_distance_m)
-      << "\nrecovery_margin = " << TomlDouble(c.recovery_margin_m) << "\n\n";
+      << "\nrecovery_margin = " << TomlDouble(c.recovery_margin_m) << "\n";
+  // Written only when changed, so the files of runs that leave it keep
+  // their bytes.
+  if (c.max_step_seconds != CecOptions{}.max_step_seconds) {
+    out << "max_step_seconds = " << TomlDouble(c.max_step_seconds) << "\n";
+  }
+  out << "\n";
   out << FormatGpiToml(s.gpi) << "\n";
   out << "[safety]\nmode = \"" << ToString(s.safety.mode)
       << "\"\nmargin = " << TomlDouble(s.safety.margin_m)

@@ -48,7 +48,7 @@ PlanFile ReadShardPlan(const std::string& folder) {
                      ": no plan.json; not the output folder of "
                      "`safetrack sweep`");
   }
-  return ParsePlanJson(ReadFile(path), path);
+  return ReadPlanJson(path);
 }
 
 // Fails when `plan`, read from `folder`, is another sweep than the first
@@ -65,14 +65,30 @@ void CheckSameSweep(const Shard& first, const std::string& folder,
   }
 }
 
+// Fails before any record is read when the plan has more runs than a merge
+// is allowed to hold.
+void CheckRunCount(const std::string& folder, const SweepPlan& plan,
+                   std::size_t max_runs) {
+  if (plan.run_count() <= max_runs) return;
+  throw InputError(folder + ": the sweep has " +
+                   std::to_string(plan.run_count()) + " runs (" +
+                   std::to_string(plan.cases.size()) + " cases x " +
+                   std::to_string(plan.seeds.size()) +
+                   " seeds), more than --max-runs " + std::to_string(max_runs) +
+                   "; a sweep whose file raised max_runs is merged with the "
+                   "same --max-runs");
+}
+
 // Every folder's plan and records, in the order given; each plan is checked
 // against the first before that folder's records are read.
-std::vector<Shard> ReadShards(const std::vector<std::string>& folders) {
+std::vector<Shard> ReadShards(const std::vector<std::string>& folders,
+                              std::size_t max_runs) {
   std::vector<Shard> shards;
   for (const std::string& folder : folders) {
     Shard shard;
     shard.folder = folder;
     shard.plan = ReadShardPlan(folder);
+    if (shards.empty()) CheckRunCount(folder, shard.plan.plan, max_runs);
     if (!shards.empty()) CheckSameSweep(shards.front(), folder, shard.plan);
     shard.log = ReadRecordLog((fs::path(folder) / "records.log").string(),
                               shard.plan.plan, shard.plan.shard_index,
@@ -180,7 +196,7 @@ std::string WriteMergedFolder(const std::string& out_folder,
   const std::string out_plan = (out / "plan.json").string();
   std::error_code error;
   if (fs::exists(out_plan, error)) {
-    const PlanFile existing = ParsePlanJson(ReadFile(out_plan), out_plan);
+    const PlanFile existing = ReadPlanJson(out_plan);
     if (existing.hash != plan_hash) {
       throw InputError(out_folder + ": holds another sweep (\"" +
                        existing.plan.name + "\"); merge into another --out");
@@ -201,9 +217,9 @@ std::string WriteMergedFolder(const std::string& out_folder,
 }  // namespace
 
 MergeReport MergeShards(const std::vector<std::string>& folders,
-                        const std::string& out_folder) {
+                        const std::string& out_folder, std::size_t max_runs) {
   if (folders.empty()) throw InputError("merge: no shard folders given");
-  std::vector<Shard> shards = ReadShards(folders);
+  std::vector<Shard> shards = ReadShards(folders, max_runs);
   const SweepPlan& plan = shards.front().plan.plan;
   CheckNoRunMissing(shards, plan, RunOwners(shards, plan));
   MergeReport report;

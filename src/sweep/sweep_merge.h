@@ -22,8 +22,11 @@ struct MergeReport {
 };
 
 // Throws InputError when the folders cannot be merged; writes nothing then.
+// A sweep of more than `max_runs` runs is refused before its records are
+// read.
 MergeReport MergeShards(const std::vector<std::string>& folders,
-                        const std::string& out_folder);
+                        const std::string& out_folder,
+                        std::size_t max_runs = kDefaultMaxSweepRuns);
 
 }  // namespace safetrack
 

@@ -23,7 +23,6 @@ namespace {
 using Json = nlohmann::ordered_json;
 
 constexpr std::int64_t kMaxSeedCount = 10'000'000;
-constexpr std::size_t kMaxRuns = 100'000'000;
 // Every case is a resolved scenario held in memory and written into
 // plan.json, so a few grid lines must not expand into millions of them.
 constexpr std::size_t kMaxCases = 10'000;
@@ -421,11 +420,12 @@ std::size_t GridPointCount(const std::vector<SweepAxis>& axes) {
   return points;
 }
 
-// Fails when the sweep expands into more than kMaxCases cases or kMaxRuns
-// runs, before any case is built.
+// Fails when the sweep expands into more than kMaxCases cases or more runs
+// than the file's max_runs (default kDefaultMaxSweepRuns), before any case
+// is built: the message says what it would cost.
 void CheckSweepSize(const TomlSection& s, std::size_t file_case_count,
-                    const std::vector<SweepAxis>& axes,
-                    std::size_t seed_count) {
+                    const std::vector<SweepAxis>& axes, std::size_t seed_count,
+                    int steps_per_run) {
   // Stops as soon as the limit is passed, so the product cannot overflow.
   std::size_t case_count = file_case_count;
   for (const SweepAxis& axis : axes) {
@@ -436,9 +436,22 @@ void CheckSweepSize(const TomlSection& s, std::size_t file_case_count,
     s.Fail("grid", "the sweep has more than " + std::to_string(kMaxCases) +
                        " cases (file cases times grid points)");
   }
-  if (file_case_count * GridPointCount(axes) * seed_count > kMaxRuns) {
-    s.Fail("grid",
-           "the sweep has more than " + std::to_string(kMaxRuns) + " runs");
+  const std::size_t max_runs =
+      s.Has("max_runs")
+          ? static_cast<std::size_t>(s.Integer(
+                "max_runs", 1, static_cast<std::int64_t>(kMaxSweepRunsCeiling)))
+          : kDefaultMaxSweepRuns;
+  const std::size_t runs = case_count * seed_count;
+  if (runs > max_runs) {
+    s.Fail(s.Has("max_runs") ? "max_runs" : "seeds",
+           std::to_string(case_count) + " cases x " +
+               std::to_string(seed_count) + " seeds are " +
+               std::to_string(runs) + " runs (about " +
+               FormatSignificant(static_cast<double>(runs) * steps_per_run, 2) +
+               " simulated steps), more than max_runs = " +
+               std::to_string(max_runs) +
+               "; fewer cases or seeds, or a larger max_runs (at most " +
+               std::to_string(kMaxSweepRunsCeiling) + ") runs it");
   }
 }
 
@@ -516,7 +529,7 @@ ExpandedSweep ParseSweep(const std::string& text, const std::string& source,
   const toml::table root = ParseTomlDocument(text, source);
   const TomlSection s(root, "", source);
   s.AllowOnly({"name", "scenario", "set", "seeds", "metrics", "reported_metric",
-               "notes", "case", "grid"});
+               "notes", "case", "grid", "max_runs"});
   ExpandedSweep out;
   SweepPlan& plan = out.plan;
   plan.measure_time = options.measure_time;
@@ -529,7 +542,7 @@ ExpandedSweep ParseSweep(const std::string& text, const std::string& source,
   const std::vector<FileCase> file_cases =
       ReadFileCases(s, base, !plan.reported_metric.empty());
   const std::vector<SweepAxis> axes = ReadGrid(s);
-  CheckSweepSize(s, file_cases.size(), axes, plan.seeds.size());
+  CheckSweepSize(s, file_cases.size(), axes, plan.seeds.size(), base.steps());
   ExpandCases(s, file_cases, axes, &out);
   return out;
 }
@@ -593,7 +606,19 @@ PlanFile ParsePlanJson(const std::string& text, const std::string& source) {
                        ": the plan does not match its hash (the "
                        "file was changed or damaged)");
     }
+    // Checked before anything is sized by the runs: a forged plan (its hash
+    // is easy to recompute) must not make a merge allocate for billions.
+    if (plan.cases.size() > kMaxCases ||
+        plan.seeds.size() > static_cast<std::size_t>(kMaxSeedCount) ||
+        plan.run_count() > kMaxSweepRunsCeiling) {
+      throw InputError(source + ": " + std::to_string(plan.cases.size()) +
+                       " cases x " + std::to_string(plan.seeds.size()) +
+                       " seeds, more than a sweep may have (" +
+                       std::to_string(kMaxCases) + " cases, " +
+                       std::to_string(kMaxSweepRunsCeiling) + " runs)");
+    }
     if (plan.seeds.empty() || plan.cases.empty() || out.shard_count < 1 ||
+        static_cast<std::size_t>(out.shard_count) > plan.run_count() ||
         out.shard_index < 0 || out.shard_index >= out.shard_count) {
       throw InputError(source + ": invalid plan");
     }
@@ -601,6 +626,10 @@ PlanFile ParsePlanJson(const std::string& text, const std::string& source) {
     throw InputError(source + ": not a valid sweep plan: " + error.what());
   }
   return out;
+}
+
+PlanFile ReadPlanJson(const std::string& path) {
+  return ParsePlanJson(ReadFile(path, kMaxPlanFileBytes), path);
 }
 
 }  // namespace safetrack

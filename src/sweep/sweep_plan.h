@@ -10,6 +10,8 @@
 //   metrics = ["position_error_mean"]   # summarized (metrics.json names)
 //   reported_metric = "starter_error_wrapped"  # what `reported` values are
 //   notes = "..."                       # copied into the summary
+//   max_runs = 1000000                  # cases x seeds allowed (default;
+//                                       # at most kMaxSweepRunsCeiling)
 //
 //   [[case]]                            # zero or more, in order
 //   name = "1"
@@ -43,6 +45,15 @@
 #include "src/scenario/scenario.h"
 
 namespace safetrack {
+
+// How many runs (cases x seeds) a sweep may have unless its file's max_runs
+// allows more: about an hour of the default scenario on two cores and a
+// gigabyte of records. No sweep file may allow more than the ceiling, and no
+// plan.json read back may hold more.
+inline constexpr std::size_t kDefaultMaxSweepRuns = 1'000'000;
+inline constexpr std::size_t kMaxSweepRunsCeiling = 100'000'000;
+// The largest plan.json read back (10,000 cases of a few kilobytes each).
+inline constexpr std::size_t kMaxPlanFileBytes = std::size_t{64} << 20;
 
 // One varied setting of the sweep.
 struct SweepCase {
@@ -104,6 +115,9 @@ struct PlanFile {
   int shard_count = 1;
 };
 PlanFile ParsePlanJson(const std::string& text, const std::string& source);
+// Reads and parses the plan.json at `path`, refusing one larger than
+// kMaxPlanFileBytes before reading it.
+PlanFile ReadPlanJson(const std::string& path);
 
 }  // namespace safetrack
 

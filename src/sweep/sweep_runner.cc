@@ -144,7 +144,7 @@ void CheckFolderPlan(const std::string& path, const SweepPlan& plan,
                      const SweepRunOptions& options) {
   std::error_code error;
   if (!fs::exists(path, error)) return;
-  const PlanFile existing = ParsePlanJson(ReadFile(path), path);
+  const PlanFile existing = ReadPlanJson(path);
   if (existing.hash != PlanHash(plan)) {
     throw InputError(
         path + ": the folder holds another sweep (\"" + existing.plan.name +

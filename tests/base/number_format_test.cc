@@ -36,5 +36,15 @@ TEST(FormatSignificantTest, ClampsTheDigitsAndWritesNonFiniteValues) {
   EXPECT_EQ(FormatSignificant(std::nan(""), 3), "nan");
 }
 
+TEST(FormatDurationTest, PicksAUnitAndWritesWholeNumbersFromTen) {
+  EXPECT_EQ(FormatDuration(0.616), "0.62 s");
+  EXPECT_EQ(FormatDuration(16.4), "16 s");
+  EXPECT_EQ(FormatDuration(610.0), "10 min");
+  EXPECT_EQ(FormatDuration(2560.0), "43 min");
+  EXPECT_EQ(FormatDuration(6000.0), "100 min");
+  EXPECT_EQ(FormatDuration(7200.0), "2 h");
+  EXPECT_EQ(FormatDuration(30000.0), "8.3 h");
+}
+
 }  // namespace
 }  // namespace safetrack

@@ -58,7 +58,7 @@ cmp -s "$work/whole/summary.json" "$work/cut/summary.json" || fail "resumed summ
 
 # A long run (a million steps would take minutes) stops within a second and
 # writes nothing under a final name.
-"$SAFETRACK" run --steps 1000000 --controller cec --no-timing --out "$work/long" -q 2>"$work/long.err" &
+"$SAFETRACK" run --steps 1000000 --controller cec --no-timing --no-gif --out "$work/long" -q 2>"$work/long.err" &
 pid=$!
 interrupt_after 'sleep 0.5; true'
 [ "$code" -eq 130 ] || fail "interrupted run: exit $code, expected 130 ($(cat "$work/long.err"))"
@@ -67,7 +67,8 @@ interrupt_after 'sleep 0.5; true'
 
 # Interrupted while drawing a long GIF: no animation.gif, no temporary file.
 expect_exit 0 "a long run to draw" -- "$SAFETRACK" run --steps 3000 --controller p --no-timing --no-gif --no-report --out "$work/draw" -q
-"$SAFETRACK" render "$work/draw/trajectory.csv" --out "$work/draw/slow.gif" --size 1600x1600 -q 2>"$work/draw.err" &
+"$SAFETRACK" render "$work/draw/trajectory.csv" --out "$work/draw/slow.gif" --size 1600x1600 \
+  --set render.max_pixels=1e10 -q 2>"$work/draw.err" &
 pid=$!
 interrupt_after 'sleep 1; true'
 [ "$code" -eq 130 ] || fail "interrupted render: exit $code, expected 130 ($(cat "$work/draw.err"))"
@@ -87,9 +88,11 @@ interrupt_after '[ -n "$(ls -A "$work/rep/figures" 2>/dev/null)" ]'
 find "$work/rep" -name '.*.tmp.*' | grep -q . && fail "an interrupted report left temporaries"
 
 # Interrupted inside a long CEC solve (a 500-step horizon at up to 1,000
-# iterations per solve): the solvers see it between iterations.
+# iterations per solve, allowed past its step limit): the solvers see it
+# between iterations.
 for solver in normal_lm problem; do
   "$SAFETRACK" run --steps 3 --set cec.horizon=500 --set cec.max_iterations=1000 \
+    --set cec.max_step_seconds=1e5 \
     --set cec.solver=$solver --no-gif --no-report --out "$work/cec_$solver" -q 2>"$work/cec.err" &
   pid=$!
   interrupt_after 'sleep 1; true'

@@ -415,5 +415,47 @@ TEST(ScenarioOverrideTest, ValidatesLikeTheFile) {
             std::string::npos);
 }
 
+TEST(ScenarioTest, WorkLimitsAreWrittenOnlyWhenChanged) {
+  Scenario scenario = DefaultScenario();
+  const std::string text = FormatScenarioToml(scenario);
+  EXPECT_EQ(text.find("max_step_seconds"), std::string::npos);
+  EXPECT_EQ(text.find("max_pixels"), std::string::npos);
+  ApplyOverride("cec.max_step_seconds=30", &scenario);
+  ApplyOverride("render.max_pixels=1e10", &scenario);
+  Scenario back = DefaultScenario();
+  ApplyScenarioToml(FormatScenarioToml(scenario), "back.toml", "", &back);
+  EXPECT_EQ(back.cec.max_step_seconds, 30.0);
+  EXPECT_EQ(back.render.max_pixels, 1e10);
+  EXPECT_THROW(ApplyOverride("cec.max_step_seconds=-1", &scenario), InputError);
+  EXPECT_THROW(ApplyOverride("render.max_pixels=0", &scenario), InputError);
+}
+
+TEST(RenderSettingsTest, AnimationCostCountsFramesPixelsAndSamples) {
+  // Every stride-th sample and the last.
+  EXPECT_EQ(AnimationFrameCount(241, 1), 241);
+  EXPECT_EQ(AnimationFrameCount(241, 2), 121);
+  EXPECT_EQ(AnimationFrameCount(241, 7), 36);  // 0, 7, ..., 238, and 240
+  EXPECT_EQ(AnimationFrameCount(1, 5), 1);
+  EXPECT_EQ(AnimationFrameCount(0, 1), 0);
+  RenderSettings settings;
+  EXPECT_DOUBLE_EQ(AnimationPixels(settings, 241), 800.0 * 800 * 241);
+  settings.view = RenderView::k3d;
+  EXPECT_DOUBLE_EQ(AnimationPixels(settings, 241), 4 * 800.0 * 800 * 241);
+  settings.view = RenderView::kTop;
+  EXPECT_NO_THROW(CheckAnimationCost(settings, 241, "animation.gif"));
+  try {
+    CheckAnimationCost(settings, 1'000'001, "animation.gif");
+    FAIL() << "a million frames were allowed";
+  } catch (const InputError& error) {
+    EXPECT_EQ(std::string(error.what()),
+              "animation.gif: 1000001 frames of 800 x 800 px are 6.4e+11 "
+              "pixels (about 43 min to draw), more than render.max_pixels "
+              "= 4e+09; draw every n-th step (render.stride), a smaller "
+              "--size, or raise render.max_pixels");
+  }
+  settings.stride = 1000;
+  EXPECT_NO_THROW(CheckAnimationCost(settings, 1'000'001, "animation.gif"));
+}
+
 }  // namespace
 }  // namespace safetrack

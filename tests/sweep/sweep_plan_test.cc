@@ -272,5 +272,55 @@ TEST(SweepPlanTest, PlanJsonRoundTripsAndDetectsChanges) {
   EXPECT_NE(PlanHash(Parse(kGridSweep, options).plan), PlanHash(plan));
 }
 
+TEST(SweepPlanTest, RefusesMoreRunsThanMaxRunsSayingWhatTheyCost) {
+  const std::string grid =
+      "[[grid]]\nkey = \"p.k_v\"\nvalues = [0.1, 0.2, 0.3, 0.4, 0.5, 0.6, "
+      "0.7, 0.8, 0.9, 1.0, 1.1, 1.2, 1.3, 1.4, 1.5, 1.6, 1.7, 1.8, 1.9, 2]\n";
+  const std::string big = "name = \"big\"\nseeds = 100000\n";
+  const std::string error = ErrorOf(big + grid);
+  EXPECT_NE(error.find("test.toml:2:9: seeds: 20 cases x 100000 seeds are "
+                       "2000000 runs (about 4.8e+08 simulated steps), more "
+                       "than max_runs = 1000000"),
+            std::string::npos)
+      << error;
+  // The file may allow more, up to the ceiling.
+  const ExpandedSweep allowed =
+      Parse("name = \"big\"\nmax_runs = 2000000\nseeds = 100000\n" + grid);
+  EXPECT_EQ(allowed.plan.run_count(), 2'000'000u);
+  EXPECT_NE(ErrorOf("name = \"big\"\nmax_runs = 1000000000\nseeds = 2\n")
+                .find("max_runs"),
+            std::string::npos);
+  // max_runs is not part of the plan: raising it changes no hash.
+  EXPECT_EQ(PlanHash(Parse("name = \"s\"\nmax_runs = 5\nseeds = 2\n").plan),
+            PlanHash(Parse("name = \"s\"\nseeds = 2\n").plan));
+}
+
+TEST(SweepPlanTest, APlanJsonOfMoreRunsThanASweepMayHaveIsRefused) {
+  // A forged plan.json with a correct hash (it is easy to recompute) must
+  // not make a merge size anything by its runs.
+  auto plan_of = [](std::size_t cases, std::size_t seeds) {
+    SweepPlan plan;
+    plan.name = "forged";
+    plan.metrics = {"collisions"};
+    for (std::size_t c = 0; c < cases; ++c) {
+      plan.cases.push_back({std::to_string(c), NAN, ""});
+    }
+    for (std::size_t s = 1; s <= seeds; ++s) plan.seeds.push_back(s);
+    return FormatPlanJson(plan, 0, 1);
+  };
+  for (const std::string& text :
+       {plan_of(10'001, 1), plan_of(10'000, 10'001)}) {
+    try {
+      ParsePlanJson(text, "plan.json");
+      FAIL() << "accepted a plan of more runs than a sweep may have";
+    } catch (const InputError& error) {
+      EXPECT_NE(std::string(error.what()).find("more than a sweep may have"),
+                std::string::npos)
+          << error.what();
+    }
+  }
+  EXPECT_NO_THROW(ParsePlanJson(plan_of(3, 4), "plan.json"));
+}
+
 }  // namespace
 }  // namespace safetrack

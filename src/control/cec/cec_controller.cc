@@ -16,6 +16,7 @@
 
 #include "src/base/angles.h"
 #include "src/base/interrupt.h"
+#include "src/base/number_format.h"
 #include "src/control/cec/cec_horizon_cost.h"
 #include "src/control/cec/cec_levenberg_marquardt.h"
 
@@ -429,7 +430,8 @@ bool CecOptions::IsValid(std::string* error) const {
       {"limit_weight", limit_weight},
       {"time_budget_us", time_budget_us},
       {"detour_trigger", detour_trigger},
-      {"recovery_margin", recovery_margin_m}};
+      {"recovery_margin", recovery_margin_m},
+      {"max_step_seconds", max_step_seconds}};
   for (const auto& [key, value] : non_negative) {
     if (!(value >= 0 && std::isfinite(value))) {
       return fail(std::string(key) + ": expected a number >= 0");
@@ -452,6 +454,46 @@ bool CecOptions::IsValid(std::string* error) const {
     return fail("penalty_distance: expected a distance > 0");
   }
   return true;
+}
+
+double CecIterationSeconds(CecSolver solver, int horizon) {
+  const double t = horizon;
+  const double normal_lm = 2.6e-10 * t * t * t + 4.5e-8 * t * t;
+  switch (solver) {
+    case CecSolver::kNormalLm:
+      return normal_lm;
+    case CecSolver::kTinySolver:
+      return 9 * normal_lm;
+    case CecSolver::kProblem:
+      return 13 * normal_lm;
+  }
+  return 13 * normal_lm;
+}
+
+double WorstCaseStepSeconds(const CecOptions& options) {
+  return kMaxCecSolvesPerStep * static_cast<double>(options.max_iterations) *
+         CecIterationSeconds(options.solver, options.horizon);
+}
+
+bool CecOptions::CheckStepCost(std::string* error) const {
+  if (time_budget_us > 0) return true;
+  const double worst = WorstCaseStepSeconds(*this);
+  if (worst <= max_step_seconds) return true;
+  if (error != nullptr) {
+    *error = "max_step_seconds: horizon " + std::to_string(horizon) +
+             " with max_iterations " + std::to_string(max_iterations) +
+             " (solver " + std::string(ToString(solver)) +
+             ") could take up to " + FormatDuration(worst) + " a step (" +
+             std::to_string(kMaxCecSolvesPerStep) + " solves of " +
+             std::to_string(max_iterations) + " iterations at about " +
+             FormatDuration(CecIterationSeconds(solver, horizon)) +
+             " each on a two-core machine), more than max_step_seconds = " +
+             FormatSignificant(max_step_seconds, 3) +
+             "; lower horizon or max_iterations, set time_budget_us to hold "
+             "each step to a wall-clock budget (results then depend on the "
+             "machine's speed), or raise max_step_seconds";
+  }
+  return false;
 }
 
 CecController::CecController(const CecOptions& options, const CecModel& model)

@@ -113,10 +113,31 @@ struct CecOptions {
   // Added to every m_s when the robot is farther than 2 penalty_distance
   // from the reference, growing linearly from 0 at penalty_distance.
   double recovery_margin_m = 0.06;
+  // The longest a step may take by WorstCaseStepSeconds when no
+  // time_budget_us bounds it: a horizon and iteration cap that could take
+  // longer are refused before the run starts (CheckStepCost).
+  double max_step_seconds = 10.0;
 
   // Checks ranges the TOML reader does not (for options built in code).
   bool IsValid(std::string* error) const;
+  // Whether a step stays within max_step_seconds (always, with a time
+  // budget). Checked once all keys are set, as it depends on several.
+  bool CheckStepCost(std::string* error) const;
 };
+
+// The most solves one step makes: the plan, a first step turned in place,
+// two detours in each of kPenaltyRounds + 1 rounds, a solve with heavier
+// penalties in each round but the last, and the pursuit guess.
+inline constexpr int kMaxCecSolvesPerStep = 14;
+
+// The measured cost of one solver iteration at `horizon` steps on the
+// two-core machine of docs/performance.md: dense normal equations of 2T
+// unknowns, so a T^3 and a T^2 term (normal_lm 44 ms at T = 500;
+// tiny_solver and problem about 9 and 13 times that).
+double CecIterationSeconds(CecSolver solver, int horizon);
+// The longest one step can take without a time budget: every solve a step
+// may make running max_iterations iterations.
+double WorstCaseStepSeconds(const CecOptions& options);
 
 // What the controller plans with besides its options.
 struct CecModel {

@@ -623,5 +623,57 @@ TEST(CecScenarioTest, RefusesBadValues) {
   EXPECT_NE(error.find("R"), std::string::npos);
 }
 
+TEST(CecStepCostTest, RefusesStepsThatCouldOutlastTheLimitUnlessABudgetHolds) {
+  CecOptions options;
+  EXPECT_TRUE(options.CheckStepCost(nullptr));
+  // The default: well under a millisecond a step, even in the worst case.
+  EXPECT_LT(WorstCaseStepSeconds(options), 1e-3);
+  // The issue's case: 3 steps took over a minute.
+  options.horizon = 500;
+  options.max_iterations = 1000;
+  std::string error;
+  EXPECT_FALSE(options.CheckStepCost(&error));
+  EXPECT_EQ(error.rfind("max_step_seconds: horizon 500 with max_iterations "
+                        "1000 (solver normal_lm) could take up to 10 min a "
+                        "step",
+                        0),
+            0u)
+      << error;
+  EXPECT_NE(error.find("set time_budget_us"), std::string::npos) << error;
+  // A budget holds every step to it; a raised limit lets it run.
+  options.time_budget_us = 1e6;
+  EXPECT_TRUE(options.CheckStepCost(nullptr));
+  options.time_budget_us = 0;
+  options.max_step_seconds = 1e3;
+  EXPECT_TRUE(options.CheckStepCost(nullptr));
+  // The estimate grows with the horizon, the iterations and the solver.
+  CecOptions a;
+  CecOptions b = a;
+  b.horizon = 2 * a.horizon;
+  EXPECT_GT(WorstCaseStepSeconds(b), 4 * WorstCaseStepSeconds(a));
+  b = a;
+  b.max_iterations = 2 * a.max_iterations;
+  EXPECT_DOUBLE_EQ(WorstCaseStepSeconds(b), 2 * WorstCaseStepSeconds(a));
+  b = a;
+  b.solver = CecSolver::kProblem;
+  EXPECT_GT(WorstCaseStepSeconds(b), WorstCaseStepSeconds(a));
+}
+
+TEST(CecStepCostTest, ControllersAreNotMadeForACostlyStep) {
+  Scenario scenario = DefaultScenario();
+  ApplyOverride("cec.horizon=500", &scenario);
+  ApplyOverride("cec.max_iterations=1000", &scenario);
+  try {
+    MakeController(scenario, nullptr);
+    FAIL() << "made a controller whose step could take ten minutes";
+  } catch (const InputError& error) {
+    EXPECT_EQ(std::string(error.what()).rfind("cec.max_step_seconds: ", 0), 0u)
+        << error.what();
+  }
+  // Given in either order, a budget makes it acceptable.
+  ApplyOverride("cec.time_budget_us=200000", &scenario);
+  EXPECT_NE(MakeController(scenario, nullptr), nullptr);
+}
+
 }  // namespace
 }  // namespace safetrack

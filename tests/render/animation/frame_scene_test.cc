@@ -4,8 +4,10 @@
 
 #include <cmath>
 
+#include "render/animation/animation.h"
 #include "render/canvas/arena_grid.h"
 #include "render/canvas/recording_renderer.h"
+#include "src/scenario/render_settings.h"
 
 namespace safetrack {
 namespace {
@@ -152,8 +154,8 @@ TEST(FrameSceneTest, GridStepGrowsWithTheArenaNotTheLineCount) {
     FrameStyle style;
     style.show_grid = true;
     int lines = 0;
-    for (const RecordedCall& call : Calls(BuildStaticScene(
-             world, TwoStepRecord({0.0, 0.0, 0.0}), style))) {
+    for (const RecordedCall& call : Calls(
+             BuildStaticScene(world, TwoStepRecord({0.0, 0.0, 0.0}), style))) {
       if (call.kind == RecordedCall::Kind::kPath && call.stroke &&
           call.stroke->color == style.grid) {
         ++lines;
@@ -203,6 +205,18 @@ TEST(FrameSceneTest, HudShowsTheStepValues) {
   for (const RecordedCall& call :
        Calls(BuildDynamicScene(world, record, 2, style))) {
     EXPECT_NE(call.kind, RecordedCall::Kind::kText);
+  }
+}
+
+TEST(AnimationStepsTest, TheCostCheckCountsTheFramesThatAreDrawn) {
+  // CheckAnimationCost (the core, before a run) counts frames without the
+  // renderer: the same count for every length and stride.
+  for (int samples = 0; samples < 60; ++samples) {
+    for (int stride = 1; stride < 12; ++stride) {
+      EXPECT_EQ(AnimationFrameCount(samples, stride),
+                static_cast<int>(AnimationSteps(samples, stride).size()))
+          << samples << " samples, stride " << stride;
+    }
   }
 }
 
