@@ -20,6 +20,10 @@ struct DecodedGif {
   int image_blocks = 0;
 };
 
+// Decodes a GIF's bytes; throws InputError naming `source` if they are not a
+// GIF, or would decode to more than 1 GiB of frames (counted before any is
+// decoded).
+DecodedGif DecodeGif(const std::string& bytes, const std::string& source);
 // Throws InputError naming `path` if it is not a readable GIF.
 DecodedGif ReadGif(const std::string& path);
 

@@ -42,6 +42,10 @@ targets=(
   "sweep 16384 toml.dict"
   "trajectory_csv 16384 trajectory_csv.dict"
   "gpi_policy 4096 -"
+  "plan_json 65536 -"
+  "run_json 8192 -"
+  "image 65536 -"
+  "surface_csv 16384 -"
 )
 failed=()
 for target in "${targets[@]}"; do

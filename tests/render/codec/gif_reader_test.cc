@@ -66,5 +66,56 @@ TEST(GifReaderTest, RefusesWhatWouldDecodeToGigabytes) {
   std::filesystem::remove(path);
 }
 
+// An interlaced image is written in its four passes (rows 0, 8, ...; 4, 12,
+// ...; 2, 6, ...; 1, 3, ...) and read back in row order.
+TEST(GifReaderTest, ReadsInterlacedImagesInRowOrder) {
+  const std::string path =
+      (std::filesystem::temp_directory_path() /
+       ("safetrack_gif_interlaced_" + std::to_string(::getpid()) + ".gif"))
+          .string();
+  int error = 0;
+  GifFileType* gif = EGifOpenFileName(path.c_str(), false, &error);
+  ASSERT_NE(gif, nullptr);
+  GifColorType colors[16];
+  for (int i = 0; i < 16; ++i) {
+    colors[i] = {static_cast<GifByteType>(16 * i), 0, 0};
+  }
+  ColorMapObject* map = GifMakeMapObject(16, colors);
+  EXPECT_EQ(EGifPutScreenDesc(gif, 4, 11, 4, 0, map), GIF_OK);
+  EXPECT_EQ(EGifPutImageDesc(gif, 0, 0, 4, 11, true, nullptr), GIF_OK);
+  const int offsets[] = {0, 4, 2, 1}, jumps[] = {8, 8, 4, 2};
+  for (int pass = 0; pass < 4; ++pass) {
+    for (int y = offsets[pass]; y < 11; y += jumps[pass]) {
+      GifPixelType row[4] = {static_cast<GifPixelType>(y), 0, 0, 0};
+      EXPECT_EQ(EGifPutLine(gif, row, 4), GIF_OK);
+    }
+  }
+  EGifCloseFile(gif, &error);
+  GifFreeMapObject(map);
+  const DecodedGif decoded = ReadGif(path);
+  std::filesystem::remove(path);
+  ASSERT_EQ(decoded.frames.size(), 1u);
+  for (int y = 0; y < 11; ++y) {
+    EXPECT_EQ(decoded.frames[0].pixels[4 * (y * 4)], 16 * y) << "row " << y;
+  }
+}
+
+// An image descriptor of 65535 x 65535 in a 270-byte file: giflib's
+// DGifSlurp asked for its 4 GB raster before reading a pixel.
+TEST(GifReaderTest, RefusesAnImageLargerThanACanvasMayBe) {
+  std::string bytes = "GIF89a";
+  bytes += std::string("\x10\x00\x10\x00\x80\x00\x00", 7);  // 16 x 16
+  bytes += std::string("\x00\x00\x00\xff\xff\xff", 6);
+  bytes += std::string("\x2c\x00\x00\x00\x00\xff\xff\xff\xff\x00", 10);
+  bytes += std::string("\x02\x02\x44\x01\x00", 5);
+  bytes += ";";
+  try {
+    DecodeGif(bytes, "huge_image.gif");
+    ADD_FAILURE() << "no error";
+  } catch (const InputError& error) {
+    EXPECT_EQ(std::string(error.what()), "huge_image.gif: GIF image too large");
+  }
+}
+
 }  // namespace
 }  // namespace safetrack
