@@ -9,6 +9,27 @@
 #include "src/base/terminal_text.h"
 #include "src/cli/commands.h"
 
+namespace {
+
+// Puts `buffer` under std::cout until destroyed, then flushes it and puts
+// back the one before.
+class CoutBuffer {
+ public:
+  explicit CoutBuffer(std::streambuf* buffer)
+      : previous_(std::cout.rdbuf(buffer)) {}
+  ~CoutBuffer() {
+    std::cout.flush();
+    std::cout.rdbuf(previous_);
+  }
+  CoutBuffer(const CoutBuffer&) = delete;
+  CoutBuffer& operator=(const CoutBuffer&) = delete;
+
+ private:
+  std::streambuf* previous_;
+};
+
+}  // namespace
+
 int main(int argc, char** argv) {
   CLI::App app{
       "safetrack: safe trajectory tracking of a differential-drive robot.\n"
@@ -64,6 +85,10 @@ int main(int argc, char** argv) {
   run_flags.command_line.assign(argv, argv + argc);
   report_flags.command_line = run_flags.command_line;
   safetrack::InstallInterruptHandlers();
+  // What commands print quotes user input too (case names, file names,
+  // notes): escaped on its way to the terminal, as error messages are.
+  safetrack::TerminalStreambuf escaped_stdout(std::cout.rdbuf());
+  const CoutBuffer stdout_buffer(&escaped_stdout);
   try {
     if (run->parsed()) return safetrack::RunRunCommand(run_flags);
     if (render->parsed()) return safetrack::RunRenderCommand(render_flags);

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <sstream>
 #include <string>
 
 namespace safetrack {
@@ -25,6 +26,17 @@ TEST(TerminalTextTest, LongMessagesAreCutSayingHowMuch) {
             std::string::npos);
   EXPECT_EQ(ForTerminal(std::string(kMaxMessageBytes, 'b')),
             std::string(kMaxMessageBytes, 'b'));
+}
+
+TEST(TerminalStreambufTest, EscapesWhatPassesThroughItUncut) {
+  std::stringbuf target;
+  TerminalStreambuf escaping(&target);
+  std::ostream out(&escaping);
+  const std::string long_name(5000, 'n');
+  out << "case \x1b[31mred\x1b[0m: " << 0.25 << '\n'
+      << long_name << '\r' << '\t' << "caf\xc3\xa9" << std::flush;
+  EXPECT_EQ(target.str(), "case \\x1b[31mred\\x1b[0m: 0.25\n" + long_name +
+                              "\\x0d\tcaf\xc3\xa9");
 }
 
 }  // namespace

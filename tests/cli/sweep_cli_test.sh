@@ -128,4 +128,10 @@ expect_exit 2 "bad override" -- "$SAFETRACK" sweep "$work/bad.toml" --out "$work
 expect_stderr "bad.toml:4:"
 [ -e "$work/never" ] && fail "a refused sweep wrote its output folder"
 
+# A case name with an escape sequence reaches the terminal escaped.
+printf 'name = "esc"\nseeds = 1\nset = ["controller.kind=p", "time.duration=1"]\n[[case]]\nname = "\\u001b[31mred"\n' >"$work/esc.toml"
+expect_exit 0 "a case name with ESC" -- "$SAFETRACK" sweep "$work/esc.toml" --no-figures --out "$work/esc"
+grep -q $'\x1b' "$work/stdout" && fail "a raw ESC from a case name reached stdout"
+expect_stdout '\x1b\[31mred'  # [ is escaped too: the summary is Markdown
+
 finish sweep_cli_test
