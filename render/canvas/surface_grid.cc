@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "src/base/input_error.h"
+#include "src/base/interrupt.h"
 
 namespace safetrack {
 
@@ -23,6 +24,8 @@ SurfaceGrid ParseSurfaceCsv(const std::string& text,
   int rows = 0;
   while (std::getline(lines, line)) {
     ++line_number;
+    // A 500 MB file takes some seconds to read: Ctrl-C acts between rows.
+    ThrowIfInterrupted();
     for (char& c : line) {
       if (c == ',' || c == ';' || c == '\t' || c == '\r') c = ' ';
     }

@@ -87,6 +87,31 @@ interrupt_after '[ -n "$(ls -A "$work/rep/figures" 2>/dev/null)" ]'
   fail "an interrupted report wrote its page"
 find "$work/rep" -name '.*.tmp.*' | grep -q . && fail "an interrupted report left temporaries"
 
+# The report interrupted at several points (it takes about 2 s at 600 dpi):
+# before its first figure, among the figures and near its end.
+for delay in 0.05 0.4 0.9; do
+  rm -rf "$work/rep"
+  "$SAFETRACK" report "$work/draw" --out "$work/rep" --dpi 600 -q 2>"$work/rep.err" &
+  pid=$!
+  interrupt_after "sleep $delay; true"
+  [ "$code" -eq 130 ] || fail "report interrupted after $delay s: exit $code, expected 130 ($(cat "$work/rep.err"))"
+  [ "$stop_ms" -lt 5000 ] || fail "the report took $stop_ms ms to stop after SIGINT at $delay s"
+  [ -e "$work/rep/report.md" ] || [ -e "$work/rep/report.html" ] &&
+    fail "a report interrupted after $delay s wrote its page"
+  find "$work/rep" -name '.*.tmp.*' 2>/dev/null | grep -q . &&
+    fail "a report interrupted after $delay s left temporaries"
+done
+
+# A surface interrupted while its 32 MB CSV is read.
+row=$(printf '0,1,%.0s' $(seq 1 2000))
+yes "${row}0" | head -n 4000 >"$work/surface.csv"
+"$SAFETRACK" surface "$work/surface.csv" --out "$work/surface.png" -q 2>"$work/surface.err" &
+pid=$!
+interrupt_after 'sleep 0.3; true'
+[ "$code" -eq 130 ] || fail "interrupted surface: exit $code, expected 130 ($(cat "$work/surface.err"))"
+[ "$stop_ms" -lt 5000 ] || fail "the surface took $stop_ms ms to stop after SIGINT"
+[ -e "$work/surface.png" ] && fail "an interrupted surface wrote its PNG"
+
 # Interrupted inside a long CEC solve (a 500-step horizon at up to 1,000
 # iterations per solve, allowed past its step limit): the solvers see it
 # between iterations.
