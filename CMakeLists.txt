@@ -246,6 +246,7 @@ endif()
 # without OpenGL (safetrack_without_gl).
 add_library(safetrack_cli OBJECT
   src/cli/common_flags.cc
+  src/cli/flags.cc
   src/cli/gpi_command.cc
   src/cli/main.cc
   src/cli/render_command.cc
@@ -253,7 +254,6 @@ add_library(safetrack_cli OBJECT
   src/cli/run_command.cc
   src/cli/surface_command.cc
   src/cli/verify_command.cc
-  src/cli/view_flags.cc
   src/cli/sweep_command.cc
   src/cli/snapshot_command.cc)
 target_compile_definitions(safetrack_cli PRIVATE

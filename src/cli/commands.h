@@ -1,10 +1,10 @@
 // The safetrack subcommands. Each Add*Command registers its flags on the
-// app and returns the subcommand; Run* executes it once parsed. User errors
+// app and returns the subcommand (src/cli/flags.cc); Run* executes it once
+// parsed (src/cli/*_command.cc). User errors
 // are thrown as InputError and become exit code 2 in main().
 #ifndef SAFETRACK_SRC_CLI_COMMANDS_H_
 #define SAFETRACK_SRC_CLI_COMMANDS_H_
 
-#include <CLI/CLI.hpp>
 #include <string>
 #include <vector>
 
@@ -13,12 +13,13 @@
 #include "src/scenario/scenario.h"
 #include "src/sweep/sweep_plan.h"
 
-namespace safetrack {
+// CLI11 is included by src/cli/flags.cc alone, which defines every Add*
+// and AddTo below; the commands see plain flag values.
+namespace CLI {
+class App;
+}  // namespace CLI
 
-// A check for floating-point flags: CLI11's Range lets NaN through (every
-// comparison with it is false), and an infinite position or angle draws
-// nothing. Use it before a Range.
-const CLI::Validator& FiniteNumber();
+namespace safetrack {
 
 // Flags that change how a run is drawn, shared by `run` and `render`; they
 // override the scenario's [render] section.
@@ -31,7 +32,7 @@ struct RenderFlags {
   void ApplyTo(RenderSettings* settings) const;
 };
 
-// Flags of the 3D view, shared by `run` and `render` (src/cli/view_flags.cc);
+// Flags of the 3D view, shared by `run` and `render` (src/cli/common_flags.cc);
 // they override the scenario's [render] keys of the same meaning.
 struct ViewFlags {
   std::string view;                 // render.view: top or 3d
@@ -111,8 +112,7 @@ struct SnapshotFlags {
   bool no_diff = false;
   bool verbose = false;
   bool quiet = false;
-  CLI::App* check = nullptr;
-  CLI::App* update = nullptr;
+  bool update = false;  // `snapshot update` was given (else `check`)
 };
 
 CLI::App* AddSnapshotCommand(CLI::App* app, SnapshotFlags* flags);

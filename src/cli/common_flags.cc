@@ -1,3 +1,6 @@
+// What the flags shared by several commands change: the scenario they
+// start from, how a run is drawn and the 3D view (their definitions are in
+// src/cli/flags.cc).
 #include <cmath>
 #include <filesystem>
 #include <string>
@@ -6,35 +9,6 @@
 #include "src/cli/commands.h"
 
 namespace safetrack {
-
-const CLI::Validator& FiniteNumber() {
-  static const CLI::Validator finite(
-      [](std::string& text) {
-        double value = 0.0;
-        if (!CLI::detail::lexical_cast(text, value) || !std::isfinite(value)) {
-          return "expected a finite number, found " + text;
-        }
-        return std::string();
-      },
-      "FINITE");
-  return finite;
-}
-
-void RenderFlags::AddTo(CLI::App* command) {
-  command->add_option("--fps", fps, "GIF frames per second (render.fps)")
-      ->check(FiniteNumber())
-      ->check(CLI::Range(0.01, 100.0));
-  command
-      ->add_option("--stride", stride, "Draw every n-th step (render.stride)")
-      ->check(CLI::PositiveNumber);
-  command
-      ->add_option("--loop", loop,
-                   "Times the GIF plays; 0 forever (render.loop)")
-      ->check(CLI::Range(0, 65536));
-  command->add_option("--size", size,
-                      "Image size WxH in pixels, e.g. 600x600 "
-                      "(render.width, render.height)");
-}
 
 void RenderFlags::ApplyTo(RenderSettings* settings) const {
   if (fps > 0) settings->fps = fps;
@@ -48,15 +22,6 @@ void RenderFlags::ApplyTo(RenderSettings* settings) const {
   }
 }
 
-void ScenarioFlags::AddTo(CLI::App* command) {
-  command->add_option("--scenario", path,
-                      "Scenario TOML file (default: the embedded pr3 "
-                      "scenario)");
-  command->add_option("--set", overrides,
-                      "Override a scenario key: --set section.key=value "
-                      "(repeatable)");
-}
-
 Scenario ScenarioFlags::Resolve(const std::string& fallback_path) const {
   std::string file = path;
   if (file.empty() && !fallback_path.empty() &&
@@ -68,6 +33,26 @@ Scenario ScenarioFlags::Resolve(const std::string& fallback_path) const {
     ApplyOverride(assignment, &scenario);
   }
   return scenario;
+}
+
+void ViewFlags::ApplyTo(RenderSettings* settings) const {
+  // The values were checked against the tables when parsed.
+  if (!view.empty()) settings->view = *ValueOf(kRenderViewNames, view);
+  if (!camera.empty()) settings->camera = *ValueOf(kCameraModeNames, camera);
+  if (fov > 0) settings->fov_degrees = fov;
+  if (!eye.empty()) settings->camera_eye = {eye[0], eye[1], eye[2]};
+  if (!target.empty())
+    settings->camera_target = {target[0], target[1], target[2]};
+  if (!gl.empty()) settings->gl = *ValueOf(kGlBackendNames, gl);
+  if (msaa > 0) settings->msaa = msaa;
+  if (!background.empty()) {
+    std::uint32_t rgba = 0;
+    if (!ParseHexColor(background, &rgba)) {
+      throw InputError("--background: expected #rrggbb or #rrggbbaa, found '" +
+                       background + "'");
+    }
+    settings->colors["background"] = rgba;
+  }
 }
 
 }  // namespace safetrack

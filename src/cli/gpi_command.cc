@@ -5,20 +5,6 @@
 
 namespace safetrack {
 
-CLI::App* AddGpiCommand(CLI::App* app, GpiFlags* flags) {
-  CLI::App* gpi = app->add_subcommand(
-      "gpi",
-      "Solve the GPI controller's value and policy tables for a scenario and "
-      "write the policy file");
-  flags->scenario.AddTo(gpi);
-  gpi->add_option("--out", flags->out,
-                  "Policy file (default: the cache out/gpi/<scenario>-<hash>"
-                  ".policy that `run --controller gpi` reads)");
-  gpi->add_flag("-q,--quiet", flags->quiet,
-                "Print nothing on success (no progress either)");
-  return gpi;
-}
-
 int RunGpiCommand(const GpiFlags& flags) {
   const Scenario scenario = flags.scenario.Resolve();
   const GpiProblem problem = MakeScenarioGpiProblem(scenario);

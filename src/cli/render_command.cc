@@ -15,26 +15,6 @@
 namespace safetrack {
 namespace fs = std::filesystem;
 
-CLI::App* AddRenderCommand(CLI::App* app, RenderCommandFlags* flags) {
-  CLI::App* render = app->add_subcommand(
-      "render",
-      "Draw a trajectory record (trajectory.csv, from safetrack or any tool "
-      "writing its first ten columns) as an animated GIF, PNG frames or one "
-      "PNG frame");
-  render->add_option("trajectory", flags->trajectory_path, "The trajectory CSV")
-      ->required();
-  flags->scenario.AddTo(render);
-  render->add_option("--out", flags->out,
-                     "FILE.gif, a folder for PNG frames, or FILE.png with "
-                     "--step (default: animation.gif beside the CSV)");
-  render->add_option("--step", flags->step, "Write only the frame of step K")
-      ->check(CLI::NonNegativeNumber);
-  flags->render.AddTo(render);
-  flags->view.AddTo(render);
-  render->add_flag("-q,--quiet", flags->quiet, "Print nothing on success");
-  return render;
-}
-
 int RunRenderCommand(const RenderCommandFlags& flags) {
   const fs::path csv(flags.trajectory_path);
   const fs::path folder = csv.parent_path();

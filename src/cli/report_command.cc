@@ -17,22 +17,6 @@
 
 namespace safetrack {
 
-CLI::App* AddReportCommand(CLI::App* app, ReportFlags* flags) {
-  CLI::App* report = app->add_subcommand(
-      "report",
-      "Draw a run folder's figures (PNG, SVG, PDF) and write report.md and a "
-      "self-contained report.html; with several run folders, compare them");
-  report->add_option("run_dirs", flags->run_folders, "Run folders")->required();
-  report->add_option("--out", flags->out,
-                     "Where figures/, report.md and report.html go (default: "
-                     "the run folder; required with several runs)");
-  report->add_option("--dpi", flags->dpi, "Resolution of the PNG figures")
-      ->check(FiniteNumber())
-      ->check(CLI::Range(10.0, 1200.0));
-  report->add_flag("-q,--quiet", flags->quiet, "Print nothing on success");
-  return report;
-}
-
 namespace {
 
 // A report written into a complete run folder becomes part of that run:

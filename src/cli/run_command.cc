@@ -16,40 +16,6 @@
 
 namespace safetrack {
 
-CLI::App* AddRunCommand(CLI::App* app, RunFlags* flags) {
-  CLI::App* run = app->add_subcommand(
-      "run",
-      "Run one closed-loop simulation; writes trajectory.csv, metrics.json, "
-      "the resolved scenario.toml, animation.gif, and the report (figures/, "
-      "report.md, report.html)");
-  flags->scenario.AddTo(run);
-  run->add_option("--controller", flags->controller,
-                  "Controller (shorthand for --set controller.kind=...)");
-  run->add_option("--seed", flags->seed, "Noise seed (noise.seed)")
-      ->check(CLI::NonNegativeNumber);
-  run->add_option("--noise", flags->noise,
-                  "Noise stream: default, numpy-legacy or off (noise.stream)");
-  run->add_option("--steps", flags->steps,
-                  "Number of steps (sets time.duration = steps * dt)")
-      ->check(CLI::Range(1, kMaxSteps));
-  run->add_option("--out", flags->out_folder,
-                  "Output folder (default: out/<scenario>-<controller>)");
-  run->add_flag("--no-timing", flags->no_timing,
-                "Do not measure solve times (output is byte-reproducible)");
-  run->add_flag("--no-gif", flags->no_gif, "Do not write animation.gif");
-  run->add_flag("--no-report", flags->no_report,
-                "Do not write figures/, report.md and report.html");
-  run->add_flag("--frames", flags->frames,
-                "Also write every frame as frames/frame_NNNN.png");
-  flags->render.AddTo(run);
-  flags->view.AddTo(run);
-  run->add_option("--policy", flags->policy,
-                  "GPI policy file from `safetrack gpi` (gpi.policy; by "
-                  "default the GPI controller solves and caches in out/gpi/)");
-  run->add_flag("-q,--quiet", flags->quiet, "Print nothing on success");
-  return run;
-}
-
 int RunRunCommand(const RunFlags& flags) {
   Scenario scenario = flags.scenario.Resolve();
   if (!flags.controller.empty()) {

@@ -113,50 +113,6 @@ std::vector<Scenario> PlanScenarios(const SweepPlan& plan) {
 
 }  // namespace
 
-void SweepFigureFlags::AddTo(CLI::App* command) {
-  command
-      ->add_option("--figure-seed", seed,
-                   "Seed of the trajectory panels (default: the first seed)")
-      ->check(CLI::NonNegativeNumber);
-  command->add_option("--figure-metric", metric,
-                      "Metric of the figures, one of the summarized ones "
-                      "(default: the first)");
-  command->add_flag("--no-figures", none, "Do not draw the figures");
-}
-
-CLI::App* AddSweepCommand(CLI::App* app, SweepFlags* flags) {
-  CLI::App* sweep = app->add_subcommand(
-      "sweep",
-      "Run every case x seed of a sweep file in parallel; writes runs.csv, "
-      "summary.csv, summary.json and summary.md and prints the summary, "
-      "and for a whole sweep (not a shard) figures/. Resumes where an "
-      "interrupted sweep into the same folder stopped");
-  sweep->add_option("file", flags->file, "Sweep TOML file")->required();
-  sweep->add_option("--out", flags->out,
-                    "Output folder (default: out/sweep-<name>, or "
-                    "out/sweep-<name>/shard-I-of-N)");
-  sweep
-      ->add_option("--jobs", flags->jobs,
-                   "Worker threads (default: every core)")
-      ->check(CLI::Range(1, 4096));
-  sweep
-      ->add_option("--seeds", flags->seeds,
-                   "Run seeds 1..N instead of the file's seeds")
-      ->check(CLI::Range(1, 10'000'000));
-  sweep->add_option("--shard", flags->shard,
-                    "Run only the I-th of N disjoint slices (I from 0; "
-                    "default from SLURM_ARRAY_TASK_ID and "
-                    "SLURM_ARRAY_TASK_COUNT)");
-  sweep->add_flag("--keep-runs", flags->keep_runs,
-                  "Also write each run's trajectory.csv, metrics.json and "
-                  "scenario.toml under runs/<case>-<seed>/");
-  sweep->add_flag("--no-timing", flags->no_timing,
-                  "Do not measure solve times (output is byte-reproducible)");
-  flags->figures.AddTo(sweep);
-  sweep->add_flag("-q,--quiet", flags->quiet, "Print nothing on success");
-  return sweep;
-}
-
 int RunSweepCommand(const SweepFlags& flags) {
   SweepLoadOptions load;
   load.seed_count = flags.seeds;
@@ -216,24 +172,6 @@ int RunSweepCommand(const SweepFlags& flags) {
                  "the whole sweep\n";
   }
   return 0;
-}
-
-CLI::App* AddMergeCommand(CLI::App* app, MergeFlags* flags) {
-  CLI::App* merge = app->add_subcommand(
-      "merge",
-      "Combine the output folders of a sweep's shards into the runs.csv, "
-      "summaries and figures of the whole sweep");
-  merge->add_option("folders", flags->folders, "Shard output folders")
-      ->required();
-  merge->add_option("--out", flags->out, "Output folder")->required();
-  merge
-      ->add_option("--max-runs", flags->max_runs,
-                   "Largest sweep merged, in runs (as the sweep file's "
-                   "max_runs; default 1000000)")
-      ->check(CLI::Range(std::size_t{1}, kMaxSweepRunsCeiling));
-  flags->figures.AddTo(merge);
-  merge->add_flag("-q,--quiet", flags->quiet, "Print nothing on success");
-  return merge;
 }
 
 int RunMergeCommand(const MergeFlags& flags) {

@@ -8,18 +8,6 @@
 
 namespace safetrack {
 
-CLI::App* AddVerifyCommand(CLI::App* app, VerifyFlags* flags) {
-  CLI::App* verify = app->add_subcommand(
-      "verify",
-      "Check run folders against their run.json manifests: exit 0 when "
-      "every listed file is there with its size and SHA-256, 1 when one is "
-      "missing or differs, 2 when a folder has no valid manifest (an "
-      "interrupted run, or not a safetrack run folder)");
-  verify->add_option("folders", flags->folders, "Run folders")->required();
-  verify->add_flag("-q,--quiet", flags->quiet, "Print only problems");
-  return verify;
-}
-
 int RunVerifyCommand(const VerifyFlags& flags) {
   int exit_code = 0;
   for (const std::string& folder : flags.folders) {
