@@ -16,7 +16,11 @@
 
 namespace safetrack {
 
-int RunRunCommand(const RunFlags& flags) {
+namespace {
+
+// The scenario the flags describe, refused before anything is simulated or
+// written when it asks for what cannot be drawn or would cost too much.
+Scenario RunScenarioOf(const RunFlags& flags) {
   Scenario scenario = flags.scenario.Resolve();
   if (!flags.controller.empty()) {
     ApplyOverride("controller.kind=\"" + flags.controller + "\"", &scenario);
@@ -40,6 +44,35 @@ int RunRunCommand(const RunFlags& flags) {
   if (!flags.no_gif)
     CheckAnimationCost(scenario.render, samples, "animation.gif");
   if (flags.frames) CheckAnimationCost(scenario.render, samples, "frames");
+  return scenario;
+}
+
+// The run's report, handed the run as written in memory rather than read
+// back: its record and GIF bytes move into it.
+std::vector<std::string> WriteRunReport(const std::string& folder,
+                                        const Scenario& scenario, bool progress,
+                                        RunOutcome* outcome,
+                                        std::string* gif_bytes,
+                                        GpiSolutions* gpi_solutions) {
+  ReportRequest report;
+  RunFolder& run = report.runs.emplace_back();
+  run.folder = folder;
+  run.scenario = scenario;
+  run.record = std::move(outcome->record);
+  run.metrics_json = FormatMetricsJson(outcome->metrics);
+  run.animation_gif = std::move(*gif_bytes);
+  report.progress = progress && isatty(STDERR_FILENO);
+  report.gpi_solution = [gpi_solutions](const Scenario& s) {
+    return gpi_solutions->For(s);
+  };
+  report.view3d = InstalledView3d();
+  return WriteReport(report);
+}
+
+}  // namespace
+
+int RunRunCommand(const RunFlags& flags) {
+  const Scenario scenario = RunScenarioOf(flags);
 
   const std::string folder =
       flags.out_folder.empty() ? "out/" + scenario.name + "-" +
@@ -78,20 +111,8 @@ int RunRunCommand(const RunFlags& flags) {
   if (flags.frames)
     add_written(WriteAnimation(request, (out / "frames").string()));
   if (!flags.no_report) {
-    ReportRequest report;
-    // The run as written, handed over in memory rather than read back.
-    RunFolder& run = report.runs.emplace_back();
-    run.folder = folder;
-    run.scenario = scenario;
-    run.record = std::move(outcome.record);
-    run.metrics_json = FormatMetricsJson(outcome.metrics);
-    run.animation_gif = std::move(gif_bytes);
-    report.progress = !flags.quiet && isatty(STDERR_FILENO);
-    report.gpi_solution = [&gpi_solutions](const Scenario& s) {
-      return gpi_solutions.For(s);
-    };
-    report.view3d = InstalledView3d();
-    const std::vector<std::string> report_files = WriteReport(report);
+    const std::vector<std::string> report_files = WriteRunReport(
+        folder, scenario, !flags.quiet, &outcome, &gif_bytes, &gpi_solutions);
     files.insert(files.end(), report_files.begin(), report_files.end());
   }
   RunManifest manifest;

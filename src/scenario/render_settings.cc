@@ -95,6 +95,39 @@ void CheckAnimationCost(const RenderSettings& settings, int sample_count,
                    "or raise render.max_pixels");
 }
 
+namespace {
+
+// [render.colors]: colour overrides by name.
+void ApplyRenderColors(const TomlSection& colors, RenderSettings* out) {
+  for (const auto& [key, node] : colors.table()) {
+    const std::string name(key.str());
+    bool known = false;
+    for (std::string_view candidate : kRenderColorNames) {
+      known |= candidate == name;
+    }
+    if (!known) {
+      std::vector<std::string> names(kRenderColorNames.begin(),
+                                     kRenderColorNames.end());
+      const std::string closest = ClosestMatch(name, names);
+      colors.FailAt(
+          key.source(), name,
+          "unknown colour" +
+              (closest.empty()
+                   ? std::string()
+                   : " (did you mean '" + colors.FullKey(closest) + "'?)"));
+    }
+    std::uint32_t rgba = 0;
+    const std::string value = colors.String(name);
+    if (!ParseHexColor(value, &rgba)) {
+      colors.Fail(name, "expected \"#rrggbb\" or \"#rrggbbaa\", found \"" +
+                            value + "\"");
+    }
+    out->colors[name] = rgba;
+  }
+}
+
+}  // namespace
+
 void ApplyRenderSettings(const TomlSection& s, RenderSettings* out) {
   s.AllowOnly({"width",
                "height",
@@ -159,32 +192,7 @@ void ApplyRenderSettings(const TomlSection& s, RenderSettings* out) {
   if (s.Has("msaa")) out->msaa = static_cast<int>(s.Integer("msaa", 1, 16));
   if (s.Has("max_pixels")) out->max_pixels = s.PositiveNumber("max_pixels");
   if (s.Has("colors")) {
-    const TomlSection colors = s.Child(s.Table("colors"), s.FullKey("colors"));
-    for (const auto& [key, node] : colors.table()) {
-      const std::string name(key.str());
-      bool known = false;
-      for (std::string_view candidate : kRenderColorNames) {
-        known |= candidate == name;
-      }
-      if (!known) {
-        std::vector<std::string> names(kRenderColorNames.begin(),
-                                       kRenderColorNames.end());
-        const std::string closest = ClosestMatch(name, names);
-        colors.FailAt(
-            key.source(), name,
-            "unknown colour" +
-                (closest.empty()
-                     ? std::string()
-                     : " (did you mean '" + colors.FullKey(closest) + "'?)"));
-      }
-      std::uint32_t rgba = 0;
-      const std::string value = colors.String(name);
-      if (!ParseHexColor(value, &rgba)) {
-        colors.Fail(name, "expected \"#rrggbb\" or \"#rrggbbaa\", found \"" +
-                              value + "\"");
-      }
-      out->colors[name] = rgba;
-    }
+    ApplyRenderColors(s.Child(s.Table("colors"), s.FullKey("colors")), out);
   }
 }
 

@@ -424,6 +424,38 @@ std::string TomlString(const std::string& text) {
   return out.str();
 }
 
+// The [cec] section of FormatScenarioToml.
+std::string FormatCecToml(const CecOptions& c) {
+  std::ostringstream out;
+  out << "[cec]\nsolver = " << TomlString(std::string(ToString(c.solver)))
+      << "\nhorizon = " << c.horizon << "\ngamma = " << TomlDouble(c.gamma)
+      << "\nQ = " << TomlWeight(c.Q) << "\nq = " << TomlDouble(c.q)
+      << "\nR = " << TomlWeight(c.R)
+      << "\nterminal_weight = " << TomlDouble(c.terminal_weight)
+      << "\nobstacle_weight = " << TomlDouble(c.obstacle_weight)
+      << "\nwall_weight = " << TomlDouble(c.wall_weight)
+      << "\nmargin = " << TomlDouble(c.margin_m)
+      << "\nmargin_sigma_multiple = " << TomlDouble(c.margin_sigma_multiple)
+      << "\nmargin_growth_steps = " << c.margin_growth_steps
+      << "\npenalty_smoothing = " << TomlDouble(c.penalty_smoothing_m)
+      << "\nobstacle_lookahead = " << TomlDouble(c.obstacle_lookahead_m)
+      << "\nlimit_weight = " << TomlDouble(c.limit_weight)
+      << "\nlimit_margin = " << TomlDouble(c.limit_margin)
+      << "\nmax_iterations = " << c.max_iterations
+      << "\nfunction_tolerance = " << TomlDouble(c.function_tolerance)
+      << "\ntime_budget_us = " << TomlDouble(c.time_budget_us)
+      << "\ndetour_trigger = " << TomlDouble(c.detour_trigger)
+      << "\npenalty_distance = " << TomlDouble(c.penalty_distance_m)
+      << "\nrecovery_margin = " << TomlDouble(c.recovery_margin_m) << "\n";
+  // Written only when changed, so the files of runs that leave it keep
+  // their bytes.
+  if (c.max_step_seconds != CecOptions{}.max_step_seconds) {
+    out << "max_step_seconds = " << TomlDouble(c.max_step_seconds) << "\n";
+  }
+  out << "\n";
+  return out.str();
+}
+
 }  // namespace
 
 int Scenario::steps() const {
@@ -566,33 +598,7 @@ std::string FormatScenarioToml(const Scenario& s) {
       << TomlString(std::string(ToString(s.controller))) << "\n\n";
   out << "[p]\nk_v = " << TomlDouble(s.p.k_v)
       << "\nk_w = " << TomlDouble(s.p.k_w) << "\n\n";
-  const CecOptions& c = s.cec;
-  out << "[cec]\nsolver = " << TomlString(std::string(ToString(c.solver)))
-      << "\nhorizon = " << c.horizon << "\ngamma = " << TomlDouble(c.gamma)
-      << "\nQ = " << TomlWeight(c.Q) << "\nq = " << TomlDouble(c.q)
-      << "\nR = " << TomlWeight(c.R)
-      << "\nterminal_weight = " << TomlDouble(c.terminal_weight)
-      << "\nobstacle_weight = " << TomlDouble(c.obstacle_weight)
-      << "\nwall_weight = " << TomlDouble(c.wall_weight)
-      << "\nmargin = " << TomlDouble(c.margin_m)
-      << "\nmargin_sigma_multiple = " << TomlDouble(c.margin_sigma_multiple)
-      << "\nmargin_growth_steps = " << c.margin_growth_steps
-      << "\npenalty_smoothing = " << TomlDouble(c.penalty_smoothing_m)
-      << "\nobstacle_lookahead = " << TomlDouble(c.obstacle_lookahead_m)
-      << "\nlimit_weight = " << TomlDouble(c.limit_weight)
-      << "\nlimit_margin = " << TomlDouble(c.limit_margin)
-      << "\nmax_iterations = " << c.max_iterations
-      << "\nfunction_tolerance = " << TomlDouble(c.function_tolerance)
-      << "\ntime_budget_us = " << TomlDouble(c.time_budget_us)
-      << "\ndetour_trigger = " << TomlDouble(c.detour_trigger)
-      << "\npenalty_distance = " << TomlDouble(c.penalty_distance_m)
-      << "\nrecovery_margin = " << TomlDouble(c.recovery_margin_m) << "\n";
-  // Written only when changed, so the files of runs that leave it keep
-  // their bytes.
-  if (c.max_step_seconds != CecOptions{}.max_step_seconds) {
-    out << "max_step_seconds = " << TomlDouble(c.max_step_seconds) << "\n";
-  }
-  out << "\n";
+  out << FormatCecToml(s.cec);
   out << FormatGpiToml(s.gpi) << "\n";
   out << "[safety]\nmode = \"" << ToString(s.safety.mode)
       << "\"\nmargin = " << TomlDouble(s.safety.margin_m)
