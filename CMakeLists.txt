@@ -22,6 +22,11 @@ option(SAFETRACK_SANITIZE
        "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(SAFETRACK_FUZZ "Build the libFuzzer targets of tests/fuzz (clang only)"
        OFF)
+# A unity build compiles each library's files in batches, so Eigen, Ceres,
+# CLI11 and the rest are parsed once a batch rather than once a file: a
+# clean build of the binary in 59 s instead of 114 s (docs/development.md).
+# OFF compiles file by file, faster after a small change.
+option(SAFETRACK_UNITY_BUILD "Compile each library's files in batches" ON)
 
 # Sanitizers instrument every target, so these come before the first one.
 # EIGEN_MALLOC_ALREADY_ALIGNED=1: under ASan Eigen would switch to its own
@@ -261,6 +266,14 @@ target_compile_definitions(safetrack_cli PRIVATE
 target_compile_options(safetrack_cli PRIVATE ${SAFETRACK_WARNINGS})
 target_link_libraries(safetrack_cli PUBLIC safetrack_core safetrack_render
   CLI11::CLI11)
+
+if(SAFETRACK_UNITY_BUILD)
+  set_target_properties(safetrack_core safetrack_render safetrack_cli
+    PROPERTIES UNITY_BUILD ON)
+  if(TARGET safetrack_gl)
+    set_target_properties(safetrack_gl PROPERTIES UNITY_BUILD ON)
+  endif()
+endif()
 
 add_executable(safetrack)
 if(SAFETRACK_GL)

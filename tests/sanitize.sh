@@ -16,8 +16,11 @@ jobs=${JOBS:-2}
 start=$SECONDS
 # RelWithDebInfo: optimized as the suite's timings expect, with line numbers
 # in reports. The benchmarks are not tests, so they are not built.
+# File by file (not the default unity build), so that CI builds that way
+# too: a file that compiles only with its batch neighbours fails here.
 cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-  -DSAFETRACK_SANITIZE=ON -DSAFETRACK_BUILD_BENCHMARKS=OFF >/dev/null
+  -DSAFETRACK_UNITY_BUILD=OFF -DSAFETRACK_SANITIZE=ON \
+  -DSAFETRACK_BUILD_BENCHMARKS=OFF >/dev/null
 cmake --build "$build" -j "$jobs" -- --no-print-directory -s
 echo "sanitize.sh: build took $((SECONDS - start)) s"
 

@@ -7,11 +7,11 @@
 #include <stdexcept>
 
 #include "render/text/freetype_face.h"
+#include "src/base/angles.h"
 
 namespace safetrack {
 namespace {
 
-constexpr double kPi = 3.141592653589793;
 
 // The key under which a Cairo font face holds the FreeType face it draws.
 const cairo_user_data_key_t kFreeTypeFaceKey{};

@@ -21,7 +21,7 @@ constexpr double kPointsPerInch = 72.0;
 constexpr double kMinDpi = 10.0;
 constexpr double kMaxDpi = 1200.0;
 
-std::string FormatNumber(double value) { return FormatSignificant(value, 6); }
+std::string FormatDpi(double value) { return FormatSignificant(value, 6); }
 
 void CheckPageSize(const Scene& scene) {
   if (scene.width_px < 1 || scene.height_px < 1) {
@@ -35,9 +35,9 @@ void CheckPageSize(const Scene& scene) {
 // an image larger than any other safetrack writes.
 double PngScale(const Scene& scene, double dpi) {
   if (!std::isfinite(dpi) || dpi < kMinDpi || dpi > kMaxDpi) {
-    throw InputError("figure dpi must be within " + FormatNumber(kMinDpi) +
-                     " ... " + FormatNumber(kMaxDpi) + ", found " +
-                     FormatNumber(dpi));
+    throw InputError("figure dpi must be within " + FormatDpi(kMinDpi) +
+                     " ... " + FormatDpi(kMaxDpi) + ", found " +
+                     FormatDpi(dpi));
   }
   const double scale = dpi / kPointsPerInch;
   const long width = std::lround(scene.width_px * scale);
@@ -46,7 +46,7 @@ double PngScale(const Scene& scene, double dpi) {
       height < 1) {
     throw InputError("figure of " + std::to_string(scene.width_px) + " x " +
                      std::to_string(scene.height_px) + " points at " +
-                     FormatNumber(dpi) + " dpi would be " +
+                     FormatDpi(dpi) + " dpi would be " +
                      std::to_string(width) + " x " + std::to_string(height) +
                      " pixels; the limit is 1 ... " +
                      std::to_string(kMaxImageSide) + " per side");

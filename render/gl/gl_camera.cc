@@ -3,10 +3,11 @@
 #include <algorithm>
 #include <cmath>
 
+#include "src/base/angles.h"
+
 namespace safetrack {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 // Chase camera: distance behind, height above and look-ahead, in metres,
 // and the time constants (in steps) of its position and heading filters.
 constexpr double kChaseBehindM = 1.8;

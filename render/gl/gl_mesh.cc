@@ -3,21 +3,12 @@
 #include <algorithm>
 #include <cmath>
 
+#include "src/base/angles.h"
+
 namespace safetrack {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 const Vec3 kUnlit{0.0, 0.0, 0.0};
-const Vec3 kUp{0.0, 0.0, 1.0};
-
-MeshVertex Vertex(const Vec3& p, const Vec3& n, Color color) {
-  return {{static_cast<float>(p.x), static_cast<float>(p.y),
-           static_cast<float>(p.z)},
-          {static_cast<float>(n.x), static_cast<float>(n.y),
-           static_cast<float>(n.z)},
-          {color.r, color.g, color.b, color.a}};
-}
-
 Vec3 At(const Point& p, double z) { return {p.x, p.y, z}; }
 
 Point CirclePoint(const Point& center, double radius, int i, int segments) {
@@ -27,6 +18,14 @@ Point CirclePoint(const Point& center, double radius, int i, int segments) {
 }
 
 }  // namespace
+
+MeshVertex MakeVertex(const Vec3& p, const Vec3& n, Color color) {
+  return {{static_cast<float>(p.x), static_cast<float>(p.y),
+           static_cast<float>(p.z)},
+          {static_cast<float>(n.x), static_cast<float>(n.y),
+           static_cast<float>(n.z)},
+          {color.r, color.g, color.b, color.a}};
+}
 
 double Dot(const Vec3& a, const Vec3& b) {
   return a.x * b.x + a.y * b.y + a.z * b.z;
@@ -43,9 +42,9 @@ Vec3 Normalized(const Vec3& a) {
 
 void Mesh::AddTriangle(const Vec3& a, const Vec3& b, const Vec3& c,
                        const Vec3& normal, Color color) {
-  vertices.push_back(Vertex(a, normal, color));
-  vertices.push_back(Vertex(b, normal, color));
-  vertices.push_back(Vertex(c, normal, color));
+  vertices.push_back(MakeVertex(a, normal, color));
+  vertices.push_back(MakeVertex(b, normal, color));
+  vertices.push_back(MakeVertex(c, normal, color));
 }
 
 void Mesh::AddQuad(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d,

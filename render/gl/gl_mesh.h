@@ -38,6 +38,12 @@ struct MeshVertex {
   std::uint8_t color[4];
 };
 
+// Up, the ground's normal.
+inline constexpr Vec3 kUp{0.0, 0.0, 1.0};
+
+// The vertex at `p` with normal `n`, in single precision.
+MeshVertex MakeVertex(const Vec3& p, const Vec3& n, Color color);
+
 struct Mesh {
   std::vector<MeshVertex> vertices;  // three per triangle
 

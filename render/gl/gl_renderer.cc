@@ -38,13 +38,6 @@ void main() { frag_color = v_color; }
 // Towards the light: from above, a little to the south-east.
 constexpr float kLight[3] = {0.35f, -0.45f, 0.82f};
 
-// A vertex array with its buffer.
-struct GpuMesh {
-  GLuint vao = 0;
-  GLuint vbo = 0;
-  GLsizei count = 0;
-};
-
 }  // namespace
 
 std::string GlInfo::Describe() const {
@@ -58,6 +51,13 @@ std::string GlInfo::Describe() const {
 }
 
 struct GlRenderer::State {
+  // A vertex array with its buffer.
+  struct GpuMesh {
+    GLuint vao = 0;
+    GLuint vbo = 0;
+    GLsizei count = 0;
+  };
+
   std::unique_ptr<GlContext> context;
   GlFunctions gl;
   GlInfo info;

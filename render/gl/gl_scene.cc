@@ -21,7 +21,6 @@ constexpr double kCollisionZ = 0.02;
 constexpr double kWallThicknessM = 0.05;
 constexpr int kCircleSegments = 64;
 
-const Vec3 kUp{0.0, 0.0, 1.0};
 
 bool Finite(const Pose& pose) {
   return std::isfinite(pose.x) && std::isfinite(pose.y) &&

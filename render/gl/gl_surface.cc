@@ -5,12 +5,12 @@
 #include <limits>
 
 #include "render/plot/plot.h"
+#include "src/base/angles.h"
 #include "src/base/input_error.h"
 
 namespace safetrack {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 constexpr double kFootprint = 4.0;
 constexpr int kBaseGridLines = 10;
 constexpr double kFloor = -0.3;  // the base grid's height, per value range
@@ -65,14 +65,6 @@ void CheckGrid(const SurfaceGrid& grid) {
   }
 }
 
-MeshVertex Vertex(const Vec3& p, const Vec3& n, Color c) {
-  return {{static_cast<float>(p.x), static_cast<float>(p.y),
-           static_cast<float>(p.z)},
-          {static_cast<float>(n.x), static_cast<float>(n.y),
-           static_cast<float>(n.z)},
-          {c.r, c.g, c.b, c.a}};
-}
-
 }  // namespace
 
 Vec3 SurfacePoint(const SurfaceGrid& grid, const SurfaceOptions& options,
@@ -117,7 +109,7 @@ void BuildSurfaceMeshes(const SurfaceGrid& grid, const SurfaceOptions& options,
   std::vector<MeshVertex>& out = layers->opaque.vertices;
   out.reserve(6u * (columns - 1) * (rows - 1));
   auto corner = [&](int c, int r) {
-    return Vertex(points[r * columns + c], normal(c, r),
+    return MakeVertex(points[r * columns + c], normal(c, r),
                   colors[r * columns + c]);
   };
   for (int r = 0; r + 1 < rows; ++r) {

@@ -5,10 +5,11 @@
 #include <limits>
 #include <memory>
 
+#include "src/base/angles.h"
+
 namespace safetrack {
 namespace {
 
-constexpr double kPi = 3.141592653589793;
 
 }  // namespace
 

@@ -23,6 +23,8 @@
 namespace safetrack {
 
 enum class NoiseKind { kDefault, kNumpyLegacy, kOff };
+// numpy.random.seed takes seeds of 32 bits.
+inline constexpr std::uint64_t kMaxNumpyLegacySeed = 0xFFFFFFFFull;
 inline constexpr NameTable<NoiseKind, 3> kNoiseKindNames{{
     {NoiseKind::kDefault, "default"},
     {NoiseKind::kNumpyLegacy, "numpy-legacy"},

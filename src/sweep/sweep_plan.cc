@@ -26,7 +26,6 @@ constexpr std::int64_t kMaxSeedCount = 10'000'000;
 // Every case is a resolved scenario held in memory and written into
 // plan.json, so a few grid lines must not expand into millions of them.
 constexpr std::size_t kMaxCases = 10'000;
-constexpr std::uint64_t kMaxNumpySeed = 0xFFFFFFFFull;
 
 std::string QuotedTomlString(const std::string& text) {
   std::string out = "\"";
@@ -481,10 +480,10 @@ void CheckNumpySeeds(const TomlSection& s, const Scenario& scenario,
                      const std::string& case_name,
                      const std::vector<std::uint64_t>& seeds) {
   if (scenario.noise == NoiseKind::kNumpyLegacy &&
-      *std::max_element(seeds.begin(), seeds.end()) > kMaxNumpySeed) {
+      *std::max_element(seeds.begin(), seeds.end()) > kMaxNumpyLegacySeed) {
     s.Fail("seeds", "the numpy-legacy noise of case \"" + case_name +
                         "\" takes seeds up to " +
-                        std::to_string(kMaxNumpySeed));
+                        std::to_string(kMaxNumpyLegacySeed));
   }
 }
 
