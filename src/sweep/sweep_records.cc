@@ -117,16 +117,8 @@ RecordWriter::~RecordWriter() {
 }
 
 void RecordWriter::Append(const RunRecord& record) {
-  const std::string line = FormatRecordLine(record);
-  std::size_t written = 0;
-  while (written < line.size()) {
-    const ssize_t count =
-        ::write(fd_, line.data() + written, line.size() - written);
-    if (count < 0 && errno == EINTR) continue;
-    if (count <= 0) {
-      throw InputError(path_ + ": write failed: " + std::strerror(errno));
-    }
-    written += static_cast<std::size_t>(count);
+  if (!WriteAll(fd_, FormatRecordLine(record))) {
+    throw InputError(path_ + ": write failed: " + std::strerror(errno));
   }
   const auto now = std::chrono::steady_clock::now();
   if (now - last_sync_ >= sync_interval_) {
