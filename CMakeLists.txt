@@ -267,6 +267,35 @@ target_compile_options(safetrack_cli PRIVATE ${SAFETRACK_WARNINGS})
 target_link_libraries(safetrack_cli PUBLIC safetrack_core safetrack_render
   CLI11::CLI11)
 
+# The Python module (python/): the compiled _safetrack beside the package's
+# Python files in build/python/safetrack, so PYTHONPATH=build/python imports
+# it. Built for Debian's python3 (which has python3-numpy) unless
+# Python_EXECUTABLE names another; not in sanitizer or fuzzer builds (an
+# instrumented extension cannot be loaded by an uninstrumented python).
+option(SAFETRACK_PYTHON "Build the Python module (pybind11)" ON)
+if(SAFETRACK_PYTHON AND NOT SAFETRACK_SANITIZE AND NOT SAFETRACK_FUZZ)
+  if(NOT DEFINED Python_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python_EXECUTABLE /usr/bin/python3)
+  endif()
+  find_package(Python 3 REQUIRED COMPONENTS Interpreter Development.Module)
+  set(PYBIND11_FINDPYTHON ON)
+  find_package(pybind11 2.10 REQUIRED CONFIG)
+  # The module is a shared object: what it links must be position
+  # independent.
+  set_target_properties(safetrack_core PROPERTIES
+    POSITION_INDEPENDENT_CODE ON)
+  # NO_EXTRAS: no link-time optimization (slower to link, nothing to gain).
+  pybind11_add_module(_safetrack MODULE NO_EXTRAS python/safetrack_module.cc)
+  target_compile_options(_safetrack PRIVATE ${SAFETRACK_WARNINGS})
+  target_link_libraries(_safetrack PRIVATE safetrack_core)
+  set(SAFETRACK_PYTHON_DIR ${CMAKE_BINARY_DIR}/python)
+  set_target_properties(_safetrack PROPERTIES
+    LIBRARY_OUTPUT_DIRECTORY ${SAFETRACK_PYTHON_DIR}/safetrack)
+  # Copied at configure time, and again whenever it changes.
+  configure_file(${PROJECT_SOURCE_DIR}/python/safetrack/__init__.py
+                 ${SAFETRACK_PYTHON_DIR}/safetrack/__init__.py COPYONLY)
+endif()
+
 if(SAFETRACK_UNITY_BUILD)
   set_target_properties(safetrack_core safetrack_render safetrack_cli
     PROPERTIES UNITY_BUILD ON)

@@ -5,7 +5,8 @@
 #   ./dev.sh test                          install what is missing, build,
 #                                          run the whole test suite
 # Works from a clean clone on Debian 12, as root or with sudo. The packages
-# include what the tests use besides the build: Slurm and munge (a real
+# include the Python module's (pybind11, NumPy, pytest for its tests) and
+# what the tests use besides the build: Slurm and munge (a real
 # one-node cluster), poppler-utils (PDF text), Chromium (the HTML report),
 # clang, its runtime and llvm-symbolizer (tests/fuzz/run.sh, libFuzzer).
 set -euo pipefail
@@ -18,6 +19,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   libcairo2-dev libfreetype-dev libgif-dev libpng-dev
   libosmesa6-dev libegl-dev libgl-dev
+  pybind11-dev python3-dev python3-numpy python3-pytest
   slurm-wlm munge
   poppler-utils chromium
   clang libclang-rt-14-dev llvm

@@ -172,3 +172,16 @@ add_test(NAME consumer_test
           "CONSUMER_FLAGS=${SAFETRACK_CONSUMER_FLAGS}"
           bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/consumer_test.sh)
 set_tests_properties(consumer_test PROPERTIES TIMEOUT 300)
+
+# The Python module (pytest, Debian's python3-pytest): runs saved from Python
+# are the command line's folders byte for byte, a Python controller repeats
+# the built-in P controller bit for bit and the starter's own loop, errors
+# carry the command line's messages, a controller's exception propagates,
+# and the GIL is released while a run simulates.
+if(TARGET _safetrack)
+  add_test(NAME python_module_test
+    COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider
+            ${CMAKE_CURRENT_SOURCE_DIR}/python/test_module.py)
+  set_tests_properties(python_module_test PROPERTIES ENVIRONMENT
+    "PYTHONPATH=${SAFETRACK_PYTHON_DIR};SAFETRACK=$<TARGET_FILE:safetrack>;PYTHONDONTWRITEBYTECODE=1")
+endif()

@@ -1,0 +1,158 @@
+"""The Python module against the command line and the course starter.
+
+Run by ctest (python_module_test) with PYTHONPATH=build/python and
+SAFETRACK set to the binary; by hand:
+    PYTHONPATH=build/python SAFETRACK=build/safetrack \
+        /usr/bin/python3 -m pytest tests/python
+"""
+import os
+import subprocess
+import sys
+import threading
+import time
+
+import numpy as np
+import pytest
+
+import safetrack
+
+sys.path.insert(0, os.path.dirname(__file__))
+import starter  # noqa: E402  (the course's own loop, kept as it was)
+
+SAFETRACK = os.environ.get("SAFETRACK", "build/safetrack")
+
+
+def python_p_controller(state, reference, k):
+    """The starter's P law, written as a user would."""
+    dx, dy = state[0] - reference[0], state[1] - reference[1]
+    v = 0.55 * np.sqrt(dx * dx + dy * dy)
+    w = 1.0 * ((reference[2] - state[2] + np.pi) % (2 * np.pi) - np.pi)
+    return v, w
+
+
+def test_default_scenario_is_the_cli_s(tmp_path):
+    subprocess.run([SAFETRACK, "run", "--steps", "3", "--no-gif", "--no-report",
+                    "--no-timing", "--out", str(tmp_path / "cli"), "-q"],
+                   check=True)
+    scenario = safetrack.Scenario()
+    scenario._scenario.set_steps(3)
+    assert scenario.to_toml() == (tmp_path / "cli" / "scenario.toml").read_text()
+    assert scenario.steps == 3 and scenario.dt == 0.5 and scenario.name == "pr3"
+
+
+@pytest.mark.parametrize("controller", ["p", "cec", "gpi"])
+def test_a_saved_run_is_the_cli_s_folder(tmp_path, controller):
+    args = ["--controller", controller, "--seed", "4", "--steps", "30"]
+    overrides = {}
+    if controller == "gpi":
+        # A small grid, solved in a moment (and cached under out/gpi).
+        overrides = {"gpi.error_points": [9, 9], "gpi.heading_points": 8,
+                     "gpi.lookahead_v_points": 5, "gpi.lookahead_w_points": 5}
+        for key, value in overrides.items():
+            text = safetrack._toml_value(value)
+            args += ["--set", f"{key}={text}"]
+    subprocess.run([SAFETRACK, "run", *args, "--no-gif", "--no-report",
+                    "--no-timing", "--out", str(tmp_path / "cli"), "-q"],
+                   check=True, cwd=tmp_path)
+    cwd = os.getcwd()
+    os.chdir(tmp_path)  # the GPI policy cache is relative, as the CLI's
+    try:
+        run = safetrack.simulate(safetrack.Scenario(overrides=overrides),
+                                 controller, seed=4, steps=30)
+    finally:
+        os.chdir(cwd)
+    written = run.save(tmp_path / "py")
+    assert sorted(written) == sorted(
+        f for f in os.listdir(tmp_path / "cli") if f != "run.json")
+    for name in written:
+        assert (tmp_path / "py" / name).read_bytes() == \
+            (tmp_path / "cli" / name).read_bytes(), name
+    assert run.states.shape == (31, 3)
+    assert run.references.shape == (31, 3)
+    assert run.controls.shape == (30, 2)
+    assert run.times[-1] == 15.0
+    assert run.metrics["controller"] == controller
+    assert run.metrics["seed"] == 4
+
+
+def test_a_python_controller_repeats_the_built_in_p_bit_for_bit():
+    builtin = safetrack.simulate(controller="p", seed=10, noise="numpy-legacy")
+    own = safetrack.simulate(controller=python_p_controller, seed=10,
+                             noise="numpy-legacy")
+    assert np.array_equal(builtin.states, own.states)
+    assert np.array_equal(builtin.controls, own.controls)
+    assert own.metrics["controller"] == "python"
+    assert own.metrics["position_error_mean"] == \
+        builtin.metrics["position_error_mean"]
+
+
+def test_the_numpy_legacy_stream_repeats_the_starter_s_run():
+    states, error = starter.run(10)
+    run = safetrack.simulate(controller="p", seed=10, noise="numpy-legacy")
+    assert run.states.shape == states.shape
+    np.testing.assert_allclose(run.states, states, rtol=0, atol=1e-12)
+
+
+def test_controls_are_clipped_as_the_simulator_clips_them():
+    run = safetrack.simulate(controller=lambda s, r, k: (5.0, -3.0), steps=4,
+                             noise="off")
+    assert np.array_equal(run.requested, np.tile([5.0, -3.0], (4, 1)))
+    assert np.array_equal(run.controls, np.tile([1.0, -1.0], (4, 1)))
+
+
+def test_errors_carry_the_command_line_s_messages(tmp_path):
+    with pytest.raises(ValueError, match=r"cec\.horizn: unknown key \(did you "
+                                         r"mean 'cec\.horizon'\?\)"):
+        safetrack.Scenario(overrides={"cec.horizn": 3})
+    with pytest.raises(ValueError, match=r"cec\.horizon: expected an integer "
+                                         r"from 1 to 500"):
+        safetrack.Scenario(overrides={"cec.horizon": 0})
+    with pytest.raises(FileNotFoundError):
+        safetrack.Scenario(tmp_path / "nowhere.toml")
+    bad = tmp_path / "bad.toml"
+    bad.write_text("[time]\ndt = \"fast\"\n")
+    with pytest.raises(ValueError, match="bad.toml:2"):
+        safetrack.Scenario(bad)
+    with pytest.raises(ValueError, match="seed"):
+        safetrack.simulate(controller="p", seed=-1)
+    with pytest.raises(ValueError, match="controller.kind"):
+        safetrack.simulate(controller="lqr")
+    with pytest.raises(TypeError, match="two numbers"):
+        safetrack.simulate(controller=lambda s, r, k: "fast", steps=3)
+
+
+def test_an_exception_in_a_controller_propagates_and_stops_it(tmp_path):
+    calls = []
+
+    def failing(state, reference, k):
+        calls.append(k)
+        if k == 3:
+            raise RuntimeError("boom at step 3")
+        return 0.1, 0.0
+
+    with pytest.raises(RuntimeError, match="boom at step 3"):
+        safetrack.simulate(controller=failing, steps=50)
+    assert calls == [0, 1, 2, 3]  # never called again after it raised
+
+
+def test_the_gil_is_released_while_a_run_simulates():
+    # A long CEC run (T = 60, 600 steps); a Python thread counts meanwhile.
+    scenario = safetrack.Scenario(overrides={"cec.horizon": 60})
+    ticks = []
+    done = threading.Event()
+
+    def count():
+        while not done.is_set():
+            ticks.append(time.monotonic())
+            time.sleep(0.001)
+
+    thread = threading.Thread(target=count)
+    thread.start()
+    start = time.monotonic()
+    safetrack.simulate(scenario, "cec", steps=600)
+    elapsed = time.monotonic() - start
+    done.set()
+    thread.join()
+    during = [t for t in ticks if start <= t <= start + elapsed]
+    # Held throughout, the thread could not have ticked at all.
+    assert elapsed > 0.2 and len(during) > 10, (elapsed, len(during))
