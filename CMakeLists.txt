@@ -282,12 +282,12 @@ if(SAFETRACK_PYTHON AND NOT SAFETRACK_SANITIZE AND NOT SAFETRACK_FUZZ)
   find_package(pybind11 2.10 REQUIRED CONFIG)
   # The module is a shared object: what it links must be position
   # independent.
-  set_target_properties(safetrack_core PROPERTIES
+  set_target_properties(safetrack_core safetrack_render PROPERTIES
     POSITION_INDEPENDENT_CODE ON)
   # NO_EXTRAS: no link-time optimization (slower to link, nothing to gain).
   pybind11_add_module(_safetrack MODULE NO_EXTRAS python/safetrack_module.cc)
   target_compile_options(_safetrack PRIVATE ${SAFETRACK_WARNINGS})
-  target_link_libraries(_safetrack PRIVATE safetrack_core)
+  target_link_libraries(_safetrack PRIVATE safetrack_core safetrack_render)
   set(SAFETRACK_PYTHON_DIR ${CMAKE_BINARY_DIR}/python)
   set_target_properties(_safetrack PROPERTIES
     LIBRARY_OUTPUT_DIRECTORY ${SAFETRACK_PYTHON_DIR}/safetrack)

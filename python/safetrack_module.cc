@@ -15,6 +15,7 @@
 #include <utility>
 #include <vector>
 
+#include "render/animation/animation_output.h"
 #include "src/base/input_error.h"
 #include "src/base/interrupt.h"
 #include "src/model/reference.h"
@@ -160,6 +161,10 @@ PYBIND11_MODULE(_safetrack, m) {
       .def("to_toml", [](const Scenario& s) { return FormatScenarioToml(s); })
       .def_property_readonly("name", [](const Scenario& s) { return s.name; })
       .def_property_readonly("steps", &Scenario::steps)
+      .def_property_readonly("view",
+                             [](const Scenario& s) {
+                               return std::string(ToString(s.render.view));
+                             })
       .def_property_readonly("dt",
                              [](const Scenario& s) { return s.dt_seconds; });
   m.def("default_scenario", [] { return DefaultScenario(); });
@@ -229,8 +234,37 @@ PYBIND11_MODULE(_safetrack, m) {
            [](const PyRun& run) {
              return FormatTrajectoryCsv(run.outcome.record);
            })
-      .def("save", [](const PyRun& run, const std::string& folder) {
-        return WriteRunFiles(run.scenario, run.outcome, folder);
+      .def("save",
+           [](const PyRun& run, const std::string& folder) {
+             return WriteRunFiles(run.scenario, run.outcome, folder);
+           })
+      .def("render", [](const PyRun& run, const std::string& path, int step,
+                        const std::string& size, double fps, int stride,
+                        bool progress) {
+        AnimationRequest request;
+        request.record = &run.outcome.record;
+        request.world = &run.scenario.world;
+        request.settings = run.scenario.render;
+        if (!size.empty() && !ParseImageSize(size, &request.settings.width_px,
+                                             &request.settings.height_px)) {
+          throw InputError("size: expected WxH with sides from " +
+                           std::to_string(kMinImageSide) + " to " +
+                           std::to_string(kMaxImageSide) + ", found '" + size +
+                           "'");
+        }
+        if (fps > 0) request.settings.fps = std::min(fps, 100.0);
+        if (stride > 0) request.settings.stride = stride;
+        request.margin_m = DrawnMargin(run.scenario);
+        request.progress = progress;
+        py::gil_scoped_release release;
+        if (step >= 0) {
+          WriteFrame(request, step, path);
+          return std::vector<std::string>{path};
+        }
+        CheckAnimationCost(request.settings,
+                           static_cast<int>(run.outcome.record.samples.size()),
+                           path);
+        return WriteAnimation(request, path);
       });
 
   m.def("simulate_builtin", [](const Scenario& scenario, bool measure_time) {

@@ -149,6 +149,24 @@ class Run:
         """
         return self._run.save(os.fspath(folder))
 
+    def render(self, out: Union[str, os.PathLike], *, step: Optional[int] = None,
+               size: Optional[str] = None, fps: Optional[float] = None,
+               stride: Optional[int] = None) -> Sequence[str]:
+        """Draws the run's top view as ``safetrack render`` draws its folder:
+        a GIF for a ``.gif`` path, else a folder of PNG frames, or with
+        ``step`` the one frame of that step as PNG. ``size`` is ``"WxH"``;
+        ``fps`` and ``stride`` as ``render.fps`` and ``render.stride``.
+        Returns the files written. The GIL is released while it draws.
+        """
+        if step is not None and (not isinstance(step, (int, np.integer)) or step < 0):
+            raise ValueError(f"step: expected an integer >= 0, found {step!r}")
+        if self._run.scenario.view == "3d":
+            raise ValueError("the 3D view is not drawn from Python yet; "
+                             "use safetrack render --view 3d on the saved run")
+        return self._run.render(os.fspath(out), -1 if step is None else int(step),
+                                size or "", float(fps or 0), int(stride or 0),
+                                False)
+
     def __repr__(self) -> str:
         return f"Run(steps={len(self.controls)}, controller={self.metrics['controller']!r})"
 

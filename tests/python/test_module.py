@@ -156,3 +156,27 @@ def test_the_gil_is_released_while_a_run_simulates():
     during = [t for t in ticks if start <= t <= start + elapsed]
     # Held throughout, the thread could not have ticked at all.
     assert elapsed > 0.2 and len(during) > 10, (elapsed, len(during))
+
+
+def test_a_run_renders_as_the_command_line_renders_its_folder(tmp_path):
+    run = safetrack.simulate(controller="cec", seed=4, steps=40)
+    run.save(tmp_path / "run")
+    assert run.render(tmp_path / "py.gif", size="200x200") == \
+        [str(tmp_path / "py.gif")]
+    run.render(tmp_path / "py.png", step=20, size="200x200")
+    csv = str(tmp_path / "run" / "trajectory.csv")
+    subprocess.run([SAFETRACK, "render", csv, "--size", "200x200", "--out",
+                    str(tmp_path / "cli.gif"), "-q"], check=True)
+    subprocess.run([SAFETRACK, "render", csv, "--size", "200x200", "--step",
+                    "20", "--out", str(tmp_path / "cli.png"), "-q"], check=True)
+    assert (tmp_path / "py.gif").read_bytes() == (tmp_path / "cli.gif").read_bytes()
+    assert (tmp_path / "py.png").read_bytes() == (tmp_path / "cli.png").read_bytes()
+    with pytest.raises(ValueError, match="size: expected WxH"):
+        run.render(tmp_path / "x.gif", size="1x1")
+    with pytest.raises(ValueError, match="step"):
+        run.render(tmp_path / "x.png", step=99)
+    in_3d = safetrack.simulate(
+        safetrack.Scenario(overrides={"render.view": "3d"}), "p", steps=3)
+    with pytest.raises(ValueError, match="3D view"):
+        in_3d.render(tmp_path / "x.gif")
+    assert not (tmp_path / "x.gif").exists() and not (tmp_path / "x.png").exists()
