@@ -292,8 +292,10 @@ if(SAFETRACK_PYTHON AND NOT SAFETRACK_SANITIZE AND NOT SAFETRACK_FUZZ)
   set_target_properties(_safetrack PROPERTIES
     LIBRARY_OUTPUT_DIRECTORY ${SAFETRACK_PYTHON_DIR}/safetrack)
   # Copied at configure time, and again whenever it changes.
-  configure_file(${PROJECT_SOURCE_DIR}/python/safetrack/__init__.py
-                 ${SAFETRACK_PYTHON_DIR}/safetrack/__init__.py COPYONLY)
+  foreach(file __init__.py snapshot.py)
+    configure_file(${PROJECT_SOURCE_DIR}/python/safetrack/${file}
+                   ${SAFETRACK_PYTHON_DIR}/safetrack/${file} COPYONLY)
+  endforeach()
 endif()
 
 if(SAFETRACK_UNITY_BUILD)

@@ -10,12 +10,14 @@
 #include <pybind11/stl.h>
 
 #include <exception>
+#include <filesystem>
 #include <memory>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include "render/animation/animation_output.h"
+#include "render/snapshot/snapshot_image_files.h"
 #include "src/base/input_error.h"
 #include "src/base/interrupt.h"
 #include "src/model/reference.h"
@@ -25,6 +27,9 @@
 #include "src/sim/metrics.h"
 #include "src/sim/safety_filter.h"
 #include "src/sim/simulator.h"
+#include "src/snapshot/snapshot_check.h"
+#include "src/snapshot/snapshot_options.h"
+#include "src/snapshot/snapshot_report.h"
 
 namespace py = pybind11;
 
@@ -266,6 +271,42 @@ PYBIND11_MODULE(_safetrack, m) {
                            path);
         return WriteAnimation(request, path);
       });
+
+  // A snapshot check as `safetrack snapshot check` makes it: tolerances
+  // from GOLDEN/snapshot.toml, then the assignments; returns the status
+  // ("match", "differ" or "error"), the report and the diff folder.
+  m.def("snapshot_check", [](const std::string& golden,
+                             const std::string& fresh,
+                             const std::vector<std::string>& assignments,
+                             const std::string& diff_folder, bool write_diffs,
+                             bool verbose) {
+    const std::filesystem::path golden_path(golden);
+    SnapshotCheckOptions options;
+    options.tolerances =
+        LoadSnapshotOptions(std::filesystem::is_directory(golden_path)
+                                ? golden
+                                : golden_path.parent_path().string());
+    for (const std::string& assignment : assignments) {
+      ApplySnapshotOverride(assignment, &options.tolerances);
+    }
+    options.diff_folder = diff_folder;
+    options.write_diffs = write_diffs;
+    SnapshotCheckResult result;
+    {
+      py::gil_scoped_release release;
+      result = CheckSnapshot(golden, fresh, options, SnapshotImageFiles());
+    }
+    const std::string report = FormatSnapshotReport(result, verbose);
+    const char* status = result.status() == SnapshotStatus::kMatch    ? "match"
+                         : result.status() == SnapshotStatus::kDiffer ? "differ"
+                                                                      : "error";
+    return py::make_tuple(status, report, result.diff_folder);
+  });
+  m.def("snapshot_update",
+        [](const std::string& golden, const std::string& fresh) {
+          py::gil_scoped_release release;
+          return UpdateSnapshot(golden, fresh);
+        });
 
   m.def("simulate_builtin", [](const Scenario& scenario, bool measure_time) {
     PyRun run{scenario, {}};

@@ -24,7 +24,7 @@ import numpy as np
 
 from . import _safetrack
 
-__all__ = ["Scenario", "Run", "simulate"]
+__all__ = ["Scenario", "Run", "simulate", "snapshot"]
 
 ControllerFunction = Callable[[np.ndarray, np.ndarray, int], Tuple[float, float]]
 
@@ -204,3 +204,6 @@ def simulate(scenario: Optional[Scenario] = None,
         return Run(_safetrack.simulate_builtin(resolved._scenario, measure_time))
     return Run(_safetrack.simulate_callable(resolved._scenario, controller,
                                             measure_time))
+
+
+from . import snapshot  # noqa: E402  (uses _toml_value above)

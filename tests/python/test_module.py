@@ -180,3 +180,29 @@ def test_a_run_renders_as_the_command_line_renders_its_folder(tmp_path):
     with pytest.raises(ValueError, match="3D view"):
         in_3d.render(tmp_path / "x.gif")
     assert not (tmp_path / "x.gif").exists() and not (tmp_path / "x.png").exists()
+
+
+def test_snapshots_of_runs_from_python(tmp_path):
+    from safetrack import snapshot
+    golden = tmp_path / "golden"
+    run = safetrack.simulate(controller="p", seed=2, steps=20)
+    assert sorted(snapshot.update(golden, run)) == ["metrics.json",
+                                                     "trajectory.csv"]
+    same = snapshot.check(golden, run)
+    assert same and same.status == "match"
+    assert "result: all 2 files match" in str(same)
+    other = safetrack.simulate(controller="p", seed=3, steps=20)
+    differ = snapshot.check(golden, other)
+    assert not differ and differ.status == "differ"
+    assert "DIFFERS" in str(differ) and "starter_error" in str(differ)
+    assert differ.diff_folder == str(golden) + ".snapshot-diff"
+    assert os.path.isdir(differ.diff_folder)
+    # Tolerances as --set gives them; a folder saved from Python works too.
+    loose = snapshot.check(golden, other, set={"trajectory.abs": 10.0,
+                                               "metrics.abs": 1e9},
+                           write_diffs=False)
+    assert loose, str(loose)
+    other.save(tmp_path / "other")
+    assert not snapshot.check(golden, tmp_path / "other", write_diffs=False)
+    with pytest.raises(ValueError, match="nowhere"):
+        snapshot.check(tmp_path / "nowhere", run)
