@@ -14,9 +14,19 @@ trap '[ -n "$pid" ] && kill -9 "$pid" 2>/dev/null; rm -rf "$work"' EXIT
 # interrupt_after CONDITION_COMMAND: waits (up to 20 s) until the condition
 # holds, sends SIGINT to $pid, and sets $code and $stop_ms (how long the
 # process took to exit after the signal).
+# A background job of a script starts with SIGINT ignored until safetrack
+# installs its handler; a signal sent before that (a slow start, under
+# AddressSanitizer) would be lost, so the condition is looked at only once
+# /proc says the handler is there (SigCgt has SIGINT's bit, 0x2).
+handler_installed() {
+  local mask
+  mask=$(awk '/^SigCgt:/ { print $2 }' "/proc/$pid/status" 2>/dev/null)
+  [ -n "$mask" ] && (((16#$mask & 2) != 0))
+}
+
 interrupt_after() {
   for _ in $(seq 1 1000); do
-    eval "$1" && break
+    handler_installed && eval "$1" && break
     kill -0 "$pid" 2>/dev/null || break
     sleep 0.02
   done
@@ -87,8 +97,9 @@ interrupt_after '[ -n "$(ls -A "$work/rep/figures" 2>/dev/null)" ]'
   fail "an interrupted report wrote its page"
 find "$work/rep" -name '.*.tmp.*' | grep -q . && fail "an interrupted report left temporaries"
 
-# The report interrupted at several points (it takes about 2 s at 600 dpi):
-# before its first figure, among the figures and near its end.
+# The report interrupted at several points (it takes about 2 s at 600 dpi),
+# counted from the moment its handler is installed: before its first
+# figure, among the figures and near its end.
 for delay in 0.05 0.4 0.9; do
   rm -rf "$work/rep"
   "$SAFETRACK" report "$work/draw" --out "$work/rep" --dpi 600 -q 2>"$work/rep.err" &
