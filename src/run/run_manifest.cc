@@ -112,11 +112,19 @@ RunManifest ParseRunManifest(const std::string& text,
     m.command = json.at("command").get<std::vector<std::string>>();
     m.scenario = json.at("scenario").get<std::string>();
     m.controller = json.at("controller").get<std::string>();
-    m.seed = json.at("seed").get<std::uint64_t>();
+    // Counts must be unsigned integers as written: nlohmann would convert
+    // a float such as 2e106 without a check (undefined behaviour).
+    auto unsigned_of = [&source](const nlohmann::json& value, const char* key) {
+      if (!value.is_number_unsigned()) {
+        throw InputError(source + ": " + key + ": expected an integer >= 0");
+      }
+      return value.get<std::uint64_t>();
+    };
+    m.seed = unsigned_of(json.at("seed"), "seed");
     m.scenario_sha256 = json.at("scenario_sha256").get<std::string>();
     for (const auto& f : json.at("files")) {
       ManifestFile file{f.at("path").get<std::string>(),
-                        f.at("bytes").get<std::uint64_t>(),
+                        unsigned_of(f.at("bytes"), "files.bytes"),
                         f.at("sha256").get<std::string>()};
       // Paths stay inside the folder: a manifest never names ../ or /.
       const fs::path p(file.path);

@@ -585,7 +585,17 @@ PlanFile ParsePlanJson(const std::string& text, const std::string& source) {
     plan.name = json.at("name").get<std::string>();
     plan.notes = json.at("notes").get<std::string>();
     plan.measure_time = json.at("measure_time").get<bool>();
-    plan.seeds = json.at("seeds").get<std::vector<std::uint64_t>>();
+    // Each seed must be an unsigned integer as written: nlohmann would
+    // convert a float such as 2e106 without a check (undefined behaviour).
+    const Json& seeds = json.at("seeds");
+    if (!seeds.is_array())
+      throw InputError(source + ": seeds: expected a list");
+    for (const Json& seed : seeds) {
+      if (!seed.is_number_unsigned()) {
+        throw InputError(source + ": seeds: expected integers >= 0");
+      }
+      plan.seeds.push_back(seed.get<std::uint64_t>());
+    }
     plan.metrics = json.at("metrics").get<std::vector<std::string>>();
     plan.reported_metric = json.at("reported_metric").get<std::string>();
     for (const Json& entry : json.at("cases")) {
@@ -597,8 +607,16 @@ PlanFile ParsePlanJson(const std::string& text, const std::string& source) {
       c.scenario_toml = entry.at("scenario").get<std::string>();
       plan.cases.push_back(std::move(c));
     }
-    out.shard_index = json.at("shard").at("index").get<int>();
-    out.shard_count = json.at("shard").at("count").get<int>();
+    for (auto [key, value] : {std::pair{"index", &out.shard_index},
+                              std::pair{"count", &out.shard_count}}) {
+      const Json& number = json.at("shard").at(key);
+      if (!number.is_number_unsigned() ||
+          number.get<std::uint64_t>() > std::uint64_t{1} << 30) {
+        throw InputError(source + ": shard." + key +
+                         ": expected an integer from 0 to 2^30");
+      }
+      *value = static_cast<int>(number.get<std::uint64_t>());
+    }
     out.hash = PlanHash(plan);
     if (json.at("hash").get<std::string>() != HashText(out.hash)) {
       throw InputError(source +

@@ -66,6 +66,22 @@ TEST(RunManifestTest, RefusesPathsOutsideTheFolderAndOtherFormats) {
   EXPECT_THROW(ParseRunManifest("{", "run.json"), InputError);
 }
 
+TEST(RunManifestTest, RefusesCountsThatAreNotUnsignedIntegers) {
+  RunManifest m;
+  m.seed = 3;
+  m.files = {{"a.csv", 12, Sha256Hex("a")}};
+  const std::string good = FormatRunManifest(m);
+  for (const auto& [from, to] :
+       {std::pair<std::string, std::string>{"\"seed\": 3", "\"seed\": 2e106"},
+        {"\"seed\": 3", "\"seed\": -3"},
+        {"\"bytes\": 12", "\"bytes\": 1.5"}}) {
+    std::string changed = good;
+    ASSERT_NE(changed.find(from), std::string::npos) << from;
+    changed.replace(changed.find(from), from.size(), to);
+    EXPECT_THROW(ParseRunManifest(changed, "run.json"), InputError) << to;
+  }
+}
+
 TEST_F(RunFolderTest, ManifestIsRemovedAtTheStartAndWrittenLast) {
   Write("trajectory.csv", "step\n0\n");
   Write("frames/frame_0000.png", "png");

@@ -322,5 +322,21 @@ TEST(SweepPlanTest, APlanJsonOfMoreRunsThanASweepMayHaveIsRefused) {
   EXPECT_NO_THROW(ParsePlanJson(plan_of(3, 4), "plan.json"));
 }
 
+TEST(SweepPlanTest, APlanJsonSeedOrShardThatIsNotAnUnsignedIntegerIsRefused) {
+  // The fuzzer's finding: nlohmann converted the float 2e106 to an integer
+  // without a check (undefined behaviour).
+  const std::string text = FormatPlanJson(Parse(kGridSweep).plan, 0, 1);
+  for (const auto& [from, to] :
+       {std::pair<std::string, std::string>{"\n    4,", "\n    2e106,"},
+        {"\n    4,", "\n    -4,"},
+        {"\"index\": 0", "\"index\": 0.5"},
+        {"\"count\": 1", "\"count\": 1e300"}}) {
+    std::string changed = text;
+    ASSERT_NE(changed.find(from), std::string::npos) << from;
+    changed.replace(changed.find(from), from.size(), to);
+    EXPECT_THROW(ParsePlanJson(changed, "plan.json"), InputError) << to;
+  }
+}
+
 }  // namespace
 }  // namespace safetrack
