@@ -10,7 +10,6 @@
 #include <pybind11/stl.h>
 
 #include <exception>
-#include <filesystem>
 #include <memory>
 #include <string>
 #include <utility>
@@ -122,20 +121,31 @@ struct PyRun {
   RunOutcome outcome;
 };
 
-py::array_t<double> SampleColumns(
-    const TrajectoryRecord& record, bool controls_only,
-    const std::function<void(const TrajectorySample&, double*)>& row,
-    int width) {
-  std::size_t rows = 0;
-  for (const TrajectorySample& s : record.samples) {
-    if (!controls_only || s.has_control) ++rows;
-  }
-  py::array_t<double> array({rows, static_cast<std::size_t>(width)});
+// One row per sample (or per step with a control): the pose (x, y, theta)
+// or the control (v, w) a member of TrajectorySample holds.
+py::array_t<double> PoseColumns(const TrajectoryRecord& record,
+                                Pose TrajectorySample::*member) {
+  py::array_t<double> array({record.samples.size(), std::size_t{3}});
   double* out = array.mutable_data();
   for (const TrajectorySample& s : record.samples) {
-    if (controls_only && !s.has_control) continue;
-    row(s, out);
-    out += width;
+    const Pose& pose = s.*member;
+    *out++ = pose.x;
+    *out++ = pose.y;
+    *out++ = pose.theta_radians;
+  }
+  return array;
+}
+
+py::array_t<double> ControlColumns(const TrajectoryRecord& record,
+                                   Control TrajectorySample::*member) {
+  std::size_t rows = 0;
+  for (const TrajectorySample& s : record.samples) rows += s.has_control;
+  py::array_t<double> array({rows, std::size_t{2}});
+  double* out = array.mutable_data();
+  for (const TrajectorySample& s : record.samples) {
+    if (!s.has_control) continue;
+    *out++ = (s.*member).v;
+    *out++ = (s.*member).w_radians;
   }
   return array;
 }
@@ -179,45 +189,25 @@ PYBIND11_MODULE(_safetrack, m) {
   py::class_<PyRun>(m, "_Run")
       .def_property_readonly("states",
                              [](const PyRun& run) {
-                               return SampleColumns(
-                                   run.outcome.record, false,
-                                   [](const TrajectorySample& s, double* o) {
-                                     o[0] = s.pose.x;
-                                     o[1] = s.pose.y;
-                                     o[2] = s.pose.theta_radians;
-                                   },
-                                   3);
+                               return PoseColumns(run.outcome.record,
+                                                  &TrajectorySample::pose);
                              })
       .def_property_readonly("references",
                              [](const PyRun& run) {
-                               return SampleColumns(
-                                   run.outcome.record, false,
-                                   [](const TrajectorySample& s, double* o) {
-                                     o[0] = s.reference.x;
-                                     o[1] = s.reference.y;
-                                     o[2] = s.reference.theta_radians;
-                                   },
-                                   3);
+                               return PoseColumns(run.outcome.record,
+                                                  &TrajectorySample::reference);
                              })
       .def_property_readonly("controls",
                              [](const PyRun& run) {
-                               return SampleColumns(
-                                   run.outcome.record, true,
-                                   [](const TrajectorySample& s, double* o) {
-                                     o[0] = s.control.v;
-                                     o[1] = s.control.w_radians;
-                                   },
-                                   2);
+                               return ControlColumns(
+                                   run.outcome.record,
+                                   &TrajectorySample::control);
                              })
       .def_property_readonly("requested",
                              [](const PyRun& run) {
-                               return SampleColumns(
-                                   run.outcome.record, true,
-                                   [](const TrajectorySample& s, double* o) {
-                                     o[0] = s.requested.v;
-                                     o[1] = s.requested.w_radians;
-                                   },
-                                   2);
+                               return ControlColumns(
+                                   run.outcome.record,
+                                   &TrajectorySample::requested);
                              })
       .def_property_readonly("times",
                              [](const PyRun& run) {
@@ -235,32 +225,23 @@ PYBIND11_MODULE(_safetrack, m) {
            [](const PyRun& run) {
              return FormatMetricsJson(run.outcome.metrics);
            })
-      .def("trajectory_csv",
-           [](const PyRun& run) {
-             return FormatTrajectoryCsv(run.outcome.record);
-           })
       .def("save",
            [](const PyRun& run, const std::string& folder) {
              return WriteRunFiles(run.scenario, run.outcome, folder);
            })
       .def("render", [](const PyRun& run, const std::string& path, int step,
-                        const std::string& size, double fps, int stride,
-                        bool progress) {
+                        const std::string& size, double fps, int stride) {
         AnimationRequest request;
         request.record = &run.outcome.record;
         request.world = &run.scenario.world;
         request.settings = run.scenario.render;
-        if (!size.empty() && !ParseImageSize(size, &request.settings.width_px,
-                                             &request.settings.height_px)) {
-          throw InputError("size: expected WxH with sides from " +
-                           std::to_string(kMinImageSide) + " to " +
-                           std::to_string(kMaxImageSide) + ", found '" + size +
-                           "'");
+        if (!size.empty()) {
+          ParseImageSizeOrThrow(size, "size", &request.settings.width_px,
+                                &request.settings.height_px);
         }
         if (fps > 0) request.settings.fps = std::min(fps, 100.0);
         if (stride > 0) request.settings.stride = stride;
         request.margin_m = DrawnMargin(run.scenario);
-        request.progress = progress;
         py::gil_scoped_release release;
         if (step >= 0) {
           WriteFrame(request, step, path);
@@ -280,12 +261,8 @@ PYBIND11_MODULE(_safetrack, m) {
                              const std::vector<std::string>& assignments,
                              const std::string& diff_folder, bool write_diffs,
                              bool verbose) {
-    const std::filesystem::path golden_path(golden);
     SnapshotCheckOptions options;
-    options.tolerances =
-        LoadSnapshotOptions(std::filesystem::is_directory(golden_path)
-                                ? golden
-                                : golden_path.parent_path().string());
+    options.tolerances = LoadSnapshotOptions(golden);
     for (const std::string& assignment : assignments) {
       ApplySnapshotOverride(assignment, &options.tolerances);
     }

@@ -164,8 +164,7 @@ class Run:
             raise ValueError("the 3D view is not drawn from Python yet; "
                              "use safetrack render --view 3d on the saved run")
         return self._run.render(os.fspath(out), -1 if step is None else int(step),
-                                size or "", float(fps or 0), int(stride or 0),
-                                False)
+                                size or "", float(fps or 0), int(stride or 0))
 
     def __repr__(self) -> str:
         return f"Run(steps={len(self.controls)}, controller={self.metrics['controller']!r})"

@@ -43,19 +43,21 @@ int ReadFromMemory(GifFileType* gif, GifByteType* out, int length) {
   return static_cast<int>(n);
 }
 
-[[noreturn]] void FailCorrupt(const std::string& source, int error) {
+// giflib's words for an error code.
+std::string GifReason(int error) {
   const char* reason = GifErrorString(error);
-  throw InputError(source + ": corrupt GIF: " +
-                   (reason != nullptr ? reason : "unknown error"));
+  return reason != nullptr ? reason : "unknown error";
+}
+
+[[noreturn]] void FailCorrupt(const std::string& source, int error) {
+  throw InputError(source + ": corrupt GIF: " + GifReason(error));
 }
 
 GifHandle OpenGif(MemoryReader* reader, const std::string& source) {
   int error = 0;
   GifHandle gif(DGifOpen(reader, ReadFromMemory, &error));
   if (gif == nullptr) {
-    const char* reason = GifErrorString(error);
-    throw InputError(source + ": cannot read GIF: " +
-                     (reason != nullptr ? reason : "unknown error"));
+    throw InputError(source + ": cannot read GIF: " + GifReason(error));
   }
   if (static_cast<long>(gif->SWidth) * gif->SHeight > kMaxCanvasPixels) {
     throw InputError(source + ": GIF canvas too large");

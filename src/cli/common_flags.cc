@@ -14,11 +14,9 @@ void RenderFlags::ApplyTo(RenderSettings* settings) const {
   if (fps > 0) settings->fps = fps;
   if (stride > 0) settings->stride = stride;
   if (loop >= 0) settings->loop = loop;
-  if (!size.empty() &&
-      !ParseImageSize(size, &settings->width_px, &settings->height_px)) {
-    throw InputError("--size: expected WxH with sides from " +
-                     std::to_string(kMinImageSide) + " to " +
-                     std::to_string(kMaxImageSide) + ", found '" + size + "'");
+  if (!size.empty()) {
+    ParseImageSizeOrThrow(size, "--size", &settings->width_px,
+                          &settings->height_px);
   }
 }
 

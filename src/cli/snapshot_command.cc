@@ -13,10 +13,7 @@ namespace fs = std::filesystem;
 namespace {
 
 SnapshotOptions ResolveOptions(const SnapshotFlags& flags) {
-  const fs::path golden(flags.golden);
-  SnapshotOptions options = LoadSnapshotOptions(
-      fs::is_directory(golden) ? golden.string()
-                               : golden.parent_path().string());
+  SnapshotOptions options = LoadSnapshotOptions(flags.golden);
   for (const std::string& assignment : flags.overrides) {
     ApplySnapshotOverride(assignment, &options);
   }

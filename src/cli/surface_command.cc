@@ -50,12 +50,8 @@ int RunSurfaceCommand(const SurfaceFlags& flags) {
   request.msaa = flags.msaa;
   request.azimuth_degrees = flags.azimuth;
   request.elevation_degrees = flags.elevation;
-  if (!ParseImageSize(flags.size, &request.width_px, &request.height_px)) {
-    throw InputError("--size: expected WxH with sides from " +
-                     std::to_string(kMinImageSide) + " to " +
-                     std::to_string(kMaxImageSide) + ", found '" + flags.size +
-                     "'");
-  }
+  ParseImageSizeOrThrow(flags.size, "--size", &request.width_px,
+                        &request.height_px);
   const std::string out = flags.out.empty() ? std::filesystem::path(flags.input)
                                                   .replace_extension(".png")
                                                   .string()

@@ -59,6 +59,15 @@ bool ParseImageSize(std::string_view text, int* width_px, int* height_px) {
   return true;
 }
 
+void ParseImageSizeOrThrow(std::string_view text, const std::string& key,
+                           int* width_px, int* height_px) {
+  if (ParseImageSize(text, width_px, height_px)) return;
+  throw InputError(key + ": expected WxH with sides from " +
+                   std::to_string(kMinImageSide) + " to " +
+                   std::to_string(kMaxImageSide) + ", found '" +
+                   std::string(text) + "'");
+}
+
 int AnimationFrameCount(int sample_count, int stride) {
   if (sample_count <= 0) return 0;
   stride = std::max(stride, 1);
@@ -199,11 +208,15 @@ void ApplyRenderSettings(const TomlSection& s, RenderSettings* out) {
 std::string FormatRenderSettingsToml(const RenderSettings& r) {
   std::ostringstream out;
   auto flag = [](bool value) { return value ? "true" : "false"; };
-  std::string fps = FormatDouble(r.fps);
-  if (fps.find_first_of(".e") == std::string::npos) fps += ".0";
+  // A TOML float: an integral value gets its ".0".
+  auto float_text = [](double value) {
+    std::string text = FormatDouble(value);
+    if (text.find_first_of(".e") == std::string::npos) text += ".0";
+    return text;
+  };
   out << "[render]\nwidth = " << r.width_px << "\nheight = " << r.height_px
-      << "\nfps = " << fps << "\nstride = " << r.stride << "\nloop = " << r.loop
-      << "\nshow_grid = " << flag(r.show_grid)
+      << "\nfps = " << float_text(r.fps) << "\nstride = " << r.stride
+      << "\nloop = " << r.loop << "\nshow_grid = " << flag(r.show_grid)
       << "\nshow_reference_path = " << flag(r.show_reference_path)
       << "\nshow_trail = " << flag(r.show_trail)
       << "\nshow_plan = " << flag(r.show_plan)
@@ -230,9 +243,7 @@ std::string FormatRenderSettingsToml(const RenderSettings& r) {
   if (r.gl != defaults.gl) out << "gl = \"" << ToString(r.gl) << "\"\n";
   if (r.msaa != defaults.msaa) out << "msaa = " << r.msaa << "\n";
   if (r.max_pixels != defaults.max_pixels) {
-    std::string pixels = FormatDouble(r.max_pixels);
-    if (pixels.find_first_of(".e") == std::string::npos) pixels += ".0";
-    out << "max_pixels = " << pixels << "\n";
+    out << "max_pixels = " << float_text(r.max_pixels) << "\n";
   }
   if (!r.colors.empty()) {
     out << "\n[render.colors]\n";

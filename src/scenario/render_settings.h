@@ -122,6 +122,10 @@ std::string FormatRenderSettingsToml(const RenderSettings& settings);
 bool ParseHexColor(std::string_view text, std::uint32_t* rgba);
 // Parses "WxH" (e.g. "600x600") within kMinImageSide ... kMaxImageSide.
 bool ParseImageSize(std::string_view text, int* width_px, int* height_px);
+// The same, throwing InputError "KEY: expected WxH with sides from 16 to
+// 8192, found 'TEXT'" when `text` is not such a size.
+void ParseImageSizeOrThrow(std::string_view text, const std::string& key,
+                           int* width_px, int* height_px);
 
 }  // namespace safetrack
 

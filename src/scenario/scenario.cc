@@ -20,7 +20,6 @@ const char* EmbeddedDefaultScenarioToml();  // generated from pr3.toml
 
 namespace {
 
-
 ReferenceConfig DefaultReferenceConfig(ReferenceKind kind) {
   ReferenceConfig config;
   config.kind = kind;
@@ -114,7 +113,8 @@ void ApplyNoise(const TomlSection& s, Scenario* out) {
     out->seed = static_cast<std::uint64_t>(
         s.Integer("seed", 0, std::numeric_limits<std::int64_t>::max()));
   }
-  if (out->noise == NoiseKind::kNumpyLegacy && out->seed > kMaxNumpyLegacySeed) {
+  if (out->noise == NoiseKind::kNumpyLegacy &&
+      out->seed > kMaxNumpyLegacySeed) {
     s.Fail(s.Has("seed") ? "seed" : "stream",
            "the numpy-legacy stream takes seeds from 0 to 4294967295 (as "
            "numpy.random.seed), found seed " +

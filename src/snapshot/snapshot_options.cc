@@ -200,10 +200,13 @@ void ApplySnapshotToml(const std::string& text, const std::string& source,
   ApplyTable(ParseTomlDocument(text, source), source, true, options);
 }
 
-SnapshotOptions LoadSnapshotOptions(const std::string& folder) {
+SnapshotOptions LoadSnapshotOptions(const std::string& golden) {
   SnapshotOptions options;
-  const std::filesystem::path path =
-      std::filesystem::path(folder) / "snapshot.toml";
+  const std::filesystem::path folder =
+      std::filesystem::is_directory(golden)
+          ? std::filesystem::path(golden)
+          : std::filesystem::path(golden).parent_path();
+  const std::filesystem::path path = folder / "snapshot.toml";
   if (std::filesystem::is_regular_file(path)) {
     ApplySnapshotToml(ReadFile(path.string()), path.string(), &options);
   }

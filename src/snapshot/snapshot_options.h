@@ -97,8 +97,9 @@ bool IsTimingMetric(std::string_view key);
 // bad values.
 void ApplySnapshotToml(const std::string& text, const std::string& source,
                        SnapshotOptions* options);
-// The defaults with `folder`/snapshot.toml applied, if that file exists.
-SnapshotOptions LoadSnapshotOptions(const std::string& folder);
+// The defaults with the golden folder's snapshot.toml applied, if it has
+// one; `golden` is that folder, or a golden file in it.
+SnapshotOptions LoadSnapshotOptions(const std::string& golden);
 // Applies one `--set key=value` (a snapshot.toml key, dotted; the value is
 // TOML, or a bare word taken as a string).
 void ApplySnapshotOverride(const std::string& assignment,
