@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <stdexcept>
 
 #include "src/base/interrupt.h"
 
@@ -26,66 +27,90 @@ Control SanitizedControl(const ControlLimits& limits, Control u,
 
 }  // namespace
 
+Simulation::Simulation(const SimulationOptions& options,
+                       const Reference& reference)
+    : options_(options),
+      reference_(reference),
+      noise_(MakeNoiseStream(options.noise, options.seed)) {
+  record_.samples.reserve(options.steps + 1);
+  AddSample(0, options.start);
+}
+
+void Simulation::AddSample(int step, const Pose& pose) {
+  TrajectorySample& sample = record_.samples.emplace_back();
+  sample.step = step;
+  sample.t_seconds = step * options_.dt_seconds;
+  sample.pose = pose;
+  sample.reference = reference_.At(step);
+}
+
+ControlRequest Simulation::Request() const {
+  const TrajectorySample& sample = record_.samples.back();
+  ControlRequest request;
+  request.step = sample.step;
+  request.t_seconds = sample.t_seconds;
+  request.pose = sample.pose;
+  request.reference_pose = sample.reference;
+  request.reference = &reference_;
+  return request;
+}
+
+const TrajectorySample& Simulation::Advance(const ControlDecision& decision,
+                                            double solve_us) {
+  if (finished()) {
+    throw std::logic_error("Simulation::Advance: the run has ended");
+  }
+  TrajectorySample& sample = record_.samples.back();
+  sample.solve_us = solve_us;
+  sample.has_control = true;
+  sample.status = decision.status;
+  sample.iterations = decision.iterations;
+  sample.requested =
+      SanitizedControl(options_.limits, decision.control, &sample.status);
+  sample.control = options_.limits.Clamp(sample.requested);
+  if (options_.safety_filter) {
+    const SafetyFilterResult safe =
+        options_.safety_filter->Filter(sample.pose, sample.control);
+    sample.control = safe.control;
+    sample.safety_intervened = safe.intervened;
+  }
+  sample.plan_poses = decision.plan_poses;
+  sample.plan_controls = decision.plan_controls;
+
+  // Drawn even when sigma is zero, as the starter does, so streams stay
+  // aligned; kOff draws nothing and adds nothing.
+  Pose next = EulerStep(sample.pose, sample.control, options_.dt_seconds);
+  if (options_.noise != NoiseKind::kOff) {
+    const std::array<double, 3> w = noise_->Draw(options_.sigma);
+    next = {next.x + w[0], next.y + w[1], next.theta_radians + w[2]};
+  }
+  const int step = sample.step;
+  AddSample(step + 1, next);  // may move the samples: `sample` is stale
+  return record_.samples[step];
+}
+
 TrajectoryRecord Simulate(const SimulationOptions& options,
                           const Reference& reference,
                           const Controller& controller) {
   const Clock::time_point run_start = Clock::now();
-  std::unique_ptr<NoiseStream> noise =
-      MakeNoiseStream(options.noise, options.seed);
+  Simulation simulation(options, reference);
   std::unique_ptr<ControllerWorkspace> workspace = controller.MakeWorkspace();
-
-  TrajectoryRecord record;
-  record.samples.reserve(options.steps + 1);
   ControlDecision decision;
-  Pose pose = options.start;
-  for (int k = 0; k <= options.steps; ++k) {
-    ThrowIfInterrupted();
-    TrajectorySample& sample = record.samples.emplace_back();
-    sample.step = k;
-    sample.t_seconds = k * options.dt_seconds;
-    sample.pose = pose;
-    sample.reference = reference.At(k);
-    if (k == options.steps) break;
-
-    ControlRequest request;
-    request.step = k;
-    request.t_seconds = sample.t_seconds;
-    request.pose = pose;
-    request.reference_pose = sample.reference;
-    request.reference = &reference;
+  ThrowIfInterrupted();
+  while (!simulation.finished()) {
+    const ControlRequest request = simulation.Request();
     decision.status = SolverStatus::kOk;
     decision.iterations = 0;
     decision.plan_poses.clear();
     decision.plan_controls.clear();
     const Clock::time_point solve_start = Clock::now();
     controller.Compute(request, workspace.get(), &decision);
-    if (options.measure_time) sample.solve_us = MicrosecondsSince(solve_start);
-
-    sample.has_control = true;
-    sample.status = decision.status;
-    sample.iterations = decision.iterations;
-    sample.requested =
-        SanitizedControl(options.limits, decision.control, &sample.status);
-    sample.control = options.limits.Clamp(sample.requested);
-    if (options.safety_filter) {
-      const SafetyFilterResult safe =
-          options.safety_filter->Filter(pose, sample.control);
-      sample.control = safe.control;
-      sample.safety_intervened = safe.intervened;
-    }
-    sample.plan_poses = decision.plan_poses;
-    sample.plan_controls = decision.plan_controls;
-
-    // Drawn even when sigma is zero, as the starter does, so streams stay
-    // aligned; kOff draws nothing and adds nothing.
-    const Pose next = EulerStep(pose, sample.control, options.dt_seconds);
-    if (options.noise == NoiseKind::kOff) {
-      pose = next;
-    } else {
-      const std::array<double, 3> w = noise->Draw(options.sigma);
-      pose = {next.x + w[0], next.y + w[1], next.theta_radians + w[2]};
-    }
+    simulation.Advance(decision, options.measure_time
+                                     ? MicrosecondsSince(solve_start)
+                                     : NAN);
+    ThrowIfInterrupted();
   }
+  TrajectoryRecord record = simulation.TakeRecord();
   if (options.measure_time) {
     record.wall_seconds = MicrosecondsSince(run_start) * 1e-6;
   }

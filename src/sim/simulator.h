@@ -2,12 +2,17 @@
 // noise stream, controller workspace) and produces a trajectory record. Each
 // step k it asks the controller for u_k given x_k and the reference, clips
 // u_k to the limits, passes it through the safety filter if there is
-// one, and advances x_{k+1} = EulerStep(x_k, u_k) + w_k.
+// one, and advances x_{k+1} = EulerStep(x_k, u_k) + w_k. `Simulation` is
+// that state advanced one step at a time, for callers that choose each
+// control themselves (a reinforcement-learning environment); `Simulate`
+// drives it with a controller.
 #ifndef SAFETRACK_SRC_SIM_SIMULATOR_H_
 #define SAFETRACK_SRC_SIM_SIMULATOR_H_
 
 #include <array>
+#include <cmath>
 #include <cstdint>
+#include <memory>
 #include <optional>
 
 #include "src/model/noise.h"
@@ -32,6 +37,40 @@ struct SimulationOptions {
   std::optional<SafetyFilter> safety_filter;
   // Off for byte-reproducible output: solve times and wall time stay NaN.
   bool measure_time = true;
+};
+
+// One closed loop in progress: the record so far, whose last sample holds
+// the current state x_k and reference, and the noise stream.
+class Simulation {
+ public:
+  // Starts at options.start, step 0. `reference` must outlive it.
+  Simulation(const SimulationOptions& options, const Reference& reference);
+
+  int step() const { return record_.samples.back().step; }
+  // Whether options.steps steps have been taken; Advance may not be called.
+  bool finished() const { return step() == options_.steps; }
+  const Pose& pose() const { return record_.samples.back().pose; }
+  // What a controller is asked at the current step.
+  ControlRequest Request() const;
+
+  // Applies a controller's decision at the current step (its control
+  // sanitized, clipped and filtered, its status, iterations and plan
+  // recorded with `solve_us`) and moves to the next step. Returns the
+  // sample of the step just taken.
+  const TrajectorySample& Advance(const ControlDecision& decision,
+                                  double solve_us = NAN);
+
+  const TrajectoryRecord& record() const { return record_; }
+  // Hands the record over; the simulation may not be used afterwards.
+  TrajectoryRecord TakeRecord() { return std::move(record_); }
+
+ private:
+  void AddSample(int step, const Pose& pose);
+
+  SimulationOptions options_;
+  const Reference& reference_;
+  std::unique_ptr<NoiseStream> noise_;
+  TrajectoryRecord record_;
 };
 
 TrajectoryRecord Simulate(const SimulationOptions& options,

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <stdexcept>
 
 #include "src/control/p/p_controller.h"
 #include "src/model/reference.h"
@@ -140,6 +141,47 @@ TEST(SimulatorTest, MeasuresSolveTimeOnlyWhenAsked) {
   const TrajectoryRecord timed = Simulate(options, reference, controller);
   EXPECT_GE(timed.samples[0].solve_us, 0.0);
   EXPECT_GE(timed.wall_seconds, 0.0);
+}
+
+// A caller that chooses each control itself (the Python environment) and
+// Simulate with a controller making the same choices give the same record.
+TEST(SimulationTest, SteppingByHandEqualsSimulate) {
+  const LissajousReference reference(ReferenceConfig{}, 0.5);
+  const PController controller(PControllerOptions{});
+  SimulationOptions options = StarterOptions();
+  options.steps = 30;
+  Simulation simulation(options, reference);
+  EXPECT_EQ(simulation.step(), 0);
+  while (!simulation.finished()) {
+    const ControlRequest request = simulation.Request();
+    EXPECT_EQ(request.pose.x, simulation.pose().x);
+    ControlDecision decision;
+    controller.Compute(request, nullptr, &decision);
+    const int step = simulation.step();
+    const TrajectorySample& taken = simulation.Advance(decision);
+    EXPECT_EQ(taken.step, step);
+    EXPECT_TRUE(taken.has_control);
+    EXPECT_EQ(simulation.step(), step + 1);
+  }
+  EXPECT_EQ(FormatTrajectoryCsv(simulation.record()),
+            FormatTrajectoryCsv(Simulate(options, reference, controller)));
+}
+
+TEST(SimulationTest, ClipsEachControlAndRefusesAStepPastTheEnd) {
+  const LissajousReference reference(ReferenceConfig{}, 0.5);
+  SimulationOptions options = StarterOptions();
+  options.noise = NoiseKind::kOff;
+  options.steps = 1;
+  Simulation simulation(options, reference);
+  ControlDecision decision;
+  decision.control = {5.0, -3.0};
+  const TrajectorySample& taken = simulation.Advance(decision);
+  EXPECT_EQ(taken.requested.v, 5.0);
+  EXPECT_EQ(taken.control.v, 1.0);
+  EXPECT_EQ(taken.control.w_radians, -1.0);
+  EXPECT_TRUE(simulation.finished());
+  EXPECT_THROW(simulation.Advance(decision), std::logic_error);
+  EXPECT_EQ(simulation.TakeRecord().samples.size(), 2u);
 }
 
 }  // namespace
