@@ -288,11 +288,16 @@ if(SAFETRACK_PYTHON AND NOT SAFETRACK_SANITIZE AND NOT SAFETRACK_FUZZ)
   pybind11_add_module(_safetrack MODULE NO_EXTRAS python/safetrack_module.cc)
   target_compile_options(_safetrack PRIVATE ${SAFETRACK_WARNINGS})
   target_link_libraries(_safetrack PRIVATE safetrack_core safetrack_render)
+  if(SAFETRACK_GL)
+    set_target_properties(safetrack_gl PROPERTIES POSITION_INDEPENDENT_CODE ON)
+    target_link_libraries(_safetrack PRIVATE safetrack_gl)
+    target_compile_definitions(_safetrack PRIVATE SAFETRACK_PYTHON_GL)
+  endif()
   set(SAFETRACK_PYTHON_DIR ${CMAKE_BINARY_DIR}/python)
   set_target_properties(_safetrack PROPERTIES
     LIBRARY_OUTPUT_DIRECTORY ${SAFETRACK_PYTHON_DIR}/safetrack)
   # Copied at configure time, and again whenever it changes.
-  foreach(file __init__.py snapshot.py)
+  foreach(file __init__.py env.py gpi.py snapshot.py)
     configure_file(${PROJECT_SOURCE_DIR}/python/safetrack/${file}
                    ${SAFETRACK_PYTHON_DIR}/safetrack/${file} COPYONLY)
   endforeach()

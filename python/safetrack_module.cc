@@ -9,13 +9,27 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <cmath>
+#include <cstdio>
 #include <exception>
+#include <map>
+#include <stdexcept>
+#include <optional>
 #include <memory>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include "render/animation/animation_output.h"
+#include "render/animation/view3d.h"
+#ifdef SAFETRACK_PYTHON_GL
+#include "render/gl/gl_view3d.h"
+#endif
+#include "src/control/gpi/gpi_controller.h"
+#include "src/control/gpi/gpi_policy_file.h"
+#include "src/control/gpi/gpi_solver.h"
+#include "src/model/random_starts.h"
+#include "src/run/run_folder.h"
 #include "render/snapshot/snapshot_image_files.h"
 #include "src/base/input_error.h"
 #include "src/base/interrupt.h"
@@ -62,6 +76,7 @@ class PythonController final : public Controller {
   void Compute(const ControlRequest& request, ControllerWorkspace*,
                ControlDecision* decision) const override {
     decision->status = SolverStatus::kFailed;
+    decision->control = {0.0, 0.0};  // stands (within the limits once clipped)
     if (error_) return;
     py::gil_scoped_acquire gil;
     try {
@@ -91,27 +106,28 @@ class PythonController final : public Controller {
   mutable std::shared_ptr<py::error_already_set> error_;
 };
 
-RunOutcome SimulateWithPython(const Scenario& scenario, py::function function,
-                              bool measure_time) {
-  const std::unique_ptr<Reference> reference =
-      MakeReference(scenario.reference, scenario.dt_seconds);
-  PythonController controller(std::move(function));
+// The simulation options for a controller safetrack did not build: "auto"
+// filters the built-in planners only, so a user's own controller runs as
+// written unless [safety] mode is "on".
+SimulationOptions UserControllerOptions(const Scenario& scenario,
+                                        bool measure_time) {
   SimulationOptions options = MakeSimulationOptions(scenario);
   options.measure_time = measure_time;
-  // "auto" filters the built-in planners only: a user's own controller
-  // runs as written unless [safety] mode is "on".
   if (scenario.safety.mode == SafetyMode::kAuto) options.safety_filter.reset();
+  return options;
+}
+
+RunOutcome SimulateWithPython(const Scenario& scenario, py::function function,
+                              bool measure_time) {
+  PythonController controller(std::move(function));
   RunOutcome outcome;
   {
     py::gil_scoped_release release;
-    outcome.record = Simulate(options, *reference, controller);
+    outcome = RunController(
+        scenario, UserControllerOptions(scenario, measure_time), controller);
   }
   controller.RethrowError();
-  outcome.metrics = ComputeMetrics(outcome.record, scenario.world,
-                                   scenario.limits, scenario.cost);
-  outcome.metrics.seed = scenario.seed;
   outcome.metrics.controller = "python";
-  outcome.metrics.noise = std::string(ToString(scenario.noise));
   return outcome;
 }
 
@@ -150,6 +166,233 @@ py::array_t<double> ControlColumns(const TrajectoryRecord& record,
   return array;
 }
 
+// A run folder read back (`safetrack run`'s or Run.save's).
+PyRun LoadRun(const std::string& folder) {
+  RunFolder loaded = LoadRunFolder(folder);
+  PyRun run{std::move(loaded.scenario), {std::move(loaded.record), {}}};
+  if (!ParseMetricsJson(loaded.metrics_json, &run.outcome.metrics)) {
+    throw InputError(folder + "/metrics.json: not the metrics safetrack writes");
+  }
+  return run;
+}
+
+// Row r of a C-contiguous (rows, columns) array, or NaN when absent.
+double At(const std::optional<py::array_t<double>>& array, py::ssize_t row,
+          py::ssize_t column) {
+  if (!array) return NAN;
+  return array->at(row, column);
+}
+
+// A run safetrack did not simulate, from arrays already checked by the
+// Python layer: states (N + 1, 3); references (N + 1, 3), controls (N, 2)
+// and times (N + 1,) each optional. Measured by the same ComputeMetrics.
+PyRun RunFromArrays(const Scenario& scenario, const py::array_t<double>& states,
+                    const std::optional<py::array_t<double>>& references,
+                    const std::optional<py::array_t<double>>& controls,
+                    const std::optional<py::array_t<double>>& times) {
+  PyRun run{scenario, {}};
+  std::vector<TrajectorySample>& samples = run.outcome.record.samples;
+  const py::ssize_t rows = states.shape(0);
+  samples.resize(rows);
+  for (py::ssize_t k = 0; k < rows; ++k) {
+    TrajectorySample& s = samples[k];
+    s.step = static_cast<int>(k);
+    s.t_seconds = times ? times->at(k) : k * scenario.dt_seconds;
+    s.pose = {states.at(k, 0), states.at(k, 1), states.at(k, 2)};
+    s.reference = {At(references, k, 0), At(references, k, 1),
+                   At(references, k, 2)};
+    if (controls && k + 1 < rows) {
+      s.has_control = true;
+      s.control = {controls->at(k, 0), controls->at(k, 1)};
+      s.requested = s.control;
+    }
+  }
+  run.outcome.metrics = ComputeMetrics(run.outcome.record, scenario.world,
+                                       scenario.limits, scenario.cost);
+  run.outcome.metrics.seed = scenario.seed;
+  run.outcome.metrics.controller = "external";
+  run.outcome.metrics.noise = std::string(ToString(scenario.noise));
+  return run;
+}
+
+// The environment's side of one step: the sample taken and what it cost.
+struct EnvStep {
+  Pose pose;       // x_{k+1}
+  Pose reference;  // r_{k+1}
+  Control control;  // u_k as applied
+  double stage_cost = 0.0;  // l(e_k, u_k)
+  double clearance_m = 0.0;  // of x_{k+1}
+  bool safety_intervened = false;
+  bool finished = false;
+  int step = 0;  // k + 1
+};
+
+// A closed loop driven one control at a time (the Python Env).
+class PyEnv {
+ public:
+  explicit PyEnv(Scenario scenario)
+      : scenario_(std::move(scenario)),
+        reference_(MakeReference(scenario_.reference, scenario_.dt_seconds)) {}
+
+  void Reset(std::uint64_t seed, const Pose& start) {
+    SimulationOptions options = UserControllerOptions(scenario_, false);
+    options.seed = seed;
+    options.start = start;
+    seed_ = seed;
+    simulation_.emplace(options, *reference_);
+  }
+
+  EnvStep Step(double v, double w) {
+    Simulation& simulation = Started();
+    ControlDecision decision;
+    decision.control = {v, w};
+    const TrajectorySample& taken = simulation.Advance(decision);
+    EnvStep out;
+    out.control = taken.control;
+    out.safety_intervened = taken.safety_intervened;
+    out.stage_cost = scenario_.cost.Tracking(taken.pose, taken.reference) +
+                     scenario_.cost.Effort(taken.control);
+    const TrajectorySample& now = simulation.record().samples.back();
+    out.pose = now.pose;
+    out.reference = now.reference;
+    out.clearance_m = scenario_.world.Clearance(now.pose.x, now.pose.y);
+    out.finished = simulation.finished();
+    out.step = now.step;
+    return out;
+  }
+
+  const TrajectorySample& Current() { return Started().record().samples.back(); }
+  double Clearance() {
+    const Pose& p = Current().pose;
+    return scenario_.world.Clearance(p.x, p.y);
+  }
+
+  PyRun Record() {
+    PyRun run{scenario_, {Started().record(), {}}};
+    run.scenario.seed = seed_;
+    run.outcome.metrics = ComputeMetrics(run.outcome.record, scenario_.world,
+                                         scenario_.limits, scenario_.cost);
+    run.outcome.metrics.seed = seed_;
+    run.outcome.metrics.controller = "python";
+    run.outcome.metrics.noise = std::string(ToString(scenario_.noise));
+    return run;
+  }
+
+  const Scenario& scenario() const { return scenario_; }
+
+ private:
+  Simulation& Started() {
+    if (!simulation_) {
+      throw std::logic_error("call reset() before step()");
+    }
+    return *simulation_;
+  }
+
+  Scenario scenario_;
+  std::unique_ptr<Reference> reference_;
+  std::optional<Simulation> simulation_;
+  std::uint64_t seed_ = 0;
+};
+
+// A GPI problem with its solution, solved in memory or read from a file.
+struct PyPolicy {
+  Scenario scenario;
+  GpiProblem problem;
+  std::shared_ptr<const GpiSolution> solution;
+};
+
+PyPolicy SolveScenarioGpi(const Scenario& scenario, int threads) {
+  PyPolicy policy{scenario, MakeScenarioGpiProblem(scenario), nullptr};
+  GpiSolveOptions options;
+  options.threads = threads;
+  py::gil_scoped_release release;
+  policy.solution =
+      std::make_shared<const GpiSolution>(SolveGpi(policy.problem, options));
+  return policy;
+}
+
+// The GPI solutions of simulate(controller="gpi"), kept for the session
+// (keyed by the problem's hash) instead of the CLI's cache files: the
+// module writes only where it is asked to.
+std::shared_ptr<const GpiSolution> SessionGpiSolution(
+    const GpiProblem& problem) {
+  // Read and written with the GIL held; two threads may both solve.
+  static std::map<std::uint64_t, std::shared_ptr<const GpiSolution>> cache;
+  const std::uint64_t hash = ProblemHash(problem);
+  if (const auto found = cache.find(hash); found != cache.end()) {
+    return found->second;
+  }
+  std::shared_ptr<const GpiSolution> solution;
+  {
+    py::gil_scoped_release release;
+    solution = std::make_shared<const GpiSolution>(SolveGpi(problem));
+  }
+  cache[hash] = solution;
+  return solution;
+}
+
+// The solution simulate(controller="gpi") uses: gpi.policy's file when the
+// scenario names one (as the CLI), else the session's.
+std::shared_ptr<const GpiSolution> ScenarioGpiSolution(
+    const Scenario& scenario, const GpiProblem& problem) {
+  if (!scenario.gpi.policy_path.empty()) {
+    return std::make_shared<const GpiSolution>(
+        ReadGpiPolicy(scenario.gpi.policy_path, problem));
+  }
+  return SessionGpiSolution(problem);
+}
+
+RunOutcome SimulateGpi(const Scenario& scenario, const GpiProblem& problem,
+                       const GpiSolution& solution, bool measure_time) {
+  const GpiController controller(problem, solution, scenario.limits,
+                                 MakeCecController(scenario));
+  SimulationOptions options = MakeSimulationOptions(scenario);
+  options.measure_time = measure_time;
+  py::gil_scoped_release release;
+  return RunController(scenario, options, controller);
+}
+
+// The 3D view when the module is built with OpenGL, else null (a request
+// for it then says so, as the CLI does).
+const View3d* ModuleView3d() {
+#ifdef SAFETRACK_PYTHON_GL
+  static const GlView3d view;
+  return &view;
+#else
+  return nullptr;
+#endif
+}
+
+// Draws `run` with the [render] settings of `settings` (the run's own
+// scenario with the caller's overrides) and, when `size` is not empty, its
+// "WxH": a GIF, a folder of frames, or the one frame of `step` (>= 0).
+std::vector<std::string> RenderRun(const PyRun& run, const Scenario& settings,
+                                   const std::string& path, int step,
+                                   const std::string& size) {
+  AnimationRequest request;
+  request.record = &run.outcome.record;
+  request.world = &settings.world;
+  request.settings = settings.render;
+  if (!size.empty()) {
+    ParseImageSizeOrThrow(size, "size", &request.settings.width_px,
+                          &request.settings.height_px);
+  }
+  request.margin_m = DrawnMargin(settings);
+  request.view3d = ModuleView3d();
+  const int rows = static_cast<int>(run.outcome.record.samples.size());
+  if (step >= rows) {
+    throw InputError("step: expected 0 to " + std::to_string(rows - 1) +
+                     ", found " + std::to_string(step));
+  }
+  py::gil_scoped_release release;
+  if (step >= 0) {
+    WriteFrame(request, step, path);
+    return {path};
+  }
+  CheckAnimationCost(request.settings, rows, path);
+  return WriteAnimation(request, path);
+}
+
 }  // namespace
 }  // namespace safetrack
 
@@ -181,7 +424,29 @@ PYBIND11_MODULE(_safetrack, m) {
                                return std::string(ToString(s.render.view));
                              })
       .def_property_readonly("dt",
-                             [](const Scenario& s) { return s.dt_seconds; });
+                             [](const Scenario& s) { return s.dt_seconds; })
+      .def_property_readonly("seed", [](const Scenario& s) { return s.seed; })
+      .def_property_readonly("controller",
+                             [](const Scenario& s) {
+                               return std::string(ToString(s.controller));
+                             })
+      .def_property_readonly(
+          "limits",
+          [](const Scenario& s) {
+            return py::make_tuple(
+                py::make_tuple(s.limits.v.lower, s.limits.v.upper),
+                py::make_tuple(s.limits.w.lower, s.limits.w.upper));
+          })
+      .def_property_readonly(
+          "arena",
+          [](const Scenario& s) {
+            return py::make_tuple(
+                py::make_tuple(s.world.x_limits.lower, s.world.x_limits.upper),
+                py::make_tuple(s.world.y_limits.lower, s.world.y_limits.upper));
+          })
+      .def_property_readonly("start", [](const Scenario& s) {
+        return PoseArray(s.start);
+      });
   m.def("default_scenario", [] { return DefaultScenario(); });
   m.def("load_scenario",
         [](const std::string& path) { return LoadScenario(path); });
@@ -221,6 +486,33 @@ PYBIND11_MODULE(_safetrack, m) {
                              })
       .def_property_readonly("scenario",
                              [](const PyRun& run) { return run.scenario; })
+      .def_property_readonly(
+          "plans",
+          [](const PyRun& run) {
+            py::list plans;
+            for (const TrajectorySample& s : run.outcome.record.samples) {
+              if (!s.has_control) continue;
+              py::array_t<double> plan(
+                  {s.plan_poses.size(), std::size_t{3}});
+              double* out = plan.mutable_data();
+              for (const Pose& pose : s.plan_poses) {
+                *out++ = pose.x;
+                *out++ = pose.y;
+                *out++ = pose.theta_radians;
+              }
+              plans.append(std::move(plan));
+            }
+            return plans;
+          })
+      .def_property_readonly(
+          "safety",
+          [](const PyRun& run) {
+            std::vector<bool> flags;
+            for (const TrajectorySample& s : run.outcome.record.samples) {
+              if (s.has_control) flags.push_back(s.safety_intervened);
+            }
+            return flags;
+          })
       .def("metrics_json",
            [](const PyRun& run) {
              return FormatMetricsJson(run.outcome.metrics);
@@ -229,29 +521,7 @@ PYBIND11_MODULE(_safetrack, m) {
            [](const PyRun& run, const std::string& folder) {
              return WriteRunFiles(run.scenario, run.outcome, folder);
            })
-      .def("render", [](const PyRun& run, const std::string& path, int step,
-                        const std::string& size, double fps, int stride) {
-        AnimationRequest request;
-        request.record = &run.outcome.record;
-        request.world = &run.scenario.world;
-        request.settings = run.scenario.render;
-        if (!size.empty()) {
-          ParseImageSizeOrThrow(size, "size", &request.settings.width_px,
-                                &request.settings.height_px);
-        }
-        if (fps > 0) request.settings.fps = std::min(fps, 100.0);
-        if (stride > 0) request.settings.stride = stride;
-        request.margin_m = DrawnMargin(run.scenario);
-        py::gil_scoped_release release;
-        if (step >= 0) {
-          WriteFrame(request, step, path);
-          return std::vector<std::string>{path};
-        }
-        CheckAnimationCost(request.settings,
-                           static_cast<int>(run.outcome.record.samples.size()),
-                           path);
-        return WriteAnimation(request, path);
-      });
+      .def("render", &RenderRun);
 
   // A snapshot check as `safetrack snapshot check` makes it: tolerances
   // from GOLDEN/snapshot.toml, then the assignments; returns the status
@@ -295,5 +565,161 @@ PYBIND11_MODULE(_safetrack, m) {
                                 bool measure_time) {
     return PyRun{scenario, SimulateWithPython(scenario, std::move(function),
                                               measure_time)};
+  });
+
+  using DoubleArray =
+      py::array_t<double, py::array::c_style | py::array::forcecast>;
+  m.def("load_run", &LoadRun);
+  m.def("run_from_arrays",
+        [](const Scenario& scenario, const DoubleArray& states,
+           const std::optional<DoubleArray>& references,
+           const std::optional<DoubleArray>& controls,
+           const std::optional<DoubleArray>& times) {
+          auto plain = [](const std::optional<DoubleArray>& a) {
+            return a ? std::optional<py::array_t<double>>(*a) : std::nullopt;
+          };
+          return RunFromArrays(scenario, states, plain(references),
+                               plain(controls), plain(times));
+        });
+  m.def("random_free_starts", [](const Scenario& scenario, int count,
+                                 std::uint64_t seed, double min_clearance) {
+    const std::vector<Pose> starts =
+        RandomFreeStarts(scenario.world, count, seed, min_clearance);
+    py::array_t<double> out({starts.size(), std::size_t{3}});
+    double* p = out.mutable_data();
+    for (const Pose& pose : starts) {
+      *p++ = pose.x;
+      *p++ = pose.y;
+      *p++ = pose.theta_radians;
+    }
+    return out;
+  });
+
+  py::class_<PyEnv>(m, "_Env")
+      .def(py::init<Scenario>())
+      .def("reset",
+           [](PyEnv& env, std::uint64_t seed, double x, double y,
+              double theta) { env.Reset(seed, {x, y, theta}); })
+      .def("step",
+           [](PyEnv& env, double v, double w) {
+             const EnvStep s = env.Step(v, w);
+             return py::make_tuple(
+                 py::make_tuple(s.pose.x, s.pose.y, s.pose.theta_radians,
+                                s.reference.x, s.reference.y,
+                                s.reference.theta_radians),
+                 s.stage_cost, s.clearance_m, s.safety_intervened,
+                 py::make_tuple(s.control.v, s.control.w_radians), s.finished,
+                 s.step);
+           })
+      .def("current",
+           [](PyEnv& env) {
+             const TrajectorySample& s = env.Current();
+             return py::make_tuple(
+                 py::make_tuple(s.pose.x, s.pose.y, s.pose.theta_radians,
+                                s.reference.x, s.reference.y,
+                                s.reference.theta_radians),
+                 env.Clearance(), s.step);
+           })
+      .def("record", &PyEnv::Record);
+
+  py::class_<PyPolicy>(m, "_Policy")
+      .def("save",
+           [](const PyPolicy& p, const std::string& path) {
+             WriteGpiPolicy(path, p.problem, *p.solution);
+           })
+      .def("value",
+           [](const PyPolicy& p, int layer, double ex, double ey, double eh) {
+             return InterpolatedValue(p.problem, p.solution->value, layer, ex,
+                                      ey, eh);
+           })
+      .def_property_readonly("layer_count",
+                             [](const PyPolicy& p) {
+                               return p.problem.layer_count();
+                             })
+      .def_property_readonly(
+          "shape",
+          [](const PyPolicy& p) {
+            return py::make_tuple(p.problem.layer_count(),
+                                  p.problem.x_axis.size(),
+                                  p.problem.y_axis.size(),
+                                  p.problem.heading_axis.size());
+          })
+      .def_property_readonly("values",
+                             [](const PyPolicy& p) {
+                               return py::array_t<double>(
+                                   p.solution->value.size(),
+                                   p.solution->value.data());
+                             })
+      .def_property_readonly(
+          "controls",
+          [](const PyPolicy& p) {
+            py::array_t<double> out({p.solution->policy.size(), std::size_t{2}});
+            double* o = out.mutable_data();
+            for (const std::uint16_t index : p.solution->policy) {
+              const Control u = p.problem.ControlAt(index);
+              *o++ = u.v;
+              *o++ = u.w_radians;
+            }
+            return out;
+          })
+      .def_property_readonly(
+          "axes",
+          [](const PyPolicy& p) {
+            return py::make_tuple(p.problem.x_axis.nodes(),
+                                  p.problem.y_axis.nodes(),
+                                  p.problem.heading_axis.nodes());
+          })
+      .def_property_readonly("iterations",
+                             [](const PyPolicy& p) {
+                               return p.solution->iterations;
+                             })
+      .def_property_readonly("converged",
+                             [](const PyPolicy& p) {
+                               return p.solution->converged;
+                             })
+      .def_property_readonly("residual",
+                             [](const PyPolicy& p) {
+                               return p.solution->residual;
+                             })
+      .def_property_readonly("seconds",
+                             [](const PyPolicy& p) {
+                               return p.solution->seconds;
+                             })
+      .def_property_readonly("scenario",
+                             [](const PyPolicy& p) { return p.scenario; })
+      .def("summary", [](const PyPolicy& p) {
+        return FormatGpiSolveSummary(p.problem, *p.solution);
+      });
+  m.def("solve_gpi", &SolveScenarioGpi);
+  m.def("load_policy", [](const std::string& path, const Scenario& scenario) {
+    PyPolicy policy{scenario, MakeScenarioGpiProblem(scenario), nullptr};
+    policy.solution = std::make_shared<const GpiSolution>(
+        ReadGpiPolicy(path, policy.problem));
+    return policy;
+  });
+  m.def("simulate_gpi", [](const Scenario& scenario, const PyPolicy* policy,
+                           bool measure_time) {
+    if (policy != nullptr) {
+      const std::uint64_t solved = ProblemHash(policy->problem);
+      const std::uint64_t wanted =
+          ProblemHash(MakeScenarioGpiProblem(scenario));
+      if (solved != wanted) {
+        char text[200];
+        std::snprintf(text, sizeof text,
+                      "the policy was solved for another scenario (problem "
+                      "hash %016llx, this scenario's is %016llx); solve it "
+                      "for this one with solve_gpi(scenario)",
+                      static_cast<unsigned long long>(solved),
+                      static_cast<unsigned long long>(wanted));
+        throw InputError(text);
+      }
+      return PyRun{scenario, SimulateGpi(scenario, policy->problem,
+                                         *policy->solution, measure_time)};
+    }
+    const GpiProblem problem = MakeScenarioGpiProblem(scenario);
+    return PyRun{scenario,
+                 SimulateGpi(scenario, problem,
+                             *ScenarioGpiSolution(scenario, problem),
+                             measure_time)};
   });
 }

@@ -7,6 +7,12 @@
     run.metrics         # the keys of metrics.json
     run.save("out/py")  # trajectory.csv, metrics.json, scenario.toml, plan.csv
 
+Runs also come from elsewhere: ``Run.load(folder)`` reads a run folder and
+``Run.from_arrays(states, ...)`` takes a trajectory as NumPy arrays, to be
+drawn (``render``), measured and snapshot-checked as safetrack's own.
+``Env`` steps a closed loop one control at a time (Gymnasium's interface);
+``solve_gpi`` returns a GPI ``Policy``.
+
 A controller may be a Python function ``f(state, reference, k) -> (v, w)``
 with NumPy arrays ``(x, y, theta)`` in; its output is clipped to the limits
 and filtered as the simulator does for the built-in ones. Errors raise
@@ -24,9 +30,11 @@ import numpy as np
 
 from . import _safetrack
 
-__all__ = ["Scenario", "Run", "simulate", "snapshot"]
+__all__ = ["Scenario", "Run", "simulate", "render", "Env", "Policy",
+           "solve_gpi", "snapshot"]
 
 ControllerFunction = Callable[[np.ndarray, np.ndarray, int], Tuple[float, float]]
+PathLike = Union[str, os.PathLike]
 
 
 def _toml_value(value: Any) -> str:
@@ -90,7 +98,27 @@ class Scenario:
 
     @property
     def dt(self) -> float:
+        """The step, seconds."""
         return self._scenario.dt
+
+    @property
+    def seed(self) -> int:
+        return self._scenario.seed
+
+    @property
+    def limits(self) -> Tuple[Tuple[float, float], Tuple[float, float]]:
+        """((v_min, v_max), (w_min, w_max))."""
+        return self._scenario.limits
+
+    @property
+    def arena(self) -> Tuple[Tuple[float, float], Tuple[float, float]]:
+        """((x_min, x_max), (y_min, y_max)), metres."""
+        return self._scenario.arena
+
+    @property
+    def start(self) -> np.ndarray:
+        """The start pose (x, y, theta)."""
+        return self._scenario.start
 
     def to_toml(self) -> str:
         """The fully resolved scenario, as ``scenario.toml`` holds it."""
@@ -149,25 +177,141 @@ class Run:
         """
         return self._run.save(os.fspath(folder))
 
-    def render(self, out: Union[str, os.PathLike], *, step: Optional[int] = None,
-               size: Optional[str] = None, fps: Optional[float] = None,
-               stride: Optional[int] = None) -> Sequence[str]:
-        """Draws the run's top view as ``safetrack render`` draws its folder:
-        a GIF for a ``.gif`` path, else a folder of PNG frames, or with
-        ``step`` the one frame of that step as PNG. ``size`` is ``"WxH"``;
-        ``fps`` and ``stride`` as ``render.fps`` and ``render.stride``.
-        Returns the files written. The GIL is released while it draws.
+    @property
+    def plans(self) -> Sequence[np.ndarray]:
+        """Per step with a control, the controller's predicted poses
+        x_{k+1..k+T} as a (T, 3) array ((0, 3) for controllers without a
+        plan)."""
+        return self._run.plans
+
+    @property
+    def safety(self) -> np.ndarray:
+        """(N,) bool: the steps whose control the safety filter changed."""
+        return np.asarray(self._run.safety, dtype=bool)
+
+    @classmethod
+    def load(cls, folder: PathLike) -> "Run":
+        """Reads a run folder (``safetrack run``'s or ``save``'s), checked as
+        ``safetrack render`` checks it."""
+        folder = os.fspath(folder)
+        if not os.path.isdir(folder):
+            raise FileNotFoundError(f"{folder}: no such run folder")
+        return cls(_safetrack.load_run(folder))
+
+    @classmethod
+    def from_arrays(cls, states: Any, *, references: Any = None,
+                    controls: Any = None, times: Any = None,
+                    scenario: Optional[Scenario] = None) -> "Run":
+        """A run safetrack did not simulate, to draw, measure and check.
+
+        ``states`` is (N + 1, 3) of x, y, theta, or (N + 1, 2) of x, y with
+        the heading taken from the direction of motion (held while the robot
+        stands); ``references`` (N + 1, 3), ``controls`` (N, 2) (or N + 1 rows, the
+        last ignored) and ``times``
+        (N + 1,) seconds are optional. The world (arena, obstacles) and the
+        cost the metrics use are ``scenario``'s (default: the embedded one).
         """
+        scenario = scenario or Scenario()
+        states = _rows(states, "states", (2, 3))
+        if states.shape[1] == 2:
+            states = np.column_stack([states, _heading_from_motion(states)])
+        n = states.shape[0]
+        if references is not None:
+            references = _rows(references, "references", (3,), n)
+        if controls is not None:
+            controls = np.asarray(controls, dtype=np.float64)
+            if controls.ndim == 2 and controls.shape[0] == n:
+                controls = controls[:-1]  # the last row's control moves nothing
+            controls = _rows(controls, "controls", (2,), n - 1)
+        if times is not None:
+            times = np.ascontiguousarray(times, dtype=np.float64)
+            if times.shape != (n,):
+                raise ValueError(f"times: expected shape ({n},), found "
+                                 f"{times.shape}")
+            if not np.all(np.isfinite(times)) or np.any(np.diff(times) <= 0):
+                raise ValueError("times: expected finite, strictly increasing "
+                                 "seconds")
+        return cls(_safetrack.run_from_arrays(scenario._scenario, states,
+                                              references, controls, times))
+
+    def render(self, out: PathLike, *, step: Optional[int] = None,
+               size: Optional[str] = None, fps: Optional[float] = None,
+               stride: Optional[int] = None, view: Optional[str] = None,
+               world: Optional[Scenario] = None,
+               show: Optional[Mapping[str, bool]] = None) -> Sequence[str]:
+        """Draws the run as ``safetrack render`` draws its folder.
+
+        A GIF for a ``.gif`` path, else a folder of PNG frames, or with
+        ``step`` the one frame of that step as PNG. ``size`` is ``"WxH"``;
+        ``fps``, ``stride`` and ``view`` (``"top"`` or ``"3d"``) as the
+        ``[render]`` keys, checked as they are; ``show`` maps ``grid``,
+        ``reference_path``, ``trail``, ``plan``, ``hud`` to on or off;
+        ``world`` a scenario whose arena, obstacles and [render] settings to
+        draw instead of the run's. Returns the files written. The GIL is
+        released while it draws.
+        """
+        settings = (world or self.scenario).copy()
         if step is not None and (not isinstance(step, (int, np.integer)) or step < 0):
             raise ValueError(f"step: expected an integer >= 0, found {step!r}")
-        if self._run.scenario.view == "3d":
-            raise ValueError("the 3D view is not drawn from Python yet; "
-                             "use safetrack render --view 3d on the saved run")
-        return self._run.render(os.fspath(out), -1 if step is None else int(step),
-                                size or "", float(fps or 0), int(stride or 0))
+        if fps is not None:
+            settings.set("render.fps", fps)
+        if stride is not None:
+            settings.set("render.stride", stride)
+        if view is not None:
+            settings.set("render.view", view)
+        for key, value in (show or {}).items():
+            settings.set(f"render.show_{key}", value)
+        return self._run.render(settings._scenario, os.fspath(out),
+                                -1 if step is None else int(step), size or "")
 
     def __repr__(self) -> str:
         return f"Run(steps={len(self.controls)}, controller={self.metrics['controller']!r})"
+
+
+def _rows(array: Any, name: str, columns: Tuple[int, ...],
+          rows: Optional[int] = None) -> np.ndarray:
+    """`array` as C-contiguous float64 rows of one of `columns` widths."""
+    a = np.ascontiguousarray(array, dtype=np.float64)
+    wanted = " or ".join(f"({'N' if rows is None else rows}, {c})"
+                         for c in columns)
+    if a.ndim != 2 or a.shape[1] not in columns or (rows is not None and a.shape[0] != rows):
+        raise ValueError(f"{name}: expected shape {wanted}, found {a.shape}")
+    if rows is None and a.shape[0] < 1:
+        raise ValueError(f"{name}: expected at least one row")
+    if name == "states" and not np.all(np.isfinite(a)):
+        raise ValueError("states: expected finite numbers")
+    return a
+
+
+def _heading_from_motion(xy: np.ndarray) -> np.ndarray:
+    """The direction of motion at each row (towards the next position),
+    held where the robot does not move; 0 before it first moves."""
+    d = np.diff(xy, axis=0)
+    moving = np.hypot(d[:, 0], d[:, 1]) > 1e-9
+    heading = np.zeros(len(xy))
+    last = None
+    for k in range(len(d)):
+        if moving[k]:
+            last = math.atan2(d[k, 1], d[k, 0])
+        heading[k] = last if last is not None else np.nan
+    heading[-1] = last if last is not None else 0.0
+    first = next((h for h in heading if not np.isnan(h)), 0.0)
+    heading[np.isnan(heading)] = first
+    return heading
+
+
+def render(run: Union[Run, Any], out: PathLike, **options: Any) -> Sequence[str]:
+    """Draws a Run, or a trajectory given as a NumPy array of states (the
+    other arrays as keyword arguments: ``references``, ``controls``,
+    ``times``, ``scenario``; see ``Run.from_arrays``), with ``Run.render``'s
+    options (``step``, ``size``, ``fps``, ``stride``, ``view``, ``world``,
+    ``show``)."""
+    if not isinstance(run, Run):
+        arrays = {k: options.pop(k) for k in ("references", "controls",
+                                              "times", "scenario")
+                  if k in options}
+        run = Run.from_arrays(run, **arrays)
+    return run.render(out, **options)
 
 
 def simulate(scenario: Optional[Scenario] = None,
@@ -176,16 +320,23 @@ def simulate(scenario: Optional[Scenario] = None,
              steps: Optional[int] = None, measure_time: bool = False) -> Run:
     """Simulates one closed loop of ``scenario`` (default: the embedded one).
 
-    ``controller`` is ``"cec"``, ``"p"`` or ``"gpi"`` (as ``--controller``)
-    or a function ``f(state, reference, k) -> (v, w)``. ``seed``, ``noise``
+    ``controller`` is ``"cec"``, ``"p"`` or ``"gpi"`` (as ``--controller``),
+    a ``Policy`` from ``solve_gpi`` (for this scenario), or a function
+    ``f(state, reference, k) -> (v, w)``. ``"gpi"`` solves the scenario's
+    policy once per session (or reads ``gpi.policy``'s file); unlike the
+    command line it writes no cache file. ``seed``, ``noise``
     (``"default"``, ``"numpy-legacy"``, ``"off"``) and ``steps`` override the
     scenario as the command line's flags do. With ``measure_time`` off (the
     default) the run carries no timing and the same inputs give the same
     bytes. The GIL is released while the simulation runs.
     """
+    if scenario is None and isinstance(controller, Policy):
+        scenario = controller.scenario
     resolved = (scenario or Scenario()).copy()
     if isinstance(controller, str):
         resolved.set("controller.kind", controller)
+    elif isinstance(controller, Policy):
+        resolved.set("controller.kind", "gpi")
     elif not callable(controller):
         raise TypeError("controller must be 'cec', 'p', 'gpi' or a function "
                         "f(state, reference, k) -> (v, w)")
@@ -199,10 +350,18 @@ def simulate(scenario: Optional[Scenario] = None,
         if not isinstance(steps, (int, np.integer)) or not 1 <= steps <= 1_000_000:
             raise ValueError(f"steps: expected 1 to 1000000, found {steps!r}")
         resolved._scenario.set_steps(int(steps))
+    if isinstance(controller, Policy):
+        return Run(_safetrack.simulate_gpi(resolved._scenario,
+                                           controller._policy, measure_time))
+    if controller == "gpi":
+        return Run(_safetrack.simulate_gpi(resolved._scenario, None,
+                                           measure_time))
     if isinstance(controller, str):
         return Run(_safetrack.simulate_builtin(resolved._scenario, measure_time))
     return Run(_safetrack.simulate_callable(resolved._scenario, controller,
                                             measure_time))
 
 
+from .gpi import Policy, solve_gpi  # noqa: E402  (they use Scenario above)
+from .env import Env  # noqa: E402
 from . import snapshot  # noqa: E402  (uses _toml_value above)

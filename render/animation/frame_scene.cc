@@ -125,12 +125,15 @@ void AddHudValues(const World& world, const TrajectorySample& s, bool colliding,
                   const FrameStyle& style, Scene* scene) {
   const double error =
       std::hypot(s.pose.x - s.reference.x, s.pose.y - s.reference.y);
+  // A trajectory from elsewhere may have no reference.
+  const std::string error_text =
+      std::isfinite(error) ? Format("%.3f", error) : "n/a";
   const std::string values[] = {
       Format("%.1f", s.t_seconds),
       std::to_string(s.step),
       s.has_control ? Format("%.2f", s.control.v) : "",
       s.has_control ? Format("%.2f", s.control.w_radians) : "",
-      Format("%.3f", error),
+      error_text,
       Format("%.3f", world.Clearance(s.pose.x, s.pose.y))};
   for (std::size_t i = 0; i < std::size(kHudFields); ++i) {
     const HudField& field = kHudFields[i];
@@ -275,10 +278,12 @@ Scene BuildStaticScene(const World& world, const TrajectoryRecord& record,
   if (style.show_reference_path && !record.samples.empty()) {
     PathItem path;
     for (const TrajectorySample& s : record.samples) {
-      path.points.push_back({s.reference.x, s.reference.y});
+      if (IsFinite(s.reference)) {
+        path.points.push_back({s.reference.x, s.reference.y});
+      }
     }
     path.stroke = Stroke{style.reference_path, style.line_width_px, {}};
-    scene.items.push_back(std::move(path));
+    if (path.points.size() >= 2) scene.items.push_back(std::move(path));
   }
   if (style.show_hud) AddHudLabels(record, style, &scene);
   return scene;
@@ -304,9 +309,11 @@ Scene BuildDynamicScene(const World& world, const TrajectoryRecord& record,
     plan.stroke = Stroke{style.plan, style.line_width_px, {6.0, 4.0}};
     scene.items.push_back(std::move(plan));
   }
-  scene.items.push_back(PathItem{Triangle(s.reference, style), true,
-                                 style.reference_pose, std::nullopt,
-                                 Space::kWorld});
+  if (IsFinite(s.reference)) {
+    scene.items.push_back(PathItem{Triangle(s.reference, style), true,
+                                   style.reference_pose, std::nullopt,
+                                   Space::kWorld});
+  }
   scene.items.push_back(PathItem{Triangle(s.pose, style), true, style.robot,
                                  std::nullopt, Space::kWorld});
   if (s.safety_intervened) {

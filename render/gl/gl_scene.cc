@@ -22,11 +22,6 @@ constexpr double kWallThicknessM = 0.05;
 constexpr int kCircleSegments = 64;
 
 
-bool Finite(const Pose& pose) {
-  return std::isfinite(pose.x) && std::isfinite(pose.y) &&
-         std::isfinite(pose.theta_radians);
-}
-
 // The line width of the 2D view at 800 px over a 6 m arena, in metres.
 double LineWidthM(const FrameStyle& style) {
   return 0.012 * style.line_width_px / 2.0;
@@ -71,7 +66,7 @@ std::vector<Point> Positions(const TrajectoryRecord& record, int last,
   for (int i = 0; i <= last; ++i) {
     const Pose& pose =
         reference ? record.samples[i].reference : record.samples[i].pose;
-    if (!Finite(pose)) continue;
+    if (!IsFinite(pose)) continue;
     points.push_back({pose.x, pose.y});
   }
   return points;
@@ -123,22 +118,22 @@ void BuildDynamicMeshes(const World& world, const TrajectoryRecord& record,
     AddRibbon(Positions(record, step, /*reference=*/false), 1.5 * width,
               kTrailZ, false, style.trail, LayerFor(style.trail, layers));
   }
-  if (style.show_plan && !sample.plan_poses.empty() && Finite(sample.pose)) {
+  if (style.show_plan && !sample.plan_poses.empty() && IsFinite(sample.pose)) {
     std::vector<Point> plan{{sample.pose.x, sample.pose.y}};
     for (const Pose& pose : sample.plan_poses) {
-      if (Finite(pose)) plan.push_back({pose.x, pose.y});
+      if (IsFinite(pose)) plan.push_back({pose.x, pose.y});
     }
     AddDashedRibbon(plan, 1.5 * width, kPlanZ, style.plan,
                     LayerFor(style.plan, layers));
   }
-  if (Finite(sample.reference)) {
+  if (IsFinite(sample.reference)) {
     AddFlatPolygon(PoseTriangle(sample.reference.x, sample.reference.y,
                                 sample.reference.theta_radians,
                                 style.robot_length_m, style.robot_width_m),
                    kPoseZ, style.reference_pose,
                    LayerFor(style.reference_pose, layers));
   }
-  if (Finite(sample.pose)) {
+  if (IsFinite(sample.pose)) {
     AddPrism(
         PoseTriangle(sample.pose.x, sample.pose.y, sample.pose.theta_radians,
                      style.robot_length_m, style.robot_width_m),

@@ -21,6 +21,11 @@ struct Pose {
   double theta_radians = 0.0;
 };
 
+inline bool IsFinite(const Pose& pose) {
+  return std::isfinite(pose.x) && std::isfinite(pose.y) &&
+         std::isfinite(pose.theta_radians);
+}
+
 struct Control {
   double v = 0.0;          // linear velocity, m/s
   double w_radians = 0.0;  // angular velocity, rad/s

@@ -8,7 +8,6 @@
 #include "src/base/files.h"
 #include "src/base/input_error.h"
 #include "src/scenario/controllers.h"
-#include "src/sim/simulator.h"
 
 namespace safetrack {
 
@@ -39,19 +38,25 @@ void CheckFinite(const TrajectoryRecord& record) {
 
 RunOutcome RunScenario(const Scenario& scenario, bool measure_time,
                        GpiSolutions* solutions) {
-  const std::unique_ptr<Reference> reference =
-      MakeReference(scenario.reference, scenario.dt_seconds);
   const std::unique_ptr<Controller> controller =
       MakeController(scenario, solutions);
   SimulationOptions options = MakeSimulationOptions(scenario);
   options.measure_time = measure_time;
+  return RunController(scenario, options, *controller);
+}
+
+RunOutcome RunController(const Scenario& scenario,
+                         const SimulationOptions& options,
+                         const Controller& controller) {
+  const std::unique_ptr<Reference> reference =
+      MakeReference(scenario.reference, scenario.dt_seconds);
   RunOutcome outcome;
-  outcome.record = Simulate(options, *reference, *controller);
+  outcome.record = Simulate(options, *reference, controller);
   CheckFinite(outcome.record);
   outcome.metrics = ComputeMetrics(outcome.record, scenario.world,
                                    scenario.limits, scenario.cost);
   outcome.metrics.seed = scenario.seed;
-  outcome.metrics.controller = std::string(controller->name());
+  outcome.metrics.controller = std::string(controller.name());
   outcome.metrics.noise = std::string(ToString(scenario.noise));
   return outcome;
 }

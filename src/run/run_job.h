@@ -9,7 +9,9 @@
 
 #include "src/scenario/gpi_job.h"
 #include "src/scenario/scenario.h"
+#include "src/sim/controller.h"
 #include "src/sim/metrics.h"
+#include "src/sim/simulator.h"
 #include "src/sim/trajectory.h"
 
 namespace safetrack {
@@ -24,6 +26,15 @@ struct RunOutcome {
 // its solution from `solutions` when given (MakeController).
 RunOutcome RunScenario(const Scenario& scenario, bool measure_time,
                        GpiSolutions* solutions = nullptr);
+
+// Simulates `controller` (one the caller built: a user's own, a GPI policy
+// solved in memory) under `options` (MakeSimulationOptions(scenario),
+// perhaps changed) and measures the run as RunScenario does, with the
+// controller's name in the metrics. Throws InputError if the run leaves
+// the finite numbers.
+RunOutcome RunController(const Scenario& scenario,
+                         const SimulationOptions& options,
+                         const Controller& controller);
 
 // Writes the run's files into out_folder (created if missing):
 // trajectory.csv, metrics.json, the resolved scenario.toml, and plan.csv

@@ -45,7 +45,7 @@ def test_a_saved_run_is_the_cli_s_folder(tmp_path, controller):
     args = ["--controller", controller, "--seed", "4", "--steps", "30"]
     overrides = {}
     if controller == "gpi":
-        # A small grid, solved in a moment (and cached under out/gpi).
+        # A small grid, solved in a moment (the CLI caches it under out/gpi).
         overrides = {"gpi.error_points": [9, 9], "gpi.heading_points": 8,
                      "gpi.lookahead_v_points": 5, "gpi.lookahead_w_points": 5}
         for key, value in overrides.items():
@@ -54,13 +54,17 @@ def test_a_saved_run_is_the_cli_s_folder(tmp_path, controller):
     subprocess.run([SAFETRACK, "run", *args, "--no-gif", "--no-report",
                     "--no-timing", "--out", str(tmp_path / "cli"), "-q"],
                    check=True, cwd=tmp_path)
+    here = tmp_path / "here"
+    here.mkdir()
     cwd = os.getcwd()
-    os.chdir(tmp_path)  # the GPI policy cache is relative, as the CLI's
+    os.chdir(here)
     try:
         run = safetrack.simulate(safetrack.Scenario(overrides=overrides),
                                  controller, seed=4, steps=30)
     finally:
         os.chdir(cwd)
+    # Unlike the CLI, the module keeps its GPI solution in memory.
+    assert os.listdir(here) == []
     written = run.save(tmp_path / "py")
     assert sorted(written) == sorted(
         f for f in os.listdir(tmp_path / "cli") if f != "run.json")
@@ -175,11 +179,18 @@ def test_a_run_renders_as_the_command_line_renders_its_folder(tmp_path):
         run.render(tmp_path / "x.gif", size="1x1")
     with pytest.raises(ValueError, match="step"):
         run.render(tmp_path / "x.png", step=99)
-    in_3d = safetrack.simulate(
-        safetrack.Scenario(overrides={"render.view": "3d"}), "p", steps=3)
-    with pytest.raises(ValueError, match="3D view"):
-        in_3d.render(tmp_path / "x.gif")
     assert not (tmp_path / "x.gif").exists() and not (tmp_path / "x.png").exists()
+    # The 3D view, as `safetrack render --view 3d` draws it.
+    run.render(tmp_path / "py3d.png", step=20, size="320x240", view="3d")
+    subprocess.run([SAFETRACK, "render", csv, "--view", "3d", "--size",
+                    "320x240", "--step", "20", "--out",
+                    str(tmp_path / "cli3d.png"), "-q"], check=True)
+    assert (tmp_path / "py3d.png").read_bytes() == \
+        (tmp_path / "cli3d.png").read_bytes()
+    with pytest.raises(ValueError, match="render.fps: expected at most 100"):
+        run.render(tmp_path / "x.gif", fps=200)
+    with pytest.raises(ValueError, match="render.view"):
+        run.render(tmp_path / "x.gif", view="side")
 
 
 def test_snapshots_of_runs_from_python(tmp_path):

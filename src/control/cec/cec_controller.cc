@@ -97,11 +97,6 @@ class CecWorkspace final : public ControllerWorkspace {
   ControlLimits limits;
 };
 
-bool IsFinite(const Pose& pose) {
-  return std::isfinite(pose.x) && std::isfinite(pose.y) &&
-         std::isfinite(pose.theta_radians);
-}
-
 // A first guess without a previous plan: the reference's own speed and turn
 // rate between consecutive steps,
 //   v_s = |r_{s+1} - r_s| / dt,  w_s = wrap(alpha_{s+1} - alpha_s) / dt,

@@ -69,6 +69,13 @@ std::vector<double> SmoothValue(const GpiProblem& problem,
                                 const std::vector<double>& value,
                                 int threads = 0);
 
+// V_I(l, e): the piecewise-linear interpolant of `value` (one per state,
+// StateIndex order) on layer `layer` at the error e = (ex, ey, eh), clamped
+// to the ends of the position axes and wrapped on the heading axis.
+double InterpolatedValue(const GpiProblem& problem,
+                         const std::vector<double>& value, int layer,
+                         double ex, double ey, double eh);
+
 // The number of threads `threads` stands for (0: every core).
 int ResolveThreadCount(int threads);
 
