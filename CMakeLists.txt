@@ -297,7 +297,7 @@ if(SAFETRACK_PYTHON AND NOT SAFETRACK_SANITIZE AND NOT SAFETRACK_FUZZ)
   set_target_properties(_safetrack PROPERTIES
     LIBRARY_OUTPUT_DIRECTORY ${SAFETRACK_PYTHON_DIR}/safetrack)
   # Copied at configure time, and again whenever it changes.
-  foreach(file __init__.py env.py gpi.py snapshot.py)
+  foreach(file __init__.py env.py gpi.py pytest_plugin.py snapshot.py)
     configure_file(${PROJECT_SOURCE_DIR}/python/safetrack/${file}
                    ${SAFETRACK_PYTHON_DIR}/safetrack/${file} COPYONLY)
   endforeach()

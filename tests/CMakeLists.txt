@@ -181,7 +181,7 @@ set_tests_properties(consumer_test PROPERTIES TIMEOUT 300)
 if(TARGET _safetrack)
   add_test(NAME python_module_test
     COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider
-            ${CMAKE_CURRENT_SOURCE_DIR}/python/test_module.py)
+            ${CMAKE_CURRENT_SOURCE_DIR}/python)
   set_tests_properties(python_module_test PROPERTIES ENVIRONMENT
     "PYTHONPATH=${SAFETRACK_PYTHON_DIR};SAFETRACK=$<TARGET_FILE:safetrack>;PYTHONDONTWRITEBYTECODE=1")
 endif()

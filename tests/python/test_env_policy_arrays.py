@@ -1,0 +1,283 @@
+"""The stepping environment, GPI policies, and runs from folders and arrays.
+
+Run by ctest (python_module_test) with the rest of tests/python.
+"""
+import os
+import subprocess
+import threading
+import time
+import tomllib
+
+import numpy as np
+import pytest
+
+import safetrack
+
+SAFETRACK = os.environ.get("SAFETRACK", "build/safetrack")
+
+# A GPI grid solved in a moment.
+SMALL_GPI = {"gpi.error_points": [9, 9], "gpi.heading_points": 8,
+             "gpi.lookahead_v_points": 5, "gpi.lookahead_w_points": 5}
+
+
+def cli(*args, cwd=None):
+    subprocess.run([SAFETRACK, *map(str, args), "-q"], check=True, cwd=cwd)
+
+
+def gamma_of(scenario):
+    return tomllib.loads(scenario.to_toml())["cost"]["gamma"]
+
+
+# --- Env ---------------------------------------------------------------------
+
+def test_env_driven_with_a_run_s_controls_repeats_the_run():
+    scenario = safetrack.Scenario()
+    run = safetrack.simulate(scenario, "p", seed=10, noise="numpy-legacy")
+    env = safetrack.Env(safetrack.Scenario(overrides={
+        "noise.stream": "numpy-legacy"}))
+    obs, info = env.reset(seed=10)
+    assert np.array_equal(obs[:3], run.states[0])
+    assert np.array_equal(obs[3:], run.references[0])
+    assert info == {"step": 0, "seed": 10, "clearance": 1.5, "collision": False}
+    rewards = []
+    for k, control in enumerate(run.controls):
+        obs, reward, terminated, truncated, info = env.step(control)
+        rewards.append(reward)
+        assert np.array_equal(obs[:3], run.states[k + 1])
+        assert not terminated
+        assert truncated == (k == len(run.controls) - 1)
+    assert info["step"] == 240
+    episode = env.run()
+    assert np.array_equal(episode.states, run.states)
+    # Rewards are minus the stage costs: their discounted sum is minus the
+    # run's discounted cost.
+    gamma = gamma_of(scenario)
+    discounted = sum(gamma ** k * r for k, r in enumerate(rewards))
+    assert discounted == pytest.approx(-run.metrics["discounted_cost"],
+                                       rel=1e-12)
+    with pytest.raises(RuntimeError, match="episode has ended"):
+        env.step((0.0, 0.0))
+
+
+def test_env_clips_terminates_on_collision_and_checks_actions():
+    # Facing the right wall from 0.3 m: full speed reaches it in one step.
+    env = safetrack.Env(safetrack.Scenario(overrides={"noise.stream": "off"}),
+                        terminate_on_collision=True)
+    with pytest.raises(RuntimeError, match="reset"):
+        env.step((1.0, 0.0))
+    obs, _ = env.reset(options={"start": (2.7, 0.0, 0.0)})
+    assert obs[0] == 2.7
+    obs, reward, terminated, truncated, info = env.step((5.0, 0.0))
+    assert np.array_equal(info["control"], [1.0, 0.0])  # clipped
+    assert obs[0] == pytest.approx(3.2)
+    assert terminated and not truncated
+    assert info["collision"] and info["clearance"] == pytest.approx(-0.2)
+    assert reward < 0
+    with pytest.raises(ValueError, match="action: expected two finite"):
+        env.reset()
+        env.step((1.0,))
+    with pytest.raises(ValueError, match="start"):
+        env.reset(options={"start": (1.0, 2.0)})
+    # Without termination the episode goes on through the collision.
+    free = safetrack.Env(safetrack.Scenario(overrides={"noise.stream": "off"}))
+    free.reset(options={"start": (2.7, 0.0, 0.0)})
+    _, _, terminated, _, info = free.step((1.0, 0.0))
+    assert info["collision"] and not terminated
+    # The safety filter, when the scenario turns it on, keeps it out.
+    safe = safetrack.Env(safetrack.Scenario(overrides={
+        "noise.stream": "off", "safety.mode": "on"}))
+    safe.reset(options={"start": (2.7, 0.0, 0.0)})
+    _, _, _, _, info = safe.step((1.0, 0.0))
+    assert info["safety_intervened"] and not info["collision"]
+
+
+def test_env_random_starts_are_free_and_repeat_with_the_seed():
+    env = safetrack.Env(random_start=True)
+    starts = [env.reset(seed=s)[0][:3] for s in (1, 2, 1)]
+    assert np.array_equal(starts[0], starts[2])
+    assert not np.array_equal(starts[0], starts[1])
+    for seed in range(20):
+        _, info = env.reset(seed=seed)
+        assert info["clearance"] >= 0
+    # Without a seed each episode takes the next one.
+    env.reset(seed=7)
+    assert env.reset()[1]["seed"] == 8
+    assert env.action_space.contains(env.action_space.sample())
+    assert env.action_space.shape == (2,) and env.observation_space.shape == (6,)
+
+
+# --- GPI policies --------------------------------------------------------------
+
+def test_a_policy_solved_in_python_is_the_cli_s_file(tmp_path):
+    scenario = safetrack.Scenario(overrides=SMALL_GPI)
+    policy = safetrack.solve_gpi(scenario, threads=1)
+    assert policy.converged and policy.shape == (100, 9, 9, 8)
+    policy.save(tmp_path / "py.policy")
+    args = []
+    for key, value in SMALL_GPI.items():
+        args += ["--set", f"{key}={safetrack._toml_value(value)}"]
+    cli("gpi", *args, "--out", tmp_path / "cli.policy")
+    assert (tmp_path / "py.policy").read_bytes() == \
+        (tmp_path / "cli.policy").read_bytes()
+    # Thread counts give the same solution.
+    assert np.array_equal(safetrack.solve_gpi(scenario, threads=2).values,
+                          policy.values)
+    loaded = safetrack.Policy.load(tmp_path / "cli.policy", scenario)
+    assert np.array_equal(loaded.values, policy.values)
+    assert np.array_equal(loaded.controls, policy.controls)
+    with pytest.raises(ValueError, match="solved for another scenario"):
+        safetrack.Policy.load(tmp_path / "cli.policy")
+    with pytest.raises(FileNotFoundError):
+        safetrack.Policy.load(tmp_path / "nowhere.policy", scenario)
+
+
+def test_policy_values_interpolate_the_grid():
+    policy = safetrack.solve_gpi(safetrack.Scenario(overrides=SMALL_GPI))
+    xs, ys, hs = policy.axes
+    values = policy.values
+    assert len(xs) == 9 and len(hs) == 8
+    for layer, i, j, h in [(0, 4, 4, 0), (3, 0, 8, 5), (99, 2, 6, 7)]:
+        assert policy.value([xs[i], ys[j], hs[h]], layer) == \
+            pytest.approx(values[layer, i, j, h], rel=1e-12)
+    # Half way between two x nodes: the mean of their values.
+    mid = 0.5 * (xs[3] + xs[4])
+    assert policy.value([mid, ys[4], hs[0]], 5) == pytest.approx(
+        0.5 * (values[5, 3, 4, 0] + values[5, 4, 4, 0]), rel=1e-12)
+    # The heading wraps: -pi and pi are the same error.
+    assert policy.value([0.0, 0.0, -np.pi], 0) == \
+        pytest.approx(policy.value([0.0, 0.0, np.pi], 0), rel=1e-12)
+    with pytest.raises(ValueError, match="phase: expected an integer 0 to 99"):
+        policy.value([0, 0, 0], 100)
+
+
+def test_simulating_with_a_policy_equals_the_gpi_controller(tmp_path):
+    scenario = safetrack.Scenario(overrides=SMALL_GPI)
+    policy = safetrack.solve_gpi(scenario)
+    with_policy = safetrack.simulate(scenario, policy, seed=5, steps=40)
+    by_name = safetrack.simulate(scenario, "gpi", seed=5, steps=40)
+    assert with_policy.metrics["controller"] == "gpi"
+    assert np.array_equal(with_policy.states, by_name.states)
+    # A policy file given by gpi.policy is read as the CLI reads it.
+    policy.save(tmp_path / "p.policy")
+    from_file = safetrack.simulate(
+        scenario.copy().set("gpi.policy", str(tmp_path / "p.policy")), "gpi",
+        seed=5, steps=40)
+    assert np.array_equal(from_file.states, by_name.states)
+    with pytest.raises(ValueError, match="solved for another scenario"):
+        safetrack.simulate(safetrack.Scenario(), policy, steps=3)
+
+
+# --- runs from folders and arrays ----------------------------------------------
+
+def test_a_loaded_run_is_its_folder(tmp_path):
+    cli("run", "--controller", "cec", "--seed", "6", "--steps", "30",
+        "--no-gif", "--no-report", "--no-timing", "--out", tmp_path / "cli")
+    run = safetrack.Run.load(tmp_path / "cli")
+    fresh = safetrack.simulate(controller="cec", seed=6, steps=30)
+    assert np.array_equal(run.states, fresh.states)
+    assert np.array_equal(run.controls, fresh.controls)
+    assert len(run.plans) == 30 and run.plans[0].shape == (10, 3)
+    assert np.array_equal(run.plans[7], fresh.plans[7])
+    assert run.metrics == fresh.metrics
+    written = run.save(tmp_path / "again")
+    for name in written:
+        assert (tmp_path / "again" / name).read_bytes() == \
+            (tmp_path / "cli" / name).read_bytes(), name
+    with pytest.raises(FileNotFoundError):
+        safetrack.Run.load(tmp_path / "nowhere")
+    (tmp_path / "empty").mkdir()
+    with pytest.raises(ValueError, match="trajectory.csv"):
+        safetrack.Run.load(tmp_path / "empty")
+
+
+def test_arrays_render_as_the_run_they_came_from(tmp_path):
+    run = safetrack.simulate(controller="p", seed=3, steps=40)
+    from_arrays = safetrack.Run.from_arrays(
+        run.states, references=run.references, controls=run.controls,
+        times=run.times)
+    assert from_arrays.metrics["position_error_mean"] == \
+        run.metrics["position_error_mean"]
+    assert from_arrays.metrics["controller"] == "external"
+    # The run's scenario: its world, and no margin ring for the P controller.
+    safetrack.render(run.states, tmp_path / "a.png", references=run.references,
+                     controls=run.controls, scenario=run.scenario, step=25,
+                     size="300x300")
+    run.render(tmp_path / "b.png", step=25, size="300x300")
+    assert (tmp_path / "a.png").read_bytes() == (tmp_path / "b.png").read_bytes()
+    # x, y only: the heading is the direction of motion; no reference drawn.
+    xy = np.array([[0.0, 0.0], [0.5, 0.0], [0.5, 0.0], [0.5, 0.5]])
+    plain = safetrack.Run.from_arrays(xy)
+    np.testing.assert_allclose(plain.states[:, 2],
+                               [0.0, 0.0, np.pi / 2, np.pi / 2])
+    assert plain.metrics["position_error_mean"] is None
+    assert safetrack.render(xy, tmp_path / "xy.gif", size="200x200") == \
+        [str(tmp_path / "xy.gif")]
+    with pytest.raises(ValueError, match=r"states: expected shape \(N, 2\) or "
+                                         r"\(N, 3\), found \(4,\)"):
+        safetrack.Run.from_arrays(np.zeros(4))
+    with pytest.raises(ValueError, match=r"references: expected shape \(4, 3\)"):
+        safetrack.Run.from_arrays(xy, references=np.zeros((3, 3)))
+    with pytest.raises(ValueError, match="times: expected finite, strictly"):
+        safetrack.Run.from_arrays(xy, times=[0.0, 1.0, 1.0, 2.0])
+    with pytest.raises(ValueError, match="states: expected finite"):
+        safetrack.Run.from_arrays([[0.0, np.nan]])
+
+
+def test_the_gil_is_released_while_a_gif_is_drawn(tmp_path):
+    run = safetrack.simulate(controller="p", seed=1)
+    ticks = []
+    done = threading.Event()
+
+    def count():
+        while not done.is_set():
+            ticks.append(time.monotonic())
+            time.sleep(0.001)
+
+    thread = threading.Thread(target=count)
+    thread.start()
+    start = time.monotonic()
+    run.render(tmp_path / "long.gif", size="600x600")
+    elapsed = time.monotonic() - start
+    done.set()
+    thread.join()
+    during = [t for t in ticks if start <= t <= start + elapsed]
+    assert elapsed > 0.1 and len(during) > 10, (elapsed, len(during))
+
+
+# --- the pytest plugin -----------------------------------------------------------
+
+pytest_plugins = ["pytester"]
+
+PLUGIN_TEST = '''
+import safetrack
+
+def test_course(trajectory_snapshot):
+    run = safetrack.simulate(controller="cec", seed=SEED, steps=20)
+    trajectory_snapshot.assert_match(run, "cec_course")
+'''
+
+
+def test_the_pytest_plugin_updates_matches_and_fails(pytester):
+    pytester.makepyfile(test_course=PLUGIN_TEST.replace("SEED", "4"))
+    plugin = ["-p", "safetrack.pytest_plugin", "-p", "no:cacheprovider"]
+    missing = pytester.runpytest(*plugin)
+    missing.assert_outcomes(failed=1)
+    missing.stdout.fnmatch_lines(["*no golden for snapshot 'cec_course'*"
+                                  "--safetrack-update*"])
+    updated = pytester.runpytest(*plugin, "--safetrack-update")
+    updated.assert_outcomes(passed=1)
+    golden = pytester.path / "__snapshots__" / "test_course" / "cec_course"
+    assert sorted(os.listdir(golden)) == ["metrics.json", "plan.csv",
+                                          "trajectory.csv"]
+    pytester.runpytest(*plugin).assert_outcomes(passed=1)
+    # Another seed: the test fails with the CLI's report and its diffs.
+    pytester.makepyfile(test_course=PLUGIN_TEST.replace("SEED", "5"))
+    diffs = pytester.path / "diffs"
+    failed = pytester.runpytest(*plugin, "--safetrack-diff-dir", str(diffs))
+    failed.assert_outcomes(failed=1)
+    failed.stdout.fnmatch_lines(["*snapshot 'cec_course' does not match*",
+                                 "*DIFFERS*", "*diff figures: *diffs*"])
+    assert (diffs / "test_course" / "cec_course").is_dir()
+    # The golden is untouched by a failing check.
+    pytester.makepyfile(test_course=PLUGIN_TEST.replace("SEED", "4"))
+    pytester.runpytest(*plugin).assert_outcomes(passed=1)
