@@ -297,10 +297,26 @@ if(SAFETRACK_PYTHON AND NOT SAFETRACK_SANITIZE AND NOT SAFETRACK_FUZZ)
   set_target_properties(_safetrack PROPERTIES
     LIBRARY_OUTPUT_DIRECTORY ${SAFETRACK_PYTHON_DIR}/safetrack)
   # Copied at configure time, and again whenever it changes.
-  foreach(file __init__.py env.py gpi.py pytest_plugin.py snapshot.py)
+  set(SAFETRACK_PYTHON_FILES __init__.py env.py gpi.py pytest_plugin.py
+      snapshot.py)
+  foreach(file ${SAFETRACK_PYTHON_FILES})
     configure_file(${PROJECT_SOURCE_DIR}/python/safetrack/${file}
                    ${SAFETRACK_PYTHON_DIR}/safetrack/${file} COPYONLY)
   endforeach()
+  # cmake --install puts the package under the prefix, in the folder its
+  # Python searches there (lib/python3.X/site-packages: ~/.local's for
+  # --prefix ~/.local); an absolute path (the interpreter's own
+  # site-packages, python3 -c 'import sysconfig;
+  # print(sysconfig.get_paths()["platlib"])') installs it there instead.
+  set(SAFETRACK_PYTHON_INSTALL_DIR
+      "${CMAKE_INSTALL_LIBDIR}/python${Python_VERSION_MAJOR}.${Python_VERSION_MINOR}/site-packages"
+      CACHE STRING "Where cmake --install puts the Python package")
+  install(TARGETS _safetrack
+    LIBRARY DESTINATION ${SAFETRACK_PYTHON_INSTALL_DIR}/safetrack)
+  list(TRANSFORM SAFETRACK_PYTHON_FILES
+       PREPEND ${PROJECT_SOURCE_DIR}/python/safetrack/)
+  install(FILES ${SAFETRACK_PYTHON_FILES}
+    DESTINATION ${SAFETRACK_PYTHON_INSTALL_DIR}/safetrack)
 endif()
 
 if(SAFETRACK_UNITY_BUILD)

@@ -170,6 +170,8 @@ add_test(NAME consumer_test
   COMMAND ${CMAKE_COMMAND} -E env SAFETRACK=$<TARGET_FILE:safetrack>
           SOURCE_DIR=${PROJECT_SOURCE_DIR} BUILD_DIR=${PROJECT_BINARY_DIR}
           "CONSUMER_FLAGS=${SAFETRACK_CONSUMER_FLAGS}"
+          "PYTHON=$<IF:$<TARGET_EXISTS:_safetrack>,${Python_EXECUTABLE},>"
+          "PYTHON_INSTALL_DIR=${SAFETRACK_PYTHON_INSTALL_DIR}"
           bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/consumer_test.sh)
 set_tests_properties(consumer_test PROPERTIES TIMEOUT 300)
 
