@@ -366,9 +366,13 @@ const View3d* ModuleView3d() {
 // Draws `run` with the [render] settings of `settings` (the run's own
 // scenario with the caller's overrides) and, when `size` is not empty, its
 // "WxH": a GIF, a folder of frames, or the one frame of `step` (>= 0).
+// `compared` runs are drawn in the same frames, named by `labels` (the
+// main run's first) in a legend.
 std::vector<std::string> RenderRun(const PyRun& run, const Scenario& settings,
                                    const std::string& path, int step,
-                                   const std::string& size) {
+                                   const std::string& size,
+                                   const std::vector<const PyRun*>& compared,
+                                   const std::vector<std::string>& labels) {
   AnimationRequest request;
   request.record = &run.outcome.record;
   request.world = &settings.world;
@@ -379,6 +383,12 @@ std::vector<std::string> RenderRun(const PyRun& run, const Scenario& settings,
   }
   request.margin_m = DrawnMargin(settings);
   request.view3d = ModuleView3d();
+  if (!compared.empty()) {
+    request.label = labels.at(0);
+    for (std::size_t i = 0; i < compared.size(); ++i) {
+      request.compared.push_back({&compared[i]->outcome.record, labels.at(i + 1)});
+    }
+  }
   const int rows = static_cast<int>(run.outcome.record.samples.size());
   if (step >= rows) {
     throw InputError("step: expected 0 to " + std::to_string(rows - 1) +

@@ -1,7 +1,7 @@
 """A user's own controller against safetrack's CEC: a pursuit law written
 in Python, run in safetrack's simulator with the same noise, alone and
-under safetrack's safety filter; each measured and drawn, and the law
-stepped through the Gymnasium-style Env.
+under safetrack's safety filter; each measured and drawn, the three in one
+animation, and the law stepped through the Gymnasium-style Env.
 
     PYTHONPATH=build/python python3 python/examples/own_controller.py [OUT]
 """
@@ -34,6 +34,8 @@ for name, run in runs.items():
           f"{m['collisions']} collisions, "
           f"{m['safety_interventions']} safety interventions")
     run.render(f"{out}/{name}.gif", size="400x400")
+# All three in one animation, named in its legend.
+safetrack.render(runs, f"{out}/compared.gif", size="600x600")
 
 # The same law through the environment, one step at a time.
 env = safetrack.Env(scenario, terminate_on_collision=True)

@@ -250,19 +250,16 @@ class Run:
         draw instead of the run's. Returns the files written. The GIL is
         released while it draws.
         """
-        settings = (world or self.scenario).copy()
-        if step is not None and (not isinstance(step, (int, np.integer)) or step < 0):
-            raise ValueError(f"step: expected an integer >= 0, found {step!r}")
-        if fps is not None:
-            settings.set("render.fps", fps)
-        if stride is not None:
-            settings.set("render.stride", stride)
-        if view is not None:
-            settings.set("render.view", view)
-        for key, value in (show or {}).items():
-            settings.set(f"render.show_{key}", value)
+        settings = _render_settings(world or self.scenario, step, fps, stride,
+                                    view, show)
+        return self._render(settings, out, step, size, [], [])
+
+    def _render(self, settings: Scenario, out: PathLike, step: Optional[int],
+                size: Optional[str], compared: Sequence["Run"],
+                labels: Sequence[str]) -> Sequence[str]:
         return self._run.render(settings._scenario, os.fspath(out),
-                                -1 if step is None else int(step), size or "")
+                                -1 if step is None else int(step), size or "",
+                                [r._run for r in compared], list(labels))
 
     def __repr__(self) -> str:
         return f"Run(steps={len(self.controls)}, controller={self.metrics['controller']!r})"
@@ -300,18 +297,66 @@ def _heading_from_motion(xy: np.ndarray) -> np.ndarray:
     return heading
 
 
-def render(run: Union[Run, Any], out: PathLike, **options: Any) -> Sequence[str]:
-    """Draws a Run, or a trajectory given as a NumPy array of states (the
-    other arrays as keyword arguments: ``references``, ``controls``,
-    ``times``, ``scenario``; see ``Run.from_arrays``), with ``Run.render``'s
-    options (``step``, ``size``, ``fps``, ``stride``, ``view``, ``world``,
-    ``show``)."""
-    if not isinstance(run, Run):
-        arrays = {k: options.pop(k) for k in ("references", "controls",
-                                              "times", "scenario")
-                  if k in options}
-        run = Run.from_arrays(run, **arrays)
-    return run.render(out, **options)
+def _render_settings(scenario: Scenario, step: Optional[int],
+                     fps: Optional[float], stride: Optional[int],
+                     view: Optional[str],
+                     show: Optional[Mapping[str, bool]]) -> Scenario:
+    """``scenario`` with the render options set as [render] keys (checked
+    as they are)."""
+    settings = scenario.copy()
+    if step is not None and (not isinstance(step, (int, np.integer)) or step < 0):
+        raise ValueError(f"step: expected an integer >= 0, found {step!r}")
+    if fps is not None:
+        settings.set("render.fps", fps)
+    if stride is not None:
+        settings.set("render.stride", stride)
+    if view is not None:
+        settings.set("render.view", view)
+    for key, value in (show or {}).items():
+        settings.set(f"render.show_{key}", value)
+    return settings
+
+
+def render(runs: Any, out: PathLike, *, labels: Optional[Sequence[str]] = None,
+           references: Any = None, controls: Any = None, times: Any = None,
+           scenario: Optional[Scenario] = None, step: Optional[int] = None,
+           size: Optional[str] = None, fps: Optional[float] = None,
+           stride: Optional[int] = None, view: Optional[str] = None,
+           world: Optional[Scenario] = None,
+           show: Optional[Mapping[str, bool]] = None) -> Sequence[str]:
+    """Draws one run or several in the same frames, as ``safetrack render``
+    draws a run.
+
+    ``runs`` is a Run, a NumPy array of states (with ``references``,
+    ``controls``, ``times`` and ``scenario`` as in ``Run.from_arrays``), or
+    a list of Runs or a dict of them by label (up to 7; the first is the
+    main run: its reference, plan and heads-up values are drawn and the
+    frames follow its times; each other run's trail and robot in its own
+    colour at its last sample no later, all named in a legend; ``labels``
+    names a list's runs, by default their controllers). The other options
+    are ``Run.render``'s; ``world`` defaults to the main run's scenario.
+    """
+    if isinstance(runs, Mapping):
+        labels = list(runs.keys()) if labels is None else labels
+        runs = list(runs.values())
+    if isinstance(runs, Run):
+        runs = [runs]
+    elif not (isinstance(runs, (list, tuple)) and runs
+              and all(isinstance(r, Run) for r in runs)):
+        runs = [Run.from_arrays(runs, references=references, controls=controls,
+                                times=times, scenario=scenario)]
+    if labels is None:
+        labels = [r.metrics["controller"] for r in runs]
+    labels = [str(label) for label in labels]
+    if len(labels) != len(runs):
+        raise ValueError(f"labels: expected {len(runs)} names, found "
+                         f"{len(labels)}")
+    main = runs[0]
+    settings = _render_settings(world or main.scenario, step, fps, stride,
+                                view, show)
+    if len(runs) == 1:
+        return main._render(settings, out, step, size, [], [])
+    return main._render(settings, out, step, size, runs[1:], labels)
 
 
 def simulate(scenario: Optional[Scenario] = None,

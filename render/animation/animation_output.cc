@@ -18,6 +18,33 @@ void CheckRequest(const AnimationRequest& request) {
   if (request.settings.view == RenderView::k3d && request.view3d == nullptr) {
     throw InputError(kNoView3dMessage);
   }
+  if (request.compared.size() > static_cast<std::size_t>(kMaxComparedRuns)) {
+    throw InputError("at most " + std::to_string(kMaxComparedRuns + 1) +
+                     " runs are drawn in one animation, found " +
+                     std::to_string(request.compared.size() + 1));
+  }
+  for (const LabeledRecord& run : request.compared) {
+    if (run.record == nullptr || run.record->samples.empty()) {
+      throw InputError(run.label + ": the trajectory has no rows to draw");
+    }
+  }
+  if (request.settings.view == RenderView::k3d && !request.compared.empty()) {
+    throw InputError(
+        "several runs are drawn in the top view only (render.view = "
+        "\"top\")");
+  }
+}
+
+// The frame style of the request, its compared runs coloured in order.
+FrameStyle RequestStyle(const AnimationRequest& request) {
+  FrameStyle style = MakeFrameStyle(request.settings, request.margin_m);
+  style.label = request.label;
+  for (std::size_t i = 0; i < request.compared.size(); ++i) {
+    style.compared.push_back({request.compared[i].record,
+                              request.compared[i].label,
+                              kComparedRunColors[i]});
+  }
+  return style;
 }
 
 }  // namespace
@@ -37,11 +64,11 @@ std::vector<std::string> WriteAnimation(const AnimationRequest& request,
   if (request.settings.view == RenderView::k3d) {
     request.view3d->RenderAnimation(
         *request.world, *request.record,
-        MakeFrameStyle(request.settings, request.margin_m), request.settings,
+        RequestStyle(request), request.settings,
         options, sink.get());
   } else {
     RenderAnimation(*request.world, *request.record,
-                    MakeFrameStyle(request.settings, request.margin_m), options,
+                    RequestStyle(request), options,
                     sink.get());
   }
   return sink->WrittenFiles();
@@ -57,11 +84,11 @@ std::string RenderFramePng(const AnimationRequest& request, int step) {
   if (request.settings.view == RenderView::k3d) {
     return EncodePng(request.view3d->RenderFrame(
         *request.world, *request.record, step,
-        MakeFrameStyle(request.settings, request.margin_m), request.settings));
+        RequestStyle(request), request.settings));
   }
   return EncodePng(
       RenderFrame(*request.world, *request.record, step,
-                  MakeFrameStyle(request.settings, request.margin_m)));
+                  RequestStyle(request)));
 }
 
 void WriteFrame(const AnimationRequest& request, int step,

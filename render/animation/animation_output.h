@@ -15,6 +15,11 @@
 
 namespace safetrack {
 
+struct LabeledRecord {
+  const TrajectoryRecord* record = nullptr;  // not owned
+  std::string label;
+};
+
 struct AnimationRequest {
   const TrajectoryRecord* record = nullptr;
   const World* world = nullptr;
@@ -27,6 +32,11 @@ struct AnimationRequest {
   std::string* gif_bytes = nullptr;
   // Draws settings.view == k3d; not owned, null in a build without OpenGL.
   const View3d* view3d = nullptr;
+  // Runs drawn in the same frames, to compare (the top view only; at most
+  // kMaxComparedRuns, their colours given in order), and the legend's name
+  // of `record`. The frames follow `record`'s samples.
+  std::vector<LabeledRecord> compared;
+  std::string label;
 };
 
 // Writes the animation: a GIF for a `.gif` path, else a folder of PNG frames.

@@ -8,6 +8,7 @@
 #include <string_view>
 
 #include "render/canvas/arena_grid.h"
+#include "render/text/text_metrics.h"
 
 namespace safetrack {
 namespace {
@@ -102,8 +103,31 @@ Point HudPoint(const FrameStyle& style, int row, double em) {
           kHudTopPx + row * style.font_size_px * 1.35};
 }
 
+// The legend row of compared runs: a swatch of each run's colour and its
+// name, the main run first.
+void AddLegend(const FrameStyle& style, Scene* scene) {
+  const TextMetrics metrics;
+  const double em = style.font_size_px;
+  const double y = HudPoint(style, 2, 0).y + 0.6 * em;
+  double x = kHudLeftPx;
+  auto entry = [&](const std::string& label, Color color) {
+    scene->items.push_back(PathItem{{{x, y}, {x + 1.4 * em, y}},
+                                    false,
+                                    std::nullopt,
+                                    Stroke{color, 3.0, {}},
+                                    Space::kScreen});
+    x += 1.8 * em;
+    scene->items.push_back(TextItem{{x, y}, label, em, style.hud_text,
+                                    TextAnchor::kCenterLeft, Space::kScreen});
+    x += metrics.WidthPx(label, em) + 1.2 * em;
+  };
+  entry(style.label, style.trail);
+  for (const ComparedRun& run : style.compared) entry(run.label, run.color);
+}
+
 void AddHudLabels(const TrajectoryRecord& record, const FrameStyle& style,
                   Scene* scene) {
+  if (!style.compared.empty()) AddLegend(style, scene);
   const double unit_gap_em = 0.3;
   for (const HudField& field : kHudFields) {
     scene->items.push_back(TextItem{HudPoint(style, field.row, field.label_em),
@@ -214,13 +238,17 @@ Viewport FrameViewport(const World& world, const TrajectoryRecord& record,
                        const FrameStyle& style) {
   Viewport view{world.x_limits.lower, world.x_limits.upper,
                 world.y_limits.lower, world.y_limits.upper};
-  for (const TrajectorySample& s : record.samples) {
-    if (!std::isfinite(s.pose.x) || !std::isfinite(s.pose.y)) continue;
-    view.x_min = std::min(view.x_min, s.pose.x);
-    view.x_max = std::max(view.x_max, s.pose.x);
-    view.y_min = std::min(view.y_min, s.pose.y);
-    view.y_max = std::max(view.y_max, s.pose.y);
-  }
+  auto include = [&view](const TrajectoryRecord& run) {
+    for (const TrajectorySample& s : run.samples) {
+      if (!std::isfinite(s.pose.x) || !std::isfinite(s.pose.y)) continue;
+      view.x_min = std::min(view.x_min, s.pose.x);
+      view.x_max = std::max(view.x_max, s.pose.x);
+      view.y_min = std::min(view.y_min, s.pose.y);
+      view.y_max = std::max(view.y_max, s.pose.y);
+    }
+  };
+  include(record);
+  for (const ComparedRun& run : style.compared) include(*run.record);
   view.x_min -= kSidePaddingM;
   view.x_max += kSidePaddingM;
   view.y_min -= kSidePaddingM;
@@ -289,10 +317,42 @@ Scene BuildStaticScene(const World& world, const TrajectoryRecord& record,
   return scene;
 }
 
+namespace {
+
+// A compared run at its sample `shown`: trail, robot, collision ring.
+void AddComparedRun(const World& world, const ComparedRun& run, int shown,
+                    const FrameStyle& style, Scene* scene) {
+  const std::vector<TrajectorySample>& samples = run.record->samples;
+  if (style.show_trail && shown > 0) {
+    PathItem trail;
+    for (int k = 0; k <= shown; ++k) {
+      trail.points.push_back({samples[k].pose.x, samples[k].pose.y});
+    }
+    trail.stroke = Stroke{run.color, style.line_width_px, {}};
+    scene->items.push_back(std::move(trail));
+  }
+  const Pose& pose = samples[shown].pose;
+  scene->items.push_back(PathItem{Triangle(pose, style), true, run.color,
+                                  std::nullopt, Space::kWorld});
+  if (world.InCollision(pose.x, pose.y)) {
+    scene->items.push_back(CircleItem{{pose.x, pose.y},
+                                      style.robot_length_m * 0.8,
+                                      std::nullopt,
+                                      Stroke{style.collision, 3.0, {}},
+                                      Space::kWorld});
+  }
+}
+
+}  // namespace
+
 Scene BuildDynamicScene(const World& world, const TrajectoryRecord& record,
                         int step, const FrameStyle& style) {
   Scene scene = EmptyScene(world, record, style);
   const TrajectorySample& s = record.samples[step];
+  for (const ComparedRun& run : style.compared) {
+    AddComparedRun(world, run, SampleAtTime(*run.record, s.t_seconds), style,
+                   &scene);
+  }
   if (style.show_trail && step > 0) {
     PathItem trail;
     for (int k = 0; k <= step; ++k) {
@@ -343,7 +403,15 @@ Scene BuildDynamicScene(const World& world, const TrajectoryRecord& record,
 }
 
 double HudHeightPx(const FrameStyle& style) {
-  return kHudTopPx + 2.35 * 1.35 * style.font_size_px;
+  const double rows = style.compared.empty() ? 2.35 : 3.35;
+  return kHudTopPx + rows * 1.35 * style.font_size_px;
+}
+
+int SampleAtTime(const TrajectoryRecord& record, double t_seconds) {
+  const auto later = std::upper_bound(
+      record.samples.begin(), record.samples.end(), t_seconds,
+      [](double t, const TrajectorySample& s) { return t < s.t_seconds; });
+  return std::max(0, static_cast<int>(later - record.samples.begin()) - 1);
 }
 
 Scene BuildHudScene(const World& world, const TrajectoryRecord& record,

@@ -21,6 +21,20 @@
 
 namespace safetrack {
 
+// A run drawn in the frames of the main one, to compare: its trail and
+// robot in `color`, each frame at its last sample no later in time than the
+// main run's, named in a legend row under the heads-up text.
+struct ComparedRun {
+  const TrajectoryRecord* record = nullptr;  // not owned
+  std::string label;
+  Color color;
+};
+inline constexpr int kMaxComparedRuns = 6;
+// The colours compared runs get, in order (none of the frame's own).
+inline constexpr Color kComparedRunColors[kMaxComparedRuns] = {
+    {148, 103, 189, 255}, {140, 86, 75, 255},  {23, 190, 207, 255},
+    {188, 189, 34, 255},  {227, 119, 194, 255}, {80, 80, 80, 255}};
+
 struct FrameStyle {
   int width_px = 800;
   int height_px = 800;
@@ -48,6 +62,10 @@ struct FrameStyle {
   double robot_width_m = 0.25;
   double line_width_px = 2.0;
   double font_size_px = 14.0;
+  // Runs to compare with the main one (none: the frame of one run) and the
+  // main run's name in their legend.
+  std::vector<ComparedRun> compared;
+  std::string label;
 };
 
 // The style a scenario's [render] section asks for; sizes scale with the
@@ -69,7 +87,11 @@ Scene BuildStaticScene(const World& world, const TrajectoryRecord& record,
 // The items of step `step` (0 ... samples - 1) only, with no background.
 Scene BuildDynamicScene(const World& world, const TrajectoryRecord& record,
                         int step, const FrameStyle& style);
-// The height of the strip at the top of the image the heads-up text takes.
+// The sample of `record` shown at time t: the last no later than t (the
+// first when all are later).
+int SampleAtTime(const TrajectoryRecord& record, double t_seconds);
+// The height of the strip at the top of the image the heads-up text takes
+// (one row more for the legend of compared runs).
 double HudHeightPx(const FrameStyle& style);
 // The heads-up text of step `step` alone, labels and values over a light
 // translucent backing, in a scene HudHeightPx tall with a transparent

@@ -223,6 +223,29 @@ def test_arrays_render_as_the_run_they_came_from(tmp_path):
         safetrack.Run.from_arrays([[0.0, np.nan]])
 
 
+def test_several_runs_in_one_animation(tmp_path):
+    cec = safetrack.simulate(controller="cec", seed=4, steps=30)
+    p = safetrack.simulate(controller="p", seed=4, steps=30)
+    # One run in a list is the plain frame.
+    safetrack.render([cec], tmp_path / "one.png", step=10, size="300x300")
+    cec.render(tmp_path / "plain.png", step=10, size="300x300")
+    assert (tmp_path / "one.png").read_bytes() == \
+        (tmp_path / "plain.png").read_bytes()
+    safetrack.render({"CEC": cec, "P": p}, tmp_path / "two.png", step=10,
+                     size="300x300")
+    assert (tmp_path / "two.png").read_bytes() != \
+        (tmp_path / "plain.png").read_bytes()
+    assert safetrack.render([cec, p], tmp_path / "two.gif",
+                            size="300x300") == [str(tmp_path / "two.gif")]
+    with pytest.raises(ValueError, match="labels: expected 2 names"):
+        safetrack.render([cec, p], tmp_path / "x.gif", labels=["a"])
+    with pytest.raises(ValueError, match="top view only"):
+        safetrack.render([cec, p], tmp_path / "x.gif", view="3d")
+    with pytest.raises(ValueError, match="at most 7 runs"):
+        safetrack.render([cec] * 8, tmp_path / "x.gif")
+    assert not (tmp_path / "x.gif").exists()
+
+
 def test_the_gil_is_released_while_a_gif_is_drawn(tmp_path):
     run = safetrack.simulate(controller="p", seed=1)
     ticks = []

@@ -35,5 +35,5 @@ def test_a_user_s_controller_against_the_cec(tmp_path):
                                  re.M))
     assert int(collisions["filtered"]) < int(collisions["pursuit"])
     assert re.search(r"^ +env: \d+ steps, return -[\d.]+, ", text, re.M), text
-    for name in ("pursuit", "filtered", "cec"):
+    for name in ("pursuit", "filtered", "cec", "compared"):
         assert (tmp_path / f"{name}.gif").stat().st_size > 0

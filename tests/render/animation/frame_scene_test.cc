@@ -208,6 +208,52 @@ TEST(FrameSceneTest, HudShowsTheStepValues) {
   }
 }
 
+// A run compared with the main one: its robot in its colour where it was at
+// the main run's time, its name in a legend row under the heads-up text.
+TEST(FrameSceneTest, ComparedRunsAreDrawnAtTheMainRunsTimeWithALegend) {
+  const World world = DefaultWorld();
+  const TrajectoryRecord main = TwoStepRecord({0.0, 0.0, 0.0});
+  // Sampled twice as often, from another start.
+  TrajectoryRecord other;
+  for (int k = 0; k < 5; ++k) {
+    TrajectorySample s;
+    s.step = k;
+    s.t_seconds = 0.25 * k;
+    s.pose = {-1.0 + 0.1 * k, 1.0, 0.0};
+    other.samples.push_back(s);
+  }
+  FrameStyle plain;
+  FrameStyle style;
+  style.label = "main";
+  style.compared = {{&other, "other", kComparedRunColors[0]}};
+  EXPECT_GT(HudHeightPx(style), HudHeightPx(plain));
+  const Scene scene = BuildDynamicScene(world, main, 1, style);  // t = 0.5 s
+  const ViewTransform transform(scene.view, style.width_px, style.height_px);
+  const Point tip = transform.ToPixel({-1.0 + 0.2 + 0.5, 1.0});  // its k = 2
+  int robots = 0;
+  for (const RecordedCall& call : Calls(scene)) {
+    if (call.kind == RecordedCall::Kind::kPath && call.fill &&
+        *call.fill == kComparedRunColors[0]) {
+      ++robots;
+      EXPECT_NEAR(call.points[0].x, tip.x, 1e-9);
+      EXPECT_NEAR(call.points[0].y, tip.y, 1e-9);
+    }
+  }
+  EXPECT_EQ(robots, 1);
+  std::vector<std::string> legend;
+  for (const RecordedCall& call : Calls(BuildStaticScene(world, main, style))) {
+    if (call.text == "main" || call.text == "other") legend.push_back(call.text);
+  }
+  EXPECT_EQ(legend, (std::vector<std::string>{"main", "other"}));
+  for (const RecordedCall& call : Calls(BuildStaticScene(world, main, plain))) {
+    EXPECT_NE(call.text, "main");
+  }
+  EXPECT_EQ(SampleAtTime(other, 0.5), 2);
+  EXPECT_EQ(SampleAtTime(other, 0.6), 2);
+  EXPECT_EQ(SampleAtTime(other, -1.0), 0);
+  EXPECT_EQ(SampleAtTime(other, 99.0), 4);
+}
+
 TEST(AnimationStepsTest, TheCostCheckCountsTheFramesThatAreDrawn) {
   // CheckAnimationCost (the core, before a run) counts frames without the
   // renderer: the same count for every length and stride.
