@@ -22,6 +22,8 @@
 
 #include "render/animation/animation_output.h"
 #include "render/animation/view3d.h"
+#include "render/figures/run_figures.h"
+#include "render/report/report_output.h"
 #ifdef SAFETRACK_PYTHON_GL
 #include "render/gl/gl_view3d.h"
 #endif
@@ -403,6 +405,88 @@ std::vector<std::string> RenderRun(const PyRun& run, const Scenario& settings,
   return WriteAnimation(request, path);
 }
 
+// The GPI solutions of the GPI runs among `runs`, by problem hash, obtained
+// with the GIL held (ScenarioGpiSolution may solve) before anything draws.
+std::map<std::uint64_t, std::shared_ptr<const GpiSolution>> RunSolutions(
+    const std::vector<const PyRun*>& runs) {
+  std::map<std::uint64_t, std::shared_ptr<const GpiSolution>> solutions;
+  for (const PyRun* run : runs) {
+    if (run->scenario.controller != ControllerKind::kGpi ||
+        run->outcome.metrics.controller != ToString(ControllerKind::kGpi)) {
+      continue;
+    }
+    const GpiProblem problem = MakeScenarioGpiProblem(run->scenario);
+    solutions[ProblemHash(problem)] =
+        ScenarioGpiSolution(run->scenario, problem);
+  }
+  return solutions;
+}
+
+std::shared_ptr<const GpiSolution> FindSolution(
+    const std::map<std::uint64_t, std::shared_ptr<const GpiSolution>>&
+        solutions,
+    const Scenario& scenario) {
+  if (scenario.controller != ControllerKind::kGpi) return nullptr;
+  const auto found =
+      solutions.find(ProblemHash(MakeScenarioGpiProblem(scenario)));
+  return found == solutions.end() ? nullptr : found->second;
+}
+
+// The figures `safetrack report` draws, of one run or of runs compared.
+std::vector<std::string> WriteFigures(const std::vector<const PyRun*>& runs,
+                                      const std::vector<std::string>& labels,
+                                      const std::string& folder, double dpi) {
+  const auto solutions = RunSolutions(runs);
+  std::vector<RunFigureInput> inputs;
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    const PyRun& run = *runs[i];
+    inputs.push_back({labels.at(i), &run.scenario, &run.outcome.record,
+                      run.outcome.metrics.controller == "gpi"
+                          ? FindSolution(solutions, run.scenario)
+                          : nullptr});
+  }
+  FigureFileOptions options;
+  options.dpi = dpi;
+  py::gil_scoped_release release;
+  std::vector<std::string> written;
+  for (const WrittenFigure& figure : WriteRunFigures(inputs, folder, options)) {
+    for (const char* extension : {"png", "svg", "pdf"}) {
+      if (!figure.vector && std::string(extension) != "png") continue;
+      written.push_back(folder + "/" + figure.name + "." + extension);
+    }
+  }
+  return written;
+}
+
+// The report page (report.md, report.html and its figures) of one run or
+// of runs compared, into `folder`.
+std::vector<std::string> WriteRunsReport(const std::vector<const PyRun*>& runs,
+                                         const std::vector<std::string>& labels,
+                                         const std::string& folder,
+                                         double dpi) {
+  const auto solutions = RunSolutions(runs);
+  ReportRequest request;
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    RunFolder run;
+    // One run's report names the folder it is in; runs compared, by label.
+    run.folder = runs.size() == 1 ? folder : labels.at(i);
+    run.scenario = runs[i]->scenario;
+    run.record = runs[i]->outcome.record;
+    run.metrics_json = FormatMetricsJson(runs[i]->outcome.metrics);
+    request.runs.push_back(std::move(run));
+  }
+  request.out_folder = folder;
+  request.dpi = dpi;
+  request.gpi_solution = [&solutions](const Scenario& scenario) {
+    return FindSolution(solutions, scenario);
+  };
+  request.view3d = ModuleView3d();
+  py::gil_scoped_release release;
+  std::vector<std::string> written = WriteReport(request);
+  for (std::string& name : written) name = folder + "/" + name;
+  return written;
+}
+
 }  // namespace
 }  // namespace safetrack
 
@@ -732,4 +816,6 @@ PYBIND11_MODULE(_safetrack, m) {
                              *ScenarioGpiSolution(scenario, problem),
                              measure_time)};
   });
+  m.def("write_figures", &WriteFigures);
+  m.def("write_report", &WriteRunsReport);
 }

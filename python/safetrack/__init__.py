@@ -30,8 +30,8 @@ import numpy as np
 
 from . import _safetrack
 
-__all__ = ["Scenario", "Run", "simulate", "render", "Env", "Policy",
-           "solve_gpi", "snapshot"]
+__all__ = ["Scenario", "Run", "simulate", "render", "figures", "report",
+           "Env", "Policy", "solve_gpi", "snapshot"]
 
 ControllerFunction = Callable[[np.ndarray, np.ndarray, int], Tuple[float, float]]
 PathLike = Union[str, os.PathLike]
@@ -297,6 +297,51 @@ def _heading_from_motion(xy: np.ndarray) -> np.ndarray:
     return heading
 
 
+def _labeled_runs(runs: Any, labels: Optional[Sequence[str]]
+                  ) -> Tuple[Sequence[Run], Sequence[str]]:
+    """A Run, a list of Runs or a dict of them by label, as runs and labels
+    (by default their controllers')."""
+    if isinstance(runs, Mapping):
+        labels = list(runs.keys()) if labels is None else labels
+        runs = list(runs.values())
+    elif isinstance(runs, Run):
+        runs = [runs]
+    if not (isinstance(runs, (list, tuple)) and runs
+            and all(isinstance(r, Run) for r in runs)):
+        raise TypeError("expected a Run, a list of Runs or a dict of them")
+    if labels is None:
+        labels = [r.metrics["controller"] for r in runs]
+    labels = [str(label) for label in labels]
+    if len(labels) != len(runs):
+        raise ValueError(f"labels: expected {len(runs)} names, found "
+                         f"{len(labels)}")
+    return list(runs), labels
+
+
+def figures(runs: Any, out: PathLike, *,
+            labels: Optional[Sequence[str]] = None,
+            dpi: float = 150.0) -> Sequence[str]:
+    """Writes the figures ``safetrack report`` draws (trajectory, tracking
+    error, controls, clearance, controller time when measured, GPI value
+    and policy slices for GPI runs) as PNG, SVG and PDF into the folder
+    ``out``: of one Run, or of runs compared (a list or a dict by label, as
+    ``render`` takes them). Returns the files written."""
+    runs, labels = _labeled_runs(runs, labels)
+    return _safetrack.write_figures([r._run for r in runs], labels,
+                                    os.fspath(out), float(dpi))
+
+
+def report(runs: Any, out: PathLike, *,
+           labels: Optional[Sequence[str]] = None,
+           dpi: float = 150.0) -> Sequence[str]:
+    """Writes ``safetrack report``'s page (report.md, a self-contained
+    report.html and figures/) of one Run or of runs compared into the folder
+    ``out``. Returns the files written."""
+    runs, labels = _labeled_runs(runs, labels)
+    return _safetrack.write_report([r._run for r in runs], labels,
+                                   os.fspath(out), float(dpi))
+
+
 def _render_settings(scenario: Scenario, step: Optional[int],
                      fps: Optional[float], stride: Optional[int],
                      view: Optional[str],
@@ -336,21 +381,12 @@ def render(runs: Any, out: PathLike, *, labels: Optional[Sequence[str]] = None,
     names a list's runs, by default their controllers). The other options
     are ``Run.render``'s; ``world`` defaults to the main run's scenario.
     """
-    if isinstance(runs, Mapping):
-        labels = list(runs.keys()) if labels is None else labels
-        runs = list(runs.values())
-    if isinstance(runs, Run):
-        runs = [runs]
-    elif not (isinstance(runs, (list, tuple)) and runs
-              and all(isinstance(r, Run) for r in runs)):
-        runs = [Run.from_arrays(runs, references=references, controls=controls,
-                                times=times, scenario=scenario)]
-    if labels is None:
-        labels = [r.metrics["controller"] for r in runs]
-    labels = [str(label) for label in labels]
-    if len(labels) != len(runs):
-        raise ValueError(f"labels: expected {len(runs)} names, found "
-                         f"{len(labels)}")
+    if not isinstance(runs, (Run, Mapping, list, tuple)) or (
+            isinstance(runs, (list, tuple)) and runs
+            and not isinstance(runs[0], Run)):
+        runs = Run.from_arrays(runs, references=references, controls=controls,
+                               times=times, scenario=scenario)
+    runs, labels = _labeled_runs(runs, labels)
     main = runs[0]
     settings = _render_settings(world or main.scenario, step, fps, stride,
                                 view, show)

@@ -246,6 +246,28 @@ def test_several_runs_in_one_animation(tmp_path):
     assert not (tmp_path / "x.gif").exists()
 
 
+def test_figures_and_reports_are_the_cli_s(tmp_path):
+    cli("run", "--seed", "4", "--steps", "60", "--no-timing", "--no-gif",
+        "--out", tmp_path / "cli")
+    run = safetrack.Run.load(tmp_path / "cli")
+    written = safetrack.figures(run, tmp_path / "figures")
+    assert len(written) == 12
+    for path in written:
+        name = os.path.basename(path)
+        assert open(path, "rb").read() == \
+            (tmp_path / "cli" / "figures" / name).read_bytes(), name
+    (tmp_path / "cli").rename(tmp_path / "page")
+    files = safetrack.report(run, tmp_path / "page")
+    assert str(tmp_path / "page" / "report.html") in files
+    assert (tmp_path / "page" / "figures" / "view3d.png").is_file()
+    compared = safetrack.report(
+        {"CEC": run, "P": safetrack.simulate(controller="p", seed=4, steps=60)},
+        tmp_path / "compared")
+    text = (tmp_path / "compared" / "report.md").read_text()
+    assert "CEC" in text and "P" in text
+    assert all(os.path.isfile(f) for f in compared)
+
+
 def test_the_gil_is_released_while_a_gif_is_drawn(tmp_path):
     run = safetrack.simulate(controller="p", seed=1)
     ticks = []
