@@ -13,9 +13,9 @@
 #include <cstdio>
 #include <exception>
 #include <map>
-#include <stdexcept>
-#include <optional>
 #include <memory>
+#include <optional>
+#include <stdexcept>
 #include <string>
 #include <utility>
 #include <vector>
@@ -27,15 +27,15 @@
 #ifdef SAFETRACK_PYTHON_GL
 #include "render/gl/gl_view3d.h"
 #endif
+#include "render/snapshot/snapshot_image_files.h"
+#include "src/base/input_error.h"
+#include "src/base/interrupt.h"
 #include "src/control/gpi/gpi_controller.h"
 #include "src/control/gpi/gpi_policy_file.h"
 #include "src/control/gpi/gpi_solver.h"
 #include "src/model/random_starts.h"
-#include "src/run/run_folder.h"
-#include "render/snapshot/snapshot_image_files.h"
-#include "src/base/input_error.h"
-#include "src/base/interrupt.h"
 #include "src/model/reference.h"
+#include "src/run/run_folder.h"
 #include "src/run/run_job.h"
 #include "src/scenario/controllers.h"
 #include "src/scenario/scenario.h"
@@ -173,7 +173,8 @@ PyRun LoadRun(const std::string& folder) {
   RunFolder loaded = LoadRunFolder(folder);
   PyRun run{std::move(loaded.scenario), {std::move(loaded.record), {}}};
   if (!ParseMetricsJson(loaded.metrics_json, &run.outcome.metrics)) {
-    throw InputError(folder + "/metrics.json: not the metrics safetrack writes");
+    throw InputError(folder +
+                     "/metrics.json: not the metrics safetrack writes");
   }
   return run;
 }
@@ -219,10 +220,10 @@ PyRun RunFromArrays(const Scenario& scenario, const py::array_t<double>& states,
 
 // The environment's side of one step: the sample taken and what it cost.
 struct EnvStep {
-  Pose pose;       // x_{k+1}
-  Pose reference;  // r_{k+1}
-  Control control;  // u_k as applied
-  double stage_cost = 0.0;  // l(e_k, u_k)
+  Pose pose;                 // x_{k+1}
+  Pose reference;            // r_{k+1}
+  Control control;           // u_k as applied
+  double stage_cost = 0.0;   // l(e_k, u_k)
   double clearance_m = 0.0;  // of x_{k+1}
   bool safety_intervened = false;
   bool finished = false;
@@ -263,7 +264,9 @@ class PyEnv {
     return out;
   }
 
-  const TrajectorySample& Current() { return Started().record().samples.back(); }
+  const TrajectorySample& Current() {
+    return Started().record().samples.back();
+  }
   double Clearance() {
     const Pose& p = Current().pose;
     return scenario_.world.Clearance(p.x, p.y);
@@ -388,7 +391,8 @@ std::vector<std::string> RenderRun(const PyRun& run, const Scenario& settings,
   if (!compared.empty()) {
     request.label = labels.at(0);
     for (std::size_t i = 0; i < compared.size(); ++i) {
-      request.compared.push_back({&compared[i]->outcome.record, labels.at(i + 1)});
+      request.compared.push_back(
+          {&compared[i]->outcome.record, labels.at(i + 1)});
     }
   }
   const int rows = static_cast<int>(run.outcome.record.samples.size());
@@ -520,10 +524,9 @@ PYBIND11_MODULE(_safetrack, m) {
       .def_property_readonly("dt",
                              [](const Scenario& s) { return s.dt_seconds; })
       .def_property_readonly("seed", [](const Scenario& s) { return s.seed; })
-      .def_property_readonly("controller",
-                             [](const Scenario& s) {
-                               return std::string(ToString(s.controller));
-                             })
+      .def_property_readonly(
+          "controller",
+          [](const Scenario& s) { return std::string(ToString(s.controller)); })
       .def_property_readonly(
           "limits",
           [](const Scenario& s) {
@@ -538,9 +541,8 @@ PYBIND11_MODULE(_safetrack, m) {
                 py::make_tuple(s.world.x_limits.lower, s.world.x_limits.upper),
                 py::make_tuple(s.world.y_limits.lower, s.world.y_limits.upper));
           })
-      .def_property_readonly("start", [](const Scenario& s) {
-        return PoseArray(s.start);
-      });
+      .def_property_readonly(
+          "start", [](const Scenario& s) { return PoseArray(s.start); });
   m.def("default_scenario", [] { return DefaultScenario(); });
   m.def("load_scenario",
         [](const std::string& path) { return LoadScenario(path); });
@@ -586,8 +588,7 @@ PYBIND11_MODULE(_safetrack, m) {
             py::list plans;
             for (const TrajectorySample& s : run.outcome.record.samples) {
               if (!s.has_control) continue;
-              py::array_t<double> plan(
-                  {s.plan_poses.size(), std::size_t{3}});
+              py::array_t<double> plan({s.plan_poses.size(), std::size_t{3}});
               double* out = plan.mutable_data();
               for (const Pose& pose : s.plan_poses) {
                 *out++ = pose.x;
@@ -691,9 +692,11 @@ PYBIND11_MODULE(_safetrack, m) {
 
   py::class_<PyEnv>(m, "_Env")
       .def(py::init<Scenario>())
-      .def("reset",
-           [](PyEnv& env, std::uint64_t seed, double x, double y,
-              double theta) { env.Reset(seed, {x, y, theta}); })
+      .def(
+          "reset",
+          [](PyEnv& env, std::uint64_t seed, double x, double y, double theta) {
+            env.Reset(seed, {x, y, theta});
+          })
       .def("step",
            [](PyEnv& env, double v, double w) {
              const EnvStep s = env.Step(v, w);
@@ -726,17 +729,15 @@ PYBIND11_MODULE(_safetrack, m) {
              return InterpolatedValue(p.problem, p.solution->value, layer, ex,
                                       ey, eh);
            })
-      .def_property_readonly("layer_count",
-                             [](const PyPolicy& p) {
-                               return p.problem.layer_count();
-                             })
+      .def_property_readonly(
+          "layer_count",
+          [](const PyPolicy& p) { return p.problem.layer_count(); })
       .def_property_readonly(
           "shape",
           [](const PyPolicy& p) {
-            return py::make_tuple(p.problem.layer_count(),
-                                  p.problem.x_axis.size(),
-                                  p.problem.y_axis.size(),
-                                  p.problem.heading_axis.size());
+            return py::make_tuple(
+                p.problem.layer_count(), p.problem.x_axis.size(),
+                p.problem.y_axis.size(), p.problem.heading_axis.size());
           })
       .def_property_readonly("values",
                              [](const PyPolicy& p) {
@@ -747,7 +748,8 @@ PYBIND11_MODULE(_safetrack, m) {
       .def_property_readonly(
           "controls",
           [](const PyPolicy& p) {
-            py::array_t<double> out({p.solution->policy.size(), std::size_t{2}});
+            py::array_t<double> out(
+                {p.solution->policy.size(), std::size_t{2}});
             double* o = out.mutable_data();
             for (const std::uint16_t index : p.solution->policy) {
               const Control u = p.problem.ControlAt(index);
@@ -756,29 +758,22 @@ PYBIND11_MODULE(_safetrack, m) {
             }
             return out;
           })
+      .def_property_readonly("axes",
+                             [](const PyPolicy& p) {
+                               return py::make_tuple(
+                                   p.problem.x_axis.nodes(),
+                                   p.problem.y_axis.nodes(),
+                                   p.problem.heading_axis.nodes());
+                             })
       .def_property_readonly(
-          "axes",
-          [](const PyPolicy& p) {
-            return py::make_tuple(p.problem.x_axis.nodes(),
-                                  p.problem.y_axis.nodes(),
-                                  p.problem.heading_axis.nodes());
-          })
-      .def_property_readonly("iterations",
-                             [](const PyPolicy& p) {
-                               return p.solution->iterations;
-                             })
-      .def_property_readonly("converged",
-                             [](const PyPolicy& p) {
-                               return p.solution->converged;
-                             })
-      .def_property_readonly("residual",
-                             [](const PyPolicy& p) {
-                               return p.solution->residual;
-                             })
-      .def_property_readonly("seconds",
-                             [](const PyPolicy& p) {
-                               return p.solution->seconds;
-                             })
+          "iterations",
+          [](const PyPolicy& p) { return p.solution->iterations; })
+      .def_property_readonly(
+          "converged", [](const PyPolicy& p) { return p.solution->converged; })
+      .def_property_readonly(
+          "residual", [](const PyPolicy& p) { return p.solution->residual; })
+      .def_property_readonly(
+          "seconds", [](const PyPolicy& p) { return p.solution->seconds; })
       .def_property_readonly("scenario",
                              [](const PyPolicy& p) { return p.scenario; })
       .def("summary", [](const PyPolicy& p) {
@@ -811,10 +806,9 @@ PYBIND11_MODULE(_safetrack, m) {
                                          *policy->solution, measure_time)};
     }
     const GpiProblem problem = MakeScenarioGpiProblem(scenario);
-    return PyRun{scenario,
-                 SimulateGpi(scenario, problem,
-                             *ScenarioGpiSolution(scenario, problem),
-                             measure_time)};
+    return PyRun{scenario, SimulateGpi(scenario, problem,
+                                       *ScenarioGpiSolution(scenario, problem),
+                                       measure_time)};
   });
   m.def("write_figures", &WriteFigures);
   m.def("write_report", &WriteRunsReport);

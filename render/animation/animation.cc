@@ -37,10 +37,9 @@ class FrameDrawer final : public StepDrawer {
 
 std::vector<Color> KeyColors(const FrameStyle& style) {
   std::vector<Color> colors = {
-      style.background, style.grid,           style.wall,
-      style.tick_text,  style.obstacle,       style.robot,
-      style.trail,      style.plan,           style.reference_pose,
-      style.hud_text,   style.collision};
+      style.background,     style.grid,     style.wall,     style.tick_text,
+      style.obstacle,       style.robot,    style.trail,    style.plan,
+      style.reference_pose, style.hud_text, style.collision};
   for (const ComparedRun& run : style.compared) colors.push_back(run.color);
   return colors;
 }

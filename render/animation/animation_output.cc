@@ -62,14 +62,12 @@ std::vector<std::string> WriteAnimation(const AnimationRequest& request,
   const std::unique_ptr<FrameSink> sink =
       MakeFrameSink(path, request.gif_bytes);
   if (request.settings.view == RenderView::k3d) {
-    request.view3d->RenderAnimation(
-        *request.world, *request.record,
-        RequestStyle(request), request.settings,
-        options, sink.get());
+    request.view3d->RenderAnimation(*request.world, *request.record,
+                                    RequestStyle(request), request.settings,
+                                    options, sink.get());
   } else {
-    RenderAnimation(*request.world, *request.record,
-                    RequestStyle(request), options,
-                    sink.get());
+    RenderAnimation(*request.world, *request.record, RequestStyle(request),
+                    options, sink.get());
   }
   return sink->WrittenFiles();
 }
@@ -82,13 +80,12 @@ std::string RenderFramePng(const AnimationRequest& request, int step) {
                      std::to_string(last) + ", found " + std::to_string(step));
   }
   if (request.settings.view == RenderView::k3d) {
-    return EncodePng(request.view3d->RenderFrame(
-        *request.world, *request.record, step,
-        RequestStyle(request), request.settings));
+    return EncodePng(
+        request.view3d->RenderFrame(*request.world, *request.record, step,
+                                    RequestStyle(request), request.settings));
   }
-  return EncodePng(
-      RenderFrame(*request.world, *request.record, step,
-                  RequestStyle(request)));
+  return EncodePng(RenderFrame(*request.world, *request.record, step,
+                               RequestStyle(request)));
 }
 
 void WriteFrame(const AnimationRequest& request, int step,

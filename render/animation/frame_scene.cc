@@ -117,8 +117,12 @@ void AddLegend(const FrameStyle& style, Scene* scene) {
                                     Stroke{color, 3.0, {}},
                                     Space::kScreen});
     x += 1.8 * em;
-    scene->items.push_back(TextItem{{x, y}, label, em, style.hud_text,
-                                    TextAnchor::kCenterLeft, Space::kScreen});
+    scene->items.push_back(TextItem{{x, y},
+                                    label,
+                                    em,
+                                    style.hud_text,
+                                    TextAnchor::kCenterLeft,
+                                    Space::kScreen});
     x += metrics.WidthPx(label, em) + 1.2 * em;
   };
   entry(style.label, style.trail);

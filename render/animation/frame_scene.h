@@ -32,7 +32,7 @@ struct ComparedRun {
 inline constexpr int kMaxComparedRuns = 6;
 // The colours compared runs get, in order (none of the frame's own).
 inline constexpr Color kComparedRunColors[kMaxComparedRuns] = {
-    {148, 103, 189, 255}, {140, 86, 75, 255},  {23, 190, 207, 255},
+    {148, 103, 189, 255}, {140, 86, 75, 255},   {23, 190, 207, 255},
     {188, 189, 34, 255},  {227, 119, 194, 255}, {80, 80, 80, 255}};
 
 struct FrameStyle {

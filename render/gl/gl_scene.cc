@@ -21,7 +21,6 @@ constexpr double kCollisionZ = 0.02;
 constexpr double kWallThicknessM = 0.05;
 constexpr int kCircleSegments = 64;
 
-
 // The line width of the 2D view at 800 px over a 6 m arena, in metres.
 double LineWidthM(const FrameStyle& style) {
   return 0.012 * style.line_width_px / 2.0;

@@ -105,9 +105,8 @@ TrajectoryRecord Simulate(const SimulationOptions& options,
     decision.plan_controls.clear();
     const Clock::time_point solve_start = Clock::now();
     controller.Compute(request, workspace.get(), &decision);
-    simulation.Advance(decision, options.measure_time
-                                     ? MicrosecondsSince(solve_start)
-                                     : NAN);
+    simulation.Advance(
+        decision, options.measure_time ? MicrosecondsSince(solve_start) : NAN);
     ThrowIfInterrupted();
   }
   TrajectoryRecord record = simulation.TakeRecord();

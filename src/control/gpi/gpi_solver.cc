@@ -467,8 +467,8 @@ GpiSolution SolveGpi(const GpiProblem& problem,
 }
 
 double InterpolatedValue(const GpiProblem& problem,
-                         const std::vector<double>& value, int layer,
-                         double ex, double ey, double eh) {
+                         const std::vector<double>& value, int layer, double ex,
+                         double ey, double eh) {
   const GridBracket xb = problem.x_axis.Locate(ex);
   const GridBracket yb = problem.y_axis.Locate(ey);
   const GridBracket hb = problem.heading_axis.Locate(eh);
@@ -476,10 +476,10 @@ double InterpolatedValue(const GpiProblem& problem,
     const double* node = &value[problem.StateIndex(layer, ix, iy, 0)];
     return Lerp(node[hb.lower], node[hb.upper], hb.fraction);
   };
-  const double v0 = Lerp(corner(xb.lower, yb.lower), corner(xb.lower, yb.upper),
-                         yb.fraction);
-  const double v1 = Lerp(corner(xb.upper, yb.lower), corner(xb.upper, yb.upper),
-                         yb.fraction);
+  const double v0 =
+      Lerp(corner(xb.lower, yb.lower), corner(xb.lower, yb.upper), yb.fraction);
+  const double v1 =
+      Lerp(corner(xb.upper, yb.lower), corner(xb.upper, yb.upper), yb.fraction);
   return Lerp(v0, v1, xb.fraction);
 }
 

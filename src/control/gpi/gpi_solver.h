@@ -73,8 +73,8 @@ std::vector<double> SmoothValue(const GpiProblem& problem,
 // StateIndex order) on layer `layer` at the error e = (ex, ey, eh), clamped
 // to the ends of the position axes and wrapped on the heading axis.
 double InterpolatedValue(const GpiProblem& problem,
-                         const std::vector<double>& value, int layer,
-                         double ex, double ey, double eh);
+                         const std::vector<double>& value, int layer, double ex,
+                         double ey, double eh);
 
 // The number of threads `threads` stands for (0: every core).
 int ResolveThreadCount(int threads);

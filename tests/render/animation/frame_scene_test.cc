@@ -242,7 +242,8 @@ TEST(FrameSceneTest, ComparedRunsAreDrawnAtTheMainRunsTimeWithALegend) {
   EXPECT_EQ(robots, 1);
   std::vector<std::string> legend;
   for (const RecordedCall& call : Calls(BuildStaticScene(world, main, style))) {
-    if (call.text == "main" || call.text == "other") legend.push_back(call.text);
+    if (call.text == "main" || call.text == "other")
+      legend.push_back(call.text);
   }
   EXPECT_EQ(legend, (std::vector<std::string>{"main", "other"}));
   for (const RecordedCall& call : Calls(BuildStaticScene(world, main, plain))) {
