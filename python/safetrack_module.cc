@@ -23,7 +23,10 @@
 #include "render/animation/animation_output.h"
 #include "render/animation/view3d.h"
 #include "render/figures/run_figures.h"
+#include "render/figures/sweep_figures_output.h"
 #include "render/report/report_output.h"
+#include "src/sweep/sweep_plan.h"
+#include "src/sweep/sweep_runner.h"
 #ifdef SAFETRACK_PYTHON_GL
 #include "render/gl/gl_view3d.h"
 #endif
@@ -59,6 +62,33 @@ py::array_t<double> PoseArray(const Pose& pose) {
   p[2] = pose.theta_radians;
   return array;
 }
+
+// Ctrl-C during a long call: while C++ runs, the interpreter cannot act on
+// SIGINT, so each long call takes the signal itself (on the main thread,
+// where Python handles signals) and the library stops at its next safe
+// point (Interrupted, raised as KeyboardInterrupt). A Ctrl-C that came too
+// late to stop the call is handed back to Python when it returns.
+class InterruptScope {
+ public:
+  InterruptScope() {
+    if (PyGILState_Check() && IsMainThread()) handler_.emplace();
+  }
+  ~InterruptScope() {
+    if (!handler_) return;
+    handler_.reset();
+    if (InterruptRequested() && std::uncaught_exceptions() == 0) {
+      PyErr_SetInterrupt();
+    }
+  }
+
+ private:
+  static bool IsMainThread() {
+    const py::module_ threading = py::module_::import("threading");
+    return threading.attr("current_thread")().is(
+        threading.attr("main_thread")());
+  }
+  std::optional<ScopedInterruptHandler> handler_;
+};
 
 // A controller written in Python: f(state, reference, k) -> (v, w), with
 // NumPy arrays (x, y, theta) in. The first exception it raises is kept and
@@ -124,6 +154,7 @@ RunOutcome SimulateWithPython(const Scenario& scenario, py::function function,
   PythonController controller(std::move(function));
   RunOutcome outcome;
   {
+    InterruptScope interrupt;
     py::gil_scoped_release release;
     outcome = RunController(
         scenario, UserControllerOptions(scenario, measure_time), controller);
@@ -310,6 +341,7 @@ PyPolicy SolveScenarioGpi(const Scenario& scenario, int threads) {
   PyPolicy policy{scenario, MakeScenarioGpiProblem(scenario), nullptr};
   GpiSolveOptions options;
   options.threads = threads;
+  InterruptScope interrupt;
   py::gil_scoped_release release;
   policy.solution =
       std::make_shared<const GpiSolution>(SolveGpi(policy.problem, options));
@@ -329,6 +361,7 @@ std::shared_ptr<const GpiSolution> SessionGpiSolution(
   }
   std::shared_ptr<const GpiSolution> solution;
   {
+    InterruptScope interrupt;
     py::gil_scoped_release release;
     solution = std::make_shared<const GpiSolution>(SolveGpi(problem));
   }
@@ -353,6 +386,7 @@ RunOutcome SimulateGpi(const Scenario& scenario, const GpiProblem& problem,
                                  MakeCecController(scenario));
   SimulationOptions options = MakeSimulationOptions(scenario);
   options.measure_time = measure_time;
+  InterruptScope interrupt;
   py::gil_scoped_release release;
   return RunController(scenario, options, controller);
 }
@@ -400,6 +434,7 @@ std::vector<std::string> RenderRun(const PyRun& run, const Scenario& settings,
     throw InputError("step: expected 0 to " + std::to_string(rows - 1) +
                      ", found " + std::to_string(step));
   }
+  InterruptScope interrupt;
   py::gil_scoped_release release;
   if (step >= 0) {
     WriteFrame(request, step, path);
@@ -451,6 +486,7 @@ std::vector<std::string> WriteFigures(const std::vector<const PyRun*>& runs,
   }
   FigureFileOptions options;
   options.dpi = dpi;
+  InterruptScope interrupt;
   py::gil_scoped_release release;
   std::vector<std::string> written;
   for (const WrittenFigure& figure : WriteRunFigures(inputs, folder, options)) {
@@ -485,10 +521,70 @@ std::vector<std::string> WriteRunsReport(const std::vector<const PyRun*>& runs,
     return FindSolution(solutions, scenario);
   };
   request.view3d = ModuleView3d();
+  InterruptScope interrupt;
   py::gil_scoped_release release;
   std::vector<std::string> written = WriteReport(request);
   for (std::string& name : written) name = folder + "/" + name;
   return written;
+}
+
+// A sweep as `safetrack sweep` runs one (its text parsed with the sweep
+// file's validation; paths in it relative to `base_folder`), into `folder`,
+// GPI policies solved in memory; then, unless `figures` is false, its
+// figures. Returns the records as columns (case, seed and every metric),
+// the summary and the figures written.
+py::tuple RunPythonSweep(const std::string& text, const std::string& source,
+                         const std::string& base_folder,
+                         const std::string& folder, int jobs, int seed_count,
+                         bool measure_time, bool figures) {
+  SweepLoadOptions load;
+  load.seed_count = seed_count;
+  load.measure_time = measure_time;
+  const ExpandedSweep sweep = ParseSweep(text, source, base_folder, load);
+  SweepRunOptions options;
+  options.jobs = jobs;
+  options.gpi_file_cache = false;
+  SweepRunReport report;
+  SweepFiguresReport drawn;
+  {
+    InterruptScope interrupt;
+    py::gil_scoped_release release;
+    report = RunSweep(sweep, folder, options);
+    if (figures) {
+      SweepFigureRequest request;
+      request.plan = &sweep.plan;
+      request.records = &report.records;
+      request.metric = SweepFigureMetric(sweep.plan, "");
+      request.seed = sweep.plan.seeds.front();
+      GpiSolutions solutions(nullptr, /*file_cache=*/false);
+      const CaseTrajectories runs =
+          SimulateCasesAtSeed(sweep.scenarios, request.seed, &solutions);
+      for (std::size_t c = 0; c < runs.scenarios.size(); ++c) {
+        request.trajectories.push_back({&runs.scenarios[c], &runs.records[c]});
+      }
+      drawn = WriteSweepFigures(request, folder);
+    }
+  }
+  py::dict columns;
+  py::list cases;
+  py::array_t<std::uint64_t> seeds(report.records.size());
+  std::uint64_t* seed = seeds.mutable_data();
+  for (const RunRecord& record : report.records) {
+    cases.append(record.case_name);
+    *seed++ = record.seed;
+  }
+  columns["case"] = cases;
+  columns["seed"] = seeds;
+  for (const MetricField& field : MetricFields()) {
+    py::array_t<double> values(report.records.size());
+    double* value = values.mutable_data();
+    for (const RunRecord& record : report.records) {
+      *value++ = field.get(record.metrics);
+    }
+    columns[field.name.c_str()] = values;
+  }
+  return py::make_tuple(columns, report.summary_markdown, drawn.written,
+                        report.executed, report.recorded);
 }
 
 }  // namespace
@@ -635,6 +731,7 @@ PYBIND11_MODULE(_safetrack, m) {
     options.write_diffs = write_diffs;
     SnapshotCheckResult result;
     {
+      InterruptScope interrupt;
       py::gil_scoped_release release;
       result = CheckSnapshot(golden, fresh, options, SnapshotImageFiles());
     }
@@ -646,12 +743,14 @@ PYBIND11_MODULE(_safetrack, m) {
   });
   m.def("snapshot_update",
         [](const std::string& golden, const std::string& fresh) {
+          InterruptScope interrupt;
           py::gil_scoped_release release;
           return UpdateSnapshot(golden, fresh);
         });
 
   m.def("simulate_builtin", [](const Scenario& scenario, bool measure_time) {
     PyRun run{scenario, {}};
+    InterruptScope interrupt;
     py::gil_scoped_release release;
     run.outcome = RunScenario(scenario, measure_time);
     return run;
@@ -812,4 +911,5 @@ PYBIND11_MODULE(_safetrack, m) {
   });
   m.def("write_figures", &WriteFigures);
   m.def("write_report", &WriteRunsReport);
+  m.def("sweep", &RunPythonSweep);
 }

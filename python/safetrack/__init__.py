@@ -31,7 +31,7 @@ import numpy as np
 from . import _safetrack
 
 __all__ = ["Scenario", "Run", "simulate", "render", "figures", "report",
-           "Env", "Policy", "solve_gpi", "snapshot"]
+           "sweep", "Env", "Policy", "solve_gpi", "snapshot"]
 
 ControllerFunction = Callable[[np.ndarray, np.ndarray, int], Tuple[float, float]]
 PathLike = Union[str, os.PathLike]
@@ -445,4 +445,5 @@ def simulate(scenario: Optional[Scenario] = None,
 
 from .gpi import Policy, solve_gpi  # noqa: E402  (they use Scenario above)
 from .env import Env  # noqa: E402
+from .sweep import SweepResult, sweep  # noqa: E402
 from . import snapshot  # noqa: E402  (uses _toml_value above)

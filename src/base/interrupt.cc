@@ -23,6 +23,18 @@ void InstallInterruptHandlers() {
   std::signal(SIGTERM, HandleInterrupt);
 }
 
+ScopedInterruptHandler::ScopedInterruptHandler() {
+  interrupt_requested.store(false, std::memory_order_relaxed);
+  struct sigaction handler {};
+  handler.sa_handler = HandleInterrupt;
+  sigemptyset(&handler.sa_mask);
+  sigaction(SIGINT, &handler, &previous_);
+}
+
+ScopedInterruptHandler::~ScopedInterruptHandler() {
+  sigaction(SIGINT, &previous_, nullptr);
+}
+
 bool InterruptRequested() {
   return interrupt_requested.load(std::memory_order_relaxed);
 }

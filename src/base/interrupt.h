@@ -7,6 +7,7 @@
 #ifndef SAFETRACK_SRC_BASE_INTERRUPT_H_
 #define SAFETRACK_SRC_BASE_INTERRUPT_H_
 
+#include <csignal>
 #include <stdexcept>
 
 namespace safetrack {
@@ -22,6 +23,22 @@ void InstallInterruptHandlers();
 bool InterruptRequested();
 // Throws Interrupted if one was asked for.
 void ThrowIfInterrupted();
+
+// Ctrl-C for the length of one call made by a host that has its own SIGINT
+// handler (the Python module, whose interpreter cannot see a signal while
+// C++ runs): clears any earlier request, installs the flag-setting handler
+// for SIGINT and puts the host's handler back when it goes. Construct it on
+// the thread the host handles signals on.
+class ScopedInterruptHandler {
+ public:
+  ScopedInterruptHandler();
+  ~ScopedInterruptHandler();
+  ScopedInterruptHandler(const ScopedInterruptHandler&) = delete;
+  ScopedInterruptHandler& operator=(const ScopedInterruptHandler&) = delete;
+
+ private:
+  struct sigaction previous_;
+};
 
 }  // namespace safetrack
 

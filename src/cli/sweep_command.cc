@@ -78,15 +78,11 @@ void WriteFigures(const SweepPlan& plan, const std::vector<Scenario>& cases,
   request.metric = SweepFigureMetric(plan, flags.metric);
   request.seed = flags.seed >= 0 ? static_cast<std::uint64_t>(flags.seed)
                                  : plan.seeds.front();
-  std::vector<Scenario> scenarios = cases;
-  std::vector<TrajectoryRecord> trajectories;
-  trajectories.reserve(scenarios.size());
-  for (Scenario& scenario : scenarios) {
-    scenario.seed = request.seed;
-    trajectories.push_back(RunScenario(scenario, false).record);
-  }
-  for (std::size_t c = 0; c < scenarios.size(); ++c) {
-    request.trajectories.push_back({&scenarios[c], &trajectories[c]});
+  GpiSolutions solutions(nullptr);
+  const CaseTrajectories runs =
+      SimulateCasesAtSeed(cases, request.seed, &solutions);
+  for (std::size_t c = 0; c < runs.scenarios.size(); ++c) {
+    request.trajectories.push_back({&runs.scenarios[c], &runs.records[c]});
   }
   const SweepFiguresReport report = WriteSweepFigures(request, folder);
   if (quiet) return;

@@ -69,9 +69,14 @@ std::unique_ptr<Controller> MakeGpiController(
 std::shared_ptr<const GpiSolution> GpiSolutions::For(
     const Scenario& scenario, const GpiProblem& problem) {
   std::shared_ptr<const GpiSolution>& solution = by_hash_[ProblemHash(problem)];
-  if (solution == nullptr) {
+  if (solution != nullptr) return solution;
+  if (file_cache_ || !scenario.gpi.policy_path.empty()) {
     solution = std::make_shared<const GpiSolution>(
         ObtainGpiSolution(scenario, problem, progress_));
+  } else {
+    GpiSolveOptions options;
+    options.progress = progress_;
+    solution = std::make_shared<const GpiSolution>(SolveGpi(problem, options));
   }
   return solution;
 }

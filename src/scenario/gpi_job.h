@@ -40,8 +40,11 @@ GpiSolution ObtainGpiSolution(const Scenario& scenario,
 // problem share its solution.
 class GpiSolutions {
  public:
-  // `progress` (may be null) gets a line for each solve.
-  explicit GpiSolutions(std::ostream* progress) : progress_(progress) {}
+  // `progress` (may be null) gets a line for each solve. Without
+  // `file_cache` the cache under out/gpi/ is neither read nor written
+  // (policies are solved in memory; gpi.policy files are still read).
+  explicit GpiSolutions(std::ostream* progress, bool file_cache = true)
+      : progress_(progress), file_cache_(file_cache) {}
   std::shared_ptr<const GpiSolution> For(const Scenario& scenario,
                                          const GpiProblem& problem);
   std::shared_ptr<const GpiSolution> For(const Scenario& scenario) {
@@ -50,6 +53,7 @@ class GpiSolutions {
 
  private:
   std::ostream* progress_;
+  bool file_cache_;
   std::map<std::uint64_t, std::shared_ptr<const GpiSolution>> by_hash_;
 };
 

@@ -36,8 +36,12 @@ double SecondsSince(Clock::time_point start) {
 // Each case's reference, controller and simulation settings, built once.
 class PreparedCases {
  public:
-  PreparedCases(const ExpandedSweep& sweep, std::ostream* log)
-      : sweep_(sweep), log_(log), cases_(sweep.scenarios.size()) {}
+  PreparedCases(const ExpandedSweep& sweep, std::ostream* log,
+                bool gpi_file_cache)
+      : sweep_(sweep),
+        log_(log),
+        cases_(sweep.scenarios.size()),
+        gpi_solutions_(log, gpi_file_cache) {}
 
   void Need(std::size_t c) {
     Case& entry = cases_[c];
@@ -101,7 +105,7 @@ class PreparedCases {
   const ExpandedSweep& sweep_;
   std::ostream* log_;
   std::vector<Case> cases_;
-  GpiSolutions gpi_solutions_{log_};
+  GpiSolutions gpi_solutions_;
 };
 
 // A line "523/1400 runs, 12 s, about 20 s left", redrawn at most 5 times a
@@ -315,7 +319,7 @@ SweepRunReport RunSweep(const ExpandedSweep& sweep, const std::string& folder,
   // A first, read-only look, so that bad input fails before anything is
   // written.
   CheckFolderPlan(plan_path, plan, options);
-  PreparedCases cases(sweep, options.log);
+  PreparedCases cases(sweep, options.log, options.gpi_file_cache);
   RecordLog log =
       ReadRecordLog(log_path, plan, options.shard_index, options.shard_count);
   PrepareCasesOf(PendingRuns(shard_runs, log, plan.run_count()), plan, &cases);
@@ -345,6 +349,25 @@ SweepRunReport RunSweep(const ExpandedSweep& sweep, const std::string& folder,
   report.summary_markdown = WriteSweepOutputs(folder, plan, report.records);
   report.seconds = SecondsSince(start);
   return report;
+}
+
+CaseTrajectories SimulateCasesAtSeed(const std::vector<Scenario>& cases,
+                                     std::uint64_t seed,
+                                     GpiSolutions* solutions) {
+  CaseTrajectories out;
+  out.scenarios = cases;
+  out.records.reserve(cases.size());
+  for (Scenario& scenario : out.scenarios) {
+    scenario.seed = seed;
+    const std::unique_ptr<Reference> reference =
+        MakeReference(scenario.reference, scenario.dt_seconds);
+    const std::unique_ptr<Controller> controller =
+        MakeController(scenario, solutions);
+    SimulationOptions options = MakeSimulationOptions(scenario);
+    options.measure_time = false;
+    out.records.push_back(Simulate(options, *reference, *controller));
+  }
+  return out;
 }
 
 }  // namespace safetrack

@@ -18,6 +18,7 @@
 #include <string>
 #include <vector>
 
+#include "src/scenario/gpi_job.h"
 #include "src/sweep/sweep_plan.h"
 #include "src/sweep/sweep_records.h"
 
@@ -34,6 +35,10 @@ struct SweepRunOptions {
   std::ostream* progress = nullptr;
   // One-line notes: resuming, damaged records, GPI solves.
   std::ostream* log = nullptr;
+  // GPI policies cached under out/gpi/ as `safetrack run` caches them;
+  // off, they are solved in memory (the Python module writes only into
+  // the sweep's folder).
+  bool gpi_file_cache = true;
 };
 
 struct SweepRunReport {
@@ -51,6 +56,18 @@ int AvailableCores();
 
 SweepRunReport RunSweep(const ExpandedSweep& sweep, const std::string& folder,
                         const SweepRunOptions& options = {});
+
+// Every case run again at one seed, timing off, for the sweep figures'
+// trajectory panels (the records keep metrics, not trajectories): the
+// cases' scenarios with that seed and their records, in plan order. GPI
+// cases take their policies from `solutions`.
+struct CaseTrajectories {
+  std::vector<Scenario> scenarios;
+  std::vector<TrajectoryRecord> records;
+};
+CaseTrajectories SimulateCasesAtSeed(const std::vector<Scenario>& cases,
+                                     std::uint64_t seed,
+                                     GpiSolutions* solutions);
 
 }  // namespace safetrack
 

@@ -3,6 +3,7 @@
 Run by ctest (python_module_test) with the rest of tests/python.
 """
 import os
+import signal
 import subprocess
 import threading
 import time
@@ -268,6 +269,28 @@ def test_figures_and_reports_are_the_cli_s(tmp_path):
     assert all(os.path.isfile(f) for f in compared)
 
 
+def test_ctrl_c_stops_a_long_call_with_keyboard_interrupt(tmp_path):
+    # 2,000 CEC steps at T = 60 take seconds; SIGINT comes after 0.2 s.
+    scenario = safetrack.Scenario(overrides={"cec.horizon": 60})
+    timer = threading.Timer(0.2, lambda: os.kill(os.getpid(), signal.SIGINT))
+    start = time.monotonic()
+    timer.start()
+    with pytest.raises(KeyboardInterrupt):
+        safetrack.simulate(scenario, "cec", steps=2000)
+    assert time.monotonic() - start < 1.5
+    timer.join()
+    # Python's own handler is back: the next Ctrl-C is Python's.
+    assert signal.getsignal(signal.SIGINT) is signal.default_int_handler
+    # A GIF in progress stops too, and leaves no file.
+    run = safetrack.simulate(controller="p")
+    timer = threading.Timer(0.1, lambda: os.kill(os.getpid(), signal.SIGINT))
+    timer.start()
+    with pytest.raises(KeyboardInterrupt):
+        run.render(tmp_path / "stopped.gif", size="1600x1600")
+    timer.join()
+    assert not (tmp_path / "stopped.gif").exists()
+
+
 def test_the_gil_is_released_while_a_gif_is_drawn(tmp_path):
     run = safetrack.simulate(controller="p", seed=1)
     ticks = []
@@ -326,3 +349,60 @@ def test_the_pytest_plugin_updates_matches_and_fails(pytester):
     # The golden is untouched by a failing check.
     pytester.makepyfile(test_course=PLUGIN_TEST.replace("SEED", "4"))
     pytester.runpytest(*plugin).assert_outcomes(passed=1)
+
+
+# --- sweeps ------------------------------------------------------------------------
+
+def test_a_sweep_from_python_is_the_cli_s(tmp_path):
+    sweep_file = tmp_path / "horizons.toml"
+    sweep_file.write_text('name = "horizons"\nseeds = 4\n'
+                          '[[case]]\nname = "short"\nset = ["cec.horizon=4"]\n'
+                          '[[case]]\nname = "gpi"\nset = ["controller.kind=gpi",'
+                          ' "gpi.error_points=[9, 9]", "gpi.heading_points=8",'
+                          ' "gpi.lookahead_v_points=5", "gpi.lookahead_w_points=5"]\n'
+                          '[[grid]]\nkey = "time.duration"\nvalues = [10, 20]\n')
+    here = tmp_path / "here"
+    here.mkdir()
+    cli("sweep", sweep_file, "--no-timing", "--jobs", "2", "--out",
+        tmp_path / "cli", cwd=here)
+    cwd = os.getcwd()
+    os.chdir(here)
+    try:
+        result = safetrack.sweep(sweep_file, out=tmp_path / "py", jobs=1)
+    finally:
+        os.chdir(cwd)
+    for name in ("runs.csv", "summary.md", "summary.json", "plan.json",
+                 "figures/metric_by_case.svg", "figures/trajectories.png"):
+        assert (tmp_path / "py" / name).read_bytes() == \
+            (tmp_path / "cli" / name).read_bytes(), name
+    assert sorted(os.listdir(here)) == ["out"]  # the CLI's GPI cache only
+    assert result.executed == 16 and len(result.records["seed"]) == 16
+    assert result.records["case"][0] == "short time.duration=10"
+    errors = result.by_case("position_error_mean")
+    assert set(errors) == {"short time.duration=10", "short time.duration=20",
+                           "gpi time.duration=10", "gpi time.duration=20"}
+    assert all(len(v) == 4 for v in errors.values())
+    assert result.figures == ["metric_by_case", "trajectories"]
+    # Run again into the same folder: everything is already recorded.
+    again = safetrack.sweep(sweep_file, out=tmp_path / "py")
+    assert again.executed == 0 and again.recorded == 16
+
+
+def test_a_sweep_built_from_arguments():
+    import tempfile
+    with tempfile.TemporaryDirectory() as out:
+        result = safetrack.sweep(
+            out=out, scenario=safetrack.Scenario(overrides={"time.duration": 10}),
+            cases={"T=4": {"cec.horizon": 4}, "T=8": {"cec.horizon": 8}},
+            grid={"cec.gamma": [0.8, 0.95]}, seeds=[3, 5],
+            metrics=["position_error_mean"], figures=False)
+        assert len(result.records["seed"]) == 8
+        assert list(result.records["seed"][:2]) == [3, 5]
+        run = safetrack.simulate(safetrack.Scenario(overrides={
+            "time.duration": 10, "cec.horizon": 8, "cec.gamma": 0.95}),
+            "cec", seed=5)
+        assert result.by_case("position_error_mean")["T=8 cec.gamma=0.95"][1] \
+            == run.metrics["position_error_mean"]
+        assert result.figures == [] and "position_error_mean" in result.summary
+    with pytest.raises(ValueError, match=r"cec\.horizn: unknown key"):
+        safetrack.sweep(out=out, cases={"bad": {"cec.horizn": 3}})
