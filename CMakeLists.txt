@@ -298,7 +298,7 @@ if(SAFETRACK_PYTHON AND NOT SAFETRACK_SANITIZE AND NOT SAFETRACK_FUZZ)
     LIBRARY_OUTPUT_DIRECTORY ${SAFETRACK_PYTHON_DIR}/safetrack)
   # Copied at configure time, and again whenever it changes.
   set(SAFETRACK_PYTHON_FILES __init__.py env.py gpi.py pytest_plugin.py
-      snapshot.py sweep.py)
+      snapshot.py sweep.py py.typed)
   foreach(file ${SAFETRACK_PYTHON_FILES})
     configure_file(${PROJECT_SOURCE_DIR}/python/safetrack/${file}
                    ${SAFETRACK_PYTHON_DIR}/safetrack/${file} COPYONLY)
