@@ -40,6 +40,18 @@ install_missing() {
     --no-install-recommends "${missing[@]}" >/dev/null
 }
 
+# require_all_ran LOG: with SAFETRACK_REQUIRE_ALL set, fails when the
+# ctest output LOG lists tests that did not run (skipped ones included).
+require_all_ran() {
+  [ -n "${SAFETRACK_REQUIRE_ALL:-}" ] && [ "$SAFETRACK_REQUIRE_ALL" != 0 ] ||
+    return 0
+  if grep -q "tests did not run" "$1"; then
+    echo "dev.sh: tests did not run, and SAFETRACK_REQUIRE_ALL is set:" >&2
+    sed -n '/tests did not run/,$p' "$1" >&2
+    return 1
+  fi
+}
+
 # build [TARGET]: configures and builds TARGET (default: everything).
 build() {
   cmake -S . -B build -DCMAKE_BUILD_TYPE=Release >/dev/null
@@ -58,7 +70,10 @@ case "$command" in
   test)
     install_missing
     build
-    ctest --test-dir build --output-on-failure -j "$(nproc)"
+    ctest --test-dir build --output-on-failure -j "$(nproc)" |
+      tee build/ctest.log
+    # Under SAFETRACK_REQUIRE_ALL (CI) a test that did not run fails too.
+    require_all_ran build/ctest.log
     ;;
   *)
     echo "usage: ./dev.sh run [flags...] | ./dev.sh test" >&2

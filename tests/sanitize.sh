@@ -53,11 +53,19 @@ no_leak_check='^Backends/GlTest\..*/EGL|^[a-z0-9_]+_test$'
 
 start=$SECONDS
 status=0
+log=$build/ctest.log
 ctest --test-dir "$build" --output-on-failure -j "$jobs" -E "$no_leak_check" \
-  "$@" || status=$?
+  "$@" | tee "$log" || status=$?
 if [ $# -eq 0 ]; then
   ASAN_OPTIONS=$asan:detect_leaks=0 ctest --test-dir "$build" \
-    --output-on-failure -j "$jobs" -R "$no_leak_check" || status=$?
+    --output-on-failure -j "$jobs" -R "$no_leak_check" | tee -a "$log" ||
+    status=$?
+fi
+# Under SAFETRACK_REQUIRE_ALL (CI) a test that did not run fails too.
+if [ -n "${SAFETRACK_REQUIRE_ALL:-}" ] && [ "$SAFETRACK_REQUIRE_ALL" != 0 ] &&
+  grep -q "tests did not run" "$log"; then
+  echo "sanitize.sh: tests did not run, and SAFETRACK_REQUIRE_ALL is set" >&2
+  status=1
 fi
 echo "sanitize.sh: ctest took $((SECONDS - start)) s"
 exit "$status"

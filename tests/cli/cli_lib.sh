@@ -4,6 +4,8 @@
 #       output in $work/stdout and $work/stderr, and checks its exit code;
 #   expect_stdout TEXT / expect_stderr TEXT     checks that output holds TEXT;
 #   fail MESSAGE                                counts a failure;
+#   skip_or_fail NAME REASON                    exits 77 (ctest: skipped),
+#       or 1 under SAFETRACK_REQUIRE_ALL (CI), where nothing may be missing;
 #   finish NAME                                 reports and exits 0 or 1.
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
@@ -12,6 +14,15 @@ failures=0
 fail() {
   echo "FAIL: $*"
   failures=$((failures + 1))
+}
+
+skip_or_fail() {
+  if [ -n "${SAFETRACK_REQUIRE_ALL:-}" ] && [ "$SAFETRACK_REQUIRE_ALL" != 0 ]; then
+    echo "FAIL: $1: $2 (a failure: SAFETRACK_REQUIRE_ALL is set)"
+    exit 1
+  fi
+  echo "$1: skipped: $2"
+  exit 77
 }
 
 expect_exit() {

@@ -5,16 +5,15 @@
 # figures at full width, no horizontal overflow); and a screenshot of it is
 # a real page, not a blank one. A harness page in the temporary folder loads
 # each report in an iframe and writes what it measured into its own DOM,
-# which --dump-dom prints. Exits 77 (skipped) only when Chromium is absent.
+# which --dump-dom prints. Exits 77 (skipped) only when Chromium is absent,
+and fails then under SAFETRACK_REQUIRE_ALL (CI).
 # Needs SAFETRACK (the binary); CHROMIUM may name the browser.
 set -u
 . "$(dirname "$0")/cli_lib.sh"
 
 chromium=${CHROMIUM:-$(command -v chromium || command -v chromium-browser || true)}
-if [ -z "$chromium" ]; then
-  echo "report_html_chromium_test: skipped: chromium not found (Debian package chromium; ./dev.sh installs it)"
-  exit 77
-fi
+[ -n "$chromium" ] || skip_or_fail report_html_chromium_test \
+  "chromium not found (Debian package chromium; ./dev.sh installs it)"
 
 # Root in CI needs --no-sandbox; a private profile and no /dev/shm keep runs
 # independent of the machine. Virtual time ends the page's wait as soon as

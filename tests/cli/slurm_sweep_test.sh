@@ -7,9 +7,16 @@
 # and checks that the merged runs.csv and summaries equal a single-process
 # run of the same sweep. Everything it started is stopped and removed on
 # exit, failures included. Exits 77 (skipped) only where it cannot run: not
-# root, or the packages are not installed. Needs SAFETRACK and SOURCE_DIR.
+# root, or the packages are not installed; under SAFETRACK_REQUIRE_ALL (CI)
+# that is a failure. Needs SAFETRACK and SOURCE_DIR.
 set -u
+# A skip, or under SAFETRACK_REQUIRE_ALL (CI) a failure, as cli_lib.sh's
+# skip_or_fail (not sourced: this test keeps its own folder and cleanup).
 skip() {
+  if [ -n "${SAFETRACK_REQUIRE_ALL:-}" ] && [ "$SAFETRACK_REQUIRE_ALL" != 0 ]; then
+    echo "FAIL: slurm_sweep_test: $* (a failure: SAFETRACK_REQUIRE_ALL is set)"
+    exit 1
+  fi
   echo "SKIPPED: $*"
   exit 77
 }

@@ -19,6 +19,7 @@
 #include "render/cairo/cairo_renderer.h"
 #include "render/canvas/recording_renderer.h"
 #include "render/canvas/scene.h"
+#include "tests/support/require.h"
 
 namespace safetrack {
 namespace {
@@ -310,7 +311,7 @@ TEST(PdfTest, CreationDateParsesOnlyValidEpochs) {
 
 TEST(PdfTest, TextIsExtractableAsTheSameUtf8) {
   if (std::system("command -v pdftotext > /dev/null 2>&1") != 0) {
-    GTEST_SKIP() << "pdftotext (poppler-utils) is not installed";
+    SAFETRACK_SKIP_OR_FAIL("pdftotext (poppler-utils) is not installed");
   }
   const std::filesystem::path path =
       std::filesystem::temp_directory_path() /

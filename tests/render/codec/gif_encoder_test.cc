@@ -10,6 +10,7 @@
 #include "render/codec/gif_reader.h"
 #include "src/base/files.h"
 #include "src/base/input_error.h"
+#include "tests/support/require.h"
 
 namespace safetrack {
 namespace {
@@ -112,7 +113,7 @@ TEST(GifEncoderTest, AbandonedMidwayStopsWithoutWriting) {
 
 TEST(GifEncoderTest, AFullDiskIsAnInputErrorNamingTheFile) {
   const int fd = ::open("/dev/full", O_WRONLY);
-  if (fd < 0) GTEST_SKIP() << "no /dev/full";
+  if (fd < 0) SAFETRACK_SKIP_OR_FAIL("no /dev/full");
   try {
     GifEncoder encoder(fd, "out/animation.gif", Options(2));
     FAIL() << "writing to /dev/full succeeded";

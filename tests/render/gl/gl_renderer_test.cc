@@ -1,7 +1,8 @@
 // The OpenGL renderer through each context backend (OSMesa, EGL
 // surfaceless): what it reports, where things land in the image compared
 // with the camera's projection, a golden frame, and value surfaces. A
-// backend this build or machine lacks is skipped, saying why.
+// backend this build or machine lacks is skipped, saying why, and fails
+// under SAFETRACK_REQUIRE_ALL (CI: both must work there).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -16,6 +17,7 @@
 #include "render/gl/gl_scene.h"
 #include "render/gl/gl_surface.h"
 #include "src/base/input_error.h"
+#include "tests/support/require.h"
 
 namespace safetrack {
 namespace {
@@ -33,14 +35,15 @@ class GlTest : public ::testing::TestWithParam<Backend> {
     bool compiled = false;
     for (GlBackend b : CompiledGlBackends()) compiled |= b == backend();
     if (!compiled) {
-      GTEST_SKIP() << GetParam().name
-                   << ": this build has no such backend (its library was "
-                      "not found by CMake)";
+      SAFETRACK_SKIP_OR_FAIL(std::string(GetParam().name) +
+                             ": this build has no such backend (its library "
+                             "was not found by CMake)");
     }
     try {
       CreateGlContext(backend());
     } catch (const InputError& error) {
-      GTEST_SKIP() << GetParam().name << " unavailable here: " << error.what();
+      SAFETRACK_SKIP_OR_FAIL(std::string(GetParam().name) +
+                             " unavailable here: " + error.what());
     }
   }
   GlBackend backend() const { return GetParam().backend; }
