@@ -8,6 +8,7 @@
 #include "render/animation/frame_scene.h"
 #include "render/codec/png_io.h"
 #include "src/base/input_error.h"
+#include "tests/support/golden_frames.h"
 
 namespace safetrack {
 namespace {
@@ -96,9 +97,7 @@ TEST(CairoRendererTest, FrameMatchesTheGoldenImage) {
   const ImageRgba frame = RenderFrame(world, record, 12, style);
   const std::string golden_path =
       SAFETRACK_SOURCE_DIR "/tests/golden/frame_320.png";
-  if (std::getenv("SAFETRACK_UPDATE_GOLDEN") != nullptr) {
-    WritePng(golden_path, frame);
-  }
+  test_support::OfferGoldenCandidate(frame, "frame_320.png");
   const ImageRgba golden = ReadPng(golden_path);
   ASSERT_EQ(golden.width, frame.width);
   ASSERT_EQ(golden.height, frame.height);

@@ -17,6 +17,7 @@
 #include "render/gl/gl_scene.h"
 #include "render/gl/gl_surface.h"
 #include "src/base/input_error.h"
+#include "tests/support/golden_frames.h"
 #include "tests/support/require.h"
 
 namespace safetrack {
@@ -205,14 +206,12 @@ TEST_P(GlTest, FrameIsNotBackgroundOrBlack) {
 // Compares with tests/golden/NAME within a tolerance (llvmpipe's output can
 // vary slightly across versions); on failure writes the frame and a diff
 // image (differing pixels red over a faded frame) and names them.
-// SAFETRACK_UPDATE_GOLDEN=1 rewrites the golden file instead.
+// tests/update_goldens.sh regenerates the golden files from what the test
+// offers it (test_support::OfferGoldenCandidate).
 void ExpectMatchesGolden(const ImageRgba& image, const std::string& name) {
   const std::string golden =
       std::string(SAFETRACK_SOURCE_DIR) + "/tests/golden/" + name;
-  if (std::getenv("SAFETRACK_UPDATE_GOLDEN") != nullptr) {
-    WritePng(golden, image);
-    return;
-  }
+  test_support::OfferGoldenCandidate(image, name);
   const ImageRgba expected = ReadPng(golden);
   ASSERT_EQ(expected.width, image.width);
   ASSERT_EQ(expected.height, image.height);
