@@ -26,6 +26,7 @@ safetrack_gtests(safetrack_core
   base/number_format_test
   control/cec/cec_controller_test
   control/gpi/gpi_controller_test
+  control/gpi/gpi_explicit_mdp_test
   control/gpi/gpi_grid_test
   control/gpi/gpi_policy_file_test
   control/gpi/gpi_solver_test
@@ -37,6 +38,7 @@ safetrack_gtests(safetrack_core
   scenario/gpi_scenario_test
   scenario/scenario_test
   sim/metrics_test
+  sim/noisy_closed_loop_test
   sim/safety_closed_loop_test
   sim/safety_filter_test
   sim/simulator_test

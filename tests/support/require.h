@@ -19,15 +19,15 @@ inline bool RequireAll() {
 
 // Skips the test with `message`, or fails it under SAFETRACK_REQUIRE_ALL.
 // For use in a test body or SetUp (it returns from the function).
-#define SAFETRACK_SKIP_OR_FAIL(message)                                 \
-  do {                                                                  \
-    const std::string safetrack_skip_message = (message);               \
-    if (::safetrack::test_support::RequireAll()) {                      \
-      GTEST_FAIL() << safetrack_skip_message                            \
-                   << " (a failure: SAFETRACK_REQUIRE_ALL is set)";     \
-    } else {                                                            \
-      GTEST_SKIP() << safetrack_skip_message;                           \
-    }                                                                   \
+#define SAFETRACK_SKIP_OR_FAIL(message)                             \
+  do {                                                              \
+    const std::string safetrack_skip_message = (message);           \
+    if (::safetrack::test_support::RequireAll()) {                  \
+      GTEST_FAIL() << safetrack_skip_message                        \
+                   << " (a failure: SAFETRACK_REQUIRE_ALL is set)"; \
+    } else {                                                        \
+      GTEST_SKIP() << safetrack_skip_message;                       \
+    }                                                               \
   } while (false)
 
 #endif  // SAFETRACK_TESTS_SUPPORT_REQUIRE_H_

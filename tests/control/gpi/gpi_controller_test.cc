@@ -2,9 +2,11 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <memory>
 
+#include "src/scenario/controllers.h"
 #include "src/scenario/gpi_job.h"
 #include "src/scenario/scenario.h"
 #include "src/sim/metrics.h"
@@ -48,16 +50,27 @@ Metrics RunSeed(const Scenario& base, const Controller& controller,
                         scenario.world, scenario.limits, scenario.cost);
 }
 
-TEST(GpiControllerTest, ClosedLoopStaysOutOfObstacles) {
-  // The reference runs 0.3 m deep into the obstacle at (-2, -2).
+// docs/gpi.md (build/bench/gpi_benchmark, QualityReportGrid): the report's
+// grid with the look-ahead over seeds 1-20, the CEC as its fallback off the
+// grid: mean position error 0.204 m, no collision, worst clearance 0.271 m,
+// although the reference runs 0.3 m deep into the obstacle at (-2, -2).
+TEST(GpiControllerTest, ClosedLoopTracksAsDocumented) {
   const Scenario scenario = ReportGridScenario();
-  const Solved solved = SolveFor(scenario);
-  for (std::uint64_t seed : {4, 10}) {
-    const Metrics metrics = RunSeed(scenario, *solved.controller, seed);
+  GpiProblem problem = MakeScenarioGpiProblem(scenario);
+  const GpiSolution solution = SolveGpi(problem);
+  ASSERT_TRUE(solution.converged);
+  const GpiController controller(std::move(problem), solution, scenario.limits,
+                                 MakeCecController(scenario));
+  double error_sum = 0.0;
+  double worst_clearance = 1e9;
+  for (std::uint64_t seed = 1; seed <= 20; ++seed) {
+    const Metrics metrics = RunSeed(scenario, controller, seed);
     EXPECT_EQ(metrics.collisions, 0) << "seed " << seed;
-    EXPECT_GT(metrics.min_clearance, 0.0) << "seed " << seed;
-    EXPECT_LT(metrics.position_error_mean, 0.35) << "seed " << seed;
+    error_sum += metrics.position_error_mean;
+    worst_clearance = std::min(worst_clearance, metrics.min_clearance);
   }
+  EXPECT_NEAR(error_sum / 20, 0.204, 0.03 * 0.204);
+  EXPECT_GT(worst_clearance, 0.26);
 }
 
 TEST(GpiControllerTest, NearestLookupAppliesThePolicyAtTheNode) {
