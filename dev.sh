@@ -8,6 +8,7 @@
 # include the Python module's (pybind11, NumPy, pytest for its tests) and
 # what the tests use besides the build: Slurm and munge (a real
 # one-node cluster), poppler-utils (PDF text), Chromium (the HTML report),
+# ffmpeg and Pillow (independent GIF decoders; never used at run time),
 # clang, its runtime and llvm-symbolizer (tests/fuzz/run.sh, libFuzzer).
 set -euo pipefail
 cd "$(dirname "$0")"
@@ -21,7 +22,7 @@ packages=(
   libosmesa6-dev libegl-dev libgl-dev
   pybind11-dev python3-dev python3-numpy python3-pytest
   slurm-wlm munge
-  poppler-utils chromium
+  poppler-utils chromium ffmpeg python3-pil
   clang libclang-rt-14-dev llvm
 )
 

@@ -159,6 +159,21 @@ add_test(NAME layering_test
           $<TARGET_FILE:safetrack_render>
           $<$<BOOL:${SAFETRACK_GL}>:$<TARGET_FILE:safetrack_gl>>)
 
+# Our GIFs through decoders that are not ours (Pillow and ffmpeg), every
+# pixel of every frame against the frames drawn; skipped (77) without them,
+# a failure under SAFETRACK_REQUIRE_ALL.
+if(NOT DEFINED Python_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python_EXECUTABLE /usr/bin/python3)  # Debian's, with python3-numpy
+endif()
+find_package(Python 3 COMPONENTS Interpreter)
+if(Python_EXECUTABLE)
+  add_test(NAME gif_decoders_test
+    COMMAND ${CMAKE_COMMAND} -E env SAFETRACK=$<TARGET_FILE:safetrack>
+            ${Python_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/cli/gif_decoders_test.py)
+  set_tests_properties(gif_decoders_test PROPERTIES SKIP_RETURN_CODE 77
+    TIMEOUT 300)
+endif()
+
 # safetrack as a library: `cmake --install` into a temporary prefix, a tiny
 # find_package(safetrack) project built against it (tests/consumer), whose
 # 40-step trajectory must equal `safetrack run`'s byte for byte. In the

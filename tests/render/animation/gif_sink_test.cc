@@ -92,6 +92,9 @@ TEST(GifSinkTest, DecodedFramesMatchTheDrawnFrames) {
     }
     const double rms = std::sqrt(squared / (3.0 * drawn.width * drawn.height));
     EXPECT_LT(rms, 1.0) << "frame " << k;
+    // No pixel far off: an antialiased edge may land on a palette colour
+    // up to 27 levels away; a wrong disposal or offset is 100 and more.
+    EXPECT_LE(largest, 32) << "frame " << k;
     // Flat scene colours are exact: the white background stays 255.
     EXPECT_EQ(gif.frames[k].At(1, drawn.height - 2),
               (Color{255, 255, 255, 255}));

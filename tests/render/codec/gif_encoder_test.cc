@@ -88,10 +88,17 @@ TEST(GifEncoderTest, FramesDecodeInOrderWithTheirPixels) {
           shown[(image.top + y) * kWidth + image.left + x] = index;
       }
     }
-    for (int p = 0; p < kWidth * kHeight; p += 37) {
+    // Every pixel shown so far, in every channel (the palette is grey:
+    // index i is (i, i, i)).
+    int wrong = 0;
+    for (int p = 0; p < kWidth * kHeight; ++p) {
       if (shown[p] < 0) continue;
-      EXPECT_EQ(gif.frames[f].pixels[4 * p], shown[p]) << "frame " << f;
+      for (int c = 0; c < 3; ++c) {
+        wrong += gif.frames[f].pixels[4 * p + c] != shown[p];
+      }
+      wrong += gif.frames[f].pixels[4 * p + 3] != 255;
     }
+    EXPECT_EQ(wrong, 0) << "frame " << f;
   }
 }
 
