@@ -133,6 +133,8 @@ safetrack_shell_test(slurm_sweep_test)
 # Ctrl-C: SIGINT stops sweeps, runs and GIFs within a second with exit 130,
 # leaving no incomplete final-named file; an interrupted sweep resumes.
 safetrack_shell_test(interrupt_cli_test)
+# A disk that fills up part way: exit 2, complete files only, old ones kept.
+safetrack_shell_test(full_disk_cli_test)
 
 # run.json: written last, listing every file with its SHA-256; `verify`
 # finds truncated, changed and missing files; reruns replace only the run's.
@@ -172,6 +174,12 @@ if(Python_EXECUTABLE)
             ${Python_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/cli/gif_decoders_test.py)
   set_tests_properties(gif_decoders_test PROPERTIES SKIP_RETURN_CODE 77
     TIMEOUT 300)
+  # SIGTERM, a second Ctrl-C, an interrupted GPI solve (Python: only a
+  # child's return code tells an exit with 130 from death by SIGINT).
+  add_test(NAME signals_cli_test
+    COMMAND ${CMAKE_COMMAND} -E env SAFETRACK=$<TARGET_FILE:safetrack>
+            ${Python_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/cli/signals_cli_test.py)
+  set_tests_properties(signals_cli_test PROPERTIES TIMEOUT 300)
 endif()
 
 # safetrack as a library: `cmake --install` into a temporary prefix, a tiny

@@ -1,8 +1,10 @@
 #include "src/base/files.h"
 
 #include <gtest/gtest.h>
+#include <sys/resource.h>
 #include <unistd.h>
 
+#include <csignal>
 #include <filesystem>
 #include <set>
 #include <string>
@@ -87,6 +89,45 @@ TEST_F(FilesTest, AFolderThatCannotTakeTheFileNamesThePath) {
     EXPECT_EQ(std::string(error.what()),
               Path("out/no_such_folder/x.txt") +
                   ": cannot write: No such file or directory");
+  }
+}
+
+// A write that fails part way (here the file-size limit, as a full disk
+// would) leaves the old file as it was and no temporary beside it.
+TEST_F(FilesTest, AFailedOverwriteKeepsTheOldFile) {
+  WriteFileAtomically(Path("out/animation.gif"), "the old animation\n");
+  struct rlimit saved;
+  ASSERT_EQ(::getrlimit(RLIMIT_FSIZE, &saved), 0);
+  const auto old_handler = std::signal(SIGXFSZ, SIG_IGN);
+  struct rlimit limited = saved;
+  limited.rlim_cur = 4096;
+  ASSERT_EQ(::setrlimit(RLIMIT_FSIZE, &limited), 0);
+  std::string error;
+  try {
+    WriteFileAtomically(Path("out/animation.gif"), std::string(100000, 'x'));
+  } catch (const InputError& e) {
+    error = e.what();
+  }
+  ASSERT_EQ(::setrlimit(RLIMIT_FSIZE, &saved), 0);
+  std::signal(SIGXFSZ, old_handler);
+  EXPECT_EQ(error,
+            Path("out/animation.gif") + ": write failed: File too large");
+  EXPECT_EQ(ReadFile(Path("out/animation.gif")), "the old animation\n");
+  for (const auto& entry : fs::directory_iterator(folder_ / "out")) {
+    EXPECT_EQ(entry.path().filename(), "animation.gif");
+  }
+}
+
+// A rename that fails (the final name is taken by a folder) leaves the
+// folder as it was and no temporary file.
+TEST_F(FilesTest, AFailedRenameLeavesNoTemporary) {
+  fs::create_directories(folder_ / "out/metrics.json");
+  WriteFileAtomically(Path("out/metrics.json/inside"), "kept\n");
+  EXPECT_THROW(WriteFileAtomically(Path("out/metrics.json"), "{}\n"),
+               InputError);
+  EXPECT_EQ(ReadFile(Path("out/metrics.json/inside")), "kept\n");
+  for (const auto& entry : fs::directory_iterator(folder_ / "out")) {
+    EXPECT_EQ(entry.path().filename(), "metrics.json");
   }
 }
 
