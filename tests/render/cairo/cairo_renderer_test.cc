@@ -2,11 +2,15 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <string>
+#include <vector>
 
 #include "render/animation/animation.h"
 #include "render/animation/frame_scene.h"
 #include "render/codec/png_io.h"
+#include "render/text/freetype_face.h"
 #include "src/base/input_error.h"
 #include "tests/support/golden_frames.h"
 
@@ -40,18 +44,94 @@ TEST(CairoRendererTest, TranslucentFillBlendsOverTheBackground) {
   EXPECT_EQ(c.a, 255);
 }
 
+// The ink of `image` (pixels darker than mid grey) cropped to its bounding
+// box: width, height and the mask, row by row.
+struct Ink {
+  int width = 0;
+  int height = 0;
+  std::vector<bool> mask;
+};
+
+template <typename Dark>
+Ink InkOf(int width, int height, Dark dark) {
+  int x0 = width, y0 = height, x1 = -1, y1 = -1;
+  for (int y = 0; y < height; ++y) {
+    for (int x = 0; x < width; ++x) {
+      if (!dark(x, y)) continue;
+      x0 = std::min(x0, x), x1 = std::max(x1, x);
+      y0 = std::min(y0, y), y1 = std::max(y1, y);
+    }
+  }
+  Ink ink;
+  if (x1 < 0) return ink;
+  ink.width = x1 - x0 + 1;
+  ink.height = y1 - y0 + 1;
+  for (int y = y0; y <= y1; ++y) {
+    for (int x = x0; x <= x1; ++x) ink.mask.push_back(dark(x, y));
+  }
+  return ink;
+}
+
+// The text as FreeType rasterizes the embedded font itself (unhinted, the
+// glyphs placed by their advances as the renderers place them), on a white
+// canvas.
+Ink FreeTypeInk(const std::string& text, int size_px) {
+  const EmbeddedFontFace font;
+  FT_Face face = font.face();
+  EXPECT_EQ(FT_Set_Pixel_Sizes(face, 0, size_px), 0);
+  const int width = 400, height = 120, baseline = 90;
+  std::vector<int> coverage(width * height, 0);
+  double pen = 10.0;
+  for (const char c : text) {
+    EXPECT_EQ(FT_Load_Char(face, c, FT_LOAD_RENDER | FT_LOAD_NO_HINTING), 0);
+    const FT_GlyphSlot glyph = face->glyph;
+    const FT_Bitmap& bitmap = glyph->bitmap;
+    for (unsigned row = 0; row < bitmap.rows; ++row) {
+      for (unsigned col = 0; col < bitmap.width; ++col) {
+        const int x = static_cast<int>(pen) + glyph->bitmap_left + col;
+        const int y = baseline - glyph->bitmap_top + row;
+        if (x < 0 || y < 0 || x >= width || y >= height) continue;
+        coverage[y * width + x] = std::max(
+            coverage[y * width + x],
+            static_cast<int>(bitmap.buffer[row * bitmap.pitch + col]));
+      }
+    }
+    pen += glyph->advance.x / 64.0;
+  }
+  return InkOf(width, height,
+               [&](int x, int y) { return coverage[y * width + x] >= 128; });
+}
+
+// Cairo draws text with the embedded font, not whatever fontconfig would
+// pick: its glyphs are the shapes FreeType makes of that font (the same ink
+// box within a pixel, nine tenths of the ink shared). DejaVu Serif or
+// Liberation Sans, the usual fallbacks, differ by more.
 TEST(CairoRendererTest, TextUsesTheEmbeddedFont) {
+  const std::string text = "Rg&Q7w";
   CairoRenderer renderer;
-  renderer.Clear(120, 40, kWhite);
-  renderer.DrawText({4, 4}, "t = 12.5 s", 16, Color{0, 0, 0, 255},
+  renderer.Clear(400, 120, kWhite);
+  renderer.DrawText({10, 10}, text, 64, Color{0, 0, 0, 255},
                     TextAnchor::kTopLeft, 0.0);
   const ImageRgba image = renderer.TakeImage();
-  int dark = 0;
-  for (int y = 0; y < 40; ++y) {
-    for (int x = 0; x < 120; ++x) dark += image.At(x, y).r < 128;
+  const Ink drawn = InkOf(400, 120, [&](int x, int y) {
+    return image.At(x, y).r < 128;
+  });
+  const Ink reference = FreeTypeInk(text, 64);
+  ASSERT_GT(reference.width, 100);
+  EXPECT_NEAR(drawn.width, reference.width, 1);
+  EXPECT_NEAR(drawn.height, reference.height, 1);
+  int both = 0, either = 0;
+  const int w = std::min(drawn.width, reference.width);
+  const int h = std::min(drawn.height, reference.height);
+  for (int y = 0; y < h; ++y) {
+    for (int x = 0; x < w; ++x) {
+      const bool a = drawn.mask[y * drawn.width + x];
+      const bool b = reference.mask[y * reference.width + x];
+      both += a && b;
+      either += a || b;
+    }
   }
-  EXPECT_GT(dark, 40);   // glyphs were drawn
-  EXPECT_LT(dark, 800);  // and only glyphs
+  EXPECT_GT(static_cast<double>(both) / either, 0.9);
 }
 
 TEST(CairoRendererTest, LayersRestoreExactly) {
