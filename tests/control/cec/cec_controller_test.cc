@@ -289,7 +289,8 @@ TEST(CecLevenbergMarquardtTest, RepeatsTinySolver) {
 }
 
 TEST(CecControllerTest, ControlsStayInsideTheBounds) {
-  for (CecSolver solver : {CecSolver::kNormalLm, CecSolver::kTinySolver}) {
+  for (CecSolver solver :
+       {CecSolver::kNormalLm, CecSolver::kTinySolver, CecSolver::kProblem}) {
     CecModel model = OpenModel();
     model.limits.v = {0.1, 0.3};
     model.limits.w = {-0.2, 0.4};
@@ -318,21 +319,6 @@ TEST(CecControllerTest, ControlsStayInsideTheBounds) {
       }
     }
   }
-}
-
-TEST(CecControllerTest, TracksAStraightLineToNearZeroError) {
-  const CecModel model = OpenModel();
-  const CecController controller(CecOptions{}, model);
-  const LineReference reference(0.0, 0.0, 0.5, model.dt_seconds);
-  const TrajectoryRecord record =
-      Simulate(NoiseFree(40, {0.0, 0.3, 0.2}), reference, controller);
-  for (std::size_t k = 20; k < record.samples.size(); ++k) {
-    const TrajectorySample& s = record.samples[k];
-    EXPECT_NEAR(s.pose.x, s.reference.x, 1e-3) << k;
-    EXPECT_NEAR(s.pose.y, s.reference.y, 1e-3) << k;
-  }
-  const TrajectorySample& first = record.samples[0];
-  EXPECT_EQ(first.plan_poses.size(), static_cast<std::size_t>(10));
 }
 
 class CecSolverTest : public ::testing::TestWithParam<CecSolver> {};
@@ -516,10 +502,12 @@ TEST_P(CecSolverTest, TracksAStraightLineToNearZeroError) {
     EXPECT_NEAR(s.pose.x, s.reference.x, 1e-3) << k;
     EXPECT_NEAR(s.pose.y, s.reference.y, 1e-3) << k;
   }
+  EXPECT_EQ(record.samples[0].plan_poses.size(), 10u);  // T poses planned
 }
 
-// The default options are deterministic: the iteration cap, not the
-// wall-clock safety net, ends every solve of the default scenario.
+// The default options are deterministic: cec.time_budget_us is off, so the
+// iteration cap alone ends every solve of the default scenario and no step
+// reports the time_budget status.
 TEST(CecControllerTest, SameSeedGivesTheSameTrajectory) {
   Scenario scenario = DefaultScenario();
   scenario.controller = ControllerKind::kCec;

@@ -154,6 +154,79 @@ TEST_P(GlTest, WedgePointsAlongTheta) {
   }
 }
 
+// The orbiting camera circles the arena once over the run at a constant
+// distance, always looking at its centre: the centre projects to the middle
+// of every frame, the eye turns by 2 pi k / N by step k, and an obstacle's
+// top is drawn where the camera's projection puts it.
+TEST_P(GlTest, OrbitCameraCirclesTheArenaAndDrawsWhereItProjects) {
+  World world;
+  world.obstacles.push_back({1.0, 0.5, 0.6});
+  TrajectoryRecord record;
+  for (int k = 0; k < 40; ++k) {
+    TrajectorySample& s = record.samples.emplace_back();
+    s.step = k;
+    s.pose = s.reference = {-2.0, -2.0, 0.0};
+  }
+  View3dOptions view;
+  view.renderer.backend = backend();
+  view.camera.mode = CameraMode::kOrbit;
+  const FrameStyle style = Style(200, 200, 0.0);
+  const CameraPath path(world, record, view.camera);
+  const Vec3 first = path.At(0).eye;
+  const double radius = std::hypot(first.x, first.y);
+  ASSERT_GT(radius, 1.0);
+  for (int k : {0, 10, 25}) {
+    const CameraView camera = path.At(k);
+    EXPECT_NEAR(std::hypot(camera.eye.x, camera.eye.y), radius, 1e-9) << k;
+    EXPECT_NEAR(camera.eye.z, first.z, 1e-9) << k;
+    const double turned =
+        std::atan2(camera.eye.y, camera.eye.x) - std::atan2(first.y, first.x);
+    EXPECT_NEAR(std::remainder(turned - 2 * kPi * k / 40, 2 * kPi), 0.0, 1e-9)
+        << k;
+    const Point centre = camera.ToPixel({0.0, 0.0, 0.0}, 200, 200);
+    EXPECT_NEAR(centre.x, 100.0, 1e-6) << k;
+    EXPECT_NEAR(centre.y, 100.0, 1e-6) << k;
+    const ImageRgba image = RenderFrame3d(world, record, k, style, view);
+    const Point top = camera.ToPixel({1.0, 0.5, kObstacleHeightM}, 200, 200);
+    const Color c = image.At(static_cast<int>(top.x), static_cast<int>(top.y));
+    EXPECT_TRUE(IsGrey(c)) << k;
+    EXPECT_NEAR(c.r, style.obstacle.r, 25) << k;
+  }
+}
+
+// The chase camera sits behind and above the robot: once it has caught up
+// with a robot driving straight along +x, the robot is in front of it, on
+// the image's vertical centre line below the middle, drawn in its colour.
+TEST_P(GlTest, ChaseCameraFollowsFromBehind) {
+  World world;
+  TrajectoryRecord record;
+  for (int k = 0; k < 60; ++k) {
+    TrajectorySample& s = record.samples.emplace_back();
+    s.step = k;
+    s.pose = {-2.5 + 0.05 * k, 0.3, 0.0};
+    s.reference = s.pose;
+  }
+  View3dOptions view;
+  view.renderer.backend = backend();
+  view.camera.mode = CameraMode::kChase;
+  const FrameStyle style = Style(200, 200, 0.0);
+  const CameraView camera = CameraPath(world, record, view.camera).At(59);
+  const Pose& robot = record.samples[59].pose;
+  EXPECT_LT(camera.eye.x, robot.x - 1.0);  // behind
+  EXPECT_NEAR(camera.eye.y, robot.y, 1e-6);
+  EXPECT_GT(camera.eye.z, 0.5);  // above
+  double depth = 0.0;
+  const Point p = camera.ToPixel({robot.x, robot.y, kRobotHeightM}, 200, 200,
+                                 &depth);
+  EXPECT_GT(depth, 0.0);
+  EXPECT_NEAR(p.x, 100.0, 1.0);
+  EXPECT_GT(p.y, 100.0);
+  const ImageRgba image = RenderFrame3d(world, record, 59, style, view);
+  const Color c = image.At(static_cast<int>(p.x), static_cast<int>(p.y));
+  EXPECT_GT(c.r, 150);
+  EXPECT_LT(c.g, 80);
+}
+
 // A deterministic little run: a circle with a plan ahead.
 TrajectoryRecord CircleRun() {
   TrajectoryRecord record;
