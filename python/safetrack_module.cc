@@ -12,6 +12,7 @@
 #include <cmath>
 #include <cstdio>
 #include <exception>
+#include <filesystem>
 #include <map>
 #include <memory>
 #include <optional>
@@ -721,12 +722,13 @@ PYBIND11_MODULE(_safetrack, m) {
                              const std::string& fresh,
                              const std::vector<std::string>& assignments,
                              const std::string& diff_folder, bool write_diffs,
-                             bool verbose) {
+                             bool verbose, bool include_timing) {
     SnapshotCheckOptions options;
     options.tolerances = LoadSnapshotOptions(golden);
     for (const std::string& assignment : assignments) {
       ApplySnapshotOverride(assignment, &options.tolerances);
     }
+    if (include_timing) options.tolerances.IncludeTiming();
     options.diff_folder = diff_folder;
     options.write_diffs = write_diffs;
     SnapshotCheckResult result;
@@ -741,12 +743,17 @@ PYBIND11_MODULE(_safetrack, m) {
                                                                       : "error";
     return py::make_tuple(status, report, result.diff_folder);
   });
-  m.def("snapshot_update",
-        [](const std::string& golden, const std::string& fresh) {
-          InterruptScope interrupt;
-          py::gil_scoped_release release;
-          return UpdateSnapshot(golden, fresh);
-        });
+  m.def("snapshot_update", [](const std::string& golden,
+                              const std::string& fresh, bool include_timing) {
+    // As `safetrack snapshot update`: a new golden has no snapshot.toml.
+    SnapshotOptions options = std::filesystem::exists(golden)
+                                  ? LoadSnapshotOptions(golden)
+                                  : SnapshotOptions{};
+    if (include_timing) options.IncludeTiming();
+    InterruptScope interrupt;
+    py::gil_scoped_release release;
+    return UpdateSnapshot(golden, fresh, options);
+  });
 
   m.def("simulate_builtin", [](const Scenario& scenario, bool measure_time) {
     PyRun run{scenario, {}};

@@ -50,8 +50,12 @@ def _as_folder(run: Any, folder: str) -> str:
 
 def check(golden: PathLike, run: Any, *, set: Optional[Mapping[str, Any]] = None,
           diff_dir: Optional[PathLike] = None, write_diffs: bool = True,
-          verbose: bool = False) -> Result:
+          verbose: bool = False, include_timing: bool = False) -> Result:
     """Compares ``run`` (a run folder, a file, or a Run) with ``golden``.
+
+    Timing data (``solve_us`` columns, ``solve_us_*`` and ``wall_s``
+    metrics, ``figures/solve_time.*``) and the run manifest are not
+    compared unless ``include_timing`` (timing) or ``snapshot.toml`` says so.
 
     A Run is saved to a temporary folder first; its diff figures go to
     ``diff_dir`` (default ``GOLDEN.snapshot-diff`` for a Run, the command
@@ -71,7 +75,7 @@ def check(golden: PathLike, run: Any, *, set: Optional[Mapping[str, Any]] = None
             fresh = os.fspath(run)
         status, report, folder = _safetrack.snapshot_check(
             golden, fresh, assignments, os.fspath(diff_dir or ""),
-            write_diffs, verbose)
+            write_diffs, verbose, include_timing)
         return Result(status, report, folder)
     finally:
         if temporary is not None:
@@ -88,7 +92,8 @@ def update(golden: PathLike, run: Any) -> Sequence[str]:
             fresh = _as_folder(run, os.path.join(temporary, "run"))
         else:
             fresh = os.fspath(run)
-        return _safetrack.snapshot_update(os.fspath(golden), fresh)
+        return _safetrack.snapshot_update(os.fspath(golden), fresh,
+                                          include_timing)
     finally:
         if temporary is not None:
             shutil.rmtree(temporary, ignore_errors=True)

@@ -113,6 +113,7 @@ struct SnapshotFlags {
   bool verbose = false;
   bool quiet = false;
   bool update = false;  // `snapshot update` was given (else `check`)
+  bool include_timing = false;  // compare and store timing data too
 };
 
 CLI::App* AddSnapshotCommand(CLI::App* app, SnapshotFlags* flags);

@@ -222,6 +222,10 @@ CLI::App* AddSnapshotCommand(CLI::App* app, SnapshotFlags* flags) {
                    "Largest share of differing pixels that still "
                    "matches (image.max_differing_fraction)")
       ->check(CLI::Range(0.0, 1.0));
+  check->add_flag("--include-timing", flags->include_timing,
+                  "Compare timing data too (solve_us columns, solve_us_* and "
+                  "wall_s metrics, figures/solve_time.*), which differs "
+                  "between any two runs that measured it");
   check->add_flag("-v,--verbose", flags->verbose,
                   "Print details of matching files too");
   check->add_flag("-q,--quiet", flags->quiet,
@@ -229,10 +233,13 @@ CLI::App* AddSnapshotCommand(CLI::App* app, SnapshotFlags* flags) {
 
   CLI::App* update = snapshot->add_subcommand(
       "update",
-      "Make GOLDEN hold RUN's compared files (.csv, .json, .png, .gif) with "
-      "timing data removed, replacing the folder in one step; other files "
-      "in GOLDEN (snapshot.toml) are kept");
+      "Make GOLDEN hold RUN's compared files (.csv, .json, .png, .gif; not "
+      "run.json) with timing data removed, replacing the folder in one "
+      "step; other files in GOLDEN (snapshot.toml) are kept");
   AddFolders(update, flags);
+  update->add_flag("--include-timing", flags->include_timing,
+                   "Keep the timing data (and figures/solve_time.*) in the "
+                   "golden");
   update->add_flag("-q,--quiet", flags->quiet, "Print nothing on success");
   // Runs only when `update` was given.
   update->callback([flags] { flags->update = true; });

@@ -29,6 +29,7 @@ SnapshotOptions ResolveOptions(const SnapshotFlags& flags) {
   if (flags.max_fraction >= 0) {
     options.image.max_differing_fraction = flags.max_fraction;
   }
+  if (flags.include_timing) options.IncludeTiming();
   return options;
 }
 
@@ -67,12 +68,19 @@ int RunCheck(const SnapshotFlags& flags) {
 }
 
 int RunUpdate(const SnapshotFlags& flags) {
+  // A golden that does not exist yet has no snapshot.toml of its own.
+  SnapshotOptions options = fs::exists(flags.golden)
+                                ? LoadSnapshotOptions(flags.golden)
+                                : SnapshotOptions{};
+  if (flags.include_timing) options.IncludeTiming();
   const std::vector<std::string> written =
-      UpdateSnapshot(flags.golden, flags.run);
+      UpdateSnapshot(flags.golden, flags.run, options);
   if (!flags.quiet) {
     std::cout << "safetrack snapshot update: " << flags.golden << " <- "
-              << flags.run << " (" << written.size()
-              << " files, timing data removed)\n";
+              << flags.run << " (" << written.size() << " files, "
+              << (options.StripsTiming() ? "timing data removed"
+                                         : "timing data kept")
+              << ")\n";
     for (const std::string& name : written) std::cout << "  " << name << "\n";
   }
   return 0;

@@ -269,8 +269,9 @@ SnapshotFileResult CompareOne(const fs::path& golden, const fs::path& fresh,
   return result;
 }
 
-std::string StrippedCopy(const fs::path& path) {
+std::string StrippedCopy(const fs::path& path, bool strip_timing) {
   const std::string bytes = ReadFile(path.string());
+  if (!strip_timing) return bytes;
   switch (*SnapshotKindOf(path.string())) {
     case SnapshotKind::kTrajectory:
       return StripTimingFromCsv(bytes, path.string());
@@ -318,7 +319,8 @@ int SnapshotCheckResult::count(SnapshotStatus wanted) const {
       [wanted](const SnapshotFileResult& f) { return f.status == wanted; }));
 }
 
-std::vector<std::string> SnapshotFiles(const std::string& folder) {
+std::vector<std::string> SnapshotFiles(const std::string& folder,
+                                       const SnapshotOptions& options) {
   std::vector<std::string> names;
   std::error_code error;
   fs::recursive_directory_iterator it(folder, error), end;
@@ -339,7 +341,8 @@ std::vector<std::string> SnapshotFiles(const std::string& folder) {
       continue;
     }
     if (it->is_regular_file() && SnapshotKindOf(leaf)) {
-      names.push_back(fs::relative(path, folder).generic_string());
+      std::string name = fs::relative(path, folder).generic_string();
+      if (!options.IgnoresFile(name)) names.push_back(std::move(name));
     }
   }
   std::sort(names.begin(), names.end());
@@ -367,7 +370,8 @@ SnapshotCheckResult CheckSnapshot(const std::string& golden_arg,
                        "golden folder " +
                        golden);
     }
-    const std::vector<std::string> names = SnapshotFiles(golden);
+    const std::vector<std::string> names =
+        SnapshotFiles(golden, options.tolerances);
     if (names.empty()) {
       throw InputError(golden +
                        ": no files to compare (.csv, .json, .png, .gif)");
@@ -375,7 +379,7 @@ SnapshotCheckResult CheckSnapshot(const std::string& golden_arg,
     for (const std::string& name : names) {
       pairs.push_back({name, fs::path(golden) / name, fs::path(fresh) / name});
     }
-    for (const std::string& name : SnapshotFiles(fresh)) {
+    for (const std::string& name : SnapshotFiles(fresh, options.tolerances)) {
       if (!std::binary_search(names.begin(), names.end(), name)) {
         result.not_in_golden.push_back(name);
       }
@@ -408,7 +412,8 @@ SnapshotCheckResult CheckSnapshot(const std::string& golden_arg,
 }
 
 std::vector<std::string> UpdateSnapshot(const std::string& golden_arg,
-                                        const std::string& fresh_arg) {
+                                        const std::string& fresh_arg,
+                                        const SnapshotOptions& options) {
   const std::string golden = WithoutTrailingSlash(golden_arg);
   const std::string fresh = WithoutTrailingSlash(fresh_arg);
   if (fs::is_regular_file(fresh)) {
@@ -421,7 +426,7 @@ std::vector<std::string> UpdateSnapshot(const std::string& golden_arg,
         fs::is_directory(golden)
             ? (fs::path(golden) / fs::path(fresh).filename()).string()
             : golden;
-    WriteFileAtomically(target, StrippedCopy(fresh));
+    WriteFileAtomically(target, StrippedCopy(fresh, options.StripsTiming()));
     return {target};
   }
   if (!fs::is_directory(fresh)) {
@@ -430,7 +435,7 @@ std::vector<std::string> UpdateSnapshot(const std::string& golden_arg,
   if (fs::exists(golden) && !fs::is_directory(golden)) {
     throw InputError(golden + ": expected a golden folder, found a file");
   }
-  const std::vector<std::string> names = SnapshotFiles(fresh);
+  const std::vector<std::string> names = SnapshotFiles(fresh, options);
   if (names.empty()) {
     throw InputError(fresh + ": no files to store (.csv, .json, .png, .gif)");
   }
@@ -468,7 +473,8 @@ std::vector<std::string> UpdateSnapshot(const std::string& golden_arg,
     }
     for (const std::string& name : names) {
       WriteFileAtomically((staging / name).string(),
-                          StrippedCopy(fs::path(fresh) / name));
+                          StrippedCopy(fs::path(fresh) / name,
+                                       options.StripsTiming()));
     }
   } catch (const fs::filesystem_error& failure) {
     fs::remove_all(staging, error);

@@ -63,16 +63,19 @@ SnapshotCheckResult CheckSnapshot(const std::string& golden,
                                   const SnapshotImages& images);
 
 // The files (relative names) of `folder` that snapshots compare, sorted;
-// the diff folder and hidden files are skipped.
-std::vector<std::string> SnapshotFiles(const std::string& folder);
+// the diff folder, hidden files and the files `options` ignores (the run
+// manifest and timing figures by default) are skipped.
+std::vector<std::string> SnapshotFiles(const std::string& folder,
+                                       const SnapshotOptions& options);
 
 // Makes `golden` hold exactly the compared files of `fresh` (timing data
-// removed), keeping its other files (snapshot.toml, notes). For folders the
-// new golden folder is built beside the old one and swapped in with one
-// rename; for a single file the file is written atomically. Returns the
-// names written.
+// removed unless `options` includes it), keeping its other files
+// (snapshot.toml, notes). For folders the new golden folder is built beside
+// the old one and swapped in with one rename; for a single file the file is
+// written atomically. Returns the names written.
 std::vector<std::string> UpdateSnapshot(const std::string& golden,
-                                        const std::string& fresh);
+                                        const std::string& fresh,
+                                        const SnapshotOptions& options);
 
 }  // namespace safetrack
 

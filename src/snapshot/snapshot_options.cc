@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <iterator>
 
 #include "src/base/files.h"
 #include "src/base/input_error.h"
@@ -72,7 +73,14 @@ void ReadNumbersSection(const TomlSection& section,
 void ApplyTable(const toml::table& root, const std::string& source,
                 bool report_lines, SnapshotOptions* options) {
   const TomlSection top(root, "", source, report_lines);
-  top.AllowOnly({"trajectory", "metrics", "image"});
+  top.AllowOnly({"trajectory", "metrics", "image", "files"});
+  if (top.Has("files")) {
+    const TomlSection files = top.Child(top.Table("files"), "files");
+    files.AllowOnly({"ignore"});
+    if (files.Has("ignore")) {
+      options->ignored_files = ReadPatterns(files, "ignore");
+    }
+  }
   if (top.Has("trajectory")) {
     ReadNumbersSection(top.Child(top.Table("trajectory"), "trajectory"),
                        "columns", &options->trajectory,
@@ -150,6 +158,30 @@ bool SnapshotOptions::IgnoresColumn(const std::string& column) const {
 
 bool SnapshotOptions::IgnoresMetric(const std::string& key) const {
   return MatchesAny(ignored_metrics, key);
+}
+
+bool SnapshotOptions::IgnoresFile(const std::string& relative_path) const {
+  return MatchesAny(ignored_files, relative_path);
+}
+
+bool SnapshotOptions::StripsTiming() const {
+  return MatchesAny(ignored_columns, kTimingColumns[0]);
+}
+
+void SnapshotOptions::IncludeTiming() {
+  // Drops the patterns that are timing patterns themselves.
+  auto drop = [](std::vector<std::string>* patterns,
+                 const std::string_view* timing, std::size_t count) {
+    patterns->erase(std::remove_if(patterns->begin(), patterns->end(),
+                                   [&](const std::string& p) {
+                                     return std::find(timing, timing + count,
+                                                      p) != timing + count;
+                                   }),
+                    patterns->end());
+  };
+  drop(&ignored_columns, kTimingColumns, std::size(kTimingColumns));
+  drop(&ignored_metrics, kTimingMetrics, std::size(kTimingMetrics));
+  drop(&ignored_files, kTimingFiles, std::size(kTimingFiles));
 }
 
 bool MatchesPattern(std::string_view pattern, std::string_view name) {

@@ -27,6 +27,8 @@
 //   [image]
 //   pixel_threshold = 48         # per channel, 0 ... 255
 //   max_differing_fraction = 3e-4
+//   [files]
+//   ignore = ["run.json", "figures/solve_time.*"]   # paths in the folder
 //
 // Why these defaults (measured, docs/snapshots.md): the CEC
 // controller stops its solve at a tolerance, so a last-bit difference in
@@ -58,9 +60,16 @@ struct Tolerance {
   double Bound(double golden, double fresh) const;
 };
 
-// Timing data: never written into goldens, ignored by default.
+// Timing data: never written into goldens, ignored by default (files by
+// their path in the run folder, '/'-separated).
 inline constexpr std::string_view kTimingColumns[] = {"solve_us"};
 inline constexpr std::string_view kTimingMetrics[] = {"solve_us_*", "wall_s"};
+inline constexpr std::string_view kTimingFiles[] = {"figures/solve_time.*"};
+// The run manifest (run.json) holds the command line and the hashes of the
+// run's files, timing-dependent ones among them: it says how a run was made
+// and whether its files are intact (`safetrack verify`), not what the run
+// did, so it is not compared by default.
+inline constexpr std::string_view kManifestFile = "run.json";
 
 struct ImageTolerance {
   int pixel_threshold = 48;  // a pixel differs when a channel moves more
@@ -77,12 +86,22 @@ struct SnapshotOptions {
   std::map<std::string, Tolerance> metric_keys;
   std::vector<std::string> ignored_metrics{std::string(kTimingMetrics[0]),
                                            std::string(kTimingMetrics[1])};
+  // Files of the folder neither compared nor stored in goldens.
+  std::vector<std::string> ignored_files{std::string(kManifestFile),
+                                         std::string(kTimingFiles[0])};
   ImageTolerance image;
 
   Tolerance ColumnTolerance(const std::string& column) const;
   Tolerance MetricTolerance(const std::string& key) const;
   bool IgnoresColumn(const std::string& column) const;
   bool IgnoresMetric(const std::string& key) const;
+  bool IgnoresFile(const std::string& relative_path) const;
+  // Whether timing data is left out (the default): timing columns emptied
+  // and timing metrics nulled in goldens, timing files not stored.
+  bool StripsTiming() const;
+  // Compares and stores timing data too (`--include-timing`): takes the
+  // timing patterns out of the three ignore lists.
+  void IncludeTiming();
 };
 
 // Whether `name` matches `pattern`, where `*` matches any run of characters.

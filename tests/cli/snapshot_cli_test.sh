@@ -104,4 +104,29 @@ else
     [ "$(grep -c '</testcase>' "$work/moved.xml")" -eq 1 ] || fail "JUnit structure"
 fi
 
+# Plain runs compare clean: a golden made from `safetrack run` as a new
+# user runs it (timing on, GIF, figures, report), or stored from it by
+# `snapshot update`, matches the same command run into another folder; the
+# manifest (run.json: the command line, timing files' hashes) and the
+# solve-time figure are not compared, nor stored. --include-timing compares
+# timing too, and two timed runs then differ.
+"$SAFETRACK" run --seed 4 --steps 60 --size 300x300 --out "$work/plain-a" -q || fail "plain run a"
+"$SAFETRACK" run --seed 4 --steps 60 --size 300x300 --out "$work/plain-b" -q || fail "plain run b"
+[ -e "$work/plain-a/run.json" ] && [ -e "$work/plain-a/figures/solve_time.png" ] ||
+  fail "the plain run lacks run.json or the solve-time figure"
+expect_exit 0 "a plain run against the same command's" -- \
+  "$SAFETRACK" snapshot check "$work/plain-a" "$work/plain-b" --no-diff
+expect_stdout "match"
+"$SAFETRACK" snapshot update "$work/plain-golden" "$work/plain-a" -q ||
+  fail "snapshot update from a plain run"
+[ ! -e "$work/plain-golden/run.json" ] || fail "the golden stored run.json"
+[ -z "$(ls "$work/plain-golden/figures" | grep solve_time)" ] ||
+  fail "the golden stored the solve-time figure"
+expect_exit 0 "the stored golden against a plain run" -- \
+  "$SAFETRACK" snapshot check "$work/plain-golden" "$work/plain-b" --no-diff
+expect_exit 1 "--include-timing between two timed runs" -- \
+  "$SAFETRACK" snapshot check "$work/plain-a" "$work/plain-b" --no-diff \
+  --include-timing
+expect_stdout "solve_time"
+
 finish snapshot_cli_test

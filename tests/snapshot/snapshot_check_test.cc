@@ -206,7 +206,8 @@ TEST_F(SnapshotCheckTest, UpdateThenCheckPasses) {
   EXPECT_EQ(
       CheckSnapshot(golden, fresh, SnapshotCheckOptions(), Images()).status(),
       SnapshotStatus::kDiffer);
-  const std::vector<std::string> written = UpdateSnapshot(golden, fresh);
+  const std::vector<std::string> written =
+      UpdateSnapshot(golden, fresh, LoadSnapshotOptions(golden));
   EXPECT_EQ(written.size(), 3u);
   EXPECT_EQ(
       CheckSnapshot(golden, fresh, SnapshotCheckOptions(), Images()).status(),
@@ -221,6 +222,59 @@ TEST_F(SnapshotCheckTest, UpdateThenCheckPasses) {
     EXPECT_EQ(entry.path().filename().string().find(".golden.update"),
               std::string::npos);
   }
+}
+
+// Two runs of the same command differ in their manifest (run.json: the
+// command line and the hashes of timing-dependent files) and in the
+// solve-time figure: neither is compared or stored by default, and
+// IncludeTiming brings the figure (and the timing columns) back.
+TEST_F(SnapshotCheckTest, TheManifestAndTimingFiguresAreLeftOutByDefault) {
+  const std::string golden = WriteRun("golden", run_.record, run_.metrics);
+  const std::string fresh = WriteRun("new", run_.record, run_.metrics);
+  WriteFileAtomically((fs::path(golden) / "run.json").string(),
+                      "{\"command\": \"run --out golden\"}\n");
+  WriteFileAtomically((fs::path(fresh) / "run.json").string(),
+                      "{\"command\": \"run --out new\"}\n");
+  TrajectoryRecord moved = run_.record;
+  moved.samples[5].pose.x += 0.3;
+  WritePng((fs::path(golden) / "figures/solve_time.png").string(),
+           Frame(run_.record));
+  WritePng((fs::path(fresh) / "figures/solve_time.png").string(),
+           Frame(moved));
+  const SnapshotCheckResult result =
+      CheckSnapshot(golden, fresh, SnapshotCheckOptions(), Images());
+  EXPECT_EQ(result.status(), SnapshotStatus::kMatch);
+  EXPECT_EQ(result.files.size(), 3u);  // trajectory, metrics, frame
+  EXPECT_TRUE(result.not_in_golden.empty());
+
+  SnapshotCheckOptions with_timing;
+  with_timing.write_diffs = false;
+  with_timing.tolerances.IncludeTiming();
+  EXPECT_FALSE(with_timing.tolerances.StripsTiming());
+  EXPECT_EQ(CheckSnapshot(golden, fresh, with_timing, Images()).status(),
+            SnapshotStatus::kDiffer);
+
+  // snapshot update stores neither by default; with timing, the figure.
+  const std::string stored = (root_ / "stored").string();
+  const std::vector<std::string> names =
+      UpdateSnapshot(stored, fresh, SnapshotOptions{});
+  EXPECT_EQ(names.size(), 3u);
+  EXPECT_FALSE(fs::exists(fs::path(stored) / "run.json"));
+  EXPECT_FALSE(fs::exists(fs::path(stored) / "figures/solve_time.png"));
+  UpdateSnapshot(stored, fresh, with_timing.tolerances);
+  EXPECT_TRUE(fs::exists(fs::path(stored) / "figures/solve_time.png"));
+  EXPECT_FALSE(fs::exists(fs::path(stored) / "run.json"));
+
+  // snapshot.toml's [files] ignore replaces the list: the manifest compared.
+  WriteFileAtomically((fs::path(golden) / "snapshot.toml").string(),
+                      "[files]\nignore = [\"figures/*\"]\n");
+  SnapshotCheckOptions from_file;
+  from_file.write_diffs = false;
+  from_file.tolerances = LoadSnapshotOptions(golden);
+  const SnapshotCheckResult manifest =
+      CheckSnapshot(golden, fresh, from_file, Images());
+  EXPECT_EQ(manifest.status(), SnapshotStatus::kDiffer);
+  EXPECT_EQ(manifest.files.size(), 4u);
 }
 
 TEST(SnapshotReportTest, JunitCountsAndEscapes) {
