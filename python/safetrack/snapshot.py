@@ -82,9 +82,11 @@ def check(golden: PathLike, run: Any, *, set: Optional[Mapping[str, Any]] = None
             shutil.rmtree(temporary, ignore_errors=True)
 
 
-def update(golden: PathLike, run: Any) -> Sequence[str]:
-    """Makes ``golden`` hold ``run``'s compared files (timing removed),
-    keeping its other files (snapshot.toml); returns the names written."""
+def update(golden: PathLike, run: Any, *,
+           include_timing: bool = False) -> Sequence[str]:
+    """Makes ``golden`` hold ``run``'s compared files (timing data removed
+    unless ``include_timing``; never the run manifest), keeping its other
+    files (snapshot.toml); returns the names written."""
     temporary = None
     try:
         if hasattr(run, "save"):
