@@ -6,7 +6,7 @@
 # a real page, not a blank one. A harness page in the temporary folder loads
 # each report in an iframe and writes what it measured into its own DOM,
 # which --dump-dom prints. Exits 77 (skipped) only when Chromium is absent,
-and fails then under SAFETRACK_REQUIRE_ALL (CI).
+# and fails then under SAFETRACK_REQUIRE_ALL (CI).
 # Needs SAFETRACK (the binary); CHROMIUM may name the browser.
 set -u
 . "$(dirname "$0")/cli_lib.sh"
