@@ -76,7 +76,9 @@ echo "4242 run" >"$held/.lock"
 # -o: flock holds the lock itself, not the command it starts.
 flock -n -o "$held/.lock" sleep 60 &
 holder=$!
-for _ in $(seq 50); do flock -n "$held/.lock" true 2>/dev/null || break; sleep 0.1; done
+# Until flock holds it (up to 30 s: a loaded machine starts it late).
+for _ in $(seq 300); do flock -n "$held/.lock" true 2>/dev/null || break; sleep 0.1; done
+flock -n "$held/.lock" true 2>/dev/null && fail "flock never took the lock"
 before=$(cd "$held" && find . -type f ! -name .lock | sort | xargs sha256sum)
 printf 'name = "tiny"\nseeds = 1\n[[case]]\nname = "p"\nset = ["controller.kind=p", "time.duration=2.0"]\n' \
   >"$work/tiny.toml"
