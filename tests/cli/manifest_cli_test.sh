@@ -74,7 +74,9 @@ expect_exit 0 "run into a folder with a planted manifest" -- \
 held="$work/r"
 echo "4242 run" >"$held/.lock"
 # -o: flock holds the lock itself, not the command it starts.
-flock -n -o "$held/.lock" sleep 60 &
+# Blocking: the probe below holds the lock for an instant, and a
+# non-blocking holder that tried then would give up.
+flock -o "$held/.lock" sleep 60 &
 holder=$!
 # Until flock holds it (up to 30 s: a loaded machine starts it late).
 for _ in $(seq 300); do flock -n "$held/.lock" true 2>/dev/null || break; sleep 0.1; done
