@@ -123,6 +123,7 @@ add_library(safetrack_core STATIC
   src/snapshot/snapshot_check.cc
   src/snapshot/snapshot_compare.cc
   src/snapshot/snapshot_options.cc
+  src/snapshot/snapshot_replay.cc
   src/snapshot/snapshot_report.cc
   ${CMAKE_CURRENT_BINARY_DIR}/embedded_scenario.cc)
 # Includes are relative to the repository's root: "src/sim/simulator.h"

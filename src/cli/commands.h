@@ -114,6 +114,13 @@ struct SnapshotFlags {
   bool quiet = false;
   bool update = false;  // `snapshot update` was given (else `check`)
   bool include_timing = false;  // compare and store timing data too
+  // `snapshot replay GOLDEN`: the scenario (default GOLDEN/scenario.toml),
+  // its overrides and the tolerances.
+  bool replay = false;
+  std::string scenario;
+  std::vector<std::string> scenario_overrides;
+  double control_tolerance = 1e-5;
+  double state_tolerance = 1e-9;
 };
 
 CLI::App* AddSnapshotCommand(CLI::App* app, SnapshotFlags* flags);

@@ -243,6 +243,40 @@ CLI::App* AddSnapshotCommand(CLI::App* app, SnapshotFlags* flags) {
   update->add_flag("-q,--quiet", flags->quiet, "Print nothing on success");
   // Runs only when `update` was given.
   update->callback([flags] { flags->update = true; });
+
+  CLI::App* replay = snapshot->add_subcommand(
+      "replay",
+      "Replay a golden closed loop step by step: at each step ask the "
+      "controller for its control at the golden state and the model for the "
+      "next state from the golden control and the same noise, and compare "
+      "them with the golden's; exit 0 when every step matches, 1 at the "
+      "first that does not (named), 2 when it cannot replay");
+  replay
+      ->add_option("golden", flags->golden,
+                   "Golden run folder (trajectory.csv and scenario.toml), "
+                   "or its trajectory.csv")
+      ->required();
+  replay->add_option("--scenario", flags->scenario,
+                     "Scenario of the run (default: scenario.toml beside "
+                     "the trajectory)");
+  replay
+      ->add_option("--set", flags->scenario_overrides,
+                   "Override a scenario key: --set section.key=value "
+                   "(repeatable), e.g. to see where a change first acts")
+      ->allow_extra_args(false);
+  replay
+      ->add_option("--control-tol", flags->control_tolerance,
+                   "Largest |difference| of v (m/s) and w (rad/s) that "
+                   "matches (default 1e-5)")
+      ->check(CLI::NonNegativeNumber);
+  replay
+      ->add_option("--state-tol", flags->state_tolerance,
+                   "Largest |difference| of x, y (m) and theta (rad) that "
+                   "matches (default 1e-9)")
+      ->check(CLI::NonNegativeNumber);
+  replay->add_flag("-q,--quiet", flags->quiet,
+                   "Print nothing when every step matches");
+  replay->callback([flags] { flags->replay = true; });
   return snapshot;
 }
 

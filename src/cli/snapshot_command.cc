@@ -5,7 +5,9 @@
 #include "src/base/files.h"
 #include "src/base/input_error.h"
 #include "src/cli/commands.h"
+#include "src/scenario/scenario.h"
 #include "src/snapshot/snapshot_check.h"
+#include "src/snapshot/snapshot_replay.h"
 #include "src/snapshot/snapshot_report.h"
 
 namespace safetrack {
@@ -88,7 +90,37 @@ int RunUpdate(const SnapshotFlags& flags) {
 
 }  // namespace
 
+int RunReplay(const SnapshotFlags& flags) {
+  const fs::path golden(flags.golden);
+  const fs::path csv =
+      fs::is_directory(golden) ? golden / "trajectory.csv" : golden;
+  const std::string scenario_path =
+      !flags.scenario.empty()
+          ? flags.scenario
+          : (csv.parent_path() / "scenario.toml").string();
+  if (!fs::is_regular_file(scenario_path)) {
+    throw InputError(scenario_path +
+                     ": no scenario to replay with (a golden made by "
+                     "`snapshot update` from a run folder has one; else "
+                     "give --scenario)");
+  }
+  Scenario scenario = LoadScenario(scenario_path);
+  for (const std::string& assignment : flags.scenario_overrides) {
+    ApplyOverride(assignment, &scenario);
+  }
+  ReplayTolerances tolerances;
+  tolerances.control = flags.control_tolerance;
+  tolerances.state = flags.state_tolerance;
+  const ReplayResult result =
+      ReplayRecord(scenario, ReadTrajectoryCsv(csv.string()), tolerances);
+  if (!flags.quiet || !result.matched) {
+    std::cout << FormatReplayReport(result, tolerances, flags.golden);
+  }
+  return result.matched ? 0 : 1;
+}
+
 int RunSnapshotCommand(const SnapshotFlags& flags) {
+  if (flags.replay) return RunReplay(flags);
   return flags.update ? RunUpdate(flags) : RunCheck(flags);
 }
 

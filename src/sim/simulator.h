@@ -50,6 +50,9 @@ class Simulation {
   // Whether options.steps steps have been taken; Advance may not be called.
   bool finished() const { return step() == options_.steps; }
   const Pose& pose() const { return record_.samples.back().pose; }
+  // Replaces the current state x_k: a replay puts the robot where a
+  // recorded run was at step k before asking its controller.
+  void SetPose(const Pose& pose) { record_.samples.back().pose = pose; }
   // What a controller is asked at the current step.
   ControlRequest Request() const;
 

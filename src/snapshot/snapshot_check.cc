@@ -476,6 +476,13 @@ std::vector<std::string> UpdateSnapshot(const std::string& golden_arg,
                           StrippedCopy(fs::path(fresh) / name,
                                        options.StripsTiming()));
     }
+    // The run's scenario goes with it (not compared): what `snapshot
+    // replay` replays the golden with.
+    const fs::path scenario = fs::path(fresh) / "scenario.toml";
+    if (fs::is_regular_file(scenario)) {
+      WriteFileAtomically((staging / "scenario.toml").string(),
+                          ReadFile(scenario.string()));
+    }
   } catch (const fs::filesystem_error& failure) {
     fs::remove_all(staging, error);
     throw InputError(golden + ": cannot prepare the update: " + failure.what());

@@ -69,8 +69,9 @@ std::vector<std::string> SnapshotFiles(const std::string& folder,
                                        const SnapshotOptions& options);
 
 // Makes `golden` hold exactly the compared files of `fresh` (timing data
-// removed unless `options` includes it), keeping its other files
-// (snapshot.toml, notes). For folders the new golden folder is built beside
+// removed unless `options` includes it) and its scenario.toml (for
+// `snapshot replay`; not compared), keeping its other files (snapshot.toml,
+// notes). For folders the new golden folder is built beside
 // the old one and swapped in with one rename; for a single file the file is
 // written atomically. Returns the names written.
 std::vector<std::string> UpdateSnapshot(const std::string& golden,
