@@ -44,6 +44,7 @@ safetrack_gtests(safetrack_core
   sim/simulator_test
   sim/trajectory_test
   snapshot/snapshot_compare_test
+  snapshot/snapshot_replay_test
   sweep/sweep_plan_test
   sweep/sweep_run_test
   sweep/sweep_stats_test)

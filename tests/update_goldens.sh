@@ -22,7 +22,7 @@ mkdir -p "$before"
 cp -r "$here/golden/." "$before/"
 
 bash "$here/snapshot_runs.sh" "$safetrack" "$work/runs"
-for name in p cec gpi; do
+for name in p cec gpi cec-240; do
   "$safetrack" snapshot update "$here/golden/snapshots/$name" \
     "$work/runs/$name" >/dev/null
 done

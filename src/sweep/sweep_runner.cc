@@ -39,7 +39,6 @@ class PreparedCases {
   PreparedCases(const ExpandedSweep& sweep, std::ostream* log,
                 bool gpi_file_cache)
       : sweep_(sweep),
-        log_(log),
         cases_(sweep.scenarios.size()),
         gpi_solutions_(log, gpi_file_cache) {}
 
@@ -103,7 +102,6 @@ class PreparedCases {
     SimulationOptions simulation;
   };
   const ExpandedSweep& sweep_;
-  std::ostream* log_;
   std::vector<Case> cases_;
   GpiSolutions gpi_solutions_;
 };

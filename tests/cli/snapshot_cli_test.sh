@@ -129,4 +129,20 @@ expect_exit 1 "--include-timing between two timed runs" -- \
   --include-timing
 expect_stdout "solve_time"
 
+# Replay: the stored golden (with the run's scenario.toml) replays step by
+# step; a 1 % change of a cost weight fails at step 0, named; a golden
+# without a scenario cannot be replayed (exit 2, saying so).
+[ -f "$work/plain-golden/scenario.toml" ] || fail "snapshot update left out scenario.toml"
+expect_exit 0 "replaying a stored golden" -- \
+  "$SAFETRACK" snapshot replay "$work/plain-golden"
+expect_stdout "every step matches"
+expect_exit 1 "replaying with cec.Q 1 % higher" -- \
+  "$SAFETRACK" snapshot replay "$work/plain-golden" --set cec.Q=101
+expect_stdout "DIFFERS first at step 0 in v_cmd"
+mkdir -p "$work/no-scenario"
+cp "$work/plain-golden/trajectory.csv" "$work/no-scenario/"
+expect_exit 2 "replaying without a scenario" -- \
+  "$SAFETRACK" snapshot replay "$work/no-scenario"
+expect_stderr "no scenario to replay with"
+
 finish snapshot_cli_test
