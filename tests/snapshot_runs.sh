@@ -8,7 +8,8 @@
 #   gpi/  GPI controller on a 15 x 15 x 12 grid (solved in well under a
 #         second), 40 steps: trajectory and metrics
 #   cec-240/  the default scenario's whole CEC run, 240 steps: trajectory,
-#         metrics and its scenario, checked by `snapshot replay` (a whole-run
+#         plans (the replay's warm starts), metrics and its scenario, checked
+#         by `snapshot replay` (a whole-run
 #         check of 240 CEC steps would fail on another compiler)
 # Usage: snapshot_runs.sh SAFETRACK OUT_FOLDER
 set -euo pipefail
@@ -34,9 +35,10 @@ rm -f "$out/cec/plan.csv" "$out/cec/report.md" "$out/cec/report.html"
 "$safetrack" run --controller gpi "${common[@]}" --no-gif "${gpi_grid[@]}" \
   --policy "$out/gpi.policy" --out "$out/gpi"
 rm -f "$out/gpi.policy"
+# Its scenario names that temporary policy file: not kept with the golden.
+rm -f "$out/gpi/scenario.toml"
 
 "$safetrack" run --controller cec --seed 10 --no-timing --no-report -q \
   --no-gif --out "$out/cec-240"
-rm -f "$out/cec-240/plan.csv"
 # The manifests list files the goldens leave out.
 rm -f "$out"/{p,cec,gpi,cec-240}/run.json

@@ -5,6 +5,7 @@
 #include "src/base/files.h"
 #include "src/base/input_error.h"
 #include "src/cli/commands.h"
+#include "src/run/run_folder.h"
 #include "src/scenario/scenario.h"
 #include "src/snapshot/snapshot_check.h"
 #include "src/snapshot/snapshot_replay.h"
@@ -95,9 +96,8 @@ int RunReplay(const SnapshotFlags& flags) {
   const fs::path csv =
       fs::is_directory(golden) ? golden / "trajectory.csv" : golden;
   const std::string scenario_path =
-      !flags.scenario.empty()
-          ? flags.scenario
-          : (csv.parent_path() / "scenario.toml").string();
+      !flags.scenario.empty() ? flags.scenario
+                              : (csv.parent_path() / "scenario.toml").string();
   if (!fs::is_regular_file(scenario_path)) {
     throw InputError(scenario_path +
                      ": no scenario to replay with (a golden made by "
@@ -111,8 +111,9 @@ int RunReplay(const SnapshotFlags& flags) {
   ReplayTolerances tolerances;
   tolerances.control = flags.control_tolerance;
   tolerances.state = flags.state_tolerance;
+  // With plan.csv beside it, when there is one: the warm starts.
   const ReplayResult result =
-      ReplayRecord(scenario, ReadTrajectoryCsv(csv.string()), tolerances);
+      ReplayRecord(scenario, LoadTrajectoryWithPlans(csv.string()), tolerances);
   if (!flags.quiet || !result.matched) {
     std::cout << FormatReplayReport(result, tolerances, flags.golden);
   }

@@ -80,6 +80,16 @@ class Controller {
   virtual void Compute(const ControlRequest& request,
                        ControllerWorkspace* workspace,
                        ControlDecision* decision) const = 0;
+  // For a replay along a recorded run: makes the plan the workspace starts
+  // the next step from (a planner's warm start) the one the record holds
+  // for the step before, so that the replayed step does not depend on how
+  // earlier replayed steps were computed. Controllers without a plan keep
+  // their workspace as it is (the default).
+  virtual void RestorePlan(const std::vector<Control>& plan_controls,
+                           ControllerWorkspace* workspace) const {
+    (void)plan_controls;
+    (void)workspace;
+  }
 };
 
 }  // namespace safetrack

@@ -472,9 +472,9 @@ std::vector<std::string> UpdateSnapshot(const std::string& golden_arg,
       }
     }
     for (const std::string& name : names) {
-      WriteFileAtomically((staging / name).string(),
-                          StrippedCopy(fs::path(fresh) / name,
-                                       options.StripsTiming()));
+      WriteFileAtomically(
+          (staging / name).string(),
+          StrippedCopy(fs::path(fresh) / name, options.StripsTiming()));
     }
     // The run's scenario goes with it (not compared): what `snapshot
     // replay` replays the golden with.

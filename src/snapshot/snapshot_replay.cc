@@ -1,5 +1,6 @@
 #include "src/snapshot/snapshot_replay.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <memory>
@@ -15,14 +16,15 @@
 namespace safetrack {
 namespace {
 
-constexpr const char* kQuantities[] = {"v_cmd", "w_cmd", "v", "w",
+constexpr const char* kQuantities[] = {"v_cmd", "w_cmd", "v",    "w",
                                        "x",     "y",     "theta"};
 constexpr int kControlQuantities = 4;
 
 void CheckFits(const TrajectoryRecord& golden) {
   if (golden.samples.size() < 2) {
-    throw InputError("the golden trajectory needs at least two rows to "
-                     "replay a step");
+    throw InputError(
+        "the golden trajectory needs at least two rows to "
+        "replay a step");
   }
   for (std::size_t k = 0; k < golden.samples.size(); ++k) {
     if (golden.samples[k].step != static_cast<int>(k)) {
@@ -62,16 +64,15 @@ ReplayResult ReplayRecord(const Scenario& scenario,
   auto compare = [&](int step, int index, double golden_value,
                      double replayed) {
     const double difference = std::fabs(golden_value - replayed);
-    const bool same = difference == 0.0 ||
-                      (std::isnan(golden_value) && std::isnan(replayed));
+    const bool same =
+        difference == 0.0 || (std::isnan(golden_value) && std::isnan(replayed));
     ReplayDeviation& largest = result.largest[index];
     if (largest.step < 0 || difference > largest.difference ||
         (!same && std::isnan(difference))) {
-      largest = {step, kQuantities[index], golden_value, replayed,
-                 difference};
+      largest = {step, kQuantities[index], golden_value, replayed, difference};
     }
-    const double allowed = index < kControlQuantities ? tolerances.control
-                                                      : tolerances.state;
+    const double allowed =
+        index < kControlQuantities ? tolerances.control : tolerances.state;
     if (result.matched && !same && !(difference <= allowed)) {
       result.matched = false;
       result.first = {step, kQuantities[index], golden_value, replayed,
@@ -80,11 +81,19 @@ ReplayResult ReplayRecord(const Scenario& scenario,
   };
 
   const int steps = static_cast<int>(golden.samples.size()) - 1;
+  result.restored_plans = std::any_of(
+      golden.samples.begin(), golden.samples.end(),
+      [](const TrajectorySample& s) { return !s.plan_controls.empty(); });
   for (int k = 0; k < steps; ++k) {
     ThrowIfInterrupted();
     const TrajectorySample& was = golden.samples[k];
-    // The controller at the golden state.
+    // The controller at the golden state, warm-started from the golden's
+    // plan of the step before when the record has plans.
     simulation.SetPose(was.pose);
+    if (result.restored_plans && k > 0) {
+      controller->RestorePlan(golden.samples[k - 1].plan_controls,
+                              workspace.get());
+    }
     ControlDecision decision;
     controller->Compute(simulation.Request(), workspace.get(), &decision);
     const TrajectorySample& taken = simulation.Advance(decision);
@@ -112,7 +121,11 @@ std::string FormatReplayReport(const ReplayResult& result,
                                const std::string& golden_name) {
   char line[320];
   std::string out = "safetrack snapshot replay: " + golden_name + ", " +
-                    std::to_string(result.steps) + " steps\n";
+                    std::to_string(result.steps) + " steps (" +
+                    (result.restored_plans
+                         ? "warm starts from the golden's plans"
+                         : "no plans recorded: warm starts follow the replay") +
+                    ")\n";
   if (result.matched) {
     std::snprintf(line, sizeof line,
                   "  every step matches: controls within %.3g, states "
@@ -121,9 +134,8 @@ std::string FormatReplayReport(const ReplayResult& result,
     out += line;
   } else {
     const ReplayDeviation& f = result.first;
-    const bool control =
-        f.quantity == "v_cmd" || f.quantity == "w_cmd" || f.quantity == "v" ||
-        f.quantity == "w";
+    const bool control = f.quantity == "v_cmd" || f.quantity == "w_cmd" ||
+                         f.quantity == "v" || f.quantity == "w";
     std::snprintf(
         line, sizeof line,
         "  DIFFERS first at step %d in %s (%s): golden %.17g, replayed "

@@ -5,7 +5,10 @@
 // The replay instead drives the controller and the model along the golden
 // run's own states: at each step k the controller is asked for u_k at the
 // golden state x_k, its workspace (warm starts, penalty factors) having
-// seen the golden states x_0 ... x_{k-1} and nothing else, and its request
+// seen the golden states x_0 ... x_{k-1} and nothing else (and its warm
+// start set to the golden's recorded plan of step k - 1 when the record has
+// plans: a planner that stops its solve early is otherwise sensitive, through
+// its warm starts, to last-bit differences of earlier steps), and its request
 // and applied control (clipped and filtered as the simulator does) are
 // compared with the golden's; and the model's next state
 // f(x_k, u_k) + w_k, with the golden's applied control and the same noise
@@ -45,6 +48,10 @@ struct ReplayDeviation {
 
 struct ReplayResult {
   int steps = 0;  // steps replayed
+  // Whether the controller's warm start at each step came from the golden's
+  // recorded plan of the step before (plan.csv) rather than from the
+  // replay's own previous step.
+  bool restored_plans = false;
   // The first step where a quantity moved beyond its tolerance, in the
   // order controller (v_cmd, w_cmd, v, w) then model (x, y, theta).
   bool matched = true;

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <memory>
 
 #include "src/base/input_error.h"
@@ -53,14 +54,46 @@ TEST(SnapshotReplayTest, ANumericallyPerturbedRunDriftsButReplays) {
   const TrajectoryRecord perturbed = RunOf(moved);
   double drift = 0.0;
   for (std::size_t k = 0; k < golden.samples.size(); ++k) {
-    drift = std::max(drift, std::hypot(golden.samples[k].pose.x -
-                                           perturbed.samples[k].pose.x,
-                                       golden.samples[k].pose.y -
-                                           perturbed.samples[k].pose.y));
+    drift = std::max(
+        drift,
+        std::hypot(golden.samples[k].pose.x - perturbed.samples[k].pose.x,
+                   golden.samples[k].pose.y - perturbed.samples[k].pose.y));
   }
   EXPECT_GT(drift, 5e-4);  // the whole-run check's tolerance
   EXPECT_TRUE(ReplayRecord(moved, perturbed, ReplayTolerances{}).matched);
   EXPECT_TRUE(ReplayRecord(scenario, golden, ReplayTolerances{}).matched);
+}
+
+// A golden recorded by another build differs from ours in the last bits of
+// its states. Replayed with its plans as warm starts, every step still
+// matches with room to spare; without them, the CEC's early-stopped solves
+// carry such differences from step to step through their warm starts.
+TEST(SnapshotReplayTest, LastBitDifferencesInTheGoldenStayTiny) {
+  const Scenario scenario = Cec(240);
+  TrajectoryRecord golden = RunOf(scenario);
+  std::uint64_t bits = 1;
+  for (TrajectorySample& s : golden.samples) {
+    for (double* value : {&s.pose.x, &s.pose.y, &s.pose.theta_radians}) {
+      bits = bits * 6364136223846793005ULL + 1442695040888963407ULL;
+      *value += (bits >> 63) ? 1e-12 : -1e-12;
+    }
+  }
+  const ReplayResult with_plans =
+      ReplayRecord(scenario, golden, ReplayTolerances{});
+  EXPECT_TRUE(with_plans.restored_plans);
+  EXPECT_TRUE(with_plans.matched);
+  for (const ReplayDeviation& d : with_plans.largest) {
+    EXPECT_LT(d.difference, 1e-8) << d.quantity << " at step " << d.step;
+  }
+  for (TrajectorySample& s : golden.samples) s.plan_controls.clear();
+  const ReplayResult without =
+      ReplayRecord(scenario, golden, ReplayTolerances{});
+  EXPECT_FALSE(without.restored_plans);
+  double largest_control = 0.0;
+  for (int q = 0; q < 4; ++q) {
+    largest_control = std::max(largest_control, without.largest[q].difference);
+  }
+  EXPECT_GT(largest_control, 1e-6);
 }
 
 // A 1 % change of a cost weight shows in the controller at step 0.
@@ -69,8 +102,7 @@ TEST(SnapshotReplayTest, AChangedWeightFailsAtTheFirstStep) {
   const TrajectoryRecord golden = RunOf(scenario);
   Scenario changed = scenario;
   ApplyOverride("cec.Q=101", &changed);
-  const ReplayResult result =
-      ReplayRecord(changed, golden, ReplayTolerances{});
+  const ReplayResult result = ReplayRecord(changed, golden, ReplayTolerances{});
   EXPECT_FALSE(result.matched);
   EXPECT_EQ(result.first.step, 0);
   EXPECT_EQ(result.first.quantity, "v_cmd");
@@ -83,8 +115,7 @@ TEST(SnapshotReplayTest, AnotherNoiseDrawFailsInTheModel) {
   const TrajectoryRecord golden = RunOf(scenario);
   Scenario changed = scenario;
   changed.seed += 1;
-  const ReplayResult result =
-      ReplayRecord(changed, golden, ReplayTolerances{});
+  const ReplayResult result = ReplayRecord(changed, golden, ReplayTolerances{});
   EXPECT_FALSE(result.matched);
   EXPECT_EQ(result.first.step, 1);
   EXPECT_EQ(result.first.quantity, "x");
@@ -99,8 +130,7 @@ TEST(SnapshotReplayTest, AChangedObstacleFailsWhereItFirstActs) {
   Scenario changed = scenario;
   ASSERT_EQ(changed.world.obstacles[0].center_x, -2.0);
   changed.world.obstacles[0].radius *= 1.01;
-  const ReplayResult result =
-      ReplayRecord(changed, golden, ReplayTolerances{});
+  const ReplayResult result = ReplayRecord(changed, golden, ReplayTolerances{});
   ASSERT_FALSE(result.matched);
   const int k = result.first.step;
   EXPECT_GT(k, 20);

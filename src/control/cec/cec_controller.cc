@@ -767,4 +767,18 @@ void CecController::Compute(const ControlRequest& request,
   }
 }
 
+void CecController::RestorePlan(const std::vector<Control>& plan_controls,
+                                ControllerWorkspace* workspace) const {
+  auto* w = static_cast<CecWorkspace*>(workspace);
+  if (static_cast<int>(plan_controls.size()) != options_.horizon) {
+    w->has_previous = false;
+    return;
+  }
+  for (int s = 0; s < options_.horizon; ++s) {
+    w->previous[2 * s] = plan_controls[s].v;
+    w->previous[2 * s + 1] = plan_controls[s].w_radians;
+  }
+  w->has_previous = true;
+}
+
 }  // namespace safetrack

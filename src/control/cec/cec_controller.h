@@ -158,6 +158,10 @@ class CecController final : public Controller {
     return ToString(ControllerKind::kCec);
   }
   std::unique_ptr<ControllerWorkspace> MakeWorkspace() const override;
+  // The recorded plan becomes the warm start (a plan of another horizon is
+  // ignored: the next step starts afresh).
+  void RestorePlan(const std::vector<Control>& plan_controls,
+                   ControllerWorkspace* workspace) const override;
   void Compute(const ControlRequest& request, ControllerWorkspace* workspace,
                ControlDecision* decision) const override;
 
