@@ -336,6 +336,7 @@ def test_the_pytest_plugin_updates_matches_and_fails(pytester):
     updated.assert_outcomes(passed=1)
     golden = pytester.path / "__snapshots__" / "test_course" / "cec_course"
     assert sorted(os.listdir(golden)) == ["metrics.json", "plan.csv",
+                                          "scenario.toml",
                                           "trajectory.csv"]
     pytester.runpytest(*plugin).assert_outcomes(passed=1)
     # Another seed: the test fails with the CLI's report and its diffs.
