@@ -108,7 +108,7 @@ def main():
                  ["run", "--controller", "gpi", "--steps", "5", "--no-gif",
                   "--no-report", "--out", f"{work}/gpi-run"]):
         solve = start(args, work, signal.SIGINT)
-        time.sleep(0.5)
+        time.sleep(0.2)
         solve.send_signal(signal.SIGINT)
         code = solve.wait(timeout=60)
         what = " ".join(args[:3])

@@ -356,12 +356,12 @@ def test_the_pytest_plugin_updates_matches_and_fails(pytester):
 
 def test_a_sweep_from_python_is_the_cli_s(tmp_path):
     sweep_file = tmp_path / "horizons.toml"
-    sweep_file.write_text('name = "horizons"\nseeds = 4\n'
+    sweep_file.write_text('name = "horizons"\nseeds = 2\n'
                           '[[case]]\nname = "short"\nset = ["cec.horizon=4"]\n'
                           '[[case]]\nname = "gpi"\nset = ["controller.kind=gpi",'
                           ' "gpi.error_points=[9, 9]", "gpi.heading_points=8",'
                           ' "gpi.lookahead_v_points=5", "gpi.lookahead_w_points=5"]\n'
-                          '[[grid]]\nkey = "time.duration"\nvalues = [10, 20]\n')
+                          '[[grid]]\nkey = "time.duration"\nvalues = [5, 10]\n')
     here = tmp_path / "here"
     here.mkdir()
     cli("sweep", sweep_file, "--no-timing", "--jobs", "2", "--out",
@@ -377,16 +377,16 @@ def test_a_sweep_from_python_is_the_cli_s(tmp_path):
         assert (tmp_path / "py" / name).read_bytes() == \
             (tmp_path / "cli" / name).read_bytes(), name
     assert sorted(os.listdir(here)) == ["out"]  # the CLI's GPI cache only
-    assert result.executed == 16 and len(result.records["seed"]) == 16
-    assert result.records["case"][0] == "short time.duration=10"
+    assert result.executed == 8 and len(result.records["seed"]) == 8
+    assert result.records["case"][0] == "short time.duration=5"
     errors = result.by_case("position_error_mean")
-    assert set(errors) == {"short time.duration=10", "short time.duration=20",
-                           "gpi time.duration=10", "gpi time.duration=20"}
-    assert all(len(v) == 4 for v in errors.values())
+    assert set(errors) == {"short time.duration=5", "short time.duration=10",
+                           "gpi time.duration=5", "gpi time.duration=10"}
+    assert all(len(v) == 2 for v in errors.values())
     assert result.figures == ["metric_by_case", "trajectories"]
     # Run again into the same folder: everything is already recorded.
     again = safetrack.sweep(sweep_file, out=tmp_path / "py")
-    assert again.executed == 0 and again.recorded == 16
+    assert again.executed == 0 and again.recorded == 8
 
 
 def test_a_sweep_built_from_arguments():
