@@ -269,6 +269,44 @@ SnapshotFileResult CompareOne(const fs::path& golden, const fs::path& fresh,
   return result;
 }
 
+// Whether `name` is a file a mismatch writes into the diff folder.
+bool IsDiffOutput(const std::string& name) {
+  auto ends_with = [&](std::string_view suffix) {
+    return name.size() >= suffix.size() &&
+           name.compare(name.size() - suffix.size(), suffix.size(), suffix) ==
+               0;
+  };
+  return name == "report.txt" || ends_with(".diff.png") ||
+         ends_with(".side_by_side.png") || ends_with(".overlay.png");
+}
+
+// Removes the diff outputs under `folder`, then the folders left empty;
+// true when something was removed.
+bool RemoveStaleDiffs(const fs::path& folder) {
+  std::error_code error;
+  if (!fs::is_directory(fs::symlink_status(folder, error))) return false;
+  bool removed = false;
+  std::vector<fs::path> folders;
+  for (auto it = fs::recursive_directory_iterator(folder, error);
+       !error && it != fs::recursive_directory_iterator();
+       it.increment(error)) {
+    if (it->is_symlink()) continue;
+    if (it->is_directory()) {
+      folders.push_back(it->path());
+    } else if (it->is_regular_file() &&
+               IsDiffOutput(it->path().filename().string())) {
+      removed |= fs::remove(it->path(), error);
+    }
+  }
+  if (!removed) return false;
+  // Deepest first; fs::remove leaves a folder that is not empty.
+  for (auto p = folders.rbegin(); p != folders.rend(); ++p) {
+    if (fs::is_empty(*p, error)) fs::remove(*p, error);
+  }
+  if (fs::is_empty(folder, error)) fs::remove(folder, error);
+  return true;
+}
+
 std::string StrippedCopy(const fs::path& path, bool strip_timing) {
   const std::string bytes = ReadFile(path.string());
   if (!strip_timing) return bytes;
@@ -407,6 +445,10 @@ SnapshotCheckResult CheckSnapshot(const std::string& golden_arg,
                                          options, images, diff_folder);
     if (!file.written.empty()) result.diff_folder = diff_folder.string();
     result.files.push_back(std::move(file));
+  }
+  if (options.write_diffs && result.status() == SnapshotStatus::kMatch &&
+      RemoveStaleDiffs(diff_folder)) {
+    result.removed_diff_folder = diff_folder.string();
   }
   return result;
 }

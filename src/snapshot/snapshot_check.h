@@ -47,6 +47,8 @@ struct SnapshotCheckResult {
   std::string golden;
   std::string fresh;
   std::string diff_folder;  // set when something was written there
+  // Set when a match removed what an earlier mismatch had left there.
+  std::string removed_diff_folder;
   std::vector<SnapshotFileResult> files;
   std::vector<std::string> not_in_golden;  // compared kinds only in the run
   SnapshotStatus status() const;
@@ -54,9 +56,12 @@ struct SnapshotCheckResult {
 };
 
 // Images are compared and figures drawn through `images` (the renderer's
-// SnapshotImageFiles). Throws InputError only when nothing can be compared
-// at all (a missing or empty golden folder, a folder compared with a file);
-// problems with single files are results with status kError.
+// SnapshotImageFiles). After a match (with write_diffs on), the diff
+// figures and report.txt an earlier mismatch left in the diff folder are
+// removed, and the folder once empty: a stale folder would say the run
+// still differs. Other files there stay. Throws InputError only when nothing
+// can be compared at all (a missing or empty golden folder, a folder compared
+// with a file); problems with single files are results with status kError.
 SnapshotCheckResult CheckSnapshot(const std::string& golden,
                                   const std::string& fresh,
                                   const SnapshotCheckOptions& options,

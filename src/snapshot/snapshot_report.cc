@@ -65,6 +65,10 @@ std::string FormatSnapshotReport(const SnapshotCheckResult& result,
   if (!result.diff_folder.empty()) {
     out += "diff figures: " + result.diff_folder + "/\n";
   }
+  if (!result.removed_diff_folder.empty()) {
+    out += "removed the stale diff figures of an earlier mismatch from " +
+           result.removed_diff_folder + "/\n";
+  }
   return out;
 }
 

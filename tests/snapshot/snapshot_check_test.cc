@@ -111,6 +111,47 @@ TEST_F(SnapshotCheckTest, MovedRobotFailsAndWritesTheDiffFigures) {
       << result.files[2].summary;
 }
 
+// A later check that matches removes the diff figures an earlier mismatch
+// left (they would say the run still differs), and keeps anything else.
+TEST_F(SnapshotCheckTest, AMatchRemovesStaleDiffFigures) {
+  TrajectoryRecord moved = run_.record;
+  moved.samples[20].pose.x += 0.05;
+  const std::string golden = WriteRun("golden", run_.record, run_.metrics);
+  const std::string fresh = WriteRun("new", moved, run_.metrics);
+  const std::string diffs = fresh + ".snapshot-diff";
+  ASSERT_EQ(
+      CheckSnapshot(golden, fresh, SnapshotCheckOptions(), Images()).status(),
+      SnapshotStatus::kDiffer);
+  WriteFileAtomically(diffs + "/report.txt", "the earlier report\n");
+  ASSERT_TRUE(fs::is_regular_file(diffs + "/frame_0020.png.diff.png"));
+  // The run is fixed: a match clears the folder and says so.
+  WriteRun("new", run_.record, run_.metrics);
+  const SnapshotCheckResult fixed =
+      CheckSnapshot(golden, fresh, SnapshotCheckOptions(), Images());
+  EXPECT_EQ(fixed.status(), SnapshotStatus::kMatch);
+  EXPECT_EQ(fixed.removed_diff_folder, diffs);
+  EXPECT_FALSE(fs::exists(diffs));
+  EXPECT_NE(FormatSnapshotReport(fixed, false).find("removed the stale diff"),
+            std::string::npos);
+  // A file of the user's own in the folder stays, and so does the folder.
+  WriteRun("new", moved, run_.metrics);
+  CheckSnapshot(golden, fresh, SnapshotCheckOptions(), Images());
+  WriteFileAtomically(diffs + "/notes.txt", "mine\n");
+  WriteRun("new", run_.record, run_.metrics);
+  CheckSnapshot(golden, fresh, SnapshotCheckOptions(), Images());
+  EXPECT_EQ(ReadFile(diffs + "/notes.txt"), "mine\n");
+  EXPECT_FALSE(fs::exists(diffs + "/frame_0020.png.diff.png"));
+  // Without diffs asked for, nothing is touched.
+  WriteRun("new", moved, run_.metrics);
+  CheckSnapshot(golden, fresh, SnapshotCheckOptions(), Images());
+  WriteRun("new", run_.record, run_.metrics);
+  SnapshotCheckOptions quiet;
+  quiet.write_diffs = false;
+  EXPECT_TRUE(CheckSnapshot(golden, fresh, quiet, Images())
+                  .removed_diff_folder.empty());
+  EXPECT_TRUE(fs::exists(diffs + "/frame_0020.png.diff.png"));
+}
+
 TEST_F(SnapshotCheckTest, AntialiasingJitterPasses) {
   // Every world edge of the frame moved by an eighth of a pixel changes the
   // coverage of every antialiased pixel by up to 32 levels, more than
@@ -239,8 +280,7 @@ TEST_F(SnapshotCheckTest, TheManifestAndTimingFiguresAreLeftOutByDefault) {
   moved.samples[5].pose.x += 0.3;
   WritePng((fs::path(golden) / "figures/solve_time.png").string(),
            Frame(run_.record));
-  WritePng((fs::path(fresh) / "figures/solve_time.png").string(),
-           Frame(moved));
+  WritePng((fs::path(fresh) / "figures/solve_time.png").string(), Frame(moved));
   const SnapshotCheckResult result =
       CheckSnapshot(golden, fresh, SnapshotCheckOptions(), Images());
   EXPECT_EQ(result.status(), SnapshotStatus::kMatch);
