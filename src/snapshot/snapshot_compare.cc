@@ -14,6 +14,24 @@ namespace {
 
 using Json = nlohmann::ordered_json;
 
+// A value as one short line of the report: a manifest's file list or any
+// other long value is cut, saying how long it was, never printed whole.
+std::string ShortJson(const Json& value) {
+  constexpr std::size_t kLongest = 60;
+  std::string text = value.dump();
+  if (text.size() <= kLongest) return text;
+  const std::string what =
+      value.is_array()    ? std::to_string(value.size()) + " items, "
+      : value.is_object() ? std::to_string(value.size()) + " keys, "
+                          : "";
+  std::size_t cut = kLongest;  // not inside a UTF-8 sequence
+  while (cut > 0 && (static_cast<unsigned char>(text[cut]) & 0xC0) == 0x80) {
+    --cut;
+  }
+  return text.substr(0, cut) + "... (" + what + std::to_string(text.size()) +
+         " characters)";
+}
+
 // The cell as a number, or false if it is not one (empty cells are not).
 bool ParseNumber(const std::string& cell, double* value) {
   if (cell.empty()) return false;
@@ -269,8 +287,8 @@ MetricsComparison CompareMetricsJson(const std::string& golden_text,
     ++result.compared_keys;
     MetricChange change;
     change.key = key;
-    change.golden = golden_value->dump();
-    change.fresh = fresh_value->dump();
+    change.golden = ShortJson(*golden_value);
+    change.fresh = ShortJson(*fresh_value);
     change.tolerance = options.MetricTolerance(key);
     change.difference = NAN;
     if (golden_value->is_number() && fresh_value->is_number()) {

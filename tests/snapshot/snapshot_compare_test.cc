@@ -102,6 +102,31 @@ TEST(SnapshotCompareTest, MetricsThatMovedAreListedOldToNew) {
   EXPECT_EQ(m.changes[1].fresh, std::to_string(moved.collisions));
 }
 
+// A long value (a manifest's list of files) is shown as one short line.
+TEST(SnapshotCompareTest, LongValuesAreShownShort) {
+  std::string files = "[";
+  for (int i = 0; i < 40; ++i) {
+    files += std::string(i ? "," : "") + "{\"path\": \"f" + std::to_string(i) +
+             ".csv\", \"sha256\": \"0123456789abcdef\"}";
+  }
+  const std::string golden =
+      R"({"files": )" + files +
+      R"(], "note": "\u00e9\u00e9\u00e9\u00e9\u00e9\u00e9\u00e9\u00e9\u00e9\u00e9\u00e9\u00e9\u00e9\u00e9\u00e9\u00e9\u00e9\u00e9\u00e9\u00e9\u00e9\u00e9\u00e9\u00e9\u00e9\u00e9\u00e9\u00e9\u00e9\u00e9\u00e9"})";
+  const std::string fresh = R"({"files": [], "note": "x"})";
+  const MetricsComparison m =
+      CompareMetricsJson(golden, "g.json", fresh, "n.json", SnapshotOptions());
+  ASSERT_EQ(m.changes.size(), 2u);
+  EXPECT_LT(m.changes[0].golden.size(), 100u);
+  EXPECT_NE(m.changes[0].golden.find("(40 items, "), std::string::npos)
+      << m.changes[0].golden;
+  EXPECT_EQ(m.changes[0].fresh, "[]");
+  // Cut between characters, never inside one (each \u00e9 is 2 bytes).
+  const std::string& note = m.changes[1].golden;
+  const std::size_t dots = note.find("...");
+  ASSERT_NE(dots, std::string::npos) << note;
+  EXPECT_EQ((dots - 1) % 2, 0u) << note;
+}
+
 TEST(SnapshotCompareTest, DifferentColumnsOrKeysCannotBeCompared) {
   const std::string golden = "step,x,y\n0,1,2\n";
   EXPECT_THROW(CompareTrajectoryCsv(golden, "g.csv", "step,x,z\n0,1,2\n",
