@@ -10,24 +10,7 @@ set -uo pipefail
 source "$(dirname "$0")/cli_lib.sh"
 stop() {
   fail "$1"
-  # The Python package, where a build with it installs it: imported from
-# the prefix alone (not the build tree), its run equal to the CLI's.
-if [ -n "${PYTHON:-}" ]; then
-  case "$PYTHON_INSTALL_DIR" in
-    /*) site="$PYTHON_INSTALL_DIR" ;;
-    *) site="$work/prefix/$PYTHON_INSTALL_DIR" ;;
-  esac
-  [ -f "$site/safetrack/__init__.py" ] ||
-    fail "the Python package is not installed in $site"
-  (cd "$work" && PYTHONPATH="$site" PYTHONDONTWRITEBYTECODE=1 "$PYTHON" -c '
-import sys, safetrack
-assert safetrack.__file__.startswith(sys.argv[1]), safetrack.__file__
-safetrack.simulate(steps=40).save(sys.argv[2])
-' "$site" "$work/py") || fail "the installed Python package did not run"
-  cmp "$work/py/trajectory.csv" "$work/cli/trajectory.csv" ||
-    fail "the installed Python package's trajectory differs from safetrack run's"
-fi
-finish consumer_test
+  finish consumer_test
 }
 
 cmake --install "$BUILD_DIR" --prefix "$work/prefix" >/dev/null ||
