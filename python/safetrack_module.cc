@@ -15,6 +15,7 @@
 #include <filesystem>
 #include <map>
 #include <memory>
+#include <mutex>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -161,7 +162,6 @@ RunOutcome SimulateWithPython(const Scenario& scenario, py::function function,
         scenario, UserControllerOptions(scenario, measure_time), controller);
   }
   controller.RethrowError();
-  outcome.metrics.controller = "python";
   return outcome;
 }
 
@@ -220,7 +220,7 @@ double At(const std::optional<py::array_t<double>>& array, py::ssize_t row,
 
 // A run safetrack did not simulate, from arrays already checked by the
 // Python layer: states (N + 1, 3); references (N + 1, 3), controls (N, 2)
-// and times (N + 1,) each optional. Measured by the same ComputeMetrics.
+// and times (N + 1,) each optional. Measured as a run is (MeasureRun).
 PyRun RunFromArrays(const Scenario& scenario, const py::array_t<double>& states,
                     const std::optional<py::array_t<double>>& references,
                     const std::optional<py::array_t<double>>& controls,
@@ -242,11 +242,7 @@ PyRun RunFromArrays(const Scenario& scenario, const py::array_t<double>& states,
       s.requested = s.control;
     }
   }
-  run.outcome.metrics = ComputeMetrics(run.outcome.record, scenario.world,
-                                       scenario.limits, scenario.cost);
-  run.outcome.metrics.seed = scenario.seed;
-  run.outcome.metrics.controller = "external";
-  run.outcome.metrics.noise = std::string(ToString(scenario.noise));
+  run.outcome.metrics = MeasureRun(scenario, run.outcome.record, "external");
   return run;
 }
 
@@ -307,11 +303,8 @@ class PyEnv {
   PyRun Record() {
     PyRun run{scenario_, {Started().record(), {}}};
     run.scenario.seed = seed_;
-    run.outcome.metrics = ComputeMetrics(run.outcome.record, scenario_.world,
-                                         scenario_.limits, scenario_.cost);
-    run.outcome.metrics.seed = seed_;
-    run.outcome.metrics.controller = "python";
-    run.outcome.metrics.noise = std::string(ToString(scenario_.noise));
+    run.outcome.metrics =
+        MeasureRun(run.scenario, run.outcome.record, "python");
     return run;
   }
 
@@ -349,36 +342,19 @@ PyPolicy SolveScenarioGpi(const Scenario& scenario, int threads) {
   return policy;
 }
 
-// The GPI solutions of simulate(controller="gpi"), kept for the session
-// (keyed by the problem's hash) instead of the CLI's cache files: the
-// module writes only where it is asked to.
-std::shared_ptr<const GpiSolution> SessionGpiSolution(
-    const GpiProblem& problem) {
-  // Read and written with the GIL held; two threads may both solve.
-  static std::map<std::uint64_t, std::shared_ptr<const GpiSolution>> cache;
-  const std::uint64_t hash = ProblemHash(problem);
-  if (const auto found = cache.find(hash); found != cache.end()) {
-    return found->second;
-  }
-  std::shared_ptr<const GpiSolution> solution;
-  {
-    InterruptScope interrupt;
-    py::gil_scoped_release release;
-    solution = std::make_shared<const GpiSolution>(SolveGpi(problem));
-  }
-  cache[hash] = solution;
-  return solution;
-}
-
-// The solution simulate(controller="gpi") uses: gpi.policy's file when the
-// scenario names one (as the CLI), else the session's.
+// The solution simulate(controller="gpi"), figures and reports use: the
+// session's, one per problem (GpiSolutions without the file cache: the
+// module writes only where it is asked to), or gpi.policy's file when the
+// scenario names one, as the CLI reads it. Solved with the GIL released;
+// the mutex keeps the shared cache to one solve at a time.
 std::shared_ptr<const GpiSolution> ScenarioGpiSolution(
     const Scenario& scenario, const GpiProblem& problem) {
-  if (!scenario.gpi.policy_path.empty()) {
-    return std::make_shared<const GpiSolution>(
-        ReadGpiPolicy(scenario.gpi.policy_path, problem));
-  }
-  return SessionGpiSolution(problem);
+  static std::mutex mutex;
+  static GpiSolutions session(nullptr, /*file_cache=*/false);
+  InterruptScope interrupt;
+  py::gil_scoped_release release;
+  const std::lock_guard<std::mutex> lock(mutex);
+  return session.For(scenario, problem);
 }
 
 RunOutcome SimulateGpi(const Scenario& scenario, const GpiProblem& problem,
@@ -431,10 +407,6 @@ std::vector<std::string> RenderRun(const PyRun& run, const Scenario& settings,
     }
   }
   const int rows = static_cast<int>(run.outcome.record.samples.size());
-  if (step >= rows) {
-    throw InputError("step: expected 0 to " + std::to_string(rows - 1) +
-                     ", found " + std::to_string(step));
-  }
   InterruptScope interrupt;
   py::gil_scoped_release release;
   if (step >= 0) {

@@ -82,10 +82,15 @@ class Scenario:
         self._scenario.apply(f"{key}={_toml_value(value)}")
         return self
 
+    @classmethod
+    def _wrap(cls, native: Any) -> "Scenario":
+        """A Scenario around the compiled module's scenario object."""
+        scenario = cls.__new__(cls)
+        scenario._scenario = native
+        return scenario
+
     def copy(self) -> "Scenario":
-        other = Scenario.__new__(Scenario)
-        other._scenario = self._scenario.copy()
-        return other
+        return Scenario._wrap(self._scenario.copy())
 
     @property
     def name(self) -> str:
@@ -166,9 +171,7 @@ class Run:
 
     @property
     def scenario(self) -> Scenario:
-        scenario = Scenario.__new__(Scenario)
-        scenario._scenario = self._run.scenario
-        return scenario
+        return Scenario._wrap(self._run.scenario)
 
     def save(self, folder: Union[str, os.PathLike]) -> Sequence[str]:
         """Writes trajectory.csv, metrics.json, scenario.toml (and plan.csv

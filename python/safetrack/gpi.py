@@ -49,9 +49,7 @@ class Policy:
     @property
     def scenario(self) -> "Scenario":
         from . import Scenario
-        scenario = Scenario.__new__(Scenario)
-        scenario._scenario = self._policy.scenario
-        return scenario
+        return Scenario._wrap(self._policy.scenario)
 
     @property
     def shape(self) -> Tuple[int, int, int, int]:

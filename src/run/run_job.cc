@@ -53,12 +53,18 @@ RunOutcome RunController(const Scenario& scenario,
   RunOutcome outcome;
   outcome.record = Simulate(options, *reference, controller);
   CheckFinite(outcome.record);
-  outcome.metrics = ComputeMetrics(outcome.record, scenario.world,
-                                   scenario.limits, scenario.cost);
-  outcome.metrics.seed = scenario.seed;
-  outcome.metrics.controller = std::string(controller.name());
-  outcome.metrics.noise = std::string(ToString(scenario.noise));
+  outcome.metrics = MeasureRun(scenario, outcome.record, controller.name());
   return outcome;
+}
+
+Metrics MeasureRun(const Scenario& scenario, const TrajectoryRecord& record,
+                   std::string_view controller) {
+  Metrics metrics =
+      ComputeMetrics(record, scenario.world, scenario.limits, scenario.cost);
+  metrics.seed = scenario.seed;
+  metrics.controller = std::string(controller);
+  metrics.noise = std::string(ToString(scenario.noise));
+  return metrics;
 }
 
 std::vector<std::string> WriteRunFiles(const Scenario& scenario,

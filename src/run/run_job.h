@@ -5,6 +5,7 @@
 #define SAFETRACK_SRC_RUN_RUN_JOB_H_
 
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "src/scenario/gpi_job.h"
@@ -35,6 +36,12 @@ RunOutcome RunScenario(const Scenario& scenario, bool measure_time,
 RunOutcome RunController(const Scenario& scenario,
                          const SimulationOptions& options,
                          const Controller& controller);
+
+// A record's metrics as a run of `scenario` reports them: ComputeMetrics
+// with its world, limits and cost, and its seed, noise stream and the
+// controller's name (a record from elsewhere names its source).
+Metrics MeasureRun(const Scenario& scenario, const TrajectoryRecord& record,
+                   std::string_view controller);
 
 // Writes the run's files into out_folder (created if missing):
 // trajectory.csv, metrics.json, the resolved scenario.toml, and plan.csv

@@ -7,12 +7,16 @@ import signal
 import subprocess
 import threading
 import time
+import sys
 import tomllib
 
 import numpy as np
 import pytest
 
 import safetrack
+
+sys.path.insert(0, os.path.dirname(__file__))
+import gil_probe  # noqa: E402
 
 SAFETRACK = os.environ.get("SAFETRACK", "build/safetrack")
 
@@ -293,23 +297,9 @@ def test_ctrl_c_stops_a_long_call_with_keyboard_interrupt(tmp_path):
 
 def test_the_gil_is_released_while_a_gif_is_drawn(tmp_path):
     run = safetrack.simulate(controller="p", seed=1)
-    ticks = []
-    done = threading.Event()
-
-    def count():
-        while not done.is_set():
-            ticks.append(time.monotonic())
-            time.sleep(0.001)
-
-    thread = threading.Thread(target=count)
-    thread.start()
-    start = time.monotonic()
-    run.render(tmp_path / "long.gif", size="600x600")
-    elapsed = time.monotonic() - start
-    done.set()
-    thread.join()
-    during = [t for t in ticks if start <= t <= start + elapsed]
-    assert elapsed > 0.1 and len(during) > 10, (elapsed, len(during))
+    elapsed, ticks = gil_probe.ticks_during(
+        lambda: run.render(tmp_path / "long.gif", size="600x600"))
+    assert elapsed > 0.1 and ticks > 10, (elapsed, ticks)
 
 
 # --- the pytest plugin -----------------------------------------------------------

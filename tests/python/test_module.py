@@ -8,8 +8,6 @@ SAFETRACK set to the binary; by hand:
 import os
 import subprocess
 import sys
-import threading
-import time
 
 import numpy as np
 import pytest
@@ -17,6 +15,7 @@ import pytest
 import safetrack
 
 sys.path.insert(0, os.path.dirname(__file__))
+import gil_probe  # noqa: E402
 import starter  # noqa: E402  (the course's own loop, kept as it was)
 
 SAFETRACK = os.environ.get("SAFETRACK", "build/safetrack")
@@ -142,24 +141,9 @@ def test_an_exception_in_a_controller_propagates_and_stops_it(tmp_path):
 def test_the_gil_is_released_while_a_run_simulates():
     # A long CEC run (T = 60, 600 steps); a Python thread counts meanwhile.
     scenario = safetrack.Scenario(overrides={"cec.horizon": 60})
-    ticks = []
-    done = threading.Event()
-
-    def count():
-        while not done.is_set():
-            ticks.append(time.monotonic())
-            time.sleep(0.001)
-
-    thread = threading.Thread(target=count)
-    thread.start()
-    start = time.monotonic()
-    safetrack.simulate(scenario, "cec", steps=600)
-    elapsed = time.monotonic() - start
-    done.set()
-    thread.join()
-    during = [t for t in ticks if start <= t <= start + elapsed]
-    # Held throughout, the thread could not have ticked at all.
-    assert elapsed > 0.2 and len(during) > 10, (elapsed, len(during))
+    elapsed, ticks = gil_probe.ticks_during(
+        lambda: safetrack.simulate(scenario, "cec", steps=600))
+    assert elapsed > 0.2 and ticks > 10, (elapsed, ticks)
 
 
 def test_a_run_renders_as_the_command_line_renders_its_folder(tmp_path):
