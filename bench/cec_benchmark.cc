@@ -14,12 +14,14 @@
 #include <time.h>
 
 #include <algorithm>
+#include <chrono>
 #include <memory>
 #include <vector>
 
 #include "src/scenario/controllers.h"
 #include "src/scenario/scenario.h"
 #include "src/sim/simulator.h"
+#include "src/snapshot/snapshot_replay.h"
 
 namespace safetrack {
 namespace {
@@ -100,6 +102,54 @@ void BM_CecClosedLoopStep(benchmark::State& state) {
 BENCHMARK(BM_CecClosedLoopStep)
     ->ArgNames({"T", "tiny"})
     ->ArgsProduct({{5, 10, 20, 40}, {0, 1}})
+    ->UseManualTime()
+    ->Unit(benchmark::kMillisecond)
+    ->MinTime(2.0);
+
+// `snapshot replay` of a 240-step CEC run (T = 10, the default scenario)
+// against that run's own solve time: each iteration simulates the run, sums
+// its recorded solve times, then replays the record (plans restored, every
+// step's control and next state compared). The reported time is the
+// replay's wall time; solve_ms, replay_ms and replay_over_solve are the
+// medians over the iterations (replay_over_solve pairs each replay with
+// its own run, so a drift in the machine's speed cancels).
+void BM_SnapshotReplay240(benchmark::State& state) {
+  Scenario scenario = DefaultScenario();
+  scenario.controller = ControllerKind::kCec;
+  const std::unique_ptr<Reference> reference =
+      MakeReference(scenario.reference, scenario.dt_seconds);
+  const std::unique_ptr<Controller> controller = MakeController(scenario);
+  const SimulationOptions options = MakeSimulationOptions(scenario);
+  std::vector<double> solve_ms, replay_ms, ratios;
+  for (auto _ : state) {
+    const TrajectoryRecord record = Simulate(options, *reference, *controller);
+    double run_us = 0.0;
+    for (const TrajectorySample& sample : record.samples) {
+      if (sample.has_control) run_us += sample.solve_us;
+    }
+    const auto start = std::chrono::steady_clock::now();
+    const ReplayResult result =
+        ReplayRecord(scenario, record, ReplayTolerances());
+    const double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start)
+            .count();
+    if (!result.matched || !result.restored_plans) {
+      state.SkipWithError("the replay of the run's own record did not match");
+      return;
+    }
+    state.SetIterationTime(seconds);
+    solve_ms.push_back(run_us * 1e-3);
+    replay_ms.push_back(seconds * 1e3);
+    ratios.push_back(seconds * 1e6 / run_us);
+  }
+  for (std::vector<double>* v : {&solve_ms, &replay_ms, &ratios}) {
+    std::sort(v->begin(), v->end());
+  }
+  state.counters["solve_ms"] = Percentile(solve_ms, 50);
+  state.counters["replay_ms"] = Percentile(replay_ms, 50);
+  state.counters["replay_over_solve"] = Percentile(ratios, 50);
+}
+BENCHMARK(BM_SnapshotReplay240)
     ->UseManualTime()
     ->Unit(benchmark::kMillisecond)
     ->MinTime(2.0);

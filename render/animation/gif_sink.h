@@ -33,11 +33,6 @@ class GifSink final : public FrameSink {
   std::vector<std::string> WrittenFiles() const override;
 
  private:
-  // Inclusive pixel bounds.
-  struct PixelRect {
-    int left = 0, top = 0, right = -1, bottom = -1;
-  };
-
   int DelayOfFrame(int frame) const;
   // The rectangle of `frame` that differs from the previous frame; false
   // when none does.

@@ -17,6 +17,21 @@ struct Color {
   Color WithAlpha(std::uint8_t alpha) const { return {r, g, b, alpha}; }
 };
 
+// Inclusive pixel bounds; empty when right < left.
+struct PixelRect {
+  int left = 0, top = 0, right = -1, bottom = -1;
+  bool empty() const { return right < left || bottom < top; }
+  // The smallest rectangle holding both.
+  PixelRect Union(const PixelRect& other) const {
+    if (empty()) return other;
+    if (other.empty()) return *this;
+    return {left < other.left ? left : other.left,
+            top < other.top ? top : other.top,
+            right > other.right ? right : other.right,
+            bottom > other.bottom ? bottom : other.bottom};
+  }
+};
+
 struct ImageRgba {
   int width = 0;
   int height = 0;

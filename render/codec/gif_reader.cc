@@ -21,6 +21,11 @@ constexpr long kMaxCanvasPixels = 64L << 20;
 // of tiny frames on a vast canvas would otherwise take gigabytes.
 constexpr std::uint64_t kMaxDecodedBytes = std::uint64_t{1} << 30;
 
+}  // namespace
+
+// Named, not anonymous: GifFrameStream::State holds these.
+namespace gif_reader_internal {
+
 struct GifCloser {
   void operator()(GifFileType* gif) const {
     int error = 0;
@@ -42,6 +47,14 @@ int ReadFromMemory(GifFileType* gif, GifByteType* out, int length) {
   reader->offset += n;
   return static_cast<int>(n);
 }
+
+}  // namespace gif_reader_internal
+
+namespace {
+
+using gif_reader_internal::GifHandle;
+using gif_reader_internal::MemoryReader;
+using gif_reader_internal::ReadFromMemory;
 
 // giflib's words for an error code.
 std::string GifReason(int error) {
@@ -193,31 +206,67 @@ void ClearRectangle(const GifImageDesc& desc, ImageRgba* canvas) {
   }
 }
 
+// The part of an image's rectangle that lies on the canvas.
+PixelRect OnCanvas(const GifImageDesc& desc, int width, int height) {
+  PixelRect rect{std::max(0, desc.Left), std::max(0, desc.Top),
+                 std::min(width, desc.Left + desc.Width) - 1,
+                 std::min(height, desc.Top + desc.Height) - 1};
+  return rect;
+}
+
 }  // namespace
 
-DecodedGif DecodeGif(const std::string& bytes, const std::string& source) {
-  // First the images are counted without decoding, so the frames are sized
-  // before any is decoded; then each is decoded in turn, never holding more
-  // than its own raster besides the frames.
-  const int images = CountImages(bytes, source);
-  MemoryReader reader{&bytes};
-  const GifHandle gif = OpenGif(&reader, source);
-  const std::uint64_t frame_bytes =
-      4 * static_cast<std::uint64_t>(gif->SWidth) * gif->SHeight;
-  if (frame_bytes * static_cast<std::uint64_t>(images) > kMaxDecodedBytes) {
-    throw InputError(source + ": " + std::to_string(images) + " frames of " +
-                     std::to_string(gif->SWidth) + " x " +
-                     std::to_string(gif->SHeight) +
-                     " pixels would take over 1 GiB decoded (at most " +
-                     std::to_string(kMaxDecodedBytes / frame_bytes) +
-                     " frames of that size)");
+struct GifFrameStream::State {
+  std::string bytes;
+  std::string source;
+  MemoryReader reader;
+  GifHandle gif;
+  int frame_count = 0;
+  ImageRgba canvas;
+  ImageRgba before_previous;  // the canvas to restore (DISPOSE_PREVIOUS)
+  PixelRect changed;
+  PixelRect pending;  // what the last frame's disposal will change
+  int pending_disposal = DISPOSAL_UNSPECIFIED;
+  GifImageDesc pending_desc{};
+  int delay_cs = 0;
+  int loop_count = 1;
+  bool first = true;
+};
+
+GifFrameStream::GifFrameStream(std::string bytes, std::string source)
+    : state_(std::make_unique<State>()) {
+  State& s = *state_;
+  s.bytes = std::move(bytes);
+  s.source = std::move(source);
+  s.frame_count = CountImages(s.bytes, s.source);
+  s.reader = MemoryReader{&s.bytes};
+  s.gif = OpenGif(&s.reader, s.source);
+  s.canvas = ImageRgba(s.gif->SWidth, s.gif->SHeight);
+}
+
+GifFrameStream::~GifFrameStream() = default;
+
+int GifFrameStream::width() const { return state_->canvas.width; }
+int GifFrameStream::height() const { return state_->canvas.height; }
+int GifFrameStream::frame_count() const { return state_->frame_count; }
+const ImageRgba& GifFrameStream::canvas() const { return state_->canvas; }
+PixelRect GifFrameStream::changed() const { return state_->changed; }
+int GifFrameStream::delay_cs() const { return state_->delay_cs; }
+int GifFrameStream::loop_count() const { return state_->loop_count; }
+
+bool GifFrameStream::Next() {
+  State& s = *state_;
+  GifFileType* gif = s.gif.get();
+  // The previous frame's disposal is applied now, so that canvas() shows
+  // that frame until this call.
+  PixelRect changed = s.pending;
+  if (s.pending_disposal == DISPOSE_BACKGROUND) {
+    ClearRectangle(s.pending_desc, &s.canvas);
+  } else if (s.pending_disposal == DISPOSE_PREVIOUS) {
+    s.canvas = s.before_previous;
   }
-  DecodedGif out;
-  out.width = gif->SWidth;
-  out.height = gif->SHeight;
-  out.image_blocks = images;
-  out.frames.reserve(images);
-  ImageRgba canvas(out.width, out.height);
+  s.pending_disposal = DISPOSAL_UNSPECIFIED;
+  s.pending = PixelRect();
   const GraphicsControlBlock no_control{DISPOSAL_UNSPECIFIED, false, 0,
                                         NO_TRANSPARENT_COLOR};
   // The first graphic control extension since the last image applies to
@@ -225,12 +274,12 @@ DecodedGif DecodeGif(const std::string& bytes, const std::string& source) {
   GraphicsControlBlock control = no_control;
   bool control_seen = false;
   for (;;) {
-    const GifRecordType type = NextRecord(gif.get(), source);
-    if (type == TERMINATE_RECORD_TYPE) break;
+    const GifRecordType type = NextRecord(gif, s.source);
+    if (type == TERMINATE_RECORD_TYPE) return false;
     if (type == EXTENSION_RECORD_TYPE) {
       bool netscape = false;
       ReadExtension(
-          gif.get(), source, [&](int code, int index, const GifByteType* data) {
+          gif, s.source, [&](int code, int index, const GifByteType* data) {
             if (code == GRAPHICS_EXT_FUNC_CODE && index == 0 && !control_seen) {
               control_seen = true;
               DGifExtensionToGCB(data[0], data + 1, &control);
@@ -239,33 +288,62 @@ DecodedGif DecodeGif(const std::string& bytes, const std::string& source) {
                          std::memcmp(data + 1, "NETSCAPE2.0", 11) == 0;
             } else if (netscape && index == 1 && data[0] >= 3) {
               const int repeats = data[2] | (data[3] << 8);
-              out.loop_count = repeats == 0 ? 0 : repeats + 1;
+              s.loop_count = repeats == 0 ? 0 : repeats + 1;
             }
           });
       continue;
     }
     if (type != IMAGE_DESC_RECORD_TYPE) continue;
-    const GifImageDesc desc = ReadImageDesc(gif.get(), source);
+    const GifImageDesc desc = ReadImageDesc(gif, s.source);
     const ColorMapObject* map =
         desc.ColorMap != nullptr ? desc.ColorMap : gif->SColorMap;
     if (map == nullptr) {
-      throw InputError(source + ": GIF without a colour map");
+      throw InputError(s.source + ": GIF without a colour map");
     }
-    const std::vector<GifPixelType> raster =
-        ReadRaster(gif.get(), desc, source);
-    const ImageRgba before =
-        control.DisposalMode == DISPOSE_PREVIOUS ? canvas : ImageRgba();
-    DrawImage(desc, raster, *map, control.TransparentColor, &canvas);
-    out.frames.push_back(canvas);
-    out.delays_cs.push_back(control.DelayTime);
-    if (control.DisposalMode == DISPOSE_BACKGROUND) {
-      ClearRectangle(desc, &canvas);
-    } else if (control.DisposalMode == DISPOSE_PREVIOUS) {
-      canvas = before;
+    const std::vector<GifPixelType> raster = ReadRaster(gif, desc, s.source);
+    if (control.DisposalMode == DISPOSE_PREVIOUS) s.before_previous = s.canvas;
+    DrawImage(desc, raster, *map, control.TransparentColor, &s.canvas);
+    const PixelRect drawn = OnCanvas(desc, s.canvas.width, s.canvas.height);
+    s.changed = s.first
+                    ? PixelRect{0, 0, s.canvas.width - 1, s.canvas.height - 1}
+                    : changed.Union(drawn);
+    s.first = false;
+    s.delay_cs = control.DelayTime;
+    if (control.DisposalMode == DISPOSE_BACKGROUND ||
+        control.DisposalMode == DISPOSE_PREVIOUS) {
+      s.pending_disposal = control.DisposalMode;
+      s.pending_desc = desc;
+      s.pending = drawn;
     }
-    control = no_control;
-    control_seen = false;
+    return true;
   }
+}
+
+DecodedGif DecodeGif(const std::string& bytes, const std::string& source) {
+  // The images are counted without decoding (on opening the stream), so the
+  // frames are sized before any is decoded.
+  GifFrameStream stream(bytes, source);
+  const std::uint64_t frame_bytes =
+      4 * static_cast<std::uint64_t>(stream.width()) * stream.height();
+  const int images = stream.frame_count();
+  if (frame_bytes * static_cast<std::uint64_t>(images) > kMaxDecodedBytes) {
+    throw InputError(source + ": " + std::to_string(images) + " frames of " +
+                     std::to_string(stream.width()) + " x " +
+                     std::to_string(stream.height()) +
+                     " pixels would take over 1 GiB decoded (at most " +
+                     std::to_string(kMaxDecodedBytes / frame_bytes) +
+                     " frames of that size)");
+  }
+  DecodedGif out;
+  out.width = stream.width();
+  out.height = stream.height();
+  out.image_blocks = images;
+  out.frames.reserve(images);
+  while (stream.Next()) {
+    out.frames.push_back(stream.canvas());
+    out.delays_cs.push_back(stream.delay_cs());
+  }
+  out.loop_count = stream.loop_count();
   return out;
 }
 

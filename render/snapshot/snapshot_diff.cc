@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstdlib>
+#include <cstring>
 #include <stdexcept>
 
 #include "render/cairo/cairo_renderer.h"
@@ -44,24 +45,66 @@ void Blit(const ImageRgba& source, int left, int top, ImageRgba* target) {
 
 }  // namespace
 
+RunningImageDifference::RunningImageDifference(int width, int height,
+                                               int pixel_threshold)
+    : width_(width),
+      height_(height),
+      pixel_threshold_(pixel_threshold),
+      difference_(static_cast<std::size_t>(width) * height, 0) {}
+
+ImageDifference RunningImageDifference::Update(const ImageRgba& golden,
+                                               const ImageRgba& fresh,
+                                               const PixelRect& rect) {
+  CheckSameSize(golden, fresh);
+  if (golden.width != width_ || golden.height != height_) {
+    throw std::invalid_argument("frames of another size");
+  }
+  ImageDifference result;
+  const int left = std::max(0, rect.left);
+  const int right = std::min(width_ - 1, rect.right);
+  for (int y = std::max(0, rect.top); y <= std::min(height_ - 1, rect.bottom);
+       ++y) {
+    if (left > right) break;
+    // Most rows of two similar frames are equal where they were equal
+    // before: a byte comparison settles them.
+    const std::size_t row = static_cast<std::size_t>(y) * width_;
+    const std::uint8_t* was = &difference_[row + left];
+    if (std::memcmp(&golden.pixels[4 * (row + left)],
+                    &fresh.pixels[4 * (row + left)],
+                    4 * static_cast<std::size_t>(right - left + 1)) == 0 &&
+        std::all_of(was, was + (right - left + 1),
+                    [](std::uint8_t d) { return d == 0; })) {
+      continue;
+    }
+    for (int x = left; x <= right; ++x) {
+      const std::size_t i = static_cast<std::size_t>(y) * width_ + x;
+      const int d =
+          PixelDifference(&golden.pixels[4 * i], &fresh.pixels[4 * i]);
+      differing_pixels_ +=
+          (d > pixel_threshold_) - (difference_[i] > pixel_threshold_);
+      difference_[i] = static_cast<std::uint8_t>(d);
+      if (d > result.largest) {
+        result.largest = d;
+        result.largest_x = x;
+        result.largest_y = y;
+      }
+    }
+  }
+  result.differing_pixels = differing_pixels_;
+  const std::size_t count = difference_.size();
+  result.differing_fraction =
+      count == 0 ? 0.0 : double(differing_pixels_) / double(count);
+  return result;
+}
+
 ImageDifference MeasureImageDifference(const ImageRgba& golden,
                                        const ImageRgba& fresh,
                                        int pixel_threshold) {
   CheckSameSize(golden, fresh);
-  ImageDifference result;
-  const std::size_t count = std::size_t(golden.width) * golden.height;
-  for (std::size_t i = 0; i < count; ++i) {
-    const int d = PixelDifference(&golden.pixels[4 * i], &fresh.pixels[4 * i]);
-    result.differing_pixels += d > pixel_threshold;
-    if (d > result.largest) {
-      result.largest = d;
-      result.largest_x = static_cast<int>(i % golden.width);
-      result.largest_y = static_cast<int>(i / golden.width);
-    }
-  }
-  result.differing_fraction =
-      count == 0 ? 0.0 : double(result.differing_pixels) / double(count);
-  return result;
+  RunningImageDifference difference(golden.width, golden.height,
+                                    pixel_threshold);
+  return difference.Update(golden, fresh,
+                           {0, 0, golden.width - 1, golden.height - 1});
 }
 
 ImageRgba MakeDiffImage(const ImageRgba& golden, const ImageRgba& fresh,

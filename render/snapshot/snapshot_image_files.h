@@ -18,7 +18,7 @@ class SnapshotImageFiles final : public SnapshotImages {
       const ImageTolerance& tolerance, const std::string& diff_prefix,
       std::vector<std::string>* written) const override;
   void WriteTrajectoryOverlay(const TrajectoryRecord& golden,
-                              const TrajectoryRecord& fresh, const World& world,
+                              const TrajectoryRecord& fresh, const World* world,
                               long long first_diverging_step,
                               const std::string& png_path) const override;
 };

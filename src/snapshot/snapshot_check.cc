@@ -52,8 +52,9 @@ std::string WithoutTrailingSlash(std::string path) {
 }
 
 // The world a run was simulated in, from the scenario.toml beside its
-// trajectory (the new run's first), or an empty default arena.
-World WorldNear(const fs::path& fresh_csv, const fs::path& golden_csv) {
+// trajectory (the new run's first); none when neither folder has one.
+std::optional<World> WorldNear(const fs::path& fresh_csv,
+                               const fs::path& golden_csv) {
   for (const fs::path& csv : {fresh_csv, golden_csv}) {
     const fs::path scenario = csv.parent_path() / "scenario.toml";
     if (!fs::is_regular_file(scenario)) continue;
@@ -63,7 +64,7 @@ World WorldNear(const fs::path& fresh_csv, const fs::path& golden_csv) {
       continue;
     }
   }
-  return World();
+  return std::nullopt;
 }
 
 void CompareTrajectory(const fs::path& golden, const fs::path& fresh,
@@ -138,7 +139,8 @@ void CompareTrajectory(const fs::path& golden, const fs::path& fresh,
     const TrajectoryRecord a = ParseTrajectoryCsv(golden_text, golden.string());
     const TrajectoryRecord b = ParseTrajectoryCsv(fresh_text, fresh.string());
     const std::string overlay = diff_prefix + ".overlay.png";
-    images.WriteTrajectoryOverlay(a, b, WorldNear(fresh, golden),
+    const std::optional<World> world = WorldNear(fresh, golden);
+    images.WriteTrajectoryOverlay(a, b, world ? &*world : nullptr,
                                   c.first_diverging_step, overlay);
     out->written.push_back(overlay);
   } catch (const InputError&) {

@@ -49,12 +49,12 @@ class SnapshotImages {
       const ImageTolerance& tolerance, const std::string& diff_prefix,
       std::vector<std::string>* written) const = 0;
 
-  // Draws the golden (blue) and new (red, dashed) paths over the world's
-  // arena and obstacles, marking the first diverging step (-1: none), as
-  // PNG.
+  // Draws the golden (solid) and new (dashed) paths on axes in metres, over
+  // the world's arena and obstacles (none when `world` is null), marking
+  // the first diverging step (-1: none), as PNG.
   virtual void WriteTrajectoryOverlay(const TrajectoryRecord& golden,
                                       const TrajectoryRecord& fresh,
-                                      const World& world,
+                                      const World* world,
                                       long long first_diverging_step,
                                       const std::string& png_path) const = 0;
 };

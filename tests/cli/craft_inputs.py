@@ -2,7 +2,9 @@
 """Writes the small files that would cost a careless reader a lot: images
 whose headers promise far more than their bytes hold. Standard library only.
 
-  craft_inputs.py gif-canvas PATH    an 8000 x 8000 GIF of 100 one-pixel frames
+  craft_inputs.py gif-canvas PATH [INDEX]
+                                     an 8000 x 8000 GIF of 100 one-pixel
+                                     frames of colour INDEX (0 black, 1 white)
   craft_inputs.py png-header PATH    a PNG whose header says 16384 x 16384
 """
 import struct
@@ -10,7 +12,7 @@ import sys
 import zlib
 
 
-def gif_canvas(path):
+def gif_canvas(path, index="0"):
     # Logical screen 8000 x 8000 with a 2-colour global table; 100 images of
     # one pixel each. A reader that keeps every frame as RGBA on the whole
     # canvas would need 100 x 256 MB.
@@ -20,7 +22,9 @@ def gif_canvas(path):
     for _ in range(100):
         out += bytes([0x21, 0xF9, 4, 0, 10, 0, 0, 0])  # 0.1 s a frame
         out += b"\x2c" + struct.pack("<HHHHB", 0, 0, 1, 1, 0)
-        out += bytes([2, 2, 0x44, 0x01, 0])  # LZW: clear, 0, end
+        # LZW in 3-bit codes: clear (4), the index, end (5).
+        code = 4 | int(index) << 3 | 5 << 6
+        out += bytes([2, 2, code & 0xFF, code >> 8, 0])
     out += b"\x3b"
     with open(path, "wb") as f:
         f.write(out)
@@ -45,4 +49,4 @@ def png_header(path):
 
 if __name__ == "__main__":
     {"gif-canvas": gif_canvas, "png-header": png_header}[sys.argv[1]](
-        sys.argv[2])
+        *sys.argv[2:])

@@ -104,13 +104,18 @@ limited 2 "the same with --max-runs: on to the missing shards" \
   "1999999 of 2000002 runs are missing|no folder holds shard 1/1000000" \
   merge "$fx/wide_shard" --max-runs 3000000 --out m
 
-# Images read by snapshot check: headers that promise gigabytes.
+# Images read by snapshot check: headers that promise gigabytes. GIFs are
+# compared a frame at a time (two canvases, whatever the frame count), so
+# 100 frames on an 8000 x 8000 canvas are simply compared: the copy without
+# decoding, a GIF whose pixel is white instead of black frame by frame.
 cp -r "$fx/run" "$fx/golden_gif"
 cp -r "$fx/run" "$fx/fresh_gif"
 $craft gif-canvas "$fx/golden_gif/animation.gif"
 cp "$fx/golden_gif/animation.gif" "$fx/fresh_gif/animation.gif"
-limited 2 "a 2 KB GIF of 100 frames on an 8000 x 8000 canvas" \
-  "animation.gif|100 frames of 8000 x 8000|1 GiB" \
+limited 0 "a 2 KB GIF of 100 frames on an 8000 x 8000 canvas, its copy" "" \
+  snapshot check "$fx/golden_gif" "$fx/fresh_gif" --no-diff
+$craft gif-canvas "$fx/fresh_gif/animation.gif" 1
+limited 0 "the same GIF with white pixels for black (within tolerance)" "" \
   snapshot check "$fx/golden_gif" "$fx/fresh_gif" --no-diff
 cp -r "$fx/run" "$fx/golden_png"
 cp -r "$fx/run" "$fx/fresh_png"

@@ -12,9 +12,11 @@
 #include "render/animation/frame_scene.h"
 #include "render/animation/frame_sink.h"
 #include "render/cairo/cairo_renderer.h"
+#include "render/codec/gif_reader.h"
 #include "render/codec/png_io.h"
 #include "render/snapshot/snapshot_diff.h"
 #include "render/snapshot/snapshot_image_files.h"
+#include "render/snapshot/snapshot_overlay.h"
 #include "src/base/files.h"
 #include "src/base/input_error.h"
 #include "src/base/markup_escape.h"
@@ -109,6 +111,76 @@ TEST_F(SnapshotCheckTest, MovedRobotFailsAndWritesTheDiffFigures) {
   EXPECT_EQ(result.files[2].name, "trajectory.csv");
   EXPECT_NE(result.files[2].summary.find("step 20 in x"), std::string::npos)
       << result.files[2].summary;
+}
+
+// Records the world the overlay is drawn in; compares no image.
+class WorldRecordingImages final : public SnapshotImages {
+ public:
+  ImageFileComparison CompareImageFiles(
+      const std::string&, const std::string&, const ImageTolerance&,
+      const std::string&, std::vector<std::string>*) const override {
+    return {};
+  }
+  void WriteTrajectoryOverlay(const TrajectoryRecord&, const TrajectoryRecord&,
+                              const World* world, long long,
+                              const std::string&) const override {
+    calls++;
+    drawn = world != nullptr ? std::optional<World>(*world) : std::nullopt;
+  }
+  mutable int calls = 0;
+  mutable std::optional<World> drawn;
+};
+
+// The overlay shows the world of the run's own scenario.toml (the new
+// run's, else the golden's) and, when neither folder has one, no world at
+// all: never the default course's arena and obstacles.
+TEST_F(SnapshotCheckTest, TheOverlayDrawsTheRunsOwnWorldOrNone) {
+  TrajectoryRecord moved = run_.record;
+  moved.samples[20].pose.x += 0.05;
+  for (const char* name : {"golden", "new"}) {
+    WriteFileAtomically(
+        (root_ / name / "trajectory.csv").string(),
+        FormatTrajectoryCsv(name == std::string("golden") ? run_.record
+                                                          : moved));
+  }
+  const std::string golden = (root_ / "golden").string();
+  const std::string fresh = (root_ / "new").string();
+  WorldRecordingImages images;
+  CheckSnapshot(golden, fresh, SnapshotCheckOptions(), images);
+  ASSERT_EQ(images.calls, 1);
+  EXPECT_FALSE(images.drawn.has_value());
+
+  Scenario elsewhere = scenario_;
+  elsewhere.world.obstacles = {{10.0, 5.0, 0.7}};
+  WriteFileAtomically((root_ / "golden" / "scenario.toml").string(),
+                      FormatScenarioToml(elsewhere));
+  CheckSnapshot(golden, fresh, SnapshotCheckOptions(), images);
+  ASSERT_TRUE(images.drawn.has_value());
+  ASSERT_EQ(images.drawn->obstacles.size(), 1u);
+  EXPECT_EQ(images.drawn->obstacles[0].center_x, 10.0);
+
+  // The figure itself: with a world, its arena and obstacles; without,
+  // neither, and axes that fit the paths rather than an arena.
+  const Figure with =
+      TrajectoryOverlayFigure(run_.record, moved, &elsewhere.world, 20);
+  const Figure without =
+      TrajectoryOverlayFigure(run_.record, moved, nullptr, 20);
+  const auto labels = [](const Figure& figure) {
+    std::vector<std::string> out;
+    for (const LineSeries& line : figure.axes[0].lines)
+      out.push_back(line.label);
+    return out;
+  };
+  EXPECT_EQ(labels(with),
+            (std::vector<std::string>{"arena", "reference", "golden", "new"}));
+  EXPECT_EQ(with.axes[0].circles.size(), 1u);
+  EXPECT_EQ(labels(without),
+            (std::vector<std::string>{"reference", "golden", "new"}));
+  EXPECT_TRUE(without.axes[0].circles.empty());
+  EXPECT_EQ(without.axes[0].x_label, "x (m)");
+  ASSERT_EQ(without.axes[0].scatters.size(), 1u);  // the divergence rings
+  EXPECT_EQ(without.axes[0].scatters[0].x[0], run_.record.samples[20].pose.x);
+  EXPECT_EQ(without.axes[0].scatters[0].x[1], moved.samples[20].pose.x);
 }
 
 // A later check that matches removes the diff figures an earlier mismatch
@@ -231,6 +303,72 @@ TEST_F(SnapshotCheckTest, GifFramesAreCompared) {
   EXPECT_FALSE(c.matches);
   EXPECT_GE(c.worst_frame, 3);
   EXPECT_EQ(written.size(), 2u);
+}
+
+// The comparison streams the GIFs, comparing again only what changed in
+// each frame; decoding every frame of both and comparing each whole must
+// give the same verdict, worst frame, fractions and largest difference,
+// and the diff figures must show that worst frame.
+TEST_F(SnapshotCheckTest, StreamedGifComparisonEqualsWholeFrames) {
+  const fs::path golden = root_ / "golden.gif";
+  const fs::path fresh = root_ / "new.gif";
+  TrajectoryRecord moved = run_.record;
+  for (int k = 12; k <= 40; ++k) moved.samples[k].pose.x += 0.01 * (k - 11);
+  const AnimationOptions options{10, 15.0, 0, 1, false};
+  for (const auto& [path, record] :
+       {std::pair{golden, &run_.record}, std::pair{fresh, &moved}}) {
+    const auto sink = MakeFrameSink(path.string());
+    RenderAnimation(scenario_.world, *record, MakeFrameStyle(settings_, 0.0),
+                    options, sink.get());
+  }
+  const DecodedGif a = ReadGif(golden.string());
+  const DecodedGif b = ReadGif(fresh.string());
+  ASSERT_EQ(a.frames.size(), b.frames.size());
+  ImageTolerance tolerance;
+  tolerance.pixel_threshold = 10;
+  long long worst_pixels = -1;
+  int worst_frame = 0, largest = 0, largest_frame = 0;
+  ImageDifference worst, at_largest;
+  for (std::size_t f = 0; f < a.frames.size(); ++f) {
+    const ImageDifference d =
+        MeasureImageDifference(a.frames[f], b.frames[f], 10);
+    if (d.differing_pixels > worst_pixels) {
+      worst_pixels = d.differing_pixels;
+      worst_frame = static_cast<int>(f);
+      worst = d;
+    }
+    if (d.largest > largest) {
+      largest = d.largest;
+      largest_frame = static_cast<int>(f);
+      at_largest = d;
+    }
+  }
+  ASSERT_GT(worst_pixels, 0);
+  std::vector<std::string> written;
+  const ImageFileComparison c =
+      Images().CompareImageFiles(golden.string(), fresh.string(), tolerance,
+                                 (root_ / "diff" / "a.gif").string(), &written);
+  EXPECT_FALSE(c.matches);
+  EXPECT_EQ(c.worst_frame, worst_frame);
+  EXPECT_EQ(c.worst_fraction, worst.differing_fraction);
+  EXPECT_EQ(c.largest_difference, largest);
+  EXPECT_EQ(c.largest_frame, largest_frame);
+  EXPECT_EQ(c.largest_x, at_largest.largest_x);
+  EXPECT_EQ(c.largest_y, at_largest.largest_y);
+  ASSERT_EQ(written.size(), 2u);
+  EXPECT_EQ(
+      ReadPng(written[0]).pixels,
+      MakeDiffImage(a.frames[worst_frame], b.frames[worst_frame], 10).pixels);
+  // A copy (same bytes, another file) matches without its pixels decoded;
+  // its sizes and frames are still read.
+  const fs::path copy = root_ / "copy.gif";
+  fs::copy_file(golden, copy);
+  const ImageFileComparison same = Images().CompareImageFiles(
+      golden.string(), copy.string(), tolerance, "", &written);
+  EXPECT_TRUE(same.matches);
+  EXPECT_EQ(same.fresh_frames, static_cast<int>(a.frames.size()));
+  EXPECT_EQ(same.fresh_width, 240);
+  EXPECT_EQ(same.largest_difference, 0);
 }
 
 TEST_F(SnapshotCheckTest, UpdateThenCheckPasses) {

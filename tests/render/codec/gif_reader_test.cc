@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "src/base/files.h"
 #include "src/base/input_error.h"
 
 namespace safetrack {
@@ -115,6 +116,85 @@ TEST(GifReaderTest, RefusesAnImageLargerThanACanvasMayBe) {
   } catch (const InputError& error) {
     EXPECT_EQ(std::string(error.what()), "huge_image.gif: GIF image too large");
   }
+}
+
+// Frames drawn with each disposal (none, to background, to previous) and
+// a transparent colour: the stream shows what DecodeGif shows, and every
+// pixel that moved between two frames lies in the stream's changed().
+TEST(GifFrameStreamTest, ChangedHoldsEveryPixelThatMoved) {
+  const std::string path =
+      (std::filesystem::temp_directory_path() /
+       ("safetrack_gif_stream_" + std::to_string(::getpid()) + ".gif"))
+          .string();
+  int error = 0;
+  GifFileType* gif = EGifOpenFileName(path.c_str(), false, &error);
+  ASSERT_NE(gif, nullptr);
+  GifColorType colors[4] = {{0, 0, 0}, {255, 0, 0}, {0, 255, 0}, {0, 0, 255}};
+  ColorMapObject* map = GifMakeMapObject(4, colors);
+  EGifSetGifVersion(gif, true);
+  ASSERT_EQ(EGifPutScreenDesc(gif, 12, 10, 2, 0, map), GIF_OK);
+  struct Image {
+    int left, top, width, height, disposal, color;
+  };
+  const Image images[] = {
+      {0, 0, 12, 10, DISPOSAL_UNSPECIFIED, 1},
+      {2, 3, 4, 2, DISPOSE_BACKGROUND, 2},
+      {7, 1, 3, 5, DISPOSE_PREVIOUS, 3},
+      {1, 6, 2, 2, DISPOSE_DO_NOT, 2},
+      {9, 8, 5, 5, DISPOSAL_UNSPECIFIED, 3},  // partly off the canvas
+  };
+  for (const Image& image : images) {
+    GraphicsControlBlock control{image.disposal, false, 4, 0};
+    GifByteType extension[4];
+    EGifGCBToExtension(&control, extension);
+    ASSERT_EQ(EGifPutExtension(gif, GRAPHICS_EXT_FUNC_CODE, 4, extension),
+              GIF_OK);
+    ASSERT_EQ(EGifPutImageDesc(gif, image.left, image.top, image.width,
+                               image.height, false, nullptr),
+              GIF_OK);
+    for (int y = 0; y < image.height; ++y) {
+      // Index 0, transparent, in every third pixel.
+      std::vector<GifPixelType> row(image.width);
+      for (int x = 0; x < image.width; ++x) {
+        row[x] = (x + y) % 3 == 0 ? 0 : image.color;
+      }
+      ASSERT_EQ(EGifPutLine(gif, row.data(), image.width), GIF_OK);
+    }
+  }
+  EGifCloseFile(gif, &error);
+  GifFreeMapObject(map);
+  const DecodedGif decoded = ReadGif(path);
+  GifFrameStream stream(ReadFile(path), path);
+  std::filesystem::remove(path);
+  ASSERT_EQ(stream.frame_count(), 5);
+  ASSERT_EQ(decoded.frames.size(), 5u);
+  ImageRgba previous(12, 10);
+  for (int f = 0; f < 5; ++f) {
+    ASSERT_TRUE(stream.Next()) << f;
+    EXPECT_EQ(stream.canvas().pixels, decoded.frames[f].pixels) << f;
+    EXPECT_EQ(stream.delay_cs(), 4);
+    const PixelRect changed = stream.changed();
+    int moved = 0;
+    for (int y = 0; y < 10; ++y) {
+      for (int x = 0; x < 12; ++x) {
+        if (stream.canvas().At(x, y) == previous.At(x, y)) continue;
+        ++moved;
+        EXPECT_TRUE(x >= changed.left && x <= changed.right &&
+                    y >= changed.top && y <= changed.bottom)
+            << "frame " << f << " pixel " << x << "," << y;
+      }
+    }
+    EXPECT_GT(moved, 0) << f;
+    EXPECT_LE(changed.right, 11);
+    EXPECT_LE(changed.bottom, 9);
+    previous = stream.canvas();
+  }
+  EXPECT_FALSE(stream.Next());
+  // The frame after a disposal to the background shows the cleared image
+  // (transparent black) where its own image does not draw.
+  EXPECT_EQ(decoded.frames[2].At(3, 3), (Color{0, 0, 0, 0}));
+  // The frame after a disposal to the previous one shows frame 1 again.
+  EXPECT_EQ(decoded.frames[3].At(8, 2), decoded.frames[1].At(8, 2));
 }
 
 }  // namespace
