@@ -50,12 +50,15 @@ def _as_folder(run: Any, folder: str) -> str:
 
 def check(golden: PathLike, run: Any, *, set: Optional[Mapping[str, Any]] = None,
           diff_dir: Optional[PathLike] = None, write_diffs: bool = True,
-          verbose: bool = False, include_timing: bool = False) -> Result:
+          verbose: bool = False, include_timing: bool = False,
+          allow_extra_columns: bool = False) -> Result:
     """Compares ``run`` (a run folder, a file, or a Run) with ``golden``.
 
     Timing data (``solve_us`` columns, ``solve_us_*`` and ``wall_s``
     metrics, ``figures/solve_time.*``) and the run manifest are not
     compared unless ``include_timing`` (timing) or ``snapshot.toml`` says so.
+    CSV columns are matched by name; with ``allow_extra_columns`` the
+    columns only one file has are reported instead of refused.
 
     A Run is saved to a temporary folder first; its diff figures go to
     ``diff_dir`` (default ``GOLDEN.snapshot-diff`` for a Run, the command
@@ -64,6 +67,8 @@ def check(golden: PathLike, run: Any, *, set: Optional[Mapping[str, Any]] = None
     from . import _toml_value  # the package's TOML writer
     golden = os.fspath(golden)
     assignments = [f"{k}={_toml_value(v)}" for k, v in (set or {}).items()]
+    if allow_extra_columns:
+        assignments.append("trajectory.allow_extra_columns=true")
     temporary = None
     try:
         if hasattr(run, "save"):

@@ -114,6 +114,7 @@ struct SnapshotFlags {
   bool quiet = false;
   bool update = false;  // `snapshot update` was given (else `check`)
   bool include_timing = false;  // compare and store timing data too
+  bool allow_extra_columns = false;
   // `snapshot replay GOLDEN`: the scenario (default GOLDEN/scenario.toml),
   // its overrides and the tolerances.
   bool replay = false;

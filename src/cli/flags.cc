@@ -226,6 +226,10 @@ CLI::App* AddSnapshotCommand(CLI::App* app, SnapshotFlags* flags) {
                   "Compare timing data too (solve_us columns, solve_us_* and "
                   "wall_s metrics, figures/solve_time.*), which differs "
                   "between any two runs that measured it");
+  check->add_flag("--allow-extra-columns", flags->allow_extra_columns,
+                  "Compare the CSV columns both files have and report those "
+                  "only one has, instead of refusing "
+                  "(trajectory.allow_extra_columns)");
   check->add_flag("-v,--verbose", flags->verbose,
                   "Print details of matching files too");
   check->add_flag("-q,--quiet", flags->quiet,

@@ -33,6 +33,7 @@ SnapshotOptions ResolveOptions(const SnapshotFlags& flags) {
     options.image.max_differing_fraction = flags.max_fraction;
   }
   if (flags.include_timing) options.IncludeTiming();
+  if (flags.allow_extra_columns) options.allow_extra_columns = true;
   return options;
 }
 

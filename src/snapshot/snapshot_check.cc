@@ -83,14 +83,38 @@ void CompareTrajectory(const fs::path& golden, const fs::path& fresh,
       largest_column = d.column;
     }
   }
+  const bool extra = !c.only_in_golden.empty() || !c.only_in_fresh.empty();
   const std::string shape = std::to_string(c.golden_rows) + " rows, " +
-                            std::to_string(c.columns.size()) + " columns";
+                            std::to_string(c.columns.size()) +
+                            (extra ? " common columns" : " columns");
+  // Columns only one file has (allowed by the options): said in both
+  // verdicts, never compared; the summary names the first few.
+  std::string extra_note;
+  const auto list_extra = [&c, out, &extra_note] {
+    for (const auto& [names, side] :
+         {std::pair{&c.only_in_golden, "only in golden:"},
+          std::pair{&c.only_in_fresh, "only in new:"}}) {
+      if (names->empty()) continue;
+      std::string line = side, brief = side;
+      for (std::size_t i = 0; i < names->size(); ++i) {
+        line += " " + (*names)[i];
+        if (i < 3) brief += " " + (*names)[i];
+      }
+      if (names->size() > 3) {
+        brief += " and " + std::to_string(names->size() - 3) + " more";
+      }
+      out->details.push_back(line + " (not compared)");
+      extra_note += "; " + brief;
+    }
+  };
   if (c.matches()) {
     out->status = SnapshotStatus::kMatch;
     out->summary = shape + " within tolerance" +
                    (largest_column.empty() ? std::string(" (identical)")
                                            : " (largest |Δ| " + Short(largest) +
                                                  " in " + largest_column + ")");
+    list_extra();
+    out->summary += extra_note;
     return;
   }
   out->status = SnapshotStatus::kDiffer;
@@ -134,6 +158,7 @@ void CompareTrajectory(const fs::path& golden, const fs::path& fresh,
     for (const std::string& column : ignored) line += " " + column;
     out->details.push_back(line);
   }
+  list_extra();
   if (diff_prefix.empty()) return;
   try {
     const TrajectoryRecord a = ParseTrajectoryCsv(golden_text, golden.string());

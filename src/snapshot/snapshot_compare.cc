@@ -41,26 +41,60 @@ bool ParseNumber(const std::string& cell, double* value) {
   return end == cell.c_str() + cell.size() && errno != ERANGE;
 }
 
-void CheckSameHeader(const CsvTable& golden, const std::string& golden_source,
-                     const CsvTable& fresh, const std::string& fresh_source) {
-  if (golden.header == fresh.header) return;
-  for (const std::string& column : golden.header) {
-    if (std::find(fresh.header.begin(), fresh.header.end(), column) ==
-        fresh.header.end()) {
-      throw InputError("cannot compare " + fresh_source + " with " +
-                       golden_source + ": it has no column '" + column + "'");
+// The index of `column` in `header`, or -1.
+int ColumnIndex(const std::vector<std::string>& header,
+                const std::string& column) {
+  const auto found = std::find(header.begin(), header.end(), column);
+  return found == header.end() ? -1 : static_cast<int>(found - header.begin());
+}
+
+void CheckNoDuplicateColumn(const CsvTable& table, const std::string& source) {
+  for (std::size_t c = 0; c < table.header.size(); ++c) {
+    if (ColumnIndex(table.header, table.header[c]) != static_cast<int>(c)) {
+      throw InputError(source + ":1: the column '" + table.header[c] +
+                       "' is named twice (columns are matched by name)");
     }
+  }
+}
+
+// For each golden column the fresh one of its name (-1 when it has none);
+// a column only in one file is refused unless `allow_extra` is set, when it
+// is listed in `only_in_golden` or `only_in_fresh`.
+std::vector<int> MatchColumns(const CsvTable& golden,
+                              const std::string& golden_source,
+                              const CsvTable& fresh,
+                              const std::string& fresh_source, bool allow_extra,
+                              TrajectoryComparison* result) {
+  CheckNoDuplicateColumn(golden, golden_source);
+  CheckNoDuplicateColumn(fresh, fresh_source);
+  const std::string hint =
+      " (--allow-extra-columns, or trajectory.allow_extra_columns = true in "
+      "snapshot.toml, compares the columns both files have)";
+  std::vector<int> fresh_index;
+  for (const std::string& column : golden.header) {
+    fresh_index.push_back(ColumnIndex(fresh.header, column));
+    if (fresh_index.back() >= 0) continue;
+    if (!allow_extra) {
+      throw InputError("cannot compare " + fresh_source + " with " +
+                       golden_source + ": it has no column '" + column + "'" +
+                       hint);
+    }
+    result->only_in_golden.push_back(column);
   }
   for (const std::string& column : fresh.header) {
-    if (std::find(golden.header.begin(), golden.header.end(), column) ==
-        golden.header.end()) {
+    if (ColumnIndex(golden.header, column) >= 0) continue;
+    if (!allow_extra) {
       throw InputError("cannot compare " + fresh_source + " with " +
                        golden_source + ": its column '" + column +
-                       "' is not in the golden file");
+                       "' is not in the golden file" + hint);
     }
+    result->only_in_fresh.push_back(column);
   }
-  throw InputError("cannot compare " + fresh_source + " with " + golden_source +
-                   ": the columns are in another order");
+  if (result->only_in_golden.size() == golden.header.size()) {
+    throw InputError("cannot compare " + fresh_source + " with " +
+                     golden_source + ": they have no column in common");
+  }
+  return fresh_index;
 }
 
 Json ParseJsonObject(const std::string& text, const std::string& source) {
@@ -90,7 +124,9 @@ void Flatten(const Json& object, const std::string& prefix,
 
 CsvTable ParseCsvTable(const std::string& text, const std::string& source) {
   CsvTable table;
-  std::size_t start = 0;
+  // A UTF-8 byte order mark (spreadsheet programs write one) is not part
+  // of the first column's name.
+  std::size_t start = text.rfind("\xEF\xBB\xBF", 0) == 0 ? 3 : 0;
   int line = 0;
   while (start < text.size()) {
     std::size_t end = text.find('\n', start);
@@ -149,11 +185,14 @@ TrajectoryComparison CompareTrajectoryCsv(const std::string& golden_text,
                                           const SnapshotOptions& options) {
   const CsvTable golden = ParseCsvTable(golden_text, golden_source);
   const CsvTable fresh = ParseCsvTable(fresh_text, fresh_source);
-  CheckSameHeader(golden, golden_source, fresh, fresh_source);
+  TrajectoryComparison result;
+  const std::vector<int> fresh_index =
+      MatchColumns(golden, golden_source, fresh, fresh_source,
+                   options.allow_extra_columns, &result);
   for (const auto& [column, tolerance] : options.columns) {
     (void)tolerance;
-    if (std::find(golden.header.begin(), golden.header.end(), column) ==
-        golden.header.end()) {
+    if (ColumnIndex(golden.header, column) < 0 &&
+        ColumnIndex(fresh.header, column) < 0) {
       std::string message = "snapshot options: trajectory.columns." + column +
                             ": " + golden_source + " has no such column";
       const std::string closest = ClosestMatch(column, golden.header);
@@ -162,18 +201,17 @@ TrajectoryComparison CompareTrajectoryCsv(const std::string& golden_text,
     }
   }
 
-  TrajectoryComparison result;
   result.golden_rows = static_cast<int>(golden.rows.size());
   result.fresh_rows = static_cast<int>(fresh.rows.size());
-  const auto step_column =
-      std::find(golden.header.begin(), golden.header.end(), "step");
+  const int golden_step = ColumnIndex(golden.header, "step");
+  const int fresh_step = ColumnIndex(fresh.header, "step");
   const std::size_t rows = std::max(golden.rows.size(), fresh.rows.size());
   auto step_of = [&](std::size_t row) -> long long {
-    const CsvTable& table = row < golden.rows.size() ? golden : fresh;
+    const bool in_golden = row < golden.rows.size();
+    const int column = in_golden ? golden_step : fresh_step;
     double step = 0.0;
-    if (step_column != golden.header.end() &&
-        ParseNumber(table.rows[row][step_column - golden.header.begin()],
-                    &step)) {
+    if (golden_step >= 0 && fresh_step >= 0 &&
+        ParseNumber((in_golden ? golden : fresh).rows[row][column], &step)) {
       return static_cast<long long>(step);
     }
     return static_cast<long long>(row);
@@ -182,6 +220,8 @@ TrajectoryComparison CompareTrajectoryCsv(const std::string& golden_text,
   std::size_t first_row = rows;
   const std::size_t common = std::min(golden.rows.size(), fresh.rows.size());
   for (std::size_t c = 0; c < golden.header.size(); ++c) {
+    const int f = fresh_index[c];
+    if (f < 0) continue;
     ColumnDeviation deviation;
     deviation.column = golden.header[c];
     deviation.ignored = options.IgnoresColumn(deviation.column);
@@ -189,7 +229,7 @@ TrajectoryComparison CompareTrajectoryCsv(const std::string& golden_text,
     if (!deviation.ignored) {
       for (std::size_t row = 0; row < common; ++row) {
         const std::string& a = golden.rows[row][c];
-        const std::string& b = fresh.rows[row][c];
+        const std::string& b = fresh.rows[row][f];
         if (a == b) continue;
         double x = 0.0, y = 0.0;
         bool exceeds = true;

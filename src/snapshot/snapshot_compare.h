@@ -6,7 +6,8 @@
 // with timing data removed, that `snapshot update` writes.
 //
 // Anything that makes two files incomparable (unreadable text, different
-// columns or keys) throws InputError with one message naming the file.
+// columns, unless allowed, or keys) throws InputError with one message
+// naming the file.
 #ifndef SAFETRACK_SRC_SNAPSHOT_SNAPSHOT_COMPARE_H_
 #define SAFETRACK_SRC_SNAPSHOT_SNAPSHOT_COMPARE_H_
 
@@ -46,7 +47,12 @@ struct ColumnDeviation {
 struct TrajectoryComparison {
   int golden_rows = 0;
   int fresh_rows = 0;
-  std::vector<ColumnDeviation> columns;  // in header order
+  // The columns both files have, in the golden's order.
+  std::vector<ColumnDeviation> columns;
+  // With options.allow_extra_columns, the columns only one file has (in
+  // its order); not compared, and no reason for a mismatch.
+  std::vector<std::string> only_in_golden;
+  std::vector<std::string> only_in_fresh;
   // The first step where some compared column is out of tolerance (the
   // first extra row if only the lengths differ), and that column.
   long long first_diverging_step = -1;
@@ -54,9 +60,11 @@ struct TrajectoryComparison {
   bool matches() const;
 };
 
-// Rows are named by their `step` cell when the table has one, else by
-// their index. Throws InputError if the headers differ or a column named in
-// options.columns does not exist.
+// Columns are matched by name, in any order. Rows are named by their `step`
+// cell when both tables have one, else by their index. Throws InputError
+// if a column is only in one file (unless options.allow_extra_columns), a
+// header names a column twice, or a column named in options.columns is in
+// neither file.
 TrajectoryComparison CompareTrajectoryCsv(const std::string& golden_text,
                                           const std::string& golden_source,
                                           const std::string& fresh_text,

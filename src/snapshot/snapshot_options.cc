@@ -50,7 +50,6 @@ void ReadNumbersSection(const TomlSection& section,
                         std::string_view per_name_key, Tolerance* defaults,
                         std::vector<std::string>* ignored,
                         std::map<std::string, Tolerance>* per_name) {
-  section.AllowOnly({"abs", "rel", "ignore", per_name_key});
   if (section.Has("abs")) defaults->abs = section.NumberAtLeast("abs", 0.0);
   if (section.Has("rel")) defaults->rel = section.NumberAtLeast("rel", 0.0);
   if (section.Has("ignore")) *ignored = ReadPatterns(section, "ignore");
@@ -82,14 +81,21 @@ void ApplyTable(const toml::table& root, const std::string& source,
     }
   }
   if (top.Has("trajectory")) {
-    ReadNumbersSection(top.Child(top.Table("trajectory"), "trajectory"),
-                       "columns", &options->trajectory,
+    const TomlSection trajectory =
+        top.Child(top.Table("trajectory"), "trajectory");
+    trajectory.AllowOnly(
+        {"abs", "rel", "ignore", "columns", "allow_extra_columns"});
+    if (trajectory.Has("allow_extra_columns")) {
+      options->allow_extra_columns = trajectory.Bool("allow_extra_columns");
+    }
+    ReadNumbersSection(trajectory, "columns", &options->trajectory,
                        &options->ignored_columns, &options->columns);
   }
   if (top.Has("metrics")) {
-    ReadNumbersSection(top.Child(top.Table("metrics"), "metrics"), "keys",
-                       &options->metrics, &options->ignored_metrics,
-                       &options->metric_keys);
+    const TomlSection metrics = top.Child(top.Table("metrics"), "metrics");
+    metrics.AllowOnly({"abs", "rel", "ignore", "keys"});
+    ReadNumbersSection(metrics, "keys", &options->metrics,
+                       &options->ignored_metrics, &options->metric_keys);
   }
   if (top.Has("image")) {
     const TomlSection image = top.Child(top.Table("image"), "image");

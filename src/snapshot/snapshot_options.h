@@ -16,6 +16,8 @@
 //   abs = 5e-4                   # SI units (m, rad, s, m/s, rad/s)
 //   rel = 1e-6
 //   ignore = ["solve_us"]
+//   allow_extra_columns = false  # true: columns only in one file are
+//                                # reported, the common ones compared
 //   [trajectory.columns.w]       # any column; unset keys come from above
 //   abs = 2e-3
 //   [metrics]
@@ -82,6 +84,10 @@ struct SnapshotOptions {
   // section's default (`trajectory`, `metrics`).
   std::map<std::string, Tolerance> columns;
   std::vector<std::string> ignored_columns{std::string(kTimingColumns[0])};
+  // Columns are matched by name, in any order. A column only in the golden
+  // or only in the new file makes them incomparable unless this is set;
+  // then it is reported and the common columns are compared.
+  bool allow_extra_columns = false;
   Tolerance metrics{1e-4, 1e-4};
   std::map<std::string, Tolerance> metric_keys;
   std::vector<std::string> ignored_metrics{std::string(kTimingMetrics[0]),

@@ -63,6 +63,24 @@ copy columns
 cut -d, -f1-14 "$work/golden/trajectory.csv" >"$work/columns/trajectory.csv"
 expect_exit 2 "different columns" -- "$SAFETRACK" snapshot check "$work/golden" "$work/columns"
 expect_stderr "it has no column 'w_cmd'"
+# Foreign trajectories: columns by name in any order; columns only one file
+# has are refused, or with --allow-extra-columns reported and the common
+# columns compared.
+mkdir -p "$work/foreign"
+printf 'x,y,theta,speed\n0,0,0,1\n1,0.5,0.1,1\n' >"$work/foreign/golden.csv"
+printf 'theta,y,x\n0,0,0\n0.1,0.5,1.0000001\n' >"$work/foreign/reordered.csv"
+printf 'theta,y,x,yaw\n0,0,0,5\n0.1,0.5,1.0000001,6\n' >"$work/foreign/extra.csv"
+printf 'theta,y,x,yaw\n0,0,0,5\n0.1,0.7,1,6\n' >"$work/foreign/moved.csv"
+expect_exit 2 "a column only in the golden" -- "$SAFETRACK" snapshot check "$work/foreign/golden.csv" "$work/foreign/reordered.csv"
+expect_stderr "it has no column 'speed' (--allow-extra-columns"
+expect_exit 0 "columns in another order, extra ones allowed" -- "$SAFETRACK" snapshot check \
+  "$work/foreign/golden.csv" "$work/foreign/extra.csv" --allow-extra-columns
+expect_stdout "3 common columns within tolerance (largest |Δ| 1e-07 in x); only in golden: speed; only in new: yaw"
+expect_exit 1 "a common column moved" -- "$SAFETRACK" snapshot check \
+  "$work/foreign/golden.csv" "$work/foreign/moved.csv" --set trajectory.allow_extra_columns=true --no-diff
+expect_stdout "first divergence at step 1 in y"
+expect_stdout "only in new: yaw (not compared)"
+
 copy broken
 echo "not a png" >"$work/broken/frame.png"
 expect_exit 2 "unreadable image" -- "$SAFETRACK" snapshot check "$work/golden" "$work/broken"

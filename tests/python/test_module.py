@@ -201,3 +201,17 @@ def test_snapshots_of_runs_from_python(tmp_path):
     assert not snapshot.check(golden, tmp_path / "other", write_diffs=False)
     with pytest.raises(ValueError, match="nowhere"):
         snapshot.check(tmp_path / "nowhere", run)
+
+
+def test_snapshots_of_foreign_csvs_by_column_name(tmp_path):
+    from safetrack import snapshot
+    golden = tmp_path / "golden.csv"
+    golden.write_text("x,y,speed\n0,0,1\n1,2,1\n")
+    log = tmp_path / "log.csv"
+    log.write_text("yaw,y,x\n5,0,0\n6,2,1\n")
+    refused = snapshot.check(golden, log)
+    assert refused.status == "error"
+    assert "it has no column 'speed' (--allow-extra-columns" in str(refused)
+    result = snapshot.check(golden, log, allow_extra_columns=True)
+    assert result, str(result)
+    assert "only in golden: speed; only in new: yaw" in str(result)

@@ -143,6 +143,71 @@ TEST(SnapshotCompareTest, DifferentColumnsOrKeysCannotBeCompared) {
       InputError);
 }
 
+// Foreign trajectories: columns are found by name, in any order, and rows
+// are named by each file's own step column.
+TEST(SnapshotCompareTest, ColumnsAreMatchedByName) {
+  const std::string golden = "step,x,y,theta\n0,0,0,0\n1,1,0.5,0.1\n";
+  const TrajectoryComparison same = CompareTrajectoryCsv(
+      golden, "g.csv", "theta,y,step,x\n0,0,0,0\n0.1,0.5,1,1\n", "n.csv",
+      SnapshotOptions());
+  EXPECT_TRUE(same.matches());
+  ASSERT_EQ(same.columns.size(), 4u);
+  EXPECT_EQ(same.columns[1].column, "x");  // the golden's order
+  const TrajectoryComparison moved =
+      CompareTrajectoryCsv("step,x\n7,1\n8,2\n", "g.csv",
+                           "x,step\n1,7\n2.01,8\n", "n.csv", SnapshotOptions());
+  EXPECT_FALSE(moved.matches());
+  EXPECT_EQ(moved.first_diverging_step, 8);  // the step cell, not the row
+  EXPECT_EQ(moved.first_diverging_column, "x");
+  EXPECT_NEAR(Column(moved, "x").largest, 0.01, 1e-12);
+  // A spreadsheet's byte order mark is not part of the first name.
+  EXPECT_TRUE(CompareTrajectoryCsv(golden, "g.csv",
+                                   "\xEF\xBB\xBFstep,x,y,theta\n0,0,0,0\n1,"
+                                   "1,0.5,0.1\n",
+                                   "n.csv", SnapshotOptions())
+                  .matches());
+}
+
+TEST(SnapshotCompareTest, ExtraColumnsAreReportedWhenAllowed) {
+  const std::string golden = "x,y,speed\n0,0,1\n1,2,1\n";
+  const std::string fresh = "yaw,y,x,covariance\n5,0,0,1\n6,2,1,1\n";
+  try {
+    CompareTrajectoryCsv(golden, "g.csv", fresh, "n.csv", SnapshotOptions());
+    ADD_FAILURE() << "no error";
+  } catch (const InputError& error) {
+    const std::string message = error.what();
+    EXPECT_NE(message.find("cannot compare n.csv with g.csv: it has no column "
+                           "'speed' (--allow-extra-columns"),
+              std::string::npos)
+        << message;
+  }
+  SnapshotOptions allow;
+  allow.allow_extra_columns = true;
+  const TrajectoryComparison c =
+      CompareTrajectoryCsv(golden, "g.csv", fresh, "n.csv", allow);
+  EXPECT_TRUE(c.matches());
+  ASSERT_EQ(c.columns.size(), 2u);
+  EXPECT_EQ(c.only_in_golden, std::vector<std::string>{"speed"});
+  EXPECT_EQ(c.only_in_fresh, (std::vector<std::string>{"yaw", "covariance"}));
+  // The common columns are still compared.
+  const TrajectoryComparison moved = CompareTrajectoryCsv(
+      golden, "g.csv", "yaw,y,x\n5,0,0\n6,2.5,1\n", "n.csv", allow);
+  EXPECT_FALSE(moved.matches());
+  EXPECT_EQ(moved.first_diverging_column, "y");
+  // Nothing in common, or a column named twice, cannot be compared at all.
+  EXPECT_THROW(
+      CompareTrajectoryCsv(golden, "g.csv", "a,b\n1,2\n", "n.csv", allow),
+      InputError);
+  try {
+    CompareTrajectoryCsv(golden, "g.csv", "x,y,x\n1,2,3\n", "n.csv", allow);
+    ADD_FAILURE() << "no error";
+  } catch (const InputError& error) {
+    EXPECT_EQ(std::string(error.what()),
+              "n.csv:1: the column 'x' is named twice (columns are matched by "
+              "name)");
+  }
+}
+
 TEST(SnapshotCompareTest, DifferentLengthsDivergeAtTheFirstExtraRow) {
   const TrajectoryComparison c = CompareTrajectoryCsv(
       "step,x\n0,1\n1,2\n", "g.csv", "step,x\n0,1\n1,2\n2,3\n", "n.csv",
