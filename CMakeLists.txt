@@ -184,7 +184,8 @@ add_library(safetrack_render STATIC
   render/report/run_report.cc
   render/snapshot/snapshot_diff.cc
   render/snapshot/snapshot_image_files.cc
-  render/snapshot/snapshot_overlay.cc)
+  render/snapshot/snapshot_overlay.cc
+  render/snapshot/snapshot_page.cc)
 target_include_directories(safetrack_render PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/safetrack>)

@@ -33,6 +33,8 @@
 #include "render/gl/gl_view3d.h"
 #endif
 #include "render/snapshot/snapshot_image_files.h"
+#include "render/snapshot/snapshot_page.h"
+#include "src/base/files.h"
 #include "src/base/input_error.h"
 #include "src/base/interrupt.h"
 #include "src/control/gpi/gpi_controller.h"
@@ -689,12 +691,14 @@ PYBIND11_MODULE(_safetrack, m) {
 
   // A snapshot check as `safetrack snapshot check` makes it: tolerances
   // from GOLDEN/snapshot.toml, then the assignments; returns the status
-  // ("match", "differ" or "error"), the report and the diff folder.
+  // ("match", "differ" or "error"), the report, the diff folder and the
+  // review page (written when `html_folder` is given, else "").
   m.def("snapshot_check", [](const std::string& golden,
                              const std::string& fresh,
                              const std::vector<std::string>& assignments,
                              const std::string& diff_folder, bool write_diffs,
-                             bool verbose, bool include_timing) {
+                             bool verbose, bool include_timing,
+                             const std::string& html_folder) {
     SnapshotCheckOptions options;
     options.tolerances = LoadSnapshotOptions(golden);
     for (const std::string& assignment : assignments) {
@@ -703,17 +707,23 @@ PYBIND11_MODULE(_safetrack, m) {
     if (include_timing) options.tolerances.IncludeTiming();
     options.diff_folder = diff_folder;
     options.write_diffs = write_diffs;
+    options.keep_figures = !html_folder.empty();
+    const std::string page =
+        html_folder.empty()
+            ? ""
+            : (std::filesystem::path(html_folder) / "index.html").string();
     SnapshotCheckResult result;
     {
       InterruptScope interrupt;
       py::gil_scoped_release release;
       result = CheckSnapshot(golden, fresh, options, SnapshotImageFiles());
+      if (!page.empty()) WriteFileAtomically(page, FormatSnapshotPage(result));
     }
     const std::string report = FormatSnapshotReport(result, verbose);
     const char* status = result.status() == SnapshotStatus::kMatch    ? "match"
                          : result.status() == SnapshotStatus::kDiffer ? "differ"
                                                                       : "error";
-    return py::make_tuple(status, report, result.diff_folder);
+    return py::make_tuple(status, report, result.diff_folder, page);
   });
   m.def("snapshot_update", [](const std::string& golden,
                               const std::string& fresh, bool include_timing) {

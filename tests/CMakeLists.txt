@@ -122,6 +122,11 @@ safetrack_shell_test(report_cli_test)
 safetrack_shell_test(report_html_chromium_test)
 set_tests_properties(report_html_chromium_test PROPERTIES SKIP_RETURN_CODE 77
   TIMEOUT 180)
+# snapshot check --html: the review page in headless Chromium (images, no
+# script, failing files first, the toggle without a script, the JUnit link).
+safetrack_shell_test(snapshot_html_chromium_test)
+set_tests_properties(snapshot_html_chromium_test PROPERTIES SKIP_RETURN_CODE 77
+  TIMEOUT 180)
 
 # Sweeps end to end: a sweep killed with SIGKILL resumes, merge refuses bad
 # shard sets; and a real one-node Slurm cluster (slurm-wlm and munge on

@@ -25,10 +25,12 @@ PathLike = Union[str, os.PathLike]
 class Result:
     """A check's outcome: truthy when every compared file matches."""
 
-    def __init__(self, status: str, report: str, diff_folder: str) -> None:
+    def __init__(self, status: str, report: str, diff_folder: str,
+                 page: str = "") -> None:
         self.status = status            # "match", "differ" or "error"
         self.report = report            # the command line's report
         self.diff_folder = diff_folder  # where the diff figures went, or ""
+        self.page = page                # the review page (html=), or ""
 
     def __bool__(self) -> bool:
         return self.status == "match"
@@ -51,7 +53,8 @@ def _as_folder(run: Any, folder: str) -> str:
 def check(golden: PathLike, run: Any, *, set: Optional[Mapping[str, Any]] = None,
           diff_dir: Optional[PathLike] = None, write_diffs: bool = True,
           verbose: bool = False, include_timing: bool = False,
-          allow_extra_columns: bool = False) -> Result:
+          allow_extra_columns: bool = False,
+          html: Optional[PathLike] = None) -> Result:
     """Compares ``run`` (a run folder, a file, or a Run) with ``golden``.
 
     Timing data (``solve_us`` columns, ``solve_us_*`` and ``wall_s``
@@ -59,6 +62,11 @@ def check(golden: PathLike, run: Any, *, set: Optional[Mapping[str, Any]] = None
     compared unless ``include_timing`` (timing) or ``snapshot.toml`` says so.
     CSV columns are matched by name; with ``allow_extra_columns`` the
     columns only one file has are reported instead of refused.
+
+    ``html`` names a folder for the review page (``html/index.html``, as
+    ``--html`` writes it): every file's verdict, its largest differences
+    and golden | new | diff images, failing files first; ``Result.page``
+    is its path.
 
     A Run is saved to a temporary folder first; its diff figures go to
     ``diff_dir`` (default ``GOLDEN.snapshot-diff`` for a Run, the command
@@ -78,10 +86,11 @@ def check(golden: PathLike, run: Any, *, set: Optional[Mapping[str, Any]] = None
                 diff_dir = golden.rstrip("/") + ".snapshot-diff"
         else:
             fresh = os.fspath(run)
-        status, report, folder = _safetrack.snapshot_check(
+        status, report, folder, page = _safetrack.snapshot_check(
             golden, fresh, assignments, os.fspath(diff_dir or ""),
-            write_diffs, verbose, include_timing)
-        return Result(status, report, folder)
+            write_diffs, verbose, include_timing,
+            os.fspath(html) if html is not None else "")
+        return Result(status, report, folder, page)
     finally:
         if temporary is not None:
             shutil.rmtree(temporary, ignore_errors=True)

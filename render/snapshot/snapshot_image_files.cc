@@ -50,25 +50,21 @@ class FrameSource {
   bool png_read_ = false;
 };
 
-// Writes the diff figures of the frames `a` (golden) and `b` (new).
-void WriteDiffFigures(const ImageRgba& a, const ImageRgba& b,
-                      int pixel_threshold, const std::string& diff_prefix,
-                      std::vector<std::string>* written) {
+// The figures of the frames `a` (golden) and `b` (new).
+void AddFigures(const ImageRgba& a, const ImageRgba& b, int pixel_threshold,
+                ImageFileComparison* result) {
   const ImageRgba diff = MakeDiffImage(a, b, pixel_threshold);
-  const std::string diff_path = diff_prefix + ".diff.png";
-  const std::string side_path = diff_prefix + ".side_by_side.png";
-  WritePng(diff_path, diff);
-  WritePng(side_path, MakeSideBySide(a, b, diff));
-  written->push_back(diff_path);
-  written->push_back(side_path);
+  result->golden_png = EncodePng(a);
+  result->fresh_png = EncodePng(b);
+  result->diff_png = EncodePng(diff);
+  result->side_by_side_png = EncodePng(MakeSideBySide(a, b, diff));
 }
 
 }  // namespace
 
 ImageFileComparison SnapshotImageFiles::CompareImageFiles(
     const std::string& golden_path, const std::string& fresh_path,
-    const ImageTolerance& tolerance, const std::string& diff_prefix,
-    std::vector<std::string>* written) const {
+    const ImageTolerance& tolerance, bool figures) const {
   if (IsGif(golden_path) != IsGif(fresh_path)) {
     throw InputError("cannot compare " + fresh_path + " with " + golden_path +
                      ": one is a GIF and the other is not");
@@ -120,7 +116,7 @@ ImageFileComparison SnapshotImageFiles::CompareImageFiles(
       result.worst_frame = f;
       result.worst_fraction = d.differing_fraction;
       // Kept for the diff figures: two canvases more, whatever the length.
-      if (!diff_prefix.empty()) {
+      if (figures) {
         worst_golden = golden.frame();
         worst_fresh = fresh.frame();
       }
@@ -133,25 +129,21 @@ ImageFileComparison SnapshotImageFiles::CompareImageFiles(
     }
   }
   result.matches = result.worst_fraction <= tolerance.max_differing_fraction;
-  if (!result.matches && !diff_prefix.empty()) {
-    WriteDiffFigures(worst_golden, worst_fresh, tolerance.pixel_threshold,
-                     diff_prefix, written);
+  if (!result.matches && figures) {
+    AddFigures(worst_golden, worst_fresh, tolerance.pixel_threshold, &result);
   }
   return result;
 }
 
-void SnapshotImageFiles::WriteTrajectoryOverlay(
+std::string SnapshotImageFiles::TrajectoryOverlayPng(
     const TrajectoryRecord& golden, const TrajectoryRecord& fresh,
-    const World* world, long long first_diverging_step,
-    const std::string& png_path) const {
+    const World* world, long long first_diverging_step) const {
   FigureFileOptions options;
   options.formats = {FigureFormat::kPng};
   options.title = "snapshot trajectory overlay";
-  WriteFileAtomically(
-      png_path,
-      RenderFigureBytes(BuildFigureScene(TrajectoryOverlayFigure(
-                            golden, fresh, world, first_diverging_step)),
-                        FigureFormat::kPng, options));
+  return RenderFigureBytes(BuildFigureScene(TrajectoryOverlayFigure(
+                               golden, fresh, world, first_diverging_step)),
+                           FigureFormat::kPng, options);
 }
 
 }  // namespace safetrack

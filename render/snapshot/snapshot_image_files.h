@@ -5,7 +5,6 @@
 #define SAFETRACK_RENDER_SNAPSHOT_SNAPSHOT_IMAGE_FILES_H_
 
 #include <string>
-#include <vector>
 
 #include "src/snapshot/snapshot_images.h"
 
@@ -13,14 +12,13 @@ namespace safetrack {
 
 class SnapshotImageFiles final : public SnapshotImages {
  public:
-  ImageFileComparison CompareImageFiles(
-      const std::string& golden_path, const std::string& fresh_path,
-      const ImageTolerance& tolerance, const std::string& diff_prefix,
-      std::vector<std::string>* written) const override;
-  void WriteTrajectoryOverlay(const TrajectoryRecord& golden,
-                              const TrajectoryRecord& fresh, const World* world,
-                              long long first_diverging_step,
-                              const std::string& png_path) const override;
+  ImageFileComparison CompareImageFiles(const std::string& golden_path,
+                                        const std::string& fresh_path,
+                                        const ImageTolerance& tolerance,
+                                        bool figures) const override;
+  std::string TrajectoryOverlayPng(
+      const TrajectoryRecord& golden, const TrajectoryRecord& fresh,
+      const World* world, long long first_diverging_step) const override;
 };
 
 }  // namespace safetrack

@@ -103,6 +103,7 @@ struct SnapshotFlags {
   std::string run;
   std::string junit;
   std::string diff_folder;
+  std::string html_folder;             // --html: the review page's folder
   std::vector<std::string> overrides;  // --set, snapshot.toml keys
   std::vector<std::string> ignore;
   double abs = -1.0;  // negative: not given
@@ -112,7 +113,7 @@ struct SnapshotFlags {
   bool no_diff = false;
   bool verbose = false;
   bool quiet = false;
-  bool update = false;  // `snapshot update` was given (else `check`)
+  bool update = false;          // `snapshot update` was given (else `check`)
   bool include_timing = false;  // compare and store timing data too
   bool allow_extra_columns = false;
   // `snapshot replay GOLDEN`: the scenario (default GOLDEN/scenario.toml),

@@ -226,6 +226,11 @@ CLI::App* AddSnapshotCommand(CLI::App* app, SnapshotFlags* flags) {
                   "Compare timing data too (solve_us columns, solve_us_* and "
                   "wall_s metrics, figures/solve_time.*), which differs "
                   "between any two runs that measured it");
+  check->add_option("--html", flags->html_folder,
+                    "Also write a review page, DIR/index.html: one "
+                    "self-contained file with every file's verdict, its "
+                    "largest differences, and golden | new | diff images "
+                    "(failing files first)");
   check->add_flag("--allow-extra-columns", flags->allow_extra_columns,
                   "Compare the CSV columns both files have and report those "
                   "only one has, instead of refusing "

@@ -2,6 +2,7 @@
 #include <iostream>
 
 #include "render/snapshot/snapshot_image_files.h"
+#include "render/snapshot/snapshot_page.h"
 #include "src/base/files.h"
 #include "src/base/input_error.h"
 #include "src/cli/commands.h"
@@ -42,12 +43,18 @@ int RunCheck(const SnapshotFlags& flags) {
   options.tolerances = ResolveOptions(flags);
   options.diff_folder = flags.diff_folder;
   options.write_diffs = !flags.no_diff;
+  options.keep_figures = !flags.html_folder.empty();
   const SnapshotCheckResult result =
       CheckSnapshot(flags.golden, flags.run, options, SnapshotImageFiles());
   const std::string report = FormatSnapshotReport(result, flags.verbose);
+  const std::string page =
+      flags.html_folder.empty()
+          ? ""
+          : (fs::path(flags.html_folder) / "index.html").string();
+  if (!page.empty()) WriteFileAtomically(page, FormatSnapshotPage(result));
   if (!flags.junit.empty()) {
-    WriteFileAtomically(flags.junit,
-                        FormatJunitXml(result, "snapshot " + result.golden));
+    WriteFileAtomically(
+        flags.junit, FormatJunitXml(result, "snapshot " + result.golden, page));
   }
   if (!result.diff_folder.empty()) {
     WriteFileAtomically((fs::path(result.diff_folder) / "report.txt").string(),

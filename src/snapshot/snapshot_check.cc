@@ -67,9 +67,31 @@ std::optional<World> WorldNear(const fs::path& fresh_csv,
   return std::nullopt;
 }
 
+// Where a mismatch's figures go: files under a prefix (none when it is
+// empty) and, for the review page, the result itself.
+struct FigureTargets {
+  std::string diff_prefix;
+  bool keep = false;
+  bool wanted() const { return keep || !diff_prefix.empty(); }
+};
+
+// Writes `png` as diff_prefix + suffix when there are both, and keeps it
+// in the result under `role` when asked (an empty role: only written, an
+// empty suffix: only kept).
+void AddFigure(const FigureTargets& targets, const std::string& suffix,
+               const std::string& role, const std::string& png,
+               SnapshotFileResult* out) {
+  if (!targets.diff_prefix.empty() && !suffix.empty()) {
+    const std::string path = targets.diff_prefix + suffix;
+    WriteFileAtomically(path, png);
+    out->written.push_back(path);
+  }
+  if (targets.keep && !role.empty()) out->figures.push_back({role, png});
+}
+
 void CompareTrajectory(const fs::path& golden, const fs::path& fresh,
                        const SnapshotOptions& options,
-                       const std::string& diff_prefix,
+                       const FigureTargets& targets,
                        const SnapshotImages& images, SnapshotFileResult* out) {
   const std::string golden_text = ReadFile(golden.string());
   const std::string fresh_text = ReadFile(fresh.string());
@@ -128,6 +150,8 @@ void CompareTrajectory(const fs::path& golden, const fs::path& fresh,
   out->details.push_back(Pad("column", 14) + Pad("largest |Δ|", 13) +
                          Pad("at step", 9) + Pad("golden → new", 44) +
                          "allowed there   rows out");
+  out->table.push_back({"column", "largest |Δ|", "at step", "golden", "new",
+                        "allowed there", "rows out", "first out at step"});
   std::vector<std::string> ignored;
   for (const ColumnDeviation& d : c.columns) {
     if (d.ignored) {
@@ -152,6 +176,13 @@ void CompareTrajectory(const fs::path& golden, const fs::path& fresh,
         (d.exceeding_rows > 0
              ? " (first at step " + std::to_string(d.first_exceeding_step) + ")"
              : ""));
+    out->table.push_back(
+        {d.column, numeric ? Short(d.largest) : "text",
+         std::to_string(d.largest_step), d.golden_cell, d.fresh_cell,
+         numeric ? Short(d.tolerance.Bound(golden_value, fresh_value))
+                 : "equal",
+         std::to_string(d.exceeding_rows),
+         d.exceeding_rows > 0 ? std::to_string(d.first_exceeding_step) : ""});
   }
   if (!ignored.empty()) {
     std::string line = "not compared:";
@@ -159,15 +190,15 @@ void CompareTrajectory(const fs::path& golden, const fs::path& fresh,
     out->details.push_back(line);
   }
   list_extra();
-  if (diff_prefix.empty()) return;
+  if (!targets.wanted()) return;
   try {
     const TrajectoryRecord a = ParseTrajectoryCsv(golden_text, golden.string());
     const TrajectoryRecord b = ParseTrajectoryCsv(fresh_text, fresh.string());
-    const std::string overlay = diff_prefix + ".overlay.png";
     const std::optional<World> world = WorldNear(fresh, golden);
-    images.WriteTrajectoryOverlay(a, b, world ? &*world : nullptr,
-                                  c.first_diverging_step, overlay);
-    out->written.push_back(overlay);
+    AddFigure(targets, ".overlay.png", "overlay",
+              images.TrajectoryOverlayPng(a, b, world ? &*world : nullptr,
+                                          c.first_diverging_step),
+              out);
   } catch (const InputError&) {
     // Not a trajectory record (another CSV): no overlay figure.
   }
@@ -192,6 +223,7 @@ void CompareMetrics(const fs::path& golden, const fs::path& fresh,
                                    : " (" + std::to_string(c.changes.size()) +
                                          " moved slightly)");
   if (exceeding == 0) return;
+  out->table.push_back({"key", "golden", "new", "|Δ|", "allowed", "unit"});
   for (const MetricChange& change : c.changes) {
     const std::string unit = MetricUnit(change.key);
     std::string line =
@@ -208,17 +240,31 @@ void CompareMetrics(const fs::path& golden, const fs::path& fresh,
     }
     if (!change.exceeds) line += "  (within tolerance)";
     out->details.push_back(line);
+    double a = 0.0, b = 0.0;
+    std::sscanf(change.golden.c_str(), "%lf", &a);
+    std::sscanf(change.fresh.c_str(), "%lf", &b);
+    const bool numeric = !std::isnan(change.difference);
+    out->table.push_back(
+        {change.key, change.golden, change.fresh,
+         numeric ? Short(change.difference) : "",
+         numeric ? Short(change.tolerance.Bound(a, b)) : "equal", unit});
   }
 }
 
 void CompareImage(const fs::path& golden, const fs::path& fresh,
-                  const ImageTolerance& tolerance,
-                  const std::string& diff_prefix, const SnapshotImages& images,
-                  SnapshotFileResult* out) {
+                  const ImageTolerance& tolerance, const FigureTargets& targets,
+                  const SnapshotImages& images, SnapshotFileResult* out) {
   const ImageFileComparison c = images.CompareImageFiles(
-      golden.string(), fresh.string(), tolerance, diff_prefix, &out->written);
+      golden.string(), fresh.string(), tolerance, targets.wanted());
   out->status = c.matches ? SnapshotStatus::kMatch : SnapshotStatus::kDiffer;
   const bool animated = out->kind == SnapshotKind::kAnimation;
+  if (!c.diff_png.empty()) {
+    if (animated) out->worst_frame = c.worst_frame;
+    AddFigure(targets, "", "golden", c.golden_png, out);
+    AddFigure(targets, "", "new", c.fresh_png, out);
+    AddFigure(targets, ".diff.png", "diff", c.diff_png, out);
+    AddFigure(targets, ".side_by_side.png", "", c.side_by_side_png, out);
+  }
   if (c.width != c.fresh_width || c.height != c.fresh_height) {
     out->summary = "size " + std::to_string(c.width) + "x" +
                    std::to_string(c.height) + " → " +
@@ -264,8 +310,10 @@ SnapshotFileResult CompareOne(const fs::path& golden, const fs::path& fresh,
   result.name = name;
   result.kind = *SnapshotKindOf(name);
   const auto start = std::chrono::steady_clock::now();
-  const std::string prefix =
+  FigureTargets targets;
+  targets.diff_prefix =
       options.write_diffs ? (diff_folder / name).string() : "";
+  targets.keep = options.keep_figures;
   try {
     if (!fs::is_regular_file(fresh)) {
       throw InputError("missing file: " + fresh.string() + " (the golden has " +
@@ -273,7 +321,7 @@ SnapshotFileResult CompareOne(const fs::path& golden, const fs::path& fresh,
     }
     switch (result.kind) {
       case SnapshotKind::kTrajectory:
-        CompareTrajectory(golden, fresh, options.tolerances, prefix, images,
+        CompareTrajectory(golden, fresh, options.tolerances, targets, images,
                           &result);
         break;
       case SnapshotKind::kMetrics:
@@ -281,7 +329,7 @@ SnapshotFileResult CompareOne(const fs::path& golden, const fs::path& fresh,
         break;
       case SnapshotKind::kImage:
       case SnapshotKind::kAnimation:
-        CompareImage(golden, fresh, options.tolerances.image, prefix, images,
+        CompareImage(golden, fresh, options.tolerances.image, targets, images,
                      &result);
         break;
     }

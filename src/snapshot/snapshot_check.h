@@ -25,13 +25,26 @@ std::string_view ToString(SnapshotKind kind);
 // (snapshot.toml, scenario.toml, ...), which is not compared.
 std::optional<SnapshotKind> SnapshotKindOf(const std::string& path);
 
+// A figure of a mismatch, kept for the review page.
+struct SnapshotFigure {
+  std::string role;  // "golden", "new", "diff" (an image's worst frame) or
+                     // "overlay" (a trajectory's paths)
+  std::string png;   // the PNG file's bytes
+};
+
 struct SnapshotFileResult {
   std::string name;  // relative to the golden folder
   SnapshotKind kind = SnapshotKind::kTrajectory;
   SnapshotStatus status = SnapshotStatus::kMatch;
   std::string summary;               // one line
   std::vector<std::string> details;  // the report's lines about the file
+  // The largest differences as a table (a header row, then one row per
+  // column or key that moved) when the details hold one; empty otherwise.
+  std::vector<std::vector<std::string>> table;
   std::vector<std::string> written;  // diff files
+  // The worst GIF frame (-1 for other kinds).
+  int worst_frame = -1;
+  std::vector<SnapshotFigure> figures;  // with keep_figures, on a mismatch
   double seconds = 0.0;
 };
 
@@ -41,6 +54,8 @@ struct SnapshotCheckOptions {
   // the run folder or file.
   std::string diff_folder;
   bool write_diffs = true;
+  // Keep each mismatch's figures in its result (for the review page).
+  bool keep_figures = false;
 };
 
 struct SnapshotCheckResult {

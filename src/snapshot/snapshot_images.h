@@ -32,6 +32,14 @@ struct ImageFileComparison {
   int largest_x = 0;
   int largest_y = 0;
   bool matches = true;
+  // When figures were asked for and the images differ: the worst frame of
+  // each (the golden's and the new one), the diff image (differences in
+  // red over a faded golden) and golden | new | diff side by side, each
+  // the bytes of a PNG file.
+  std::string golden_png;
+  std::string fresh_png;
+  std::string diff_png;
+  std::string side_by_side_png;
 };
 
 class SnapshotImages {
@@ -39,24 +47,19 @@ class SnapshotImages {
   virtual ~SnapshotImages() = default;
 
   // Compares two PNG files or two GIF files (every frame) under
-  // `tolerance`. When they differ and `diff_prefix` is not empty, writes
-  // `diff_prefix`.diff.png (differences in red over a faded golden) and
-  // `diff_prefix`.side_by_side.png (golden | new | diff) for the worst
-  // frame and appends their paths to `written`. Throws InputError if a file
-  // cannot be read as an image.
-  virtual ImageFileComparison CompareImageFiles(
-      const std::string& golden_path, const std::string& fresh_path,
-      const ImageTolerance& tolerance, const std::string& diff_prefix,
-      std::vector<std::string>* written) const = 0;
+  // `tolerance`; with `figures`, a mismatch also returns the figures of its
+  // worst frame. Throws InputError if a file cannot be read as an image.
+  virtual ImageFileComparison CompareImageFiles(const std::string& golden_path,
+                                                const std::string& fresh_path,
+                                                const ImageTolerance& tolerance,
+                                                bool figures) const = 0;
 
-  // Draws the golden (solid) and new (dashed) paths on axes in metres, over
-  // the world's arena and obstacles (none when `world` is null), marking
-  // the first diverging step (-1: none), as PNG.
-  virtual void WriteTrajectoryOverlay(const TrajectoryRecord& golden,
-                                      const TrajectoryRecord& fresh,
-                                      const World* world,
-                                      long long first_diverging_step,
-                                      const std::string& png_path) const = 0;
+  // The golden (solid) and new (dashed) paths on axes in metres, over the
+  // world's arena and obstacles (none when `world` is null), marking the
+  // first diverging step (-1: none): the bytes of a PNG file.
+  virtual std::string TrajectoryOverlayPng(
+      const TrajectoryRecord& golden, const TrajectoryRecord& fresh,
+      const World* world, long long first_diverging_step) const = 0;
 };
 
 }  // namespace safetrack

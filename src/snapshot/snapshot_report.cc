@@ -72,8 +72,13 @@ std::string FormatSnapshotReport(const SnapshotCheckResult& result,
   return out;
 }
 
+std::string SnapshotPageAnchor(std::size_t index) {
+  return "file-" + std::to_string(index + 1);
+}
+
 std::string FormatJunitXml(const SnapshotCheckResult& result,
-                           const std::string& suite_name) {
+                           const std::string& suite_name,
+                           const std::string& review_page) {
   double seconds = 0.0;
   for (const SnapshotFileResult& file : result.files) seconds += file.seconds;
   const std::string counts =
@@ -85,7 +90,8 @@ std::string FormatJunitXml(const SnapshotCheckResult& result,
          Seconds(seconds) + "\">\n";
   out += "  <testsuite name=\"" + EscapeXml(suite_name) + "\"" + counts +
          " skipped=\"0\" time=\"" + Seconds(seconds) + "\">\n";
-  for (const SnapshotFileResult& file : result.files) {
+  for (std::size_t index = 0; index < result.files.size(); ++index) {
+    const SnapshotFileResult& file = result.files[index];
     out += "    <testcase classname=\"snapshot." +
            std::string(ToString(file.kind)) + "\" name=\"" +
            EscapeXml(file.name) + "\" time=\"" + Seconds(file.seconds) + "\"";
@@ -98,9 +104,19 @@ std::string FormatJunitXml(const SnapshotCheckResult& result,
     std::string body = file.summary + "\n";
     for (const std::string& line : file.details) body += line + "\n";
     for (const std::string& path : file.written) body += "diff: " + path + "\n";
+    if (!review_page.empty()) {
+      body += "review page: " + review_page + "#" + SnapshotPageAnchor(index) +
+              "\n";
+    }
     out += ">\n      <" + std::string(element) + " message=\"" +
            EscapeXml(file.summary) + "\" type=\"snapshot\">" + EscapeXml(body) +
-           "</" + element + ">\n    </testcase>\n";
+           "</" + element + ">\n";
+    if (!review_page.empty()) {
+      out += "      <system-out>" +
+             EscapeXml("[[ATTACHMENT|" + review_page + "]]") +
+             "</system-out>\n";
+    }
+    out += "    </testcase>\n";
   }
   out += "  </testsuite>\n</testsuites>\n";
   return out;

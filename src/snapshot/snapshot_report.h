@@ -17,8 +17,15 @@ std::string FormatSnapshotReport(const SnapshotCheckResult& result,
 
 // A <testsuites> document with one <testsuite> named `suite_name`; a
 // differing file is a <failure>, a file that cannot be compared an <error>.
+// With a `review_page` (the path of `--html`'s page), each of them links
+// its section there, in its message body and as an attachment
+// ([[ATTACHMENT|path]] in <system-out>, as Jenkins and GitLab read it).
 std::string FormatJunitXml(const SnapshotCheckResult& result,
-                           const std::string& suite_name);
+                           const std::string& suite_name,
+                           const std::string& review_page = "");
+
+// The id of file `index` (of result.files) on the review page.
+std::string SnapshotPageAnchor(std::size_t index);
 
 }  // namespace safetrack
 

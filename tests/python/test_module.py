@@ -215,3 +215,12 @@ def test_snapshots_of_foreign_csvs_by_column_name(tmp_path):
     result = snapshot.check(golden, log, allow_extra_columns=True)
     assert result, str(result)
     assert "only in golden: speed; only in new: yaw" in str(result)
+    # The review page, as --html writes it.
+    moved = tmp_path / "moved.csv"
+    moved.write_text("yaw,y,x\n5,0,0\n6,2.5,1\n")
+    differ = snapshot.check(golden, moved, allow_extra_columns=True,
+                            html=tmp_path / "review", write_diffs=False)
+    assert differ.status == "differ"
+    assert differ.page == str(tmp_path / "review" / "index.html")
+    page = open(differ.page, encoding="utf-8").read()
+    assert "DIFFERS" in page and "<th>largest |Δ|</th>" in page

@@ -14,9 +14,11 @@
 #include "render/cairo/cairo_renderer.h"
 #include "render/codec/gif_reader.h"
 #include "render/codec/png_io.h"
+#include "render/report/report_document.h"
 #include "render/snapshot/snapshot_diff.h"
 #include "render/snapshot/snapshot_image_files.h"
 #include "render/snapshot/snapshot_overlay.h"
+#include "render/snapshot/snapshot_page.h"
 #include "src/base/files.h"
 #include "src/base/input_error.h"
 #include "src/base/markup_escape.h"
@@ -116,16 +118,17 @@ TEST_F(SnapshotCheckTest, MovedRobotFailsAndWritesTheDiffFigures) {
 // Records the world the overlay is drawn in; compares no image.
 class WorldRecordingImages final : public SnapshotImages {
  public:
-  ImageFileComparison CompareImageFiles(
-      const std::string&, const std::string&, const ImageTolerance&,
-      const std::string&, std::vector<std::string>*) const override {
+  ImageFileComparison CompareImageFiles(const std::string&, const std::string&,
+                                        const ImageTolerance&,
+                                        bool) const override {
     return {};
   }
-  void WriteTrajectoryOverlay(const TrajectoryRecord&, const TrajectoryRecord&,
-                              const World* world, long long,
-                              const std::string&) const override {
+  std::string TrajectoryOverlayPng(const TrajectoryRecord&,
+                                   const TrajectoryRecord&, const World* world,
+                                   long long) const override {
     calls++;
     drawn = world != nullptr ? std::optional<World>(*world) : std::nullopt;
+    return "png";
   }
   mutable int calls = 0;
   mutable std::optional<World> drawn;
@@ -292,17 +295,23 @@ TEST_F(SnapshotCheckTest, GifFramesAreCompared) {
     RenderAnimation(scenario_.world, *record, MakeFrameStyle(settings_, 0.0),
                     options, sink.get());
   }
-  std::vector<std::string> written;
   const ImageFileComparison same = Images().CompareImageFiles(
-      golden.string(), golden.string(), ImageTolerance(), "", &written);
+      golden.string(), golden.string(), ImageTolerance(), true);
   EXPECT_TRUE(same.matches);
   EXPECT_EQ(same.golden_frames, 5);
+  EXPECT_TRUE(same.diff_png.empty());
   const ImageFileComparison c = Images().CompareImageFiles(
-      golden.string(), fresh.string(), ImageTolerance(),
-      (root_ / "diff" / "a.gif").string(), &written);
+      golden.string(), fresh.string(), ImageTolerance(), true);
   EXPECT_FALSE(c.matches);
   EXPECT_GE(c.worst_frame, 3);
-  EXPECT_EQ(written.size(), 2u);
+  for (const std::string* png :
+       {&c.golden_png, &c.fresh_png, &c.diff_png, &c.side_by_side_png}) {
+    EXPECT_EQ(png->substr(1, 3), "PNG");
+  }
+  EXPECT_TRUE(Images()
+                  .CompareImageFiles(golden.string(), fresh.string(),
+                                     ImageTolerance(), false)
+                  .diff_png.empty());
 }
 
 // The comparison streams the GIFs, comparing again only what changed in
@@ -344,10 +353,8 @@ TEST_F(SnapshotCheckTest, StreamedGifComparisonEqualsWholeFrames) {
     }
   }
   ASSERT_GT(worst_pixels, 0);
-  std::vector<std::string> written;
-  const ImageFileComparison c =
-      Images().CompareImageFiles(golden.string(), fresh.string(), tolerance,
-                                 (root_ / "diff" / "a.gif").string(), &written);
+  const ImageFileComparison c = Images().CompareImageFiles(
+      golden.string(), fresh.string(), tolerance, true);
   EXPECT_FALSE(c.matches);
   EXPECT_EQ(c.worst_frame, worst_frame);
   EXPECT_EQ(c.worst_fraction, worst.differing_fraction);
@@ -355,16 +362,18 @@ TEST_F(SnapshotCheckTest, StreamedGifComparisonEqualsWholeFrames) {
   EXPECT_EQ(c.largest_frame, largest_frame);
   EXPECT_EQ(c.largest_x, at_largest.largest_x);
   EXPECT_EQ(c.largest_y, at_largest.largest_y);
-  ASSERT_EQ(written.size(), 2u);
   EXPECT_EQ(
-      ReadPng(written[0]).pixels,
+      DecodePng(c.diff_png, "diff").pixels,
       MakeDiffImage(a.frames[worst_frame], b.frames[worst_frame], 10).pixels);
+  EXPECT_EQ(DecodePng(c.golden_png, "golden").pixels,
+            a.frames[worst_frame].pixels);
+  EXPECT_EQ(DecodePng(c.fresh_png, "new").pixels, b.frames[worst_frame].pixels);
   // A copy (same bytes, another file) matches without its pixels decoded;
   // its sizes and frames are still read.
   const fs::path copy = root_ / "copy.gif";
   fs::copy_file(golden, copy);
   const ImageFileComparison same = Images().CompareImageFiles(
-      golden.string(), copy.string(), tolerance, "", &written);
+      golden.string(), copy.string(), tolerance, true);
   EXPECT_TRUE(same.matches);
   EXPECT_EQ(same.fresh_frames, static_cast<int>(a.frames.size()));
   EXPECT_EQ(same.fresh_width, 240);
@@ -478,6 +487,81 @@ TEST(SnapshotReportTest, JunitCountsAndEscapes) {
   EXPECT_NE(xml.find("message=\"0.5% &quot;differ&quot;\""), std::string::npos);
   EXPECT_EQ(xml.find("b<&>"), std::string::npos);
   EXPECT_EQ(EscapeXml(std::string("a\x01'b")), "a?&apos;b");
+  EXPECT_EQ(xml.find("review page"), std::string::npos);
+  // With the review page, each failing case links its own section.
+  const std::string linked =
+      FormatJunitXml(result, "snapshot g", "out/review/index.html");
+  EXPECT_NE(linked.find("review page: out/review/index.html#file-2\n"),
+            std::string::npos);
+  EXPECT_NE(linked.find("review page: out/review/index.html#file-3\n"),
+            std::string::npos);
+  EXPECT_EQ(linked.find("#file-1"), std::string::npos);  // a match
+  EXPECT_NE(linked.find("<system-out>[[ATTACHMENT|out/review/index.html]]"
+                        "</system-out>"),
+            std::string::npos);
+  // The page escapes what the files say, and puts the failing files first.
+  const std::string page = FormatSnapshotPage(result);
+  EXPECT_EQ(page.find("b<&>"), std::string::npos);
+  EXPECT_NE(page.find("b&lt;&amp;&gt;.png"), std::string::npos);
+  EXPECT_LT(page.find("<section id=\"file-3\""),
+            page.find("<section id=\"file-2\""));
+  EXPECT_LT(page.find("<section id=\"file-2\""),
+            page.find("<section id=\"file-1\""));
+}
+
+// The review page of a real mismatch: the failing files first, each with
+// its table and images, every image a PNG embedded in the page, nothing
+// fetched from elsewhere and no script.
+TEST_F(SnapshotCheckTest, TheReviewPageShowsEachMismatch) {
+  TrajectoryRecord moved = run_.record;
+  for (int k = 15; k <= 40; ++k) moved.samples[k].pose.x += 0.05;
+  const std::string golden = WriteRun("golden", run_.record, run_.metrics);
+  const std::string fresh = WriteRun("new", moved, run_.metrics);
+  SnapshotCheckOptions options;
+  options.write_diffs = false;
+  options.keep_figures = true;
+  const SnapshotCheckResult result =
+      CheckSnapshot(golden, fresh, options, Images());
+  ASSERT_EQ(result.files.size(), 3u);  // frame_0020.png, metrics, trajectory
+  EXPECT_FALSE(fs::exists(fresh + ".snapshot-diff"));
+  const SnapshotFileResult& frame = result.files[0];
+  ASSERT_EQ(frame.status, SnapshotStatus::kDiffer);
+  std::vector<std::string> roles;
+  for (const SnapshotFigure& figure : frame.figures)
+    roles.push_back(figure.role);
+  EXPECT_EQ(roles, (std::vector<std::string>{"golden", "new", "diff"}));
+  const SnapshotFileResult& trajectory = result.files[2];
+  ASSERT_EQ(trajectory.status, SnapshotStatus::kDiffer);
+  ASSERT_EQ(trajectory.figures.size(), 1u);
+  EXPECT_EQ(trajectory.figures[0].role, "overlay");
+  ASSERT_GE(trajectory.table.size(), 2u);
+  EXPECT_EQ(trajectory.table[0][0], "column");
+  EXPECT_EQ(trajectory.table[1][0], "x");
+  EXPECT_EQ(trajectory.table[1][7], "15");  // the first step out
+
+  const std::string page = FormatSnapshotPage(result);
+  EXPECT_EQ(page.find("<script"), std::string::npos);
+  EXPECT_EQ(page.find("://"), std::string::npos);  // no outside resource
+  // metrics.json matches: its section comes after both failing files.
+  EXPECT_LT(page.find("<section id=\"file-3\""),
+            page.find("<section id=\"file-2\""));
+  EXPECT_LT(page.find("<section id=\"file-1\""),
+            page.find("<section id=\"file-2\""));
+  int images = 0;
+  for (std::size_t at = page.find("<img "); at != std::string::npos;
+       at = page.find("<img ", at + 1)) {
+    const std::string prefix = "src=\"data:image/png;base64,";
+    const std::size_t src = page.find(prefix, at);
+    ASSERT_NE(src, std::string::npos);
+    const std::size_t end = page.find('"', src + prefix.size());
+    std::string bytes;
+    ASSERT_TRUE(DecodeBase64(
+        page.substr(src + prefix.size(), end - src - prefix.size()), &bytes));
+    EXPECT_EQ(bytes.substr(0, 8), "\x89PNG\r\n\x1a\n");
+    ++images;
+  }
+  EXPECT_EQ(images, 4);  // golden, new, diff of the frame; the overlay
+  EXPECT_NE(page.find("<th>largest |Δ|</th>"), std::string::npos);
 }
 
 }  // namespace
