@@ -123,14 +123,20 @@ void MarkdownTable(const ReportDocument& document, const TableSpec& spec,
 
 // ---- HTML ----
 
-constexpr char kStyle[] = R"css(
+}  // namespace
+
+const char kPageFrameStyle[] = R"css(
 :root { color-scheme: light; }
 body { margin: 0; background: #eef0f3; color: #1f2530;
   font: 16px/1.55 system-ui, -apple-system, "Segoe UI", Roboto,
     "DejaVu Sans", sans-serif; }
 main { box-sizing: border-box; max-width: 960px; margin: 0 auto;
   padding: 28px 32px 40px; background: #fff;
-  box-shadow: 0 0 0 1px #dde1e6; }
+  box-shadow: 0 0 0 1px #dde1e6; })css";
+
+namespace {
+
+constexpr char kStyle[] = R"css(
 h1 { font-size: 1.75em; line-height: 1.25; margin: 0 0 .35em; }
 h2 { font-size: 1.3em; margin: 1.8em 0 .6em; padding-bottom: .25em;
   border-bottom: 1px solid #dde1e6; }
@@ -247,7 +253,7 @@ std::string FormatReportHtml(const ReportDocument& document) {
       "'none'; img-src data:; style-src 'unsafe-inline'\">\n"
       "<meta name=\"viewport\" content=\"width=device-width, "
       "initial-scale=1\">\n<title>" +
-      title + "</title>\n<style>" + kStyle +
+      title + "</title>\n<style>" + kPageFrameStyle + kStyle +
       "</style>\n</head>\n<body>\n<main>\n";
   out += "<h1>" + title + "</h1>\n<p class=\"lead\">" + Intro(document, true) +
          "</p>\n<nav><a href=\"#scenario\">Scenario</a><a "

@@ -48,6 +48,11 @@ struct ReportDocument {
   std::vector<std::string> notes;  // e.g. why a figure is missing
 };
 
+// The CSS every safetrack page begins with (the page's colours, font and
+// its white text column); the run report and the snapshot review page add
+// their own rules after it.
+extern const char kPageFrameStyle[];
+
 std::string FormatReportMarkdown(const ReportDocument& document);
 std::string FormatReportHtml(const ReportDocument& document);
 

@@ -13,13 +13,7 @@ namespace {
 // The toggle is radio buttons and sibling selectors: it works with
 // scripts disabled, as CI artifact viewers often serve pages.
 constexpr char kStyle[] = R"css(
-:root { color-scheme: light; }
-body { margin: 0; background: #eef0f3; color: #1f2530;
-  font: 16px/1.55 system-ui, -apple-system, "Segoe UI", Roboto,
-    "DejaVu Sans", sans-serif; }
-main { box-sizing: border-box; max-width: 1100px; margin: 0 auto;
-  padding: 28px 32px 40px; background: #fff;
-  box-shadow: 0 0 0 1px #dde1e6; }
+main { max-width: 1100px; }
 h1 { font-size: 1.6em; line-height: 1.25; margin: 0 0 .35em; }
 h2 { font-size: 1.2em; margin: 2em 0 .4em; padding-bottom: .25em;
   border-bottom: 1px solid #dde1e6; overflow-wrap: anywhere; }
@@ -78,18 +72,6 @@ std::string StatusClass(SnapshotStatus status) {
   return "error";
 }
 
-std::string StatusWord(SnapshotStatus status) {
-  switch (status) {
-    case SnapshotStatus::kMatch:
-      return "match";
-    case SnapshotStatus::kDiffer:
-      return "DIFFERS";
-    case SnapshotStatus::kError:
-      return "ERROR";
-  }
-  return "ERROR";
-}
-
 // Errors, then mismatches, then matches; the check's order within each.
 std::vector<std::size_t> ReviewOrder(const SnapshotCheckResult& result) {
   std::vector<std::size_t> order(result.files.size());
@@ -113,7 +95,7 @@ std::vector<std::size_t> ReviewOrder(const SnapshotCheckResult& result) {
 
 std::string Verdict(SnapshotStatus status) {
   return "<span class=\"verdict " + StatusClass(status) + "\">" +
-         StatusWord(status) + "</span>";
+         std::string(SnapshotStatusWord(status)) + "</span>";
 }
 
 void AddTable(const std::vector<std::vector<std::string>>& table,
@@ -240,7 +222,7 @@ std::string FormatSnapshotPage(const SnapshotCheckResult& result) {
       "charset=\"utf-8\">\n<meta name=\"viewport\" "
       "content=\"width=device-width, initial-scale=1\">\n<title>Snapshot "
       "check: " +
-      EscapeHtml(verdict) + "</title>\n<style>" + kStyle +
+      EscapeHtml(verdict) + "</title>\n<style>" + kPageFrameStyle + kStyle +
       "</style>\n</head>\n<body>\n<main>\n<h1>Snapshot check: " +
       EscapeHtml(verdict) + "</h1>\n<p class=\"lead\"><code>" +
       EscapeHtml(result.fresh) + "</code> against the golden <code>" +

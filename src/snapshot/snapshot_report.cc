@@ -7,18 +7,6 @@
 namespace safetrack {
 namespace {
 
-std::string_view StatusWord(SnapshotStatus status) {
-  switch (status) {
-    case SnapshotStatus::kMatch:
-      return "match";
-    case SnapshotStatus::kDiffer:
-      return "DIFFERS";
-    case SnapshotStatus::kError:
-      return "ERROR";
-  }
-  return "?";
-}
-
 std::string Seconds(double seconds) {
   char text[32];
   std::snprintf(text, sizeof text, "%.3f", seconds);
@@ -38,8 +26,8 @@ std::string FormatSnapshotReport(const SnapshotCheckResult& result,
   for (const SnapshotFileResult& file : result.files) {
     std::string name = file.name;
     name.resize(width, ' ');
-    out += "  " + name + "  " + std::string(StatusWord(file.status));
-    out.append(8 - StatusWord(file.status).size(), ' ');
+    out += "  " + name + "  " + std::string(SnapshotStatusWord(file.status));
+    out.append(8 - SnapshotStatusWord(file.status).size(), ' ');
     out += file.summary + "\n";
     if (file.status == SnapshotStatus::kDiffer || verbose) {
       for (const std::string& line : file.details)
@@ -70,6 +58,18 @@ std::string FormatSnapshotReport(const SnapshotCheckResult& result,
            result.removed_diff_folder + "/\n";
   }
   return out;
+}
+
+std::string_view SnapshotStatusWord(SnapshotStatus status) {
+  switch (status) {
+    case SnapshotStatus::kMatch:
+      return "match";
+    case SnapshotStatus::kDiffer:
+      return "DIFFERS";
+    case SnapshotStatus::kError:
+      return "ERROR";
+  }
+  return "?";
 }
 
 std::string SnapshotPageAnchor(std::size_t index) {

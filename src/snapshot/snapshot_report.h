@@ -6,10 +6,14 @@
 #define SAFETRACK_SRC_SNAPSHOT_SNAPSHOT_REPORT_H_
 
 #include <string>
+#include <string_view>
 
 #include "src/snapshot/snapshot_check.h"
 
 namespace safetrack {
+
+// "match", "DIFFERS" or "ERROR", as the report prints a file's verdict.
+std::string_view SnapshotStatusWord(SnapshotStatus status);
 
 // With `verbose`, details of matching files are printed too.
 std::string FormatSnapshotReport(const SnapshotCheckResult& result,

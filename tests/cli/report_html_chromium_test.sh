@@ -10,21 +10,8 @@
 # Needs SAFETRACK (the binary); CHROMIUM may name the browser.
 set -u
 . "$(dirname "$0")/cli_lib.sh"
-
-chromium=${CHROMIUM:-$(command -v chromium || command -v chromium-browser || true)}
-[ -n "$chromium" ] || skip_or_fail report_html_chromium_test \
-  "chromium not found (Debian package chromium; ./dev.sh installs it)"
-
-# Root in CI needs --no-sandbox; a private profile and no /dev/shm keep runs
-# independent of the machine. Virtual time ends the page's wait as soon as
-# it is idle, up to the budget.
-browse() {
-  timeout 120 "$chromium" --headless --no-sandbox --disable-gpu \
-    --disable-dev-shm-usage --no-first-run --disable-extensions \
-    --hide-scrollbars --mute-audio --user-data-dir="$work/profile" \
-    --allow-file-access-from-files --virtual-time-budget=10000 "$@" \
-    2>"$work/chromium.log"
-}
+. "$(dirname "$0")/chromium_lib.sh"
+need_chromium report_html_chromium_test
 
 expect_exit 0 "run" -- "$SAFETRACK" run --no-timing --steps 80 --out "$work/cec" -q
 expect_exit 0 "run p" -- "$SAFETRACK" run --no-timing --steps 80 --controller p --no-report --out "$work/p" -q

@@ -11,18 +11,8 @@
 # Needs SAFETRACK (the binary); CHROMIUM may name the browser.
 set -u
 . "$(dirname "$0")/cli_lib.sh"
-
-chromium=${CHROMIUM:-$(command -v chromium || command -v chromium-browser || true)}
-[ -n "$chromium" ] || skip_or_fail snapshot_html_chromium_test \
-  "chromium not found (Debian package chromium; ./dev.sh installs it)"
-
-browse() {
-  timeout 120 "$chromium" --headless --no-sandbox --disable-gpu \
-    --disable-dev-shm-usage --no-first-run --disable-extensions \
-    --hide-scrollbars --mute-audio --user-data-dir="$work/profile" \
-    --allow-file-access-from-files --virtual-time-budget=10000 "$@" \
-    2>"$work/chromium.log"
-}
+. "$(dirname "$0")/chromium_lib.sh"
+need_chromium snapshot_html_chromium_test
 
 expect_exit 0 "golden run" -- "$SAFETRACK" run --no-timing --steps 40 --seed 4 --size 240x240 --out "$work/golden" -q
 expect_exit 0 "same run" -- "$SAFETRACK" run --no-timing --steps 40 --seed 4 --size 240x240 --out "$work/same" -q

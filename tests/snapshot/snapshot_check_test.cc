@@ -57,6 +57,13 @@ class SnapshotCheckTest : public ::testing::Test {
     return RenderFrame(scenario_.world, record, 20,
                        MakeFrameStyle(settings_, 0.0));
   }
+  // The animation of every tenth step, as a GIF.
+  void WriteGif(const fs::path& path, const TrajectoryRecord& record) const {
+    const AnimationOptions options{10, 15.0, 0, 1, false};
+    const auto sink = MakeFrameSink(path.string());
+    RenderAnimation(scenario_.world, record, MakeFrameStyle(settings_, 0.0),
+                    options, sink.get());
+  }
   // A run folder with the trajectory, metrics and the frame of step 20.
   std::string WriteRun(const std::string& name, const TrajectoryRecord& record,
                        const Metrics& metrics) const {
@@ -288,13 +295,8 @@ TEST_F(SnapshotCheckTest, GifFramesAreCompared) {
   const fs::path fresh = root_ / "new.gif";
   TrajectoryRecord moved = run_.record;
   for (int k = 30; k <= 40; ++k) moved.samples[k].pose.y += 0.3;
-  const AnimationOptions options{10, 15.0, 0, 1, false};
-  for (const auto& [path, record] :
-       {std::pair{golden, &run_.record}, std::pair{fresh, &moved}}) {
-    const auto sink = MakeFrameSink(path.string());
-    RenderAnimation(scenario_.world, *record, MakeFrameStyle(settings_, 0.0),
-                    options, sink.get());
-  }
+  WriteGif(golden, run_.record);
+  WriteGif(fresh, moved);
   const ImageFileComparison same = Images().CompareImageFiles(
       golden.string(), golden.string(), ImageTolerance(), true);
   EXPECT_TRUE(same.matches);
@@ -323,13 +325,8 @@ TEST_F(SnapshotCheckTest, StreamedGifComparisonEqualsWholeFrames) {
   const fs::path fresh = root_ / "new.gif";
   TrajectoryRecord moved = run_.record;
   for (int k = 12; k <= 40; ++k) moved.samples[k].pose.x += 0.01 * (k - 11);
-  const AnimationOptions options{10, 15.0, 0, 1, false};
-  for (const auto& [path, record] :
-       {std::pair{golden, &run_.record}, std::pair{fresh, &moved}}) {
-    const auto sink = MakeFrameSink(path.string());
-    RenderAnimation(scenario_.world, *record, MakeFrameStyle(settings_, 0.0),
-                    options, sink.get());
-  }
+  WriteGif(golden, run_.record);
+  WriteGif(fresh, moved);
   const DecodedGif a = ReadGif(golden.string());
   const DecodedGif b = ReadGif(fresh.string());
   ASSERT_EQ(a.frames.size(), b.frames.size());
