@@ -113,6 +113,7 @@ add_library(safetrack_core STATIC
   src/run/run_folder.cc
   src/run/run_job.cc
   src/run/run_manifest.cc
+  src/run/staged_run_folder.cc
   src/sweep/sweep_merge.cc
   src/sweep/sweep_plan.cc
   src/sweep/sweep_records.cc

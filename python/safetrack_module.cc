@@ -581,8 +581,8 @@ PYBIND11_MODULE(_safetrack, m) {
   py::class_<Scenario>(m, "_Scenario")
       .def("copy", [](const Scenario& s) { return Scenario(s); })
       .def("apply",
-           [](Scenario& s, const std::string& assignment) {
-             ApplyOverride(assignment, &s);
+           [](Scenario& s, const std::vector<std::string>& assignments) {
+             ApplyOverrides(assignments, &s);
            })
       .def("set_steps", [](Scenario& s, int steps) { SetSteps(steps, &s); })
       .def("to_toml", [](const Scenario& s) { return FormatScenarioToml(s); })

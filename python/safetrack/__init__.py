@@ -74,12 +74,14 @@ class Scenario:
             if not os.path.exists(path):
                 raise FileNotFoundError(f"{path}: no such scenario file")
             self._scenario = _safetrack.load_scenario(path)
-        for key, value in (overrides or {}).items():
-            self.set(key, value)
+        if overrides:
+            # Together, as --set reads them: in any order.
+            self._scenario.apply([f"{key}={_toml_value(value)}"
+                                  for key, value in overrides.items()])
 
     def set(self, key: str, value: Any) -> "Scenario":
         """Sets ``section.key`` (validated as ``--set`` is); returns self."""
-        self._scenario.apply(f"{key}={_toml_value(value)}")
+        self._scenario.apply([f"{key}={_toml_value(value)}"])
         return self
 
     @classmethod

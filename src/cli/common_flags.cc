@@ -27,9 +27,7 @@ Scenario ScenarioFlags::Resolve(const std::string& fallback_path) const {
     file = fallback_path;
   }
   Scenario scenario = file.empty() ? DefaultScenario() : LoadScenario(file);
-  for (const std::string& assignment : overrides) {
-    ApplyOverride(assignment, &scenario);
-  }
+  ApplyOverrides(overrides, &scenario);
   return scenario;
 }
 

@@ -12,6 +12,7 @@
 #include "src/run/run_folder.h"
 #include "src/run/run_job.h"
 #include "src/run/run_manifest.h"
+#include "src/run/staged_run_folder.h"
 #include "src/sim/metrics.h"
 
 namespace safetrack {
@@ -82,13 +83,18 @@ int RunRunCommand(const RunFlags& flags) {
   GpiSolutions gpi_solutions(&std::cerr);
   RunOutcome outcome = RunScenario(scenario, !flags.no_timing, &gpi_solutions);
 
-  // From here the folder is being written, by this run alone: it has no
-  // manifest until every file is complete (src/run/run_manifest.h).
+  // From here the folder is written by this run alone. Its files are made
+  // aside and moved into place once all of them are complete; until then
+  // the folder keeps its previous run, and a run that fails leaves nothing
+  // (src/run/staged_run_folder.h). The folder has no manifest from the
+  // first move until the last file is in place (src/run/run_manifest.h).
+  const bool created = !std::filesystem::exists(folder);
   const FolderLock lock(folder, "run");
   RemoveLeftoverTemporaries(folder);
-  const std::vector<std::string> previous = BeginRunFolder(folder);
-  std::vector<std::string> files = WriteRunFiles(scenario, outcome, folder);
-  const std::filesystem::path out(folder);
+  StagedRunFolder staged(folder, created);
+  std::vector<std::string> files =
+      WriteRunFiles(scenario, outcome, staged.path());
+  const std::filesystem::path out(staged.path());
   auto add_written = [&files, &out](const std::vector<std::string>& paths) {
     for (const std::string& path : paths) {
       files.push_back(std::filesystem::relative(path, out).generic_string());
@@ -111,8 +117,9 @@ int RunRunCommand(const RunFlags& flags) {
   if (flags.frames)
     add_written(WriteAnimation(request, (out / "frames").string()));
   if (!flags.no_report) {
-    const std::vector<std::string> report_files = WriteRunReport(
-        folder, scenario, !flags.quiet, &outcome, &gif_bytes, &gpi_solutions);
+    const std::vector<std::string> report_files =
+        WriteRunReport(staged.path(), scenario, !flags.quiet, &outcome,
+                       &gif_bytes, &gpi_solutions);
     files.insert(files.end(), report_files.begin(), report_files.end());
   }
   RunManifest manifest;
@@ -121,7 +128,9 @@ int RunRunCommand(const RunFlags& flags) {
   manifest.scenario = scenario.name;
   manifest.controller = ToString(scenario.controller);
   manifest.seed = scenario.seed;
-  manifest.scenario_sha256 = Sha256Hex(FormatScenarioToml(scenario));
+  manifest.scenario_sha256 = Sha256Hex(RunScenarioFiles(scenario)[0].bytes);
+  const std::vector<std::string> previous = BeginRunFolder(folder);
+  staged.Commit(files);
   FinishRunFolder(folder, previous, files, manifest);
   if (!flags.quiet) {
     std::cout << "safetrack run: scenario " << scenario.name << " -> " << folder

@@ -113,9 +113,7 @@ int RunReplay(const SnapshotFlags& flags) {
                      "give --scenario)");
   }
   Scenario scenario = LoadScenario(scenario_path);
-  for (const std::string& assignment : flags.scenario_overrides) {
-    ApplyOverride(assignment, &scenario);
-  }
+  ApplyOverrides(flags.scenario_overrides, &scenario);
   ReplayTolerances tolerances;
   tolerances.control = flags.control_tolerance;
   tolerances.state = flags.state_tolerance;

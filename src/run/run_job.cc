@@ -71,14 +71,15 @@ std::vector<std::string> WriteRunFiles(const Scenario& scenario,
                                        const RunOutcome& outcome,
                                        const std::string& out_folder) {
   const std::filesystem::path folder(out_folder);
-  std::vector<std::string> files = {"trajectory.csv", "scenario.toml",
-                                    "metrics.json"};
+  std::vector<std::string> files = {"trajectory.csv", "metrics.json"};
   WriteFileAtomically((folder / files[0]).string(),
                       FormatTrajectoryCsv(outcome.record));
   WriteFileAtomically((folder / files[1]).string(),
-                      FormatScenarioToml(scenario));
-  WriteFileAtomically((folder / files[2]).string(),
                       FormatMetricsJson(outcome.metrics));
+  for (const ScenarioFile& file : RunScenarioFiles(scenario)) {
+    WriteFileAtomically((folder / file.name).string(), file.bytes);
+    files.push_back(file.name);
+  }
   if (HasPlans(outcome.record)) {
     files.push_back("plan.csv");
     WriteFileAtomically((folder / files.back()).string(),

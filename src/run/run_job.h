@@ -44,8 +44,8 @@ Metrics MeasureRun(const Scenario& scenario, const TrajectoryRecord& record,
                    std::string_view controller);
 
 // Writes the run's files into out_folder (created if missing):
-// trajectory.csv, metrics.json, the resolved scenario.toml, and plan.csv
-// when the controller planned. Returns their names.
+// trajectory.csv, metrics.json, RunScenarioFiles, and plan.csv when the
+// controller planned. Returns their names.
 std::vector<std::string> WriteRunFiles(const Scenario& scenario,
                                        const RunOutcome& outcome,
                                        const std::string& out_folder);

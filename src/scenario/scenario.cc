@@ -497,7 +497,10 @@ Scenario LoadScenario(const std::string& path) {
   return scenario;
 }
 
-void ApplyOverride(const std::string& assignment, Scenario* scenario) {
+namespace {
+
+// One `--set section.key=value` as a TOML table holding just that key.
+toml::table ParseAssignment(const std::string& assignment) {
   const std::size_t equals = assignment.find('=');
   const std::string key = assignment.substr(0, equals);
   if (equals == std::string::npos || key.empty()) {
@@ -522,19 +525,48 @@ void ApplyOverride(const std::string& assignment, Scenario* scenario) {
   // Values are TOML; a bare word that is not TOML is taken as a string.
   const std::string header = section.empty() ? "" : "[" + section + "]\n";
   CheckTomlNesting(name + " = " + value, "--set " + key, false);
-  toml::table root;
   try {
-    root = toml::parse(header + name + " = " + value, std::string("--set"));
+    return toml::parse(header + name + " = " + value, std::string("--set"));
   } catch (const toml::parse_error&) {
     try {
-      root = toml::parse(header + name + " = " + TomlString(value),
+      return toml::parse(header + name + " = " + TomlString(value),
                          std::string("--set"));
     } catch (const toml::parse_error& error) {
       throw InputError("--set " + assignment + ": " +
                        std::string(error.description()));
     }
   }
-  ApplyTable(root, "--set " + key, false, "", scenario);
+}
+
+}  // namespace
+
+void ApplyOverrides(const std::vector<std::string>& assignments,
+                    Scenario* scenario) {
+  // All the assignments make one table, read once as a scenario file is:
+  // keys that depend on each other (reference.kind and reference.path)
+  // may come in any order, and a later assignment of a key wins.
+  toml::table merged;
+  for (const std::string& assignment : assignments) {
+    const toml::table one = ParseAssignment(assignment);
+    for (const auto& [key, node] : one) {
+      const toml::table* section = node.as_table();
+      toml::table* into = merged[key].as_table();
+      if (section != nullptr && into != nullptr) {
+        for (const auto& [name, value] : *section) {
+          into->insert_or_assign(name, value);
+        }
+      } else {
+        merged.insert_or_assign(key, node);
+      }
+    }
+  }
+  if (merged.empty()) return;
+  // Relative paths (reference.path) are relative to the working directory.
+  ApplyTable(merged, "--set", false, "", scenario);
+}
+
+void ApplyOverride(const std::string& assignment, Scenario* scenario) {
+  ApplyOverrides({assignment}, scenario);
 }
 
 void SetSteps(int steps, Scenario* scenario) {
@@ -543,6 +575,25 @@ void SetSteps(int steps, Scenario* scenario) {
                      ", found " + std::to_string(steps));
   }
   scenario->duration_seconds = steps * scenario->dt_seconds;
+}
+
+std::string FormatWaypointsCsv(const std::vector<Pose>& waypoints) {
+  std::string out = "x,y,theta\n";
+  for (const Pose& pose : waypoints) {
+    out += FormatDouble(pose.x) + "," + FormatDouble(pose.y) + "," +
+           FormatDouble(pose.theta_radians) + "\n";
+  }
+  return out;
+}
+
+std::vector<ScenarioFile> RunScenarioFiles(const Scenario& scenario) {
+  if (scenario.reference.kind != ReferenceKind::kCsv) {
+    return {{"scenario.toml", FormatScenarioToml(scenario)}};
+  }
+  Scenario portable = scenario;
+  portable.reference.csv_path = "reference.csv";
+  return {{"scenario.toml", FormatScenarioToml(portable)},
+          {"reference.csv", FormatWaypointsCsv(scenario.reference.waypoints)}};
 }
 
 std::string FormatScenarioToml(const Scenario& s) {

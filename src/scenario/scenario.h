@@ -77,8 +77,13 @@ void ApplyScenarioToml(const std::string& text, const std::string& source,
                        const std::string& base_folder, Scenario* scenario);
 // The default scenario with a file's keys applied.
 Scenario LoadScenario(const std::string& path);
-// Applies one `section.key=value` assignment; value is TOML, or a bare word
-// taken as a string (`--set reference.kind=circle`).
+// Applies `section.key=value` assignments (`--set`); each value is TOML, or
+// a bare word taken as a string (`--set reference.kind=circle`). They are
+// read together, as one document: in any order (`reference.path` before
+// `reference.kind`), a later assignment of a key replacing an earlier, and
+// relative paths taken from the working directory.
+void ApplyOverrides(const std::vector<std::string>& assignments,
+                    Scenario* scenario);
 void ApplyOverride(const std::string& assignment, Scenario* scenario);
 // The most steps a scenario may run (its duration / dt).
 inline constexpr int kMaxSteps = 1'000'000;
@@ -88,6 +93,22 @@ void SetSteps(int steps, Scenario* scenario);
 // The fully resolved scenario as TOML; reading it back gives the same
 // scenario.
 std::string FormatScenarioToml(const Scenario& scenario);
+
+// The waypoints of a CSV reference as a waypoint file (x,y,theta, every
+// number exact): what a run folder keeps as its own reference.csv.
+std::string FormatWaypointsCsv(const std::vector<Pose>& waypoints);
+
+// A file a run folder holds, by its name in the folder.
+struct ScenarioFile {
+  std::string name;
+  std::string bytes;
+};
+
+// The files that let a run folder reproduce its scenario on its own: the
+// resolved scenario.toml, and for a CSV reference its waypoints as
+// reference.csv, which that scenario.toml's reference.path then names (so
+// the folder runs, renders and replays wherever it is moved).
+std::vector<ScenarioFile> RunScenarioFiles(const Scenario& scenario);
 
 // The problem of the scenario's [gpi] section, reference, free space,
 // limits, dt and noise (sigma is zero with the noise off). Throws

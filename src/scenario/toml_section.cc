@@ -161,7 +161,7 @@ void TomlSection::FailValidation(const std::string& error) const {
   const std::size_t colon = error.find(": ");
   const toml::node* node =
       colon == std::string::npos ? nullptr : table_.get(error.substr(0, colon));
-  if (node == nullptr) throw InputError(source_ + ": " + FullKey(error));
+  if (node == nullptr) throw InputError(Where() + FullKey(error));
   // A short array of numbers is shown as written: "found [41, 0]".
   std::string found = Describe(*node);
   const toml::array* array = node->as_array();
@@ -183,17 +183,22 @@ std::string TomlSection::FullKey(std::string_view key) const {
 
 void TomlSection::Fail(std::string_view key, const std::string& what) const {
   if (const toml::node* node = table_.get(key)) FailAt(*node, key, what);
-  throw InputError(source_ + ": " + FullKey(key) + ": " + what);
+  throw InputError(Where() + FullKey(key) + ": " + what);
+}
+
+std::string TomlSection::Where() const {
+  // A command-line flag names its key directly: "--set time.dt: ...".
+  return source_ + (source_.rfind("--", 0) == 0 ? " " : ": ");
 }
 
 void TomlSection::FailAt(const toml::source_region& region,
                          std::string_view key, const std::string& what) const {
-  std::string where = source_;
-  if (report_lines_ && region.begin.line > 0) {
-    where += ":" + std::to_string(region.begin.line) + ":" +
-             std::to_string(region.begin.column);
+  if (!report_lines_ || region.begin.line <= 0) {
+    throw InputError(Where() + FullKey(key) + ": " + what);
   }
-  throw InputError(where + ": " + FullKey(key) + ": " + what);
+  throw InputError(source_ + ":" + std::to_string(region.begin.line) + ":" +
+                   std::to_string(region.begin.column) + ": " + FullKey(key) +
+                   ": " + what);
 }
 
 void TomlSection::AllowOnly(

@@ -26,7 +26,9 @@ std::string ClosestMatch(std::string_view word,
 class TomlSection {
  public:
   // `prefix` is the dotted path of the table ("" at the top level, "robot",
-  // "obstacle[1]"); `source` names the document ("pr3.toml", "--set").
+  // "obstacle[1]"); `source` names the document ("pr3.toml", "--set"). A
+  // source that is a flag ("--set") is followed by the key itself in
+  // messages: "--set time.dt: expected ...".
   // Line numbers are left out of messages when !report_lines (for
   // documents that are not files, such as --set assignments).
   TomlSection(const toml::table& table, std::string prefix, std::string source,
@@ -86,6 +88,8 @@ class TomlSection {
 
  private:
   const toml::node& Get(std::string_view key) const;
+  // The source and its separator before a key in a message.
+  std::string Where() const;
 
   const toml::table& table_;
   std::string prefix_;

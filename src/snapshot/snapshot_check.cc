@@ -594,7 +594,8 @@ std::vector<std::string> UpdateSnapshot(const std::string& golden_arg,
           StrippedCopy(fs::path(fresh) / name, options.StripsTiming()));
     }
     // The run's scenario goes with it (not compared): what `snapshot
-    // replay` replays the golden with.
+    // replay` replays the golden with. (A CSV reference's reference.csv,
+    // which it names, is a compared file and is stored as one.)
     const fs::path scenario = fs::path(fresh) / "scenario.toml";
     if (fs::is_regular_file(scenario)) {
       WriteFileAtomically((staging / "scenario.toml").string(),

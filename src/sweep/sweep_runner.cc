@@ -83,8 +83,9 @@ class PreparedCases {
         WriteFileAtomically((folder / "plan.csv").string(),
                             FormatPlanCsv(trajectory));
       }
-      WriteFileAtomically((folder / "scenario.toml").string(),
-                          FormatScenarioToml(resolved));
+      for (const ScenarioFile& file : RunScenarioFiles(resolved)) {
+        WriteFileAtomically((folder / file.name).string(), file.bytes);
+      }
       WriteFileAtomically((folder / "metrics.json").string(), metrics_json);
     }
     RunRecord record;

@@ -105,4 +105,29 @@ ls -A "$work" | grep -q '\.tmp\.' && fail "a failed render left a temporary file
 expect_exit 2 "bad --size" -- "$SAFETRACK" render "$work/g/trajectory.csv" --size 0x9 --out "$work/never.gif"
 expect_stderr "--size: expected WxH"
 
+# A CSV reference beside its scenario, the documented way, run from the
+# folder that holds both: the run folder keeps its own reference.csv, so it
+# runs again, renders and reports wherever it is; --set keys in any order.
+mkdir -p "$work/mine"
+(echo "x,y,theta"; cut -d, -f6,7,8 "$work/e/trajectory.csv" | tail -n +2) >"$work/mine/myref.csv"
+printf '[reference]\nkind = "csv"\npath = "myref.csv"\n' >"$work/mine/my_experiment.toml"
+(cd "$work/mine" && "$SAFETRACK" run --scenario my_experiment.toml --controller p \
+  --no-timing -q --out out/mine) >"$work/stdout" 2>"$work/stderr" ||
+  fail "a run with a CSV reference beside its scenario: $(cat "$work/stderr")"
+[ -f "$work/mine/out/mine/run.json" ] || fail "the CSV-reference run did not finish"
+grep -qF "path = 'reference.csv'" "$work/mine/out/mine/scenario.toml" ||
+  fail "the run folder's scenario does not name its own reference.csv"
+mv "$work/mine/out/mine" "$work/moved"
+expect_exit 0 "run again from the moved folder's scenario" -- "$SAFETRACK" run \
+  --scenario "$work/moved/scenario.toml" --no-timing -q --out "$work/again"
+cmp -s "$work/moved/trajectory.csv" "$work/again/trajectory.csv" ||
+  fail "the moved folder's scenario does not reproduce its run"
+expect_exit 0 "report the moved folder" -- "$SAFETRACK" report "$work/moved" -q
+expect_exit 0 "verify the moved folder" -- "$SAFETRACK" verify "$work/moved"
+expect_exit 0 "--set reference.path before reference.kind" -- "$SAFETRACK" run \
+  --set "reference.path=$work/mine/myref.csv" --set reference.kind=csv \
+  --controller p --no-timing -q --no-report --no-gif --out "$work/set"
+cmp -s "$work/set/reference.csv" "$work/moved/reference.csv" ||
+  fail "--set in another order read another reference"
+
 finish cli_test

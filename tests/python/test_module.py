@@ -203,6 +203,18 @@ def test_snapshots_of_runs_from_python(tmp_path):
         snapshot.check(tmp_path / "nowhere", run)
 
 
+def test_overrides_are_read_together(tmp_path):
+    ref = tmp_path / "ref.csv"
+    ref.write_text("x,y,theta\n0,0,0\n1,0.5,0.25\n")
+    # reference.path before reference.kind, as --set takes them.
+    scenario = safetrack.Scenario(overrides={"reference.path": str(ref),
+                                             "reference.kind": "csv"})
+    run = safetrack.simulate(scenario, controller="p", steps=3)
+    assert run.references[1, 0] == 1.0  # the second waypoint's x
+    with pytest.raises(ValueError, match="needs reference.path"):
+        safetrack.Scenario(overrides={"reference.kind": "csv"})
+
+
 def test_snapshots_of_foreign_csvs_by_column_name(tmp_path):
     from safetrack import snapshot
     golden = tmp_path / "golden.csv"

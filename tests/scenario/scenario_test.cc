@@ -402,12 +402,71 @@ TEST(ScenarioOverrideTest, SetsAnyKey) {
   EXPECT_TRUE(s.world.obstacles.empty());
 }
 
+// --set assignments are read together, as one document: keys that depend
+// on each other come in any order, and the last of a key wins.
+TEST(ScenarioOverrideTest, AssignmentsAreReadTogether) {
+  const std::filesystem::path folder =
+      std::filesystem::temp_directory_path() / "safetrack_override_test";
+  std::filesystem::create_directories(folder);
+  const std::string csv = (folder / "ref.csv").string();
+  std::ofstream(csv) << "x,y,theta\n0,0,0\n1,0.5,0.25\n";
+  for (const std::vector<std::string>& order :
+       {std::vector<std::string>{"reference.kind=csv", "reference.path=" + csv},
+        std::vector<std::string>{"reference.path=" + csv,
+                                 "reference.kind=csv"}}) {
+    Scenario s = DefaultScenario();
+    ApplyOverrides(order, &s);
+    EXPECT_EQ(s.reference.kind, ReferenceKind::kCsv);
+    ASSERT_EQ(s.reference.waypoints.size(), 2u);
+    EXPECT_EQ(s.reference.waypoints[1].theta_radians, 0.25);
+  }
+  Scenario s = DefaultScenario();
+  ApplyOverrides({"noise.seed=3", "time.dt=0.25", "noise.seed=7"}, &s);
+  EXPECT_EQ(s.seed, 7u);
+  EXPECT_EQ(s.dt_seconds, 0.25);
+  // Alone, kind = csv still needs its path.
+  EXPECT_EQ(OverrideErrorOf("reference.kind=csv"),
+            "--set reference.kind: a csv reference needs reference.path");
+  std::filesystem::remove_all(folder);
+}
+
+// A run folder keeps its own copy of a CSV reference: scenario.toml names
+// reference.csv beside it, which holds the same waypoints to the bit.
+TEST(ScenarioTest, RunFolderFilesCarryTheirReference) {
+  Scenario s = DefaultScenario();
+  EXPECT_EQ(RunScenarioFiles(s).size(), 1u);
+  s.reference.kind = ReferenceKind::kCsv;
+  s.reference.csv_path = "/somewhere/else/my ref.csv";
+  s.reference.waypoints = {{0.1, 1.0 / 3.0, -2.5}, {1e-17, 2.0, 3.14159}};
+  const std::vector<ScenarioFile> files = RunScenarioFiles(s);
+  ASSERT_EQ(files.size(), 2u);
+  EXPECT_EQ(files[0].name, "scenario.toml");
+  EXPECT_NE(files[0].bytes.find("path = 'reference.csv'"), std::string::npos)
+      << files[0].bytes;
+  EXPECT_EQ(files[1].name, "reference.csv");
+  const std::filesystem::path folder =
+      std::filesystem::temp_directory_path() / "safetrack_run_files_test";
+  std::filesystem::create_directories(folder);
+  for (const ScenarioFile& file : files) {
+    std::ofstream(folder / file.name) << file.bytes;
+  }
+  const Scenario loaded = LoadScenario((folder / "scenario.toml").string());
+  ASSERT_EQ(loaded.reference.waypoints.size(), 2u);
+  for (std::size_t i = 0; i < 2; ++i) {
+    EXPECT_EQ(loaded.reference.waypoints[i].x, s.reference.waypoints[i].x);
+    EXPECT_EQ(loaded.reference.waypoints[i].y, s.reference.waypoints[i].y);
+    EXPECT_EQ(loaded.reference.waypoints[i].theta_radians,
+              s.reference.waypoints[i].theta_radians);
+  }
+  std::filesystem::remove_all(folder);
+}
+
 TEST(ScenarioOverrideTest, ValidatesLikeTheFile) {
   EXPECT_EQ(OverrideErrorOf("noise.sigma=[1,-1,1]"),
-            "--set noise.sigma: noise.sigma: expected standard deviations "
+            "--set noise.sigma: expected standard deviations "
             ">= 0, found -1");
   EXPECT_EQ(OverrideErrorOf("time.dtt=1"),
-            "--set time.dtt: time.dtt: unknown key (did you mean "
+            "--set time.dtt: unknown key (did you mean "
             "'time.dt'?)");
   EXPECT_NE(OverrideErrorOf("robot.start").find("expected section.key=value"),
             std::string::npos);
