@@ -1,13 +1,18 @@
 // Rendering and GIF encoding of the default 240-step run: time for all
 // frames (drawing in parallel and encoding), file size, and fidelity (mean
 // per-frame RMS difference of the decoded GIF against the RGBA frames, on
-// the 0-255 scale, and the PSNR it corresponds to). Not run by ctest:
+// the 0-255 scale, and the PSNR it corresponds to). Also long logs (the
+// default scenario run for 500 ... 20,000 steps, at 400 x 400: the cost
+// must grow with the frames, not their square) and three runs in one
+// animation (the default run with two P runs of other seeds compared, 800
+// x 800). Not run by ctest:
 //   build/bench/render_benchmark --benchmark_repetitions=5
 #include <benchmark/benchmark.h>
 
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <map>
 
 #include "render/animation/animation.h"
 #include "render/animation/animation_output.h"
@@ -137,6 +142,67 @@ BENCHMARK(BM_RenderGif)
     ->Args({600, 2})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
+
+// The default scenario's run of `steps` steps (made once per length).
+const TrajectoryRecord& LongRecord(int steps) {
+  static std::map<int, TrajectoryRecord>* records =
+      new std::map<int, TrajectoryRecord>();
+  auto found = records->find(steps);
+  if (found == records->end()) {
+    Scenario scenario = DefaultScenario();
+    SetSteps(steps, &scenario);
+    found = records->emplace(steps, RunScenario(scenario, false).record).first;
+  }
+  return found->second;
+}
+
+void BM_RenderLongGif(benchmark::State& state) {
+  const int steps = static_cast<int>(state.range(0));
+  AnimationRequest request = Request(400, 2);
+  request.record = &LongRecord(steps);
+  const std::string path =
+      (std::filesystem::temp_directory_path() / "safetrack_bench_long.gif")
+          .string();
+  for (auto _ : state) WriteAnimation(request, path);
+  state.counters["frames"] = steps + 1;
+  state.counters["ms_per_frame"] = benchmark::Counter(
+      steps + 1, benchmark::Counter::kIsIterationInvariantRate |
+                     benchmark::Counter::kInvert);
+  state.counters["bytes"] =
+      static_cast<double>(std::filesystem::file_size(path));
+}
+BENCHMARK(BM_RenderLongGif)
+    ->Arg(500)
+    ->Arg(4000)
+    ->Arg(20000)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->Iterations(1)
+    ->Repetitions(3);
+
+void BM_RenderOverlayGif(benchmark::State& state) {
+  static const std::vector<TrajectoryRecord>* compared = [] {
+    auto* runs = new std::vector<TrajectoryRecord>();
+    for (int seed : {2, 3}) {
+      Scenario scenario = DefaultScenario();
+      scenario.controller = ControllerKind::kP;
+      scenario.seed = seed;
+      runs->push_back(RunScenario(scenario, false).record);
+    }
+    return runs;
+  }();
+  AnimationRequest request = Request(800, 2);
+  request.label = "cec";
+  request.compared = {{&(*compared)[0], "p, seed 2"},
+                      {&(*compared)[1], "p, seed 3"}};
+  const std::string path =
+      (std::filesystem::temp_directory_path() / "safetrack_bench_overlay.gif")
+          .string();
+  for (auto _ : state) WriteAnimation(request, path);
+  state.counters["bytes"] =
+      static_cast<double>(std::filesystem::file_size(path));
+}
+BENCHMARK(BM_RenderOverlayGif)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace
 }  // namespace safetrack

@@ -10,20 +10,38 @@
 namespace safetrack {
 namespace {
 
-// A worker's renderer with the static layer drawn once.
+// A worker's renderer with the static layer drawn once and the trails
+// extended frame by frame: each frame draws only the segments since the
+// worker's previous frame onto the layer it kept, so a frame's cost does
+// not grow with its step (BuildTrailScene). Frames come in increasing
+// steps but for the previews a sink asks for first; a step before the
+// kept one starts the trails again from the static layer.
 class FrameDrawer final : public StepDrawer {
  public:
   FrameDrawer(const World& world, const TrajectoryRecord& record,
               const FrameStyle& style)
-      : world_(world), record_(record), style_(style) {
+      : world_(world),
+        record_(record),
+        style_(style),
+        view_(FrameViewport(world, record, style)) {
     RenderScene(BuildStaticScene(world, record, style), &renderer_);
     static_layer_ = renderer_.SaveLayer();
+    trail_layer_ = static_layer_;
   }
 
   void Draw(int step, ImageRgba* image) override {
-    renderer_.RestoreLayer(static_layer_);
-    RenderScene(BuildDynamicScene(world_, record_, step, style_), &renderer_,
-                /*clear=*/false);
+    const TrailReach reach = TrailReachAt(record_, step, style_);
+    if (!reach.Covers(trail_reach_)) {
+      trail_layer_ = static_layer_;
+      trail_reach_ = TrailReach();
+    }
+    renderer_.RestoreLayer(trail_layer_);
+    RenderScene(BuildTrailScene(view_, record_, trail_reach_, reach, style_),
+                &renderer_, /*clear=*/false);
+    renderer_.SaveLayer(&trail_layer_);
+    trail_reach_ = reach;
+    RenderScene(BuildMovingScene(view_, world_, record_, step, style_),
+                &renderer_, /*clear=*/false);
     renderer_.TakeImage(image);
   }
 
@@ -31,8 +49,11 @@ class FrameDrawer final : public StepDrawer {
   const World& world_;
   const TrajectoryRecord& record_;
   const FrameStyle& style_;
+  const Viewport view_;
   CairoRenderer renderer_;
   std::vector<unsigned char> static_layer_;
+  std::vector<unsigned char> trail_layer_;  // static_layer_ and the trails
+  TrailReach trail_reach_;                  // of trail_layer_
 };
 
 std::vector<Color> KeyColors(const FrameStyle& style) {

@@ -6,6 +6,7 @@
 #include <iterator>
 #include <string>
 #include <string_view>
+#include <tuple>
 
 #include "render/canvas/arena_grid.h"
 #include "render/text/text_metrics.h"
@@ -25,14 +26,44 @@ std::string Format(const char* format, double a) {
   return out;
 }
 
-Scene EmptyScene(const World& world, const TrajectoryRecord& record,
-                 const FrameStyle& style) {
+Scene EmptyScene(const Viewport& view, const FrameStyle& style) {
   Scene scene;
   scene.width_px = style.width_px;
   scene.height_px = style.height_px;
   scene.background = style.background;
-  scene.view = FrameViewport(world, record, style);
+  scene.view = view;
   return scene;
+}
+
+Scene EmptyScene(const World& world, const TrajectoryRecord& record,
+                 const FrameStyle& style) {
+  return EmptyScene(FrameViewport(world, record, style), style);
+}
+
+// A trail segment, from sample k to k + 1 of a run, ordered for drawing
+// by the time it ends (compared runs before the main run at equal times).
+struct TrailSegment {
+  double t_end;
+  int run;  // 0 ... compared - 1, then the main run
+  int k;
+  bool operator<(const TrailSegment& o) const {
+    return std::tie(t_end, run, k) < std::tie(o.t_end, o.run, o.k);
+  }
+};
+
+// The segments from sample `from` to sample `to` of a run's trail. One of
+// no length (the robot stood still) is left out: its round cap would only
+// draw over the end already there.
+void CollectTrailSegments(const std::vector<TrajectorySample>& samples,
+                          int from, int to, int run,
+                          std::vector<TrailSegment>* out) {
+  for (int k = std::max(from, 0); k < to; ++k) {
+    if (samples[k].pose.x == samples[k + 1].pose.x &&
+        samples[k].pose.y == samples[k + 1].pose.y) {
+      continue;
+    }
+    out->push_back({samples[k + 1].t_seconds, run, k});
+  }
 }
 
 void AddGrid(const World& world, const FrameStyle& style, Scene* scene) {
@@ -324,18 +355,9 @@ Scene BuildStaticScene(const World& world, const TrajectoryRecord& record,
 namespace {
 
 // A compared run at its sample `shown`: trail, robot, collision ring.
-void AddComparedRun(const World& world, const ComparedRun& run, int shown,
-                    const FrameStyle& style, Scene* scene) {
-  const std::vector<TrajectorySample>& samples = run.record->samples;
-  if (style.show_trail && shown > 0) {
-    PathItem trail;
-    for (int k = 0; k <= shown; ++k) {
-      trail.points.push_back({samples[k].pose.x, samples[k].pose.y});
-    }
-    trail.stroke = Stroke{run.color, style.line_width_px, {}};
-    scene->items.push_back(std::move(trail));
-  }
-  const Pose& pose = samples[shown].pose;
+void AddComparedRobot(const World& world, const ComparedRun& run, int shown,
+                      const FrameStyle& style, Scene* scene) {
+  const Pose& pose = run.record->samples[shown].pose;
   scene->items.push_back(PathItem{Triangle(pose, style), true, run.color,
                                   std::nullopt, Space::kWorld});
   if (world.InCollision(pose.x, pose.y)) {
@@ -349,22 +371,80 @@ void AddComparedRun(const World& world, const ComparedRun& run, int shown,
 
 }  // namespace
 
+TrailReach TrailReachAt(const TrajectoryRecord& record, int step,
+                        const FrameStyle& style) {
+  TrailReach reach;
+  reach.main = step;
+  const double t = record.samples[step].t_seconds;
+  for (const ComparedRun& run : style.compared) {
+    reach.compared.push_back(SampleAtTime(*run.record, t));
+  }
+  return reach;
+}
+
+bool TrailReach::Covers(const TrailReach& earlier) const {
+  if (main < earlier.main || compared.size() != earlier.compared.size()) {
+    return false;
+  }
+  for (std::size_t i = 0; i < compared.size(); ++i) {
+    if (compared[i] < earlier.compared[i]) return false;
+  }
+  return true;
+}
+
+Scene BuildTrailScene(const Viewport& view, const TrajectoryRecord& record,
+                      const TrailReach& from, const TrailReach& to,
+                      const FrameStyle& style) {
+  Scene scene = EmptyScene(view, style);
+  if (!style.show_trail) return scene;
+  // All segments in one order, by the time each ends: any frame's trails
+  // are then a first part of that order, and the segments between two
+  // frames the next part, so that where trails cross, the one drawn on
+  // top does not depend on which frames were drawn before.
+  const int runs = static_cast<int>(style.compared.size());
+  std::vector<TrailSegment> segments;
+  for (int i = 0; i < runs; ++i) {
+    CollectTrailSegments(
+        style.compared[i].record->samples,
+        i < static_cast<int>(from.compared.size()) ? from.compared[i] : 0,
+        to.compared[i], i, &segments);
+  }
+  CollectTrailSegments(record.samples, from.main, to.main, runs, &segments);
+  std::sort(segments.begin(), segments.end());
+  for (const TrailSegment& segment : segments) {
+    const bool main = segment.run == runs;
+    const std::vector<TrajectorySample>& samples =
+        main ? record.samples : style.compared[segment.run].record->samples;
+    PathItem item;
+    item.points = {
+        {samples[segment.k].pose.x, samples[segment.k].pose.y},
+        {samples[segment.k + 1].pose.x, samples[segment.k + 1].pose.y}};
+    item.stroke = Stroke{main ? style.trail : style.compared[segment.run].color,
+                         style.line_width_px,
+                         {}};
+    scene.items.push_back(std::move(item));
+  }
+  return scene;
+}
+
 Scene BuildDynamicScene(const World& world, const TrajectoryRecord& record,
                         int step, const FrameStyle& style) {
-  Scene scene = EmptyScene(world, record, style);
+  const Viewport view = FrameViewport(world, record, style);
+  Scene scene = BuildTrailScene(view, record, TrailReach(),
+                                TrailReachAt(record, step, style), style);
+  Scene moving = BuildMovingScene(view, world, record, step, style);
+  for (SceneItem& item : moving.items) scene.items.push_back(std::move(item));
+  return scene;
+}
+
+Scene BuildMovingScene(const Viewport& view, const World& world,
+                       const TrajectoryRecord& record, int step,
+                       const FrameStyle& style) {
+  Scene scene = EmptyScene(view, style);
   const TrajectorySample& s = record.samples[step];
   for (const ComparedRun& run : style.compared) {
-    AddComparedRun(world, run, SampleAtTime(*run.record, s.t_seconds), style,
-                   &scene);
-  }
-  if (style.show_trail && step > 0) {
-    PathItem trail;
-    for (int k = 0; k <= step; ++k) {
-      trail.points.push_back(
-          {record.samples[k].pose.x, record.samples[k].pose.y});
-    }
-    trail.stroke = Stroke{style.trail, style.line_width_px, {}};
-    scene.items.push_back(std::move(trail));
+    AddComparedRobot(world, run, SampleAtTime(*run.record, s.t_seconds), style,
+                     &scene);
   }
   if (style.show_plan && !s.plan_poses.empty()) {
     PathItem plan;

@@ -84,9 +84,38 @@ std::vector<Point> PoseTriangle(double x, double y, double theta_radians,
 
 Scene BuildStaticScene(const World& world, const TrajectoryRecord& record,
                        const FrameStyle& style);
-// The items of step `step` (0 ... samples - 1) only, with no background.
+// The items of step `step` (0 ... samples - 1) only, with no background:
+// the trails to that step (BuildTrailScene from the start), then what
+// moves (BuildMovingScene).
 Scene BuildDynamicScene(const World& world, const TrajectoryRecord& record,
                         int step, const FrameStyle& style);
+
+// How far the trails of a frame reach: the last sample of the main run's
+// trail and of each compared run's (at the main run's time).
+struct TrailReach {
+  int main = 0;
+  std::vector<int> compared;  // empty: none drawn yet
+  // Whether this reach holds every segment `earlier` holds.
+  bool Covers(const TrailReach& earlier) const;
+};
+TrailReach TrailReachAt(const TrajectoryRecord& record, int step,
+                        const FrameStyle& style);
+
+// The trail segments from reach `from` to reach `to` (compared runs' first,
+// then the main run's), one stroke a segment. A trail drawn so, segment by
+// segment in order, is the same pixels whether drawn at once or extended
+// frame by frame onto the frame before: so an animation draws each segment
+// once (its cost linear in its length, not quadratic) and its frames do not
+// depend on how frames are shared among threads. `view` is the run's
+// FrameViewport, computed once for all frames.
+Scene BuildTrailScene(const Viewport& view, const TrajectoryRecord& record,
+                      const TrailReach& from, const TrailReach& to,
+                      const FrameStyle& style);
+// What moves in step `step`: compared robots, the plan, the reference pose,
+// the robot and its rings, the collision border and the heads-up text.
+Scene BuildMovingScene(const Viewport& view, const World& world,
+                       const TrajectoryRecord& record, int step,
+                       const FrameStyle& style);
 // The sample of `record` shown at time t: the last no later than t (the
 // first when all are later).
 int SampleAtTime(const TrajectoryRecord& record, double t_seconds);

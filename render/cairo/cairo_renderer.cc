@@ -78,12 +78,21 @@ void CairoRenderer::SetClip(const std::optional<Rect>& rect_px) {
 }
 
 std::vector<unsigned char> CairoRenderer::SaveLayer() const {
+  std::vector<unsigned char> layer;
+  SaveLayer(&layer);
+  return layer;
+}
+
+void CairoRenderer::SaveLayer(std::vector<unsigned char>* layer) const {
   cairo_surface_t* surface = state_->surface.get();
-  if (surface == nullptr) return {};
+  if (surface == nullptr) {
+    layer->clear();
+    return;
+  }
   cairo_surface_flush(surface);
   const unsigned char* data = cairo_image_surface_get_data(surface);
   const int stride = cairo_image_surface_get_stride(surface);
-  return std::vector<unsigned char>(data, data + stride * state_->height_px);
+  layer->assign(data, data + stride * state_->height_px);
 }
 
 void CairoRenderer::RestoreLayer(const std::vector<unsigned char>& layer) {

@@ -46,8 +46,10 @@ class CairoRenderer final : public Renderer {
                  bool smooth) override;
   void SetClip(const std::optional<Rect>& rect_px) override;
 
-  // The surface's raw pixels, to start later frames from (a cached layer).
+  // The surface's raw pixels, to start later frames from (a cached layer);
+  // the second form reuses the vector's memory.
   std::vector<unsigned char> SaveLayer() const;
+  void SaveLayer(std::vector<unsigned char>* layer) const;
   // Starts a frame from a layer SaveLayer() returned at the same size, with
   // no clip.
   void RestoreLayer(const std::vector<unsigned char>& layer);

@@ -255,6 +255,76 @@ TEST(FrameSceneTest, ComparedRunsAreDrawnAtTheMainRunsTimeWithALegend) {
   EXPECT_EQ(SampleAtTime(other, 99.0), 4);
 }
 
+// Keeps every frame (and counts the previews) in memory.
+class KeepingSink final : public FrameSink {
+ public:
+  explicit KeepingSink(int previews) : previews_(previews) {}
+  int PreviewFramesWanted() const override { return previews_; }
+  void AddPreview(const ImageRgba& frame) override {
+    previews.push_back(frame);
+  }
+  void Setup(const FrameSetup&) override {}
+  void AddFrame(const ImageRgba& frame) override { frames.push_back(frame); }
+  void Finish() override {}
+  std::vector<std::string> WrittenFiles() const override { return {}; }
+  std::vector<ImageRgba> previews;
+  std::vector<ImageRgba> frames;
+
+ private:
+  int previews_;
+};
+
+// An animation extends each worker's trails frame by frame instead of
+// drawing them whole; every frame must still be exactly the frame drawn
+// alone, with previews first (whose steps run ahead and back) and compared
+// runs, on one thread or three.
+TEST(AnimationTest, FramesDrawnInTurnEqualFramesDrawnAlone) {
+  const World world = DefaultWorld();
+  TrajectoryRecord main, other;
+  for (int k = 0; k <= 60; ++k) {
+    TrajectorySample s;
+    s.step = k;
+    s.t_seconds = 0.5 * k;
+    const double a = 0.1 * k;
+    s.pose = {2.0 * std::cos(a), 1.5 * std::sin(2 * a), a};
+    s.reference = {2.0 * std::cos(a), 1.5 * std::sin(2 * a), a};
+    if (k == 20 || k == 21) s.pose = main.samples.back().pose;  // stands
+    main.samples.push_back(s);
+    if (k <= 40) {  // shorter, sampled differently
+      s.t_seconds = 0.7 * k;
+      s.pose = {-1.0 + 0.05 * k, 1.0 - 0.04 * k, 0.0};
+      other.samples.push_back(s);
+    }
+  }
+  FrameStyle style;
+  style.width_px = style.height_px = 200;
+  style.label = "main";
+  style.compared = {{&other, "other", kComparedRunColors[0]}};
+  for (int threads : {1, 3}) {
+    AnimationOptions options;
+    options.threads = threads;
+    options.stride = 3;
+    KeepingSink sink(5);
+    RenderAnimation(world, main, style, options, &sink);
+    const std::vector<int> steps = AnimationSteps(61, 3);
+    ASSERT_EQ(sink.frames.size(), steps.size());
+    ASSERT_EQ(sink.previews.size(), 5u);
+    for (std::size_t i = 0; i < steps.size(); ++i) {
+      const ImageRgba alone = RenderFrame(world, main, steps[i], style);
+      int differ = 0, fx = -1, fy = -1;
+      for (int y = 0; y < 200; ++y)
+        for (int x = 0; x < 200; ++x)
+          if (alone.At(x, y) != sink.frames[i].At(x, y)) {
+            if (fx < 0) fx = x, fy = y;
+            ++differ;
+          }
+      EXPECT_EQ(differ, 0) << "step " << steps[i] << " on " << threads
+                           << " threads, first at " << fx << "," << fy;
+    }
+    EXPECT_EQ(sink.previews.back().pixels, sink.frames.back().pixels);
+  }
+}
+
 TEST(AnimationStepsTest, TheCostCheckCountsTheFramesThatAreDrawn) {
   // CheckAnimationCost (the core, before a run) counts frames without the
   // renderer: the same count for every length and stride.
