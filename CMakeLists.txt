@@ -95,6 +95,7 @@ add_library(safetrack_core STATIC
   src/sim/safety_filter.cc
   src/sim/simulator.cc
   src/sim/trajectory.cc
+  src/sim/trajectory_import.cc
   src/control/p/p_controller.cc
   src/control/cec/cec_controller.cc
   src/control/cec/cec_horizon_cost.cc

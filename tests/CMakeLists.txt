@@ -43,6 +43,7 @@ safetrack_gtests(safetrack_core
   sim/safety_filter_test
   sim/simulator_test
   sim/trajectory_test
+  sim/trajectory_import_test
   snapshot/snapshot_compare_test
   snapshot/snapshot_replay_test
   sweep/sweep_plan_test

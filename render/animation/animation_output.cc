@@ -35,7 +35,8 @@ void CheckRequest(const AnimationRequest& request) {
   }
 }
 
-// The frame style of the request, its compared runs coloured in order.
+// The frame style of the request, its compared runs coloured in order,
+// fitted to what the data holds.
 FrameStyle RequestStyle(const AnimationRequest& request) {
   FrameStyle style = MakeFrameStyle(request.settings, request.margin_m);
   style.label = request.label;
@@ -44,6 +45,7 @@ FrameStyle RequestStyle(const AnimationRequest& request) {
                               request.compared[i].label,
                               kComparedRunColors[i]});
   }
+  FitFrameStyleToData(*request.world, *request.record, &style);
   return style;
 }
 

@@ -9,6 +9,7 @@
 #include <tuple>
 
 #include "render/canvas/arena_grid.h"
+#include "render/plot/plot.h"
 #include "render/text/text_metrics.h"
 
 namespace safetrack {
@@ -66,12 +67,95 @@ void CollectTrailSegments(const std::vector<TrajectorySample>& samples,
   }
 }
 
-void AddGrid(const World& world, const FrameStyle& style, Scene* scene) {
-  const Interval& xs = world.x_limits;
-  const Interval& ys = world.y_limits;
+constexpr double kTickGapPx = 4.0;
+constexpr double kTickFontScale = 0.85;
+
+// The axes of a trajectory drawn in no world: the extent of its poses and
+// references (and the compared runs'), padded by 5 % and by the robot's
+// length, and one tick step for both axes so the grid is square.
+struct DataAxes {
+  Interval xs;
+  Interval ys;
+  double step = 1.0;
+  int decimals = 0;
+};
+
+// The bounds of every pose and reference of the runs (empty: all NaN).
+struct DataBounds {
+  double x_lo, x_hi, y_lo, y_hi;
+  double extent() const { return std::max({x_hi - x_lo, y_hi - y_lo, 1e-9}); }
+};
+
+DataBounds BoundsOfData(const TrajectoryRecord& record,
+                        const FrameStyle& style) {
+  double x_lo = INFINITY, x_hi = -INFINITY, y_lo = INFINITY, y_hi = -INFINITY;
+  auto include = [&](const Pose& p) {
+    if (!std::isfinite(p.x) || !std::isfinite(p.y)) return;
+    x_lo = std::min(x_lo, p.x), x_hi = std::max(x_hi, p.x);
+    y_lo = std::min(y_lo, p.y), y_hi = std::max(y_hi, p.y);
+  };
+  auto include_run = [&](const TrajectoryRecord& run) {
+    for (const TrajectorySample& s : run.samples) {
+      include(s.pose);
+      include(s.reference);
+    }
+  };
+  include_run(record);
+  for (const ComparedRun& run : style.compared) include_run(*run.record);
+  if (!(x_lo <= x_hi)) x_lo = x_hi = y_lo = y_hi = 0.0;
+  return {x_lo, x_hi, y_lo, y_hi};
+}
+
+DataAxes MakeDataAxes(const TrajectoryRecord& record, const FrameStyle& style) {
+  const DataBounds b = BoundsOfData(record, style);
+  const double pad = std::max(0.05 * b.extent(), style.robot_length_m);
+  DataAxes axes;
+  axes.xs = {b.x_lo - pad, b.x_hi + pad};
+  axes.ys = {b.y_lo - pad, b.y_hi + pad};
+  // A step that puts a few ticks on the shorter side, unless that crowds
+  // the longer one.
+  const bool wider =
+      axes.xs.upper - axes.xs.lower >= axes.ys.upper - axes.ys.lower;
+  const Interval& longer = wider ? axes.xs : axes.ys;
+  const Interval& shorter = wider ? axes.ys : axes.xs;
+  Ticks ticks = NiceTicks(shorter.lower, shorter.upper, 4);
+  if ((longer.upper - longer.lower) / ticks.step > kMaxGridLines) {
+    ticks = NiceTicks(longer.lower, longer.upper, 6);
+  }
+  axes.step = ticks.step;
+  axes.decimals = ticks.decimals;
+  return axes;
+}
+
+// The pixels tick labels take beside and below the axes.
+struct LabelRoom {
+  double left_px;
+  double bottom_px;
+};
+
+LabelRoom DataLabelRoom(const DataAxes& axes, const FrameStyle& style) {
+  const TextMetrics metrics;
+  const double size = style.font_size_px * kTickFontScale;
+  double widest = 0.0;
+  for (double y : GridLines(axes.ys, axes.step)) {
+    widest =
+        std::max(widest, metrics.WidthPx(FormatTick(y, axes.decimals), size));
+  }
+  return {widest + 2 * kTickGapPx + 2.0, 1.3 * size + 2 * kTickGapPx};
+}
+
+void AddGrid(const World& world, const TrajectoryRecord& record,
+             const FrameStyle& style, Scene* scene) {
+  const bool arena = world.HasArena();
+  const DataAxes data = arena ? DataAxes() : MakeDataAxes(record, style);
+  const Interval& xs = arena ? world.x_limits : data.xs;
+  const Interval& ys = arena ? world.y_limits : data.ys;
   const ViewTransform transform(scene->view, style.width_px, style.height_px);
-  const double label_gap_px = 4.0;
-  const double step_m = ArenaGridStep(world);
+  const double label_gap_px = kTickGapPx;
+  const double step_m = arena ? ArenaGridStep(world) : data.step;
+  const auto label = [&](double value) {
+    return arena ? Format("%.0f", value) : FormatTick(value, data.decimals);
+  };
   for (const double x : GridLines(xs, step_m)) {
     if (style.show_grid) {
       scene->items.push_back(PathItem{{{x, ys.lower}, {x, ys.upper}},
@@ -80,11 +164,11 @@ void AddGrid(const World& world, const FrameStyle& style, Scene* scene) {
                                       Stroke{style.grid, 1.0, {}},
                                       Space::kWorld});
     }
-    Point label = transform.ToPixel({x, ys.lower});
-    label.y += label_gap_px;
-    scene->items.push_back(TextItem{label, Format("%.0f", x),
-                                    style.font_size_px * 0.85, style.tick_text,
-                                    TextAnchor::kTopCenter, Space::kScreen});
+    Point at = transform.ToPixel({x, ys.lower});
+    at.y += label_gap_px;
+    scene->items.push_back(
+        TextItem{at, label(x), style.font_size_px * kTickFontScale,
+                 style.tick_text, TextAnchor::kTopCenter, Space::kScreen});
   }
   for (const double y : GridLines(ys, step_m)) {
     if (style.show_grid) {
@@ -94,11 +178,11 @@ void AddGrid(const World& world, const FrameStyle& style, Scene* scene) {
                                       Stroke{style.grid, 1.0, {}},
                                       Space::kWorld});
     }
-    Point label = transform.ToPixel({xs.lower, y});
-    label.x -= label_gap_px;
-    scene->items.push_back(TextItem{label, Format("%.0f", y),
-                                    style.font_size_px * 0.85, style.tick_text,
-                                    TextAnchor::kCenterRight, Space::kScreen});
+    Point at = transform.ToPixel({xs.lower, y});
+    at.x -= label_gap_px;
+    scene->items.push_back(
+        TextItem{at, label(y), style.font_size_px * kTickFontScale,
+                 style.tick_text, TextAnchor::kCenterRight, Space::kScreen});
   }
 }
 
@@ -160,11 +244,29 @@ void AddLegend(const FrameStyle& style, Scene* scene) {
   for (const ComparedRun& run : style.compared) entry(run.label, run.color);
 }
 
+// Whether the style shows heads-up field `index` of kHudFields (the data
+// may have no controls, reference or world to fill it).
+bool HudFieldShown(std::size_t index, const FrameStyle& style) {
+  switch (index) {
+    case 2:
+    case 3:
+      return style.hud_controls;
+    case 4:
+      return style.hud_position_error;
+    case 5:
+      return style.hud_clearance;
+    default:
+      return true;
+  }
+}
+
 void AddHudLabels(const TrajectoryRecord& record, const FrameStyle& style,
                   Scene* scene) {
   if (!style.compared.empty()) AddLegend(style, scene);
   const double unit_gap_em = 0.3;
-  for (const HudField& field : kHudFields) {
+  for (std::size_t i = 0; i < std::size(kHudFields); ++i) {
+    if (!HudFieldShown(i, style)) continue;
+    const HudField& field = kHudFields[i];
     scene->items.push_back(TextItem{HudPoint(style, field.row, field.label_em),
                                     field.label, style.font_size_px,
                                     style.hud_text, TextAnchor::kTopLeft,
@@ -195,6 +297,7 @@ void AddHudValues(const World& world, const TrajectorySample& s, bool colliding,
       error_text,
       Format("%.3f", world.Clearance(s.pose.x, s.pose.y))};
   for (std::size_t i = 0; i < std::size(kHudFields); ++i) {
+    if (!HudFieldShown(i, style)) continue;
     const HudField& field = kHudFields[i];
     scene->items.push_back(TextItem{HudPoint(style, field.row, field.value_em),
                                     values[i], style.font_size_px,
@@ -263,14 +366,65 @@ FrameStyle MakeFrameStyle(const RenderSettings& settings, double margin_m) {
   style.font_size_px =
       std::min(std::max(8.0, 14.0 * scale), style.width_px / 32.0);
   style.line_width_px = std::max(1.0, 2.0 * scale);
+  if (settings.robot_length_m > 0) {
+    style.robot_width_m *= settings.robot_length_m / style.robot_length_m;
+    style.robot_length_m = settings.robot_length_m;
+    style.robot_length_set = true;
+  }
   for (const auto& [name, rgba] : settings.colors) {
     if (Color* color = StyleColor(&style, name)) *color = FromRgba(rgba);
   }
   return style;
 }
 
+void FitFrameStyleToData(const World& world, const TrajectoryRecord& record,
+                         FrameStyle* style) {
+  style->hud_controls =
+      std::any_of(record.samples.begin(), record.samples.end(),
+                  [](const TrajectorySample& s) { return s.has_control; });
+  style->hud_position_error = std::any_of(
+      record.samples.begin(), record.samples.end(),
+      [](const TrajectorySample& s) { return IsFinite(s.reference); });
+  style->hud_clearance = world.HasBounds();
+  if (!world.HasArena() && !style->robot_length_set) {
+    const double longest = BoundsOfData(record, *style).extent() / 8.0;
+    if (style->robot_length_m > longest) {
+      style->robot_width_m *= longest / style->robot_length_m;
+      style->robot_length_m = longest;
+    }
+  }
+  const double pixels_per_metre =
+      ViewTransform(FrameViewport(world, record, *style), style->width_px,
+                    style->height_px)
+          .pixels_per_metre();
+  const double length_px = style->robot_length_m * pixels_per_metre;
+  if (length_px > 0 && length_px < style->robot_min_length_px) {
+    const double grow = style->robot_min_length_px / length_px;
+    style->robot_length_m *= grow;
+    style->robot_width_m *= grow;
+  }
+}
+
 Viewport FrameViewport(const World& world, const TrajectoryRecord& record,
                        const FrameStyle& style) {
+  const double strip_px = style.show_hud ? HudHeightPx(style) : 0.0;
+  if (!world.HasArena()) {
+    // Room in pixels for the tick labels left and below, and a little on
+    // the other sides; the scale that fits the axes into what is left.
+    const DataAxes axes = MakeDataAxes(record, style);
+    const LabelRoom room = DataLabelRoom(axes, style);
+    const double right_px = 8.0, top_px = 8.0;
+    const double width_m = axes.xs.upper - axes.xs.lower;
+    const double height_m = axes.ys.upper - axes.ys.lower;
+    const double scale = std::max(
+        1e-12, std::min((style.width_px - room.left_px - right_px) / width_m,
+                        (style.height_px - strip_px - top_px - room.bottom_px) /
+                            height_m));
+    return {axes.xs.lower - room.left_px / scale,
+            axes.xs.upper + right_px / scale,
+            axes.ys.lower - room.bottom_px / scale,
+            axes.ys.upper + (top_px + strip_px) / scale};
+  }
   Viewport view{world.x_limits.lower, world.x_limits.upper,
                 world.y_limits.lower, world.y_limits.upper};
   auto include = [&view](const TrajectoryRecord& run) {
@@ -291,7 +445,6 @@ Viewport FrameViewport(const World& world, const TrajectoryRecord& record,
   // Reserve the heads-up strip in pixels: with s the scale that fits the
   // view into the image below the strip, growing the view by strip / s
   // keeps that scale when the whole image is fitted.
-  const double strip_px = style.show_hud ? HudHeightPx(style) : 0.0;
   const double width_m = view.x_max - view.x_min;
   const double height_m = view.y_max - view.y_min;
   const double scale = std::min(style.width_px / width_m,
@@ -313,17 +466,19 @@ std::vector<Point> PoseTriangle(double x, double y, double theta_radians,
 Scene BuildStaticScene(const World& world, const TrajectoryRecord& record,
                        const FrameStyle& style) {
   Scene scene = EmptyScene(world, record, style);
-  AddGrid(world, style, &scene);
-  const Interval& xs = world.x_limits;
-  const Interval& ys = world.y_limits;
-  scene.items.push_back(PathItem{{{xs.lower, ys.lower},
-                                  {xs.upper, ys.lower},
-                                  {xs.upper, ys.upper},
-                                  {xs.lower, ys.upper}},
-                                 true,
-                                 std::nullopt,
-                                 Stroke{style.wall, 2.5, {}},
-                                 Space::kWorld});
+  AddGrid(world, record, style, &scene);
+  if (world.HasArena()) {
+    const Interval& xs = world.x_limits;
+    const Interval& ys = world.y_limits;
+    scene.items.push_back(PathItem{{{xs.lower, ys.lower},
+                                    {xs.upper, ys.lower},
+                                    {xs.upper, ys.upper},
+                                    {xs.lower, ys.upper}},
+                                   true,
+                                   std::nullopt,
+                                   Stroke{style.wall, 2.5, {}},
+                                   Space::kWorld});
+  }
   for (const CircleObstacle& o : world.obstacles) {
     if (style.margin_m > 0) {
       scene.items.push_back(CircleItem{{o.center_x, o.center_y},

@@ -60,6 +60,17 @@ struct FrameStyle {
   double margin_m = 0.0;  // drawn as a ring round each obstacle when > 0
   double robot_length_m = 0.5;
   double robot_width_m = 0.25;
+  // render.robot_length was given: FitFrameStyleToData keeps it.
+  bool robot_length_set = false;
+  // The robot is never drawn shorter than this on screen, however large
+  // the view (FitFrameStyleToData).
+  double robot_min_length_px = 8.0;
+  // Heads-up fields that only some data can fill: the controls, the
+  // position error (a reference) and the clearance (a world with walls or
+  // obstacles); FitFrameStyleToData leaves out what the data lacks.
+  bool hud_controls = true;
+  bool hud_position_error = true;
+  bool hud_clearance = true;
   double line_width_px = 2.0;
   double font_size_px = 14.0;
   // Runs to compare with the main one (none: the frame of one run) and the
@@ -72,9 +83,18 @@ struct FrameStyle {
 // image so small frames stay legible.
 FrameStyle MakeFrameStyle(const RenderSettings& settings, double margin_m);
 
+// What the data of a run asks of its style: the heads-up fields it can
+// fill; in no world, a robot of at most an eighth of the data's extent
+// (unless render.robot_length set it); and the robot grown to
+// robot_min_length_px where the view is so large that it would be a speck.
+void FitFrameStyleToData(const World& world, const TrajectoryRecord& record,
+                         FrameStyle* style);
+
 // The view every frame of a run uses: the arena (grown to hold the whole
 // trajectory if the robot leaves it) with room for tick labels, and above it
-// a strip of the image kept free for the heads-up text.
+// a strip of the image kept free for the heads-up text. In no world
+// (World::None), the data's own extent with a margin, on axes of nice
+// ticks whose labels fit in the image.
 Viewport FrameViewport(const World& world, const TrajectoryRecord& record,
                        const FrameStyle& style);
 

@@ -74,7 +74,11 @@ struct RunFlags {
 };
 
 struct RenderCommandFlags {
-  std::string trajectory_path;
+  std::string trajectory_path;  // a trajectory file or a run folder
+  std::string world_path;       // --world: a world alone
+  std::string format;           // --format: auto, csv, tsv, tum, jsonl
+  double dt_seconds = 0.0;      // --dt: 0 takes the scenario's
+  bool degrees = false;
   ScenarioFlags scenario;
   RenderFlags render;
   ViewFlags view;

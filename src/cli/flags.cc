@@ -6,6 +6,7 @@
 #include <string>
 
 #include "src/cli/commands.h"
+#include "src/sim/trajectory_import.h"
 #include "src/sweep/sweep_plan.h"
 
 namespace safetrack {
@@ -141,12 +142,30 @@ CLI::App* AddRunCommand(CLI::App* app, RunFlags* flags) {
 CLI::App* AddRenderCommand(CLI::App* app, RenderCommandFlags* flags) {
   CLI::App* render = app->add_subcommand(
       "render",
-      "Draw a trajectory record (trajectory.csv, from safetrack or any tool "
-      "writing its first ten columns) as an animated GIF, PNG frames or one "
-      "PNG frame");
-  render->add_option("trajectory", flags->trajectory_path, "The trajectory CSV")
+      "Draw a trajectory (a run folder, or a file from any tool: CSV or TSV "
+      "with columns found by name, x and y at the least; TUM; JSON Lines) "
+      "as an animated GIF, PNG frames or one PNG frame. Its world is the "
+      "run's or --scenario's, --world's, or none");
+  render
+      ->add_option("trajectory", flags->trajectory_path,
+                   "The trajectory file, or a run folder")
       ->required();
   flags->scenario.AddTo(render);
+  render->add_option("--world", flags->world_path,
+                     "A world alone to draw the trajectory in: a TOML file "
+                     "of [arena] and [[obstacle]] tables");
+  render
+      ->add_option("--format", flags->format,
+                   "The file's format: csv, tsv, tum, jsonl (default: by "
+                   "its extension)")
+      ->check(CLI::IsMember(NamesOf(kTrajectoryFormatNames)));
+  render
+      ->add_option("--dt", flags->dt_seconds,
+                   "Seconds between rows of a file without a time column "
+                   "(default: the scenario's time.dt)")
+      ->check(CLI::PositiveNumber);
+  render->add_flag("--degrees", flags->degrees,
+                   "Headings in the file are in degrees");
   render->add_option("--out", flags->out,
                      "FILE.gif, a folder for PNG frames, or FILE.png with "
                      "--step (default: animation.gif beside the CSV)");

@@ -11,22 +11,64 @@
 #include "src/run/run_folder.h"
 #include "src/run/run_manifest.h"
 #include "src/sim/trajectory.h"
+#include "src/sim/trajectory_import.h"
 
 namespace safetrack {
 namespace fs = std::filesystem;
 
+namespace {
+
+// Whether --set gives a world: an arena or obstacles.
+bool SetsWorld(const std::vector<std::string>& overrides) {
+  for (const std::string& assignment : overrides) {
+    if (assignment.rfind("arena.", 0) == 0 ||
+        assignment.rfind("obstacle", 0) == 0) {
+      return true;
+    }
+  }
+  return false;
+}
+
+}  // namespace
+
 int RunRenderCommand(const RenderCommandFlags& flags) {
-  const fs::path csv(flags.trajectory_path);
+  const fs::path input(flags.trajectory_path);
+  const fs::path csv =
+      fs::is_directory(input) ? input / "trajectory.csv" : input;
   const fs::path folder = csv.parent_path();
-  // The run's own scenario and plans, when the CSV sits in a run folder.
-  Scenario scenario =
-      flags.scenario.Resolve((folder / "scenario.toml").string());
+  // The run's own scenario and plans, when the file sits in a run folder.
+  const fs::path folder_scenario = folder / "scenario.toml";
+  Scenario scenario = flags.scenario.Resolve(folder_scenario.string());
   flags.render.ApplyTo(&scenario.render);
   flags.view.ApplyTo(&scenario.render);
-  const TrajectoryRecord record = LoadTrajectoryWithPlans(csv.string());
+  // The world belongs to the data: a scenario's (the run's, --scenario's,
+  // or one --set gives), --world's, or none at all, never the default
+  // course's.
+  if (!flags.world_path.empty() && !flags.scenario.path.empty()) {
+    throw InputError(
+        "--world and --scenario both give the world; give one of them");
+  }
+  const bool scenario_world = !flags.scenario.path.empty() ||
+                              fs::is_regular_file(folder_scenario) ||
+                              SetsWorld(flags.scenario.overrides);
+  const World world = !flags.world_path.empty() ? LoadWorld(flags.world_path)
+                      : scenario_world          ? scenario.world
+                                                : World::None();
+  TrajectoryImportOptions import;
+  import.format = flags.format.empty()
+                      ? TrajectoryFormat::kAuto
+                      : *ValueOf(kTrajectoryFormatNames, flags.format);
+  import.dt_seconds =
+      flags.dt_seconds > 0 ? flags.dt_seconds : scenario.dt_seconds;
+  import.degrees = flags.degrees;
+  TrajectoryRecord record = ImportTrajectory(csv.string(), import).record;
+  const fs::path plans = folder / "plan.csv";
+  if (fs::is_regular_file(plans) && fs::is_regular_file(folder_scenario)) {
+    ParsePlanCsv(ReadFile(plans.string()), plans.string(), &record);
+  }
   AnimationRequest request;
   request.record = &record;
-  request.world = &scenario.world;
+  request.world = &world;
   request.settings = scenario.render;
   request.margin_m = DrawnMargin(scenario);
   request.progress = !flags.quiet;

@@ -6,6 +6,19 @@
 
 namespace safetrack {
 
+World World::None() {
+  constexpr double kInfinity = std::numeric_limits<double>::infinity();
+  World world;
+  world.x_limits = {-kInfinity, kInfinity};
+  world.y_limits = {-kInfinity, kInfinity};
+  return world;
+}
+
+bool World::HasArena() const {
+  return std::isfinite(x_limits.lower) && std::isfinite(x_limits.upper) &&
+         std::isfinite(y_limits.lower) && std::isfinite(y_limits.upper);
+}
+
 double World::ObstacleClearance(double x, double y) const {
   double clearance = std::numeric_limits<double>::infinity();
   for (const CircleObstacle& obstacle : obstacles) {

@@ -22,6 +22,15 @@ struct World {
   Interval y_limits{-3.0, 3.0};
   std::vector<CircleObstacle> obstacles;
 
+  // No arena and no obstacles: the world of a trajectory from elsewhere
+  // given none, which nothing collides with (its clearance is infinite) and
+  // in which nothing is drawn but the data.
+  static World None();
+  // Whether the arena has walls (finite limits).
+  bool HasArena() const;
+  // Whether there is anything to keep clear of.
+  bool HasBounds() const { return HasArena() || !obstacles.empty(); }
+
   // Signed distance from (x, y) to the nearest obstacle boundary.
   double ObstacleClearance(double x, double y) const;
   // Signed distance from (x, y) to the nearest arena wall (positive inside).

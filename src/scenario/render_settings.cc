@@ -157,7 +157,8 @@ void ApplyRenderSettings(const TomlSection& s, RenderSettings* out) {
                "gl",
                "msaa",
                "dither",
-               "max_pixels"});
+               "max_pixels",
+               "robot_length"});
   if (s.Has("width")) {
     out->width_px =
         static_cast<int>(s.Integer("width", kMinImageSide, kMaxImageSide));
@@ -200,6 +201,9 @@ void ApplyRenderSettings(const TomlSection& s, RenderSettings* out) {
   if (s.Has("gl")) out->gl = s.Choice("gl", kGlBackendNames);
   if (s.Has("msaa")) out->msaa = static_cast<int>(s.Integer("msaa", 1, 16));
   if (s.Has("max_pixels")) out->max_pixels = s.PositiveNumber("max_pixels");
+  if (s.Has("robot_length")) {
+    out->robot_length_m = s.PositiveNumber("robot_length");
+  }
   if (s.Has("colors")) {
     ApplyRenderColors(s.Child(s.Table("colors"), s.FullKey("colors")), out);
   }
@@ -244,6 +248,9 @@ std::string FormatRenderSettingsToml(const RenderSettings& r) {
   if (r.msaa != defaults.msaa) out << "msaa = " << r.msaa << "\n";
   if (r.max_pixels != defaults.max_pixels) {
     out << "max_pixels = " << float_text(r.max_pixels) << "\n";
+  }
+  if (r.robot_length_m != defaults.robot_length_m) {
+    out << "robot_length = " << float_text(r.robot_length_m) << "\n";
   }
   if (!r.colors.empty()) {
     out << "\n[render.colors]\n";

@@ -18,6 +18,9 @@
 //   gl = "auto"            # 3d: "auto", "osmesa" or "egl"
 //   msaa = 4               # 3d: samples per pixel (1: no antialiasing)
 //   max_pixels = 4e9       # the most pixels one animation may draw
+//   robot_length = 0.5     # m, the robot triangle's length (default: 0.5,
+//                          # or in no world at most an eighth of the data's
+//                          # extent); never under 8 px on screen
 //   [render.colors]
 //   robot = "#d62728"      # "#rrggbb" or "#rrggbbaa"; see kRenderColorNames
 #ifndef SAFETRACK_SRC_SCENARIO_RENDER_SETTINGS_H_
@@ -98,6 +101,7 @@ struct RenderSettings {
   // AnimationPixels and checked before anything is simulated: at the
   // measured 250 million a second on two cores, 4e9 is some 16 s.
   double max_pixels = 4e9;
+  double robot_length_m = 0.0;  // 0: chosen from the world (see above)
   // Colour overrides by name, as 0xRRGGBBAA.
   std::map<std::string, std::uint32_t> colors;
 };

@@ -489,6 +489,22 @@ void ApplyScenarioToml(const std::string& text, const std::string& source,
   ApplyTable(root, source, true, base_folder, scenario);
 }
 
+World LoadWorld(const std::string& path) {
+  const toml::table root =
+      ParseTomlDocument(ReadFile(path, std::size_t{1} << 24), path);
+  const TomlSection top(root, "", path);
+  top.AllowOnly({"arena", "obstacle"});
+  Scenario scenario;
+  scenario.world = World::None();
+  if (top.Has("arena")) {
+    scenario.world.x_limits = DefaultScenario().world.x_limits;
+    scenario.world.y_limits = DefaultScenario().world.y_limits;
+    ApplyArena(top.Child(top.Table("arena"), "arena"), &scenario);
+  }
+  if (top.Has("obstacle")) ApplyObstacles(top, &scenario);
+  return scenario.world;
+}
+
 Scenario LoadScenario(const std::string& path) {
   Scenario scenario = DefaultScenario();
   const std::string folder = std::filesystem::path(path).parent_path().string();

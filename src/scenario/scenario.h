@@ -77,6 +77,10 @@ void ApplyScenarioToml(const std::string& text, const std::string& source,
                        const std::string& base_folder, Scenario* scenario);
 // The default scenario with a file's keys applied.
 Scenario LoadScenario(const std::string& path);
+// A world alone (`render --world FILE`): a scenario file's [arena] and
+// [[obstacle]] tables and nothing else. Without [arena] the world has no
+// walls (World::None()'s), only its obstacles.
+World LoadWorld(const std::string& path);
 // Applies `section.key=value` assignments (`--set`); each value is TOML, or
 // a bare word taken as a string (`--set reference.kind=circle`). They are
 // read together, as one document: in any order (`reference.path` before

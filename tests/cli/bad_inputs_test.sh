@@ -137,7 +137,7 @@ row "figure metric not summarized" "--figure-metric|speed" sweep "$fx/sweep_good
 # Trajectory CSVs.
 row "missing CSV" "nowhere.csv" render "$fx/nowhere.csv" --out a.gif
 row "empty CSV" "empty.csv" render "$fx/empty.csv" --out a.gif
-row "missing columns" "few_columns.csv:1|missing column" render "$fx/few_columns.csv" --out a.gif
+row "missing columns" "few_columns.csv:1|no column 'y'" render "$fx/few_columns.csv" --out a.gif
 row "a word for a number" "word.csv:3|x" render "$fx/word.csv" --out a.gif
 row "NaN position" "nan.csv:4|y" render "$fx/nan.csv" --out a.gif
 row "line too long" "long_line.csv:2|long" render "$fx/long_line.csv" --out a.gif

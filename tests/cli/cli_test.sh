@@ -83,11 +83,11 @@ expect_exit 0 "render another tool's CSV" -- "$SAFETRACK" render "$work/other.cs
 [ -s "$work/other.gif" ] || fail "other tool's CSV not rendered"
 expect_exit 2 "render a missing CSV" -- "$SAFETRACK" render "$work/none.csv" --out "$work/never.gif"
 expect_stderr "none.csv: cannot open for reading"
-printf 'step,t,x,y
+printf 'step,t,x,theta
 0,0,1,2
 ' >"$work/short.csv"
 expect_exit 2 "render a CSV without the columns" -- "$SAFETRACK" render "$work/short.csv" --out "$work/never.gif"
-expect_stderr "short.csv:1: missing column 'theta'"
+expect_stderr "short.csv:1: no column 'y' (a trajectory needs at least x and y; found 4 columns)"
 printf 'step,t,x,y,theta,x_ref,y_ref,theta_ref,v,w
 0,0,1.5,zero,1.57,2,0,1.57,0.3,0
 ' >"$work/cell.csv"
@@ -104,6 +104,47 @@ expect_exit 2 "render into a folder that is a file" -- "$SAFETRACK" render "$wor
 ls -A "$work" | grep -q '\.tmp\.' && fail "a failed render left a temporary file"
 expect_exit 2 "bad --size" -- "$SAFETRACK" render "$work/g/trajectory.csv" --size 0x9 --out "$work/never.gif"
 expect_stderr "--size: expected WxH"
+
+# Trajectories from elsewhere: columns by name, other formats, a world of
+# their own or none (never the default course's), a run folder by name.
+mkdir -p "$work/foreign"
+{
+  echo "speed,time,y,x"
+  for k in $(seq 0 59); do
+    echo "1.0,$k,$(echo "5 + 3 * s($k / 9.55)" | bc -l),$(echo "10 + 8 * c($k / 9.55)" | bc -l)"
+  done
+} >"$work/foreign/ellipse.csv"
+for k in $(seq 0 19); do
+  echo "{\"x\": $k, \"y\": $((k / 2)), \"yaw\": 26.565}"
+done >"$work/foreign/log.jsonl"
+{
+  echo "# timestamp tx ty tz qx qy qz qw"
+  for k in $(seq 0 19); do echo "$((100 + k)).5 $k $((k % 3)) 0 0 0 0 1"; done
+} >"$work/foreign/run.tum"
+printf '[[obstacle]]\ncenter = [10.0, 5.0]\nradius = 1.0\n' >"$work/foreign/world.toml"
+expect_exit 0 "render a foreign CSV in no world" -- "$SAFETRACK" render "$work/foreign/ellipse.csv" \
+  --step 30 --out "$work/foreign/none.png" -q
+expect_exit 0 "render it in a world of its own" -- "$SAFETRACK" render "$work/foreign/ellipse.csv" \
+  --world "$work/foreign/world.toml" --step 30 --out "$work/foreign/world.png" -q
+cmp -s "$work/foreign/none.png" "$work/foreign/world.png" && fail "--world drew nothing more"
+expect_exit 0 "render JSON Lines in degrees" -- "$SAFETRACK" render "$work/foreign/log.jsonl" \
+  --degrees --dt 0.1 --out "$work/foreign/log.gif" -q
+expect_exit 0 "render a TUM file" -- "$SAFETRACK" render "$work/foreign/run.tum" \
+  --out "$work/foreign/tum.gif" -q
+cp "$work/foreign/run.tum" "$work/foreign/run.poses"
+expect_exit 0 "--format tum for another extension" -- "$SAFETRACK" render "$work/foreign/run.poses" \
+  --format tum --out "$work/foreign/tum2.gif" -q
+cmp -s "$work/foreign/tum.gif" "$work/foreign/tum2.gif" || fail "--format tum read another trajectory"
+expect_exit 0 "render a run folder by its name" -- "$SAFETRACK" render "$work/g" \
+  --step 2 --out "$work/foreign/folder.png" -q
+expect_exit 2 "--world and --scenario together" -- "$SAFETRACK" render "$work/foreign/ellipse.csv" \
+  --world "$work/foreign/world.toml" --scenario "$work/g/scenario.toml" --out "$work/foreign/never.gif"
+expect_stderr "--world and --scenario both give the world"
+printf '[robot]\nstart = [0, 0, 0]\n' >"$work/foreign/bad_world.toml"
+expect_exit 2 "a world file with more than a world" -- "$SAFETRACK" render "$work/foreign/ellipse.csv" \
+  --world "$work/foreign/bad_world.toml" --out "$work/foreign/never.gif"
+expect_stderr "bad_world.toml:1:2: robot: unknown key"
+[ ! -e "$work/foreign/never.gif" ] || fail "a refused render wrote its output"
 
 # A CSV reference beside its scenario, the documented way, run from the
 # folder that holds both: the run folder keeps its own reference.csv, so it

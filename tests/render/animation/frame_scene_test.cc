@@ -7,6 +7,7 @@
 #include "render/animation/animation.h"
 #include "render/canvas/arena_grid.h"
 #include "render/canvas/recording_renderer.h"
+#include "render/text/text_metrics.h"
 #include "src/scenario/render_settings.h"
 
 namespace safetrack {
@@ -253,6 +254,90 @@ TEST(FrameSceneTest, ComparedRunsAreDrawnAtTheMainRunsTimeWithALegend) {
   EXPECT_EQ(SampleAtTime(other, 0.6), 2);
   EXPECT_EQ(SampleAtTime(other, -1.0), 0);
   EXPECT_EQ(SampleAtTime(other, 99.0), 4);
+}
+
+// A trajectory from elsewhere, in no world: an ellipse 16 m wide round
+// (10, 5), with neither reference nor controls.
+TrajectoryRecord ForeignEllipse(double scale) {
+  TrajectoryRecord record;
+  for (int k = 0; k < 80; ++k) {
+    TrajectorySample s;
+    s.step = k;
+    s.t_seconds = 0.1 * k;
+    const double a = 2 * 3.14159265358979 * k / 80;
+    s.pose = {scale * (10 + 8 * std::cos(a)), scale * (5 + 3 * std::sin(a)),
+              a + 1.5708};
+    s.reference = {NAN, NAN, NAN};
+    record.samples.push_back(s);
+  }
+  return record;
+}
+
+// Without a world nothing is drawn but the data: no arena, no obstacles, no
+// collision, heads-up fields only for what the data has, and axes of nice
+// ticks round the data whose labels lie wholly inside the image.
+TEST(FrameSceneTest, NoWorldDrawsOnlyTheDataOnAxesThatFit) {
+  const World none = World::None();
+  EXPECT_FALSE(none.HasArena());
+  EXPECT_FALSE(none.InCollision(1e9, -1e9));
+  const TrajectoryRecord record = ForeignEllipse(1.0);
+  RenderSettings settings;
+  settings.width_px = settings.height_px = 400;
+  FrameStyle style = MakeFrameStyle(settings, 0.0);
+  FitFrameStyleToData(none, record, &style);
+  EXPECT_FALSE(style.hud_controls);
+  EXPECT_FALSE(style.hud_position_error);
+  EXPECT_FALSE(style.hud_clearance);
+  EXPECT_EQ(style.robot_length_m, 0.5);  // an eighth of 16 m is more
+  const Scene scene = BuildFrameScene(none, record, 40, style);
+  const ViewTransform transform(scene.view, 400, 400);
+  const TextMetrics metrics;
+  std::vector<std::string> texts;
+  for (const RecordedCall& call : Calls(scene)) {
+    if (call.kind == RecordedCall::Kind::kCircle) ADD_FAILURE() << "a circle";
+    if (call.kind == RecordedCall::Kind::kPath && call.stroke &&
+        call.stroke->color == style.wall) {
+      ADD_FAILURE() << "an arena wall";
+    }
+    if (call.kind != RecordedCall::Kind::kText) continue;
+    texts.push_back(call.text);
+    const double width = metrics.WidthPx(call.text, call.size);
+    const double x = call.points[0].x;
+    const double left = call.anchor == TextAnchor::kCenterRight ? x - width
+                        : call.anchor == TextAnchor::kTopCenter ? x - width / 2
+                                                                : x;
+    EXPECT_GE(left, 0.0) << call.text;
+    EXPECT_LE(left + width, 400.0) << call.text;
+    EXPECT_LE(call.points[0].y + call.size, 400.0) << call.text;
+  }
+  for (const char* tick : {"2", "10", "18", "4", "8"}) {
+    EXPECT_NE(std::find(texts.begin(), texts.end(), tick), texts.end()) << tick;
+  }
+  for (const char* absent :
+       {"COLLISION", "clearance", "v =", "position error"}) {
+    EXPECT_EQ(std::find(texts.begin(), texts.end(), absent), texts.end())
+        << absent;
+  }
+  // Every pose is inside the image, below the heads-up strip.
+  for (const TrajectorySample& s : record.samples) {
+    const Point p = transform.ToPixel({s.pose.x, s.pose.y});
+    EXPECT_GT(p.x, 0.0);
+    EXPECT_LT(p.x, 400.0);
+    EXPECT_GT(p.y, HudHeightPx(style));
+    EXPECT_LT(p.y, 400.0);
+  }
+  // Data a centimetre across: the robot an eighth of it, not half a metre;
+  // kilometres across: never under 8 pixels.
+  FrameStyle tiny = MakeFrameStyle(settings, 0.0);
+  FitFrameStyleToData(none, ForeignEllipse(0.001), &tiny);
+  EXPECT_NEAR(tiny.robot_length_m, 0.016 / 8, 1e-12);  // 16 mm across
+  FrameStyle huge = MakeFrameStyle(settings, 0.0);
+  const TrajectoryRecord far = ForeignEllipse(1000.0);
+  FitFrameStyleToData(none, far, &huge);
+  const double pixels = huge.robot_length_m *
+                        ViewTransform(FrameViewport(none, far, huge), 400, 400)
+                            .pixels_per_metre();
+  EXPECT_NEAR(pixels, huge.robot_min_length_px, 1e-6);
 }
 
 // Keeps every frame (and counts the previews) in memory.
