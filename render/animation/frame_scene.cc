@@ -510,10 +510,15 @@ Scene BuildStaticScene(const World& world, const TrajectoryRecord& record,
 namespace {
 
 // A compared run at its sample `shown`: trail, robot, collision ring.
+// A compared run's robot at its sample `shown`; greyed once the main run's
+// time `t_seconds` is past the compared run's last sample (it has ended and
+// stays where it stopped).
 void AddComparedRobot(const World& world, const ComparedRun& run, int shown,
-                      const FrameStyle& style, Scene* scene) {
+                      double t_seconds, const FrameStyle& style, Scene* scene) {
   const Pose& pose = run.record->samples[shown].pose;
-  scene->items.push_back(PathItem{Triangle(pose, style), true, run.color,
+  const bool ended = t_seconds > run.record->samples.back().t_seconds;
+  scene->items.push_back(PathItem{Triangle(pose, style), true,
+                                  ended ? kEndedRunColor : run.color,
                                   std::nullopt, Space::kWorld});
   if (world.InCollision(pose.x, pose.y)) {
     scene->items.push_back(CircleItem{{pose.x, pose.y},
@@ -598,8 +603,8 @@ Scene BuildMovingScene(const Viewport& view, const World& world,
   Scene scene = EmptyScene(view, style);
   const TrajectorySample& s = record.samples[step];
   for (const ComparedRun& run : style.compared) {
-    AddComparedRobot(world, run, SampleAtTime(*run.record, s.t_seconds), style,
-                     &scene);
+    AddComparedRobot(world, run, SampleAtTime(*run.record, s.t_seconds),
+                     s.t_seconds, style, &scene);
   }
   if (style.show_plan && !s.plan_poses.empty()) {
     PathItem plan;

@@ -30,6 +30,9 @@ struct ComparedRun {
   Color color;
 };
 inline constexpr int kMaxComparedRuns = 6;
+// A compared run's robot once that run has ended (its trail keeps its
+// colour).
+inline constexpr Color kEndedRunColor{170, 170, 170, 255};
 // The colours compared runs get, in order (none of the frame's own).
 inline constexpr Color kComparedRunColors[kMaxComparedRuns] = {
     {148, 103, 189, 255}, {140, 86, 75, 255},   {23, 190, 207, 255},

@@ -74,10 +74,14 @@ struct RunFlags {
 };
 
 struct RenderCommandFlags {
-  std::string trajectory_path;  // a trajectory file or a run folder
-  std::string world_path;       // --world: a world alone
-  std::string format;           // --format: auto, csv, tsv, tum, jsonl
-  double dt_seconds = 0.0;      // --dt: 0 takes the scenario's
+  // Trajectory files or run folders: the first drawn as the run, the others
+  // compared with it in the same frames.
+  std::vector<std::string> trajectory_paths;
+  std::vector<std::string> labels;  // --label, one per trajectory
+  std::string align = "start";      // --align: start or none
+  std::string world_path;           // --world: a world alone
+  std::string format;               // --format: auto, csv, tsv, tum, jsonl
+  double dt_seconds = 0.0;          // --dt: 0 takes the scenario's
   bool degrees = false;
   ScenarioFlags scenario;
   RenderFlags render;

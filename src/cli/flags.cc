@@ -147,9 +147,19 @@ CLI::App* AddRenderCommand(CLI::App* app, RenderCommandFlags* flags) {
       "as an animated GIF, PNG frames or one PNG frame. Its world is the "
       "run's or --scenario's, --world's, or none");
   render
-      ->add_option("trajectory", flags->trajectory_path,
-                   "The trajectory file, or a run folder")
+      ->add_option("trajectory", flags->trajectory_paths,
+                   "The trajectory file or run folder; more than one are "
+                   "drawn in one animation on a shared clock, the first's "
+                   "samples giving the frames (at most 7)")
       ->required();
+  render->add_option("--label", flags->labels,
+                     "The legend's name of each trajectory, in order "
+                     "(default: its file or folder name; repeatable)");
+  render
+      ->add_option("--align", flags->align,
+                   "start: every trajectory's time counts from its first "
+                   "sample (logs of different clocks); none: as written")
+      ->check(CLI::IsMember({"start", "none"}));
   flags->scenario.AddTo(render);
   render->add_option("--world", flags->world_path,
                      "A world alone to draw the trajectory in: a TOML file "

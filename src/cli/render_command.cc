@@ -4,6 +4,7 @@
 #include <optional>
 
 #include "render/animation/animation_output.h"
+#include "render/animation/frame_scene.h"
 #include "src/base/files.h"
 #include "src/base/folder_lock.h"
 #include "src/base/input_error.h"
@@ -29,12 +30,46 @@ bool SetsWorld(const std::vector<std::string>& overrides) {
   return false;
 }
 
+// The trajectory file of an input: a run folder's trajectory.csv, or the
+// file itself.
+fs::path TrajectoryFileOf(const std::string& input) {
+  return fs::is_directory(input) ? fs::path(input) / "trajectory.csv"
+                                 : fs::path(input);
+}
+
+// A run's name in the legend: its run folder's, else its file's stem.
+std::string DefaultLabel(const std::string& input) {
+  fs::path path = fs::absolute(input).lexically_normal();
+  if (!path.has_filename()) path = path.parent_path();
+  if (fs::is_directory(path)) return path.filename().string();
+  if (path.filename() == "trajectory.csv") {
+    return path.parent_path().filename().string();
+  }
+  return path.stem().string();
+}
+
+// Time from the first sample (--align start).
+void AlignToStart(TrajectoryRecord* record) {
+  if (record->samples.empty()) return;
+  const double t0 = record->samples.front().t_seconds;
+  for (TrajectorySample& s : record->samples) s.t_seconds -= t0;
+}
+
 }  // namespace
 
 int RunRenderCommand(const RenderCommandFlags& flags) {
-  const fs::path input(flags.trajectory_path);
-  const fs::path csv =
-      fs::is_directory(input) ? input / "trajectory.csv" : input;
+  const std::vector<std::string>& inputs = flags.trajectory_paths;
+  if (inputs.size() > 1 + static_cast<std::size_t>(kMaxComparedRuns)) {
+    throw InputError("render: at most " + std::to_string(1 + kMaxComparedRuns) +
+                     " trajectories in one animation, given " +
+                     std::to_string(inputs.size()));
+  }
+  if (!flags.labels.empty() && flags.labels.size() != inputs.size()) {
+    throw InputError("--label: " + std::to_string(flags.labels.size()) +
+                     " labels for " + std::to_string(inputs.size()) +
+                     " trajectories; give one for each, or none");
+  }
+  const fs::path csv = TrajectoryFileOf(inputs.front());
   const fs::path folder = csv.parent_path();
   // The run's own scenario and plans, when the file sits in a run folder.
   const fs::path folder_scenario = folder / "scenario.toml";
@@ -61,14 +96,32 @@ int RunRenderCommand(const RenderCommandFlags& flags) {
   import.dt_seconds =
       flags.dt_seconds > 0 ? flags.dt_seconds : scenario.dt_seconds;
   import.degrees = flags.degrees;
-  TrajectoryRecord record = ImportTrajectory(csv.string(), import).record;
-  const fs::path plans = folder / "plan.csv";
-  if (fs::is_regular_file(plans) && fs::is_regular_file(folder_scenario)) {
-    ParsePlanCsv(ReadFile(plans.string()), plans.string(), &record);
+  // Each trajectory read alike; a run folder's plans with its record.
+  std::vector<TrajectoryRecord> records;
+  for (const std::string& input : inputs) {
+    const fs::path file = TrajectoryFileOf(input);
+    TrajectoryRecord record = ImportTrajectory(file.string(), import).record;
+    const fs::path plans = file.parent_path() / "plan.csv";
+    if (fs::is_regular_file(plans) &&
+        fs::is_regular_file(file.parent_path() / "scenario.toml")) {
+      ParsePlanCsv(ReadFile(plans.string()), plans.string(), &record);
+    }
+    if (flags.align == "start") AlignToStart(&record);
+    records.push_back(std::move(record));
   }
+  const TrajectoryRecord& record = records.front();
   AnimationRequest request;
   request.record = &record;
   request.world = &world;
+  if (inputs.size() > 1) {
+    const auto label = [&](std::size_t i) {
+      return flags.labels.empty() ? DefaultLabel(inputs[i]) : flags.labels[i];
+    };
+    request.label = label(0);
+    for (std::size_t i = 1; i < records.size(); ++i) {
+      request.compared.push_back({&records[i], label(i)});
+    }
+  }
   request.settings = scenario.render;
   request.margin_m = DrawnMargin(scenario);
   request.progress = !flags.quiet;

@@ -358,13 +358,15 @@ ImportedTrajectory BuildRecord(const ImportTable& table,
     s.pose.y = reader.Finite(r, c.y);
     if (c.heading >= 0)
       s.pose.theta_radians = reader.Finite(r, c.heading) * angle;
-    if (c.x_ref >= 0) {
+    // A row's reference may be absent (empty or NaN cells, as a record
+    // without one is written), or it must be finite.
+    s.reference = {NAN, NAN, NAN};
+    if (c.x_ref >= 0 && !reader.Empty(r, c.x_ref) &&
+        !std::isnan(reader.Number(r, c.x_ref))) {
       s.reference.x = reader.Finite(r, c.x_ref);
       s.reference.y = reader.Finite(r, c.y_ref);
       s.reference.theta_radians =
           c.theta_ref >= 0 ? reader.Finite(r, c.theta_ref) * angle : 0.0;
-    } else {
-      s.reference = {NAN, NAN, NAN};
     }
     s.has_control =
         out.has_controls && (!reader.Empty(r, c.v) || !reader.Empty(r, c.w));

@@ -10,7 +10,8 @@
 //   neighbouring samples, so a circle gives its tangent), held where the
 //   robot stands still. Time: t, time or timestamp; else step x dt; else
 //   the row's index x dt. Reference: x_ref, y_ref (theta_ref optional,
-//   else from the reference's motion). Controls: v, w. safetrack's own
+//   else from the reference's motion; a row's empty or NaN cells: none
+//   there). Controls: v, w. safetrack's own
 //   columns (v_cmd, w_cmd, status, iterations, solve_us, safety) too, so a
 //   trajectory.csv reads back unchanged.
 // - TUM (`timestamp tx ty tz qx qy qz qw`, space separated, # comments), as

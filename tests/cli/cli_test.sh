@@ -145,6 +145,16 @@ expect_exit 2 "a world file with more than a world" -- "$SAFETRACK" render "$wor
   --world "$work/foreign/bad_world.toml" --out "$work/foreign/never.gif"
 expect_stderr "bad_world.toml:1:2: robot: unknown key"
 [ ! -e "$work/foreign/never.gif" ] || fail "a refused render wrote its output"
+# Several runs in one animation: a run folder, a foreign log; labels.
+expect_exit 0 "two runs in one animation" -- "$SAFETRACK" render "$work/g" \
+  "$work/foreign/log.jsonl" --label safetrack --label mine --out "$work/foreign/two.gif" -q
+expect_exit 2 "labels that do not match the runs" -- "$SAFETRACK" render "$work/g" \
+  "$work/foreign/log.jsonl" --label one --out "$work/foreign/never.gif"
+expect_stderr "--label: 1 labels for 2 trajectories; give one for each, or none"
+expect_exit 2 "more runs than colours" -- "$SAFETRACK" render $(for i in 1 2 3 4 5 6 7 8; do echo "$work/g"; done) \
+  --out "$work/foreign/never.gif"
+expect_stderr "at most 7 trajectories in one animation, given 8"
+[ ! -e "$work/foreign/never.gif" ] || fail "a refused render wrote its output"
 
 # A CSV reference beside its scenario, the documented way, run from the
 # folder that holds both: the run folder keeps its own reference.csv, so it

@@ -27,6 +27,7 @@ endfunction()
 safetrack_fuzzer(scenario_fuzzer)
 safetrack_fuzzer(sweep_fuzzer)
 safetrack_fuzzer(trajectory_csv_fuzzer)
+safetrack_fuzzer(trajectory_import_fuzzer)
 safetrack_fuzzer(gpi_policy_fuzzer)
 safetrack_fuzzer(plan_json_fuzzer)
 safetrack_fuzzer(run_json_fuzzer)
@@ -41,5 +42,6 @@ target_compile_options(gpi_policy_seeds PRIVATE -Wall -Wextra)
 target_link_libraries(gpi_policy_seeds PRIVATE safetrack_core)
 
 add_custom_target(safetrack_fuzzers DEPENDS scenario_fuzzer sweep_fuzzer
-  trajectory_csv_fuzzer gpi_policy_fuzzer gpi_policy_seeds plan_json_fuzzer
+  trajectory_csv_fuzzer trajectory_import_fuzzer gpi_policy_fuzzer
+  gpi_policy_seeds plan_json_fuzzer
   run_json_fuzzer image_fuzzer surface_csv_fuzzer)

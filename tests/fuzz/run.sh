@@ -41,6 +41,7 @@ targets=(
   "scenario 16384 toml.dict"
   "sweep 16384 toml.dict"
   "trajectory_csv 16384 trajectory_csv.dict"
+  "trajectory_import 16384 trajectory_csv.dict"
   "gpi_policy 4096 -"
   "plan_json 65536 -"
   "run_json 8192 -"

@@ -241,6 +241,16 @@ TEST(FrameSceneTest, ComparedRunsAreDrawnAtTheMainRunsTimeWithALegend) {
     }
   }
   EXPECT_EQ(robots, 1);
+  // Past its last sample (1 s) the compared run's robot stays, greyed.
+  TrajectoryRecord longer = main;
+  longer.samples.back().t_seconds = 3.0;
+  int greyed = 0;
+  for (const RecordedCall& call :
+       Calls(BuildDynamicScene(world, longer, 2, style))) {
+    greyed += call.kind == RecordedCall::Kind::kPath && call.fill &&
+              *call.fill == kEndedRunColor;
+  }
+  EXPECT_EQ(greyed, 1);
   std::vector<std::string> legend;
   for (const RecordedCall& call : Calls(BuildStaticScene(world, main, style))) {
     if (call.text == "main" || call.text == "other")
