@@ -143,7 +143,7 @@ ImportTable ReadJsonLines(const std::string& text, const std::string& source) {
     nlohmann::json object;
     try {
       object = nlohmann::json::parse(line);
-    } catch (const nlohmann::json::parse_error& error) {
+    } catch (const nlohmann::json::exception& error) {  // also overflow
       throw InputError(source + ":" + std::to_string(line_number) +
                        ": not a JSON object: " + error.what());
     }
@@ -161,15 +161,17 @@ ImportTable ReadJsonLines(const std::string& text, const std::string& source) {
     objects.push_back(std::move(object));
     table.lines.push_back(line_number);
   });
-  for (const nlohmann::json& object : objects) {
+  for (std::size_t r = 0; r < objects.size(); ++r) {
     std::vector<std::string> cells;
     for (const std::string& name : table.names) {
-      const auto found = object.find(name);
-      if (found == object.end() || found->is_null()) {
+      const auto found = objects[r].find(name);
+      if (found == objects[r].end() || found->is_null()) {
         cells.emplace_back();
       } else if (found->is_string()) {
         cells.push_back(found->get<std::string>());
       } else {
+        // (The parser has refused invalid UTF-8, the one thing dump
+        // throws for.)
         cells.push_back(found->dump());
       }
     }
@@ -265,14 +267,19 @@ class ImportReader {
 
 // Headings from the direction of motion: the chord through the samples on
 // either side (so evenly spaced samples of a circle give its tangent), one
-// side at the ends, held where the robot stands still and unwrapped so a
-// turn reads as a turn.
+// side at the ends and beside a pose that is absent (NaN: a reference not
+// given there, which keeps a NaN heading), held where the robot stands
+// still and unwrapped so a turn reads as a turn.
 void HeadingsFromMotion(std::vector<Pose*> poses) {
   const std::size_t n = poses.size();
+  const auto present = [&](std::size_t k) {
+    return std::isfinite(poses[k]->x) && std::isfinite(poses[k]->y);
+  };
   std::vector<double> heading(n, NAN);
   for (std::size_t k = 0; k < n; ++k) {
-    const Pose& before = *poses[k > 0 ? k - 1 : k];
-    const Pose& after = *poses[k + 1 < n ? k + 1 : k];
+    if (!present(k)) continue;
+    const Pose& before = *poses[k > 0 && present(k - 1) ? k - 1 : k];
+    const Pose& after = *poses[k + 1 < n && present(k + 1) ? k + 1 : k];
     const double dx = after.x - before.x, dy = after.y - before.y;
     if (dx != 0.0 || dy != 0.0) heading[k] = std::atan2(dy, dx);
   }
@@ -284,12 +291,18 @@ void HeadingsFromMotion(std::vector<Pose*> poses) {
       break;
     }
   }
+  bool first = true;
   for (std::size_t k = 0; k < n; ++k) {
+    if (!present(k)) {
+      poses[k]->theta_radians = NAN;
+      continue;
+    }
     if (std::isnan(heading[k])) {
       heading[k] = held;
-    } else if (k > 0) {
+    } else if (!first) {
       heading[k] = held + WrapToPi(heading[k] - held);
     }
+    first = false;
     held = heading[k];
     poses[k]->theta_radians = heading[k];
   }

@@ -149,6 +149,20 @@ TEST(TrajectoryImportTest, JsonLinesWithTheCsvKeys) {
   EXPECT_EQ(
       ErrorOf("{\"x\": 1, \"y\": \"up\"}\n", TrajectoryFormat::kJsonLines),
       "log.csv:1: key 'y': expected a number, found 'up'");
+  // Found by trajectory_import_fuzzer: a reference absent from a row got a
+  // heading from motion (0), so it did not read back as absent.
+  const ImportedTrajectory gap =
+      Csv("x,y,x_ref,y_ref\n0,0,,10\n1,0,1,1\n2,0,2,1\n");
+  EXPECT_TRUE(std::isnan(gap.record.samples[0].reference.theta_radians));
+  EXPECT_DOUBLE_EQ(gap.record.samples[1].reference.theta_radians, 0.0);
+  const std::string written = FormatTrajectoryCsv(gap.record);
+  EXPECT_EQ(FormatTrajectoryCsv(Csv(written).record), written);
+  // Found by trajectory_import_fuzzer: a number JSON cannot hold threw
+  // nlohmann's out_of_range, not a message.
+  EXPECT_NE(ErrorOf("{\"u\": 1e3080, \"x\": 1, \"y\": 2}\n",
+                    TrajectoryFormat::kJsonLines)
+                .find("log.csv:1: not a JSON object: "),
+            std::string::npos);
 }
 
 TEST(TrajectoryImportTest, BadInputsNameTheLineAndColumn) {
