@@ -41,6 +41,25 @@ Scene EmptyScene(const World& world, const TrajectoryRecord& record,
   return EmptyScene(FrameViewport(world, record, style), style);
 }
 
+// The run's reference positions where it has one.
+std::vector<Point> ReferencePath(const TrajectoryRecord& record) {
+  std::vector<Point> points;
+  for (const TrajectorySample& s : record.samples) {
+    if (IsFinite(s.reference)) points.push_back({s.reference.x, s.reference.y});
+  }
+  return points;
+}
+
+// Whether two paths are the same (one a first part of the other counts:
+// a shorter run of the same reference), to a micrometre.
+bool SamePath(const std::vector<Point>& a, const std::vector<Point>& b) {
+  const std::size_t n = std::min(a.size(), b.size());
+  for (std::size_t i = 0; i < n; ++i) {
+    if (std::hypot(a[i].x - b[i].x, a[i].y - b[i].y) > 1e-6) return false;
+  }
+  return n > 0;
+}
+
 // A trail segment, from sample k to k + 1 of a run, ordered for drawing
 // by the time it ends (compared runs before the main run at equal times).
 struct TrailSegment {
@@ -494,14 +513,24 @@ Scene BuildStaticScene(const World& world, const TrajectoryRecord& record,
                                      Space::kWorld});
   }
   if (style.show_reference_path && !record.samples.empty()) {
-    PathItem path;
-    for (const TrajectorySample& s : record.samples) {
-      if (IsFinite(s.reference)) {
-        path.points.push_back({s.reference.x, s.reference.y});
-      }
-    }
-    path.stroke = Stroke{style.reference_path, style.line_width_px, {}};
+    const std::vector<Point> main_reference = ReferencePath(record);
+    PathItem path{main_reference, false, std::nullopt,
+                  Stroke{style.reference_path, style.line_width_px, {}},
+                  Space::kWorld};
     if (path.points.size() >= 2) scene.items.push_back(std::move(path));
+    // Runs compared share the main run's reference when theirs is the
+    // same path; one that follows another is drawn too, dashed in the
+    // run's colour.
+    for (const ComparedRun& run : style.compared) {
+      std::vector<Point> reference = ReferencePath(*run.record);
+      if (reference.size() < 2 || SamePath(reference, main_reference)) {
+        continue;
+      }
+      scene.items.push_back(PathItem{
+          std::move(reference), false, std::nullopt,
+          Stroke{run.color.WithAlpha(150), style.line_width_px, {6.0, 4.0}},
+          Space::kWorld});
+    }
   }
   if (style.show_hud) AddHudLabels(record, style, &scene);
   return scene;

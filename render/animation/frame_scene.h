@@ -23,7 +23,8 @@ namespace safetrack {
 
 // A run drawn in the frames of the main one, to compare: its trail and
 // robot in `color`, each frame at its last sample no later in time than the
-// main run's, named in a legend row under the heads-up text.
+// main run's, named in a legend row under the heads-up text; its reference,
+// when it is not the main run's, dashed in its colour.
 struct ComparedRun {
   const TrajectoryRecord* record = nullptr;  // not owned
   std::string label;

@@ -251,6 +251,27 @@ TEST(FrameSceneTest, ComparedRunsAreDrawnAtTheMainRunsTimeWithALegend) {
               *call.fill == kEndedRunColor;
   }
   EXPECT_EQ(greyed, 1);
+  // A compared run following the main run's reference shares it; one
+  // following another gets its own, dashed in its colour.
+  const auto dashed_references = [&](const FrameStyle& with) {
+    int count = 0;
+    for (const RecordedCall& call :
+         Calls(BuildStaticScene(world, main, with))) {
+      count += call.kind == RecordedCall::Kind::kPath && call.stroke &&
+               !call.stroke->dash_px.empty() &&
+               call.stroke->color == kComparedRunColors[0].WithAlpha(150);
+    }
+    return count;
+  };
+  TrajectoryRecord same = main;
+  FrameStyle sharing = style;
+  sharing.compared = {{&same, "same", kComparedRunColors[0]}};
+  EXPECT_EQ(dashed_references(sharing), 0);
+  TrajectoryRecord elsewhere = main;
+  for (TrajectorySample& s : elsewhere.samples) s.reference.y += 1.0;
+  FrameStyle apart = style;
+  apart.compared = {{&elsewhere, "elsewhere", kComparedRunColors[0]}};
+  EXPECT_EQ(dashed_references(apart), 1);
   std::vector<std::string> legend;
   for (const RecordedCall& call : Calls(BuildStaticScene(world, main, style))) {
     if (call.text == "main" || call.text == "other")
