@@ -214,20 +214,23 @@ std::vector<Point> Triangle(const Pose& pose, const FrameStyle& style) {
 // the font size) with right-aligned values: the labels belong to the static
 // layer and only digits that change are redrawn, which keeps GIF frames
 // small. DejaVu Sans has tabular digits, so values do not jitter.
+// What a field needs of the data to be shown (FitFrameStyleToData).
+enum class HudNeed { kNothing, kControls, kReference, kWorld };
 struct HudField {
   int row;
   double label_em;  // where the label starts
   double value_em;  // where the value ends
   const char* label;
   const char* unit;
+  HudNeed need;
 };
 constexpr HudField kHudFields[] = {
-    {0, 0.0, 4.6, "t =", "s"},
-    {0, 6.6, 11.0, "step", nullptr},
-    {0, 14.8, 19.4, "v =", "m/s"},
-    {0, 22.4, 27.7, "\u03c9 =", "rad/s"},
-    {1, 0.0, 11.2, "position error", "m"},
-    {1, 14.8, 23.9, "clearance", "m"},
+    {0, 0.0, 4.6, "t =", "s", HudNeed::kNothing},
+    {0, 6.6, 11.0, "step", nullptr, HudNeed::kNothing},
+    {0, 14.8, 19.4, "v =", "m/s", HudNeed::kControls},
+    {0, 22.4, 27.7, "\u03c9 =", "rad/s", HudNeed::kControls},
+    {1, 0.0, 11.2, "position error", "m", HudNeed::kReference},
+    {1, 14.8, 23.9, "clearance", "m", HudNeed::kWorld},
 };
 constexpr double kHudLeftPx = 10.0;
 constexpr double kHudTopPx = 8.0;
@@ -263,29 +266,28 @@ void AddLegend(const FrameStyle& style, Scene* scene) {
   for (const ComparedRun& run : style.compared) entry(run.label, run.color);
 }
 
-// Whether the style shows heads-up field `index` of kHudFields (the data
-// may have no controls, reference or world to fill it).
-bool HudFieldShown(std::size_t index, const FrameStyle& style) {
-  switch (index) {
-    case 2:
-    case 3:
-      return style.hud_controls;
-    case 4:
-      return style.hud_position_error;
-    case 5:
-      return style.hud_clearance;
-    default:
+// Whether the style shows a heads-up field (the data may have no
+// controls, reference or world to fill it).
+bool HudFieldShown(const HudField& field, const FrameStyle& style) {
+  switch (field.need) {
+    case HudNeed::kNothing:
       return true;
+    case HudNeed::kControls:
+      return style.hud_controls;
+    case HudNeed::kReference:
+      return style.hud_position_error;
+    case HudNeed::kWorld:
+      return style.hud_clearance;
   }
+  return true;
 }
 
 void AddHudLabels(const TrajectoryRecord& record, const FrameStyle& style,
                   Scene* scene) {
   if (!style.compared.empty()) AddLegend(style, scene);
   const double unit_gap_em = 0.3;
-  for (std::size_t i = 0; i < std::size(kHudFields); ++i) {
-    if (!HudFieldShown(i, style)) continue;
-    const HudField& field = kHudFields[i];
+  for (const HudField& field : kHudFields) {
+    if (!HudFieldShown(field, style)) continue;
     scene->items.push_back(TextItem{HudPoint(style, field.row, field.label_em),
                                     field.label, style.font_size_px,
                                     style.hud_text, TextAnchor::kTopLeft,
@@ -316,8 +318,8 @@ void AddHudValues(const World& world, const TrajectorySample& s, bool colliding,
       error_text,
       Format("%.3f", world.Clearance(s.pose.x, s.pose.y))};
   for (std::size_t i = 0; i < std::size(kHudFields); ++i) {
-    if (!HudFieldShown(i, style)) continue;
     const HudField& field = kHudFields[i];
+    if (!HudFieldShown(field, style)) continue;
     scene->items.push_back(TextItem{HudPoint(style, field.row, field.value_em),
                                     values[i], style.font_size_px,
                                     style.hud_text, TextAnchor::kTopRight,
@@ -538,7 +540,6 @@ Scene BuildStaticScene(const World& world, const TrajectoryRecord& record,
 
 namespace {
 
-// A compared run at its sample `shown`: trail, robot, collision ring.
 // A compared run's robot at its sample `shown`; greyed once the main run's
 // time `t_seconds` is past the compared run's last sample (it has ended and
 // stays where it stopped).

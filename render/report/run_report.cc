@@ -32,14 +32,6 @@ struct LoadedRun {
   nlohmann::ordered_json metrics;
 };
 
-// The folder's own name, also for "." or a trailing slash.
-std::string FolderName(const std::string& folder) {
-  fs::path path = fs::absolute(folder).lexically_normal();
-  if (!path.has_filename()) path = path.parent_path();
-  const std::string name = path.filename().string();
-  return name.empty() ? path.string() : name;
-}
-
 // A single run is named by its controller, so its figures do not depend on
 // where the folder is (a snapshot check compares them across folders).
 // Runs compared are named by their folders; equal names get " (2)",

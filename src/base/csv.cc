@@ -4,11 +4,12 @@
 
 namespace safetrack {
 
-std::vector<std::string_view> SplitCsvFields(std::string_view line) {
+std::vector<std::string_view> SplitCsvFields(std::string_view line,
+                                             char separator) {
   std::vector<std::string_view> fields;
   std::size_t start = 0;
   while (true) {
-    const std::size_t comma = line.find(',', start);
+    const std::size_t comma = line.find(separator, start);
     fields.push_back(line.substr(start, comma - start));
     if (comma == std::string_view::npos) break;
     start = comma + 1;

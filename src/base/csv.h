@@ -8,8 +8,10 @@
 
 namespace safetrack {
 
-// The fields of one line (its line ending already removed).
-std::vector<std::string_view> SplitCsvFields(std::string_view line);
+// The fields of one line (its line ending already removed), split at every
+// `separator` (a tab for TSV).
+std::vector<std::string_view> SplitCsvFields(std::string_view line,
+                                             char separator = ',');
 
 // Parses the whole field as a double (also "nan", "inf"); false otherwise.
 bool ParseCsvNumber(std::string_view field, double* value);

@@ -150,4 +150,12 @@ void WriteFileAtomically(const std::string& path, const std::string& content) {
   MoveIntoPlace(temporary.path, path);
 }
 
+std::string FolderName(const std::string& folder) {
+  std::filesystem::path path =
+      std::filesystem::absolute(folder).lexically_normal();
+  if (!path.has_filename()) path = path.parent_path();
+  const std::string name = path.filename().string();
+  return name.empty() ? path.string() : name;
+}
+
 }  // namespace safetrack

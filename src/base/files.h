@@ -42,6 +42,10 @@ bool WriteAll(int fd, std::string_view bytes);
 // and throws InputError naming `path`.
 void MoveIntoPlace(const std::string& temporary_path, const std::string& path);
 
+// A folder's own name, also for "." or a trailing slash ("out/p/" and
+// "out/p" are "p"); the whole path for a root, which has none.
+std::string FolderName(const std::string& folder);
+
 // Writes `content` to `path` atomically, creating parent folders; throws
 // InputError (naming the path and the system's reason) on failure.
 void WriteFileAtomically(const std::string& path, const std::string& content);

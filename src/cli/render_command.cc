@@ -39,11 +39,11 @@ fs::path TrajectoryFileOf(const std::string& input) {
 
 // A run's name in the legend: its run folder's, else its file's stem.
 std::string DefaultLabel(const std::string& input) {
-  fs::path path = fs::absolute(input).lexically_normal();
-  if (!path.has_filename()) path = path.parent_path();
-  if (fs::is_directory(path)) return path.filename().string();
+  if (fs::is_directory(input)) return FolderName(input);
+  const fs::path path(input);
   if (path.filename() == "trajectory.csv") {
-    return path.parent_path().filename().string();
+    return FolderName(path.parent_path().empty() ? "."
+                                                 : path.parent_path().string());
   }
   return path.stem().string();
 }
@@ -101,10 +101,8 @@ int RunRenderCommand(const RenderCommandFlags& flags) {
   for (const std::string& input : inputs) {
     const fs::path file = TrajectoryFileOf(input);
     TrajectoryRecord record = ImportTrajectory(file.string(), import).record;
-    const fs::path plans = file.parent_path() / "plan.csv";
-    if (fs::is_regular_file(plans) &&
-        fs::is_regular_file(file.parent_path() / "scenario.toml")) {
-      ParsePlanCsv(ReadFile(plans.string()), plans.string(), &record);
+    if (fs::is_regular_file(file.parent_path() / "scenario.toml")) {
+      AttachPlansBeside(file.string(), &record);
     }
     if (flags.align == "start") AlignToStart(&record);
     records.push_back(std::move(record));

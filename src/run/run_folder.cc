@@ -50,12 +50,16 @@ TrajectoryRecord LoadTrajectoryWithPlans(const std::string& csv_path) {
   if (record.samples.empty()) {
     throw InputError(csv_path + ": the trajectory has no rows");
   }
+  AttachPlansBeside(csv_path, &record);
+  return record;
+}
+
+void AttachPlansBeside(const std::string& csv_path, TrajectoryRecord* record) {
   const fs::path plans = fs::path(csv_path).parent_path() / "plan.csv";
   std::error_code error;
   if (fs::is_regular_file(plans, error)) {
-    ParsePlanCsv(ReadFile(plans.string()), plans.string(), &record);
+    ParsePlanCsv(ReadFile(plans.string()), plans.string(), record);
   }
-  return record;
 }
 
 RunFolder LoadRunFolder(const std::string& folder) {

@@ -27,6 +27,9 @@ RunFolder LoadRunFolder(const std::string& folder);
 // The trajectory CSV at `csv_path` (at least one row) with the plans of the
 // plan.csv beside it, if there is one.
 TrajectoryRecord LoadTrajectoryWithPlans(const std::string& csv_path);
+// Attaches the plans of the plan.csv beside `csv_path` to `record`, if
+// there is one.
+void AttachPlansBeside(const std::string& csv_path, TrajectoryRecord* record);
 
 }  // namespace safetrack
 

@@ -2,6 +2,7 @@
 
 #include <filesystem>
 
+#include "src/base/files.h"
 #include "src/base/folder_lock.h"
 #include "src/base/input_error.h"
 
@@ -11,12 +12,11 @@ namespace {
 
 constexpr const char* kStagingName = ".run-staging";
 
-// The folder's own name ("out/p/" and "out/p" are "p").
-std::string LeafName(const std::string& folder) {
-  fs::path path = fs::absolute(folder).lexically_normal();
-  if (!path.has_filename()) path = path.parent_path();
-  const std::string name = path.filename().string();
-  return name.empty() ? "run" : name;
+// The staged copy is named as the folder (a root, which has no name of its
+// own, gives "run").
+std::string StagingName(const std::string& folder) {
+  const std::string name = FolderName(folder);
+  return fs::path(name).is_absolute() ? "run" : name;
 }
 
 }  // namespace
@@ -24,7 +24,7 @@ std::string LeafName(const std::string& folder) {
 StagedRunFolder::StagedRunFolder(const std::string& folder, bool created)
     : folder_(folder),
       root_((fs::path(folder) / kStagingName).string()),
-      path_((fs::path(root_) / LeafName(folder)).string()),
+      path_((fs::path(root_) / StagingName(folder)).string()),
       created_(created) {
   std::error_code error;
   fs::remove_all(root_, error);  // what a killed run left

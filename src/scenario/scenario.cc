@@ -494,11 +494,10 @@ World LoadWorld(const std::string& path) {
       ParseTomlDocument(ReadFile(path, std::size_t{1} << 24), path);
   const TomlSection top(root, "", path);
   top.AllowOnly({"arena", "obstacle"});
+  // An [arena] table's keys left out keep World's own (-3, 3).
   Scenario scenario;
-  scenario.world = World::None();
+  scenario.world = top.Has("arena") ? World() : World::None();
   if (top.Has("arena")) {
-    scenario.world.x_limits = DefaultScenario().world.x_limits;
-    scenario.world.y_limits = DefaultScenario().world.y_limits;
     ApplyArena(top.Child(top.Table("arena"), "arena"), &scenario);
   }
   if (top.Has("obstacle")) ApplyObstacles(top, &scenario);

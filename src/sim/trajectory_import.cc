@@ -29,17 +29,6 @@ struct ImportTable {
   bool keyed = false;
 };
 
-std::vector<std::string_view> SplitOn(std::string_view line, char separator) {
-  std::vector<std::string_view> fields;
-  std::size_t start = 0;
-  for (;;) {
-    const std::size_t end = line.find(separator, start);
-    fields.push_back(line.substr(start, end - start));
-    if (end == std::string_view::npos) return fields;
-    start = end + 1;
-  }
-}
-
 std::string Trimmed(std::string_view text) {
   const std::size_t first = text.find_first_not_of(" \t");
   if (first == std::string_view::npos) return "";
@@ -63,8 +52,7 @@ ImportTable ReadDelimited(const std::string& text, const std::string& source,
     CheckLineLength(source, line_number, line);
     if (Trimmed(line).empty()) return;
     std::vector<std::string> cells;
-    for (std::string_view field :
-         separator == ',' ? SplitCsvFields(line) : SplitOn(line, separator)) {
+    for (std::string_view field : SplitCsvFields(line, separator)) {
       cells.push_back(Trimmed(field));
     }
     if (table.names.empty()) {

@@ -230,24 +230,21 @@ void CompareMetrics(const fs::path& golden, const fs::path& fresh,
         Pad(change.key, 24) + Pad(change.golden + " → " + change.fresh +
                                       (unit.empty() ? "" : " " + unit),
                                   48);
-    if (!std::isnan(change.difference)) {
+    const bool numeric = !std::isnan(change.difference);
+    std::string allowed = "equal";
+    if (numeric) {
       double a = 0.0, b = 0.0;
       std::sscanf(change.golden.c_str(), "%lf", &a);
       std::sscanf(change.fresh.c_str(), "%lf", &b);
+      allowed = Short(change.tolerance.Bound(a, b));
       line += "|Δ| " + Short(change.difference) +
-              (change.exceeds ? " > " : " <= ") +
-              Short(change.tolerance.Bound(a, b));
+              (change.exceeds ? " > " : " <= ") + allowed;
     }
     if (!change.exceeds) line += "  (within tolerance)";
     out->details.push_back(line);
-    double a = 0.0, b = 0.0;
-    std::sscanf(change.golden.c_str(), "%lf", &a);
-    std::sscanf(change.fresh.c_str(), "%lf", &b);
-    const bool numeric = !std::isnan(change.difference);
-    out->table.push_back(
-        {change.key, change.golden, change.fresh,
-         numeric ? Short(change.difference) : "",
-         numeric ? Short(change.tolerance.Bound(a, b)) : "equal", unit});
+    out->table.push_back({change.key, change.golden, change.fresh,
+                          numeric ? Short(change.difference) : "", allowed,
+                          unit});
   }
 }
 

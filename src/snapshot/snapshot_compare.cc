@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <nlohmann/json.hpp>
 
+#include "src/base/csv.h"
 #include "src/base/input_error.h"
 #include "src/scenario/toml_section.h"
 
@@ -124,29 +125,17 @@ void Flatten(const Json& object, const std::string& prefix,
 
 CsvTable ParseCsvTable(const std::string& text, const std::string& source) {
   CsvTable table;
-  // A UTF-8 byte order mark (spreadsheet programs write one) is not part
-  // of the first column's name.
-  std::size_t start = text.rfind("\xEF\xBB\xBF", 0) == 0 ? 3 : 0;
-  int line = 0;
-  while (start < text.size()) {
-    std::size_t end = text.find('\n', start);
-    if (end == std::string::npos) end = text.size();
-    std::string content = text.substr(start, end - start);
-    start = end + 1;
-    ++line;
-    if (!content.empty() && content.back() == '\r') content.pop_back();
-    if (content.empty()) continue;
+  // ForEachCsvLine leaves out a byte order mark (spreadsheet programs write
+  // one), so it is not part of the first column's name.
+  ForEachCsvLine(text, [&](int line, std::string_view content) {
+    if (content.empty()) return;
     std::vector<std::string> cells;
-    std::size_t from = 0;
-    while (true) {
-      const std::size_t comma = content.find(',', from);
-      cells.push_back(content.substr(from, comma - from));
-      if (comma == std::string::npos) break;
-      from = comma + 1;
+    for (std::string_view field : SplitCsvFields(content)) {
+      cells.emplace_back(field);
     }
     if (table.header.empty()) {
       table.header = std::move(cells);
-      continue;
+      return;
     }
     if (cells.size() != table.header.size()) {
       throw InputError(source + ":" + std::to_string(line) + ": expected " +
@@ -155,7 +144,7 @@ CsvTable ParseCsvTable(const std::string& text, const std::string& source) {
                        std::to_string(cells.size()));
     }
     table.rows.push_back(std::move(cells));
-  }
+  });
   if (table.header.empty()) throw InputError(source + ": no header line");
   return table;
 }
