@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -106,12 +107,18 @@ LineSeries WallOutline(const World& world) {
 }
 
 // The view: the arena, grown to every pose and reference point when a run
-// leaves it (padded, with the wall drawn, as it is no longer the frame).
+// leaves it (padded, with the wall drawn, as it is no longer the frame). In
+// a world without an arena, the data and its obstacles, padded.
 void SetTrajectoryView(const std::vector<RunFigureInput>& runs,
                        const World& world, Axes* axes) {
-  double x_lo = world.x_limits.lower, x_hi = world.x_limits.upper;
-  double y_lo = world.y_limits.lower, y_hi = world.y_limits.upper;
+  const bool arena = world.HasArena();
+  constexpr double kInfinity = std::numeric_limits<double>::infinity();
+  double x_lo = arena ? world.x_limits.lower : kInfinity;
+  double x_hi = arena ? world.x_limits.upper : -kInfinity;
+  double y_lo = arena ? world.y_limits.lower : kInfinity;
+  double y_hi = arena ? world.y_limits.upper : -kInfinity;
   auto include = [&](double x, double y) {
+    if (std::isnan(x) || std::isnan(y)) return;  // no reference there
     x_lo = std::min(x_lo, x), x_hi = std::max(x_hi, x);
     y_lo = std::min(y_lo, y), y_hi = std::max(y_hi, y);
   };
@@ -120,6 +127,21 @@ void SetTrajectoryView(const std::vector<RunFigureInput>& runs,
       include(s.pose.x, s.pose.y);
       include(s.reference.x, s.reference.y);
     }
+  }
+  if (!arena) {
+    for (const CircleObstacle& o : world.obstacles) {
+      include(o.center_x - o.radius, o.center_y - o.radius);
+      include(o.center_x + o.radius, o.center_y + o.radius);
+    }
+    // A robot standing still still gets a view of a metre.
+    const double extent = std::max({x_hi - x_lo, y_hi - y_lo, 1.0});
+    const double pad = 0.05 * extent;
+    const double x_mid = 0.5 * (x_lo + x_hi), y_mid = 0.5 * (y_lo + y_hi);
+    x_lo = std::min(x_lo, x_mid - 0.5), x_hi = std::max(x_hi, x_mid + 0.5);
+    y_lo = std::min(y_lo, y_mid - 0.5), y_hi = std::max(y_hi, y_mid + 0.5);
+    axes->x_min = x_lo - pad, axes->x_max = x_hi + pad;
+    axes->y_min = y_lo - pad, axes->y_max = y_hi + pad;
+    return;
   }
   const bool beyond_arena =
       x_lo < world.x_limits.lower || x_hi > world.x_limits.upper ||
@@ -219,22 +241,28 @@ Figure TrajectoryFigure(const std::vector<RunFigureInput>& runs) {
   // The arena and obstacles of the first run, the reference of the longest:
   // runs compared share a scenario but for the controller.
   const World& world = runs.front().scenario->world;
-  const TrajectoryRecord& longest =
-      *std::max_element(runs.begin(), runs.end(), [](auto& a, auto& b) {
-         return a.record->samples.size() < b.record->samples.size();
-       })->record;
+  const RunFigureInput* longest = nullptr;
+  for (const RunFigureInput& run : runs) {
+    if (run.content.reference &&
+        (longest == nullptr ||
+         run.record->samples.size() > longest->record->samples.size())) {
+      longest = &run;
+    }
+  }
   SetTrajectoryView(runs, world, &axes);
   AddObstaclesAndMargins(runs, world, &axes);
-  LineSeries reference;
-  reference.color = kReferenceColor.WithAlpha(170);
-  reference.label = "reference";
-  reference.width_pt = 1.0;
-  reference.dash_pt = kDashPt;
-  for (const TrajectorySample& s : longest.samples) {
-    reference.x.push_back(s.reference.x);
-    reference.y.push_back(s.reference.y);
+  if (longest != nullptr) {
+    LineSeries reference;
+    reference.color = kReferenceColor.WithAlpha(170);
+    reference.label = "reference";
+    reference.width_pt = 1.0;
+    reference.dash_pt = kDashPt;
+    for (const TrajectorySample& s : longest->record->samples) {
+      reference.x.push_back(s.reference.x);
+      reference.y.push_back(s.reference.y);
+    }
+    axes.lines.push_back(std::move(reference));
   }
-  axes.lines.push_back(std::move(reference));
   AddPaths(runs, &axes);
   return figure;
 }
@@ -251,6 +279,7 @@ Figure TrackingErrorFigure(const std::vector<RunFigureInput>& runs) {
   position.y_min = 0.0;
   position.legend = RunLegend(runs);
   for (std::size_t i = 0; i < runs.size(); ++i) {
+    if (!runs[i].content.reference) continue;
     position.lines.push_back(TimeLine(runs[i], i, PositionError));
   }
   Axes& heading = figure.axes[1];
@@ -258,6 +287,7 @@ Figure TrackingErrorFigure(const std::vector<RunFigureInput>& runs) {
   heading.y_label = "heading error (rad)";
   heading.legend = LegendPlace::kNone;
   for (std::size_t i = 0; i < runs.size(); ++i) {
+    if (!runs[i].content.reference) continue;
     LineSeries line = TimeLine(runs[i], i, HeadingError);
     // A wrap from +pi to -pi is not a change of error: break the line there.
     LineSeries broken = line;
@@ -283,6 +313,7 @@ Figure ControlsFigure(const std::vector<RunFigureInput>& runs) {
   figure.share_x = true;
   std::vector<Interval> v_bounds, w_bounds;
   for (const RunFigureInput& run : runs) {
+    if (!run.content.limits) continue;
     v_bounds.push_back(run.scenario->limits.v);
     w_bounds.push_back(run.scenario->limits.w);
   }
@@ -301,6 +332,7 @@ Figure ControlsFigure(const std::vector<RunFigureInput>& runs) {
       {},  {},   kSafetyColor, "asked, filtered", MarkerShape::kTriangle,
       5.0, false};
   for (std::size_t i = 0; i < runs.size(); ++i) {
+    if (!runs[i].content.controls) continue;
     v.lines.push_back(
         ControlSteps(runs[i], i, [](const Control& u) { return u.v; }));
     w.lines.push_back(
@@ -336,6 +368,7 @@ Figure ClearanceFigure(const std::vector<RunFigureInput>& runs) {
   }
   for (std::size_t i = 0; i < runs.size(); ++i) {
     const World& world = runs[i].scenario->world;
+    if (!world.HasBounds()) continue;
     if (!world.obstacles.empty()) {
       LineSeries obstacles = TimeLine(runs[i], i, [&](auto& s) {
         return world.ObstacleClearance(s.pose.x, s.pose.y);
@@ -343,6 +376,7 @@ Figure ClearanceFigure(const std::vector<RunFigureInput>& runs) {
       if (!several) obstacles.label = "obstacles";
       axes.lines.push_back(std::move(obstacles));
     }
+    if (!world.HasArena()) continue;
     LineSeries walls = TimeLine(runs[i], i, [&](auto& s) {
       return world.WallClearance(s.pose.x, s.pose.y);
     });
@@ -351,7 +385,9 @@ Figure ClearanceFigure(const std::vector<RunFigureInput>& runs) {
     walls.width_pt = 1.0;
     axes.lines.push_back(std::move(walls));
   }
-  if (several) {
+  if (several && std::any_of(runs.begin(), runs.end(), [](auto& run) {
+        return run.scenario->world.HasArena();
+      })) {
     // One key for the dashed style instead of a wall entry per run: a line
     // without points, so it is only in the legend.
     LineSeries key;
@@ -360,6 +396,59 @@ Figure ClearanceFigure(const std::vector<RunFigureInput>& runs) {
     key.dash_pt = kDashPt;
     key.width_pt = 1.0;
     axes.lines.push_back(std::move(key));
+  }
+  return figure;
+}
+
+std::vector<MotionRate> MotionRates(const TrajectoryRecord& record) {
+  std::vector<MotionRate> rates;
+  const auto& samples = record.samples;
+  for (std::size_t k = 0; k + 1 < samples.size(); ++k) {
+    const double dt = samples[k + 1].t_seconds - samples[k].t_seconds;
+    if (!(dt > 0)) continue;  // a repeated time tells no rate
+    const Pose& a = samples[k].pose;
+    const Pose& b = samples[k + 1].pose;
+    rates.push_back({samples[k].t_seconds, samples[k + 1].t_seconds,
+                     std::hypot(b.x - a.x, b.y - a.y) / dt,
+                     WrapToPi(b.theta_radians - a.theta_radians) / dt});
+  }
+  return rates;
+}
+
+Figure MotionFigure(const std::vector<RunFigureInput>& runs) {
+  Figure figure;
+  figure.title = FigureTitle("Speed and turn rate", runs);
+  figure.height_pt = kTwoPanelHeightPt;
+  figure.rows = 2;
+  figure.share_x = true;
+  figure.axes.resize(2);
+  Axes& speed = figure.axes[0];
+  speed.y_label = "speed (m/s)";
+  speed.y_min = 0.0;
+  speed.legend = RunLegend(runs);
+  Axes& turn = figure.axes[1];
+  turn.x_label = "time (s)";
+  turn.y_label = "turn rate (rad/s)";
+  turn.legend = LegendPlace::kNone;
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    if (runs[i].content.controls) continue;
+    LineSeries v, w;
+    for (LineSeries* line : {&v, &w}) {
+      line->color = RunColor(i);
+      line->label = runs[i].label;
+      line->steps = true;
+    }
+    const std::vector<MotionRate> rates = MotionRates(*runs[i].record);
+    for (const MotionRate& rate : rates) {
+      v.x.push_back(rate.t0_seconds), v.y.push_back(rate.speed_mps);
+      w.x.push_back(rate.t0_seconds), w.y.push_back(rate.turn_rate_radps);
+    }
+    if (!rates.empty()) {
+      v.x.push_back(rates.back().t1_seconds), v.y.push_back(v.y.back());
+      w.x.push_back(rates.back().t1_seconds), w.y.push_back(w.y.back());
+    }
+    speed.lines.push_back(std::move(v));
+    turn.lines.push_back(std::move(w));
   }
   return figure;
 }

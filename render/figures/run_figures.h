@@ -30,6 +30,10 @@ struct RunFigureInput {
   // never solve or read policy files. A GPI run without one gets no value
   // or policy figures.
   std::shared_ptr<const GpiSolution> gpi_solution;
+  // What the record holds: figures and captions that need what it lacks
+  // are left out (a trajectory from elsewhere); its world is the
+  // scenario's, its margin and GPI tables only when content.controller.
+  RecordContent content;
 };
 
 // A figure written as figures_dir/<name>.png, .svg and .pdf.
@@ -59,6 +63,19 @@ Figure ControlsFigure(const std::vector<RunFigureInput>& runs);
 // Clearance to the nearest obstacle boundary (solid) and arena wall (dashed)
 // over time, with the zero line a collision crosses.
 Figure ClearanceFigure(const std::vector<RunFigureInput>& runs);
+// The speed and turn rate a record's poses imply between samples k and
+// k + 1: |p_{k+1} - p_k| / dt and wrap(theta_{k+1} - theta_k) / dt (samples
+// of the same time are skipped).
+struct MotionRate {
+  double t0_seconds = 0.0;
+  double t1_seconds = 0.0;
+  double speed_mps = 0.0;
+  double turn_rate_radps = 0.0;
+};
+std::vector<MotionRate> MotionRates(const TrajectoryRecord& record);
+// For runs without controls (trajectories from elsewhere): the speed above
+// the turn rate their poses imply (MotionRates), each held between samples.
+Figure MotionFigure(const std::vector<RunFigureInput>& runs);
 // Whether any run measured the controller's time per step.
 bool HasSolveTimes(const std::vector<RunFigureInput>& runs);
 // The time per step of the runs that measured it, over time (left) and as a

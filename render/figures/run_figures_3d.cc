@@ -25,6 +25,13 @@ std::vector<WrittenFigure> WriteRun3dFigures(const RunFigureInput& run,
                                              std::string* note) {
   std::vector<WrittenFigure> written;
   const Scenario& scenario = *run.scenario;
+  if (!scenario.world.HasArena()) {
+    // The 3D camera frames an arena; a trajectory in no world has none.
+    *note =
+        "No 3D view: the trajectory has no arena to frame it in (give "
+        "--world or --scenario).";
+    return written;
+  }
   const std::filesystem::path folder(figures_dir);
   AnimationRequest request;
   request.record = run.record;
@@ -34,7 +41,7 @@ std::vector<WrittenFigure> WriteRun3dFigures(const RunFigureInput& run,
   request.settings.camera = CameraMode::kFixed;
   request.settings.width_px = kWidthPx;
   request.settings.height_px = kHeightPx;
-  request.margin_m = DrawnMargin(scenario);
+  request.margin_m = run.content.controller ? DrawnMargin(scenario) : 0.0;
   request.view3d = view3d;
   const int last = static_cast<int>(run.record->samples.size()) - 1;
   std::string view_png;
@@ -45,16 +52,19 @@ std::vector<WrittenFigure> WriteRun3dFigures(const RunFigureInput& run,
     *note = std::string("No 3D view: ") + error.what();
     return written;
   }
-  char caption[256];
-  std::snprintf(caption, sizeof caption,
-                "The run in 3D at its last step (t = %.1f s): the robot's "
-                "trail, the reference ribbon, obstacles as cylinders with "
-                "the safety margin as a translucent ring. OpenGL (Mesa "
-                "llvmpipe), PNG only.",
-                run.record->samples[last].t_seconds);
+  char caption[320];
+  std::snprintf(
+      caption, sizeof caption,
+      "The run in 3D at its last step (t = %.1f s): the robot's "
+      "trail%s%s%s. OpenGL (Mesa llvmpipe), PNG only.",
+      run.record->samples[last].t_seconds,
+      run.content.reference ? ", the reference ribbon" : "",
+      scenario.world.obstacles.empty() ? "" : ", obstacles as cylinders",
+      request.margin_m > 0 ? " with the safety margin as a translucent ring"
+                           : "");
   written.push_back({"view3d", "3D view", caption, false, std::move(view_png)});
 
-  if (scenario.controller != ControllerKind::kGpi ||
+  if (scenario.controller != ControllerKind::kGpi || !run.content.controller ||
       run.gpi_solution == nullptr) {
     return written;
   }

@@ -39,6 +39,7 @@ std::vector<DrawnMarginGroup> DrawnMargins(
     const std::vector<RunFigureInput>& runs) {
   std::vector<DrawnMarginGroup> groups;
   for (const RunFigureInput& run : runs) {
+    if (!run.content.controller) continue;  // no controller of ours kept one
     const double margin_m = DrawnMargin(*run.scenario);
     if (!(margin_m > 0)) continue;
     auto group = std::find_if(groups.begin(), groups.end(),

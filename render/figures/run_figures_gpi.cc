@@ -271,7 +271,7 @@ std::vector<RunFigure> GpiRunFigures(const std::vector<RunFigureInput>& runs) {
   std::vector<std::uint64_t> hashes;
   for (const RunFigureInput& run : runs) {
     if (run.scenario->controller != ControllerKind::kGpi ||
-        run.gpi_solution == nullptr) {
+        !run.content.controller || run.gpi_solution == nullptr) {
       continue;
     }
     GpiProblem problem = MakeScenarioGpiProblem(*run.scenario);

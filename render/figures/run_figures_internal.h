@@ -25,7 +25,7 @@ std::string FormatMicroseconds(double us);
 std::string JoinedLabels(const std::vector<RunFigureInput>& runs);
 
 // The runs whose controller keeps a drawn margin (DrawnMargin), grouped by
-// its size.
+// its size; trajectories from elsewhere keep none.
 struct DrawnMarginGroup {
   double margin_m = 0.0;
   std::vector<RunFigureInput> runs;

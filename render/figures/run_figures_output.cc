@@ -1,5 +1,6 @@
 // The captions of the run figures, stating what each draws with numbers
 // from the runs' metrics, and writing every figure that applies.
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <system_error>
@@ -24,19 +25,27 @@ using run_figures_internal::SolveTimeScaleTop;
 
 Metrics RunMetrics(const RunFigureInput& run) {
   return ComputeMetrics(*run.record, run.scenario->world, run.scenario->limits,
-                        run.scenario->cost);
+                        run.scenario->cost, run.content);
+}
+
+bool HasWorldBounds(const RunFigureInput& run) {
+  return run.scenario->world.HasBounds();
 }
 
 std::string TrajectoryCaption(const std::vector<RunFigureInput>& runs,
                               const std::vector<Metrics>& metrics) {
-  std::string caption =
-      runs.size() == 1
-          ? "Robot path (" + runs[0].label + ") against the reference (dashed)"
-          : "Robot paths of " + JoinedLabels(runs) +
-                " against the reference (dashed)";
-  caption +=
-      ", from the start (circle) to the end (square); grey discs are "
-      "obstacles";
+  const bool reference = std::any_of(runs.begin(), runs.end(), [](auto& run) {
+    return run.content.reference;
+  });
+  const std::string against =
+      reference ? " against the reference (dashed)" : "";
+  std::string caption = runs.size() == 1
+                            ? "Robot path (" + runs[0].label + ")" + against
+                            : "Robot paths of " + JoinedLabels(runs) + against;
+  caption += ", from the start (circle) to the end (square)";
+  if (!runs.front().scenario->world.obstacles.empty()) {
+    caption += "; grey discs are obstacles";
+  }
   const std::vector<DrawnMarginGroup> margins = DrawnMargins(runs);
   for (std::size_t i = 0; i < margins.size(); ++i) {
     caption += i == 0 ? ", dashed rings the " : " and the ";
@@ -44,6 +53,9 @@ std::string TrajectoryCaption(const std::vector<RunFigureInput>& runs,
     if (runs.size() > 1) caption += " of " + JoinedLabels(margins[i].runs);
   }
   caption += ".";
+  if (!runs.front().scenario->world.HasBounds()) {
+    return caption + " No world was given: no arena, obstacles or collisions.";
+  }
   int total = 0;
   std::string counts;
   for (std::size_t i = 0; i < runs.size(); ++i) {
@@ -68,6 +80,10 @@ std::string TrackingErrorCaption(const std::vector<RunFigureInput>& runs,
       "Position error ‖p − r‖ (top) and heading error wrap(θ − α) in [−π, π) "
       "(bottom) at every step.";
   for (std::size_t i = 0; i < runs.size(); ++i) {
+    if (!runs[i].content.reference) {
+      caption += " " + runs[i].label + ": no reference in the data.";
+      continue;
+    }
     caption += " " + runs[i].label + ": mean " +
                FormatNumber(metrics[i].position_error_mean) + " m, max " +
                FormatNumber(metrics[i].position_error_max) +
@@ -79,27 +95,78 @@ std::string TrackingErrorCaption(const std::vector<RunFigureInput>& runs,
 
 std::string ControlsCaption(const std::vector<RunFigureInput>& runs,
                             const std::vector<Metrics>& metrics) {
+  const bool bounds = std::any_of(runs.begin(), runs.end(),
+                                  [](auto& run) { return run.content.limits; });
   std::string caption =
       "Applied linear velocity v (top) and angular velocity ω (bottom), each "
-      "held over its step, between the control bounds (dashed).";
+      "held over its step";
+  caption += bounds ? ", between the control bounds (dashed)." : ".";
   for (std::size_t i = 0; i < runs.size(); ++i) {
-    caption += " " + runs[i].label + ": " +
-               std::to_string(metrics[i].clipped_steps) + " of " +
-               std::to_string(metrics[i].steps) +
-               " requested controls clipped to the bounds.";
+    const MetricField& clipped = *FindMetricField("clipped_steps");
+    if (IsMeasured(clipped, metrics[i])) {
+      caption += " " + runs[i].label + ": " +
+                 std::to_string(metrics[i].clipped_steps) + " of " +
+                 std::to_string(metrics[i].steps) +
+                 " requested controls clipped to the bounds.";
+      continue;
+    }
+    // No requests to tell clipping by: what the record shows is how often
+    // the applied control sat on a bound.
+    if (!runs[i].content.limits) continue;
+    const ControlLimits& limits = runs[i].scenario->limits;
+    int controlled = 0, at_bound = 0;
+    for (const TrajectorySample& s : runs[i].record->samples) {
+      if (!s.has_control) continue;
+      ++controlled;
+      if (s.control.v == limits.v.lower || s.control.v == limits.v.upper ||
+          s.control.w_radians == limits.w.lower ||
+          s.control.w_radians == limits.w.upper) {
+        ++at_bound;
+      }
+    }
+    caption += " " + runs[i].label + ": " + std::to_string(at_bound) + " of " +
+               std::to_string(controlled) +
+               " controls on a bound (the requests are not in the data).";
+  }
+  return caption;
+}
+
+std::string MotionCaption(const std::vector<RunFigureInput>& runs) {
+  std::string caption =
+      "Speed |Δp|/Δt (top) and turn rate wrap(Δθ)/Δt (bottom) between "
+      "consecutive samples, from the poses alone";
+  const bool derived = std::any_of(runs.begin(), runs.end(), [](auto& run) {
+    return !run.content.controls;
+  });
+  caption += derived ? " (the data has no controls)." : ".";
+  for (const RunFigureInput& run : runs) {
+    if (run.content.controls) continue;
+    double top_speed = 0.0, top_turn = 0.0;
+    for (const MotionRate& rate : MotionRates(*run.record)) {
+      top_speed = std::max(top_speed, rate.speed_mps);
+      top_turn = std::max(top_turn, std::abs(rate.turn_rate_radps));
+    }
+    caption += " " + run.label + ": up to " + FormatNumber(top_speed) +
+               " m/s and " + FormatNumber(top_turn) + " rad/s.";
   }
   return caption;
 }
 
 std::string ClearanceCaption(const std::vector<RunFigureInput>& runs,
                              const std::vector<Metrics>& metrics) {
+  const bool walls = std::any_of(runs.begin(), runs.end(), [](auto& run) {
+    return run.scenario->world.HasArena();
+  });
   std::string caption =
-      "Signed distance to the nearest obstacle boundary (solid) and arena "
-      "wall (dashed); below the red zero line the robot is in collision.";
+      walls ? "Signed distance to the nearest obstacle boundary (solid) and "
+              "arena wall (dashed)"
+            : "Signed distance to the nearest obstacle boundary";
+  caption += "; below the red zero line the robot is in collision.";
   if (!DrawnMargins(runs).empty()) {
     caption += " The dotted line is the drawn safety margin.";
   }
   for (std::size_t i = 0; i < runs.size(); ++i) {
+    if (!HasWorldBounds(runs[i])) continue;
     caption +=
         " " + runs[i].label + ": minimum " +
         FormatNumber(metrics[i].min_clearance) + " m, " +
@@ -163,13 +230,27 @@ std::vector<RunFigure> BuildRunFigures(
   for (const RunFigureInput& run : runs) metrics.push_back(RunMetrics(run));
   figures.push_back({"trajectory", "Trajectory",
                      TrajectoryCaption(runs, metrics), TrajectoryFigure(runs)});
-  figures.push_back({"tracking_error", "Tracking error",
-                     TrackingErrorCaption(runs, metrics),
-                     TrackingErrorFigure(runs)});
-  figures.push_back({"controls", "Controls", ControlsCaption(runs, metrics),
-                     ControlsFigure(runs)});
-  figures.push_back({"clearance", "Clearance", ClearanceCaption(runs, metrics),
-                     ClearanceFigure(runs)});
+  // The figures of what some run holds: its reference, controls, world.
+  const auto any = [&runs](auto has) {
+    return std::any_of(runs.begin(), runs.end(), has);
+  };
+  if (any([](auto& run) { return run.content.reference; })) {
+    figures.push_back({"tracking_error", "Tracking error",
+                       TrackingErrorCaption(runs, metrics),
+                       TrackingErrorFigure(runs)});
+  }
+  if (any([](auto& run) { return run.content.controls; })) {
+    figures.push_back({"controls", "Controls", ControlsCaption(runs, metrics),
+                       ControlsFigure(runs)});
+  }
+  if (any([](auto& run) { return !run.content.controls; })) {
+    figures.push_back({"motion", "Speed and turn rate", MotionCaption(runs),
+                       MotionFigure(runs)});
+  }
+  if (any(HasWorldBounds)) {
+    figures.push_back({"clearance", "Clearance",
+                       ClearanceCaption(runs, metrics), ClearanceFigure(runs)});
+  }
   if (HasSolveTimes(runs)) {
     figures.push_back({"solve_time", "Controller time per step",
                        SolveTimeCaption(runs, metrics), SolveTimeFigure(runs)});

@@ -186,7 +186,7 @@ Figure TrajectoryGridFigure(const SweepFigureRequest& request) {
       throw std::invalid_argument("sweep figures: a case has no trajectory");
     }
     Figure single = TrajectoryFigure(
-        {{plan.cases[c].name, run.scenario, run.record, nullptr}});
+        {{plan.cases[c].name, run.scenario, run.record, nullptr, {}}});
     Axes panel = std::move(single.axes.front());
     panel.title = plan.cases[c].name;
     panel.legend = LegendPlace::kNone;

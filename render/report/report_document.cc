@@ -64,6 +64,7 @@ std::string Intro(const ReportDocument& document, bool html) {
   const auto strong = [html](const std::string& text) {
     return html ? "<strong>" + text + "</strong>" : "**" + text + "**";
   };
+  if (!document.intro.empty()) return escape(document.intro);
   if (document.runs.size() == 1) {
     return "The run in folder " + strong(escape(document.runs[0].folder)) +
            ": its scenario, metrics, animation and figures.";
@@ -210,7 +211,8 @@ bool HasAnimations(const ReportDocument& document) {
 
 std::string FormatReportMarkdown(const ReportDocument& document) {
   std::string out = "# " + EscapeMarkdown(document.title) + "\n\n" +
-                    Intro(document, false) + "\n\n## Scenario\n\n";
+                    Intro(document, false) + "\n\n## " +
+                    EscapeMarkdown(document.parameters_title) + "\n\n";
   MarkdownTable(document, kParameterTable, &out);
   out += "\n## Metrics\n\n";
   MarkdownTable(document, kMetricTable, &out);
@@ -256,7 +258,9 @@ std::string FormatReportHtml(const ReportDocument& document) {
       title + "</title>\n<style>" + kPageFrameStyle + kStyle +
       "</style>\n</head>\n<body>\n<main>\n";
   out += "<h1>" + title + "</h1>\n<p class=\"lead\">" + Intro(document, true) +
-         "</p>\n<nav><a href=\"#scenario\">Scenario</a><a "
+         "</p>\n<nav><a href=\"#scenario\">" +
+         EscapeHtml(document.parameters_title) +
+         "</a><a "
          "href=\"#metrics\">Metrics</a>";
   if (HasAnimations(document)) out += "<a href=\"#animation\">Animation</a>";
   if (!document.figures.empty()) out += "<a href=\"#figures\">Figures</a>";
@@ -264,7 +268,8 @@ std::string FormatReportHtml(const ReportDocument& document) {
   // are as wide as the runs are many, so they stack.
   out += std::string("</nav>\n<div class=\"") +
          (document.runs.size() == 1 ? "tables side-by-side" : "tables") +
-         "\">\n<section>\n<h2 id=\"scenario\">Scenario</h2>\n";
+         "\">\n<section>\n<h2 id=\"scenario\">" +
+         EscapeHtml(document.parameters_title) + "</h2>\n";
   HtmlTable(document, kParameterTable, &out);
   out += "</section>\n<section>\n<h2 id=\"metrics\">Metrics</h2>\n";
   HtmlTable(document, kMetricTable, &out);

@@ -43,6 +43,12 @@ struct ReportFigure {
 
 struct ReportDocument {
   std::string title;
+  // The opening sentence (plain text); empty for the standard one of a run
+  // folder or a comparison.
+  std::string intro;
+  // The heading of the parameter table: what the runs were made with, or
+  // for a trajectory from elsewhere what is known of it.
+  std::string parameters_title = "Scenario";
   std::vector<ReportRun> runs;  // one: a run report; several: a comparison
   std::vector<ReportFigure> figures;
   std::vector<std::string> notes;  // e.g. why a figure is missing

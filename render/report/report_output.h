@@ -18,6 +18,9 @@ namespace safetrack {
 struct GpiSolution;
 class View3d;
 
+// The most runs one report compares: one colour each.
+inline constexpr std::size_t kMaxReportedRuns = 8;
+
 struct ReportRequest {
   // The runs: one, its report; several, the runs compared. Each names its
   // folder (the labels of runs compared, the link to its animation.gif).

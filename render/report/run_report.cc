@@ -2,6 +2,7 @@
 // writes report.md and report.html, embedding the figures and animations it
 // has in memory. The report holds no dates or absolute paths, so the same
 // runs give the same bytes.
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -32,20 +33,29 @@ struct LoadedRun {
   nlohmann::ordered_json metrics;
 };
 
-// A single run is named by its controller, so its figures do not depend on
-// where the folder is (a snapshot check compares them across folders).
-// Runs compared are named by their folders; equal names get " (2)",
-// " (3)" ... in order.
+// A run's own label (--label, or a trajectory's file name), else its
+// folder's name.
+std::string BaseLabel(const RunFolder& run) {
+  return run.label.empty() ? FolderName(run.folder) : run.label;
+}
+
+// A single run is named by its label, else its controller, so its figures
+// do not depend on where the folder is (a snapshot check compares them
+// across folders). Runs compared are named by their labels or folders;
+// equal names get " (2)", " (3)" ... in order.
 void AssignLabels(std::vector<LoadedRun>* runs) {
   if (runs->size() == 1) {
-    runs->front().label = ToString(runs->front().files->scenario.controller);
+    const RunFolder& run = *runs->front().files;
+    runs->front().label = !run.label.empty()
+                              ? run.label
+                              : std::string(ToString(run.scenario.controller));
     return;
   }
   std::map<std::string, int> taken;
-  for (const LoadedRun& run : *runs) ++taken[FolderName(run.files->folder)];
+  for (const LoadedRun& run : *runs) ++taken[BaseLabel(*run.files)];
   std::map<std::string, int> seen;
   for (LoadedRun& run : *runs) {
-    const std::string name = FolderName(run.files->folder);
+    const std::string name = BaseLabel(*run.files);
     if (taken[name] == 1 || ++seen[name] == 1) {
       run.label = name;
       continue;
@@ -73,6 +83,16 @@ std::string Weight(const Eigen::Matrix2d& m) {
          Short(m(1, 0)) + ", " + Short(m(1, 1)) + "]]";
 }
 
+std::string ObstacleList(const World& world) {
+  std::string obstacles;
+  for (const CircleObstacle& o : world.obstacles) {
+    if (!obstacles.empty()) obstacles += "; ";
+    obstacles += "(" + Short(o.center_x) + ", " + Short(o.center_y) + ") r " +
+                 Short(o.radius) + " m";
+  }
+  return obstacles.empty() ? "none" : obstacles;
+}
+
 // The scenario keys a reader needs to tell runs apart; names are the
 // scenario file's keys.
 std::vector<ReportValue> Parameters(const Scenario& s) {
@@ -94,13 +114,7 @@ std::vector<ReportValue> Parameters(const Scenario& s) {
                          " m, θ " + Short(s.sigma[2]) + " rad");
   add("noise.seed", std::to_string(s.seed));
   add("reference.kind", std::string(ToString(s.reference.kind)));
-  std::string obstacles;
-  for (const CircleObstacle& o : s.world.obstacles) {
-    if (!obstacles.empty()) obstacles += "; ";
-    obstacles += "(" + Short(o.center_x) + ", " + Short(o.center_y) + ") r " +
-                 Short(o.radius) + " m";
-  }
-  add("obstacles", obstacles.empty() ? "none" : obstacles);
+  add("obstacles", ObstacleList(s.world));
   add("controller.kind", std::string(ToString(s.controller)));
   if (s.controller == ControllerKind::kP) {
     add("p.k_v", Short(s.p.k_v) + " 1/s");
@@ -129,6 +143,63 @@ std::vector<ReportValue> Parameters(const Scenario& s) {
   return out;
 }
 
+// What is known of a trajectory from elsewhere: how it was read, what its
+// file held, and the world and settings given with it.
+std::vector<ReportValue> ImportedParameters(const RunFolder& run) {
+  const ImportedRunInfo& info = *run.imported;
+  const Scenario& s = run.scenario;
+  const auto& samples = run.record.samples;
+  std::vector<ReportValue> out;
+  const auto add = [&out](const std::string& name, const std::string& value) {
+    out.push_back({name, value, false});
+  };
+  add("file", fs::path(run.folder).filename().string() + " (" +
+                  std::string(NameOf(kTrajectoryFormatNames, info.format)) +
+                  ", " + std::to_string(samples.size()) + " samples)");
+  add("time",
+      Short(samples.back().t_seconds - samples.front().t_seconds) + " s, " +
+          (info.has_time
+               ? std::string("from the file")
+               : "one sample every " + Short(info.dt_seconds) + " s (--dt)"));
+  add("heading",
+      info.has_heading ? "from the file" : "from the direction of motion");
+  add("reference", run.content.reference ? "from the file" : "none");
+  std::string controls = "none";
+  if (run.content.controls) {
+    controls = run.content.requested ? "v, w and the requested v_cmd, w_cmd"
+                                     : "v, w (applied; no requests)";
+  }
+  add("controls", controls);
+  if (!info.extra.empty()) {
+    std::string names;
+    for (const ImportedSeries& series : info.extra) {
+      names += (names.empty() ? "" : ", ") + series.name;
+    }
+    add("other columns", names);
+  }
+  add("world", info.world_source.empty()
+                   ? std::string("none (no arena, obstacles or collisions)")
+                   : info.world_source);
+  if (s.world.HasArena()) {
+    add("arena", "x [" + Short(s.world.x_limits.lower) + ", " +
+                     Short(s.world.x_limits.upper) + "] m, y [" +
+                     Short(s.world.y_limits.lower) + ", " +
+                     Short(s.world.y_limits.upper) + "] m");
+  }
+  if (s.world.HasBounds()) add("obstacles", ObstacleList(s.world));
+  add("robot.limits", info.scenario_given
+                          ? "v [" + Short(s.limits.v.lower) + ", " +
+                                Short(s.limits.v.upper) + "] m/s, ω [" +
+                                Short(s.limits.w.lower) + ", " +
+                                Short(s.limits.w.upper) + "] rad/s"
+                          : std::string("not known (no scenario given)"));
+  add("cost.Q, q, R, gamma",
+      Weight(s.cost.Q) + ", " + Short(s.cost.q) + ", " + Weight(s.cost.R) +
+          ", " + Short(s.cost.gamma) +
+          (info.scenario_given ? "" : " (safetrack's defaults)"));
+  return out;
+}
+
 std::string MetricText(const nlohmann::ordered_json& value) {
   if (value.is_null()) return "n/a";  // not measured (--no-timing)
   if (value.is_string()) return value.get<std::string>();
@@ -145,9 +216,25 @@ std::string MetricText(const nlohmann::ordered_json& value) {
   return text;
 }
 
-std::vector<ReportValue> Metrics(const nlohmann::ordered_json& metrics) {
+// A run's metrics; a trajectory from elsewhere shows those its data gave
+// and names the others once, rather than a column of "n/a".
+std::vector<ReportValue> Metrics(const nlohmann::ordered_json& metrics,
+                                 bool imported) {
   std::vector<ReportValue> out;
+  std::vector<std::string> unmeasured;
   for (const auto& [key, value] : metrics.items()) {
+    if (imported && value.is_null()) {
+      // A family of metrics (status_ok, status_failed, ...) named once.
+      std::string name = key;
+      for (const char* family : {"status_", "solve_us_"}) {
+        if (key.rfind(family, 0) == 0) name = std::string(family) + "*";
+      }
+      if (std::find(unmeasured.begin(), unmeasured.end(), name) ==
+          unmeasured.end()) {
+        unmeasured.push_back(name);
+      }
+      continue;
+    }
     ReportValue row;
     row.name = key;
     row.value = MetricText(value);
@@ -155,10 +242,20 @@ std::vector<ReportValue> Metrics(const nlohmann::ordered_json& metrics) {
     row.numeric = true;
     out.push_back(row);
   }
+  if (!unmeasured.empty()) {
+    std::string names;
+    for (const std::string& name : unmeasured) {
+      names += (names.empty() ? "" : ", ") + name;
+    }
+    out.push_back({"not in the data", names, false});
+  }
   return out;
 }
 
 std::string Title(const std::vector<LoadedRun>& runs) {
+  if (runs.size() == 1 && runs[0].files->imported) {
+    return "Trajectory report: " + runs[0].label;
+  }
   if (runs.size() == 1) {
     return "Run report: " + runs[0].files->scenario.name + ", controller " +
            std::string(ToString(runs[0].files->scenario.controller));
@@ -176,12 +273,24 @@ ReportDocument MakeDocument(const std::vector<LoadedRun>& runs,
                             const std::string& note_3d, const fs::path& out) {
   ReportDocument document;
   document.title = Title(runs);
+  const bool all_imported =
+      std::all_of(runs.begin(), runs.end(),
+                  [](const LoadedRun& run) { return run.files->imported; });
+  if (all_imported) document.parameters_title = "Data";
+  if (runs.size() == 1 && all_imported) {
+    document.intro = "The trajectory in " +
+                     fs::path(runs[0].files->folder).filename().string() +
+                     ", from elsewhere: what it holds, the metrics its data "
+                     "gives and its figures.";
+  }
   for (const LoadedRun& run : runs) {
+    const bool imported = run.files->imported.has_value();
     ReportRun& entry = document.runs.emplace_back();
     entry.label = run.label;
     entry.folder = FolderName(run.files->folder);
-    entry.parameters = Parameters(run.files->scenario);
-    entry.metrics = Metrics(run.metrics);
+    entry.parameters = imported ? ImportedParameters(*run.files)
+                                : Parameters(run.files->scenario);
+    entry.metrics = Metrics(run.metrics, imported);
     if (!run.files->animation_gif.empty()) {
       const fs::path gif =
           fs::absolute(fs::path(run.files->folder) / "animation.gif");
@@ -245,12 +354,12 @@ std::vector<std::string> WriteReport(const ReportRequest& request) {
 
   std::vector<RunFigureInput> inputs;
   for (const LoadedRun& run : runs) {
-    inputs.push_back(
-        {run.label, &run.files->scenario, &run.files->record, nullptr});
+    inputs.push_back({run.label, &run.files->scenario, &run.files->record,
+                      nullptr, run.files->content});
   }
   for (RunFigureInput& input : inputs) {
     if (input.scenario->controller == ControllerKind::kGpi &&
-        request.gpi_solution) {
+        input.content.controller && request.gpi_solution) {
       input.gpi_solution = request.gpi_solution(*input.scenario);
     }
   }

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "src/cli/view3d.h"
+#include "src/run/run_folder.h"
 #include "src/scenario/render_settings.h"
 #include "src/scenario/scenario.h"
 #include "src/sweep/sweep_plan.h"
@@ -73,16 +74,30 @@ struct RunFlags {
   std::vector<std::string> command_line;  // argv, recorded in run.json
 };
 
-struct RenderCommandFlags {
-  // Trajectory files or run folders: the first drawn as the run, the others
-  // compared with it in the same frames.
-  std::vector<std::string> trajectory_paths;
+// How `render` and `report` read trajectories from elsewhere, and name them.
+struct TrajectoryInputFlags {
   std::vector<std::string> labels;  // --label, one per trajectory
   std::string align = "start";      // --align: start or none
   std::string world_path;           // --world: a world alone
   std::string format;               // --format: auto, csv, tsv, tum, jsonl
   double dt_seconds = 0.0;          // --dt: 0 takes the scenario's
   bool degrees = false;
+  void AddTo(CLI::App* command);
+  // The label of input i of `inputs`: --label's, else its default. Throws
+  // InputError when --label is given but not once per input.
+  std::string LabelOf(const std::vector<std::string>& inputs,
+                      std::size_t i) const;
+  // The import options and context of a file: `scenario` (given tells
+  // whether --scenario or --set named one) and --world's or its world.
+  TrajectoryInputOptions Options(const Scenario& scenario, bool given,
+                                 const ScenarioFlags& scenario_flags) const;
+};
+
+struct RenderCommandFlags {
+  // Trajectory files or run folders: the first drawn as the run, the others
+  // compared with it in the same frames.
+  std::vector<std::string> trajectory_paths;
+  TrajectoryInputFlags input;
   ScenarioFlags scenario;
   RenderFlags render;
   ViewFlags view;
@@ -190,7 +205,10 @@ CLI::App* AddSurfaceCommand(CLI::App* app, SurfaceFlags* flags);
 int RunSurfaceCommand(const SurfaceFlags& flags);
 
 struct ReportFlags {
+  // Run folders, trajectory files, or folders holding a trajectory.csv.
   std::vector<std::string> run_folders;
+  TrajectoryInputFlags input;
+  ScenarioFlags scenario;
   std::string out;
   double dpi = 150.0;
   bool quiet = false;

@@ -31,6 +31,44 @@ Scenario ScenarioFlags::Resolve(const std::string& fallback_path) const {
   return scenario;
 }
 
+std::string TrajectoryInputFlags::LabelOf(
+    const std::vector<std::string>& inputs, std::size_t i) const {
+  if (labels.empty()) return DefaultTrajectoryLabel(inputs[i]);
+  if (labels.size() != inputs.size()) {
+    throw InputError("--label: " + std::to_string(labels.size()) +
+                     " labels for " + std::to_string(inputs.size()) +
+                     " trajectories; give one for each, or none");
+  }
+  return labels[i];
+}
+
+TrajectoryInputOptions TrajectoryInputFlags::Options(
+    const Scenario& scenario, bool given,
+    const ScenarioFlags& scenario_flags) const {
+  if (!world_path.empty() && !scenario_flags.path.empty()) {
+    throw InputError(
+        "--world and --scenario both give the world; give one of them");
+  }
+  TrajectoryInputOptions options;
+  options.import.format = format.empty()
+                              ? TrajectoryFormat::kAuto
+                              : *ValueOf(kTrajectoryFormatNames, format);
+  options.import.dt_seconds = dt_seconds > 0 ? dt_seconds : 0.0;
+  options.import.degrees = degrees;
+  options.scenario = scenario;
+  options.scenario_given = given;
+  if (!world_path.empty()) {
+    options.world = LoadWorld(world_path);
+    options.world_source = "--world " + world_path;
+  } else if (given) {
+    options.world = scenario.world;
+    options.world_source = scenario_flags.path.empty()
+                               ? std::string("--set")
+                               : "--scenario " + scenario_flags.path;
+  }
+  return options;
+}
+
 void ViewFlags::ApplyTo(RenderSettings* settings) const {
   // The values were checked against the tables when parsed.
   if (!view.empty()) settings->view = *ValueOf(kRenderViewNames, view);

@@ -152,30 +152,8 @@ CLI::App* AddRenderCommand(CLI::App* app, RenderCommandFlags* flags) {
                    "drawn in one animation on a shared clock, the first's "
                    "samples giving the frames (at most 7)")
       ->required();
-  render->add_option("--label", flags->labels,
-                     "The legend's name of each trajectory, in order "
-                     "(default: its file or folder name; repeatable)");
-  render
-      ->add_option("--align", flags->align,
-                   "start: every trajectory's time counts from its first "
-                   "sample (logs of different clocks); none: as written")
-      ->check(CLI::IsMember({"start", "none"}));
+  flags->input.AddTo(render);
   flags->scenario.AddTo(render);
-  render->add_option("--world", flags->world_path,
-                     "A world alone to draw the trajectory in: a TOML file "
-                     "of [arena] and [[obstacle]] tables");
-  render
-      ->add_option("--format", flags->format,
-                   "The file's format: csv, tsv, tum, jsonl (default: by "
-                   "its extension)")
-      ->check(CLI::IsMember(NamesOf(kTrajectoryFormatNames)));
-  render
-      ->add_option("--dt", flags->dt_seconds,
-                   "Seconds between rows of a file without a time column "
-                   "(default: the scenario's time.dt)")
-      ->check(CLI::PositiveNumber);
-  render->add_flag("--degrees", flags->degrees,
-                   "Headings in the file are in degrees");
   render->add_option("--out", flags->out,
                      "FILE.gif, a folder for PNG frames, or FILE.png with "
                      "--step (default: animation.gif beside the CSV)");
@@ -185,6 +163,32 @@ CLI::App* AddRenderCommand(CLI::App* app, RenderCommandFlags* flags) {
   flags->view.AddTo(render);
   render->add_flag("-q,--quiet", flags->quiet, "Print nothing on success");
   return render;
+}
+
+void TrajectoryInputFlags::AddTo(CLI::App* command) {
+  command->add_option("--label", labels,
+                      "The name of each trajectory in legends, in order "
+                      "(default: its file or folder name; repeatable)");
+  command
+      ->add_option("--align", align,
+                   "start: every trajectory's time counts from its first "
+                   "sample (logs of different clocks); none: as written")
+      ->check(CLI::IsMember({"start", "none"}));
+  command->add_option("--world", world_path,
+                      "A world alone for trajectories from elsewhere: a TOML "
+                      "file of [arena] and [[obstacle]] tables");
+  command
+      ->add_option("--format", format,
+                   "A trajectory file's format: csv, tsv, tum, jsonl "
+                   "(default: by its extension)")
+      ->check(CLI::IsMember(NamesOf(kTrajectoryFormatNames)));
+  command
+      ->add_option("--dt", dt_seconds,
+                   "Seconds between rows of a file without a time column "
+                   "(default: the scenario's time.dt)")
+      ->check(CLI::PositiveNumber);
+  command->add_flag("--degrees", degrees,
+                    "Headings in trajectory files are in degrees");
 }
 
 CLI::App* AddGpiCommand(CLI::App* app, GpiFlags* flags) {
@@ -422,12 +426,20 @@ CLI::App* AddSurfaceCommand(CLI::App* app, SurfaceFlags* flags) {
 CLI::App* AddReportCommand(CLI::App* app, ReportFlags* flags) {
   CLI::App* report = app->add_subcommand(
       "report",
-      "Draw a run folder's figures (PNG, SVG, PDF) and write report.md and a "
-      "self-contained report.html; with several run folders, compare them");
-  report->add_option("run_dirs", flags->run_folders, "Run folders")->required();
+      "Draw the figures (PNG, SVG, PDF) of a run folder or of a trajectory "
+      "from any tool (as render reads it) and write report.md and a "
+      "self-contained report.html; with several, compare them");
+  report
+      ->add_option("runs", flags->run_folders,
+                   "Run folders, trajectory files (CSV, TSV, TUM, JSON "
+                   "Lines) or folders holding a trajectory.csv (at most 8)")
+      ->required();
+  flags->input.AddTo(report);
+  flags->scenario.AddTo(report);
   report->add_option("--out", flags->out,
                      "Where figures/, report.md and report.html go (default: "
-                     "the run folder; required with several runs)");
+                     "the run folder; required with several runs or a "
+                     "trajectory file)");
   report->add_option("--dpi", flags->dpi, "Resolution of the PNG figures")
       ->check(FiniteNumber())
       ->check(CLI::Range(10.0, 1200.0));

@@ -37,24 +37,6 @@ fs::path TrajectoryFileOf(const std::string& input) {
                                  : fs::path(input);
 }
 
-// A run's name in the legend: its run folder's, else its file's stem.
-std::string DefaultLabel(const std::string& input) {
-  if (fs::is_directory(input)) return FolderName(input);
-  const fs::path path(input);
-  if (path.filename() == "trajectory.csv") {
-    return FolderName(path.parent_path().empty() ? "."
-                                                 : path.parent_path().string());
-  }
-  return path.stem().string();
-}
-
-// Time from the first sample (--align start).
-void AlignToStart(TrajectoryRecord* record) {
-  if (record->samples.empty()) return;
-  const double t0 = record->samples.front().t_seconds;
-  for (TrajectorySample& s : record->samples) s.t_seconds -= t0;
-}
-
 }  // namespace
 
 int RunRenderCommand(const RenderCommandFlags& flags) {
@@ -64,10 +46,9 @@ int RunRenderCommand(const RenderCommandFlags& flags) {
                      " trajectories in one animation, given " +
                      std::to_string(inputs.size()));
   }
-  if (!flags.labels.empty() && flags.labels.size() != inputs.size()) {
-    throw InputError("--label: " + std::to_string(flags.labels.size()) +
-                     " labels for " + std::to_string(inputs.size()) +
-                     " trajectories; give one for each, or none");
+  std::vector<std::string> labels;
+  for (std::size_t i = 0; i < inputs.size(); ++i) {
+    labels.push_back(flags.input.LabelOf(inputs, i));
   }
   const fs::path csv = TrajectoryFileOf(inputs.front());
   const fs::path folder = csv.parent_path();
@@ -79,23 +60,14 @@ int RunRenderCommand(const RenderCommandFlags& flags) {
   // The world belongs to the data: a scenario's (the run's, --scenario's,
   // or one --set gives), --world's, or none at all, never the default
   // course's.
-  if (!flags.world_path.empty() && !flags.scenario.path.empty()) {
-    throw InputError(
-        "--world and --scenario both give the world; give one of them");
-  }
   const bool scenario_world = !flags.scenario.path.empty() ||
                               fs::is_regular_file(folder_scenario) ||
                               SetsWorld(flags.scenario.overrides);
-  const World world = !flags.world_path.empty() ? LoadWorld(flags.world_path)
-                      : scenario_world          ? scenario.world
-                                                : World::None();
-  TrajectoryImportOptions import;
-  import.format = flags.format.empty()
-                      ? TrajectoryFormat::kAuto
-                      : *ValueOf(kTrajectoryFormatNames, flags.format);
-  import.dt_seconds =
-      flags.dt_seconds > 0 ? flags.dt_seconds : scenario.dt_seconds;
-  import.degrees = flags.degrees;
+  const TrajectoryInputOptions options =
+      flags.input.Options(scenario, scenario_world, flags.scenario);
+  const World& world = options.world;
+  TrajectoryImportOptions import = options.import;
+  if (!(import.dt_seconds > 0)) import.dt_seconds = scenario.dt_seconds;
   // Each trajectory read alike; a run folder's plans with its record.
   std::vector<TrajectoryRecord> records;
   for (const std::string& input : inputs) {
@@ -104,7 +76,7 @@ int RunRenderCommand(const RenderCommandFlags& flags) {
     if (fs::is_regular_file(file.parent_path() / "scenario.toml")) {
       AttachPlansBeside(file.string(), &record);
     }
-    if (flags.align == "start") AlignToStart(&record);
+    if (flags.input.align == "start") AlignTimesToStart(&record);
     records.push_back(std::move(record));
   }
   const TrajectoryRecord& record = records.front();
@@ -112,12 +84,9 @@ int RunRenderCommand(const RenderCommandFlags& flags) {
   request.record = &record;
   request.world = &world;
   if (inputs.size() > 1) {
-    const auto label = [&](std::size_t i) {
-      return flags.labels.empty() ? DefaultLabel(inputs[i]) : flags.labels[i];
-    };
-    request.label = label(0);
+    request.label = labels[0];
     for (std::size_t i = 1; i < records.size(); ++i) {
-      request.compared.push_back({&records[i], label(i)});
+      request.compared.push_back({&records[i], labels[i]});
     }
   }
   request.settings = scenario.render;

@@ -41,8 +41,21 @@ int RunReportCommand(const ReportFlags& flags) {
     return gpi_solutions.For(s);
   };
   request.view3d = InstalledView3d();
-  const std::string out_folder =
-      flags.out.empty() ? flags.run_folders[0] : flags.out;
+  const std::vector<std::string>& inputs = flags.run_folders;
+  if (inputs.size() > kMaxReportedRuns) {
+    throw InputError("report: at most " + std::to_string(kMaxReportedRuns) +
+                     " runs in one report, given " +
+                     std::to_string(inputs.size()));
+  }
+  // A report goes into the folder it reports on, never beside a file.
+  if (flags.out.empty() && !std::filesystem::is_directory(inputs[0])) {
+    if (!std::filesystem::exists(inputs[0])) {
+      throw InputError(inputs[0] + ": no such file or folder");
+    }
+    throw InputError(inputs[0] +
+                     ": a trajectory file; give --out DIR for its report");
+  }
+  const std::string out_folder = flags.out.empty() ? inputs[0] : flags.out;
   // The folder is checked and written by this report alone; one that does
   // not exist yet is locked once the runs have been read.
   std::optional<FolderLock> lock;
@@ -70,8 +83,17 @@ int RunReportCommand(const ReportFlags& flags) {
   }
   // Every run is read and checked before anything is written, so a bad
   // run folder leaves no figures or half a report behind.
-  for (const std::string& folder : flags.run_folders) {
-    request.runs.push_back(LoadRunFolder(folder));
+  const bool scenario_given =
+      !flags.scenario.path.empty() || !flags.scenario.overrides.empty();
+  const TrajectoryInputOptions options = flags.input.Options(
+      flags.scenario.Resolve(), scenario_given, flags.scenario);
+  for (std::size_t i = 0; i < inputs.size(); ++i) {
+    RunFolder run = LoadTrajectoryInput(inputs[i], options);
+    if (!flags.input.labels.empty() || run.imported) {
+      run.label = flags.input.LabelOf(inputs, i);
+    }
+    if (flags.input.align == "start") AlignTimesToStart(&run.record);
+    request.runs.push_back(std::move(run));
   }
   if (!lock) lock.emplace(out_folder, "report");
   RemoveLeftoverTemporaries(out_folder);

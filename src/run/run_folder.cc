@@ -5,6 +5,7 @@
 
 #include "src/base/files.h"
 #include "src/base/input_error.h"
+#include "src/sim/metrics.h"
 
 namespace safetrack {
 namespace {
@@ -93,6 +94,68 @@ RunFolder LoadRunFolder(const std::string& folder) {
     }
   }
   return run;
+}
+
+RunFolder LoadTrajectoryInput(const std::string& input,
+                              const TrajectoryInputOptions& options) {
+  std::error_code error;
+  fs::path file(input);
+  if (fs::is_directory(input, error)) {
+    if (fs::exists(fs::path(input) / "scenario.toml", error) ||
+        fs::exists(fs::path(input) / "metrics.json", error)) {
+      return LoadRunFolder(input);
+    }
+    file = fs::path(input) / "trajectory.csv";
+    if (!fs::exists(file, error)) {
+      throw InputError(input +
+                       ": no trajectory.csv (expected a run folder, a "
+                       "folder holding a trajectory.csv, or a trajectory "
+                       "file)");
+    }
+  } else if (!fs::exists(input, error)) {
+    throw InputError(input + ": no such file or folder");
+  }
+  TrajectoryImportOptions import = options.import;
+  if (!(import.dt_seconds > 0)) import.dt_seconds = options.scenario.dt_seconds;
+  ImportedTrajectory trajectory = ImportTrajectory(file.string(), import);
+
+  RunFolder run;
+  run.folder = input;
+  run.scenario = options.scenario;
+  run.scenario.world = options.world;
+  run.record = std::move(trajectory.record);
+  run.content = trajectory.content;
+  run.content.limits = options.scenario_given;
+  ImportedRunInfo& info = run.imported.emplace();
+  info.format = import.format == TrajectoryFormat::kAuto
+                    ? TrajectoryFormatOf(file.string())
+                    : import.format;
+  info.has_heading = trajectory.has_heading;
+  info.has_time = trajectory.has_time;
+  info.dt_seconds = import.dt_seconds;
+  info.world_source = options.world_source;
+  info.scenario_given = options.scenario_given;
+  info.extra = std::move(trajectory.extra);
+  const Metrics metrics =
+      ComputeMetrics(run.record, run.scenario.world, run.scenario.limits,
+                     run.scenario.cost, run.content);
+  // Only what the data measured: no seed, controller or noise.
+  nlohmann::ordered_json json =
+      nlohmann::ordered_json::parse(FormatMetricsJson(metrics));
+  for (const char* key : {"seed", "controller", "noise"}) json.erase(key);
+  run.metrics_json = json.dump(2) + "\n";
+  return run;
+}
+
+std::string DefaultTrajectoryLabel(const std::string& input) {
+  std::error_code error;
+  if (fs::is_directory(input, error)) return FolderName(input);
+  const fs::path path(input);
+  if (path.filename() == "trajectory.csv") {
+    return FolderName(path.parent_path().empty() ? "."
+                                                 : path.parent_path().string());
+  }
+  return path.stem().string();
 }
 
 }  // namespace safetrack

@@ -36,7 +36,8 @@ double Percentile(const std::vector<double>& sorted, double percent) {
 }
 
 Metrics ComputeMetrics(const TrajectoryRecord& record, const World& world,
-                       const ControlLimits& limits, const StageCost& cost) {
+                       const ControlLimits& limits, const StageCost& cost,
+                       const RecordContent& content) {
   Metrics m;
   const auto& samples = record.samples;
   if (samples.empty()) return m;
@@ -45,21 +46,26 @@ Metrics ComputeMetrics(const TrajectoryRecord& record, const World& world,
   double squared_sum = 0.0;
   double discount = 1.0;
   long iterations_sum = 0;
+  int referenced_rows = 0;
   std::vector<double> solve_us;
   for (std::size_t k = 0; k < samples.size(); ++k) {
     const TrajectorySample& s = samples[k];
-    const double position_error = PositionError(s);
-    const double heading_error = std::abs(HeadingError(s));
-    m.position_error_mean += position_error;
-    squared_sum += position_error * position_error;
-    m.position_error_max = std::max(m.position_error_max, position_error);
-    m.heading_error_mean += heading_error;
-    m.heading_error_max = std::max(m.heading_error_max, heading_error);
+    const bool referenced = content.reference && !std::isnan(s.reference.x);
+    if (referenced) {
+      ++referenced_rows;
+      const double position_error = PositionError(s);
+      const double heading_error = std::abs(HeadingError(s));
+      m.position_error_mean += position_error;
+      squared_sum += position_error * position_error;
+      m.position_error_max = std::max(m.position_error_max, position_error);
+      m.heading_error_mean += heading_error;
+      m.heading_error_max = std::max(m.heading_error_max, heading_error);
+    }
     const double clearance = world.Clearance(s.pose.x, s.pose.y);
     m.min_clearance = std::min(m.min_clearance, clearance);
     if (clearance < 0) ++m.collisions;
 
-    if (k + 1 < samples.size()) {
+    if (referenced && k + 1 < samples.size()) {
       const Pose& next = samples[k + 1].pose;
       const double dx = next.x - s.reference.x;
       const double dy = next.y - s.reference.y;
@@ -70,8 +76,10 @@ Metrics ComputeMetrics(const TrajectoryRecord& record, const World& world,
     if (!s.has_control) continue;
     const double effort = cost.Effort(s.control);
     m.control_effort += effort;
-    m.discounted_cost +=
-        discount * (cost.Tracking(s.pose, s.reference) + effort);
+    if (referenced) {
+      m.discounted_cost +=
+          discount * (cost.Tracking(s.pose, s.reference) + effort);
+    }
     discount *= cost.gamma;
     const Control clipped = limits.Clamp(s.requested);
     if (clipped.v != s.requested.v ||
@@ -84,10 +92,18 @@ Metrics ComputeMetrics(const TrajectoryRecord& record, const World& world,
     m.iterations_max = std::max(m.iterations_max, s.iterations);
     if (!std::isnan(s.solve_us)) solve_us.push_back(s.solve_us);
   }
-  const double rows = static_cast<double>(samples.size());
-  m.position_error_mean /= rows;
-  m.position_error_rms = std::sqrt(squared_sum / rows);
-  m.heading_error_mean /= rows;
+  if (referenced_rows > 0) {
+    m.position_error_mean /= referenced_rows;
+    m.position_error_rms = std::sqrt(squared_sum / referenced_rows);
+    m.heading_error_mean /= referenced_rows;
+  } else {
+    for (double* error :
+         {&m.starter_error, &m.starter_error_wrapped, &m.position_error_mean,
+          &m.position_error_rms, &m.position_error_max, &m.heading_error_mean,
+          &m.heading_error_max, &m.discounted_cost}) {
+      *error = NAN;
+    }
+  }
   if (m.steps > 0)
     m.iterations_mean = static_cast<double>(iterations_sum) / m.steps;
   if (!solve_us.empty()) {
@@ -100,7 +116,31 @@ Metrics ComputeMetrics(const TrajectoryRecord& record, const World& world,
     m.solve_us_max = solve_us.back();
   }
   m.wall_s = record.wall_seconds;
+  // What the record cannot tell is not measured, rather than zero.
+  if (!world.HasBounds()) {
+    m.min_clearance = NAN;
+    m.unmeasured_counts.insert("collisions");
+  }
+  if (!content.controls) m.control_effort = m.discounted_cost = NAN;
+  if (!content.controls || !content.requested || !content.limits) {
+    m.unmeasured_counts.insert("clipped_steps");
+  }
+  if (!content.controls || !content.safety) {
+    m.unmeasured_counts.insert("safety_interventions");
+  }
+  if (!content.controls || !content.solver) {
+    m.iterations_mean = NAN;
+    m.unmeasured_counts.insert("iterations_max");
+    for (int i = 0; i < kSolverStatusCount; ++i) {
+      m.unmeasured_counts.insert(
+          "status_" + std::string(ToString(static_cast<SolverStatus>(i))));
+    }
+  }
   return m;
+}
+
+bool IsMeasured(const MetricField& field, const Metrics& metrics) {
+  return !std::isnan(field.get(metrics));
 }
 
 const std::vector<MetricField>& MetricFields() {
@@ -112,15 +152,31 @@ const std::vector<MetricField>& MetricFields() {
                       [member](const Metrics& m) { return m.*member; },
                       [member](Metrics* m, double x) { m->*member = x; }});
     };
-    auto count = [out](const char* name, const char* unit,
-                       int Metrics::*member) {
-      out->push_back({name, unit, true,
-                      [member](const Metrics& m) {
-                        return static_cast<double>(m.*member);
-                      },
-                      [member](Metrics* m, double x) {
-                        m->*member = static_cast<int>(x);
-                      }});
+    // A count not measured reads as NaN, and is set so.
+    auto count_field = [](const std::string& name, const char* unit,
+                          std::function<int(const Metrics&)> read,
+                          std::function<int&(Metrics*)> write) {
+      return MetricField{name, unit, true,
+                         [name, read](const Metrics& m) {
+                           if (m.unmeasured_counts.count(name) > 0)
+                             return double{NAN};
+                           return static_cast<double>(read(m));
+                         },
+                         [name, write](Metrics* m, double x) {
+                           if (std::isnan(x)) {
+                             write(m) = 0;
+                             m->unmeasured_counts.insert(name);
+                             return;
+                           }
+                           write(m) = static_cast<int>(x);
+                           m->unmeasured_counts.erase(name);
+                         }};
+    };
+    auto count = [out, count_field](const char* name, const char* unit,
+                                    int Metrics::*member) {
+      out->push_back(count_field(
+          name, unit, [member](const Metrics& m) { return m.*member; },
+          [member](Metrics* m) -> int& { return m->*member; }));
     };
     number("starter_error", "", &Metrics::starter_error);
     number("starter_error_wrapped", "", &Metrics::starter_error_wrapped);
@@ -136,15 +192,10 @@ const std::vector<MetricField>& MetricFields() {
     count("clipped_steps", "steps", &Metrics::clipped_steps);
     count("safety_interventions", "steps", &Metrics::safety_interventions);
     for (int i = 0; i < kSolverStatusCount; ++i) {
-      out->push_back(
-          {"status_" + std::string(ToString(static_cast<SolverStatus>(i))),
-           "steps", true,
-           [i](const Metrics& m) {
-             return static_cast<double>(m.status_counts[i]);
-           },
-           [i](Metrics* m, double x) {
-             m->status_counts[i] = static_cast<int>(x);
-           }});
+      out->push_back(count_field(
+          "status_" + std::string(ToString(static_cast<SolverStatus>(i))),
+          "steps", [i](const Metrics& m) { return m.status_counts[i]; },
+          [i](Metrics* m) -> int& { return m->status_counts[i]; }));
     }
     number("iterations_mean", "", &Metrics::iterations_mean);
     count("iterations_max", "", &Metrics::iterations_max);
@@ -175,7 +226,7 @@ std::string FormatMetricsJson(const Metrics& m) {
   nlohmann::ordered_json json;
   for (const MetricField& field : MetricFields()) {
     const double value = field.get(m);
-    if (field.integer) {
+    if (field.integer && !std::isnan(value)) {
       json[field.name] = static_cast<std::int64_t>(value);
     } else if (std::isfinite(value)) {
       json[field.name] = value;
@@ -201,11 +252,11 @@ bool ParseMetricsJson(std::string_view text, Metrics* metrics) {
   for (const MetricField& field : fields) {
     const auto found = json.find(field.name);
     if (found == json.end()) return false;
-    if (field.integer) {
+    if (found->is_null()) {
+      field.set(metrics, NAN);
+    } else if (field.integer) {
       if (!found->is_number_integer()) return false;
       field.set(metrics, static_cast<double>(found->get<std::int64_t>()));
-    } else if (found->is_null()) {
-      field.set(metrics, NAN);
     } else if (found->is_number()) {
       field.set(metrics, found->get<double>());
     } else {

@@ -6,6 +6,7 @@
 #include <array>
 #include <cstdint>
 #include <functional>
+#include <set>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -46,6 +47,10 @@ struct Metrics {
   double solve_us_max = NAN;
   double wall_s = NAN;
   int steps = 0;
+  // The counts the record could not give (of a trajectory from elsewhere
+  // without controls, solver columns or a world); numbers not measured are
+  // NaN instead. Empty for every run safetrack simulated.
+  std::set<std::string> unmeasured_counts;
   std::uint64_t seed = 0;
   std::string controller;
   std::string noise;
@@ -53,9 +58,9 @@ struct Metrics {
 
 // One number of metrics.json: its key, its unit ("" where it has none: the
 // starter errors and costs mix units) and how to read and set it in a
-// Metrics (NaN where it was not measured). MetricFields() is the one list
-// of metrics: metrics.json, the sweeps' columns and statistics, and the
-// units of reports and figures all come from it.
+// Metrics (NaN where it was not measured, a count's too). MetricFields() is the
+// one list of metrics: metrics.json, the sweeps' columns and statistics, and
+// the units of reports and figures all come from it.
 struct MetricField {
   std::string name;
   std::string unit;
@@ -73,8 +78,17 @@ const MetricField* FindMetricField(std::string_view name);
 std::string MetricUnit(std::string_view name);
 
 // `limits` tell clipped requests apart from the safety filter's changes.
+// `content` says what the record holds: what it lacks is not measured (NaN,
+// or among unmeasured_counts): the errors and the starter's error without a
+// reference, collisions and clearance in a world without bounds, effort
+// and cost without controls, clipping without requests or limits, the
+// safety filter's and solver's counts without their columns. Rows without a
+// reference (NaN) are left out of the errors.
 Metrics ComputeMetrics(const TrajectoryRecord& record, const World& world,
-                       const ControlLimits& limits, const StageCost& cost);
+                       const ControlLimits& limits, const StageCost& cost,
+                       const RecordContent& content = {});
+// Whether the metric was measured (its value is not NaN).
+bool IsMeasured(const MetricField& field, const Metrics& metrics);
 
 // The per-row errors the metrics summarize (figures plot them over time):
 // ||p_k - r_k|| in m, and wrap(theta_k - alpha_k) in rad, signed (the

@@ -98,6 +98,12 @@ class RowReader {
 
 }  // namespace
 
+void AlignTimesToStart(TrajectoryRecord* record) {
+  if (record->samples.empty()) return;
+  const double t0 = record->samples.front().t_seconds;
+  for (TrajectorySample& s : record->samples) s.t_seconds -= t0;
+}
+
 std::string FormatTrajectoryCsv(const TrajectoryRecord& record) {
   std::string out;
   out.reserve(160 * (record.samples.size() + 1));

@@ -40,10 +40,29 @@ struct TrajectorySample {
   std::vector<Control> plan_controls;
 };
 
+// What is known about a record beyond its times and poses. A run safetrack
+// simulated has all of it; a trajectory from elsewhere what its file held
+// (ImportedTrajectory) and what was given with it, and the metrics and
+// figures that need the rest are left out rather than invented.
+struct RecordContent {
+  bool reference = true;  // x_ref, y_ref, theta_ref
+  bool controls = true;   // the applied v, w
+  bool requested = true;  // v_cmd, w_cmd: what was asked, before clipping
+  bool safety = true;     // which steps a safety filter changed
+  bool solver = true;     // the solver's status and iterations per step
+  bool limits = true;     // the control bounds it ran under
+  // Made by the scenario's controller, so its margin and tables apply.
+  bool controller = true;
+};
+
 struct TrajectoryRecord {
   std::vector<TrajectorySample> samples;
   double wall_seconds = NAN;  // the whole run; NaN when not measured
 };
+
+// Shifts the times so they count from the first sample's (logs of different
+// clocks compared on one).
+void AlignTimesToStart(TrajectoryRecord* record);
 
 // Writes the record as CSV text (header and one line per sample).
 std::string FormatTrajectoryCsv(const TrajectoryRecord& record);

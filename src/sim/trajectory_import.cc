@@ -337,8 +337,11 @@ ImportedTrajectory BuildRecord(const ImportTable& table,
   ImportedTrajectory out;
   out.has_heading = c.heading >= 0;
   out.has_time = c.t >= 0 || c.step >= 0;
-  out.has_reference = c.x_ref >= 0;
-  out.has_controls = c.v >= 0 && c.w >= 0;
+  out.content.reference = c.x_ref >= 0;
+  out.content.controls = c.v >= 0 && c.w >= 0;
+  out.content.requested = c.v_cmd >= 0 && c.w_cmd >= 0;
+  out.content.safety = c.safety >= 0;
+  out.content.solver = c.status >= 0 && c.iterations >= 0;
   const double angle = options.degrees ? kRadiansPerDegree : 1.0;
   std::vector<TrajectorySample>& samples = out.record.samples;
   for (std::size_t r = 0; r < table.rows.size(); ++r) {
@@ -369,8 +372,8 @@ ImportedTrajectory BuildRecord(const ImportTable& table,
       s.reference.theta_radians =
           c.theta_ref >= 0 ? reader.Finite(r, c.theta_ref) * angle : 0.0;
     }
-    s.has_control =
-        out.has_controls && (!reader.Empty(r, c.v) || !reader.Empty(r, c.w));
+    s.has_control = out.content.controls &&
+                    (!reader.Empty(r, c.v) || !reader.Empty(r, c.w));
     if (s.has_control) {
       s.control = {reader.Finite(r, c.v), reader.Finite(r, c.w)};
       s.requested = s.control;

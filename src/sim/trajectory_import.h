@@ -60,11 +60,11 @@ struct ImportedSeries {
 struct ImportedTrajectory {
   TrajectoryRecord record;  // steps 0 ... N-1, times as the file gives them
   // What the file held; the record's other fields are left out (references
-  // NaN, no controls) or derived (heading from motion, time from dt).
+  // NaN, no controls) or derived (heading from motion, time from dt). The
+  // control limits and controller are never the file's to tell.
   bool has_heading = false;
   bool has_time = false;
-  bool has_reference = false;
-  bool has_controls = false;
+  RecordContent content{false, false, false, false, false, false, false};
   std::vector<ImportedSeries> extra;
 };
 

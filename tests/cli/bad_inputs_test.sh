@@ -96,7 +96,7 @@ cmp -s "$csv" "$fx/own_input.csv" || fail "render overwrote its own input"
 row "zero steps" "--steps|range 1 to 1000000" run --steps 0
 row "too many steps" "--steps|1000000" run --steps 2000000
 row "negative seed" "--seed" run --seed -1
-row "report without folders" "run_dirs" report
+row "report without runs" "runs is required" report
 row "report dpi out of range" "--dpi" report "$fx/run" --dpi 5
 row "render step out of range" "--step|0 to 12" render "$csv" --step 99 --out frame.png
 row "NaN camera position" "--eye|finite|nan" render "$csv" --view 3d --step 1 --eye nan 0 0 --out frame.png

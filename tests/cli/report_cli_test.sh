@@ -119,8 +119,9 @@ inputs_of "$work/cec" "$work/array"
 cp "$work/notobject.json" "$work/array/metrics.json"
 expect_refused "metrics.json not an object" "$work/array/metrics.json: expected a JSON object" "$work/array"
 touch "$work/plainfile"
-expect_refused "not a folder" "$work/plainfile: not a folder" "$work/plainfile"
-expect_refused "no such folder" "$work/nowhere: no such folder" "$work/nowhere"
+expect_refused "a file without --out" "$work/plainfile: a trajectory file; give --out DIR for its report" "$work/plainfile"
+expect_refused "an empty file" "$work/plainfile: empty file" "$work/plainfile" --out "$work/never"
+expect_refused "no such folder" "$work/nowhere: no such file or folder" "$work/nowhere"
 expect_refused "compare with a bad folder" "$work/badjson/metrics.json: not valid JSON" \
   "$work/cec" "$work/badjson" --out "$work/neverc"
 expect_refused "compare without --out" "comparing several runs needs --out" "$work/cec" "$work/p"
@@ -131,6 +132,64 @@ for folder in notraj badjson array; do
 done
 [ -e "$work/neverc" ] && fail "a refused comparison created its output folder"
 [ -e "$work/never" ] && fail "a refused --dpi created its output folder"
+
+# A trajectory from elsewhere: the figures its data supports, the metrics it
+# gives and nothing invented. An ellipse around (10, 5) with time and x, y
+# only: no reference, controls or world.
+awk 'BEGIN { print "time,x,y,battery"; for (k = 0; k < 120; k++) { t = 0.1 * k;
+  printf "%.1f,%.6f,%.6f,%.3f\n", t, 10 + 8 * cos(0.3 * t), 5 + 3 * sin(0.3 * t), 12 - 0.01 * t } }' >"$work/ellipse.csv"
+expect_exit 0 "report of a foreign CSV" -- "$SAFETRACK" report "$work/ellipse.csv" --out "$work/foreign" -q
+[ "$(figure_names "$work/foreign" | tr '\n' ' ')" = "trajectory motion " ] ||
+  fail "a trajectory without reference, controls or world should have the trajectory and motion figures: $(figure_names "$work/foreign")"
+md="$work/foreign/report.md"
+grep -qF '# Trajectory report: ellipse' "$md" || fail "the report is not named by the file: $(head -1 "$md")"
+grep -qF '| `reference` | none |' "$md" || fail "the data table does not say there is no reference"
+grep -qF '| `heading` | from the direction of motion |' "$md" || fail "the data table does not say where heading came from"
+grep -qF '| `other columns` | battery |' "$md" || fail "the data table does not list the extra column"
+grep -q '`not in the data`.*collisions.*clipped\\_steps' "$md" || fail "unmeasured metrics are not named: $(grep 'not in' "$md")"
+grep -qE '\| `(collisions|clipped_steps|min_clearance|position_error_mean)` \|' "$md" &&
+  fail "a metric the data cannot give has a value"
+grep -qE 'controller\.kind|cec' "$md" && fail "the report of a foreign trajectory mentions CEC settings"
+grep -qF 'No world was given' "$md" || fail "the trajectory caption does not say there is no world"
+grep -qF 'No 3D view' "$md" || fail "the report does not say why there is no 3D view"
+check_figures_of() {
+  for name in "$@"; do
+    head -c 5 "$work/foreign/figures/$name.pdf" | grep -q '%PDF' || fail "no $name.pdf"
+    grep -q '<svg' "$work/foreign/figures/$name.svg" || fail "no $name.svg"
+  done
+}
+check_figures_of trajectory motion
+# The same data as a TUM file reads the same poses; its report has them.
+awk -F, 'NR > 1 { printf "%s %s %s 0 0 0 0 1\n", $1, $2, $3 }' "$work/ellipse.csv" >"$work/ellipse.tum"
+expect_exit 0 "report of a TUM file" -- "$SAFETRACK" report "$work/ellipse.tum" --out "$work/tum" -q
+grep -qF '| `file` | ellipse.tum (tum, 120 samples) |' "$work/tum/report.md" || fail "the TUM file is not described"
+
+# A safetrack run's trajectory without the requested controls, with its
+# scenario: errors, clearance and collisions measured, clipping not claimed
+# (what sat on a bound is counted instead).
+cut -d, -f1-10 "$work/cec/trajectory.csv" >"$work/nocmd.csv"
+expect_exit 0 "report without requests" -- "$SAFETRACK" report "$work/nocmd.csv" \
+  --scenario "$work/cec/scenario.toml" --label mine --out "$work/nocmd" -q
+md="$work/nocmd/report.md"
+for name in trajectory tracking_error controls clearance; do
+  figure_names "$work/nocmd" | grep -qx "$name" || fail "a trajectory with reference, controls and world lacks $name"
+done
+grep -qF '| metric | unit | mine |' "$md" || fail "--label does not name the run"
+grep -qF '| `position_error_mean` | m |' "$md" || fail "the position error is not measured"
+grep -qF '| `collisions` | steps |' "$md" || fail "collisions are not measured in the given world"
+grep -q 'requested controls clipped' "$md" && fail "the report claims clipping the data cannot tell"
+grep -q 'controls on a bound (the requests are not in the data)' "$md" || fail "the controls caption does not count the bounds"
+# Compared with a run folder, each under its label.
+expect_exit 0 "compare a run and a file" -- "$SAFETRACK" report "$work/p" "$work/nocmd.csv" \
+  --label p --label mine --out "$work/mixed" -q
+grep -qF '| metric | unit | p | mine |' "$work/mixed/report.md" || fail "a run and a file are not compared side by side"
+# A folder holding only a trajectory.csv reports into itself.
+mkdir "$work/logged"
+cp "$work/ellipse.csv" "$work/logged/trajectory.csv"
+expect_exit 0 "a folder with only a trajectory" -- "$SAFETRACK" report "$work/logged" -q
+grep -qF '# Trajectory report: logged' "$work/logged/report.md" || fail "the folder is not reported under its name"
+expect_refused "labels that do not match" "--label: 1 labels for 2 trajectories" \
+  "$work/ellipse.csv" "$work/nocmd.csv" --label one --out "$work/never"
 
 # Text from input files cannot inject markup: scenario names are refused,
 # and folder names and metrics.json keys and values are escaped.

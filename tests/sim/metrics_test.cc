@@ -149,6 +149,53 @@ TEST(MetricsTest, FieldsAreTheJsonKeysAndRoundTrip) {
   EXPECT_FALSE(ParseMetricsJson(wrong.dump(), &ignored));
 }
 
+// A trajectory from elsewhere measures what it holds and no more: without
+// a reference no errors, without a world no collisions or clearance,
+// without requests no clipping, without solver columns no status counts.
+TEST(MetricsTest, WhatTheRecordLacksIsNotMeasured) {
+  TrajectoryRecord record = ThreeRows();
+  record.wall_seconds = NAN;
+  RecordContent content{false, true, false, false, false, false, false};
+  const Metrics m = ComputeMetrics(record, World::None(), ControlLimits{},
+                                   StageCost{}, content);
+  for (const char* name :
+       {"starter_error", "position_error_mean", "position_error_max",
+        "heading_error_mean", "discounted_cost", "collisions", "min_clearance",
+        "clipped_steps", "safety_interventions", "status_ok", "iterations_mean",
+        "iterations_max", "wall_s"}) {
+    EXPECT_FALSE(IsMeasured(*FindMetricField(name), m)) << name;
+  }
+  // Controls were given: their effort is u'Ru, 8 (0.25 + 1) per step.
+  EXPECT_DOUBLE_EQ(m.control_effort, 2 * 8.0 * 1.25);
+  EXPECT_TRUE(IsMeasured(*FindMetricField("solve_us_median"), m));
+  EXPECT_EQ(m.steps, 2);
+  // Written as null, and read back so.
+  const std::string text = FormatMetricsJson(m);
+  const nlohmann::json json = nlohmann::json::parse(text);
+  EXPECT_TRUE(json["collisions"].is_null());
+  EXPECT_TRUE(json["position_error_mean"].is_null());
+  EXPECT_EQ(json["control_effort"], 20.0);
+  Metrics back;
+  ASSERT_TRUE(ParseMetricsJson(text, &back));
+  EXPECT_EQ(back.unmeasured_counts, m.unmeasured_counts);
+  EXPECT_EQ(FormatMetricsJson(back), text);
+  // Setting a count measures it again.
+  FindMetricField("collisions")->set(&back, 4);
+  EXPECT_EQ(FindMetricField("collisions")->get(back), 4.0);
+}
+
+// Rows whose reference is absent (NaN) are left out of the errors rather
+// than making them NaN.
+TEST(MetricsTest, ErrorsOverTheRowsThatHaveAReference) {
+  TrajectoryRecord record = ThreeRows();
+  record.samples[1].reference = {NAN, NAN, NAN};
+  const Metrics m =
+      ComputeMetrics(record, World{}, ControlLimits{}, StageCost{});
+  EXPECT_DOUBLE_EQ(m.position_error_mean, 5.0 / 2);  // rows 0 and 2
+  EXPECT_DOUBLE_EQ(m.position_error_max, 5.0);
+  EXPECT_DOUBLE_EQ(m.heading_error_mean, 0.5 / 2);
+}
+
 TEST(MetricsTest, UnitsAreDefinedOnce) {
   EXPECT_EQ(MetricUnit("position_error_mean"), "m");
   EXPECT_EQ(MetricUnit("min_clearance"), "m");

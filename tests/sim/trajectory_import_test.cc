@@ -8,6 +8,7 @@
 #include "src/base/input_error.h"
 #include "src/run/run_job.h"
 #include "src/scenario/scenario.h"
+#include "src/sim/metrics.h"
 
 namespace safetrack {
 namespace {
@@ -35,8 +36,8 @@ TEST(TrajectoryImportTest, ColumnsAreFoundByNameAndAlias) {
   ASSERT_EQ(in.record.samples.size(), 2u);
   EXPECT_TRUE(in.has_heading);
   EXPECT_TRUE(in.has_time);
-  EXPECT_FALSE(in.has_reference);
-  EXPECT_FALSE(in.has_controls);
+  EXPECT_FALSE(in.content.reference);
+  EXPECT_FALSE(in.content.controls);
   const TrajectorySample& s = in.record.samples[1];
   EXPECT_EQ(s.step, 1);
   EXPECT_EQ(s.t_seconds, 10.2);
@@ -106,8 +107,8 @@ TEST(TrajectoryImportTest, TimeFromTheFileStepsOrRows) {
 TEST(TrajectoryImportTest, ReferenceAndControls) {
   const ImportedTrajectory in =
       Csv("x,y,x_ref,y_ref,v,w\n0,0,0,1,0.5,0.1\n1,0,1,1,0.4,0.2\n2,0,2,1,,\n");
-  EXPECT_TRUE(in.has_reference);
-  EXPECT_TRUE(in.has_controls);
+  EXPECT_TRUE(in.content.reference);
+  EXPECT_TRUE(in.content.controls);
   EXPECT_EQ(in.record.samples[1].reference.y, 1.0);
   // theta_ref from the reference's motion.
   EXPECT_DOUBLE_EQ(in.record.samples[1].reference.theta_radians, 0.0);
@@ -199,9 +200,22 @@ TEST(TrajectoryImportTest, SafetracksOwnTrajectoriesReadBackUnchanged) {
     const ImportedTrajectory in =
         ParseTrajectory(text, "trajectory.csv", TrajectoryFormat::kCsv, {});
     EXPECT_EQ(FormatTrajectoryCsv(in.record), text);
-    EXPECT_TRUE(in.has_heading && in.has_time && in.has_reference &&
-                in.has_controls);
+    EXPECT_TRUE(in.has_heading && in.has_time && in.content.reference &&
+                in.content.controls && in.content.requested &&
+                in.content.safety && in.content.solver);
     EXPECT_TRUE(in.extra.empty());
+    // Its metrics from the file alone are the run's own, but for what only
+    // the run knew (its limits) and could not have measured (wall time).
+    RecordContent content = in.content;
+    content.limits = true;
+    Metrics from_file = ComputeMetrics(in.record, scenario.world,
+                                       scenario.limits, scenario.cost, content);
+    from_file.seed = run.metrics.seed;
+    from_file.controller = run.metrics.controller;
+    from_file.noise = run.metrics.noise;
+    Metrics expected = run.metrics;
+    expected.wall_s = NAN;
+    EXPECT_EQ(FormatMetricsJson(from_file), FormatMetricsJson(expected));
   }
 }
 

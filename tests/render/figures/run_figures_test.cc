@@ -30,7 +30,7 @@ struct SimulatedRun {
   TrajectoryRecord record;
   std::shared_ptr<const GpiSolution> gpi_solution;
   RunFigureInput input(const std::string& label) const {
-    return {label, &scenario, &record, gpi_solution};
+    return {label, &scenario, &record, gpi_solution, {}};
   }
 };
 
@@ -430,6 +430,92 @@ TEST_F(RunFiguresTest, GpiSlicesAreTheSolutionAtZeroHeadingError) {
                 solution.value[problem.StateIndex(layers[2], ix, iy, heading)]);
     }
   }
+}
+
+// A circle of radius 2 run at 0.5 rad/s: the speed its poses imply is the
+// chord over the time, 2 * 2 sin(0.25 dt) / dt, and the turn rate 0.5.
+TEST_F(RunFiguresTest, MotionRatesAreThePosesDifferences) {
+  TrajectoryRecord record;
+  const double dt = 0.2;
+  for (int k = 0; k <= 50; ++k) {
+    TrajectorySample s;
+    s.t_seconds = k * dt;
+    const double phase = 0.5 * s.t_seconds;
+    s.pose = {2 * std::cos(phase), 2 * std::sin(phase), phase + kPi / 2};
+    record.samples.push_back(s);
+  }
+  record.samples.push_back(record.samples.back());  // a repeated time
+  const std::vector<MotionRate> rates = MotionRates(record);
+  ASSERT_EQ(rates.size(), 50u);
+  for (const MotionRate& rate : rates) {
+    EXPECT_NEAR(rate.speed_mps, 4 * std::sin(0.25 * dt) / dt, 1e-12);
+    EXPECT_NEAR(rate.turn_rate_radps, 0.5, 1e-12);
+    EXPECT_NEAR(rate.t1_seconds - rate.t0_seconds, dt, 1e-12);
+  }
+}
+
+// A trajectory from elsewhere with poses alone gets the figures its data
+// supports: the path (framed by the data, no arena, no reference) and the
+// speed and turn rate from its poses; nothing about errors, controls or
+// clearance, no margin.
+TEST_F(RunFiguresTest, PosesAloneGetThePathAndItsMotion) {
+  SimulatedRun run = ShortRun(ControllerKind::kCec, 20);
+  run.scenario.world = World::None();
+  for (TrajectorySample& s : run.record.samples) {
+    s.pose.x += 10.0;  // far from the course arena
+    s.reference = {NAN, NAN, NAN};
+    s.has_control = false;
+  }
+  RunFigureInput input = run.input("log");
+  input.content = {false, false, false, false, false, false, false};
+  const std::vector<RunFigure> figures = BuildRunFigures({input});
+  EXPECT_EQ(Names(figures), (std::vector<std::string>{"trajectory", "motion"}));
+  const Axes& axes = figures[0].figure.axes[0];
+  EXPECT_EQ(FindLine(axes, "reference"), nullptr);
+  EXPECT_TRUE(axes.circles.empty());  // no obstacles, no margin rings
+  double x_min = 1e9, x_max = -1e9;
+  for (const TrajectorySample& s : run.record.samples) {
+    x_min = std::min(x_min, s.pose.x), x_max = std::max(x_max, s.pose.x);
+  }
+  EXPECT_LT(axes.x_min, x_min);
+  EXPECT_GT(axes.x_max, x_max);
+  EXPECT_GT(axes.x_min, x_min - 0.1 * (x_max - x_min) - 1.0);
+  EXPECT_NE(figures[0].caption.find("No world was given"), std::string::npos);
+  EXPECT_EQ(figures[0].caption.find("grey discs"), std::string::npos);
+  // Its motion is its poses' differences.
+  const std::vector<MotionRate> rates = MotionRates(run.record);
+  const LineSeries& speed = figures[1].figure.axes[0].lines.at(0);
+  ASSERT_EQ(speed.y.size(), rates.size() + 1);
+  EXPECT_EQ(speed.y[3], rates[3].speed_mps);
+}
+
+// Controls without requests and known limits: bounds drawn, and the
+// caption counts the controls on a bound rather than claiming clipping.
+TEST_F(RunFiguresTest, ControlsWithoutRequestsCountTheBoundsInstead) {
+  SimulatedRun run = ShortRun(ControllerKind::kP, 40);
+  RunFigureInput input = run.input("mine");
+  input.content.requested = false;
+  input.content.controller = false;
+  int at_bound = 0;
+  for (const TrajectorySample& s : run.record.samples) {
+    if (!s.has_control) continue;
+    const ControlLimits& l = run.scenario.limits;
+    if (s.control.v == l.v.lower || s.control.v == l.v.upper ||
+        s.control.w_radians == l.w.lower || s.control.w_radians == l.w.upper) {
+      ++at_bound;
+    }
+  }
+  ASSERT_GT(at_bound, 0);
+  const std::vector<RunFigure> figures = BuildRunFigures({input});
+  const auto controls =
+      std::find_if(figures.begin(), figures.end(),
+                   [](const RunFigure& f) { return f.name == "controls"; });
+  ASSERT_NE(controls, figures.end());
+  EXPECT_EQ(controls->caption.find("clipped"), std::string::npos);
+  EXPECT_NE(controls->caption.find("mine: " + std::to_string(at_bound) +
+                                   " of 40 controls on a bound"),
+            std::string::npos)
+      << controls->caption;
 }
 
 TEST_F(RunFiguresTest, WritesEveryFigureInEveryFormat) {
