@@ -171,7 +171,19 @@ RunOutcome SimulateWithPython(const Scenario& scenario, py::function function,
 struct PyRun {
   Scenario scenario;
   RunOutcome outcome;
+  // What the record holds: all of it for a run safetrack simulated; for
+  // one from arrays, what was given (info says how).
+  RecordContent content;
+  std::optional<ImportedRunInfo> imported;
 };
+
+// A run safetrack simulated with the user's controller: all of the record,
+// but no margin or tables of the scenario's controller apply to it.
+RecordContent UsersController() {
+  RecordContent content;
+  content.controller = false;
+  return content;
+}
 
 // One row per sample (or per step with a control): the pose (x, y, theta)
 // or the control (v, w) a member of TrajectorySample holds.
@@ -205,7 +217,10 @@ py::array_t<double> ControlColumns(const TrajectoryRecord& record,
 // A run folder read back (`safetrack run`'s or Run.save's).
 PyRun LoadRun(const std::string& folder) {
   RunFolder loaded = LoadRunFolder(folder);
-  PyRun run{std::move(loaded.scenario), {std::move(loaded.record), {}}};
+  PyRun run{std::move(loaded.scenario),
+            {std::move(loaded.record), {}},
+            loaded.content,
+            std::nullopt};
   if (!ParseMetricsJson(loaded.metrics_json, &run.outcome.metrics)) {
     throw InputError(folder +
                      "/metrics.json: not the metrics safetrack writes");
@@ -221,21 +236,30 @@ double At(const std::optional<py::array_t<double>>& array, py::ssize_t row,
 }
 
 // A run safetrack did not simulate, from arrays already checked by the
-// Python layer: states (N + 1, 3); references (N + 1, 3), controls (N, 2)
-// and times (N + 1,) each optional. Measured as a run is (MeasureRun).
-PyRun RunFromArrays(const Scenario& scenario, const py::array_t<double>& states,
+// Python layer: states (N + 1, 3), or (N + 1, 2) with headings from motion
+// as a file without them is read; references (N + 1, 3), controls (N, 2)
+// and times (N + 1,) each optional. Its world is the scenario's when one
+// was given, else none; measured from what it holds, as `safetrack report`
+// measures a file.
+PyRun RunFromArrays(const Scenario& scenario, bool scenario_given,
+                    const py::array_t<double>& states,
                     const std::optional<py::array_t<double>>& references,
                     const std::optional<py::array_t<double>>& controls,
                     const std::optional<py::array_t<double>>& times) {
-  PyRun run{scenario, {}};
+  PyRun run{scenario, {}, {}, ImportedRunInfo{}};
+  if (!scenario_given) run.scenario.world = World::None();
+  run.content = {references.has_value(), controls.has_value(), false, false,
+                 false, scenario_given, false};
   std::vector<TrajectorySample>& samples = run.outcome.record.samples;
   const py::ssize_t rows = states.shape(0);
+  const bool headings = states.shape(1) == 3;
   samples.resize(rows);
   for (py::ssize_t k = 0; k < rows; ++k) {
     TrajectorySample& s = samples[k];
     s.step = static_cast<int>(k);
     s.t_seconds = times ? times->at(k) : k * scenario.dt_seconds;
-    s.pose = {states.at(k, 0), states.at(k, 1), states.at(k, 2)};
+    s.pose = {states.at(k, 0), states.at(k, 1),
+              headings ? states.at(k, 2) : 0.0};
     s.reference = {At(references, k, 0), At(references, k, 1),
                    At(references, k, 2)};
     if (controls && k + 1 < rows) {
@@ -244,7 +268,24 @@ PyRun RunFromArrays(const Scenario& scenario, const py::array_t<double>& states,
       s.requested = s.control;
     }
   }
-  run.outcome.metrics = MeasureRun(scenario, run.outcome.record, "external");
+  if (!headings) {
+    std::vector<Pose*> poses;
+    for (TrajectorySample& s : samples) poses.push_back(&s.pose);
+    HeadingsFromMotion(poses);
+  }
+  ImportedRunInfo& info = *run.imported;
+  info.source = "NumPy arrays";
+  info.has_heading = headings;
+  info.has_time = times.has_value();
+  info.dt_seconds = scenario.dt_seconds;
+  info.scenario_given = scenario_given;
+  if (scenario_given) info.world_source = "scenario=";
+  Metrics& metrics = run.outcome.metrics;
+  metrics = ComputeMetrics(run.outcome.record, run.scenario.world,
+                           run.scenario.limits, run.scenario.cost, run.content);
+  metrics.seed = scenario.seed;
+  metrics.controller = "external";
+  metrics.noise = std::string(ToString(scenario.noise));
   return run;
 }
 
@@ -303,7 +344,8 @@ class PyEnv {
   }
 
   PyRun Record() {
-    PyRun run{scenario_, {Started().record(), {}}};
+    PyRun run{scenario_, {Started().record(), {}}, UsersController(),
+              std::nullopt};
     run.scenario.seed = seed_;
     run.outcome.metrics =
         MeasureRun(run.scenario, run.outcome.record, "python");
@@ -399,7 +441,7 @@ std::vector<std::string> RenderRun(const PyRun& run, const Scenario& settings,
     ParseImageSizeOrThrow(size, "size", &request.settings.width_px,
                           &request.settings.height_px);
   }
-  request.margin_m = DrawnMargin(settings);
+  request.margin_m = run.content.controller ? DrawnMargin(settings) : 0.0;
   request.view3d = ModuleView3d();
   if (!compared.empty()) {
     request.label = labels.at(0);
@@ -457,7 +499,8 @@ std::vector<std::string> WriteFigures(const std::vector<const PyRun*>& runs,
     inputs.push_back({labels.at(i), &run.scenario, &run.outcome.record,
                       run.outcome.metrics.controller == "gpi"
                           ? FindSolution(solutions, run.scenario)
-                          : nullptr});
+                          : nullptr,
+                      run.content});
   }
   FigureFileOptions options;
   options.dpi = dpi;
@@ -487,6 +530,9 @@ std::vector<std::string> WriteRunsReport(const std::vector<const PyRun*>& runs,
     run.folder = runs.size() == 1 ? folder : labels.at(i);
     run.scenario = runs[i]->scenario;
     run.record = runs[i]->outcome.record;
+    run.content = runs[i]->content;
+    run.imported = runs[i]->imported;
+    if (run.imported) run.label = labels.at(i);
     run.metrics_json = FormatMetricsJson(runs[i]->outcome.metrics);
     request.runs.push_back(std::move(run));
   }
@@ -738,7 +784,7 @@ PYBIND11_MODULE(_safetrack, m) {
   });
 
   m.def("simulate_builtin", [](const Scenario& scenario, bool measure_time) {
-    PyRun run{scenario, {}};
+    PyRun run{scenario, {}, {}, std::nullopt};
     InterruptScope interrupt;
     py::gil_scoped_release release;
     run.outcome = RunScenario(scenario, measure_time);
@@ -746,23 +792,27 @@ PYBIND11_MODULE(_safetrack, m) {
   });
   m.def("simulate_callable", [](const Scenario& scenario, py::function function,
                                 bool measure_time) {
-    return PyRun{scenario, SimulateWithPython(scenario, std::move(function),
-                                              measure_time)};
+    return PyRun{scenario,
+                 SimulateWithPython(scenario, std::move(function),
+                                    measure_time),
+                 UsersController(), std::nullopt};
   });
 
   using DoubleArray =
       py::array_t<double, py::array::c_style | py::array::forcecast>;
   m.def("load_run", &LoadRun);
   m.def("run_from_arrays",
-        [](const Scenario& scenario, const DoubleArray& states,
+        [](const Scenario& scenario, bool scenario_given,
+           const DoubleArray& states,
            const std::optional<DoubleArray>& references,
            const std::optional<DoubleArray>& controls,
            const std::optional<DoubleArray>& times) {
           auto plain = [](const std::optional<DoubleArray>& a) {
             return a ? std::optional<py::array_t<double>>(*a) : std::nullopt;
           };
-          return RunFromArrays(scenario, states, plain(references),
-                               plain(controls), plain(times));
+          return RunFromArrays(scenario, scenario_given, states,
+                               plain(references), plain(controls),
+                               plain(times));
         });
   m.def("random_free_starts", [](const Scenario& scenario, int count,
                                  std::uint64_t seed, double min_clearance) {
@@ -890,13 +940,17 @@ PYBIND11_MODULE(_safetrack, m) {
                       static_cast<unsigned long long>(wanted));
         throw InputError(text);
       }
-      return PyRun{scenario, SimulateGpi(scenario, policy->problem,
-                                         *policy->solution, measure_time)};
+      return PyRun{scenario,
+                   SimulateGpi(scenario, policy->problem, *policy->solution,
+                               measure_time),
+                   {}, std::nullopt};
     }
     const GpiProblem problem = MakeScenarioGpiProblem(scenario);
-    return PyRun{scenario, SimulateGpi(scenario, problem,
-                                       *ScenarioGpiSolution(scenario, problem),
-                                       measure_time)};
+    return PyRun{scenario,
+                 SimulateGpi(scenario, problem,
+                             *ScenarioGpiSolution(scenario, problem),
+                             measure_time),
+                 {}, std::nullopt};
   });
   m.def("write_figures", &WriteFigures);
   m.def("write_report", &WriteRunsReport);

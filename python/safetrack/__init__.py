@@ -213,13 +213,15 @@ class Run:
         the heading taken from the direction of motion (held while the robot
         stands); ``references`` (N + 1, 3), ``controls`` (N, 2) (or N + 1 rows, the
         last ignored) and ``times``
-        (N + 1,) seconds are optional. The world (arena, obstacles) and the
-        cost the metrics use are ``scenario``'s (default: the embedded one).
+        (N + 1,) seconds are optional. The world (arena, obstacles), control
+        limits and cost the metrics use are ``scenario``'s; without one there
+        is no world (no arena, obstacles or collisions) and the cost weights
+        are safetrack's defaults. The metrics are those the arrays give:
+        without references no errors (``None``), without controls no effort.
         """
+        given = scenario is not None
         scenario = scenario or Scenario()
         states = _rows(states, "states", (2, 3))
-        if states.shape[1] == 2:
-            states = np.column_stack([states, _heading_from_motion(states)])
         n = states.shape[0]
         if references is not None:
             references = _rows(references, "references", (3,), n)
@@ -236,8 +238,9 @@ class Run:
             if not np.all(np.isfinite(times)) or np.any(np.diff(times) <= 0):
                 raise ValueError("times: expected finite, strictly increasing "
                                  "seconds")
-        return cls(_safetrack.run_from_arrays(scenario._scenario, states,
-                                              references, controls, times))
+        return cls(_safetrack.run_from_arrays(scenario._scenario, given,
+                                              states, references, controls,
+                                              times))
 
     def render(self, out: PathLike, *, step: Optional[int] = None,
                size: Optional[str] = None, fps: Optional[float] = None,
@@ -283,23 +286,6 @@ def _rows(array: Any, name: str, columns: Tuple[int, ...],
     if name == "states" and not np.all(np.isfinite(a)):
         raise ValueError("states: expected finite numbers")
     return a
-
-
-def _heading_from_motion(xy: np.ndarray) -> np.ndarray:
-    """The direction of motion at each row (towards the next position),
-    held where the robot does not move; 0 before it first moves."""
-    d = np.diff(xy, axis=0)
-    moving = np.hypot(d[:, 0], d[:, 1]) > 1e-9
-    heading = np.zeros(len(xy))
-    last = None
-    for k in range(len(d)):
-        if moving[k]:
-            last = math.atan2(d[k, 1], d[k, 0])
-        heading[k] = last if last is not None else np.nan
-    heading[-1] = last if last is not None else 0.0
-    first = next((h for h in heading if not np.isnan(h)), 0.0)
-    heading[np.isnan(heading)] = first
-    return heading
 
 
 def _labeled_runs(runs: Any, labels: Optional[Sequence[str]]

@@ -153,9 +153,8 @@ std::vector<ReportValue> ImportedParameters(const RunFolder& run) {
   const auto add = [&out](const std::string& name, const std::string& value) {
     out.push_back({name, value, false});
   };
-  add("file", fs::path(run.folder).filename().string() + " (" +
-                  std::string(NameOf(kTrajectoryFormatNames, info.format)) +
-                  ", " + std::to_string(samples.size()) + " samples)");
+  add("source",
+      info.source + ", " + std::to_string(samples.size()) + " samples");
   add("time",
       Short(samples.back().t_seconds - samples.front().t_seconds) + " s, " +
           (info.has_time
@@ -278,10 +277,10 @@ ReportDocument MakeDocument(const std::vector<LoadedRun>& runs,
                   [](const LoadedRun& run) { return run.files->imported; });
   if (all_imported) document.parameters_title = "Data";
   if (runs.size() == 1 && all_imported) {
-    document.intro = "The trajectory in " +
-                     fs::path(runs[0].files->folder).filename().string() +
-                     ", from elsewhere: what it holds, the metrics its data "
-                     "gives and its figures.";
+    document.intro = "A trajectory from elsewhere (" +
+                     runs[0].files->imported->source +
+                     "): what it holds, the metrics its data gives and its "
+                     "figures.";
   }
   for (const LoadedRun& run : runs) {
     const bool imported = run.files->imported.has_value();

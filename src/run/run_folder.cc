@@ -127,9 +127,11 @@ RunFolder LoadTrajectoryInput(const std::string& input,
   run.content = trajectory.content;
   run.content.limits = options.scenario_given;
   ImportedRunInfo& info = run.imported.emplace();
-  info.format = import.format == TrajectoryFormat::kAuto
-                    ? TrajectoryFormatOf(file.string())
-                    : import.format;
+  const TrajectoryFormat format = import.format == TrajectoryFormat::kAuto
+                                      ? TrajectoryFormatOf(file.string())
+                                      : import.format;
+  info.source = file.filename().string() + " (" +
+                std::string(NameOf(kTrajectoryFormatNames, format)) + ")";
   info.has_heading = trajectory.has_heading;
   info.has_time = trajectory.has_time;
   info.dt_seconds = import.dt_seconds;

@@ -16,7 +16,8 @@ namespace safetrack {
 
 // How a trajectory from elsewhere was read, and what came with it.
 struct ImportedRunInfo {
-  TrajectoryFormat format = TrajectoryFormat::kCsv;
+  // What it was read from, e.g. "ellipse.csv (csv)" or "NumPy arrays".
+  std::string source;
   bool has_heading = false;  // else from the direction of motion
   bool has_time = false;     // else row (or step) x dt
   double dt_seconds = 0.0;   // the dt used when the file had no time

@@ -253,48 +253,7 @@ class ImportReader {
   const std::string& source_;
 };
 
-// Headings from the direction of motion: the chord through the samples on
-// either side (so evenly spaced samples of a circle give its tangent), one
-// side at the ends and beside a pose that is absent (NaN: a reference not
-// given there, which keeps a NaN heading), held where the robot stands
-// still and unwrapped so a turn reads as a turn.
-void HeadingsFromMotion(std::vector<Pose*> poses) {
-  const std::size_t n = poses.size();
-  const auto present = [&](std::size_t k) {
-    return std::isfinite(poses[k]->x) && std::isfinite(poses[k]->y);
-  };
-  std::vector<double> heading(n, NAN);
-  for (std::size_t k = 0; k < n; ++k) {
-    if (!present(k)) continue;
-    const Pose& before = *poses[k > 0 && present(k - 1) ? k - 1 : k];
-    const Pose& after = *poses[k + 1 < n && present(k + 1) ? k + 1 : k];
-    const double dx = after.x - before.x, dy = after.y - before.y;
-    if (dx != 0.0 || dy != 0.0) heading[k] = std::atan2(dy, dx);
-  }
-  // Before the first motion, the first heading; then each held.
-  double held = 0.0;
-  for (double h : heading) {
-    if (!std::isnan(h)) {
-      held = h;
-      break;
-    }
-  }
-  bool first = true;
-  for (std::size_t k = 0; k < n; ++k) {
-    if (!present(k)) {
-      poses[k]->theta_radians = NAN;
-      continue;
-    }
-    if (std::isnan(heading[k])) {
-      heading[k] = held;
-    } else if (!first) {
-      heading[k] = held + WrapToPi(heading[k] - held);
-    }
-    first = false;
-    held = heading[k];
-    poses[k]->theta_radians = heading[k];
-  }
-}
+
 
 ImportedTrajectory BuildRecord(const ImportTable& table,
                                const std::string& source,
@@ -437,6 +396,44 @@ ImportedTrajectory BuildRecord(const ImportTable& table,
 }
 
 }  // namespace
+
+void HeadingsFromMotion(std::vector<Pose*> poses) {
+  const std::size_t n = poses.size();
+  const auto present = [&](std::size_t k) {
+    return std::isfinite(poses[k]->x) && std::isfinite(poses[k]->y);
+  };
+  std::vector<double> heading(n, NAN);
+  for (std::size_t k = 0; k < n; ++k) {
+    if (!present(k)) continue;
+    const Pose& before = *poses[k > 0 && present(k - 1) ? k - 1 : k];
+    const Pose& after = *poses[k + 1 < n && present(k + 1) ? k + 1 : k];
+    const double dx = after.x - before.x, dy = after.y - before.y;
+    if (dx != 0.0 || dy != 0.0) heading[k] = std::atan2(dy, dx);
+  }
+  // Before the first motion, the first heading; then each held.
+  double held = 0.0;
+  for (double h : heading) {
+    if (!std::isnan(h)) {
+      held = h;
+      break;
+    }
+  }
+  bool first = true;
+  for (std::size_t k = 0; k < n; ++k) {
+    if (!present(k)) {
+      poses[k]->theta_radians = NAN;
+      continue;
+    }
+    if (std::isnan(heading[k])) {
+      heading[k] = held;
+    } else if (!first) {
+      heading[k] = held + WrapToPi(heading[k] - held);
+    }
+    first = false;
+    held = heading[k];
+    poses[k]->theta_radians = heading[k];
+  }
+}
 
 TrajectoryFormat TrajectoryFormatOf(const std::string& path) {
   std::string extension = std::filesystem::path(path).extension().string();

@@ -68,6 +68,13 @@ struct ImportedTrajectory {
   std::vector<ImportedSeries> extra;
 };
 
+// Headings from the direction of motion, as a file without them is given:
+// the chord through the samples on either side (so evenly spaced samples
+// of a circle give its tangent), one side at the ends and beside an absent
+// pose (NaN x or y, which keeps a NaN heading), held where the robot
+// stands still, unwrapped so a turn reads as a turn.
+void HeadingsFromMotion(std::vector<Pose*> poses);
+
 // `source` names the text in errors; the format is never kAuto here
 // (resolve it with TrajectoryFormatOf first).
 ImportedTrajectory ParseTrajectory(const std::string& text,

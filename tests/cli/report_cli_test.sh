@@ -162,7 +162,7 @@ check_figures_of trajectory motion
 # The same data as a TUM file reads the same poses; its report has them.
 awk -F, 'NR > 1 { printf "%s %s %s 0 0 0 0 1\n", $1, $2, $3 }' "$work/ellipse.csv" >"$work/ellipse.tum"
 expect_exit 0 "report of a TUM file" -- "$SAFETRACK" report "$work/ellipse.tum" --out "$work/tum" -q
-grep -qF '| `file` | ellipse.tum (tum, 120 samples) |' "$work/tum/report.md" || fail "the TUM file is not described"
+grep -qF '| `source` | ellipse.tum (tum), 120 samples |' "$work/tum/report.md" || fail "the TUM file is not described"
 
 # A safetrack run's trajectory without the requested controls, with its
 # scenario: errors, clearance and collisions measured, clipping not claimed

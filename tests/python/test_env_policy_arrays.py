@@ -215,6 +215,24 @@ def test_arrays_render_as_the_run_they_came_from(tmp_path):
     np.testing.assert_allclose(plain.states[:, 2],
                                [0.0, 0.0, np.pi / 2, np.pi / 2])
     assert plain.metrics["position_error_mean"] is None
+    # No scenario, no world: nothing to collide with, so no collision count;
+    # no controls, no effort. With the run's scenario, its world counts.
+    assert plain.metrics["collisions"] is None
+    assert plain.metrics["min_clearance"] is None
+    assert plain.metrics["control_effort"] is None
+    assert from_arrays.metrics["collisions"] is None
+    in_world = safetrack.Run.from_arrays(
+        run.states, references=run.references, controls=run.controls,
+        times=run.times, scenario=run.scenario)
+    assert in_world.metrics["collisions"] == run.metrics["collisions"]
+    assert in_world.metrics["min_clearance"] == run.metrics["min_clearance"]
+    assert in_world.metrics["clipped_steps"] is None  # no requests given
+    # Its report shows what the arrays held, not a controller's settings.
+    safetrack.report(plain, tmp_path / "plain_report")
+    md = (tmp_path / "plain_report" / "report.md").read_text()
+    assert "| `source` | NumPy arrays, 4 samples |" in md
+    assert "| `world` | none (no arena, obstacles or collisions) |" in md
+    assert "controller.kind" not in md
     assert safetrack.render(xy, tmp_path / "xy.gif", size="200x200") == \
         [str(tmp_path / "xy.gif")]
     with pytest.raises(ValueError, match=r"states: expected shape \(N, 2\) or "
