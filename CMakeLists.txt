@@ -179,6 +179,7 @@ add_library(safetrack_render STATIC
   render/figures/run_figures.cc
   render/figures/run_figures_3d.cc
   render/figures/run_figures_common.cc
+  render/figures/world_shapes.cc
   render/figures/run_figures_gpi.cc
   render/figures/run_figures_output.cc
   render/figures/sweep_figures.cc

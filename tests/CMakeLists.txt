@@ -34,6 +34,7 @@ safetrack_gtests(safetrack_core
   model/noise_test
   model/reference_test
   model/unicycle_test
+  model/world_test
   run/run_manifest_test
   scenario/gpi_scenario_test
   scenario/scenario_test

@@ -514,6 +514,13 @@ Scene BuildStaticScene(const World& world, const TrajectoryRecord& record,
                                      std::nullopt,
                                      Space::kWorld});
   }
+  // No margin ring: the controllers that keep one refuse polygons.
+  for (const PolygonObstacle& polygon : world.polygons) {
+    std::vector<Point> points;
+    for (const PlanarPoint& v : polygon.vertices) points.push_back({v.x, v.y});
+    scene.items.push_back(PathItem{std::move(points), true, style.obstacle,
+                                   std::nullopt, Space::kWorld});
+  }
   if (style.show_reference_path && !record.samples.empty()) {
     const std::vector<Point> main_reference = ReferencePath(record);
     PathItem path{main_reference, false, std::nullopt,

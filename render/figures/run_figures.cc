@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "render/figures/run_figures_internal.h"
+#include "render/figures/world_shapes.h"
 #include "src/base/angles.h"
 #include "src/model/world.h"
 #include "src/sim/metrics.h"
@@ -94,18 +95,6 @@ void AddBounds(const std::vector<Interval>& bounds, Axes* axes) {
   }
 }
 
-// The arena's wall, for when the view extends past it.
-LineSeries WallOutline(const World& world) {
-  LineSeries wall;
-  wall.color = kDarkGrey;
-  wall.width_pt = 1.0;
-  wall.x = {world.x_limits.lower, world.x_limits.upper, world.x_limits.upper,
-            world.x_limits.lower, world.x_limits.lower};
-  wall.y = {world.y_limits.lower, world.y_limits.lower, world.y_limits.upper,
-            world.y_limits.upper, world.y_limits.lower};
-  return wall;
-}
-
 // The view: the arena, grown to every pose and reference point when a run
 // leaves it (padded, with the wall drawn, as it is no longer the frame). In
 // a world without an arena, the data and its obstacles, padded.
@@ -133,6 +122,9 @@ void SetTrajectoryView(const std::vector<RunFigureInput>& runs,
       include(o.center_x - o.radius, o.center_y - o.radius);
       include(o.center_x + o.radius, o.center_y + o.radius);
     }
+    for (const PolygonObstacle& polygon : world.polygons) {
+      for (const PlanarPoint& v : polygon.vertices) include(v.x, v.y);
+    }
     // A robot standing still still gets a view of a metre.
     const double extent = std::max({x_hi - x_lo, y_hi - y_lo, 1.0});
     const double pad = 0.05 * extent;
@@ -158,16 +150,7 @@ void SetTrajectoryView(const std::vector<RunFigureInput>& runs,
 // The obstacles, and the margin each group of runs keeps as dashed rings.
 void AddObstaclesAndMargins(const std::vector<RunFigureInput>& runs,
                             const World& world, Axes* axes) {
-  for (const CircleObstacle& obstacle : world.obstacles) {
-    axes->circles.push_back({obstacle.center_x,
-                             obstacle.center_y,
-                             obstacle.radius,
-                             kObstacleColor,
-                             std::nullopt,
-                             1.0,
-                             {},
-                             axes->circles.empty() ? "obstacle" : ""});
-  }
+  AddObstacleShapes(world, "obstacle", axes);
   for (const DrawnMarginGroup& group : DrawnMargins(runs)) {
     const std::string label =
         FormatNumber(group.margin_m) + " m margin" +

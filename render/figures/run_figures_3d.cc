@@ -59,7 +59,10 @@ std::vector<WrittenFigure> WriteRun3dFigures(const RunFigureInput& run,
       "trail%s%s%s. OpenGL (Mesa llvmpipe), PNG only.",
       run.record->samples[last].t_seconds,
       run.content.reference ? ", the reference ribbon" : "",
-      scenario.world.obstacles.empty() ? "" : ", obstacles as cylinders",
+      !scenario.world.polygons.empty()
+          ? ", obstacles as solids"
+          : (scenario.world.obstacles.empty() ? ""
+                                              : ", obstacles as cylinders"),
       request.margin_m > 0 ? " with the safety margin as a translucent ring"
                            : "");
   written.push_back({"view3d", "3D view", caption, false, std::move(view_png)});

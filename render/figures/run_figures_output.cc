@@ -43,8 +43,10 @@ std::string TrajectoryCaption(const std::vector<RunFigureInput>& runs,
                             ? "Robot path (" + runs[0].label + ")" + against
                             : "Robot paths of " + JoinedLabels(runs) + against;
   caption += ", from the start (circle) to the end (square)";
-  if (!runs.front().scenario->world.obstacles.empty()) {
-    caption += "; grey discs are obstacles";
+  const World& world = runs.front().scenario->world;
+  if (!world.obstacles.empty() || !world.polygons.empty()) {
+    caption += world.polygons.empty() ? "; grey discs are obstacles"
+                                      : "; grey shapes are obstacles";
   }
   const std::vector<DrawnMarginGroup> margins = DrawnMargins(runs);
   for (std::size_t i = 0; i < margins.size(); ++i) {

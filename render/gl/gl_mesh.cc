@@ -152,4 +152,85 @@ void AddPrism(const std::vector<Point>& polygon, double z0, double z1,
   }
 }
 
+namespace {
+
+double Cross2(const Point& o, const Point& a, const Point& b) {
+  return (a.x - o.x) * (b.y - o.y) - (a.y - o.y) * (b.x - o.x);
+}
+
+// Whether p lies in the counter-clockwise triangle abc or on its edges.
+bool InTriangle(const Point& p, const Point& a, const Point& b,
+                const Point& c) {
+  return Cross2(a, b, p) >= 0 && Cross2(b, c, p) >= 0 && Cross2(c, a, p) >= 0;
+}
+
+}  // namespace
+
+std::vector<std::array<int, 3>> TriangulateSimplePolygon(
+    const std::vector<Point>& polygon) {
+  const int n = static_cast<int>(polygon.size());
+  std::vector<std::array<int, 3>> triangles;
+  if (n < 3) return triangles;
+  double twice_area = 0.0;
+  for (int i = 0, j = n - 1; i < n; j = i++) {
+    twice_area += polygon[j].x * polygon[i].y - polygon[i].x * polygon[j].y;
+  }
+  std::vector<int> left(n);  // the vertices not yet cut off, ccw
+  for (int i = 0; i < n; ++i) left[i] = twice_area >= 0 ? i : n - 1 - i;
+  // Ear clipping: cut off a convex corner no other vertex lies in, until a
+  // triangle is left. O(n^3) at worst, for the few vertices of obstacles.
+  while (left.size() > 3) {
+    const int m = static_cast<int>(left.size());
+    bool cut = false;
+    for (int k = 0; k < m && !cut; ++k) {
+      const int ia = left[(k + m - 1) % m], ib = left[k],
+                ic = left[(k + 1) % m];
+      const Point& a = polygon[ia];
+      const Point& b = polygon[ib];
+      const Point& c = polygon[ic];
+      if (Cross2(a, b, c) <= 0) continue;  // reflex or flat: not an ear
+      bool empty = true;
+      for (int other : left) {
+        if (other == ia || other == ib || other == ic) continue;
+        if (InTriangle(polygon[other], a, b, c)) {
+          empty = false;
+          break;
+        }
+      }
+      if (!empty) continue;
+      triangles.push_back({ia, ib, ic});
+      left.erase(left.begin() + k);
+      cut = true;
+    }
+    // Only on a polygon that is not simple (refused before drawing): cut a
+    // corner anyway so the loop ends.
+    if (!cut) {
+      triangles.push_back({left[m - 1], left[0], left[1]});
+      left.erase(left.begin());
+    }
+  }
+  triangles.push_back({left[0], left[1], left[2]});
+  return triangles;
+}
+
+void AddSimplePrism(const std::vector<Point>& polygon, double z0, double z1,
+                    Color color, Mesh* mesh) {
+  for (const std::array<int, 3>& t : TriangulateSimplePolygon(polygon)) {
+    mesh->AddTriangle(At(polygon[t[0]], z1), At(polygon[t[1]], z1),
+                      At(polygon[t[2]], z1), kUp, color);
+  }
+  double twice_area = 0.0;
+  const std::size_t n = polygon.size();
+  for (std::size_t i = 0, j = n - 1; i < n; j = i++) {
+    twice_area += polygon[j].x * polygon[i].y - polygon[i].x * polygon[j].y;
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    // Walls face outwards whichever way round the vertices go.
+    const Point& a = polygon[twice_area >= 0 ? i : (i + 1) % n];
+    const Point& b = polygon[twice_area >= 0 ? (i + 1) % n : i];
+    const Vec3 normal = Normalized({b.y - a.y, a.x - b.x, 0.0});
+    mesh->AddQuad(At(a, z0), At(b, z0), At(b, z1), At(a, z1), normal, color);
+  }
+}
+
 }  // namespace safetrack

@@ -7,6 +7,7 @@
 #ifndef SAFETRACK_RENDER_GL_GL_MESH_H_
 #define SAFETRACK_RENDER_GL_GL_MESH_H_
 
+#include <array>
 #include <cstdint>
 #include <vector>
 
@@ -73,6 +74,15 @@ void AddFlatPolygon(const std::vector<Point>& polygon, double z, Color color,
 // A lit solid over a convex counter-clockwise polygon, from z0 to z1.
 void AddPrism(const std::vector<Point>& polygon, double z0, double z1,
               Color color, Mesh* mesh);
+
+// A lit solid over a simple polygon, convex or not, either way round, from
+// z0 to z1 (its top cap by ear clipping).
+void AddSimplePrism(const std::vector<Point>& polygon, double z0, double z1,
+                    Color color, Mesh* mesh);
+// The triangles (indices into `polygon`) of a simple polygon's interior,
+// each counter-clockwise: n - 2 of them.
+std::vector<std::array<int, 3>> TriangulateSimplePolygon(
+    const std::vector<Point>& polygon);
 
 }  // namespace safetrack
 

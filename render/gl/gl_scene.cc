@@ -98,6 +98,12 @@ void BuildStaticMeshes(const World& world, const TrajectoryRecord& record,
     AddCylinder(center, o.radius, 0.0, kObstacleHeightM, kCircleSegments,
                 style.obstacle, LayerFor(style.obstacle, layers));
   }
+  for (const PolygonObstacle& polygon : world.polygons) {
+    std::vector<Point> points;
+    for (const PlanarPoint& v : polygon.vertices) points.push_back({v.x, v.y});
+    AddSimplePrism(points, 0.0, kObstacleHeightM, style.obstacle,
+                   LayerFor(style.obstacle, layers));
+  }
   if (style.show_reference_path && !record.samples.empty()) {
     const int last = static_cast<int>(record.samples.size()) - 1;
     AddRibbon(Positions(record, last, /*reference=*/true),

@@ -138,6 +138,16 @@ struct CircleShape {
   std::string label{};
 };
 
+// A closed polygon in data units (polygon obstacles).
+struct PolygonShape {
+  std::vector<double> x{};
+  std::vector<double> y{};
+  std::optional<Color> fill{};
+  std::optional<Color> stroke{};
+  double width_pt = 1.0;
+  std::string label{};
+};
+
 // A text label at a data position.
 struct TextLabel {
   double x = 0.0;
@@ -180,6 +190,7 @@ struct Axes {
   std::vector<HistogramSeries> histograms{};
   std::vector<BarSeries> bars{};
   std::vector<CircleShape> circles{};
+  std::vector<PolygonShape> polygons{};
   std::vector<ReferenceLine> reference_lines{};
   std::vector<LineSeries> lines{};
   std::vector<ScatterSeries> scatters{};

@@ -8,10 +8,7 @@
 #include "src/base/angles.h"
 
 namespace safetrack {
-namespace {
-
-
-}  // namespace
+namespace {}  // namespace
 
 Stroke MakeStroke(Color color, double width_pt,
                   const std::vector<double>& dash_pt) {
@@ -235,6 +232,17 @@ void DrawSeries(const Axes& axes, const AxesFrame& frame,
   }
   DrawBars(axes, t, items);
   for (const auto& circle : axes.circles) DrawCircleShape(circle, t, items);
+  for (const auto& polygon : axes.polygons) {
+    std::vector<Point> points{};
+    for (std::size_t i = 0; i < polygon.x.size(); ++i) {
+      points.push_back(t.ToPage(polygon.x[i], polygon.y[i]));
+    }
+    std::optional<Stroke> stroke{};
+    if (polygon.stroke) {
+      stroke = MakeStroke(*polygon.stroke, polygon.width_pt, {});
+    }
+    AddPolygon(std::move(points), polygon.fill, stroke, items);
+  }
   for (const auto& line : axes.reference_lines) {
     const Stroke stroke = MakeStroke(line.color, line.width_pt, line.dash_pt);
     if (line.vertical) {

@@ -134,6 +134,7 @@ Range DataRange(const Axes& a, bool x_axis) {
     r.Add((x_axis ? s.x : s.y) - s.radius);
     r.Add((x_axis ? s.x : s.y) + s.radius);
   }
+  for (const auto& s : a.polygons) add(x_axis ? s.x : s.y);
   for (const auto& s : a.reference_lines) {
     if (s.vertical == x_axis) r.Add(s.value);
   }

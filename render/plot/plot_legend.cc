@@ -30,6 +30,9 @@ std::vector<LegendEntry> LegendEntries(const Axes& axes) {
   for (const auto& s : axes.bands) add_patch(s.color, s.label);
   for (const auto& s : axes.histograms) add_patch(s.color, s.label);
   for (const auto& s : axes.bars) add_patch(s.color, s.label);
+  for (const auto& s : axes.polygons) {
+    add_patch(s.fill.value_or(s.stroke.value_or(Color{0, 0, 0, 0})), s.label);
+  }
   for (const auto& s : axes.circles) {
     if (s.label.empty()) continue;
     LegendEntry e{Kind::kCircle, s.fill.value_or(Color{0, 0, 0, 0}), s.dash_pt};
@@ -138,6 +141,11 @@ int DataInside(const Axes& axes, const AxesTransform& t, const Rect& r) {
   }
   for (const auto& s : axes.circles) {
     count += 8 * inside(t.ToPage(s.x, s.y));
+  }
+  for (const auto& s : axes.polygons) {
+    for (std::size_t i = 0; i < s.x.size(); ++i) {
+      count += inside(t.ToPage(s.x[i], s.y[i]));
+    }
   }
   for (const auto& s : axes.reference_lines) {
     const Point a = s.vertical ? t.ToPage(s.value, t.ToData({0, r.y}).y)

@@ -90,6 +90,13 @@ std::string ObstacleList(const World& world) {
     obstacles += "(" + Short(o.center_x) + ", " + Short(o.center_y) + ") r " +
                  Short(o.radius) + " m";
   }
+  for (const PolygonObstacle& polygon : world.polygons) {
+    if (!obstacles.empty()) obstacles += "; ";
+    obstacles += "polygon";
+    for (const PlanarPoint& v : polygon.vertices) {
+      obstacles += " (" + Short(v.x) + ", " + Short(v.y) + ")";
+    }
+  }
   return obstacles.empty() ? "none" : obstacles;
 }
 

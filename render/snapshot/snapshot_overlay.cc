@@ -4,12 +4,13 @@
 #include <cmath>
 #include <string>
 
+#include "render/figures/world_shapes.h"
+
 namespace safetrack {
 namespace {
 
 constexpr Color kGolden = kSeriesColors[0];
 constexpr Color kFresh = kSeriesColors[1];
-constexpr Color kWall{40, 40, 40, 255};
 
 LineSeries Path(const TrajectoryRecord& record, bool reference) {
   LineSeries line;
@@ -32,32 +33,20 @@ const TrajectorySample* SampleAtStep(const TrajectoryRecord& record,
 }
 
 void AddWorld(const World& world, Axes* axes) {
-  LineSeries wall;
-  wall.color = kWall;
-  wall.width_pt = 1.0;
-  wall.label = "arena";
-  wall.x = {world.x_limits.lower, world.x_limits.upper, world.x_limits.upper,
-            world.x_limits.lower, world.x_limits.lower};
-  wall.y = {world.y_limits.lower, world.y_limits.lower, world.y_limits.upper,
-            world.y_limits.upper, world.y_limits.lower};
-  axes->lines.push_back(std::move(wall));
-  for (const CircleObstacle& obstacle : world.obstacles) {
-    axes->circles.push_back({obstacle.center_x,
-                             obstacle.center_y,
-                             obstacle.radius,
-                             kObstacleColor,
-                             std::nullopt,
-                             1.0,
-                             {},
-                             axes->circles.empty() ? "obstacle" : ""});
+  if (world.HasArena()) {
+    LineSeries wall = WallOutline(world);
+    wall.label = "arena";
+    axes->lines.push_back(std::move(wall));
   }
+  AddObstacleShapes(world, "obstacle", axes);
 }
 
 // Open rings round both poses at the first diverging step.
 void AddDivergence(const TrajectoryRecord& golden,
                    const TrajectoryRecord& fresh, long long step, Axes* axes) {
   ScatterSeries rings{
-      {}, {}, kWall, "first divergence", MarkerShape::kCircle, 11.0, false};
+      {},   {},   kWallColor, "first divergence", MarkerShape::kCircle,
+      11.0, false};
   for (const TrajectoryRecord* record : {&golden, &fresh}) {
     const TrajectorySample* sample = SampleAtStep(*record, step);
     if (sample == nullptr) continue;

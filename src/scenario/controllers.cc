@@ -25,6 +25,13 @@ std::unique_ptr<Controller> MakeController(const Scenario& scenario,
 }
 
 std::unique_ptr<Controller> MakeCecController(const Scenario& scenario) {
+  if (!scenario.world.polygons.empty()) {
+    throw InputError(
+        "obstacle: the cec controller (and the gpi controller, which falls "
+        "back on it) keeps clear of circles only, and the world has " +
+        std::to_string(scenario.world.polygons.size()) +
+        " polygon obstacle(s); use circles, or the p controller");
+  }
   std::string error;
   if (!scenario.cec.IsValid(&error) || !scenario.cec.CheckStepCost(&error)) {
     throw InputError("cec." + error);

@@ -137,16 +137,34 @@ void ApplyObstacles(const TomlSection& top, Scenario* out) {
                    Describe(node));
   }
   out->world.obstacles.clear();
+  out->world.polygons.clear();
   for (std::size_t i = 0; i < array->size(); ++i) {
     const toml::table* table = array->get(i)->as_table();
     const std::string name = "obstacle[" + std::to_string(i + 1) + "]";
     if (table == nullptr) {
       top.FailAt(*array->get(i), name,
-                 "expected a table with center and radius, found " +
+                 "expected a table with center and radius, or polygon, "
+                 "found " +
                      Describe(*array->get(i)));
     }
     const TomlSection s = top.Child(*table, name);
-    s.AllowOnly({"center", "radius"});
+    if (s.Has("polygon")) {
+      for (const char* key : {"center", "radius"}) {
+        if (s.Has(key)) {
+          s.Fail(key, "a polygon obstacle takes no center or radius");
+        }
+      }
+      s.AllowOnly({"polygon"});
+      PolygonObstacle polygon;
+      for (const auto& [x, y] : s.Pairs("polygon", kMaxPolygonVertices)) {
+        polygon.vertices.push_back({x, y});
+      }
+      const std::string problem = polygon.Problem();
+      if (!problem.empty()) s.Fail("polygon", problem);
+      out->world.polygons.push_back(std::move(polygon));
+      continue;
+    }
+    s.AllowOnly({"center", "radius", "polygon"});
     CircleObstacle obstacle;
     const std::vector<double> center = s.Numbers("center", 2);
     obstacle.center_x = center[0];
@@ -615,7 +633,9 @@ std::string FormatScenarioToml(const Scenario& s) {
   std::ostringstream out;
   out << "name = " << TomlString(s.name) << "\n\n";
   // A top-level key: after the first [table] header it would belong to it.
-  if (s.world.obstacles.empty()) out << "obstacle = []\n\n";
+  if (s.world.obstacles.empty() && s.world.polygons.empty()) {
+    out << "obstacle = []\n\n";
+  }
   out << "[time]\ndt = " << TomlDouble(s.dt_seconds)
       << "\nduration = " << TomlDouble(s.duration_seconds) << "\n\n";
   out << "[robot]\nstart = "
@@ -633,6 +653,14 @@ std::string FormatScenarioToml(const Scenario& s) {
   for (const CircleObstacle& o : s.world.obstacles) {
     out << "[[obstacle]]\ncenter = " << TomlArray({o.center_x, o.center_y})
         << "\nradius = " << TomlDouble(o.radius) << "\n\n";
+  }
+  for (const PolygonObstacle& polygon : s.world.polygons) {
+    out << "[[obstacle]]\npolygon = [";
+    for (std::size_t i = 0; i < polygon.vertices.size(); ++i) {
+      out << (i > 0 ? ", " : "")
+          << TomlArray({polygon.vertices[i].x, polygon.vertices[i].y});
+    }
+    out << "]\n\n";
   }
   const ReferenceConfig& r = s.reference;
   out << "[reference]\nkind = \"" << ToString(r.kind) << "\"\n";
@@ -700,6 +728,14 @@ SimulationOptions MakeSimulationOptions(const Scenario& scenario) {
   options.seed = scenario.seed;
   std::string error;
   if (!scenario.safety.IsValid(&error)) throw InputError("safety." + error);
+  if (SafetyFilterOn(scenario) && !scenario.world.polygons.empty()) {
+    throw InputError(
+        "obstacle: the safety filter keeps clear of circles only, and the "
+        "world has " +
+        std::to_string(scenario.world.polygons.size()) +
+        " polygon obstacle(s); use circles, or set safety.mode = \"off\" "
+        "(the p controller's default)");
+  }
   if (SafetyFilterOn(scenario)) {
     options.safety_filter.emplace(scenario.safety, scenario.world,
                                   scenario.limits, scenario.dt_seconds,

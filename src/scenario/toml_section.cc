@@ -332,6 +332,38 @@ std::vector<double> TomlSection::Numbers(std::string_view key,
   return values;
 }
 
+std::vector<std::array<double, 2>> TomlSection::Pairs(
+    std::string_view key, std::size_t max_count) const {
+  const toml::node& node = Get(key);
+  const toml::array* array = node.as_array();
+  const std::string expected = "expected an array of [x, y] points";
+  if (array == nullptr)
+    FailAt(node, key, expected + ", found " + Describe(node));
+  if (array->size() > max_count) {
+    FailAt(node, key,
+           expected + " (at most " + std::to_string(max_count) + "), found " +
+               std::to_string(array->size()));
+  }
+  std::vector<std::array<double, 2>> pairs;
+  for (const toml::node& element : *array) {
+    const toml::array* pair = element.as_array();
+    if (pair == nullptr || pair->size() != 2) {
+      FailAt(element, key, expected + ", found " + Describe(element));
+    }
+    std::array<double, 2> point{};
+    for (std::size_t i = 0; i < 2; ++i) {
+      const toml::node& number = *pair->get(i);
+      if (!number.is_number() || !std::isfinite(*number.value<double>())) {
+        FailAt(number, key,
+               expected + " of finite numbers, found " + Describe(number));
+      }
+      point[i] = *number.value<double>();
+    }
+    pairs.push_back(point);
+  }
+  return pairs;
+}
+
 Interval TomlSection::Range(std::string_view key, bool strict) const {
   const std::vector<double> bounds = Numbers(key, 2);
   if (bounds[0] > bounds[1] || (strict && bounds[0] == bounds[1])) {

@@ -8,6 +8,7 @@
 #include <toml++/toml.h>
 
 #include <Eigen/Core>
+#include <array>
 #include <cstdint>
 #include <initializer_list>
 #include <string>
@@ -64,6 +65,9 @@ class TomlSection {
   }
   // An array of exactly `count` finite numbers.
   std::vector<double> Numbers(std::string_view key, std::size_t count) const;
+  // An array of [x, y] pairs of finite numbers, at most `max_count`.
+  std::vector<std::array<double, 2>> Pairs(std::string_view key,
+                                           std::size_t max_count) const;
   // [lower, upper] with lower <= upper (lower < upper if strict).
   Interval Range(std::string_view key, bool strict) const;
   // A weight: a non-negative scalar s (meaning s I) or a 2x2 array of arrays,

@@ -181,4 +181,38 @@ expect_exit 0 "--set reference.path before reference.kind" -- "$SAFETRACK" run \
 cmp -s "$work/set/reference.csv" "$work/moved/reference.csv" ||
   fail "--set in another order read another reference"
 
+# Polygon obstacles: drawn and measured; the P controller runs among them
+# (its safety filter is off), the controllers that keep clear of obstacles
+# refuse them and say why.
+cat >"$work/poly.toml" <<'TOML'
+[[obstacle]]
+polygon = [[-2.5, -2.5], [-1.5, -2.5], [-1.5, -1.5], [-2, -1.5], [-2, -2], [-2.5, -2]]
+TOML
+expect_exit 2 "cec among polygons" -- "$SAFETRACK" run --scenario "$work/poly.toml" --out "$work/polycec" -q
+expect_stderr "obstacle: the cec controller (and the gpi controller, which falls back on it) keeps clear of circles only"
+[ ! -e "$work/polycec" ] || fail "a refused run left its folder"
+expect_exit 2 "p with the safety filter among polygons" -- "$SAFETRACK" run --scenario "$work/poly.toml" \
+  --controller p --set safety.mode=on --out "$work/polyon" -q
+expect_stderr "the safety filter keeps clear of circles only"
+expect_exit 0 "p among polygons" -- "$SAFETRACK" run --scenario "$work/poly.toml" --controller p \
+  --no-timing --steps 60 --size 200x200 -q --out "$work/polyp"
+grep -qF 'polygon = [[-2.5, -2.5], [-1.5, -2.5]' "$work/polyp/scenario.toml" ||
+  fail "the resolved scenario lost the polygon: $(grep -A1 obstacle "$work/polyp/scenario.toml")"
+expect_exit 0 "the polygon's run again" -- "$SAFETRACK" run --scenario "$work/polyp/scenario.toml" \
+  --no-timing --size 200x200 -q --out "$work/polyp2"
+cmp -s "$work/polyp/metrics.json" "$work/polyp2/metrics.json" || fail "the resolved polygon scenario does not reproduce its run"
+grep -qF 'polygon (-2.5, -2.5) (-1.5, -2.5)' "$work/polyp/report.md" || fail "the report does not list the polygon"
+# A position inside the polygon is a collision, at the distance to its
+# nearest edge: render a two-row trajectory there in the polygon's world.
+printf 'x,y\n-2.25,-2.4\n-2.25,-2.3\n' >"$work/inside.csv"
+expect_exit 0 "report inside a polygon" -- "$SAFETRACK" report "$work/inside.csv" \
+  --world "$work/poly.toml" --out "$work/inside" -q
+grep -qF '| `collisions` | steps | 2 |' "$work/inside/report.md" || fail "the rows inside the polygon are not collisions"
+grep -qF '| `min_clearance` | m | -0.2000 |' "$work/inside/report.md" ||
+  fail "the clearance inside the polygon is not the distance to its edge: $(grep clearance "$work/inside/report.md")"
+printf '[[obstacle]]\npolygon = [[0, 0], [1, 1], [1, 0], [0, 1]]\n' >"$work/bowtie.toml"
+expect_exit 2 "a polygon that is not simple" -- "$SAFETRACK" render "$work/inside.csv" --world "$work/bowtie.toml" \
+  --out "$work/never.gif"
+expect_stderr "bowtie.toml:2:11: obstacle[1].polygon: edges 1 and 3 cross (a polygon must be simple)"
+
 finish cli_test

@@ -516,5 +516,52 @@ TEST(RenderSettingsTest, AnimationCostCountsFramesPixelsAndSamples) {
   EXPECT_NO_THROW(CheckAnimationCost(settings, 1'000'001, "animation.gif"));
 }
 
+// Polygon obstacles: read among the circles, written back exactly, and
+// refused with the key's line when they are not simple polygons or reach a
+// controller that keeps clear of circles only.
+TEST(ScenarioTest, PolygonObstacles) {
+  const std::string text =
+      "[[obstacle]]\ncenter = [0, 0]\nradius = 0.5\n\n"
+      "[[obstacle]]\npolygon = [[1, 1], [2, 1], [2, 2.5], [1, 2]]\n";
+  const Scenario s = Apply(text);
+  ASSERT_EQ(s.world.obstacles.size(), 1u);
+  ASSERT_EQ(s.world.polygons.size(), 1u);
+  EXPECT_EQ(s.world.polygons[0].vertices.size(), 4u);
+  EXPECT_EQ(s.world.polygons[0].vertices[2].y, 2.5);
+  Scenario back = DefaultScenario();
+  ApplyScenarioToml(FormatScenarioToml(s), "resolved.toml", "", &back);
+  EXPECT_EQ(FormatScenarioToml(back), FormatScenarioToml(s));
+  ASSERT_EQ(back.world.polygons.size(), 1u);
+  EXPECT_EQ(back.world.Clearance(1.5, 1.5), s.world.Clearance(1.5, 1.5));
+
+  EXPECT_EQ(
+      ErrorOf("[[obstacle]]\npolygon = [[0, 0], [1, 1], [1, 0], [0, 1]]\n"),
+      "test.toml:2:11: obstacle[1].polygon: edges 1 and 3 cross (a "
+      "polygon must be simple)");
+  EXPECT_EQ(ErrorOf("[[obstacle]]\npolygon = [[0, 0], [1]]\n"),
+            "test.toml:2:20: obstacle[1].polygon: expected an array of [x, y] "
+            "points, found an array of 1 element");
+  EXPECT_EQ(ErrorOf("[[obstacle]]\npolygon = [[0, 0], [1, 0], [0, 1]]\n"
+                    "radius = 1\n"),
+            "test.toml:3:10: obstacle[1].radius: a polygon obstacle takes no "
+            "center or radius");
+
+  // The controllers that keep clear of obstacles take circles only; the P
+  // controller (which ignores them) runs among polygons with the safety
+  // filter off, its default.
+  Scenario cec = s;
+  cec.controller = ControllerKind::kCec;
+  try {
+    MakeSimulationOptions(cec);
+    ADD_FAILURE() << "the safety filter took a polygon";
+  } catch (const InputError& error) {
+    EXPECT_NE(std::string(error.what()).find("keeps clear of circles only"),
+              std::string::npos);
+  }
+  Scenario p = s;
+  p.controller = ControllerKind::kP;
+  EXPECT_NO_THROW(MakeSimulationOptions(p));
+}
+
 }  // namespace
 }  // namespace safetrack

@@ -246,6 +246,18 @@ std::uint64_t ProblemHash(const GpiProblem& p) {
     h.Double(o.center_y);
     h.Double(o.radius);
   }
+  // Polygons only when there are any, so the worlds of circles keep the
+  // hashes their policy files were saved under.
+  if (!p.world.polygons.empty()) {
+    h.Integer(p.world.polygons.size());
+    for (const PolygonObstacle& polygon : p.world.polygons) {
+      h.Integer(polygon.vertices.size());
+      for (const PlanarPoint& v : polygon.vertices) {
+        h.Double(v.x);
+        h.Double(v.y);
+      }
+    }
+  }
   h.Double(p.threshold);
   h.Integer(static_cast<std::uint64_t>(p.evaluation_sweeps));
   h.Integer(static_cast<std::uint64_t>(p.max_iterations));

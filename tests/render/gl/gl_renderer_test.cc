@@ -14,6 +14,7 @@
 #include "render/animation/frame_scene.h"
 #include "render/codec/png_io.h"
 #include "render/gl/gl_animation.h"
+#include "render/gl/gl_mesh.h"
 #include "render/gl/gl_scene.h"
 #include "render/gl/gl_surface.h"
 #include "src/base/input_error.h"
@@ -216,8 +217,8 @@ TEST_P(GlTest, ChaseCameraFollowsFromBehind) {
   EXPECT_NEAR(camera.eye.y, robot.y, 1e-6);
   EXPECT_GT(camera.eye.z, 0.5);  // above
   double depth = 0.0;
-  const Point p = camera.ToPixel({robot.x, robot.y, kRobotHeightM}, 200, 200,
-                                 &depth);
+  const Point p =
+      camera.ToPixel({robot.x, robot.y, kRobotHeightM}, 200, 200, &depth);
   EXPECT_GT(depth, 0.0);
   EXPECT_NEAR(p.x, 100.0, 1.0);
   EXPECT_GT(p.y, 100.0);
@@ -460,6 +461,34 @@ TEST(GlSurfaceTest, ParsesCsvArrays) {
   EXPECT_EQ(grid.At(2, 1), 6.0);
   EXPECT_THROW(ParseSurfaceCsv("1,2\n3\n", "t"), InputError);
   EXPECT_THROW(ParseSurfaceCsv("1,x\n3,4\n", "t"), InputError);
+}
+
+// Ear clipping covers a simple polygon exactly: n - 2 counter-clockwise
+// triangles whose areas sum to the polygon's, convex or not, either way
+// round.
+TEST(TriangulateSimplePolygonTest, CoversThePolygonExactly) {
+  const std::vector<Point> l = {{0, 0}, {2, 0}, {2, 1}, {1, 1}, {1, 2}, {0, 2}};
+  std::vector<Point> clockwise(l.rbegin(), l.rend());
+  const std::vector<Point> comb = {{0, 0}, {5, 0}, {5, 3}, {4, 3},
+                                   {4, 1}, {3, 1}, {3, 3}, {2, 3},
+                                   {2, 1}, {1, 1}, {1, 3}, {0, 3}};
+  for (const auto& [polygon, area] :
+       {std::pair{l, 3.0}, std::pair{clockwise, 3.0}, std::pair{comb, 11.0}}) {
+    const std::vector<std::array<int, 3>> triangles =
+        TriangulateSimplePolygon(polygon);
+    ASSERT_EQ(triangles.size(), polygon.size() - 2);
+    double sum = 0.0;
+    for (const auto& t : triangles) {
+      const Point& a = polygon[t[0]];
+      const Point& b = polygon[t[1]];
+      const Point& c = polygon[t[2]];
+      const double twice =
+          (b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x);
+      EXPECT_GT(twice, 0.0);
+      sum += twice / 2;
+    }
+    EXPECT_DOUBLE_EQ(sum, area);
+  }
 }
 
 }  // namespace
