@@ -99,7 +99,7 @@ void RenderAnimation(const World& world, const TrajectoryRecord& record,
                      const FrameStyle& style, const AnimationOptions& options,
                      FrameSink* sink) {
   const std::vector<int> steps =
-      AnimationSteps(static_cast<int>(record.samples.size()), options.stride);
+      AnimationSteps(FrameCount(record, style), options.stride);
   FrameSetup setup =
       MakeFrameSetup(style, options, static_cast<int>(steps.size()));
   setup.key_colors = KeyColors(style);

@@ -76,18 +76,18 @@ std::vector<std::string> WriteAnimation(const AnimationRequest& request,
 
 std::string RenderFramePng(const AnimationRequest& request, int step) {
   CheckRequest(request);
-  const int last = static_cast<int>(request.record->samples.size()) - 1;
+  const FrameStyle style = RequestStyle(request);
+  // Past the main run's samples when a compared run lasts longer.
+  const int last = FrameCount(*request.record, style) - 1;
   if (step < 0 || step > last) {
-    throw InputError("--step: expected a step from 0 to " +
+    throw InputError("--step: expected a frame from 0 to " +
                      std::to_string(last) + ", found " + std::to_string(step));
   }
   if (request.settings.view == RenderView::k3d) {
-    return EncodePng(
-        request.view3d->RenderFrame(*request.world, *request.record, step,
-                                    RequestStyle(request), request.settings));
+    return EncodePng(request.view3d->RenderFrame(
+        *request.world, *request.record, step, style, request.settings));
   }
-  return EncodePng(RenderFrame(*request.world, *request.record, step,
-                               RequestStyle(request)));
+  return EncodePng(RenderFrame(*request.world, *request.record, step, style));
 }
 
 void WriteFrame(const AnimationRequest& request, int step,

@@ -240,30 +240,187 @@ Point HudPoint(const FrameStyle& style, int row, double em) {
           kHudTopPx + row * style.font_size_px * 1.35};
 }
 
-// The legend row of compared runs: a swatch of each run's colour and its
-// name, the main run first.
-void AddLegend(const FrameStyle& style, Scene* scene) {
-  const TextMetrics metrics;
-  const double em = style.font_size_px;
-  const double y = HudPoint(style, 2, 0).y + 0.6 * em;
-  double x = kHudLeftPx;
-  auto entry = [&](const std::string& label, Color color) {
-    scene->items.push_back(PathItem{{{x, y}, {x + 1.4 * em, y}},
-                                    false,
-                                    std::nullopt,
-                                    Stroke{color, 3.0, {}},
-                                    Space::kScreen});
-    x += 1.8 * em;
+// With runs compared, the heads-up text is the shared time, then a row per
+// run (the main run first): its colour, its name and its own values at
+// that time, in columns each shown when some run has the data for it.
+enum class RunColumn { kV, kW, kError, kClearance };
+struct RunColumnSpec {
+  RunColumn column;
+  double label_em;  // from the first column's start
+  double value_em;  // where the value ends
+  const char* label;
+  const char* unit;
+};
+constexpr RunColumnSpec kRunColumns[] = {
+    {RunColumn::kV, 0.0, 5.2, "v =", "m/s"},
+    {RunColumn::kW, 8.6, 13.8, "\u03c9 =", "rad/s"},
+    {RunColumn::kError, 0.0, 6.6, "error", "m"},
+    {RunColumn::kClearance, 0.0, 9.8, "clearance", "m"},
+};
+// Each column's width beyond its value's end (the unit and a gap).
+constexpr double kRunColumnGapEm[] = {0.0, 3.6, 1.8, 1.8};
+// The em a row takes besides the name: swatch, gaps, every column and the
+// status text.
+constexpr double kControlColumnsEm = 19.0;
+constexpr double kRunRowFixedEm = 2.8 + kControlColumnsEm + 10.0 + 13.2 + 8.3;
+constexpr double kMinRunRowFontPx = 8.0;
+
+struct RunRow {
+  std::string label;
+  Color color;
+  const TrajectoryRecord* record;
+  bool has_controls;
+  bool has_reference;
+};
+
+std::vector<RunRow> RunRows(const TrajectoryRecord& record,
+                            const FrameStyle& style) {
+  std::vector<RunRow> rows = {{style.label, style.trail, &record,
+                               style.hud_controls, style.hud_position_error}};
+  for (const ComparedRun& run : style.compared) {
+    rows.push_back({run.label, run.color, run.record, run.has_controls,
+                    run.has_reference});
+  }
+  return rows;
+}
+
+// Where each shown column's label starts and value ends, in px from the
+// left; the status text starts at *status_px.
+struct PlacedColumn {
+  const RunColumnSpec* spec;
+  double label_px;
+  double value_px;
+};
+std::vector<PlacedColumn> PlaceRunColumns(const std::vector<RunRow>& rows,
+                                          const FrameStyle& style,
+                                          double* status_px) {
+  const double em = style.run_row_font_px;
+  bool controls = false, reference = false;
+  for (const RunRow& row : rows) {
+    controls = controls || (row.has_controls && style.run_row_controls);
+    reference = reference || row.has_reference;
+  }
+  double x = kHudLeftPx + 2.8 * em + style.run_row_label_px;
+  std::vector<PlacedColumn> placed;
+  double start = x;  // the v and ω columns share a start
+  for (std::size_t i = 0; i < std::size(kRunColumns); ++i) {
+    const RunColumnSpec& spec = kRunColumns[i];
+    const bool shown =
+        spec.column == RunColumn::kV || spec.column == RunColumn::kW ? controls
+        : spec.column == RunColumn::kError                           ? reference
+                                           : style.hud_clearance;
+    if (!shown) continue;
+    if (spec.column != RunColumn::kW) start = x;
+    placed.push_back(
+        {&spec, start + spec.label_em * em, start + spec.value_em * em});
+    x = start + (spec.value_em + kRunColumnGapEm[i] + 1.6) * em;
+  }
+  *status_px = x;
+  return placed;
+}
+
+double RunRowTop(const FrameStyle& style, int row) {
+  return kHudTopPx + 1.35 * style.font_size_px +
+         row * 1.35 * style.run_row_font_px;
+}
+
+void AddRunHudLabels(const TrajectoryRecord& record, const FrameStyle& style,
+                     Scene* scene) {
+  const double em = style.run_row_font_px;
+  const std::vector<RunRow> rows = RunRows(record, style);
+  double status_px = 0.0;
+  const std::vector<PlacedColumn> columns =
+      PlaceRunColumns(rows, style, &status_px);
+  const auto text = [&](double x, double y, const std::string& value) {
     scene->items.push_back(TextItem{{x, y},
-                                    label,
+                                    value,
                                     em,
                                     style.hud_text,
-                                    TextAnchor::kCenterLeft,
+                                    TextAnchor::kTopLeft,
                                     Space::kScreen});
-    x += metrics.WidthPx(label, em) + 1.2 * em;
   };
-  entry(style.label, style.trail);
-  for (const ComparedRun& run : style.compared) entry(run.label, run.color);
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    const double y = RunRowTop(style, static_cast<int>(i));
+    scene->items.push_back(PathItem{
+        {{kHudLeftPx, y + 0.6 * em}, {kHudLeftPx + 1.4 * em, y + 0.6 * em}},
+        false,
+        std::nullopt,
+        Stroke{rows[i].color, 3.0, {}},
+        Space::kScreen});
+    text(kHudLeftPx + 1.8 * em, y, rows[i].label);
+    for (const PlacedColumn& column : columns) {
+      const bool has =
+          column.spec->column == RunColumn::kError       ? rows[i].has_reference
+          : column.spec->column == RunColumn::kClearance ? true
+                                                         : rows[i].has_controls;
+      if (!has) continue;
+      text(column.label_px, y, column.spec->label);
+      text(column.value_px + 0.3 * em, y, column.spec->unit);
+    }
+  }
+}
+
+void AddRunHudValues(const World& world, const TrajectoryRecord& record,
+                     int frame, const FrameStyle& style, Scene* scene) {
+  const double em = style.run_row_font_px;
+  const double t = FrameTime(record, style, frame);
+  const std::vector<RunRow> rows = RunRows(record, style);
+  double status_px = 0.0;
+  const std::vector<PlacedColumn> columns =
+      PlaceRunColumns(rows, style, &status_px);
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    const double y = RunRowTop(style, static_cast<int>(i));
+    const TrajectoryRecord& run = *rows[i].record;
+    const TrajectorySample& s = i == 0
+                                    ? run.samples[MainSampleOfFrame(run, frame)]
+                                    : run.samples[SampleAtTime(run, t)];
+    for (const PlacedColumn& column : columns) {
+      std::string value;
+      switch (column.spec->column) {
+        case RunColumn::kV:
+          if (rows[i].has_controls && s.has_control)
+            value = Format("%.2f", s.control.v);
+          break;
+        case RunColumn::kW:
+          if (rows[i].has_controls && s.has_control)
+            value = Format("%.2f", s.control.w_radians);
+          break;
+        case RunColumn::kError: {
+          const double error =
+              std::hypot(s.pose.x - s.reference.x, s.pose.y - s.reference.y);
+          if (rows[i].has_reference)
+            value = std::isfinite(error) ? Format("%.3f", error) : "n/a";
+          break;
+        }
+        case RunColumn::kClearance:
+          value = Format("%.3f", world.Clearance(s.pose.x, s.pose.y));
+          break;
+      }
+      if (value.empty()) continue;
+      scene->items.push_back(TextItem{{column.value_px, y},
+                                      value,
+                                      em,
+                                      style.hud_text,
+                                      TextAnchor::kTopRight,
+                                      Space::kScreen});
+    }
+    // What the run is doing, most urgent first.
+    const bool ended = t > run.samples.back().t_seconds;
+    const char* status = world.InCollision(s.pose.x, s.pose.y) ? "COLLISION"
+                         : s.safety_intervened                 ? "SAFETY FILTER"
+                         : ended                               ? "ended"
+                                                               : nullptr;
+    if (status == nullptr) continue;
+    const Color color = world.InCollision(s.pose.x, s.pose.y) ? style.collision
+                        : s.safety_intervened                 ? style.safety
+                                                              : kEndedRunColor;
+    scene->items.push_back(TextItem{{status_px, y},
+                                    status,
+                                    em,
+                                    color,
+                                    TextAnchor::kTopLeft,
+                                    Space::kScreen});
+  }
 }
 
 // Whether the style shows a heads-up field (the data may have no
@@ -282,12 +439,19 @@ bool HudFieldShown(const HudField& field, const FrameStyle& style) {
   return true;
 }
 
+// Runs compared show only the time in the first row; their rows hold the
+// rest.
+bool HudFieldInFirstRows(const HudField& field, const FrameStyle& style) {
+  return HudFieldShown(field, style) &&
+         (style.compared.empty() || &field == &kHudFields[0]);
+}
+
 void AddHudLabels(const TrajectoryRecord& record, const FrameStyle& style,
                   Scene* scene) {
-  if (!style.compared.empty()) AddLegend(style, scene);
+  if (!style.compared.empty()) AddRunHudLabels(record, style, scene);
   const double unit_gap_em = 0.3;
   for (const HudField& field : kHudFields) {
-    if (!HudFieldShown(field, style)) continue;
+    if (!HudFieldInFirstRows(field, style)) continue;
     scene->items.push_back(TextItem{HudPoint(style, field.row, field.label_em),
                                     field.label, style.font_size_px,
                                     style.hud_text, TextAnchor::kTopLeft,
@@ -303,15 +467,18 @@ void AddHudLabels(const TrajectoryRecord& record, const FrameStyle& style,
   }
 }
 
-void AddHudValues(const World& world, const TrajectorySample& s, bool colliding,
-                  const FrameStyle& style, Scene* scene) {
+// The values of the first rows, the time that of the frame; runs compared
+// get theirs in their rows (AddRunHudValues).
+void AddHudValues(const World& world, const TrajectorySample& s,
+                  double t_seconds, bool colliding, const FrameStyle& style,
+                  Scene* scene) {
   const double error =
       std::hypot(s.pose.x - s.reference.x, s.pose.y - s.reference.y);
   // A trajectory from elsewhere may have no reference.
   const std::string error_text =
       std::isfinite(error) ? Format("%.3f", error) : "n/a";
   const std::string values[] = {
-      Format("%.1f", s.t_seconds),
+      Format("%.1f", t_seconds),
       std::to_string(s.step),
       s.has_control ? Format("%.2f", s.control.v) : "",
       s.has_control ? Format("%.2f", s.control.w_radians) : "",
@@ -319,12 +486,13 @@ void AddHudValues(const World& world, const TrajectorySample& s, bool colliding,
       Format("%.3f", world.Clearance(s.pose.x, s.pose.y))};
   for (std::size_t i = 0; i < std::size(kHudFields); ++i) {
     const HudField& field = kHudFields[i];
-    if (!HudFieldShown(field, style)) continue;
+    if (!HudFieldInFirstRows(field, style)) continue;
     scene->items.push_back(TextItem{HudPoint(style, field.row, field.value_em),
                                     values[i], style.font_size_px,
                                     style.hud_text, TextAnchor::kTopRight,
                                     Space::kScreen});
   }
+  if (!style.compared.empty()) return;  // each run's row says it
   if (colliding) {
     scene->items.push_back(TextItem{{style.width_px - kHudLeftPx, kHudTopPx},
                                     "COLLISION",
@@ -398,15 +566,80 @@ FrameStyle MakeFrameStyle(const RenderSettings& settings, double margin_m) {
   return style;
 }
 
-void FitFrameStyleToData(const World& world, const TrajectoryRecord& record,
-                         FrameStyle* style) {
-  style->hud_controls =
-      std::any_of(record.samples.begin(), record.samples.end(),
-                  [](const TrajectorySample& s) { return s.has_control; });
-  style->hud_position_error = std::any_of(
+int FrameCount(const TrajectoryRecord& record, const FrameStyle& style) {
+  return static_cast<int>(record.samples.size() +
+                          style.later_frame_times.size());
+}
+
+int MainSampleOfFrame(const TrajectoryRecord& record, int frame) {
+  return std::min(frame, static_cast<int>(record.samples.size()) - 1);
+}
+
+double FrameTime(const TrajectoryRecord& record, const FrameStyle& style,
+                 int frame) {
+  const int samples = static_cast<int>(record.samples.size());
+  return frame < samples ? record.samples[frame].t_seconds
+                         : style.later_frame_times[frame - samples];
+}
+
+namespace {
+
+bool HasControls(const TrajectoryRecord& record) {
+  return std::any_of(record.samples.begin(), record.samples.end(),
+                     [](const TrajectorySample& s) { return s.has_control; });
+}
+
+bool HasReference(const TrajectoryRecord& record) {
+  return std::any_of(
       record.samples.begin(), record.samples.end(),
       [](const TrajectorySample& s) { return IsFinite(s.reference); });
+}
+
+}  // namespace
+
+void FitFrameStyleToData(const World& world, const TrajectoryRecord& record,
+                         FrameStyle* style) {
+  style->hud_controls = HasControls(record);
+  style->hud_position_error = HasReference(record);
   style->hud_clearance = world.HasBounds();
+  // A compared run that ends after the main one gets the frames of its
+  // later samples; the main run and the others stay where they stopped.
+  style->later_frame_times.clear();
+  const ComparedRun* last = nullptr;
+  for (ComparedRun& run : style->compared) {
+    run.has_controls = HasControls(*run.record);
+    run.has_reference = HasReference(*run.record);
+    if (run.record->samples.empty()) continue;
+    if (last == nullptr || run.record->samples.back().t_seconds >
+                               last->record->samples.back().t_seconds) {
+      last = &run;
+    }
+  }
+  if (last != nullptr && !record.samples.empty()) {
+    const double end = record.samples.back().t_seconds;
+    for (const TrajectorySample& s : last->record->samples) {
+      if (s.t_seconds > end) style->later_frame_times.push_back(s.t_seconds);
+    }
+  }
+  if (!style->compared.empty()) {
+    // The rows fit the image's width: the font shrinks for long names.
+    const TextMetrics metrics;
+    double widest_em = 0.0;
+    for (const RunRow& row : RunRows(record, *style)) {
+      widest_em =
+          std::max(widest_em, metrics.WidthPx(row.label, 100.0) / 100.0);
+    }
+    // Narrow images drop the controls' columns rather than shrink the rows
+    // below a legible size.
+    const double room_px = style->width_px - 2 * kHudLeftPx;
+    const double legible_px = std::min(style->font_size_px, kMinRunRowFontPx);
+    style->run_row_controls =
+        room_px / (kRunRowFixedEm + widest_em) >= legible_px;
+    const double row_em = kRunRowFixedEm + widest_em -
+                          (style->run_row_controls ? 0.0 : kControlColumnsEm);
+    style->run_row_font_px = std::min(style->font_size_px, room_px / row_em);
+    style->run_row_label_px = widest_em * style->run_row_font_px;
+  }
   if (!world.HasArena() && !style->robot_length_set) {
     const double longest = BoundsOfData(record, *style).extent() / 8.0;
     if (style->robot_length_m > longest) {
@@ -568,11 +801,11 @@ void AddComparedRobot(const World& world, const ComparedRun& run, int shown,
 
 }  // namespace
 
-TrailReach TrailReachAt(const TrajectoryRecord& record, int step,
+TrailReach TrailReachAt(const TrajectoryRecord& record, int frame,
                         const FrameStyle& style) {
   TrailReach reach;
-  reach.main = step;
-  const double t = record.samples[step].t_seconds;
+  reach.main = MainSampleOfFrame(record, frame);
+  const double t = FrameTime(record, style, frame);
   for (const ComparedRun& run : style.compared) {
     reach.compared.push_back(SampleAtTime(*run.record, t));
   }
@@ -625,23 +858,25 @@ Scene BuildTrailScene(const Viewport& view, const TrajectoryRecord& record,
 }
 
 Scene BuildDynamicScene(const World& world, const TrajectoryRecord& record,
-                        int step, const FrameStyle& style) {
+                        int frame, const FrameStyle& style) {
   const Viewport view = FrameViewport(world, record, style);
   Scene scene = BuildTrailScene(view, record, TrailReach(),
-                                TrailReachAt(record, step, style), style);
-  Scene moving = BuildMovingScene(view, world, record, step, style);
+                                TrailReachAt(record, frame, style), style);
+  Scene moving = BuildMovingScene(view, world, record, frame, style);
   for (SceneItem& item : moving.items) scene.items.push_back(std::move(item));
   return scene;
 }
 
 Scene BuildMovingScene(const Viewport& view, const World& world,
-                       const TrajectoryRecord& record, int step,
+                       const TrajectoryRecord& record, int frame,
                        const FrameStyle& style) {
   Scene scene = EmptyScene(view, style);
-  const TrajectorySample& s = record.samples[step];
+  const TrajectorySample& s = record.samples[MainSampleOfFrame(record, frame)];
+  const double t = FrameTime(record, style, frame);
+  const bool ended = t > record.samples.back().t_seconds;
   for (const ComparedRun& run : style.compared) {
-    AddComparedRobot(world, run, SampleAtTime(*run.record, s.t_seconds),
-                     s.t_seconds, style, &scene);
+    AddComparedRobot(world, run, SampleAtTime(*run.record, t), t, style,
+                     &scene);
   }
   if (style.show_plan && !s.plan_poses.empty()) {
     PathItem plan;
@@ -655,7 +890,8 @@ Scene BuildMovingScene(const Viewport& view, const World& world,
                                    style.reference_pose, std::nullopt,
                                    Space::kWorld});
   }
-  scene.items.push_back(PathItem{Triangle(s.pose, style), true, style.robot,
+  scene.items.push_back(PathItem{Triangle(s.pose, style), true,
+                                 ended ? kEndedRunColor : style.robot,
                                  std::nullopt, Space::kWorld});
   if (s.safety_intervened) {
     scene.items.push_back(CircleItem{{s.pose.x, s.pose.y},
@@ -679,13 +915,21 @@ Scene BuildMovingScene(const Viewport& view, const World& world,
                  Stroke{style.collision, 4.0, {}},
                  Space::kScreen});
   }
-  if (style.show_hud) AddHudValues(world, s, colliding, style, &scene);
+  if (style.show_hud) {
+    AddHudValues(world, s, t, colliding, style, &scene);
+    if (!style.compared.empty()) {
+      AddRunHudValues(world, record, frame, style, &scene);
+    }
+  }
   return scene;
 }
 
 double HudHeightPx(const FrameStyle& style) {
-  const double rows = style.compared.empty() ? 2.35 : 3.35;
-  return kHudTopPx + rows * 1.35 * style.font_size_px;
+  if (style.compared.empty()) {
+    return kHudTopPx + 2.35 * 1.35 * style.font_size_px;
+  }
+  const int rows = 1 + static_cast<int>(style.compared.size());
+  return RunRowTop(style, rows) + 0.35 * 1.35 * style.run_row_font_px;
 }
 
 int SampleAtTime(const TrajectoryRecord& record, double t_seconds) {
@@ -711,7 +955,8 @@ Scene BuildHudScene(const World& world, const TrajectoryRecord& record,
                                  Space::kScreen});
   AddHudLabels(record, style, &scene);
   const TrajectorySample& s = record.samples[step];
-  AddHudValues(world, s, world.InCollision(s.pose.x, s.pose.y), style, &scene);
+  AddHudValues(world, s, s.t_seconds, world.InCollision(s.pose.x, s.pose.y),
+               style, &scene);
   return scene;
 }
 

@@ -29,6 +29,9 @@ struct ComparedRun {
   const TrajectoryRecord* record = nullptr;  // not owned
   std::string label;
   Color color;
+  // What its heads-up row can show (FitFrameStyleToData).
+  bool has_controls = true;
+  bool has_reference = true;
 };
 inline constexpr int kMaxComparedRuns = 6;
 // A compared run's robot once that run has ended (its trail keeps its
@@ -81,16 +84,36 @@ struct FrameStyle {
   // main run's name in their legend.
   std::vector<ComparedRun> compared;
   std::string label;
+  // The frames after the main run's last sample: the later sample times of
+  // the compared run that ends last, when it ends after the main one, so
+  // that every run is seen to its end (FitFrameStyleToData).
+  std::vector<double> later_frame_times;
+  // Runs compared have a heads-up row each: its font size (the rows fit
+  // the image's width) and the width of the names' column in that font.
+  double run_row_font_px = 14.0;
+  double run_row_label_px = 0.0;
+  bool run_row_controls = true;  // false: too narrow for the v, ω columns
 };
+
+// An animation's frames: one per sample of the main run, then one per
+// later_frame_times entry. Frame k shows the main run at sample
+// MainSampleOfFrame (its last once it has ended) and every run at time
+// FrameTime.
+int FrameCount(const TrajectoryRecord& record, const FrameStyle& style);
+int MainSampleOfFrame(const TrajectoryRecord& record, int frame);
+double FrameTime(const TrajectoryRecord& record, const FrameStyle& style,
+                 int frame);
 
 // The style a scenario's [render] section asks for; sizes scale with the
 // image so small frames stay legible.
 FrameStyle MakeFrameStyle(const RenderSettings& settings, double margin_m);
 
 // What the data of a run asks of its style: the heads-up fields it can
-// fill; in no world, a robot of at most an eighth of the data's extent
-// (unless render.robot_length set it); and the robot grown to
-// robot_min_length_px where the view is so large that it would be a speck.
+// fill (and each compared run's), the frames past the main run's end that
+// a longer compared run needs, the heads-up rows' font; in no world, a robot of
+// at most an eighth of the data's extent (unless render.robot_length set it);
+// and the robot grown to robot_min_length_px where the view is so large that it
+// would be a speck.
 void FitFrameStyleToData(const World& world, const TrajectoryRecord& record,
                          FrameStyle* style);
 
@@ -108,21 +131,21 @@ std::vector<Point> PoseTriangle(double x, double y, double theta_radians,
 
 Scene BuildStaticScene(const World& world, const TrajectoryRecord& record,
                        const FrameStyle& style);
-// The items of step `step` (0 ... samples - 1) only, with no background:
-// the trails to that step (BuildTrailScene from the start), then what
-// moves (BuildMovingScene).
+// The items of frame `frame` (0 ... FrameCount - 1; the main run's step
+// while it lasts) only, with no background: the trails to that frame
+// (BuildTrailScene from the start), then what moves (BuildMovingScene).
 Scene BuildDynamicScene(const World& world, const TrajectoryRecord& record,
-                        int step, const FrameStyle& style);
+                        int frame, const FrameStyle& style);
 
 // How far the trails of a frame reach: the last sample of the main run's
-// trail and of each compared run's (at the main run's time).
+// trail and of each compared run's (at the frame's time).
 struct TrailReach {
   int main = 0;
   std::vector<int> compared;  // empty: none drawn yet
   // Whether this reach holds every segment `earlier` holds.
   bool Covers(const TrailReach& earlier) const;
 };
-TrailReach TrailReachAt(const TrajectoryRecord& record, int step,
+TrailReach TrailReachAt(const TrajectoryRecord& record, int frame,
                         const FrameStyle& style);
 
 // The trail segments from reach `from` to reach `to` (compared runs' first,
@@ -135,16 +158,17 @@ TrailReach TrailReachAt(const TrajectoryRecord& record, int step,
 Scene BuildTrailScene(const Viewport& view, const TrajectoryRecord& record,
                       const TrailReach& from, const TrailReach& to,
                       const FrameStyle& style);
-// What moves in step `step`: compared robots, the plan, the reference pose,
-// the robot and its rings, the collision border and the heads-up text.
+// What moves in frame `frame`: compared robots, the plan, the reference
+// pose, the robot (greyed once its run has ended) and its rings, the
+// collision border and the heads-up text (a row per run when compared).
 Scene BuildMovingScene(const Viewport& view, const World& world,
-                       const TrajectoryRecord& record, int step,
+                       const TrajectoryRecord& record, int frame,
                        const FrameStyle& style);
 // The sample of `record` shown at time t: the last no later than t (the
 // first when all are later).
 int SampleAtTime(const TrajectoryRecord& record, double t_seconds);
 // The height of the strip at the top of the image the heads-up text takes
-// (one row more for the legend of compared runs).
+// (with runs compared: the time, then a row per run).
 double HudHeightPx(const FrameStyle& style);
 // The heads-up text of step `step` alone, labels and values over a light
 // translucent backing, in a scene HudHeightPx tall with a transparent
@@ -154,7 +178,7 @@ Scene BuildHudScene(const World& world, const TrajectoryRecord& record,
 
 // Both layers in one scene.
 Scene BuildFrameScene(const World& world, const TrajectoryRecord& record,
-                      int step, const FrameStyle& style);
+                      int frame, const FrameStyle& style);
 
 }  // namespace safetrack
 

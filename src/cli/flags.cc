@@ -150,7 +150,8 @@ CLI::App* AddRenderCommand(CLI::App* app, RenderCommandFlags* flags) {
       ->add_option("trajectory", flags->trajectory_paths,
                    "The trajectory file or run folder; more than one are "
                    "drawn in one animation on a shared clock, the first's "
-                   "samples giving the frames (at most 7)")
+                   "samples giving the frames and a longer one's adding "
+                   "frames to its end (at most 7)")
       ->required();
   flags->input.AddTo(render);
   flags->scenario.AddTo(render);

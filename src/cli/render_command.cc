@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -107,8 +108,17 @@ int RunRenderCommand(const RenderCommandFlags& flags) {
                      " is the trajectory being drawn; choose another output");
   }
   if (flags.step < 0) {
-    CheckAnimationCost(scenario.render, static_cast<int>(record.samples.size()),
-                       out);
+    // The frames: the first run's samples, then a longer run's later ones.
+    std::size_t frames = record.samples.size();
+    const double end = record.samples.back().t_seconds;
+    for (std::size_t i = 1; i < records.size(); ++i) {
+      std::size_t later = 0;
+      for (const TrajectorySample& s : records[i].samples) {
+        later += s.t_seconds > end;
+      }
+      frames = std::max(frames, record.samples.size() + later);
+    }
+    CheckAnimationCost(scenario.render, static_cast<int>(frames), out);
   }
   // One writer at a time in a run folder or a folder of frames.
   const bool frames = flags.step < 0 && fs::path(out).extension() != ".gif";

@@ -98,7 +98,7 @@ printf 'step,t,x,y,theta,x_ref,y_ref,theta_ref,v,w
 expect_exit 2 "render an empty trajectory" -- "$SAFETRACK" render "$work/empty.csv" --out "$work/never.gif"
 expect_stderr "no rows"
 expect_exit 2 "render a step out of range" -- "$SAFETRACK" render "$work/g/trajectory.csv" --step 99 --out "$work/never.png"
-expect_stderr "--step: expected a step from 0 to 20"
+expect_stderr "--step: expected a frame from 0 to 20"
 expect_exit 2 "render into a folder that is a file" -- "$SAFETRACK" render "$work/g/trajectory.csv" --out "$work/file/x.gif"
 [ -e "$work/never.gif" ] || [ -e "$work/never.png" ] && fail "a failed render left an output file"
 ls -A "$work" | grep -q '\.tmp\.' && fail "a failed render left a temporary file"

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "render/animation/animation.h"
@@ -438,6 +439,129 @@ TEST(AnimationTest, FramesDrawnInTurnEqualFramesDrawnAlone) {
                            << " threads, first at " << fx << "," << fy;
     }
     EXPECT_EQ(sink.previews.back().pixels, sink.frames.back().pixels);
+  }
+}
+
+// A compared run that lasts longer than the main one gets frames of its
+// own: the animation goes on at its sample times to its end, the main run
+// greyed where it stopped, and each run's heads-up row says what it is
+// doing; frames drawn in turn still equal frames drawn alone.
+TEST(AnimationTest, ALongerComparedRunIsDrawnToItsEnd) {
+  const World world = DefaultWorld();
+  TrajectoryRecord main, longer;
+  for (int k = 0; k <= 20; ++k) {
+    TrajectorySample s;
+    s.step = k;
+    s.t_seconds = 0.5 * k;  // to 10 s
+    s.pose = {-1.0 + 0.05 * k, 0.0, 0.0};
+    s.reference = {-1.0 + 0.05 * k, 0.1, 0.0};
+    s.has_control = k < 20;
+    s.control = {0.1, 0.0};
+    main.samples.push_back(s);
+  }
+  for (int k = 0; k <= 30; ++k) {
+    TrajectorySample s;
+    s.step = k;
+    s.t_seconds = 0.6 * k;  // to 18 s
+    s.pose = {0.5, -1.0 + 0.05 * k, 1.5708};
+    s.reference = {NAN, NAN, NAN};
+    longer.samples.push_back(s);
+  }
+  FrameStyle style;
+  style.label = "main";
+  style.compared = {{&longer, "longer", kComparedRunColors[0]}};
+  FitFrameStyleToData(world, main, &style);
+  EXPECT_FALSE(style.compared[0].has_controls);
+  EXPECT_FALSE(style.compared[0].has_reference);
+  // The samples after 10 s: 10.2, 10.8, ... 18.0.
+  ASSERT_EQ(style.later_frame_times.size(), 14u);
+  EXPECT_DOUBLE_EQ(style.later_frame_times.front(), 0.6 * 17);
+  EXPECT_EQ(FrameCount(main, style), 21 + 14);
+  EXPECT_EQ(MainSampleOfFrame(main, 30), 20);
+  EXPECT_DOUBLE_EQ(FrameTime(main, style, 30), 0.6 * 26);
+  EXPECT_DOUBLE_EQ(FrameTime(main, style, 5), 2.5);
+
+  const auto texts = [&](int frame) {
+    std::vector<std::string> out;
+    for (const RecordedCall& call :
+         Calls(BuildFrameScene(world, main, frame, style))) {
+      if (call.kind == RecordedCall::Kind::kText) out.push_back(call.text);
+    }
+    return out;
+  };
+  const auto has = [](const std::vector<std::string>& v, const char* text) {
+    return std::find(v.begin(), v.end(), text) != v.end();
+  };
+  // While both run: a row each with its name; the main run's error, v and
+  // ω; "ended" for neither.
+  const std::vector<std::string> early = texts(4);
+  EXPECT_TRUE(has(early, "main") && has(early, "longer"));
+  EXPECT_TRUE(has(early, "2.0"));    // the time, 0.5 s x 4
+  EXPECT_TRUE(has(early, "0.100"));  // the main run's error
+  EXPECT_TRUE(has(early, "0.10"));   // its v
+  EXPECT_FALSE(has(early, "ended"));
+  // Past the main run's end: its robot greyed, its row "ended", the time
+  // the longer run's.
+  const std::vector<std::string> late = texts(30);
+  EXPECT_TRUE(has(late, "ended"));
+  EXPECT_TRUE(has(late, "15.6"));
+  int greyed = 0;
+  const Scene scene = BuildDynamicScene(world, main, 30, style);
+  const ViewTransform transform(scene.view, style.width_px, style.height_px);
+  const Point tip = transform.ToPixel({0.5, -1.0 + 0.05 * 26 + 0.5});
+  bool longer_at_its_sample = false;
+  for (const RecordedCall& call : Calls(scene)) {
+    if (call.kind != RecordedCall::Kind::kPath || !call.fill) continue;
+    greyed += *call.fill == kEndedRunColor;
+    if (*call.fill == kComparedRunColors[0]) {
+      // The tip is half a metre along the heading (1.5708 rad, not quite
+      // pi / 2): within a thousandth of a pixel of the straight-up tip.
+      longer_at_its_sample = std::abs(call.points[0].x - tip.x) < 1e-3 &&
+                             std::abs(call.points[0].y - tip.y) < 1e-3;
+    }
+  }
+  EXPECT_EQ(greyed, 1);
+  EXPECT_TRUE(longer_at_its_sample);
+
+  AnimationOptions options;
+  options.threads = 2;
+  options.stride = 4;
+  KeepingSink sink(3);
+  RenderAnimation(world, main, style, options, &sink);
+  const std::vector<int> frames = AnimationSteps(35, 4);
+  ASSERT_EQ(sink.frames.size(), frames.size());
+  for (std::size_t i = 0; i < frames.size(); ++i) {
+    EXPECT_EQ(RenderFrame(world, main, frames[i], style).pixels,
+              sink.frames[i].pixels)
+        << "frame " << frames[i];
+  }
+}
+
+// Narrow images drop the v and ω columns of the runs' rows before their
+// text gets too small to read.
+TEST(FrameSceneTest, NarrowImagesKeepTheRunRowsLegible) {
+  const World world = DefaultWorld();
+  const TrajectoryRecord main = TwoStepRecord({0.0, 0.0, 0.0});
+  const TrajectoryRecord other = TwoStepRecord({0.5, 0.5, 0.0});
+  for (int width : {800, 300}) {
+    FrameStyle style;
+    style.width_px = style.height_px = width;
+    style.font_size_px = std::min(14.0, width / 32.0);
+    style.label = "a rather long name";
+    style.compared = {{&other, "other", kComparedRunColors[0]}};
+    FitFrameStyleToData(world, main, &style);
+    EXPECT_EQ(style.run_row_controls, width == 800);
+    // Every text of the rows ends inside the image.
+    const TextMetrics metrics;
+    for (const RecordedCall& call :
+         Calls(BuildFrameScene(world, main, 1, style))) {
+      if (call.kind != RecordedCall::Kind::kText ||
+          call.anchor != TextAnchor::kTopLeft) {
+        continue;
+      }
+      EXPECT_LE(call.points[0].x + metrics.WidthPx(call.text, call.size), width)
+          << call.text << " at width " << width;
+    }
   }
 }
 
