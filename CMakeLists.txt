@@ -170,6 +170,7 @@ add_library(safetrack_render STATIC
   render/codec/palette.cc
   render/codec/png_io.cc
   render/animation/animation.cc
+  render/animation/grid_animation.cc
   render/animation/animation_output.cc
   render/animation/frame_pipeline.cc
   render/animation/frame_scene.cc

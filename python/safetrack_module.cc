@@ -248,8 +248,13 @@ PyRun RunFromArrays(const Scenario& scenario, bool scenario_given,
                     const std::optional<py::array_t<double>>& times) {
   PyRun run{scenario, {}, {}, ImportedRunInfo{}};
   if (!scenario_given) run.scenario.world = World::None();
-  run.content = {references.has_value(), controls.has_value(), false, false,
-                 false, scenario_given, false};
+  run.content = {references.has_value(),
+                 controls.has_value(),
+                 false,
+                 false,
+                 false,
+                 scenario_given,
+                 false};
   std::vector<TrajectorySample>& samples = run.outcome.record.samples;
   const py::ssize_t rows = states.shape(0);
   const bool headings = states.shape(1) == 3;
@@ -344,8 +349,8 @@ class PyEnv {
   }
 
   PyRun Record() {
-    PyRun run{scenario_, {Started().record(), {}}, UsersController(),
-              std::nullopt};
+    PyRun run{
+        scenario_, {Started().record(), {}}, UsersController(), std::nullopt};
     run.scenario.seed = seed_;
     run.outcome.metrics =
         MeasureRun(run.scenario, run.outcome.record, "python");
@@ -427,13 +432,20 @@ const View3d* ModuleView3d() {
 // scenario with the caller's overrides) and, when `size` is not empty, its
 // "WxH": a GIF, a folder of frames, or the one frame of `step` (>= 0).
 // `compared` runs are drawn in the same frames, named by `labels` (the
-// main run's first) in a legend.
+// main run's first), overlaid or in a grid of panels (`layout`).
 std::vector<std::string> RenderRun(const PyRun& run, const Scenario& settings,
                                    const std::string& path, int step,
                                    const std::string& size,
                                    const std::vector<const PyRun*>& compared,
-                                   const std::vector<std::string>& labels) {
+                                   const std::vector<std::string>& labels,
+                                   const std::string& layout) {
   AnimationRequest request;
+  const std::optional<RunLayout> chosen = ValueOf(kRunLayoutNames, layout);
+  if (!chosen) {
+    throw InputError("layout: expected overlay or grid, found '" + layout +
+                     "'");
+  }
+  request.layout = *chosen;
   request.record = &run.outcome.record;
   request.world = &settings.world;
   request.settings = settings.render;
@@ -790,30 +802,28 @@ PYBIND11_MODULE(_safetrack, m) {
     run.outcome = RunScenario(scenario, measure_time);
     return run;
   });
-  m.def("simulate_callable", [](const Scenario& scenario, py::function function,
-                                bool measure_time) {
-    return PyRun{scenario,
-                 SimulateWithPython(scenario, std::move(function),
-                                    measure_time),
-                 UsersController(), std::nullopt};
-  });
+  m.def("simulate_callable",
+        [](const Scenario& scenario, py::function function, bool measure_time) {
+          return PyRun{
+              scenario,
+              SimulateWithPython(scenario, std::move(function), measure_time),
+              UsersController(), std::nullopt};
+        });
 
   using DoubleArray =
       py::array_t<double, py::array::c_style | py::array::forcecast>;
   m.def("load_run", &LoadRun);
-  m.def("run_from_arrays",
-        [](const Scenario& scenario, bool scenario_given,
-           const DoubleArray& states,
-           const std::optional<DoubleArray>& references,
-           const std::optional<DoubleArray>& controls,
-           const std::optional<DoubleArray>& times) {
-          auto plain = [](const std::optional<DoubleArray>& a) {
-            return a ? std::optional<py::array_t<double>>(*a) : std::nullopt;
-          };
-          return RunFromArrays(scenario, scenario_given, states,
-                               plain(references), plain(controls),
-                               plain(times));
-        });
+  m.def("run_from_arrays", [](const Scenario& scenario, bool scenario_given,
+                              const DoubleArray& states,
+                              const std::optional<DoubleArray>& references,
+                              const std::optional<DoubleArray>& controls,
+                              const std::optional<DoubleArray>& times) {
+    auto plain = [](const std::optional<DoubleArray>& a) {
+      return a ? std::optional<py::array_t<double>>(*a) : std::nullopt;
+    };
+    return RunFromArrays(scenario, scenario_given, states, plain(references),
+                         plain(controls), plain(times));
+  });
   m.def("random_free_starts", [](const Scenario& scenario, int count,
                                  std::uint64_t seed, double min_clearance) {
     const std::vector<Pose> starts =
@@ -943,14 +953,16 @@ PYBIND11_MODULE(_safetrack, m) {
       return PyRun{scenario,
                    SimulateGpi(scenario, policy->problem, *policy->solution,
                                measure_time),
-                   {}, std::nullopt};
+                   {},
+                   std::nullopt};
     }
     const GpiProblem problem = MakeScenarioGpiProblem(scenario);
-    return PyRun{scenario,
-                 SimulateGpi(scenario, problem,
-                             *ScenarioGpiSolution(scenario, problem),
-                             measure_time),
-                 {}, std::nullopt};
+    return PyRun{
+        scenario,
+        SimulateGpi(scenario, problem, *ScenarioGpiSolution(scenario, problem),
+                    measure_time),
+        {},
+        std::nullopt};
   });
   m.def("write_figures", &WriteFigures);
   m.def("write_report", &WriteRunsReport);

@@ -264,10 +264,12 @@ class Run:
 
     def _render(self, settings: Scenario, out: PathLike, step: Optional[int],
                 size: Optional[str], compared: Sequence["Run"],
-                labels: Sequence[str]) -> Sequence[str]:
+                labels: Sequence[str],
+                layout: str = "overlay") -> Sequence[str]:
         return self._run.render(settings._scenario, os.fspath(out),
                                 -1 if step is None else int(step), size or "",
-                                [r._run for r in compared], list(labels))
+                                [r._run for r in compared], list(labels),
+                                layout)
 
     def __repr__(self) -> str:
         return f"Run(steps={len(self.controls)}, controller={self.metrics['controller']!r})"
@@ -359,7 +361,8 @@ def render(runs: Any, out: PathLike, *, labels: Optional[Sequence[str]] = None,
            size: Optional[str] = None, fps: Optional[float] = None,
            stride: Optional[int] = None, view: Optional[str] = None,
            world: Optional[Scenario] = None,
-           show: Optional[Mapping[str, bool]] = None) -> Sequence[str]:
+           show: Optional[Mapping[str, bool]] = None,
+           layout: str = "overlay") -> Sequence[str]:
     """Draws one run or several in the same frames, as ``safetrack render``
     draws a run.
 
@@ -367,10 +370,13 @@ def render(runs: Any, out: PathLike, *, labels: Optional[Sequence[str]] = None,
     ``controls``, ``times`` and ``scenario`` as in ``Run.from_arrays``), or
     a list of Runs or a dict of them by label (up to 7; the first is the
     main run: its reference, plan and heads-up values are drawn and the
-    frames follow its times; each other run's trail and robot in its own
-    colour at its last sample no later, all named in a legend; ``labels``
-    names a list's runs, by default their controllers). The other options
-    are ``Run.render``'s; ``world`` defaults to the main run's scenario.
+    frames follow its times, then a longer run's to its end; each other
+    run's trail and robot in its own colour at its last sample no later,
+    each with a heads-up row of its own; ``labels`` names a list's runs, by
+    default their controllers). ``layout`` is ``"overlay"`` (one view) or
+    ``"grid"`` (a panel per run on the same axes), as ``--layout``. The
+    other options are ``Run.render``'s; ``world`` defaults to the main
+    run's scenario.
     """
     if not isinstance(runs, (Run, Mapping, list, tuple)) or (
             isinstance(runs, (list, tuple)) and runs
@@ -383,7 +389,7 @@ def render(runs: Any, out: PathLike, *, labels: Optional[Sequence[str]] = None,
                                 view, show)
     if len(runs) == 1:
         return main._render(settings, out, step, size, [], [])
-    return main._render(settings, out, step, size, runs[1:], labels)
+    return main._render(settings, out, step, size, runs[1:], labels, layout)
 
 
 def simulate(scenario: Optional[Scenario] = None,

@@ -56,6 +56,8 @@ class FrameDrawer final : public StepDrawer {
   TrailReach trail_reach_;                  // of trail_layer_
 };
 
+}  // namespace
+
 std::vector<Color> KeyColors(const FrameStyle& style) {
   std::vector<Color> colors = {
       style.background,     style.grid,     style.wall,     style.tick_text,
@@ -65,7 +67,11 @@ std::vector<Color> KeyColors(const FrameStyle& style) {
   return colors;
 }
 
-}  // namespace
+std::unique_ptr<StepDrawer> MakeFrameDrawer(const World& world,
+                                            const TrajectoryRecord& record,
+                                            const FrameStyle& style) {
+  return std::make_unique<FrameDrawer>(world, record, style);
+}
 
 FrameSetup MakeFrameSetup(const FrameStyle& style,
                           const AnimationOptions& options, int frame_count) {
@@ -110,10 +116,7 @@ void RenderAnimation(const World& world, const TrajectoryRecord& record,
           : static_cast<int>(std::thread::hardware_concurrency());
   pipeline.progress = options.progress;
   DrawIntoSink(
-      steps, setup,
-      [&]() -> std::unique_ptr<StepDrawer> {
-        return std::make_unique<FrameDrawer>(world, record, style);
-      },
+      steps, setup, [&]() { return MakeFrameDrawer(world, record, style); },
       pipeline, sink);
 }
 

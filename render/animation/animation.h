@@ -6,8 +6,10 @@
 #ifndef SAFETRACK_RENDER_ANIMATION_ANIMATION_H_
 #define SAFETRACK_RENDER_ANIMATION_ANIMATION_H_
 
+#include <memory>
 #include <vector>
 
+#include "render/animation/frame_pipeline.h"
 #include "render/animation/frame_scene.h"
 #include "render/animation/frame_sink.h"
 #include "render/canvas/image.h"
@@ -32,6 +34,15 @@ std::vector<int> AnimationSteps(int sample_count, int stride);
 // colours, which each frame loop adds).
 FrameSetup MakeFrameSetup(const FrameStyle& style,
                           const AnimationOptions& options, int frame_count);
+
+// The colours a frame of `style` is drawn with, for sinks that keep them.
+std::vector<Color> KeyColors(const FrameStyle& style);
+
+// A drawer of `record`'s frames that keeps its static layer and extends
+// its trails frame by frame (the references must outlive it).
+std::unique_ptr<StepDrawer> MakeFrameDrawer(const World& world,
+                                            const TrajectoryRecord& record,
+                                            const FrameStyle& style);
 
 // Draws one complete frame (both layers).
 ImageRgba RenderFrame(const World& world, const TrajectoryRecord& record,

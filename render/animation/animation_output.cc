@@ -4,6 +4,7 @@
 #include "render/animation/animation.h"
 #include "render/animation/frame_scene.h"
 #include "render/animation/frame_sink.h"
+#include "render/animation/grid_animation.h"
 #include "render/codec/png_io.h"
 #include "src/base/files.h"
 #include "src/base/input_error.h"
@@ -49,6 +50,23 @@ FrameStyle RequestStyle(const AnimationRequest& request) {
   return style;
 }
 
+bool IsGrid(const AnimationRequest& request) {
+  return request.layout == RunLayout::kGrid && !request.compared.empty();
+}
+
+// The panels of a grid request: the main run in the frame's trail colour,
+// the others in theirs.
+GridLayout RequestGrid(const AnimationRequest& request) {
+  const FrameStyle style = MakeFrameStyle(request.settings, request.margin_m);
+  std::vector<GridRun> runs = {{request.record, request.label, style.trail}};
+  for (std::size_t i = 0; i < request.compared.size(); ++i) {
+    runs.push_back({request.compared[i].record, request.compared[i].label,
+                    kComparedRunColors[i]});
+  }
+  return GridLayout(*request.world, std::move(runs), request.settings,
+                    request.margin_m);
+}
+
 }  // namespace
 
 std::vector<std::string> WriteAnimation(const AnimationRequest& request,
@@ -67,6 +85,9 @@ std::vector<std::string> WriteAnimation(const AnimationRequest& request,
     request.view3d->RenderAnimation(*request.world, *request.record,
                                     RequestStyle(request), request.settings,
                                     options, sink.get());
+  } else if (IsGrid(request)) {
+    RenderGridAnimation(*request.world, RequestGrid(request), options,
+                        sink.get());
   } else {
     RenderAnimation(*request.world, *request.record, RequestStyle(request),
                     options, sink.get());
@@ -82,6 +103,10 @@ std::string RenderFramePng(const AnimationRequest& request, int step) {
   if (step < 0 || step > last) {
     throw InputError("--step: expected a frame from 0 to " +
                      std::to_string(last) + ", found " + std::to_string(step));
+  }
+  if (IsGrid(request)) {
+    return EncodePng(
+        RenderGridFrame(*request.world, RequestGrid(request), step));
   }
   if (request.settings.view == RenderView::k3d) {
     return EncodePng(request.view3d->RenderFrame(

@@ -9,11 +9,18 @@
 #include <vector>
 
 #include "render/animation/view3d.h"
+#include "src/base/name_table.h"
 #include "src/model/world.h"
 #include "src/scenario/render_settings.h"
 #include "src/sim/trajectory.h"
 
 namespace safetrack {
+
+// How several runs share the image: overlaid in one view, or a grid of
+// panels, one per run, on the same axes.
+enum class RunLayout { kOverlay, kGrid };
+inline constexpr NameTable<RunLayout, 2> kRunLayoutNames{
+    {{RunLayout::kOverlay, "overlay"}, {RunLayout::kGrid, "grid"}}};
 
 struct LabeledRecord {
   const TrajectoryRecord* record = nullptr;  // not owned
@@ -37,6 +44,7 @@ struct AnimationRequest {
   // of `record`. The frames follow `record`'s samples.
   std::vector<LabeledRecord> compared;
   std::string label;
+  RunLayout layout = RunLayout::kOverlay;  // with runs compared
 };
 
 // Writes the animation: a GIF for a `.gif` path, else a folder of PNG frames.

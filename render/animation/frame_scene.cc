@@ -121,6 +121,7 @@ DataBounds BoundsOfData(const TrajectoryRecord& record,
   };
   include_run(record);
   for (const ComparedRun& run : style.compared) include_run(*run.record);
+  for (const TrajectoryRecord* run : style.framed) include_run(*run);
   if (!(x_lo <= x_hi)) x_lo = x_hi = y_lo = y_hi = 0.0;
   return {x_lo, x_hi, y_lo, y_hi};
 }
@@ -235,9 +236,12 @@ constexpr HudField kHudFields[] = {
 constexpr double kHudLeftPx = 10.0;
 constexpr double kHudTopPx = 8.0;
 
+// The rows of text above the heads-up rows: a title, when there is one.
+int TitleRows(const FrameStyle& style) { return style.title.empty() ? 0 : 1; }
+
 Point HudPoint(const FrameStyle& style, int row, double em) {
   return {kHudLeftPx + em * style.font_size_px,
-          kHudTopPx + row * style.font_size_px * 1.35};
+          kHudTopPx + (row + TitleRows(style)) * style.font_size_px * 1.35};
 }
 
 // With runs compared, the heads-up text is the shared time, then a row per
@@ -320,7 +324,7 @@ std::vector<PlacedColumn> PlaceRunColumns(const std::vector<RunRow>& rows,
 }
 
 double RunRowTop(const FrameStyle& style, int row) {
-  return kHudTopPx + 1.35 * style.font_size_px +
+  return kHudTopPx + (1 + TitleRows(style)) * 1.35 * style.font_size_px +
          row * 1.35 * style.run_row_font_px;
 }
 
@@ -448,6 +452,14 @@ bool HudFieldInFirstRows(const HudField& field, const FrameStyle& style) {
 
 void AddHudLabels(const TrajectoryRecord& record, const FrameStyle& style,
                   Scene* scene) {
+  if (!style.title.empty()) {
+    scene->items.push_back(TextItem{{style.width_px / 2.0, kHudTopPx},
+                                    style.title,
+                                    style.font_size_px,
+                                    style.trail,
+                                    TextAnchor::kTopCenter,
+                                    Space::kScreen});
+  }
   if (!style.compared.empty()) AddRunHudLabels(record, style, scene);
   const double unit_gap_em = 0.3;
   for (const HudField& field : kHudFields) {
@@ -692,6 +704,7 @@ Viewport FrameViewport(const World& world, const TrajectoryRecord& record,
   };
   include(record);
   for (const ComparedRun& run : style.compared) include(*run.record);
+  for (const TrajectoryRecord* run : style.framed) include(*run);
   view.x_min -= kSidePaddingM;
   view.x_max += kSidePaddingM;
   view.y_min -= kSidePaddingM;
@@ -926,7 +939,7 @@ Scene BuildMovingScene(const Viewport& view, const World& world,
 
 double HudHeightPx(const FrameStyle& style) {
   if (style.compared.empty()) {
-    return kHudTopPx + 2.35 * 1.35 * style.font_size_px;
+    return kHudTopPx + (2.35 + TitleRows(style)) * 1.35 * style.font_size_px;
   }
   const int rows = 1 + static_cast<int>(style.compared.size());
   return RunRowTop(style, rows) + 0.35 * 1.35 * style.run_row_font_px;

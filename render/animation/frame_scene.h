@@ -88,6 +88,11 @@ struct FrameStyle {
   // the compared run that ends last, when it ends after the main one, so
   // that every run is seen to its end (FitFrameStyleToData).
   std::vector<double> later_frame_times;
+  // Records the view must hold besides the run's own, not drawn: the panels
+  // of a grid share their axes.
+  std::vector<const TrajectoryRecord*> framed;
+  // A name above the heads-up text (a grid panel's run), empty for none.
+  std::string title;
   // Runs compared have a heads-up row each: its font size (the rows fit
   // the image's width) and the width of the names' column in that font.
   double run_row_font_px = 14.0;

@@ -76,7 +76,7 @@ class FrameDrawer3d final : public StepDrawer {
   ImageRgba hud_;
 };
 
-std::vector<Color> KeyColors(const FrameStyle& style) {
+std::vector<Color> View3dKeyColors(const FrameStyle& style) {
   return {style.background, style.trail, style.plan, style.reference_pose,
           style.collision};
 }
@@ -112,7 +112,7 @@ void RenderAnimation3d(const World& world, const TrajectoryRecord& record,
       AnimationSteps(static_cast<int>(record.samples.size()), options.stride);
   FrameSetup setup =
       MakeFrameSetup(style, options, static_cast<int>(steps.size()));
-  setup.key_colors = KeyColors(style);
+  setup.key_colors = View3dKeyColors(style);
   // One drawing thread: an OpenGL context belongs to the thread that made
   // it, and llvmpipe spreads each frame over the cores itself.
   PipelineOptions pipeline;

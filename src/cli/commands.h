@@ -98,6 +98,7 @@ struct RenderCommandFlags {
   // compared with it in the same frames.
   std::vector<std::string> trajectory_paths;
   TrajectoryInputFlags input;
+  std::string layout = "overlay";  // --layout: overlay or grid
   ScenarioFlags scenario;
   RenderFlags render;
   ViewFlags view;

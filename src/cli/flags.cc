@@ -5,6 +5,7 @@
 #include <cmath>
 #include <string>
 
+#include "render/animation/animation_output.h"
 #include "src/cli/commands.h"
 #include "src/sim/trajectory_import.h"
 #include "src/sweep/sweep_plan.h"
@@ -154,6 +155,11 @@ CLI::App* AddRenderCommand(CLI::App* app, RenderCommandFlags* flags) {
                    "frames to its end (at most 7)")
       ->required();
   flags->input.AddTo(render);
+  render
+      ->add_option("--layout", flags->layout,
+                   "Several trajectories: overlay (one view, the default) or "
+                   "grid (a panel each, on the same axes)")
+      ->check(CLI::IsMember(NamesOf(kRunLayoutNames)));
   flags->scenario.AddTo(render);
   render->add_option("--out", flags->out,
                      "FILE.gif, a folder for PNG frames, or FILE.png with "

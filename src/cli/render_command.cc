@@ -90,6 +90,7 @@ int RunRenderCommand(const RenderCommandFlags& flags) {
       request.compared.push_back({&records[i], labels[i]});
     }
   }
+  request.layout = *ValueOf(kRunLayoutNames, flags.layout);
   request.settings = scenario.render;
   request.margin_m = DrawnMargin(scenario);
   request.progress = !flags.quiet;

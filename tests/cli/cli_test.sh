@@ -215,4 +215,17 @@ expect_exit 2 "a polygon that is not simple" -- "$SAFETRACK" render "$work/insid
   --out "$work/never.gif"
 expect_stderr "bowtie.toml:2:11: obstacle[1].polygon: edges 1 and 3 cross (a polygon must be simple)"
 
+# A grid: a panel per run on the same axes, its frames on one clock that a
+# longer run extends past the first one's end.
+expect_exit 0 "a grid of three runs" -- "$SAFETRACK" render "$work/e" "$work/polyp" "$work/foreign/ellipse.csv" \
+  --layout grid --size 300x300 --out "$work/grid.gif" -q
+head -c 6 "$work/grid.gif" | grep -q GIF89a || fail "--layout grid wrote no GIF"
+expect_exit 0 "a grid frame past the first run's end" -- "$SAFETRACK" render "$work/e" "$work/polyp" \
+  --layout grid --size 300x300 --step 40 --out "$work/grid40.png" -q
+expect_exit 0 "the overlay of the same frame" -- "$SAFETRACK" render "$work/e" "$work/polyp" \
+  --size 300x300 --step 40 --out "$work/overlay40.png" -q
+cmp -s "$work/grid40.png" "$work/overlay40.png" && fail "--layout grid drew the overlay"
+expect_exit 2 "an unknown layout" -- "$SAFETRACK" render "$work/e" "$work/polyp" --layout mosaic --out "$work/never.gif"
+expect_stderr "--layout: mosaic not in {overlay,grid}"
+
 finish cli_test

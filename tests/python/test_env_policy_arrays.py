@@ -267,6 +267,20 @@ def test_several_runs_in_one_animation(tmp_path):
     with pytest.raises(ValueError, match="at most 7 runs"):
         safetrack.render([cec] * 8, tmp_path / "x.gif")
     assert not (tmp_path / "x.gif").exists()
+    # A panel each, as --layout grid draws them: the same bytes.
+    safetrack.render({"CEC": cec, "P": p}, tmp_path / "grid.png", step=10,
+                     size="300x300", layout="grid")
+    assert (tmp_path / "grid.png").read_bytes() != \
+        (tmp_path / "two.png").read_bytes()
+    cec.save(tmp_path / "cec")
+    p.save(tmp_path / "p")
+    cli("render", tmp_path / "cec", tmp_path / "p", "--label", "CEC",
+        "--label", "P", "--layout", "grid", "--step", "10", "--size",
+        "300x300", "--out", tmp_path / "grid_cli.png")
+    assert (tmp_path / "grid.png").read_bytes() == \
+        (tmp_path / "grid_cli.png").read_bytes()
+    with pytest.raises(ValueError, match="layout: expected overlay or grid"):
+        safetrack.render([cec, p], tmp_path / "x.gif", layout="mosaic")
 
 
 def test_figures_and_reports_are_the_cli_s(tmp_path):

@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "render/animation/animation.h"
+#include "render/animation/grid_animation.h"
 #include "render/canvas/arena_grid.h"
 #include "render/canvas/recording_renderer.h"
 #include "render/text/text_metrics.h"
@@ -561,6 +562,92 @@ TEST(FrameSceneTest, NarrowImagesKeepTheRunRowsLegible) {
       }
       EXPECT_LE(call.points[0].x + metrics.WidthPx(call.text, call.size), width)
           << call.text << " at width " << width;
+    }
+  }
+}
+
+// A grid: a panel per run in ceil(sqrt(n)) columns, on the same axes and
+// one clock, each panel exactly its run's frame alone; frames drawn in turn
+// on several threads equal frames drawn alone.
+TEST(GridAnimationTest, PanelsAreEachRunsFrameOnSharedAxes) {
+  const World world = DefaultWorld();
+  TrajectoryRecord a, b, c;
+  for (int k = 0; k <= 30; ++k) {
+    TrajectorySample s;
+    s.step = k;
+    s.t_seconds = 0.5 * k;
+    s.pose = {-2.0 + 0.1 * k, 0.5, 0.0};
+    s.reference = s.pose;
+    a.samples.push_back(s);
+    if (k <= 20) {  // ends at 10 s
+      s.pose = {0.5, -2.0 + 0.1 * k, 1.5708};
+      b.samples.push_back(s);
+    }
+    s.t_seconds = 0.8 * k;                  // to 24 s, beyond the others
+    s.pose = {4.0 - 0.1 * k, 4.0, 3.1416};  // leaves the arena
+    c.samples.push_back(s);
+  }
+  RenderSettings settings;
+  settings.width_px = 400;
+  settings.height_px = 300;
+  const GridLayout layout(world,
+                          {{&a, "a", Color{255, 127, 14, 255}},
+                           {&b, "b", kComparedRunColors[0]},
+                           {&c, "c", kComparedRunColors[1]}},
+                          settings, 0.0);
+  EXPECT_EQ(layout.columns(), 2);
+  EXPECT_EQ(layout.rows(), 2);
+  EXPECT_EQ(layout.panel_width_px(), 200);
+  EXPECT_EQ(layout.panel_height_px(), 150);
+  // The clock: a's 31 samples, then c's later ones (15.2 s ... 24 s).
+  EXPECT_EQ(layout.frame_count(), 31 + 12);
+  // Past its end b stays at its last sample, greyed.
+  EXPECT_EQ(layout.PanelFrame(1, 10), 10);
+  EXPECT_GT(layout.PanelFrame(1, 25), static_cast<int>(b.samples.size()) - 1);
+  EXPECT_EQ(MainSampleOfFrame(b, layout.PanelFrame(1, 25)), 20);
+  // c at a's time 2.5 s: its sample at 2.4 s.
+  EXPECT_EQ(layout.PanelFrame(2, 5), 3);
+  // The same axes in every panel, holding every run (c leaves the arena).
+  const std::vector<const TrajectoryRecord*> records = {&a, &b, &c};
+  const Viewport first = FrameViewport(world, a, layout.panel_style(0));
+  EXPECT_GT(first.x_max, 4.0);
+  for (int i = 1; i < 3; ++i) {
+    const Viewport view =
+        FrameViewport(world, *records[i], layout.panel_style(i));
+    EXPECT_DOUBLE_EQ(view.x_min, first.x_min);
+    EXPECT_DOUBLE_EQ(view.x_max, first.x_max);
+    EXPECT_DOUBLE_EQ(view.y_max, first.y_max);
+  }
+  // Each panel is its run's frame alone (but for the separating lines).
+  const int frame = 36;
+  const ImageRgba grid = RenderGridFrame(world, layout, frame);
+  ASSERT_EQ(grid.width, 400);
+  for (int i = 0; i < 3; ++i) {
+    const ImageRgba alone = RenderFrame(
+        world, *records[i], layout.PanelFrame(i, frame), layout.panel_style(i));
+    const int x0 = (i % 2) * 200, y0 = (i / 2) * 150;
+    int differ = 0;
+    for (int y = 0; y < 149; ++y) {
+      for (int x = 0; x < 199; ++x) {
+        differ += alone.At(x, y) != grid.At(x0 + x, y0 + y);
+      }
+    }
+    EXPECT_EQ(differ, 0) << "panel " << i;
+  }
+  // The fourth cell is empty.
+  EXPECT_EQ(grid.At(300, 220), layout.panel_style(0).background);
+  for (int threads : {1, 2}) {
+    AnimationOptions options;
+    options.threads = threads;
+    options.stride = 5;
+    KeepingSink sink(2);
+    RenderGridAnimation(world, layout, options, &sink);
+    const std::vector<int> frames = AnimationSteps(layout.frame_count(), 5);
+    ASSERT_EQ(sink.frames.size(), frames.size());
+    for (std::size_t i = 0; i < frames.size(); ++i) {
+      EXPECT_EQ(RenderGridFrame(world, layout, frames[i]).pixels,
+                sink.frames[i].pixels)
+          << "frame " << frames[i] << " on " << threads << " threads";
     }
   }
 }
