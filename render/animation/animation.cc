@@ -1,6 +1,7 @@
 #include "render/animation/animation.h"
 
 #include <algorithm>
+#include <cmath>
 #include <memory>
 #include <thread>
 
@@ -85,6 +86,36 @@ FrameSetup MakeFrameSetup(const FrameStyle& style,
   return setup;
 }
 
+std::vector<int> FrameEndsCs(const std::vector<double>& times,
+                             const std::vector<int>& frames, int stride,
+                             double fps) {
+  if (times.size() < 3 || frames.empty()) return {};
+  std::vector<double> gaps;
+  for (std::size_t k = 0; k + 1 < times.size(); ++k) {
+    gaps.push_back(times[k + 1] - times[k]);
+  }
+  const double first = gaps.front();
+  const bool even = std::all_of(gaps.begin(), gaps.end(), [&](double gap) {
+    return std::abs(gap - first) <= 1e-9 * std::abs(first);
+  });
+  if (even) return {};
+  std::sort(gaps.begin(), gaps.end());
+  const double median = gaps[gaps.size() / 2];
+  if (!(median > 0)) return {};  // most samples share their times
+  const double frame_seconds = median * std::max(stride, 1);
+  std::vector<int> ends;
+  const double start = times[frames.front()];
+  for (std::size_t i = 0; i < frames.size(); ++i) {
+    const double end = i + 1 < frames.size()
+                           ? times[frames[i + 1]] - start
+                           : times[frames.back()] - start + frame_seconds;
+    int cs = static_cast<int>(std::lround(100.0 * end / (frame_seconds * fps)));
+    if (!ends.empty()) cs = std::max(cs, ends.back() + 1);
+    ends.push_back(std::max(cs, 1));
+  }
+  return ends;
+}
+
 std::vector<int> AnimationSteps(int sample_count, int stride) {
   std::vector<int> steps;
   if (sample_count <= 0) return steps;
@@ -109,6 +140,11 @@ void RenderAnimation(const World& world, const TrajectoryRecord& record,
   FrameSetup setup =
       MakeFrameSetup(style, options, static_cast<int>(steps.size()));
   setup.key_colors = KeyColors(style);
+  std::vector<double> times;
+  for (int frame = 0; frame < FrameCount(record, style); ++frame) {
+    times.push_back(FrameTime(record, style, frame));
+  }
+  setup.frame_ends_cs = FrameEndsCs(times, steps, options.stride, options.fps);
   PipelineOptions pipeline;
   pipeline.workers =
       options.threads > 0

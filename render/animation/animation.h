@@ -30,6 +30,18 @@ struct AnimationOptions {
 // The steps that become frames.
 std::vector<int> AnimationSteps(int sample_count, int stride);
 
+// The frames' end times for a sink when the clock (`times`, one per frame
+// of FrameCount, before the stride) is not evenly spaced: frame i of
+// `frames` lasts (times[frames[i + 1]] - times[frames[i]]) / (d fps) s,
+// d the median spacing of the clock times the stride, so that the
+// animation shows the data's own timing at the pace of evenly spaced data;
+// the last frame lasts d / (d fps). Each frame lasts at least 1 cs. Empty
+// when the times are evenly spaced (to a billionth of their spacing): each
+// frame then lasts 1 / fps.
+std::vector<int> FrameEndsCs(const std::vector<double>& times,
+                             const std::vector<int>& frames, int stride,
+                             double fps);
+
 // What a sink is told before the first frame (without previews and key
 // colours, which each frame loop adds).
 FrameSetup MakeFrameSetup(const FrameStyle& style,

@@ -23,6 +23,10 @@ struct FrameSetup {
   bool dither = false;  // ordered dithering where a sink quantizes colours
   // The colours the scene is drawn with, for sinks that keep them exact.
   std::vector<Color> key_colors;
+  // When the data's samples are not evenly spaced in time: the time, in
+  // centiseconds from the start, at which each frame ends (FrameEndsCs);
+  // empty when they are, and each frame lasts 1 / fps.
+  std::vector<int> frame_ends_cs;
 };
 
 class FrameSink {

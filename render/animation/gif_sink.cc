@@ -49,6 +49,10 @@ GifSink::~GifSink() {
 }
 
 int GifSink::DelayOfFrame(int frame) const {
+  if (!setup_.frame_ends_cs.empty()) {
+    return setup_.frame_ends_cs[frame] -
+           (frame > 0 ? setup_.frame_ends_cs[frame - 1] : 0);
+  }
   return static_cast<int>(std::lround(100.0 * (frame + 1) / setup_.fps) -
                           std::lround(100.0 * frame / setup_.fps));
 }
@@ -62,6 +66,7 @@ void GifSink::Setup(const FrameSetup& setup) {
   setup_.fps = setup.fps;
   setup_.loop_count = setup.loop_count;
   setup_.dither = setup.dither;
+  setup_.frame_ends_cs = setup.frame_ends_cs;
   std::vector<Rgb> exact;
   for (const Color& color : setup.key_colors) {
     if (color.a == 255) exact.push_back(PackRgb(color.r, color.g, color.b));

@@ -3,8 +3,9 @@
 // only the rectangle that changed since the previous one, with unchanged
 // pixels inside it transparent, and identical frames merge into one longer
 // frame. Delays are whole centiseconds that add up to the true duration
-// (frame i ends at round(100 (i + 1) / fps) cs). Output is deterministic and
-// appears under its name only when Finish() succeeds.
+// (frame i ends at round(100 (i + 1) / fps) cs, or where the setup's
+// frame_ends_cs says for samples unevenly spaced in time). Output is
+// deterministic and appears under its name only when Finish() succeeds.
 #ifndef SAFETRACK_RENDER_ANIMATION_GIF_SINK_H_
 #define SAFETRACK_RENDER_ANIMATION_GIF_SINK_H_
 

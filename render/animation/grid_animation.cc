@@ -98,7 +98,7 @@ GridLayout::GridLayout(const World& world, std::vector<GridRun> runs,
   }
   FitFrameStyleToData(world, *runs_[0].record, &clock);
   frame_count_ = FrameCount(*runs_[0].record, clock);
-  std::vector<double> times;
+  std::vector<double>& times = times_;
   for (int frame = 0; frame < frame_count_; ++frame) {
     times.push_back(FrameTime(*runs_[0].record, clock, frame));
   }
@@ -161,6 +161,8 @@ void RenderGridAnimation(const World& world, const GridLayout& layout,
   FrameSetup setup =
       MakeFrameSetup(size, options, static_cast<int>(frames.size()));
   setup.key_colors = layout.KeyColors();
+  setup.frame_ends_cs =
+      FrameEndsCs(layout.frame_times(), frames, options.stride, options.fps);
   PipelineOptions pipeline;
   pipeline.workers =
       options.threads > 0

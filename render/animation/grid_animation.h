@@ -46,6 +46,8 @@ class GridLayout {
   int PanelFrame(int panel, int frame) const {
     return panel_frames_[panel][frame];
   }
+  // The clock: each frame's time.
+  const std::vector<double>& frame_times() const { return times_; }
   // Every colour the panels are drawn with.
   std::vector<Color> KeyColors() const;
 
@@ -53,6 +55,7 @@ class GridLayout {
   std::vector<GridRun> runs_;
   std::vector<FrameStyle> styles_;
   std::vector<std::vector<int>> panel_frames_;
+  std::vector<double> times_;
   int frame_count_ = 0;
   int columns_ = 1;
   int rows_ = 1;

@@ -74,6 +74,32 @@ TEST(GifSinkTest, FramesDelaysAndLoopReadBack) {
   fs::remove(path);
 }
 
+// Samples unevenly spaced in time keep their timing: at the pace of the
+// median spacing (0.5 s a frame at 10 fps: 10 cs), a gap of 2 s shows for
+// 40 cs; evenly spaced samples are untouched.
+TEST(GifSinkTest, UnevenTimesKeepTheirTiming) {
+  TestRun run = SmallRun(20);
+  for (int k = 11; k <= 20; ++k) run.record.samples[k].t_seconds += 1.5;
+  AnimationOptions options;
+  options.fps = 10;
+  const fs::path path = TempPath("uneven.gif");
+  const DecodedGif gif = WriteAndRead(run, options, path);
+  ASSERT_EQ(gif.delays_cs.size(), 21u);
+  for (int k = 0; k < 21; ++k) {
+    EXPECT_EQ(gif.delays_cs[k], k == 10 ? 40 : 10) << "frame " << k;
+  }
+  fs::remove(path);
+  // The end times themselves: every stride-th sample, the last frame one
+  // spacing long; a burst of samples faster than a centisecond still gives
+  // each frame 1 cs.
+  const std::vector<double> times = {0.0, 0.5, 1.0, 3.0, 3.5, 3.5001, 4.0};
+  EXPECT_EQ(FrameEndsCs(times, {0, 2, 4, 6}, 2, 10.0),
+            (std::vector<int>{10, 35, 40, 50}));
+  EXPECT_EQ(FrameEndsCs(times, {0, 1, 2, 3, 4, 5, 6}, 1, 10.0),
+            (std::vector<int>{10, 20, 60, 70, 71, 80, 90}));
+  EXPECT_TRUE(FrameEndsCs({0.0, 0.1, 0.2, 0.3}, {0, 1, 2, 3}, 1, 15.0).empty());
+}
+
 TEST(GifSinkTest, DecodedFramesMatchTheDrawnFrames) {
   const TestRun run = SmallRun(12);
   const fs::path path = TempPath("b.gif");
