@@ -41,6 +41,7 @@ void CheckRequest(const AnimationRequest& request) {
 FrameStyle RequestStyle(const AnimationRequest& request) {
   FrameStyle style = MakeFrameStyle(request.settings, request.margin_m);
   style.label = request.label;
+  if (!request.compared.empty()) UseRunColors(request.settings, &style);
   for (std::size_t i = 0; i < request.compared.size(); ++i) {
     style.compared.push_back({request.compared[i].record,
                               request.compared[i].label,
@@ -57,7 +58,8 @@ bool IsGrid(const AnimationRequest& request) {
 // The panels of a grid request: the main run in the frame's trail colour,
 // the others in theirs.
 GridLayout RequestGrid(const AnimationRequest& request) {
-  const FrameStyle style = MakeFrameStyle(request.settings, request.margin_m);
+  FrameStyle style = MakeFrameStyle(request.settings, request.margin_m);
+  UseRunColors(request.settings, &style);
   std::vector<GridRun> runs = {{request.record, request.label, style.trail}};
   for (std::size_t i = 0; i < request.compared.size(); ++i) {
     runs.push_back({request.compared[i].record, request.compared[i].label,

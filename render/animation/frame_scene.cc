@@ -609,6 +609,17 @@ bool HasReference(const TrajectoryRecord& record) {
 
 }  // namespace
 
+void UseRunColors(const RenderSettings& settings, FrameStyle* style) {
+  const auto unless_set = [&](const char* name, Color* color, Color value) {
+    if (settings.colors.count(name) == 0) *color = value;
+  };
+  unless_set("trail", &style->trail, kSeriesColors[0]);
+  unless_set("robot", &style->robot, kSeriesColors[0]);
+  unless_set("reference_path", &style->reference_path,
+             kReferenceColor.WithAlpha(110));
+  unless_set("reference_pose", &style->reference_pose, kReferenceColor);
+}
+
 void FitFrameStyleToData(const World& world, const TrajectoryRecord& record,
                          FrameStyle* style) {
   style->hud_controls = HasControls(record);

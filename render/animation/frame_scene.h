@@ -15,6 +15,7 @@
 
 #include "render/canvas/image.h"
 #include "render/canvas/scene.h"
+#include "render/plot/plot.h"
 #include "src/model/world.h"
 #include "src/scenario/render_settings.h"
 #include "src/sim/trajectory.h"
@@ -37,10 +38,11 @@ inline constexpr int kMaxComparedRuns = 6;
 // A compared run's robot once that run has ended (its trail keeps its
 // colour).
 inline constexpr Color kEndedRunColor{170, 170, 170, 255};
-// The colours compared runs get, in order (none of the frame's own).
+// The colours compared runs get, in order: the figures' colour-blind-safe
+// cycle after its first colour, which the main run takes (UseRunColors).
 inline constexpr Color kComparedRunColors[kMaxComparedRuns] = {
-    {148, 103, 189, 255}, {140, 86, 75, 255},   {23, 190, 207, 255},
-    {188, 189, 34, 255},  {227, 119, 194, 255}, {80, 80, 80, 255}};
+    kSeriesColors[1], kSeriesColors[2], kSeriesColors[3],
+    kSeriesColors[4], kSeriesColors[5], kSeriesColors[6]};
 
 struct FrameStyle {
   int width_px = 800;
@@ -112,6 +114,12 @@ double FrameTime(const TrajectoryRecord& record, const FrameStyle& style,
 // The style a scenario's [render] section asks for; sizes scale with the
 // image so small frames stay legible.
 FrameStyle MakeFrameStyle(const RenderSettings& settings, double margin_m);
+
+// With runs compared, each run takes the colour its figures give it
+// (kSeriesColors): the main run the first, for its trail and robot, and the
+// reference the figures' neutral grey, so that no run reads as another;
+// colours the settings name keep their values.
+void UseRunColors(const RenderSettings& settings, FrameStyle* style);
 
 // What the data of a run asks of its style: the heads-up fields it can
 // fill (and each compared run's), the frames past the main run's end that

@@ -107,7 +107,9 @@ GridLayout::GridLayout(const World& world, std::vector<GridRun> runs,
     const TrajectoryRecord& record = *runs_[i].record;
     FrameStyle style = MakeFrameStyle(panel_settings, margin_m);
     style.title = runs_[i].label;
+    UseRunColors(panel_settings, &style);
     style.trail = runs_[i].color;
+    if (settings.colors.count("robot") == 0) style.robot = runs_[i].color;
     for (int j = 0; j < n; ++j) {
       if (j != i) style.framed.push_back(runs_[j].record);
     }

@@ -538,6 +538,26 @@ TEST(AnimationTest, ALongerComparedRunIsDrawnToItsEnd) {
   }
 }
 
+// Runs compared take the figures' colour-blind-safe cycle, the main run
+// its first colour, so a run has one colour in its GIF and its figures;
+// colours the settings name stay.
+TEST(FrameSceneTest, ComparedRunsTakeTheFiguresColours) {
+  RenderSettings settings;
+  FrameStyle style = MakeFrameStyle(settings, 0.0);
+  UseRunColors(settings, &style);
+  EXPECT_EQ(style.trail, kSeriesColors[0]);
+  EXPECT_EQ(style.robot, kSeriesColors[0]);
+  EXPECT_EQ(style.reference_pose, kReferenceColor);
+  for (int i = 0; i < kMaxComparedRuns; ++i) {
+    EXPECT_EQ(kComparedRunColors[i], kSeriesColors[i + 1]);
+  }
+  settings.colors["trail"] = 0x112233ff;
+  FrameStyle chosen = MakeFrameStyle(settings, 0.0);
+  UseRunColors(settings, &chosen);
+  EXPECT_EQ(chosen.trail, (Color{0x11, 0x22, 0x33, 0xff}));
+  EXPECT_EQ(chosen.robot, kSeriesColors[0]);
+}
+
 // Narrow images drop the v and ω columns of the runs' rows before their
 // text gets too small to read.
 TEST(FrameSceneTest, NarrowImagesKeepTheRunRowsLegible) {
