@@ -19,6 +19,14 @@ void CheckRequest(const AnimationRequest& request) {
   if (request.settings.view == RenderView::k3d && request.view3d == nullptr) {
     throw InputError(kNoView3dMessage);
   }
+  // The 3D camera and ground frame an arena; without one the frame would
+  // be empty.
+  if (request.settings.view == RenderView::k3d && !request.world->HasArena()) {
+    throw InputError(
+        "render.view: the 3D view frames an arena, and this trajectory is in "
+        "no world; give --world with an [arena] table (or --scenario), or "
+        "draw the top view");
+  }
   if (request.compared.size() > static_cast<std::size_t>(kMaxComparedRuns)) {
     throw InputError("at most " + std::to_string(kMaxComparedRuns + 1) +
                      " runs are drawn in one animation, found " +

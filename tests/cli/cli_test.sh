@@ -215,6 +215,10 @@ expect_exit 2 "a polygon that is not simple" -- "$SAFETRACK" render "$work/insid
   --out "$work/never.gif"
 expect_stderr "bowtie.toml:2:11: obstacle[1].polygon: edges 1 and 3 cross (a polygon must be simple)"
 
+expect_exit 2 "the 3D view of a trajectory in no world" -- "$SAFETRACK" render "$work/foreign/ellipse.csv" \
+  --view 3d --out "$work/never.gif"
+expect_stderr "render.view: the 3D view frames an arena, and this trajectory is in no world"
+
 # A grid: a panel per run on the same axes, its frames on one clock that a
 # longer run extends past the first one's end.
 expect_exit 0 "a grid of three runs" -- "$SAFETRACK" render "$work/e" "$work/polyp" "$work/foreign/ellipse.csv" \
