@@ -34,6 +34,7 @@
 #endif
 #include "render/snapshot/snapshot_image_files.h"
 #include "render/snapshot/snapshot_page.h"
+#include "src/base/csv.h"
 #include "src/base/files.h"
 #include "src/base/input_error.h"
 #include "src/base/interrupt.h"
@@ -607,6 +608,27 @@ py::tuple RunPythonSweep(const std::string& text, const std::string& source,
     *seed++ = record.seed;
   }
   columns["case"] = cases;
+  // The plan's columns (grid axes, `columns` keys): numbers as a float
+  // array when every value is one, else the values' text.
+  const SweepPlan& plan = sweep.plan;
+  for (std::size_t k = 0; k < plan.column_names.size(); ++k) {
+    std::vector<double> numbers;
+    py::list texts;
+    bool numeric = true;
+    for (const RunRecord& record : report.records) {
+      const std::string& text = plan.cases[plan.case_of(record.run)].columns[k];
+      double number = 0.0;
+      numeric = numeric && ParseCsvNumber(text, &number);
+      numbers.push_back(number);
+      texts.append(text);
+    }
+    if (numeric) {
+      columns[plan.column_names[k].c_str()] =
+          py::array_t<double>(numbers.size(), numbers.data());
+    } else {
+      columns[plan.column_names[k].c_str()] = texts;
+    }
+  }
   columns["seed"] = seeds;
   for (const MetricField& field : MetricFields()) {
     py::array_t<double> values(report.records.size());

@@ -37,9 +37,11 @@ class SweepResult:
     def __init__(self, folder: str, columns: Dict[str, Any], summary: str,
                  figures: Sequence[str], executed: int, recorded: int) -> None:
         self.folder = folder
-        #: ``case`` (names), ``seed`` and every metrics.json number, one
+        #: ``case`` (names), a column per grid axis (and per ``columns``
+        #: key; floats when every value is a number, else their text, as
+        #: runs.csv has them), ``seed`` and every metrics.json number, one
         #: entry per run in run order (case-major).
-        self.records = {k: (np.asarray(v) if k != "case" else list(v))
+        self.records = {k: (np.asarray(v) if not isinstance(v, list) else v)
                         for k, v in columns.items()}
         self.summary = summary
         self.figures = list(figures)

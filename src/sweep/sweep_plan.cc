@@ -105,14 +105,29 @@ std::vector<std::pair<std::string, const toml::node*>> Assignments(
     }
     out.emplace_back(text->get(), &item);
   }
+  // A key set twice is ambiguous to a reader (the last one wins): refused.
+  std::set<std::string> set_keys;
+  for (const auto& [assignment, item] : out) {
+    std::string set_key = assignment.substr(0, assignment.find('='));
+    set_key.erase(0, set_key.find_first_not_of(" \t"));
+    set_key.erase(set_key.find_last_not_of(" \t") + 1);
+    if (!set_keys.insert(set_key).second) {
+      section.FailAt(*item, key,
+                     set_key + " is set twice in this list; set each key once");
+    }
+  }
   return out;
 }
 
 struct SweepAxis {
   std::vector<std::string> keys;
-  // Per point: the assignments and the label used in case names.
+  std::string name;  // its column: `name`, else the keys joined by ","
+  // Per point: the assignments, the label used in case names, and the
+  // value as the column shows it.
   std::vector<std::vector<std::string>> assignments;
   std::vector<std::string> labels;
+  std::vector<std::string> values;
+  bool labelled = false;  // the file gave `labels`
   const toml::node* where = nullptr;
 };
 
@@ -176,7 +191,9 @@ SweepAxis ReadAxis(const TomlSection& s) {
     }
     axis.assignments.push_back(point);
     axis.labels.push_back(name + "=" + ValueText(value, true));
+    axis.values.push_back(ValueText(value, true));
   }
+  axis.name = name;
   if (s.Has("labels")) {
     const toml::node& node = *s.table().get("labels");
     const toml::array* labels = node.as_array();
@@ -192,6 +209,7 @@ SweepAxis ReadAxis(const TomlSection& s) {
       }
       axis.labels[i] = label->get();
     }
+    axis.labelled = true;
   }
   return axis;
 }
@@ -261,6 +279,8 @@ Json PlanContentJson(const SweepPlan& plan) {
   json["seeds"] = plan.seeds;
   json["metrics"] = plan.metrics;
   json["reported_metric"] = plan.reported_metric;
+  // Only when there are columns, so plans without them keep their hashes.
+  if (!plan.column_names.empty()) json["columns"] = plan.column_names;
   Json cases = Json::array();
   for (const SweepCase& c : plan.cases) {
     Json entry;
@@ -268,6 +288,7 @@ Json PlanContentJson(const SweepPlan& plan) {
     entry["reported"] =
         std::isnan(c.reported) ? Json(nullptr) : Json(c.reported);
     entry["scenario"] = c.scenario_toml;
+    if (!plan.column_names.empty()) entry["columns"] = c.columns;
     cases.push_back(entry);
   }
   json["cases"] = cases;
@@ -404,8 +425,23 @@ std::vector<SweepAxis> ReadGrid(const TomlSection& s) {
       s.FailAt(*grid, "grid", "expected [[grid]] tables");
     }
     for (std::size_t i = 0; i < list->size(); ++i) {
-      axes.push_back(ReadAxis(s.Child(*list->get(i)->as_table(),
-                                      "grid[" + std::to_string(i + 1) + "]")));
+      const TomlSection axis_section = s.Child(
+          *list->get(i)->as_table(), "grid[" + std::to_string(i + 1) + "]");
+      SweepAxis axis = ReadAxis(axis_section);
+      // Two axes on one key: the later would silently win at every point.
+      for (std::size_t a = 0; a < axes.size(); ++a) {
+        for (const std::string& key : axis.keys) {
+          if (std::find(axes[a].keys.begin(), axes[a].keys.end(), key) !=
+              axes[a].keys.end()) {
+            axis_section.Fail(
+                axis_section.Has("key") ? "key" : "keys",
+                key + " is already varied by grid[" + std::to_string(a + 1) +
+                    "]; give each key one axis (an axis may set several "
+                    "keys together with keys = [...])");
+          }
+        }
+      }
+      axes.push_back(std::move(axis));
     }
   }
   return axes;
@@ -458,7 +494,7 @@ void CheckSweepSize(const TomlSection& s, std::size_t file_case_count,
 // labels to the case name; the first axis varies slowest.
 void ApplyGridPoint(const TomlSection& s, const std::vector<SweepAxis>& axes,
                     std::size_t point, std::size_t points, Scenario* scenario,
-                    std::string* name) {
+                    std::string* name, std::vector<std::string>* columns) {
   std::size_t stride = points;
   for (std::size_t a = 0; a < axes.size(); ++a) {
     const SweepAxis& axis = axes[a];
@@ -471,7 +507,65 @@ void ApplyGridPoint(const TomlSection& s, const std::vector<SweepAxis>& axes,
                       scenario);
     }
     *name += (name->empty() ? "" : " ") + axis.labels[index];
+    columns->push_back(axis.values[index]);
+    if (axis.labelled) columns->push_back(axis.labels[index]);
   }
+}
+
+// The plan's columns: each axis (and its labels' column), then the file's
+// `columns` keys, refusing a name given twice.
+std::vector<std::string> ColumnNames(const TomlSection& s,
+                                     const std::vector<SweepAxis>& axes,
+                                     std::vector<std::string>* keys) {
+  std::vector<std::string> names;
+  for (const SweepAxis& axis : axes) {
+    names.push_back(axis.name);
+    if (axis.labelled) names.push_back(axis.name + "_label");
+  }
+  if (s.Has("columns")) {
+    const toml::node& node = *s.table().get("columns");
+    const toml::array* list = node.as_array();
+    if (list == nullptr) {
+      s.FailAt(node, "columns",
+               "expected an array of scenario keys, found " + Describe(node));
+    }
+    for (const toml::node& item : *list) {
+      const auto* key = item.as_string();
+      if (key == nullptr || key->get().find('.') == std::string::npos) {
+        s.FailAt(item, "columns",
+                 "expected scenario keys such as \"cec.gamma\", found " +
+                     Describe(item));
+      }
+      keys->push_back(key->get());
+      names.push_back(key->get());
+    }
+  }
+  std::set<std::string> seen;
+  for (const std::string& name : names) {
+    if (!seen.insert(name).second) {
+      s.Fail(s.Has("columns") ? "columns" : "grid",
+             "the column " + name +
+                 " is named twice (a grid axis is a column already)");
+    }
+  }
+  return names;
+}
+
+// A case's value of scenario key `key` ("section.key"), read from its
+// resolved scenario.
+std::string ScenarioValueText(const TomlSection& s,
+                              const std::string& toml_text,
+                              const std::string& key,
+                              const std::string& case_name) {
+  const toml::table table = toml::parse(toml_text);
+  const toml::node_view<const toml::node> node =
+      table.at_path(std::string_view(key));
+  const std::string text = node ? ValueText(*node.node(), true) : "";
+  if (text.empty()) {
+    s.Fail("columns", key + ": not a scenario key with a value (in case \"" +
+                          case_name + "\")");
+  }
+  return text;
 }
 
 // Fails when the case's numpy-legacy noise cannot take the plan's largest
@@ -492,6 +586,8 @@ void CheckNumpySeeds(const TomlSection& s, const Scenario& scenario,
 void ExpandCases(const TomlSection& s, const std::vector<FileCase>& file_cases,
                  const std::vector<SweepAxis>& axes, ExpandedSweep* out) {
   SweepPlan& plan = out->plan;
+  std::vector<std::string> column_keys;
+  plan.column_names = ColumnNames(s, axes, &column_keys);
   const std::size_t points = GridPointCount(axes);
   std::set<std::string> names;
   for (const FileCase& file_case : file_cases) {
@@ -500,7 +596,8 @@ void ExpandCases(const TomlSection& s, const std::vector<FileCase>& file_cases,
       sweep_case.name = file_case.name;
       sweep_case.reported = file_case.reported;
       Scenario scenario = file_case.scenario;
-      ApplyGridPoint(s, axes, point, points, &scenario, &sweep_case.name);
+      ApplyGridPoint(s, axes, point, points, &scenario, &sweep_case.name,
+                     &sweep_case.columns);
       if (sweep_case.name.empty()) sweep_case.name = plan.name;
       if (!names.insert(sweep_case.name).second) {
         s.Fail("case", "two cases are named \"" + sweep_case.name + "\"");
@@ -508,6 +605,10 @@ void ExpandCases(const TomlSection& s, const std::vector<FileCase>& file_cases,
       CheckNumpySeeds(s, scenario, sweep_case.name, plan.seeds);
       scenario.seed = 0;  // set per run
       sweep_case.scenario_toml = FormatScenarioToml(scenario);
+      for (const std::string& key : column_keys) {
+        sweep_case.columns.push_back(ScenarioValueText(
+            s, sweep_case.scenario_toml, key, sweep_case.name));
+      }
       plan.cases.push_back(std::move(sweep_case));
       out->scenarios.push_back(std::move(scenario));
     }
@@ -528,7 +629,7 @@ ExpandedSweep ParseSweep(const std::string& text, const std::string& source,
   const toml::table root = ParseTomlDocument(text, source);
   const TomlSection s(root, "", source);
   s.AllowOnly({"name", "scenario", "set", "seeds", "metrics", "reported_metric",
-               "notes", "case", "grid", "max_runs"});
+               "notes", "case", "grid", "max_runs", "columns"});
   ExpandedSweep out;
   SweepPlan& plan = out.plan;
   plan.measure_time = options.measure_time;
@@ -598,6 +699,9 @@ PlanFile ParsePlanJson(const std::string& text, const std::string& source) {
     }
     plan.metrics = json.at("metrics").get<std::vector<std::string>>();
     plan.reported_metric = json.at("reported_metric").get<std::string>();
+    if (json.contains("columns")) {
+      plan.column_names = json.at("columns").get<std::vector<std::string>>();
+    }
     for (const Json& entry : json.at("cases")) {
       SweepCase c;
       c.name = entry.at("name").get<std::string>();
@@ -605,6 +709,15 @@ PlanFile ParsePlanJson(const std::string& text, const std::string& source) {
                        ? NAN
                        : entry.at("reported").get<double>();
       c.scenario_toml = entry.at("scenario").get<std::string>();
+      if (!plan.column_names.empty()) {
+        c.columns = entry.at("columns").get<std::vector<std::string>>();
+        if (c.columns.size() != plan.column_names.size()) {
+          throw InputError(
+              source + ": case \"" + c.name + "\" has " +
+              std::to_string(c.columns.size()) + " column values for " +
+              std::to_string(plan.column_names.size()) + " columns");
+        }
+      }
       plan.cases.push_back(std::move(c));
     }
     for (auto [key, value] : {std::pair{"index", &out.shard_index},

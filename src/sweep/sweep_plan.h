@@ -12,6 +12,8 @@
 //   notes = "..."                       # copied into the summary
 //   max_runs = 1000000                  # cases x seeds allowed (default;
 //                                       # at most kMaxSweepRunsCeiling)
+//   columns = ["cec.gamma", "robot.start"]  # scenario keys shown as columns
+//                                       # (each case's resolved value)
 //
 //   [[case]]                            # zero or more, in order
 //   name = "1"
@@ -26,6 +28,11 @@
 //   keys = ["cec.Q", "cec.q"]           # together, one value list per point
 //   values = [[100, 50], [300, 150]]
 //
+// Every grid axis is a column of the outputs (its `name`, else its keys
+// joined by ","), holding each case's value, and with `labels` a second
+// column NAME_label; then the `columns` keys. Ambiguity is refused: two
+// axes on one key, a key set twice in one `set` list, a label list of
+// another length than its values, a column named twice.
 // Overrides are applied in order: the base, the file's `set`, the case's,
 // then each grid axis. Expanding gives the sweep plan: the resolved scenario
 // of every case (a case of the file at a grid point) and the seeds; the runs
@@ -61,6 +68,9 @@ struct SweepCase {
                               // "1 cec.gamma=0.9"; unique within the plan
   double reported = NAN;      // the reported value, NaN if none
   std::string scenario_toml;  // the resolved scenario (FormatScenarioToml)
+  // Its value in each of the plan's columns, as text ("5", "0.9", "tight",
+  // "[2,0,1.5707963267948966]").
+  std::vector<std::string> columns;
 };
 
 struct SweepPlan {
@@ -71,6 +81,10 @@ struct SweepPlan {
   std::vector<std::string> metrics;  // summarized, metrics.json names
   std::string reported_metric;       // "" if no case has a reported value
   bool measure_time = true;          // off: timing metrics are null
+  // The columns every case has a value in: the grid axes in order (each
+  // followed by its labels' column when it has labels), then the file's
+  // `columns` keys.
+  std::vector<std::string> column_names;
 
   std::size_t run_count() const { return cases.size() * seeds.size(); }
   std::size_t case_of(std::size_t run) const { return run / seeds.size(); }

@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
+#include "src/base/csv.h"
 #include "src/base/files.h"
 #include "src/base/markup_escape.h"
 #include "src/base/number_format.h"
@@ -32,18 +33,41 @@ Json JsonNumber(double value) {
   return std::isfinite(value) ? Json(value) : Json(nullptr);
 }
 
-// "mean ± half-width", with the half-width to two significant digits and the
-// mean to the same decimal place.
-std::string MeanWithInterval(const SampleStats& s) {
+// The decimals a column of "mean ± half-width" cells is written with, one
+// for the whole column: two significant digits of its smallest half-width
+// (of its smallest mean's magnitude, to four, where no cell has an
+// interval).
+int ColumnDecimals(const std::vector<const SampleStats*>& cells) {
+  double smallest_half = INFINITY, smallest_mean = INFINITY;
+  for (const SampleStats* s : cells) {
+    if (!std::isfinite(s->mean)) continue;
+    const double half = s->ci95_high - s->mean;
+    if (std::isfinite(half) && half > 0.0) {
+      smallest_half = std::min(smallest_half, half);
+    }
+    if (s->mean != 0.0) {
+      smallest_mean = std::min(smallest_mean, std::abs(s->mean));
+    }
+  }
+  int decimals = 4;
+  if (std::isfinite(smallest_half)) {
+    decimals = 1 - static_cast<int>(std::floor(std::log10(smallest_half)));
+  } else if (std::isfinite(smallest_mean)) {
+    decimals = 3 - static_cast<int>(std::floor(std::log10(smallest_mean)));
+  }
+  return std::max(0, std::min(decimals, 9));
+}
+
+// "mean ± half-width" to the column's decimals; the mean alone without an
+// interval.
+std::string MeanWithInterval(const SampleStats& s, int decimals) {
   if (!std::isfinite(s.mean)) return "n/a";
   char text[96];
   const double half = s.ci95_high - s.mean;
   if (!std::isfinite(half) || half <= 0.0) {
-    std::snprintf(text, sizeof text, "%.4g", s.mean);
+    std::snprintf(text, sizeof text, "%.*f", decimals, s.mean);
     return text;
   }
-  int decimals = 1 - static_cast<int>(std::floor(std::log10(half)));
-  decimals = std::max(0, std::min(decimals, 9));
   std::snprintf(text, sizeof text, "%.*f ± %.*f", decimals, s.mean, decimals,
                 half);
   return text;
@@ -96,18 +120,39 @@ std::vector<CaseSummary> Summarize(const SweepPlan& plan,
   return summary;
 }
 
+// The plan's column names (a header's) or a case's values, each after a
+// comma.
+std::string ColumnCells(const std::vector<std::string>& cells) {
+  std::string out;
+  for (const std::string& cell : cells) out += "," + CsvField(cell);
+  return out;
+}
+
+// A column's value in JSON: a number when it reads as one, else its text.
+Json ColumnJson(const std::string& text) {
+  double value = 0.0;
+  if (ParseCsvNumber(text, &value) && std::isfinite(value)) return Json(value);
+  return Json(text);
+}
+
 // Every metric, then the run's controller and noise, as metrics.json orders
 // them.
-std::string FormatRunsCsv(const std::vector<RunRecord>& records) {
+std::string FormatRunsCsv(const SweepPlan& plan,
+                          const std::vector<RunRecord>& records) {
   const std::vector<MetricField>& fields = MetricFields();
-  std::string out = "case,seed";
+  std::string out = "case" + ColumnCells(plan.column_names) + ",seed";
   if (!records.empty()) {
     for (const MetricField& field : fields) out += "," + field.name;
     out += ",controller,noise";
   }
   out += "\n";
   for (const RunRecord& record : records) {
-    out += CsvField(record.case_name) + "," + std::to_string(record.seed);
+    const std::size_t case_index = plan.case_of(record.run);
+    out += CsvField(record.case_name) +
+           (case_index < plan.cases.size()
+                ? ColumnCells(plan.cases[case_index].columns)
+                : std::string()) +
+           "," + std::to_string(record.seed);
     for (const MetricField& field : fields) {
       const double value = field.get(record.metrics);
       out += ",";
@@ -126,14 +171,15 @@ std::string FormatRunsCsv(const std::vector<RunRecord>& records) {
 std::string FormatSummaryCsv(const SweepPlan& plan,
                              const std::vector<CaseSummary>& summary) {
   const bool reported = !plan.reported_metric.empty();
-  std::string out = "case,runs";
+  std::string out = "case" + ColumnCells(plan.column_names) + ",runs";
   for (const std::string& metric : plan.metrics) {
     for (const char* stat : kStatNames) out += "," + metric + "_" + stat;
   }
   if (reported) out += ",reported";
   out += "\n";
   for (const CaseSummary& entry : summary) {
-    out += CsvField(plan.cases[entry.case_index].name) + "," +
+    out += CsvField(plan.cases[entry.case_index].name) +
+           ColumnCells(plan.cases[entry.case_index].columns) + "," +
            std::to_string(entry.runs);
     for (const SampleStats& stats : entry.stats) {
       for (double value : StatValues(stats)) out += "," + Cell(value);
@@ -157,6 +203,14 @@ std::string FormatSummaryJson(const SweepPlan& plan,
   for (const CaseSummary& entry : summary) {
     Json row;
     row["case"] = plan.cases[entry.case_index].name;
+    if (!plan.column_names.empty()) {
+      Json columns = Json::object();
+      for (std::size_t k = 0; k < plan.column_names.size(); ++k) {
+        columns[plan.column_names[k]] =
+            ColumnJson(plan.cases[entry.case_index].columns[k]);
+      }
+      row["columns"] = columns;
+    }
     row["runs"] = entry.runs;
     row["reported"] = JsonNumber(plan.cases[entry.case_index].reported);
     Json metrics;
@@ -185,8 +239,20 @@ std::string FormatSummaryMarkdown(const SweepPlan& plan,
                     " runs; each cell is the mean over seeds ± the half-width "
                     "of its 95% confidence interval.\n";
   if (!plan.notes.empty()) out += "\n" + EscapeMarkdown(plan.notes) + "\n";
-  out += "\n| case | runs |";
-  std::string rule = "\n|---|---:|";
+  out += "\n| case |";
+  std::string rule = "\n|---|";
+  for (const std::string& column : plan.column_names) {
+    out += " " + EscapeMarkdown(column) + " |";
+    rule += "---|";
+  }
+  out += " runs |";
+  rule += "---:|";
+  std::vector<int> decimals;
+  for (std::size_t m = 0; m < plan.metrics.size(); ++m) {
+    std::vector<const SampleStats*> cells;
+    for (const CaseSummary& entry : summary) cells.push_back(&entry.stats[m]);
+    decimals.push_back(ColumnDecimals(cells));
+  }
   for (const std::string& metric : plan.metrics) {
     out += " " + metric + " |";
     rule += "---:|";
@@ -198,10 +264,13 @@ std::string FormatSummaryMarkdown(const SweepPlan& plan,
   out += rule + "\n";
   for (const CaseSummary& entry : summary) {
     const SweepCase& c = plan.cases[entry.case_index];
-    out += "| " + EscapeMarkdown(c.name) + " | " + std::to_string(entry.runs) +
-           " |";
+    out += "| " + EscapeMarkdown(c.name) + " |";
+    for (const std::string& value : c.columns) {
+      out += " " + EscapeMarkdown(value) + " |";
+    }
+    out += " " + std::to_string(entry.runs) + " |";
     for (std::size_t m = 0; m < plan.metrics.size(); ++m) {
-      out += " " + MeanWithInterval(entry.stats[m]) + " |";
+      out += " " + MeanWithInterval(entry.stats[m], decimals[m]) + " |";
       if (plan.metrics[m] == plan.reported_metric) {
         out += " " +
                (std::isfinite(c.reported) ? FormatDouble(c.reported)
@@ -219,7 +288,8 @@ std::string WriteSweepOutputs(const std::string& folder, const SweepPlan& plan,
   const std::filesystem::path out(folder);
   const std::vector<CaseSummary> summary = Summarize(plan, records);
   const std::string markdown = FormatSummaryMarkdown(plan, summary);
-  WriteFileAtomically((out / "runs.csv").string(), FormatRunsCsv(records));
+  WriteFileAtomically((out / "runs.csv").string(),
+                      FormatRunsCsv(plan, records));
   WriteFileAtomically((out / "summary.csv").string(),
                       FormatSummaryCsv(plan, summary));
   WriteFileAtomically((out / "summary.json").string(),

@@ -28,7 +28,9 @@ struct CaseSummary {
 std::vector<CaseSummary> Summarize(const SweepPlan& plan,
                                    const std::vector<RunRecord>& records);
 
-std::string FormatRunsCsv(const std::vector<RunRecord>& records);
+// `case`, the plan's columns, `seed`, then every metric.
+std::string FormatRunsCsv(const SweepPlan& plan,
+                          const std::vector<RunRecord>& records);
 std::string FormatSummaryCsv(const SweepPlan& plan,
                              const std::vector<CaseSummary>& summary);
 std::string FormatSummaryJson(const SweepPlan& plan,

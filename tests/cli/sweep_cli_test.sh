@@ -51,7 +51,10 @@ TOML
 
 expect_exit 0 "uninterrupted sweep" -- "$SAFETRACK" sweep "$work/kill.toml" --no-timing --out "$work/whole"
 grep -qF "| horizon" "$work/stdout" && fail "axis name unexpected"
-grep -qF "| cec.horizon=4 | 50 |" "$work/stdout" || fail "summary table not printed: $(cat "$work/stdout")"
+grep -qF "| cec.horizon=4 | 4 | 50 |" "$work/stdout" || fail "summary table not printed: $(cat "$work/stdout")"
+# A column per grid axis, in runs.csv and summary.csv beside the case.
+head -1 "$work/whole/runs.csv" | grep -q '^case,cec.horizon,seed,' || fail "runs.csv has no axis column: $(head -1 "$work/whole/runs.csv")"
+grep -q '^cec.horizon=6,6,50,' "$work/whole/summary.csv" || fail "summary.csv lacks the axis value: $(head -3 "$work/whole/summary.csv")"
 [ "$(wc -l <"$work/whole/runs.csv")" -eq 151 ] || fail "runs.csv should have a header and 150 rows"
 expect_figures "$work/whole" metric_by_case trajectories
 [ -e "$work/whole/figures/error_vs_time.png" ] && fail "error_vs_time drawn without timing"
@@ -75,7 +78,8 @@ grep -qF "($recorded were already recorded)" "$work/stdout" || fail "resume did 
 expect_stderr "resuming in $work/killed: $recorded of 150 runs already recorded"
 cmp -s "$work/whole/runs.csv" "$work/killed/runs.csv" || fail "resumed runs.csv differs from an uninterrupted sweep"
 cmp -s "$work/whole/summary.json" "$work/killed/summary.json" || fail "resumed summary.json differs"
-[ "$(cut -d, -f1,2 "$work/killed/runs.csv" | sort | uniq -d | wc -l)" -eq 0 ] || fail "duplicate rows after resuming"
+# Columns case, cec.horizon, seed: one row per case and seed.
+[ "$(cut -d, -f1,3 "$work/killed/runs.csv" | sort | uniq -d | wc -l)" -eq 0 ] || fail "duplicate rows after resuming"
 [ "$(wc -l <"$work/killed/records.log")" -eq 150 ] || fail "records.log should hold 150 records"
 expect_exit 0 "finished sweep again" -- "$SAFETRACK" sweep "$work/kill.toml" --no-timing --out "$work/killed"
 grep -qF "0 runs in" "$work/stdout" || fail "a finished sweep ran again"

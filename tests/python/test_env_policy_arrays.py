@@ -427,5 +427,8 @@ def test_a_sweep_built_from_arguments():
         assert result.by_case("position_error_mean")["T=8 cec.gamma=0.95"][1] \
             == run.metrics["position_error_mean"]
         assert result.figures == [] and "position_error_mean" in result.summary
+        # A column per grid axis, as runs.csv has it: case-major, 2 seeds.
+        np.testing.assert_array_equal(result.records["cec.gamma"],
+                                      [0.8, 0.8, 0.95, 0.95] * 2)
     with pytest.raises(ValueError, match=r"cec\.horizn: unknown key"):
         safetrack.sweep(out=out, cases={"bad": {"cec.horizn": 3}})

@@ -3,9 +3,11 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <nlohmann/json.hpp>
 #include <set>
 
 #include "src/base/input_error.h"
+#include "src/sweep/sweep_report.h"
 #include "src/sweep/sweep_shard.h"
 
 namespace safetrack {
@@ -133,13 +135,15 @@ TEST(SweepPlanTest, RefusesBadFilesNamingTheLineAndKey) {
 // A few hundred bytes of grid expanded into 10^8 resolved scenarios
 // (minutes, then out of memory), and 64 axes of 2 values overflowed the
 // point count to 0, accepting a plan without cases; the first timed out
-// sweep_fuzzer, the second failed its check that a plan has cases.
+// sweep_fuzzer, the second failed its check that a plan has cases. (The
+// keys are told apart: one key on two axes is refused on its own; the size
+// is checked before any key is applied.)
 TEST(SweepPlanTest, RefusesGridsOfMoreThanTenThousandCases) {
   auto grid = [](int axes, const std::string& values) {
     std::string text;
     for (int a = 0; a < axes; ++a) {
-      text += "[[grid]]\nname = \"a" + std::to_string(a) +
-              "\"\nkey = \"p.k_v\"\nvalues = " + values + "\n";
+      text += "[[grid]]\nname = \"a" + std::to_string(a) + "\"\nkey = \"p.k_v" +
+              std::to_string(a) + "\"\nvalues = " + values + "\n";
     }
     return text;
   };
@@ -336,6 +340,79 @@ TEST(SweepPlanTest, APlanJsonSeedOrShardThatIsNotAnUnsignedIntegerIsRefused) {
     changed.replace(changed.find(from), from.size(), to);
     EXPECT_THROW(ParsePlanJson(changed, "plan.json"), InputError) << to;
   }
+}
+
+// A column per grid axis (and its labels' column), then the file's
+// `columns` keys read from each case's resolved scenario; kept through
+// plan.json and out of the hash of plans without columns.
+TEST(SweepPlanTest, GridAxesAndNamedKeysAreColumns) {
+  const ExpandedSweep sweep = Parse(
+      "columns = [\"cec.gamma\", \"robot.start\"]\n"
+      "[[case]]\nname = \"a\"\nset = [\"cec.gamma=0.8\"]\n"
+      "[[case]]\nname = \"b\"\n"
+      "[[grid]]\nkey = \"cec.horizon\"\nvalues = [4, 6]\n"
+      "[[grid]]\nname = \"margin\"\nkey = \"cec.margin\"\n"
+      "values = [0.02, 0.1]\nlabels = [\"tight\", \"wide\"]\n");
+  const SweepPlan& plan = sweep.plan;
+  EXPECT_EQ(plan.column_names,
+            (std::vector<std::string>{"cec.horizon", "margin", "margin_label",
+                                      "cec.gamma", "robot.start"}));
+  ASSERT_EQ(plan.cases.size(), 8u);
+  EXPECT_EQ(plan.cases[0].name, "a cec.horizon=4 tight");
+  EXPECT_EQ(plan.cases[0].columns,
+            (std::vector<std::string>{"4", "0.02", "tight", "0.8",
+                                      "[1.5,0,1.5707963267948966]"}));
+  EXPECT_EQ(plan.cases[7].columns[0], "6");
+  EXPECT_EQ(plan.cases[7].columns[2], "wide");
+  EXPECT_EQ(plan.cases[7].columns[3], "0.95");  // b keeps the default gamma
+  const PlanFile back = ParsePlanJson(FormatPlanJson(plan, 0, 1), "plan.json");
+  EXPECT_EQ(back.plan.column_names, plan.column_names);
+  EXPECT_EQ(back.plan.cases[5].columns, plan.cases[5].columns);
+  // In summary.json as numbers where they are numbers.
+  std::vector<RunRecord> records;
+  for (std::size_t c = 0; c < plan.cases.size(); ++c) {
+    RunRecord record;
+    record.run = c;
+    record.case_name = plan.cases[c].name;
+    records.push_back(record);
+  }
+  const nlohmann::json summary =
+      nlohmann::json::parse(FormatSummaryJson(plan, Summarize(plan, records)));
+  EXPECT_EQ(summary["cases"][0]["columns"]["cec.horizon"], 4.0);
+  EXPECT_EQ(summary["cases"][0]["columns"]["margin_label"], "tight");
+  EXPECT_EQ(summary["cases"][0]["columns"]["robot.start"],
+            "[1.5,0,1.5707963267948966]");
+  // Without columns, plan.json is as before (its hash unchanged).
+  const SweepPlan plain = Parse("[[case]]\nname = \"a\"\n").plan;
+  EXPECT_TRUE(plain.column_names.empty());
+  EXPECT_EQ(FormatPlanJson(plain, 0, 1).find("columns"), std::string::npos);
+}
+
+// What would be silently ambiguous is refused, naming the line.
+TEST(SweepPlanTest, RefusesTheAmbiguous) {
+  EXPECT_EQ(ErrorOf("[[grid]]\nkey = \"cec.horizon\"\nvalues = [5]\n"
+                    "[[grid]]\nkey = \"cec.horizon\"\nvalues = [10]\n"),
+            "test.toml:5:7: grid[2].key: cec.horizon is already varied by "
+            "grid[1]; give each key one axis (an axis may set several keys "
+            "together with keys = [...])");
+  EXPECT_EQ(ErrorOf("[[case]]\nname = \"a\"\n"
+                    "set = [\"cec.horizon=3\", \"cec.horizon = 5\"]\n"),
+            "test.toml:3:25: case[1].set: cec.horizon is set twice in this "
+            "list; set each key once");
+  EXPECT_EQ(
+      ErrorOf("set = [\"cec.R=1\", \"cec.R=2\"]\n").find("cec.R is set twice"),
+      0u + std::string("test.toml:1:20: set: ").size());
+  EXPECT_NE(ErrorOf("[[grid]]\nkey = \"cec.horizon\"\nvalues = [5, 6]\n"
+                    "labels = [\"five\"]\n")
+                .find("expected 2 strings, one per value"),
+            std::string::npos);
+  EXPECT_EQ(ErrorOf("columns = [\"cec.horizon\"]\n[[grid]]\n"
+                    "key = \"cec.horizon\"\nvalues = [5, 6]\n"),
+            "test.toml:1:11: columns: the column cec.horizon is named twice (a "
+            "grid axis is a column already)");
+  EXPECT_NE(ErrorOf("columns = [\"cec.nonsense\"]\n")
+                .find("columns: cec.nonsense: not a scenario key with a value"),
+            std::string::npos);
 }
 
 }  // namespace

@@ -309,7 +309,7 @@ TEST_F(SweepRunTest, NamesFromTheSweepFileAreTextInEveryOutput) {
     EXPECT_TRUE(at > 0 && markdown[at - 1] == '\\') << markdown;
   }
   EXPECT_NE(markdown.find("\\<script"), std::string::npos) << markdown;
-  const std::vector<std::string> runs = Lines(FormatRunsCsv(records));
+  const std::vector<std::string> runs = Lines(FormatRunsCsv(plan, records));
   ASSERT_EQ(runs.size(), 3u);
   EXPECT_EQ(runs[1].substr(0, 13), "\"'=HYPERLINK(");
   EXPECT_EQ(runs[2].substr(0, 6), "'-2+3,");
@@ -350,7 +350,7 @@ TEST_F(SweepRunTest, SummaryOfHandMadeRecords) {
   EXPECT_DOUBLE_EQ(summary[1].stats[0].std, 0.0);
   // Every metric in metrics.json's order, counts as integers, values not
   // measured (the solve times here) empty.
-  const std::vector<std::string> runs = Lines(FormatRunsCsv(records));
+  const std::vector<std::string> runs = Lines(FormatRunsCsv(plan, records));
   ASSERT_EQ(runs.size(), 7u);
   EXPECT_EQ(runs[0],
             "case,seed,starter_error,starter_error_wrapped,position_error_mean,"
@@ -375,7 +375,8 @@ TEST_F(SweepRunTest, SummaryOfHandMadeRecords) {
   EXPECT_NE(markdown.find("| a | 3 | 0.30 ± 0.66 | 0.25 | 1.0 ± 2.5 |"),
             std::string::npos)
       << markdown;
-  EXPECT_NE(markdown.find("| b | 3 | 1 |  | 3 |"), std::string::npos)
+  // One precision per column: b's exact means to a's decimals.
+  EXPECT_NE(markdown.find("| b | 3 | 1.00 |  | 3.0 |"), std::string::npos)
       << markdown;
 }
 
