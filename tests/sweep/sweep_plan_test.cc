@@ -307,7 +307,7 @@ TEST(SweepPlanTest, APlanJsonOfMoreRunsThanASweepMayHaveIsRefused) {
     plan.name = "forged";
     plan.metrics = {"collisions"};
     for (std::size_t c = 0; c < cases; ++c) {
-      plan.cases.push_back({std::to_string(c), NAN, ""});
+      plan.cases.push_back({std::to_string(c), NAN, "", {}});
     }
     for (std::size_t s = 1; s <= seeds; ++s) plan.seeds.push_back(s);
     return FormatPlanJson(plan, 0, 1);
