@@ -764,8 +764,9 @@ double PositionSigma(const Scenario& scenario) {
 }
 
 double DrawnMargin(const Scenario& scenario) {
-  return scenario.controller == ControllerKind::kCec ? scenario.cec.margin_m
-                                                     : 0.0;
+  if (scenario.controller != ControllerKind::kCec) return 0.0;
+  return scenario.cec.margin_m +
+         scenario.cec.margin_sigma_multiple * PositionSigma(scenario);
 }
 
 }  // namespace safetrack

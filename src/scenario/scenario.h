@@ -130,8 +130,11 @@ bool SafetyFilterOn(const Scenario& scenario);
 // allow for: the larger of sigma_x and sigma_y, 0 with the noise off.
 double PositionSigma(const Scenario& scenario);
 
-// The safety margin the scenario's controller keeps round obstacles, for
-// drawing (animation frames and figures).
+// The clearance the scenario's controller keeps round obstacles, for
+// drawing (animation frames and figures): what is drawn is what is used,
+// the CEC's margin at the next step, cec.margin + margin_sigma_multiple
+// sigma_p (PositionSigma; later steps of its plan keep more); 0 for the
+// controllers that keep none.
 double DrawnMargin(const Scenario& scenario);
 
 }  // namespace safetrack

@@ -292,7 +292,8 @@ TEST_F(SweepRunTest, NamesFromTheSweepFileAreTextInEveryOutput) {
   plan.notes = "<img src=x onerror=alert(1)>";
   plan.seeds = {1};
   plan.metrics = {"collisions"};
-  plan.cases = {{"=HYPERLINK(\"http://x\")", NAN, ""}, {"-2+3", NAN, ""}};
+  plan.cases = {{"=HYPERLINK(\"http://x\")", NAN, "", {}},
+                {"-2+3", NAN, "", {}}};
   std::vector<RunRecord> records;
   for (std::size_t run = 0; run < 2; ++run) {
     RunRecord record;
@@ -321,7 +322,7 @@ TEST_F(SweepRunTest, SummaryOfHandMadeRecords) {
   plan.seeds = {1, 2, 3};
   plan.metrics = {"position_error_mean", "collisions"};
   plan.reported_metric = "position_error_mean";
-  plan.cases = {{"a", 0.25, ""}, {"b", NAN, ""}};
+  plan.cases = {{"a", 0.25, "", {}}, {"b", NAN, "", {}}};
   const double values[6] = {0.1, 0.2, 0.6, 1.0, 1.0, 1.0};
   const int collisions[6] = {0, 1, 2, 3, 3, 3};
   std::vector<RunRecord> records;

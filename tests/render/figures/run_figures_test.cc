@@ -123,14 +123,18 @@ TEST_F(RunFiguresTest, TrajectoryDrawsTheMarginOfACecRun) {
   const auto& circles = figure.axes[0].circles;
   const std::size_t obstacles = run.scenario.world.obstacles.size();
   ASSERT_EQ(circles.size(), 2 * obstacles);
+  // What is drawn is what the controller keeps at its next step: the
+  // margin and the noise term, 0.04 + 3 x 0.04 m.
   const double margin_m = DrawnMargin(run.scenario);
-  ASSERT_GT(margin_m, 0.0);
+  EXPECT_DOUBLE_EQ(margin_m, run.scenario.cec.margin_m +
+                                 run.scenario.cec.margin_sigma_multiple *
+                                     run.scenario.sigma[0]);
   EXPECT_DOUBLE_EQ(circles[obstacles].radius,
                    run.scenario.world.obstacles[0].radius + margin_m);
   EXPECT_FALSE(circles[obstacles].fill.has_value());
   EXPECT_FALSE(circles[obstacles].dash_pt.empty());
   const std::vector<RunFigure> figures = BuildRunFigures({run.input("CEC")});
-  EXPECT_NE(figures[0].caption.find("0.04 m safety margin"), std::string::npos)
+  EXPECT_NE(figures[0].caption.find("0.16 m safety margin"), std::string::npos)
       << figures[0].caption;
 }
 
