@@ -281,6 +281,7 @@ Json PlanContentJson(const SweepPlan& plan) {
   json["reported_metric"] = plan.reported_metric;
   // Only when there are columns, so plans without them keep their hashes.
   if (!plan.column_names.empty()) json["columns"] = plan.column_names;
+  if (!plan.baseline.empty()) json["baseline"] = plan.baseline;
   Json cases = Json::array();
   for (const SweepCase& c : plan.cases) {
     Json entry;
@@ -629,7 +630,7 @@ ExpandedSweep ParseSweep(const std::string& text, const std::string& source,
   const toml::table root = ParseTomlDocument(text, source);
   const TomlSection s(root, "", source);
   s.AllowOnly({"name", "scenario", "set", "seeds", "metrics", "reported_metric",
-               "notes", "case", "grid", "max_runs", "columns"});
+               "notes", "case", "grid", "max_runs", "columns", "baseline"});
   ExpandedSweep out;
   SweepPlan& plan = out.plan;
   plan.measure_time = options.measure_time;
@@ -644,6 +645,18 @@ ExpandedSweep ParseSweep(const std::string& text, const std::string& source,
   const std::vector<SweepAxis> axes = ReadGrid(s);
   CheckSweepSize(s, file_cases.size(), axes, plan.seeds.size(), base.steps());
   ExpandCases(s, file_cases, axes, &out);
+  if (s.Has("baseline")) {
+    plan.baseline = s.String("baseline");
+    if (plan.BaselineIndex() == plan.cases.size()) {
+      std::string names;
+      for (std::size_t c = 0; c < plan.cases.size() && c < 5; ++c) {
+        names += (c > 0 ? ", " : "") + plan.cases[c].name;
+      }
+      s.Fail("baseline", "no case is named \"" + plan.baseline +
+                             "\" (the cases: " + names +
+                             (plan.cases.size() > 5 ? ", ..." : "") + ")");
+    }
+  }
   return out;
 }
 
@@ -701,6 +714,9 @@ PlanFile ParsePlanJson(const std::string& text, const std::string& source) {
     plan.reported_metric = json.at("reported_metric").get<std::string>();
     if (json.contains("columns")) {
       plan.column_names = json.at("columns").get<std::vector<std::string>>();
+    }
+    if (json.contains("baseline")) {
+      plan.baseline = json.at("baseline").get<std::string>();
     }
     for (const Json& entry : json.at("cases")) {
       SweepCase c;

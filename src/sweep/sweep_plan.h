@@ -14,6 +14,8 @@
 //                                       # at most kMaxSweepRunsCeiling)
 //   columns = ["cec.gamma", "robot.start"]  # scenario keys shown as columns
 //                                       # (each case's resolved value)
+//   baseline = "p"                      # a case the others are compared
+//                                       # with on their common seeds
 //
 //   [[case]]                            # zero or more, in order
 //   name = "1"
@@ -85,6 +87,16 @@ struct SweepPlan {
   // followed by its labels' column when it has labels), then the file's
   // `columns` keys.
   std::vector<std::string> column_names;
+  // The case the others are compared with, paired on their common seeds
+  // (the sweep file's `baseline`); "" for none.
+  std::string baseline;
+  // The baseline's index, or cases.size() without one.
+  std::size_t BaselineIndex() const {
+    for (std::size_t c = 0; c < cases.size(); ++c) {
+      if (!baseline.empty() && cases[c].name == baseline) return c;
+    }
+    return cases.size();
+  }
 
   std::size_t run_count() const { return cases.size() * seeds.size(); }
   std::size_t case_of(std::size_t run) const { return run / seeds.size(); }

@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
+#include <map>
 #include <nlohmann/json.hpp>
 
 #include "src/base/csv.h"
@@ -18,11 +19,34 @@ namespace {
 
 using Json = nlohmann::ordered_json;
 
-const char* const kStatNames[] = {"mean", "std",      "min",
-                                  "max",  "ci95_low", "ci95_high"};
+// A metric's statistics by name, in the columns' order: every metric's,
+// then for counts (collisions, clipped steps) the share of seeds at zero
+// with its Wilson interval.
+std::vector<std::pair<std::string, double>> NamedStats(
+    const SampleStats& s, const std::string& metric) {
+  std::vector<std::pair<std::string, double>> out = {{"mean", s.mean},
+                                                     {"std", s.std},
+                                                     {"min", s.min},
+                                                     {"max", s.max},
+                                                     {"ci95_low", s.ci95_low},
+                                                     {"ci95_high", s.ci95_high},
+                                                     {"median", s.median},
+                                                     {"q1", s.q1},
+                                                     {"q3", s.q3}};
+  const MetricField* field = FindMetricField(metric);
+  if (field != nullptr && field->integer) {
+    out.push_back({"zero_share", s.zero_share});
+    out.push_back({"zero_ci95_low", s.zero_ci95_low});
+    out.push_back({"zero_ci95_high", s.zero_ci95_high});
+  }
+  return out;
+}
 
-std::vector<double> StatValues(const SampleStats& s) {
-  return {s.mean, s.std, s.min, s.max, s.ci95_low, s.ci95_high};
+std::vector<std::pair<std::string, double>> NamedPaired(const PairedStats& p) {
+  return {{"diff_mean", p.mean_diff},
+          {"diff_ci95_low", p.ci95_low},
+          {"diff_ci95_high", p.ci95_high},
+          {"wilcoxon_p", p.wilcoxon_p}};
 }
 
 std::string Cell(double value) {
@@ -106,6 +130,18 @@ std::vector<CaseSummary> Summarize(const SweepPlan& plan,
           fields[m] == nullptr ? NAN : fields[m]->get(record.metrics));
     }
   }
+  // Each case's values by seed, for the paired comparison.
+  const std::size_t baseline = plan.BaselineIndex();
+  std::vector<std::map<std::uint64_t, std::vector<double>>> by_seed(
+      plan.cases.size());
+  if (baseline < plan.cases.size()) {
+    for (const RunRecord& record : records) {
+      std::vector<double>& row = by_seed[plan.case_of(record.run)][record.seed];
+      for (const MetricField* field : fields) {
+        row.push_back(field == nullptr ? NAN : field->get(record.metrics));
+      }
+    }
+  }
   std::vector<CaseSummary> summary;
   for (std::size_t c = 0; c < plan.cases.size(); ++c) {
     if (values[c].empty() || values[c][0].empty()) continue;
@@ -114,6 +150,17 @@ std::vector<CaseSummary> Summarize(const SweepPlan& plan,
     entry.runs = values[c][0].size();
     for (const std::vector<double>& metric : values[c]) {
       entry.stats.push_back(ComputeStats(metric));
+    }
+    if (baseline < plan.cases.size() && c != baseline) {
+      for (std::size_t m = 0; m < fields.size(); ++m) {
+        std::vector<double> differences;
+        for (const auto& [seed, row] : by_seed[c]) {
+          const auto base = by_seed[baseline].find(seed);
+          if (base == by_seed[baseline].end()) continue;
+          differences.push_back(row[m] - base->second[m]);
+        }
+        entry.paired.push_back(ComparePaired(differences));
+      }
     }
     summary.push_back(std::move(entry));
   }
@@ -171,9 +218,17 @@ std::string FormatRunsCsv(const SweepPlan& plan,
 std::string FormatSummaryCsv(const SweepPlan& plan,
                              const std::vector<CaseSummary>& summary) {
   const bool reported = !plan.reported_metric.empty();
+  const bool paired = plan.BaselineIndex() < plan.cases.size();
   std::string out = "case" + ColumnCells(plan.column_names) + ",runs";
   for (const std::string& metric : plan.metrics) {
-    for (const char* stat : kStatNames) out += "," + metric + "_" + stat;
+    for (const auto& [stat, value] : NamedStats(SampleStats(), metric)) {
+      out += "," + metric + "_" + stat;
+    }
+    if (paired) {
+      for (const auto& [stat, value] : NamedPaired(PairedStats())) {
+        out += "," + metric + "_" + stat;
+      }
+    }
   }
   if (reported) out += ",reported";
   out += "\n";
@@ -181,8 +236,18 @@ std::string FormatSummaryCsv(const SweepPlan& plan,
     out += CsvField(plan.cases[entry.case_index].name) +
            ColumnCells(plan.cases[entry.case_index].columns) + "," +
            std::to_string(entry.runs);
-    for (const SampleStats& stats : entry.stats) {
-      for (double value : StatValues(stats)) out += "," + Cell(value);
+    for (std::size_t m = 0; m < entry.stats.size(); ++m) {
+      for (const auto& [stat, value] :
+           NamedStats(entry.stats[m], plan.metrics[m])) {
+        out += "," + Cell(value);
+      }
+      if (paired) {
+        const PairedStats none;  // the baseline against itself: empty
+        for (const auto& [stat, value] :
+             NamedPaired(m < entry.paired.size() ? entry.paired[m] : none)) {
+          out += "," + Cell(value);
+        }
+      }
     }
     if (reported) out += "," + Cell(plan.cases[entry.case_index].reported);
     out += "\n";
@@ -199,6 +264,8 @@ std::string FormatSummaryJson(const SweepPlan& plan,
   json["seeds"] = plan.seeds.size();
   json["reported_metric"] =
       plan.reported_metric.empty() ? Json(nullptr) : Json(plan.reported_metric);
+  json["baseline"] =
+      plan.baseline.empty() ? Json(nullptr) : Json(plan.baseline);
   Json cases = Json::array();
   for (const CaseSummary& entry : summary) {
     Json row;
@@ -216,9 +283,17 @@ std::string FormatSummaryJson(const SweepPlan& plan,
     Json metrics;
     for (std::size_t m = 0; m < plan.metrics.size(); ++m) {
       Json stats;
-      const std::vector<double> values = StatValues(entry.stats[m]);
-      for (std::size_t s = 0; s < values.size(); ++s) {
-        stats[kStatNames[s]] = JsonNumber(values[s]);
+      for (const auto& [stat, value] :
+           NamedStats(entry.stats[m], plan.metrics[m])) {
+        stats[stat] = JsonNumber(value);
+      }
+      if (m < entry.paired.size()) {
+        Json paired;
+        paired["pairs"] = entry.paired[m].count;
+        for (const auto& [stat, value] : NamedPaired(entry.paired[m])) {
+          paired[stat] = JsonNumber(value);
+        }
+        stats["vs_baseline"] = paired;
       }
       metrics[plan.metrics[m]] = stats;
     }
@@ -279,6 +354,34 @@ std::string FormatSummaryMarkdown(const SweepPlan& plan,
       }
     }
     out += "\n";
+  }
+  if (plan.BaselineIndex() < plan.cases.size()) {
+    out += "\nAgainst the baseline " + EscapeMarkdown(plan.baseline) +
+           " on the seeds both ran: the mean difference ± the half-width of "
+           "its paired 95% confidence interval, and Wilcoxon's signed-rank "
+           "p-value.\n\n| case | pairs |";
+    std::string paired_rule = "\n|---|---:|";
+    for (const std::string& metric : plan.metrics) {
+      out += " " + metric + " | p |";
+      paired_rule += "---:|---:|";
+    }
+    out += paired_rule + "\n";
+    for (const CaseSummary& entry : summary) {
+      if (entry.paired.empty()) continue;
+      out += "| " + EscapeMarkdown(plan.cases[entry.case_index].name) + " | " +
+             std::to_string(entry.paired[0].count) + " |";
+      for (std::size_t m = 0; m < entry.paired.size(); ++m) {
+        const PairedStats& p = entry.paired[m];
+        SampleStats as_interval;
+        as_interval.mean = p.mean_diff;
+        as_interval.ci95_high = p.ci95_high;
+        out += " " + MeanWithInterval(as_interval, decimals[m]) + " | " +
+               (std::isfinite(p.wilcoxon_p) ? FormatSignificant(p.wilcoxon_p, 2)
+                                            : std::string("n/a")) +
+               " |";
+      }
+      out += "\n";
+    }
   }
   return out;
 }

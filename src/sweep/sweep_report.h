@@ -22,6 +22,9 @@ struct CaseSummary {
   std::size_t case_index = 0;
   std::size_t runs = 0;
   std::vector<SampleStats> stats;  // one per plan.metrics entry
+  // Against the plan's baseline case, one per metric; empty for the
+  // baseline itself and without one.
+  std::vector<PairedStats> paired;
 };
 
 // `records` in run order; cases without records are left out.

@@ -77,6 +77,102 @@ double StudentTQuantile(double p, double dof) {
   return 0.5 * (low + high);
 }
 
+namespace {
+
+// numpy.percentile's default on sorted values.
+double SortedPercentile(const std::vector<double>& sorted, double percent) {
+  const double position = percent / 100.0 * (sorted.size() - 1);
+  const std::size_t below = static_cast<std::size_t>(std::floor(position));
+  const std::size_t above = std::min(below + 1, sorted.size() - 1);
+  return sorted[below] + (position - below) * (sorted[above] - sorted[below]);
+}
+
+constexpr double kZ975 = 1.959963984540054;
+
+}  // namespace
+
+void WilsonInterval(std::size_t successes, std::size_t trials, double* low,
+                    double* high) {
+  const double n = static_cast<double>(trials);
+  const double p = successes / n;
+  const double z2 = kZ975 * kZ975;
+  const double center = (p + z2 / (2 * n)) / (1 + z2 / n);
+  const double half =
+      kZ975 * std::sqrt(p * (1 - p) / n + z2 / (4 * n * n)) / (1 + z2 / n);
+  *low = std::max(0.0, center - half);
+  *high = std::min(1.0, center + half);
+}
+
+double WilcoxonSignedRankP(const std::vector<double>& differences) {
+  std::vector<double> nonzero;
+  for (double d : differences) {
+    if (d != 0.0 && std::isfinite(d)) nonzero.push_back(d);
+  }
+  const std::size_t n = nonzero.size();
+  if (n == 0) return NAN;
+  // Ranks of |d|, ties given their mean rank.
+  std::vector<std::size_t> order(n);
+  for (std::size_t i = 0; i < n; ++i) order[i] = i;
+  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+    return std::abs(nonzero[a]) < std::abs(nonzero[b]);
+  });
+  std::vector<double> rank(n);
+  bool ties = false;
+  double tie_term = 0.0;  // sum of t^3 - t over groups of ties
+  for (std::size_t i = 0; i < n;) {
+    std::size_t j = i;
+    while (j + 1 < n &&
+           std::abs(nonzero[order[j + 1]]) == std::abs(nonzero[order[i]])) {
+      ++j;
+    }
+    const double mean_rank = 0.5 * (i + j) + 1.0;
+    for (std::size_t k = i; k <= j; ++k) rank[order[k]] = mean_rank;
+    const double t = static_cast<double>(j - i + 1);
+    if (t > 1) ties = true;
+    tie_term += t * t * t - t;
+    i = j + 1;
+  }
+  double w_plus = 0.0;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (nonzero[i] > 0) w_plus += rank[i];
+  }
+  const double total = n * (n + 1) / 2.0;
+  const double w = std::min(w_plus, total - w_plus);
+  if (!ties && n <= 50) {
+    // The exact null distribution of W+: the number of subsets of the
+    // ranks 1 ... n with each sum, over 2^n.
+    const std::size_t top = n * (n + 1) / 2;
+    std::vector<double> ways(top + 1, 0.0);
+    ways[0] = 1.0;
+    for (std::size_t r = 1; r <= n; ++r) {
+      for (std::size_t s = top; s >= r; --s) ways[s] += ways[s - r];
+    }
+    double below = 0.0;
+    for (std::size_t s = 0; s <= static_cast<std::size_t>(w); ++s) {
+      below += ways[s];
+    }
+    return std::min(1.0, 2.0 * below / std::ldexp(1.0, static_cast<int>(n)));
+  }
+  const double mean = total / 2.0;
+  const double variance = n * (n + 1) * (2 * n + 1) / 24.0 - tie_term / 48.0;
+  if (!(variance > 0)) return 1.0;
+  const double z = (w - mean) / std::sqrt(variance);
+  return std::min(1.0, std::erfc(-z / std::sqrt(2.0)));  // 2 Phi(z), z <= 0
+}
+
+PairedStats ComparePaired(const std::vector<double>& differences) {
+  PairedStats paired;
+  paired.count = differences.size();
+  const SampleStats stats = ComputeStats(differences);
+  paired.mean_diff = stats.mean;
+  paired.ci95_low = stats.ci95_low;
+  paired.ci95_high = stats.ci95_high;
+  if (!std::isnan(stats.mean)) {
+    paired.wilcoxon_p = WilcoxonSignedRankP(differences);
+  }
+  return paired;
+}
+
 SampleStats ComputeStats(const std::vector<double>& values) {
   SampleStats stats;
   stats.count = values.size();
@@ -90,6 +186,15 @@ SampleStats ComputeStats(const std::vector<double>& values) {
   stats.mean = sum / n;
   stats.min = *std::min_element(values.begin(), values.end());
   stats.max = *std::max_element(values.begin(), values.end());
+  std::vector<double> sorted = values;
+  std::sort(sorted.begin(), sorted.end());
+  stats.median = SortedPercentile(sorted, 50);
+  stats.q1 = SortedPercentile(sorted, 25);
+  stats.q3 = SortedPercentile(sorted, 75);
+  const std::size_t zeros = std::count(values.begin(), values.end(), 0.0);
+  stats.zero_share = zeros / n;
+  WilsonInterval(zeros, values.size(), &stats.zero_ci95_low,
+                 &stats.zero_ci95_high);
   if (values.size() < 2) return stats;
   double squares = 0.0;
   for (double value : values) {

@@ -410,6 +410,8 @@ TEST(SweepPlanTest, RefusesTheAmbiguous) {
                     "key = \"cec.horizon\"\nvalues = [5, 6]\n"),
             "test.toml:1:11: columns: the column cec.horizon is named twice (a "
             "grid axis is a column already)");
+  EXPECT_EQ(ErrorOf("baseline = \"q\"\n[[case]]\nname = \"p\"\n"),
+            "test.toml:1:12: baseline: no case is named \"q\" (the cases: p)");
   EXPECT_NE(ErrorOf("columns = [\"cec.nonsense\"]\n")
                 .find("columns: cec.nonsense: not a scenario key with a value"),
             std::string::npos);

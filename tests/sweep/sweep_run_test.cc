@@ -5,6 +5,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <set>
 #include <sstream>
 
@@ -314,6 +315,56 @@ TEST_F(SweepRunTest, NamesFromTheSweepFileAreTextInEveryOutput) {
   ASSERT_EQ(runs.size(), 3u);
   EXPECT_EQ(runs[1].substr(0, 13), "\"'=HYPERLINK(");
   EXPECT_EQ(runs[2].substr(0, 6), "'-2+3,");
+}
+
+// With a baseline, each other case is compared on the seeds both ran: b's
+// differences from a are 0.9, 0.8, 0.4 in position error (mean 0.7, all
+// positive: exact Wilcoxon p = 2 / 8) and 3, 2, 1 in collisions; a seed
+// only one case ran is left out.
+TEST_F(SweepRunTest, CasesArePairedWithTheBaselineOnTheirCommonSeeds) {
+  SweepPlan plan;
+  plan.name = "paired";
+  plan.seeds = {1, 2, 3, 4};
+  plan.metrics = {"position_error_mean", "collisions"};
+  plan.baseline = "a";
+  plan.cases = {{"a", NAN, "", {}}, {"b", NAN, "", {}}};
+  const double values[8] = {0.1, 0.2, 0.6, 0.5, 1.0, 1.0, 1.0, 0.0};
+  const int collisions[8] = {0, 1, 2, 0, 3, 3, 3, 0};
+  std::vector<RunRecord> records;
+  for (std::size_t run = 0; run < 8; ++run) {
+    if (run == 3) continue;  // a did not run seed 4
+    RunRecord record;
+    record.run = run;
+    record.case_name = plan.cases[plan.case_of(run)].name;
+    record.seed = plan.seed_of(run);
+    record.metrics.position_error_mean = values[run];
+    record.metrics.collisions = collisions[run];
+    records.push_back(record);
+  }
+  const std::vector<CaseSummary> summary = Summarize(plan, records);
+  ASSERT_EQ(summary.size(), 2u);
+  EXPECT_TRUE(summary[0].paired.empty());
+  ASSERT_EQ(summary[1].paired.size(), 2u);
+  EXPECT_EQ(summary[1].paired[0].count, 3u);
+  EXPECT_NEAR(summary[1].paired[0].mean_diff, 0.7, 1e-15);
+  EXPECT_DOUBLE_EQ(summary[1].paired[0].wilcoxon_p, 2.0 / 8);
+  EXPECT_DOUBLE_EQ(summary[1].paired[1].mean_diff, 2.0);
+  const nlohmann::json json =
+      nlohmann::json::parse(FormatSummaryJson(plan, summary));
+  EXPECT_EQ(json["baseline"], "a");
+  EXPECT_DOUBLE_EQ(
+      json["cases"][1]["metrics"]["collisions"]["vs_baseline"]["diff_mean"]
+          .get<double>(),
+      2.0);
+  EXPECT_FALSE(
+      json["cases"][0]["metrics"]["collisions"].contains("vs_baseline"));
+  // b's collision-free share: 1 of 4 seeds.
+  EXPECT_DOUBLE_EQ(
+      json["cases"][1]["metrics"]["collisions"]["zero_share"].get<double>(),
+      0.25);
+  const std::string markdown = FormatSummaryMarkdown(plan, summary);
+  EXPECT_NE(markdown.find("Against the baseline a"), std::string::npos);
+  EXPECT_NE(markdown.find("| b | 3 |"), std::string::npos) << markdown;
 }
 
 TEST_F(SweepRunTest, SummaryOfHandMadeRecords) {

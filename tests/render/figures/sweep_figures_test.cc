@@ -39,7 +39,7 @@ HandSweep MakeHandSweep(bool timed) {
   plan.metrics = {"position_error_mean", "starter_error_wrapped"};
   plan.reported_metric = "starter_error_wrapped";
   plan.measure_time = timed;
-  plan.cases = {{"a", 2.5, ""}, {"b", NAN, ""}, {"c", 31.0, ""}};
+  plan.cases = {{"a", 2.5, "", {}}, {"b", NAN, "", {}}, {"c", 31.0, "", {}}};
   for (std::size_t run = 0; run < plan.run_count(); ++run) {
     const double c = static_cast<double>(plan.case_of(run));
     const double s = static_cast<double>(plan.seed_of(run));
