@@ -185,7 +185,7 @@ TEST(SweepFiguresTest, OneEqualAspectTrajectoryPanelPerCase) {
   HandSweep sweep = MakeHandSweep(true);
   while (sweep.plan.cases.size() < 14) {
     sweep.plan.cases.push_back(
-        {"case " + std::to_string(sweep.plan.cases.size()), NAN, ""});
+        {"case " + std::to_string(sweep.plan.cases.size()), NAN, "", {}});
   }
   const CaseRuns runs = ShortRuns(14);
   SweepFigureRequest request = RequestOf(sweep);
