@@ -61,6 +61,8 @@ void CheckSameSweep(const Shard& first, const std::string& folder,
         " has \"" + first.plan.plan.name + "\" (plan " +
         HashText(first.plan.hash) + "), " + folder + " has \"" +
         plan.plan.name + "\" (plan " + HashText(plan.hash) +
+        "): " + PlanDifference(first.plan.plan, plan.plan) +
+        " (there: " + first.folder + ", here: " + folder +
         "); shards must come from the same sweep file and options");
   }
 }

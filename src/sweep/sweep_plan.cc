@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <set>
+#include <sstream>
 
 #include "src/base/files.h"
 #include "src/base/hash.h"
@@ -670,6 +671,104 @@ ExpandedSweep LoadSweep(const std::string& path,
 std::uint64_t PlanHash(const SweepPlan& plan) {
   const std::string text = PlanContentJson(plan).dump();
   return Fnv1a64(text.data(), text.size());
+}
+
+namespace {
+
+std::string SeedsText(const std::vector<std::uint64_t>& seeds) {
+  if (seeds.empty()) return "none";
+  bool consecutive = true;
+  for (std::size_t i = 1; i < seeds.size(); ++i) {
+    consecutive = consecutive && seeds[i] == seeds[i - 1] + 1;
+  }
+  if (consecutive && seeds.size() > 1) {
+    return std::to_string(seeds.front()) + " ... " +
+           std::to_string(seeds.back());
+  }
+  std::string out;
+  for (std::size_t i = 0; i < seeds.size() && i < 4; ++i) {
+    out += (i > 0 ? ", " : "") + std::to_string(seeds[i]);
+  }
+  if (seeds.size() > 4) {
+    out += ", ... (" + std::to_string(seeds.size()) + " seeds)";
+  }
+  return out;
+}
+
+std::string JoinedNames(const std::vector<std::string>& names) {
+  std::string out;
+  for (const std::string& name : names) out += (out.empty() ? "" : ", ") + name;
+  return out.empty() ? "none" : out;
+}
+
+}  // namespace
+
+std::string PlanDifference(const SweepPlan& there, const SweepPlan& here) {
+  if (there.name != here.name) {
+    return "the sweep's name differs (\"" + there.name + "\" there, \"" +
+           here.name + "\" here)";
+  }
+  if (there.seeds != here.seeds) {
+    return "the seeds differ (" + SeedsText(there.seeds) + " there, " +
+           SeedsText(here.seeds) + " here)";
+  }
+  if (there.measure_time != here.measure_time) {
+    return std::string("timing differs (") +
+           (there.measure_time ? "on" : "off") + " there, " +
+           (here.measure_time ? "on" : "off") + " here: --no-timing)";
+  }
+  if (there.metrics != here.metrics) {
+    return "the summarized metrics differ (" + JoinedNames(there.metrics) +
+           " there, " + JoinedNames(here.metrics) + " here)";
+  }
+  if (there.cases.size() != here.cases.size()) {
+    return "the number of cases differs (" +
+           std::to_string(there.cases.size()) + " there, " +
+           std::to_string(here.cases.size()) + " here)";
+  }
+  for (std::size_t c = 0; c < there.cases.size(); ++c) {
+    const SweepCase& a = there.cases[c];
+    const SweepCase& b = here.cases[c];
+    if (a.name != b.name) {
+      return "case " + std::to_string(c + 1) + " is \"" + a.name +
+             "\" there, \"" + b.name + "\" here";
+    }
+    if (a.scenario_toml != b.scenario_toml) {
+      // The first line of the resolved scenarios that differs, with the
+      // section it is in.
+      std::istringstream left(a.scenario_toml), right(b.scenario_toml);
+      std::string l, r, section;
+      int line = 0;
+      while (true) {
+        const bool more_left = static_cast<bool>(std::getline(left, l));
+        const bool more_right = static_cast<bool>(std::getline(right, r));
+        ++line;
+        if (!more_left && !more_right) break;
+        if (more_left && l.rfind("[", 0) == 0 && l == r) section = l + " ";
+        if (!more_left || !more_right || l != r) {
+          return "case \"" + a.name + "\" differs in its scenario at line " +
+                 std::to_string(line) + " (" + section + "`" +
+                 (more_left ? l : "") + "` there, `" + (more_right ? r : "") +
+                 "` here)";
+        }
+      }
+    }
+    if (a.columns != b.columns ||
+        !(a.reported == b.reported ||
+          (std::isnan(a.reported) && std::isnan(b.reported)))) {
+      return "case \"" + a.name + "\" differs in its columns or reported value";
+    }
+  }
+  if (there.reported_metric != here.reported_metric) {
+    return "the reported metric differs";
+  }
+  if (there.column_names != here.column_names) {
+    return "the columns differ (" + JoinedNames(there.column_names) +
+           " there, " + JoinedNames(here.column_names) + " here)";
+  }
+  if (there.baseline != here.baseline) return "the baseline differs";
+  if (there.notes != here.notes) return "the notes differ";
+  return "";
 }
 
 std::string HashText(std::uint64_t hash) {

@@ -131,6 +131,11 @@ std::vector<std::string> DefaultSweepMetrics();
 // plan.json: canonical JSON of the plan, its hash, and which shard of it a
 // folder holds. ParsePlanJson checks the hash against the content.
 std::uint64_t PlanHash(const SweepPlan& plan);
+// What first tells two plans apart, for a refusal to mix them, e.g. "the
+// seeds differ (1 ... 20 there, 1 ... 40 here)", "timing differs (on there,
+// off here: --no-timing)" or "case \"2\" differs in its scenario: there
+// `horizon = 10`, here `horizon = 5` (line 41)"; "" when they are the same.
+std::string PlanDifference(const SweepPlan& there, const SweepPlan& here);
 std::string HashText(std::uint64_t hash);  // 16 hex digits
 std::string FormatPlanJson(const SweepPlan& plan, int shard_index,
                            int shard_count);

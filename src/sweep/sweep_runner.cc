@@ -149,11 +149,12 @@ void CheckFolderPlan(const std::string& path, const SweepPlan& plan,
   if (!fs::exists(path, error)) return;
   const PlanFile existing = ReadPlanJson(path);
   if (existing.hash != PlanHash(plan)) {
-    throw InputError(
-        path + ": the folder holds another sweep (\"" + existing.plan.name +
-        "\", plan " + HashText(existing.hash) + "; this one is \"" + plan.name +
-        "\", plan " + HashText(PlanHash(plan)) +
-        "): use another --out, or remove the folder to start over");
+    throw InputError(path + ": the folder holds another sweep (\"" +
+                     existing.plan.name + "\", plan " +
+                     HashText(existing.hash) + "; this one is \"" + plan.name +
+                     "\", plan " + HashText(PlanHash(plan)) +
+                     "): " + PlanDifference(existing.plan, plan) +
+                     "; use another --out, or remove the folder to start over");
   }
   if (existing.shard_index != options.shard_index ||
       existing.shard_count != options.shard_count) {

@@ -417,5 +417,31 @@ TEST(SweepPlanTest, RefusesTheAmbiguous) {
             std::string::npos);
 }
 
+// A refusal to mix two sweeps says what differs, not only two hashes.
+TEST(SweepPlanTest, PlanDifferenceSaysWhatDiffers) {
+  const std::string base =
+      "seeds = 20\n[[case]]\nname = \"a\"\nset = [\"cec.horizon=5\"]\n";
+  const SweepPlan plan = Parse(base).plan;
+  EXPECT_EQ(PlanDifference(plan, Parse(base).plan), "");
+  SweepLoadOptions more;
+  more.seed_count = 40;
+  EXPECT_EQ(PlanDifference(plan, Parse(base, more).plan),
+            "the seeds differ (1 ... 20 there, 1 ... 40 here)");
+  SweepPlan untimed = plan;
+  untimed.measure_time = false;
+  EXPECT_EQ(PlanDifference(plan, untimed),
+            "timing differs (on there, off here: --no-timing)");
+  const SweepPlan other =
+      Parse("seeds = 20\n[[case]]\nname = \"a\"\nset = [\"cec.horizon=6\"]\n")
+          .plan;
+  const std::string difference = PlanDifference(plan, other);
+  EXPECT_EQ(difference.rfind("case \"a\" differs in its scenario at line ", 0),
+            0u)
+      << difference;
+  EXPECT_NE(difference.find("`horizon = 5` there, `horizon = 6` here"),
+            std::string::npos)
+      << difference;
+}
+
 }  // namespace
 }  // namespace safetrack
