@@ -344,7 +344,8 @@ CLI::App* AddSweepCommand(CLI::App* app, SweepFlags* flags) {
   CLI::App* sweep = app->add_subcommand(
       "sweep",
       "Run every case x seed of a sweep file in parallel; writes runs.csv, "
-      "summary.csv, summary.json and summary.md and prints the summary, "
+      "summary.csv, summary.json, summary.md and summary.tex and prints the "
+      "summary, "
       "and for a whole sweep (not a shard) figures/. Resumes where an "
       "interrupted sweep into the same folder stopped");
   sweep->add_option("file", flags->file, "Sweep TOML file")->required();

@@ -59,12 +59,14 @@ Json JsonNumber(double value) {
 
 // The decimals a column of "mean ± half-width" cells is written with, one
 // for the whole column: two significant digits of its smallest half-width
-// (of its smallest mean's magnitude, to four, where no cell has an
-// interval).
+// (where no cell has an interval: none for whole numbers, else four
+// significant digits of its smallest mean's magnitude).
 int ColumnDecimals(const std::vector<const SampleStats*>& cells) {
   double smallest_half = INFINITY, smallest_mean = INFINITY;
+  bool whole = true;  // every mean a whole number (counts)
   for (const SampleStats* s : cells) {
     if (!std::isfinite(s->mean)) continue;
+    whole = whole && s->mean == std::round(s->mean);
     const double half = s->ci95_high - s->mean;
     if (std::isfinite(half) && half > 0.0) {
       smallest_half = std::min(smallest_half, half);
@@ -73,7 +75,7 @@ int ColumnDecimals(const std::vector<const SampleStats*>& cells) {
       smallest_mean = std::min(smallest_mean, std::abs(s->mean));
     }
   }
-  int decimals = 4;
+  int decimals = whole ? 0 : 4;
   if (std::isfinite(smallest_half)) {
     decimals = 1 - static_cast<int>(std::floor(std::log10(smallest_half)));
   } else if (std::isfinite(smallest_mean)) {
@@ -386,6 +388,131 @@ std::string FormatSummaryMarkdown(const SweepPlan& plan,
   return out;
 }
 
+namespace {
+
+// Text for a LaTeX table cell: the characters TeX gives a meaning escaped.
+std::string EscapeLatex(const std::string& text) {
+  std::string out;
+  for (const char c : text) {
+    switch (c) {
+      case '\\':
+        out += "\\textbackslash{}";
+        break;
+      case '{':
+      case '}':
+      case '_':
+      case '&':
+      case '%':
+      case '$':
+      case '#':
+        out += '\\';
+        out += c;
+        break;
+      case '^':
+        out += "\\^{}";
+        break;
+      case '~':
+        out += "\\~{}";
+        break;
+      case '\n':
+      case '\r':
+      case '\t':
+        out += ' ';
+        break;
+      default:
+        out += c;
+    }
+  }
+  return out;
+}
+
+// Whether a metric's best value is its smallest (+1), its largest (-1), or
+// neither (0: counts of solver outcomes, steps).
+int BetterDirection(const std::string& metric) {
+  if (metric == "min_clearance") return -1;
+  if (metric == "steps" || metric.rfind("status_", 0) == 0) return 0;
+  return +1;
+}
+
+}  // namespace
+
+std::string FormatSummaryLatex(const SweepPlan& plan,
+                               const std::vector<CaseSummary>& summary) {
+  std::size_t runs = 0;
+  for (const CaseSummary& entry : summary) runs += entry.runs;
+  const bool reported = !plan.reported_metric.empty();
+  std::string out =
+      "% Sweep " + EscapeLatex(plan.name) + ": " +
+      std::to_string(summary.size()) + " cases, " + std::to_string(runs) +
+      " runs (written by safetrack sweep). Each cell is the mean over seeds\n"
+      "% +- the half-width of its 95% confidence interval; the best mean of "
+      "a column in bold.\n% Needs \\usepackage{booktabs}.\n";
+  std::string spec = "l";
+  for (std::size_t k = 0; k < plan.column_names.size(); ++k) spec += "l";
+  spec += "r";
+  for (const std::string& metric : plan.metrics) {
+    spec += "r";
+    if (reported && metric == plan.reported_metric) spec += "r";
+  }
+  out += "\\begin{tabular}{" + spec + "}\n\\toprule\ncase";
+  for (const std::string& column : plan.column_names) {
+    out += " & " + EscapeLatex(column);
+  }
+  out += " & runs";
+  for (const std::string& metric : plan.metrics) {
+    const std::string unit = MetricUnit(metric);
+    out += " & " + EscapeLatex(metric) +
+           (unit.empty() ? std::string() : " (" + EscapeLatex(unit) + ")");
+    if (reported && metric == plan.reported_metric) out += " & reported";
+  }
+  out += " \\\\\n\\midrule\n";
+  // Per metric: its decimals and its best mean.
+  std::vector<int> decimals;
+  std::vector<double> best;
+  for (std::size_t m = 0; m < plan.metrics.size(); ++m) {
+    std::vector<const SampleStats*> cells;
+    double value = NAN;
+    const int direction = BetterDirection(plan.metrics[m]);
+    for (const CaseSummary& entry : summary) {
+      cells.push_back(&entry.stats[m]);
+      const double mean = entry.stats[m].mean;
+      if (direction == 0 || !std::isfinite(mean)) continue;
+      if (std::isnan(value) || direction * mean < direction * value) {
+        value = mean;
+      }
+    }
+    decimals.push_back(ColumnDecimals(cells));
+    best.push_back(summary.size() > 1 ? value : NAN);
+  }
+  for (const CaseSummary& entry : summary) {
+    const SweepCase& c = plan.cases[entry.case_index];
+    out += EscapeLatex(c.name);
+    for (const std::string& value : c.columns)
+      out += " & " + EscapeLatex(value);
+    out += " & " + std::to_string(entry.runs);
+    for (std::size_t m = 0; m < plan.metrics.size(); ++m) {
+      const SampleStats& s = entry.stats[m];
+      std::string cell = MeanWithInterval(s, decimals[m]);
+      if (cell == "n/a") {
+        out += " & --";
+      } else {
+        const std::size_t pm = cell.find(" ± ");
+        if (pm != std::string::npos) cell.replace(pm, 4, " \\pm ");
+        // A minus sign, not a hyphen, in math mode either way.
+        const bool bold = std::isfinite(best[m]) && s.mean == best[m];
+        out += " & $" + (bold ? "\\mathbf{" + cell + "}" : cell) + "$";
+      }
+      if (reported && plan.metrics[m] == plan.reported_metric) {
+        out += " & " + (std::isfinite(c.reported) ? FormatDouble(c.reported)
+                                                  : std::string("--"));
+      }
+    }
+    out += " \\\\\n";
+  }
+  out += "\\bottomrule\n\\end{tabular}\n";
+  return out;
+}
+
 std::string WriteSweepOutputs(const std::string& folder, const SweepPlan& plan,
                               const std::vector<RunRecord>& records) {
   const std::filesystem::path out(folder);
@@ -398,6 +525,8 @@ std::string WriteSweepOutputs(const std::string& folder, const SweepPlan& plan,
   WriteFileAtomically((out / "summary.json").string(),
                       FormatSummaryJson(plan, summary));
   WriteFileAtomically((out / "summary.md").string(), markdown);
+  WriteFileAtomically((out / "summary.tex").string(),
+                      FormatSummaryLatex(plan, summary));
   return markdown;
 }
 

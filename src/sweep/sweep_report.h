@@ -41,11 +41,18 @@ std::string FormatSummaryJson(const SweepPlan& plan,
 std::string FormatSummaryMarkdown(const SweepPlan& plan,
                                   const std::vector<CaseSummary>& summary);
 
+// summary.tex: a booktabs tabular, ready to \input: case, the columns,
+// runs, then per metric "mean \pm half-width" to one precision per column,
+// the best mean of each column in bold (the smallest, or the largest for
+// min_clearance; none for solver outcomes and steps), units in the header.
+std::string FormatSummaryLatex(const SweepPlan& plan,
+                               const std::vector<CaseSummary>& summary);
+
 // A CSV field, quoted if it holds a comma, quote or line break, and with a
 // leading apostrophe if a spreadsheet would read it as a formula.
 std::string CsvField(const std::string& text);
 
-// Writes runs.csv and the three summaries into `folder` (each complete or
+// Writes runs.csv and the four summaries into `folder` (each complete or
 // absent) and returns the Markdown table.
 std::string WriteSweepOutputs(const std::string& folder, const SweepPlan& plan,
                               const std::vector<RunRecord>& records);

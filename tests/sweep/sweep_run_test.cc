@@ -367,6 +367,68 @@ TEST_F(SweepRunTest, CasesArePairedWithTheBaselineOnTheirCommonSeeds) {
   EXPECT_NE(markdown.find("| b | 3 |"), std::string::npos) << markdown;
 }
 
+// summary.tex parses as a tabular: balanced environments and braces, every
+// row with the spec's column count, names escaped, the best means bold.
+TEST_F(SweepRunTest, TheLatexTableIsWellFormed) {
+  SweepPlan plan;
+  plan.name = "tex_100%";
+  plan.seeds = {1, 2};
+  plan.metrics = {"position_error_mean", "min_clearance", "collisions"};
+  plan.reported_metric = "position_error_mean";
+  plan.column_names = {"cec.horizon"};
+  plan.cases = {{"T=5 & more", 0.25, "", {"5"}}, {"T_10", NAN, "", {"10"}}};
+  const double errors[4] = {0.1, 0.2, 0.3, 0.5};
+  const double clearances[4] = {0.1, 0.3, 0.4, 0.4};
+  std::vector<RunRecord> records;
+  for (std::size_t run = 0; run < 4; ++run) {
+    RunRecord record;
+    record.run = run;
+    record.case_name = plan.cases[plan.case_of(run)].name;
+    record.seed = plan.seed_of(run);
+    record.metrics.position_error_mean = errors[run];
+    record.metrics.min_clearance = clearances[run];
+    records.push_back(record);
+  }
+  const std::string tex = FormatSummaryLatex(plan, Summarize(plan, records));
+  int depth = 0;
+  for (const char c : tex) {
+    depth += c == '{' ? 1 : c == '}' ? -1 : 0;
+    ASSERT_GE(depth, 0) << tex;
+  }
+  EXPECT_EQ(depth, 0);
+  const std::size_t begin = tex.find("\\begin{tabular}{");
+  ASSERT_NE(begin, std::string::npos);
+  EXPECT_NE(tex.find("\\end{tabular}"), std::string::npos);
+  const std::size_t spec_start =
+      begin + std::string("\\begin{tabular}{").size();
+  const std::string spec =
+      tex.substr(spec_start, tex.find('}', spec_start) - spec_start);
+  EXPECT_EQ(spec, "llrrrrr");  // case, horizon, runs, 3 metrics, reported
+  int rows = 0;
+  std::istringstream lines(tex);
+  for (std::string line; std::getline(lines, line);) {
+    if (line.size() < 3 || line.compare(line.size() - 3, 3, " \\\\") != 0) {
+      continue;
+    }
+    ++rows;
+    std::size_t cells = 1;
+    for (std::size_t i = 0; i < line.size(); ++i) {
+      cells += line[i] == '&' && (i == 0 || line[i - 1] != '\\');
+    }
+    EXPECT_EQ(cells, spec.size()) << line;
+  }
+  EXPECT_EQ(rows, 3);  // the header and two cases
+  EXPECT_NE(tex.find("T=5 \\& more & 5 & 2"), std::string::npos) << tex;
+  EXPECT_NE(tex.find("T\\_10"), std::string::npos);
+  EXPECT_NE(tex.find("position\\_error\\_mean (m)"), std::string::npos);
+  // The smaller error and the larger clearance are the best.
+  EXPECT_NE(tex.find("$\\mathbf{0.15 \\pm"), std::string::npos) << tex;
+  EXPECT_NE(tex.find("$\\mathbf{0.4}$"), std::string::npos) << tex;
+  // Counts all at zero: whole numbers, both best.
+  EXPECT_NE(tex.find("& $\\mathbf{0}$ \\\\\nT\\_10"), std::string::npos) << tex;
+  EXPECT_NE(tex.find("% Sweep tex\\_100\\%"), std::string::npos);
+}
+
 TEST_F(SweepRunTest, SummaryOfHandMadeRecords) {
   SweepPlan plan;
   plan.name = "hand";
