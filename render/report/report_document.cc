@@ -59,6 +59,20 @@ Table SideBySide(const std::vector<ReportRun>& runs,
   return table;
 }
 
+// Whether the runs compared differ in a scenario row: some run lacks it or
+// has another value. Only parameter rows are marked (metrics always
+// differ).
+bool RowChanged(const Table& table, std::size_t row, const TableSpec& spec) {
+  if (spec.with_units || table.cells[row].size() < 2) return false;
+  const ReportValue* first = table.cells[row][0];
+  for (const ReportValue* cell : table.cells[row]) {
+    if (cell == nullptr || first == nullptr || cell->value != first->value) {
+      return true;
+    }
+  }
+  return false;
+}
+
 std::string Intro(const ReportDocument& document, bool html) {
   auto escape = html ? EscapeHtml : EscapeMarkdown;
   const auto strong = [html](const std::string& text) {
@@ -111,7 +125,11 @@ void MarkdownTable(const ReportDocument& document, const TableSpec& spec,
   }
   *out += "\n" + rule + "\n";
   for (std::size_t row = 0; row < table.names.size(); ++row) {
-    *out += "| " + MarkdownName(table.names[row]) + " |";
+    // A row in which the runs differ is marked, so a reader sees at once
+    // what was changed between them.
+    const bool changed = RowChanged(table, row, spec);
+    *out += "| " + std::string(changed ? "**" : "") +
+            MarkdownName(table.names[row]) + (changed ? "** ≠" : "") + " |";
     if (spec.with_units) {
       *out += " " + EscapeMarkdown(MetricUnit(table.names[row])) + " |";
     }
@@ -160,6 +178,8 @@ td.unit { color: #5b6472; white-space: nowrap; }
 td.num, th.num { text-align: right; font-variant-numeric: tabular-nums;
   white-space: nowrap; }
 td.missing { color: #9aa1ab; text-align: center; }
+tr.changed td { background: #fff6d6; }
+tr.changed td.key { font-weight: 600; }
 figure { margin: 0 0 2.2em; }
 figure img { display: block; width: 100%; height: auto;
   border: 1px solid #e6e9ed; }
@@ -182,7 +202,12 @@ void HtmlTable(const ReportDocument& document, const TableSpec& spec,
   }
   *out += "</tr></thead>\n<tbody>\n";
   for (std::size_t row = 0; row < table.names.size(); ++row) {
-    *out += "<tr><td class=\"key\">" + EscapeHtml(table.names[row]) + "</td>";
+    const bool changed = RowChanged(table, row, spec);
+    *out += std::string(changed ? "<tr class=\"changed\" title=\"the runs "
+                                  "differ here\">"
+                                : "<tr>") +
+            "<td class=\"key\">" + EscapeHtml(table.names[row]) +
+            (changed ? " ≠" : "") + "</td>";
     if (spec.with_units) {
       *out += "<td class=\"unit\">" + EscapeHtml(MetricUnit(table.names[row])) +
               "</td>";

@@ -3,6 +3,7 @@
 #include <toml++/toml.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cstdio>
 #include <filesystem>
 #include <nlohmann/json.hpp>
@@ -702,6 +703,28 @@ std::string JoinedNames(const std::vector<std::string>& names) {
 }
 
 }  // namespace
+
+std::vector<std::string> KeptRunNames(const SweepPlan& plan) {
+  std::vector<std::string> names;
+  std::set<std::string> taken;
+  for (std::size_t c = 0; c < plan.cases.size(); ++c) {
+    std::string name;
+    for (const char ch : plan.cases[c].name) {
+      const bool safe = std::isalnum(static_cast<unsigned char>(ch)) ||
+                        ch == '.' || ch == '_' || ch == '=' || ch == '+' ||
+                        ch == '-';
+      name += safe ? ch : '_';
+      if (name.size() == 80) break;
+    }
+    if (name.empty() || name[0] == '.' || name[0] == '-') name = "_" + name;
+    if (!taken.insert(name).second) {
+      name += "~" + std::to_string(c);
+      taken.insert(name);
+    }
+    names.push_back(name);
+  }
+  return names;
+}
 
 std::string PlanDifference(const SweepPlan& there, const SweepPlan& here) {
   if (there.name != here.name) {

@@ -131,6 +131,13 @@ std::vector<std::string> DefaultSweepMetrics();
 // plan.json: canonical JSON of the plan, its hash, and which shard of it a
 // folder holds. ParsePlanJson checks the hash against the content.
 std::uint64_t PlanHash(const SweepPlan& plan);
+// The folder names `--keep-runs` gives each case's runs under runs/: the
+// case's name with every character but letters, digits and . _ = + -
+// made "_" (at most 80 of them, never starting with . or -), and "~" and
+// the case's number where two cases would share one. A run's folder is
+// runs/<name>-<seed>, so that runs compared read by case.
+std::vector<std::string> KeptRunNames(const SweepPlan& plan);
+
 // What first tells two plans apart, for a refusal to mix them, e.g. "the
 // seeds differ (1 ... 20 there, 1 ... 40 here)", "timing differs (on there,
 // off here: --no-timing)" or "case \"2\" differs in its scenario: there

@@ -40,6 +40,7 @@ class PreparedCases {
                 bool gpi_file_cache)
       : sweep_(sweep),
         cases_(sweep.scenarios.size()),
+        kept_names_(KeptRunNames(sweep.plan)),
         gpi_solutions_(log, gpi_file_cache) {}
 
   void Need(std::size_t c) {
@@ -74,7 +75,7 @@ class PreparedCases {
     if (!keep_folder.empty()) {
       const fs::path folder =
           fs::path(keep_folder) / "runs" /
-          (std::to_string(c) + "-" + std::to_string(options.seed));
+          (kept_names_[c] + "-" + std::to_string(options.seed));
       Scenario resolved = scenario;
       resolved.seed = options.seed;
       WriteFileAtomically((folder / "trajectory.csv").string(),
@@ -104,6 +105,7 @@ class PreparedCases {
   };
   const ExpandedSweep& sweep_;
   std::vector<Case> cases_;
+  std::vector<std::string> kept_names_;  // the cases' runs/ folder names
   GpiSolutions gpi_solutions_;
 };
 

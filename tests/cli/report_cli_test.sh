@@ -74,7 +74,9 @@ expect_exit 0 "run p" -- "$SAFETRACK" run "${short[@]}" --controller p --no-repo
 expect_exit 0 "compare" -- "$SAFETRACK" report "$work/p" "$work/cec" --out "$work/cmp" -q
 check_report "$work/cmp"
 grep -qF '| metric | unit | p | cec |' "$work/cmp/report.md" || fail "comparison lacks side-by-side metric columns"
-grep -qF '| `controller.kind` | p | cec |' "$work/cmp/report.md" || fail "comparison lacks both controllers"
+grep -qF '| **`controller.kind`** ≠ | p | cec |' "$work/cmp/report.md" || fail "comparison lacks both controllers, marked as differing"
+grep -qF '| `noise.seed` |' "$work/cmp/report.md" || fail "a row the runs share is marked as differing"
+grep -q '<tr class="changed"' "$work/cmp/report.html" || fail "report.html does not mark the rows that differ"
 grep -qF '](../p/animation.gif)' "$work/cmp/report.md" || fail "comparison does not link p's GIF relatively"
 grep -qF '](../cec/animation.gif)' "$work/cmp/report.md" || fail "comparison does not link cec's GIF relatively"
 [ "$(grep -o 'src="data:image/gif;base64,' "$work/cmp/report.html" | wc -l)" -eq 2 ] ||

@@ -138,4 +138,27 @@ expect_exit 0 "a case name with ESC" -- "$SAFETRACK" sweep "$work/esc.toml" --no
 grep -q $'\x1b' "$work/stdout" && fail "a raw ESC from a case name reached stdout"
 expect_stdout '\x1b\[31mred'  # [ is escaped too: the summary is Markdown
 
+# --keep-runs names each run's folder by its case, so a report of kept runs
+# reads by case; summary.tex is written beside the other summaries.
+cat >"$work/keep.toml" <<'TOML'
+name = "keep"
+seeds = 2
+set = ["time.duration=10"]
+metrics = ["position_error_mean", "collisions"]
+[[case]]
+name = "p"
+set = ["controller.kind=p"]
+[[case]]
+name = "cec tight"
+set = ["controller.kind=cec", "cec.margin=0.02"]
+TOML
+expect_exit 0 "keep runs" -- "$SAFETRACK" sweep "$work/keep.toml" --keep-runs --no-timing --no-figures --out "$work/keep"
+for run in p-1 p-2 cec_tight-1 cec_tight-2; do
+  [ -f "$work/keep/runs/$run/trajectory.csv" ] || fail "--keep-runs did not write runs/$run"
+done
+expect_exit 0 "report kept runs" -- "$SAFETRACK" report "$work/keep/runs/p-1" "$work/keep/runs/cec_tight-1" \
+  --out "$work/keep-report" -q
+grep -qF '# Comparison: p-1 vs cec\_tight-1' "$work/keep-report/report.md" || fail "kept runs are not named by case: $(head -1 "$work/keep-report/report.md")"
+grep -q 'begin{tabular}' "$work/keep/summary.tex" || fail "no summary.tex"
+
 finish sweep_cli_test

@@ -443,5 +443,19 @@ TEST(SweepPlanTest, PlanDifferenceSaysWhatDiffers) {
       << difference;
 }
 
+// --keep-runs names the runs' folders by case, safely and uniquely.
+TEST(SweepPlanTest, KeptRunsAreNamedByCase) {
+  SweepPlan plan;
+  plan.cases = {{"p", NAN, "", {}},
+                {"cec.horizon=5 tight", NAN, "", {}},
+                {"cec.horizon=5/tight", NAN, "", {}},
+                {"../up", NAN, "", {}},
+                {std::string(100, 'x'), NAN, "", {}}};
+  EXPECT_EQ(KeptRunNames(plan),
+            (std::vector<std::string>{"p", "cec.horizon=5_tight",
+                                      "cec.horizon=5_tight~2", "_.._up",
+                                      std::string(80, 'x')}));
+}
+
 }  // namespace
 }  // namespace safetrack
