@@ -86,6 +86,16 @@ FrameSetup MakeFrameSetup(const FrameStyle& style,
   return setup;
 }
 
+PipelineOptions PipelineOptionsOf(const AnimationOptions& options) {
+  PipelineOptions pipeline;
+  pipeline.workers =
+      options.threads > 0
+          ? options.threads
+          : static_cast<int>(std::thread::hardware_concurrency());
+  pipeline.progress = options.progress;
+  return pipeline;
+}
+
 std::vector<int> FrameEndsCs(const std::vector<double>& times,
                              const std::vector<int>& frames, int stride,
                              double fps) {
@@ -145,15 +155,9 @@ void RenderAnimation(const World& world, const TrajectoryRecord& record,
     times.push_back(FrameTime(record, style, frame));
   }
   setup.frame_ends_cs = FrameEndsCs(times, steps, options.stride, options.fps);
-  PipelineOptions pipeline;
-  pipeline.workers =
-      options.threads > 0
-          ? options.threads
-          : static_cast<int>(std::thread::hardware_concurrency());
-  pipeline.progress = options.progress;
   DrawIntoSink(
       steps, setup, [&]() { return MakeFrameDrawer(world, record, style); },
-      pipeline, sink);
+      PipelineOptionsOf(options), sink);
 }
 
 }  // namespace safetrack

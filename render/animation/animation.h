@@ -27,6 +27,10 @@ struct AnimationOptions {
   bool progress = false;  // a progress bar on stderr
 };
 
+// The drawing threads and progress bar `options` ask for (threads 0: one
+// per hardware thread).
+PipelineOptions PipelineOptionsOf(const AnimationOptions& options);
+
 // The steps that become frames.
 std::vector<int> AnimationSteps(int sample_count, int stride);
 

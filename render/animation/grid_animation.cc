@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <memory>
-#include <thread>
 #include <utility>
 
 #include "render/animation/frame_pipeline.h"
@@ -165,18 +164,12 @@ void RenderGridAnimation(const World& world, const GridLayout& layout,
   setup.key_colors = layout.KeyColors();
   setup.frame_ends_cs =
       FrameEndsCs(layout.frame_times(), frames, options.stride, options.fps);
-  PipelineOptions pipeline;
-  pipeline.workers =
-      options.threads > 0
-          ? options.threads
-          : static_cast<int>(std::thread::hardware_concurrency());
-  pipeline.progress = options.progress;
   DrawIntoSink(
       frames, setup,
       [&]() -> std::unique_ptr<StepDrawer> {
         return std::make_unique<GridDrawer>(world, layout);
       },
-      pipeline, sink);
+      PipelineOptionsOf(options), sink);
 }
 
 }  // namespace safetrack

@@ -250,25 +250,32 @@ Figure TrajectoryFigure(const std::vector<RunFigureInput>& runs) {
   return figure;
 }
 
-Figure TrackingErrorFigure(const std::vector<RunFigureInput>& runs) {
+// Two panels over a shared time axis, the top one with the runs' legend.
+Figure TwoPanelsOverTime(const std::string& title,
+                         const std::vector<RunFigureInput>& runs) {
   Figure figure;
-  figure.title = FigureTitle("Tracking error", runs);
+  figure.title = FigureTitle(title, runs);
   figure.height_pt = kTwoPanelHeightPt;
   figure.rows = 2;
   figure.share_x = true;
   figure.axes.resize(2);
+  figure.axes[0].legend = RunLegend(runs);
+  figure.axes[1].x_label = "time (s)";
+  figure.axes[1].legend = LegendPlace::kNone;
+  return figure;
+}
+
+Figure TrackingErrorFigure(const std::vector<RunFigureInput>& runs) {
+  Figure figure = TwoPanelsOverTime("Tracking error", runs);
   Axes& position = figure.axes[0];
   position.y_label = "position error (m)";
   position.y_min = 0.0;
-  position.legend = RunLegend(runs);
   for (std::size_t i = 0; i < runs.size(); ++i) {
     if (!runs[i].content.reference) continue;
     position.lines.push_back(TimeLine(runs[i], i, PositionError));
   }
   Axes& heading = figure.axes[1];
-  heading.x_label = "time (s)";
   heading.y_label = "heading error (rad)";
-  heading.legend = LegendPlace::kNone;
   for (std::size_t i = 0; i < runs.size(); ++i) {
     if (!runs[i].content.reference) continue;
     LineSeries line = TimeLine(runs[i], i, HeadingError);
@@ -399,20 +406,12 @@ std::vector<MotionRate> MotionRates(const TrajectoryRecord& record) {
 }
 
 Figure MotionFigure(const std::vector<RunFigureInput>& runs) {
-  Figure figure;
-  figure.title = FigureTitle("Speed and turn rate", runs);
-  figure.height_pt = kTwoPanelHeightPt;
-  figure.rows = 2;
-  figure.share_x = true;
-  figure.axes.resize(2);
+  Figure figure = TwoPanelsOverTime("Speed and turn rate", runs);
   Axes& speed = figure.axes[0];
   speed.y_label = "speed (m/s)";
   speed.y_min = 0.0;
-  speed.legend = RunLegend(runs);
   Axes& turn = figure.axes[1];
-  turn.x_label = "time (s)";
   turn.y_label = "turn rate (rad/s)";
-  turn.legend = LegendPlace::kNone;
   for (std::size_t i = 0; i < runs.size(); ++i) {
     if (runs[i].content.controls) continue;
     LineSeries v, w;
