@@ -286,12 +286,8 @@ PyRun RunFromArrays(const Scenario& scenario, bool scenario_given,
   info.dt_seconds = scenario.dt_seconds;
   info.scenario_given = scenario_given;
   if (scenario_given) info.world_source = "scenario=";
-  Metrics& metrics = run.outcome.metrics;
-  metrics = ComputeMetrics(run.outcome.record, run.scenario.world,
-                           run.scenario.limits, run.scenario.cost, run.content);
-  metrics.seed = scenario.seed;
-  metrics.controller = "external";
-  metrics.noise = std::string(ToString(scenario.noise));
+  run.outcome.metrics =
+      MeasureRun(run.scenario, run.outcome.record, "external", run.content);
   return run;
 }
 

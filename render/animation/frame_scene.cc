@@ -277,6 +277,21 @@ struct RunRow {
   bool has_reference;
 };
 
+// Whether a run's row has data for a column (its label and unit are drawn,
+// and its values).
+bool RowHas(const RunRow& row, RunColumn column) {
+  switch (column) {
+    case RunColumn::kV:
+    case RunColumn::kW:
+      return row.has_controls;
+    case RunColumn::kError:
+      return row.has_reference;
+    case RunColumn::kClearance:
+      return true;
+  }
+  return true;
+}
+
 std::vector<RunRow> RunRows(const TrajectoryRecord& record,
                             const FrameStyle& style) {
   std::vector<RunRow> rows = {{style.label, style.trail, &record,
@@ -353,11 +368,7 @@ void AddRunHudLabels(const TrajectoryRecord& record, const FrameStyle& style,
         Space::kScreen});
     text(kHudLeftPx + 1.8 * em, y, rows[i].label);
     for (const PlacedColumn& column : columns) {
-      const bool has =
-          column.spec->column == RunColumn::kError       ? rows[i].has_reference
-          : column.spec->column == RunColumn::kClearance ? true
-                                                         : rows[i].has_controls;
-      if (!has) continue;
+      if (!RowHas(rows[i], column.spec->column)) continue;
       text(column.label_px, y, column.spec->label);
       text(column.value_px + 0.3 * em, y, column.spec->unit);
     }
@@ -379,21 +390,19 @@ void AddRunHudValues(const World& world, const TrajectoryRecord& record,
                                     ? run.samples[MainSampleOfFrame(run, frame)]
                                     : run.samples[SampleAtTime(run, t)];
     for (const PlacedColumn& column : columns) {
+      if (!RowHas(rows[i], column.spec->column)) continue;
       std::string value;
       switch (column.spec->column) {
         case RunColumn::kV:
-          if (rows[i].has_controls && s.has_control)
-            value = Format("%.2f", s.control.v);
+          if (s.has_control) value = Format("%.2f", s.control.v);
           break;
         case RunColumn::kW:
-          if (rows[i].has_controls && s.has_control)
-            value = Format("%.2f", s.control.w_radians);
+          if (s.has_control) value = Format("%.2f", s.control.w_radians);
           break;
         case RunColumn::kError: {
           const double error =
               std::hypot(s.pose.x - s.reference.x, s.pose.y - s.reference.y);
-          if (rows[i].has_reference)
-            value = std::isfinite(error) ? Format("%.3f", error) : "n/a";
+          value = std::isfinite(error) ? Format("%.3f", error) : "n/a";
           break;
         }
         case RunColumn::kClearance:
@@ -410,14 +419,14 @@ void AddRunHudValues(const World& world, const TrajectoryRecord& record,
     }
     // What the run is doing, most urgent first.
     const bool ended = t > run.samples.back().t_seconds;
-    const char* status = world.InCollision(s.pose.x, s.pose.y) ? "COLLISION"
-                         : s.safety_intervened                 ? "SAFETY FILTER"
-                         : ended                               ? "ended"
-                                                               : nullptr;
-    if (status == nullptr) continue;
-    const Color color = world.InCollision(s.pose.x, s.pose.y) ? style.collision
-                        : s.safety_intervened                 ? style.safety
-                                                              : kEndedRunColor;
+    const bool colliding = world.InCollision(s.pose.x, s.pose.y);
+    if (!colliding && !s.safety_intervened && !ended) continue;
+    const char* status = colliding             ? "COLLISION"
+                         : s.safety_intervened ? "SAFETY FILTER"
+                                               : "ended";
+    const Color color = colliding             ? style.collision
+                        : s.safety_intervened ? style.safety
+                                              : kEndedRunColor;
     scene->items.push_back(TextItem{{status_px, y},
                                     status,
                                     em,

@@ -58,9 +58,9 @@ RunOutcome RunController(const Scenario& scenario,
 }
 
 Metrics MeasureRun(const Scenario& scenario, const TrajectoryRecord& record,
-                   std::string_view controller) {
-  Metrics metrics =
-      ComputeMetrics(record, scenario.world, scenario.limits, scenario.cost);
+                   std::string_view controller, const RecordContent& content) {
+  Metrics metrics = ComputeMetrics(record, scenario.world, scenario.limits,
+                                   scenario.cost, content);
   metrics.seed = scenario.seed;
   metrics.controller = std::string(controller);
   metrics.noise = std::string(ToString(scenario.noise));

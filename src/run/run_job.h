@@ -38,10 +38,12 @@ RunOutcome RunController(const Scenario& scenario,
                          const Controller& controller);
 
 // A record's metrics as a run of `scenario` reports them: ComputeMetrics
-// with its world, limits and cost, and its seed, noise stream and the
-// controller's name (a record from elsewhere names its source).
+// with its world, limits and cost and what the record holds, and its seed,
+// noise stream and the controller's name (a record from elsewhere names
+// its source).
 Metrics MeasureRun(const Scenario& scenario, const TrajectoryRecord& record,
-                   std::string_view controller);
+                   std::string_view controller,
+                   const RecordContent& content = {});
 
 // Writes the run's files into out_folder (created if missing):
 // trajectory.csv, metrics.json, RunScenarioFiles, and plan.csv when the

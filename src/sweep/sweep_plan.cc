@@ -555,12 +555,10 @@ std::vector<std::string> ColumnNames(const TomlSection& s,
 }
 
 // A case's value of scenario key `key` ("section.key"), read from its
-// resolved scenario.
-std::string ScenarioValueText(const TomlSection& s,
-                              const std::string& toml_text,
+// resolved scenario (parsed once per case).
+std::string ScenarioValueText(const TomlSection& s, const toml::table& table,
                               const std::string& key,
                               const std::string& case_name) {
-  const toml::table table = toml::parse(toml_text);
   const toml::node_view<const toml::node> node =
       table.at_path(std::string_view(key));
   const std::string text = node ? ValueText(*node.node(), true) : "";
@@ -608,9 +606,12 @@ void ExpandCases(const TomlSection& s, const std::vector<FileCase>& file_cases,
       CheckNumpySeeds(s, scenario, sweep_case.name, plan.seeds);
       scenario.seed = 0;  // set per run
       sweep_case.scenario_toml = FormatScenarioToml(scenario);
-      for (const std::string& key : column_keys) {
-        sweep_case.columns.push_back(ScenarioValueText(
-            s, sweep_case.scenario_toml, key, sweep_case.name));
+      if (!column_keys.empty()) {
+        const toml::table resolved = toml::parse(sweep_case.scenario_toml);
+        for (const std::string& key : column_keys) {
+          sweep_case.columns.push_back(
+              ScenarioValueText(s, resolved, key, sweep_case.name));
+        }
       }
       plan.cases.push_back(std::move(sweep_case));
       out->scenarios.push_back(std::move(scenario));
