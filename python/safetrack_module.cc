@@ -565,14 +565,17 @@ std::vector<std::string> WriteRunsReport(const std::vector<const PyRun*>& runs,
 // the summary and the figures written.
 py::tuple RunPythonSweep(const std::string& text, const std::string& source,
                          const std::string& base_folder,
-                         const std::string& folder, int jobs, int seed_count,
+                         const std::string& folder, int jobs, int timing_jobs,
+                         int seed_count, std::uint64_t first_seed,
                          bool measure_time, bool figures) {
   SweepLoadOptions load;
   load.seed_count = seed_count;
+  load.first_seed = first_seed;
   load.measure_time = measure_time;
   const ExpandedSweep sweep = ParseSweep(text, source, base_folder, load);
   SweepRunOptions options;
   options.jobs = jobs;
+  options.timing_jobs = timing_jobs;
   options.gpi_file_cache = false;
   SweepRunReport report;
   SweepFiguresReport drawn;

@@ -103,11 +103,12 @@ def sweep(file: Optional[PathLike] = None, *, out: PathLike,
           grid: Optional[Mapping[str, Sequence[Any]]] = None,
           seeds: Any = None, metrics: Optional[Sequence[str]] = None,
           name: str = "python", jobs: int = 0, measure_time: bool = False,
-          figures: bool = True) -> SweepResult:
+          timing_jobs: int = 0, figures: bool = True) -> SweepResult:
     """Runs a sweep into the folder ``out`` and returns its records.
 
     Either a sweep ``file`` (TOML, as ``safetrack sweep`` reads it; ``seeds``
-    given as a count replaces its seeds as ``--seeds`` does) or the sweep
+    given as a count N or a ``range(first, last + 1)`` replaces its seeds as
+    ``--seeds N`` and ``--seeds FIRST-LAST`` do) or the sweep
     in arguments: the base ``scenario`` (default: the embedded one), ``set``
     overrides for every case, ``cases`` by name (each a mapping of
     ``section.key`` overrides), ``grid`` axes (``{"cec.gamma": [0.8, 0.9]}``,
@@ -115,11 +116,16 @@ def sweep(file: Optional[PathLike] = None, *, out: PathLike,
     default 10) and the
     summarized ``metrics``. Validated as sweep files are, with their
     messages. ``jobs`` worker threads (0: every core); the records do not
-    depend on it. Timing is off unless ``measure_time``. The GIL is
-    released while it runs; Ctrl-C stops it, and running it again resumes.
+    depend on it. Timing is off unless ``measure_time``; then at most
+    ``timing_jobs`` runs measure at once (1: clean per-step times; 0: as
+    many as ``jobs``). More seeds into a folder of the same sweep run only
+    the new ones. The GIL is released while it runs; Ctrl-C stops it, and
+    running it again resumes.
     """
-    if not isinstance(jobs, (int, np.integer)) or jobs < 0:
-        raise ValueError(f"jobs: expected an integer >= 0, found {jobs!r}")
+    for label, value in (("jobs", jobs), ("timing_jobs", timing_jobs)):
+        if not isinstance(value, (int, np.integer)) or value < 0:
+            raise ValueError(f"{label}: expected an integer >= 0, "
+                             f"found {value!r}")
     out = os.fspath(out)
     if file is not None:
         if any(v is not None for v in (scenario, set, cases, grid, metrics)):
@@ -130,13 +136,19 @@ def sweep(file: Optional[PathLike] = None, *, out: PathLike,
             raise FileNotFoundError(f"{path}: no such sweep file")
         with open(path, encoding="utf-8") as f:
             text = f.read()
-        if seeds is not None and not (isinstance(seeds, (int, np.integer))
-                                      and seeds >= 1):
+        first_seed, seed_count = 1, 0
+        if isinstance(seeds, range) and seeds.step == 1 and len(seeds) >= 1 \
+                and seeds.start >= 1:
+            first_seed, seed_count = seeds.start, len(seeds)
+        elif isinstance(seeds, (int, np.integer)) and seeds >= 1:
+            seed_count = int(seeds)
+        elif seeds is not None:
             raise ValueError(f"seeds: with a sweep file, a count >= 1 "
-                             f"(--seeds), found {seeds!r}")
-        seed_count = 0 if seeds is None else int(seeds)
+                             f"(--seeds N) or a range(first, last + 1) "
+                             f"from 1 (--seeds FIRST-LAST), found {seeds!r}")
         result = _safetrack.sweep(text, path, os.path.dirname(path) or ".",
-                                  out, int(jobs), seed_count,
+                                  out, int(jobs), int(timing_jobs),
+                                  seed_count, first_seed,
                                   bool(measure_time), bool(figures))
         return SweepResult(out, *result)
     with tempfile.TemporaryDirectory(prefix="safetrack-sweep-") as temporary:
@@ -148,6 +160,6 @@ def sweep(file: Optional[PathLike] = None, *, out: PathLike,
         text = _sweep_text(name, scenario_file, set, cases, grid,
                            10 if seeds is None else seeds, metrics)
         result = _safetrack.sweep(text, "sweep(...)", temporary, out,
-                                  int(jobs), 0, bool(measure_time),
-                                  bool(figures))
+                                  int(jobs), int(timing_jobs), 0, 1,
+                                  bool(measure_time), bool(figures))
     return SweepResult(out, *result)

@@ -167,7 +167,8 @@ struct SweepFlags {
   std::string out;
   std::string shard;  // "I/N"; empty: from the Slurm array, else 0/1
   int jobs = 0;
-  int seeds = 0;
+  int timing_jobs = 0;  // 0: as many as --jobs
+  std::string seeds;    // "N" or "FIRST-LAST"; empty: the file's
   bool keep_runs = false;
   bool no_timing = false;
   bool quiet = false;

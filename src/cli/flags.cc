@@ -357,9 +357,14 @@ CLI::App* AddSweepCommand(CLI::App* app, SweepFlags* flags) {
                    "Worker threads (default: every core)")
       ->check(CLI::Range(1, 4096));
   sweep
-      ->add_option("--seeds", flags->seeds,
-                   "Run seeds 1..N instead of the file's seeds")
-      ->check(CLI::Range(1, 10'000'000));
+      ->add_option("--timing-jobs", flags->timing_jobs,
+                   "At most this many runs at once while they measure solve "
+                   "times (1: clean per-step times; default: --jobs)")
+      ->check(CLI::Range(1, 4096));
+  sweep->add_option("--seeds", flags->seeds,
+                    "Run seeds 1..N (--seeds N) or FIRST..LAST (--seeds "
+                    "FIRST-LAST) instead of the file's; more seeds into a "
+                    "finished sweep's folder run only the new ones");
   sweep->add_option("--shard", flags->shard,
                     "Run only the I-th of N disjoint slices (I from 0; "
                     "default from SLURM_ARRAY_TASK_ID and "

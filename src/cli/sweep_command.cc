@@ -111,13 +111,14 @@ std::vector<Scenario> PlanScenarios(const SweepPlan& plan) {
 
 int RunSweepCommand(const SweepFlags& flags) {
   SweepLoadOptions load;
-  load.seed_count = flags.seeds;
+  if (!flags.seeds.empty()) ParseSeedRange(flags.seeds, &load);
   load.measure_time = !flags.no_timing;
   const ExpandedSweep sweep = LoadSweep(flags.file, load);
   CheckFigureFlags(sweep.plan, flags.figures);
 
   SweepRunOptions options;
   options.jobs = flags.jobs;
+  options.timing_jobs = flags.timing_jobs;
   options.keep_runs = flags.keep_runs;
   bool sharded = false;
   if (!flags.shard.empty()) {

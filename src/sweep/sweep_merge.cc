@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <map>
+#include <set>
 
 #include "src/base/files.h"
 #include "src/base/folder_lock.h"
@@ -55,7 +56,8 @@ PlanFile ReadShardPlan(const std::string& folder) {
 // shard's.
 void CheckSameSweep(const Shard& first, const std::string& folder,
                     const PlanFile& plan) {
-  if (plan.hash != first.plan.hash) {
+  if (plan.hash != first.plan.hash &&
+      !SameSweepButSeeds(first.plan.plan, plan.plan)) {
     throw InputError(
         "merge: the folders hold different sweeps: " + first.folder +
         " has \"" + first.plan.plan.name + "\" (plan " +
@@ -81,27 +83,59 @@ void CheckRunCount(const std::string& folder, const SweepPlan& plan,
                    "same --max-runs");
 }
 
-// Every folder's plan and records, in the order given; each plan is checked
-// against the first before that folder's records are read.
-std::vector<Shard> ReadShards(const std::vector<std::string>& folders,
-                              std::size_t max_runs) {
+// Every folder's plan, in the order given, each checked against the first.
+std::vector<Shard> ReadShardPlans(const std::vector<std::string>& folders) {
   std::vector<Shard> shards;
   for (const std::string& folder : folders) {
     Shard shard;
     shard.folder = folder;
     shard.plan = ReadShardPlan(folder);
-    if (shards.empty()) CheckRunCount(folder, shard.plan.plan, max_runs);
     if (!shards.empty()) CheckSameSweep(shards.front(), folder, shard.plan);
-    shard.log = ReadRecordLog((fs::path(folder) / "records.log").string(),
-                              shard.plan.plan, shard.plan.shard_index,
-                              shard.plan.shard_count);
     shards.push_back(std::move(shard));
   }
   return shards;
 }
 
-// Per run, the index of the shard that holds it (-1: none); fails when a run
-// is in more than one folder.
+// The merged sweep's plan: the shards' own when they all have it; else, for
+// shards of other seed ranges, the plan at every seed any of them has, in
+// ascending order (so the merge does not depend on the folders' order, and
+// seeds 1 ... 20 merged with 21 ... 40 are the sweep at --seeds 40).
+SweepPlan MergedPlan(const std::vector<Shard>& shards) {
+  SweepPlan plan = shards.front().plan.plan;
+  const bool same =
+      std::all_of(shards.begin(), shards.end(), [&](const Shard& shard) {
+        return shard.plan.hash == shards.front().plan.hash;
+      });
+  if (same) return plan;
+  std::set<std::uint64_t> seeds;
+  for (const Shard& shard : shards) {
+    seeds.insert(shard.plan.plan.seeds.begin(), shard.plan.plan.seeds.end());
+  }
+  plan.seeds.assign(seeds.begin(), seeds.end());
+  return plan;
+}
+
+// Reads every folder's records against its own plan and numbers them as
+// runs of the merged plan.
+void ReadShardRecords(const SweepPlan& merged, std::vector<Shard>* shards) {
+  std::map<std::uint64_t, std::size_t> seed_index;
+  for (std::size_t i = 0; i < merged.seeds.size(); ++i) {
+    seed_index.emplace(merged.seeds[i], i);
+  }
+  for (Shard& shard : *shards) {
+    const SweepPlan& own = shard.plan.plan;
+    shard.log =
+        ReadRecordLog((fs::path(shard.folder) / "records.log").string(), own,
+                      shard.plan.shard_index, shard.plan.shard_count);
+    for (RunRecord& record : shard.log.records) {
+      record.run = own.case_of(record.run) * merged.seeds.size() +
+                   seed_index.at(record.seed);
+    }
+  }
+}
+
+// Per run of the merged plan, the index of the shard that holds it (-1:
+// none); fails when a run is in more than one folder.
 std::vector<int> RunOwners(const std::vector<Shard>& shards,
                            const SweepPlan& plan) {
   std::vector<int> owner(plan.run_count(), -1);
@@ -120,21 +154,25 @@ std::vector<int> RunOwners(const std::vector<Shard>& shards,
   if (!duplicated.empty()) {
     throw InputError("merge: " + std::to_string(duplicated.size()) +
                      " run(s) are in more than one folder (the same shard "
-                     "given twice, or shards of different --shard counts): " +
+                     "given twice, shards of different --shard counts, or "
+                     "seed ranges that overlap): " +
                      ListOf(duplicated));
   }
   return owner;
 }
 
 // Why runs are missing, for the error: the shards with fewer records than
-// runs, then the shards (of the first folder's count) that no folder holds.
-std::vector<std::string> IncompleteShards(const std::vector<Shard>& shards,
-                                          const SweepPlan& plan) {
+// runs, then the shards that no folder holds (of the count of the first
+// folder at the same seeds).
+std::vector<std::string> IncompleteShards(const std::vector<Shard>& shards) {
   std::vector<std::string> incomplete;
-  std::vector<bool> present(shards.front().plan.shard_count, false);
+  // Per distinct plan, in the order first given: the shards present of the
+  // count its first folder has.
+  std::vector<std::pair<std::uint64_t, std::vector<bool>>> present;
   for (const Shard& shard : shards) {
+    const SweepPlan& own = shard.plan.plan;
     const std::size_t expected =
-        ShardRuns(plan.run_count(), shard.plan.shard_index,
+        ShardRuns(own.run_count(), shard.plan.shard_index,
                   shard.plan.shard_count)
             .size();
     if (shard.log.records.size() < expected) {
@@ -144,14 +182,28 @@ std::vector<std::string> IncompleteShards(const std::vector<Shard>& shards,
                            std::to_string(shard.log.records.size()) + " of " +
                            std::to_string(expected) + " runs");
     }
-    if (shard.plan.shard_count == shards.front().plan.shard_count) {
-      present[shard.plan.shard_index] = true;
+    auto group = std::find_if(
+        present.begin(), present.end(),
+        [&](const auto& entry) { return entry.first == shard.plan.hash; });
+    if (group == present.end()) {
+      present.emplace_back(
+          shard.plan.hash,
+          std::vector<bool>(static_cast<std::size_t>(shard.plan.shard_count)));
+      group = present.end() - 1;
+    }
+    if (group->second.size() ==
+        static_cast<std::size_t>(shard.plan.shard_count)) {
+      group->second[shard.plan.shard_index] = true;
     }
   }
-  for (std::size_t i = 0; i < present.size(); ++i) {
-    if (!present[i]) {
-      incomplete.push_back("no folder holds shard " + std::to_string(i) + "/" +
-                           std::to_string(present.size()));
+  for (const auto& [hash, held] : present) {
+    for (std::size_t i = 0; i < held.size(); ++i) {
+      if (!held[i]) {
+        incomplete.push_back("no folder holds shard " + std::to_string(i) +
+                             "/" + std::to_string(held.size()) +
+                             (present.size() > 1 ? " of plan " + HashText(hash)
+                                                 : std::string()));
+      }
     }
   }
   return incomplete;
@@ -167,9 +219,8 @@ void CheckNoRunMissing(const std::vector<Shard>& shards, const SweepPlan& plan,
   }
   if (missing.empty()) return;
   throw InputError("merge: " + std::to_string(missing.size()) + " of " +
-                   std::to_string(plan.run_count()) +
-                   " runs are missing: " + ListOf(missing) + " (" +
-                   ListOf(IncompleteShards(shards, plan)) +
+                   std::to_string(plan.run_count()) + " runs are missing: " +
+                   ListOf(missing) + " (" + ListOf(IncompleteShards(shards)) +
                    "; rerun `safetrack sweep` with the same --shard and "
                    "--out to complete a shard)");
 }
@@ -221,14 +272,16 @@ std::string WriteMergedFolder(const std::string& out_folder,
 MergeReport MergeShards(const std::vector<std::string>& folders,
                         const std::string& out_folder, std::size_t max_runs) {
   if (folders.empty()) throw InputError("merge: no shard folders given");
-  std::vector<Shard> shards = ReadShards(folders, max_runs);
-  const SweepPlan& plan = shards.front().plan.plan;
+  std::vector<Shard> shards = ReadShardPlans(folders);
+  const SweepPlan plan = MergedPlan(shards);
+  CheckRunCount(folders.front(), plan, max_runs);
+  ReadShardRecords(plan, &shards);
   CheckNoRunMissing(shards, plan, RunOwners(shards, plan));
   MergeReport report;
   report.plan = plan;
   report.records = RecordsInRunOrder(&shards);
-  report.summary_markdown = WriteMergedFolder(
-      out_folder, plan, shards.front().plan.hash, report.records);
+  report.summary_markdown =
+      WriteMergedFolder(out_folder, plan, PlanHash(plan), report.records);
   return report;
 }
 

@@ -1,9 +1,12 @@
 // Combines the output folders of a sweep's shards (`safetrack sweep --shard
 // I/N`, one per Slurm array task) into one folder with the runs.csv and
 // summaries a single run of the whole sweep gives, plus its plan.json and
-// records.log, so the merged folder is itself a finished sweep. It refuses,
-// naming them, folders of different sweeps (plan hash), runs recorded in
-// two folders, and runs no folder has.
+// records.log, so the merged folder is itself a finished sweep. Folders of
+// one sweep at other seeds (seeds 1 ... 20 in one, 21 ... 40 in another,
+// each whole or in shards) merge into the sweep at all their seeds, in
+// ascending order. It refuses, naming them, folders of different sweeps
+// (saying what differs), runs recorded in two folders, and runs no folder
+// has.
 #ifndef SAFETRACK_SRC_SWEEP_SWEEP_MERGE_H_
 #define SAFETRACK_SRC_SWEEP_SWEEP_MERGE_H_
 

@@ -325,13 +325,46 @@ Scenario ReadBaseScenario(const TomlSection& s,
   return base;
 }
 
-// The file's seeds, checked even when `seed_count` > 0 replaces them with
-// 1..seed_count (as --seeds does).
-std::vector<std::uint64_t> ReadPlanSeeds(const TomlSection& s, int seed_count) {
+}  // namespace
+
+void ParseSeedRange(const std::string& text, SweepLoadOptions* options) {
+  constexpr std::uint64_t kMostSeeds = 10'000'000;
+  auto number = [&](const std::string& digits, std::uint64_t* value) {
+    if (digits.empty() || digits.size() > 12 ||
+        digits.find_first_not_of("0123456789") != std::string::npos) {
+      return false;
+    }
+    *value = std::stoull(digits);
+    return *value >= 1;
+  };
+  const std::size_t dash = text.find('-');
+  std::uint64_t first = 1, last = 0;
+  const bool parsed =
+      dash == std::string::npos
+          ? number(text, &last)
+          : number(text.substr(0, dash), &first) &&
+                number(text.substr(dash + 1), &last) && last >= first;
+  if (!parsed || last - first + 1 > kMostSeeds) {
+    throw InputError("--seeds: expected N (seeds 1 ... N) or FIRST-LAST with "
+                     "1 <= FIRST <= LAST, at most 10000000 seeds; found \"" +
+                     text + "\"");
+  }
+  options->first_seed = first;
+  options->seed_count = static_cast<int>(last - first + 1);
+}
+
+namespace {
+
+// The file's seeds, checked even when options.seed_count > 0 replaces them
+// (as --seeds does).
+std::vector<std::uint64_t> ReadPlanSeeds(const TomlSection& s,
+                                         const SweepLoadOptions& options) {
   std::vector<std::uint64_t> seeds = ReadSeeds(s);
-  if (seed_count > 0) {
+  if (options.seed_count > 0) {
     seeds.clear();
-    for (int i = 1; i <= seed_count; ++i) seeds.push_back(i);
+    for (int i = 0; i < options.seed_count; ++i) {
+      seeds.push_back(options.first_seed + i);
+    }
   }
   return seeds;
 }
@@ -640,7 +673,7 @@ ExpandedSweep ParseSweep(const std::string& text, const std::string& source,
   plan.name = ReadSweepName(s);
   plan.notes = s.Has("notes") ? s.String("notes") : "";
   const Scenario base = ReadBaseScenario(s, base_folder);
-  plan.seeds = ReadPlanSeeds(s, options.seed_count);
+  plan.seeds = ReadPlanSeeds(s, options);
   plan.metrics = ReadMetrics(s);
   plan.reported_metric = ReadReportedMetric(s, plan.metrics);
   const std::vector<FileCase> file_cases =
@@ -675,8 +708,6 @@ std::uint64_t PlanHash(const SweepPlan& plan) {
   return Fnv1a64(text.data(), text.size());
 }
 
-namespace {
-
 std::string SeedsText(const std::vector<std::uint64_t>& seeds) {
   if (seeds.empty()) return "none";
   bool consecutive = true;
@@ -696,6 +727,8 @@ std::string SeedsText(const std::vector<std::uint64_t>& seeds) {
   }
   return out;
 }
+
+namespace {
 
 std::string JoinedNames(const std::vector<std::string>& names) {
   std::string out;
@@ -727,14 +760,16 @@ std::vector<std::string> KeptRunNames(const SweepPlan& plan) {
   return names;
 }
 
+bool SameSweepButSeeds(const SweepPlan& a, const SweepPlan& b) {
+  SweepPlan b_at_a_seeds = b;
+  b_at_a_seeds.seeds = a.seeds;
+  return FormatPlanJson(a, 0, 1) == FormatPlanJson(b_at_a_seeds, 0, 1);
+}
+
 std::string PlanDifference(const SweepPlan& there, const SweepPlan& here) {
   if (there.name != here.name) {
     return "the sweep's name differs (\"" + there.name + "\" there, \"" +
            here.name + "\" here)";
-  }
-  if (there.seeds != here.seeds) {
-    return "the seeds differ (" + SeedsText(there.seeds) + " there, " +
-           SeedsText(here.seeds) + " here)";
   }
   if (there.measure_time != here.measure_time) {
     return std::string("timing differs (") +
@@ -792,6 +827,12 @@ std::string PlanDifference(const SweepPlan& there, const SweepPlan& here) {
   }
   if (there.baseline != here.baseline) return "the baseline differs";
   if (there.notes != here.notes) return "the notes differ";
+  // Last: plans that differ only in their seeds are one sweep, which grows
+  // and merges.
+  if (there.seeds != here.seeds) {
+    return "the seeds differ (" + SeedsText(there.seeds) + " there, " +
+           SeedsText(here.seeds) + " here)";
+  }
   return "";
 }
 

@@ -112,9 +112,16 @@ struct ExpandedSweep {
 };
 
 struct SweepLoadOptions {
-  int seed_count = 0;  // > 0: seeds 1 ... seed_count instead of the file's
+  // > 0: seeds first_seed ... first_seed + seed_count - 1 instead of the
+  // file's (--seeds N, --seeds FIRST-LAST).
+  int seed_count = 0;
+  std::uint64_t first_seed = 1;
   bool measure_time = true;
 };
+
+// Parses --seeds: "N" (seeds 1 ... N) or "FIRST-LAST" (FIRST ... LAST), at
+// most 10,000,000 seeds from 1 up; throws InputError.
+void ParseSeedRange(const std::string& text, SweepLoadOptions* options);
 
 // Reads and expands a sweep file; throws InputError naming the file, line
 // and key of the first problem (including any case's invalid override).
@@ -143,6 +150,12 @@ std::vector<std::string> KeptRunNames(const SweepPlan& plan);
 // off here: --no-timing)" or "case \"2\" differs in its scenario: there
 // `horizon = 10`, here `horizon = 5` (line 41)"; "" when they are the same.
 std::string PlanDifference(const SweepPlan& there, const SweepPlan& here);
+// Whether two plans are one sweep at other seeds: everything but the seeds
+// the same (a sweep grown by more seeds, or shards of other seed ranges).
+bool SameSweepButSeeds(const SweepPlan& a, const SweepPlan& b);
+// Seeds as a message names them: "1 ... 20", "3, 7", "1, 5, 9, 13, ... (40
+// seeds)".
+std::string SeedsText(const std::vector<std::uint64_t>& seeds);
 std::string HashText(std::uint64_t hash);  // 16 hex digits
 std::string FormatPlanJson(const SweepPlan& plan, int shard_index,
                            int shard_count);

@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <set>
+#include <unordered_map>
 
 #include "src/base/files.h"
 #include "src/base/hash.h"
@@ -28,6 +29,7 @@ std::string FormatRecordLine(const RunRecord& record) {
   json["run"] = record.run;
   json["case"] = record.case_name;
   json["seed"] = record.seed;
+  if (record.timing_jobs > 0) json["timing_jobs"] = record.timing_jobs;
   json["metrics"] = Json::parse(FormatMetricsJson(record.metrics));
   const std::string text = json.dump();
   return HashText(Fnv1a64(text.data(), text.size())) + " " + text + "\n";
@@ -50,6 +52,15 @@ bool ParseRecordLine(std::string_view line, RunRecord* record) {
     record->run = json.at("run").get<std::size_t>();
     record->case_name = json.at("case").get<std::string>();
     record->seed = json.at("seed").get<std::uint64_t>();
+    record->timing_jobs = 0;
+    if (json.contains("timing_jobs")) {
+      const Json& jobs = json.at("timing_jobs");
+      if (!jobs.is_number_unsigned() || jobs.get<std::uint64_t>() < 1 ||
+          jobs.get<std::uint64_t>() > 1'000'000) {
+        return false;
+      }
+      record->timing_jobs = jobs.get<int>();
+    }
     if (!ParseMetricsJson(json.at("metrics").dump(), &record->metrics)) {
       return false;
     }
@@ -66,6 +77,16 @@ RecordLog ReadRecordLog(const std::string& path, const SweepPlan& plan,
   if (!std::filesystem::exists(path, error)) return log;
   const std::string text = ReadFile(path, std::size_t{1} << 34);
   std::set<std::size_t> seen;
+  // Each case's and seed's index, to find a record's run by what it is: a
+  // sweep that grew by more seeds numbers its runs anew.
+  std::unordered_map<std::string, std::size_t> case_index;
+  for (std::size_t c = 0; c < plan.cases.size(); ++c) {
+    case_index.emplace(plan.cases[c].name, c);
+  }
+  std::unordered_map<std::uint64_t, std::size_t> seed_index;
+  for (std::size_t i = 0; i < plan.seeds.size(); ++i) {
+    seed_index.emplace(plan.seeds[i], i);
+  }
   std::size_t begin = 0;
   while (begin < text.size()) {
     std::size_t end = text.find('\n', begin);
@@ -75,23 +96,32 @@ RecordLog ReadRecordLog(const std::string& path, const SweepPlan& plan,
       break;
     }
     RunRecord record;
-    if (!ParseRecordLine(std::string_view(text).substr(begin, end - begin),
-                         &record)) {
+    const bool parsed = ParseRecordLine(
+        std::string_view(text).substr(begin, end - begin), &record);
+    const auto c =
+        parsed ? case_index.find(record.case_name) : case_index.end();
+    const auto seed = parsed ? seed_index.find(record.seed) : seed_index.end();
+    const std::size_t run = c != case_index.end() && seed != seed_index.end()
+                                ? c->second * plan.seeds.size() + seed->second
+                                : plan.run_count();
+    if (!parsed) {
       ++log.damaged;
-    } else if (record.run >= plan.run_count() ||
-               record.run % shard_count !=
-                   static_cast<std::size_t>(shard_index) ||
-               record.case_name != plan.cases[plan.case_of(record.run)].name ||
-               record.seed != plan.seed_of(record.run)) {
+    } else if (run >= plan.run_count() ||
+               run % shard_count != static_cast<std::size_t>(shard_index)) {
       ++log.mismatched;
-    } else if (!seen.insert(record.run).second) {
+    } else if (!seen.insert(run).second) {
       ++log.duplicates;
     } else {
+      if (record.run != run) {
+        ++log.renumbered;
+        record.run = run;
+      }
       log.records.push_back(std::move(record));
     }
     begin = end + 1;
   }
-  if (log.damaged > 0 || log.mismatched > 0 || log.duplicates > 0) {
+  if (log.damaged > 0 || log.mismatched > 0 || log.duplicates > 0 ||
+      log.renumbered > 0) {
     log.clean = false;
   }
   return log;

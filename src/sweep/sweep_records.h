@@ -2,14 +2,18 @@
 // folder, one line per run appended as soon as the run ends,
 //
 //   <FNV-1a 64 of the JSON, 16 hex digits> {"run":7,"case":"1","seed":8,
+//                                           "timing_jobs":2,
 //                                           "metrics":{...metrics.json...}}
 //
+// (timing_jobs only when the run measured time),
 // so a sweep killed at any moment loses at most the runs in progress. On
-// reading, a line whose checksum, JSON, run number, case name or seed does
-// not match the plan (a half-written last line, a damaged disk block, a
-// record of another shard) is not trusted: its run is run again, and the
-// file is rewritten without it before anything is appended. A lock file
-// keeps two processes from writing one folder at once.
+// reading, a record is the run of its case and seed in the plan (its run
+// number is corrected when the plan has grown); a line whose checksum or
+// JSON fails, or whose case or seed is not in the plan or the shard (a
+// half-written last line, a damaged disk block, a record of another shard) is
+// not trusted: its run is run again, and the file is rewritten without it
+// before anything is appended. A lock file keeps two processes from writing one
+// folder at once.
 #ifndef SAFETRACK_SRC_SWEEP_SWEEP_RECORDS_H_
 #define SAFETRACK_SRC_SWEEP_SWEEP_RECORDS_H_
 
@@ -30,6 +34,10 @@ struct RunRecord {
   std::string case_name;
   std::uint64_t seed = 0;
   Metrics metrics;  // the run's metrics.json
+  // How many runs were measuring their times at once when this one ran (the
+  // sweep's worker threads); 0 when the run measured no time or its record
+  // is older than the field.
+  int timing_jobs = 0;
 };
 
 // The line for a record, with its checksum and the final newline.
@@ -42,7 +50,10 @@ struct RecordLog {
   int damaged = 0;     // lines that failed the checksum or did not parse
   int mismatched = 0;  // valid lines that do not fit the plan or shard
   int duplicates = 0;  // later records of a run already recorded
-  bool clean = true;   // nothing of the above and a final newline
+  // Records whose run number is not their case and seed's in the plan (a
+  // sweep grown by more seeds): given the plan's number.
+  int renumbered = 0;
+  bool clean = true;  // nothing of the above and a final newline
 };
 
 // Reads `path` (an absent file is an empty log) against the plan and the

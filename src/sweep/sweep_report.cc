@@ -84,6 +84,61 @@ int ColumnDecimals(const std::vector<const SampleStats*>& cells) {
   return std::max(0, std::min(decimals, 9));
 }
 
+// Whether a metric counts events (collisions, clipped steps): its share of
+// seeds at zero is summarized too.
+bool IsCount(const std::string& metric) {
+  const MetricField* field = FindMetricField(metric);
+  return field != nullptr && field->integer;
+}
+
+// The share of seeds at zero and its Wilson interval in percent, "95% (86–98%)"
+// with `percent` and `dash` as the format spells them; "" when undefined.
+// Whole percents up to 200 seeds, tenths beyond.
+std::string ZeroShareText(const SampleStats& s, const std::string& percent,
+                          const std::string& dash) {
+  if (!std::isfinite(s.zero_share)) return "";
+  const int decimals = s.count > 200 ? 1 : 0;
+  char share[32], low[32], high[32];
+  std::snprintf(share, sizeof share, "%.*f", decimals, 100.0 * s.zero_share);
+  std::snprintf(low, sizeof low, "%.*f", decimals, 100.0 * s.zero_ci95_low);
+  std::snprintf(high, sizeof high, "%.*f", decimals, 100.0 * s.zero_ci95_high);
+  return std::string(share) + percent + " (" + low + dash + high + percent +
+         ")";
+}
+
+// A case's timing jobs, "2", or "1-2" when its runs were measured under
+// different loads; "" when unknown.
+std::string TimingJobsText(const CaseSummary& entry) {
+  if (entry.timing_jobs_max == 0) return "";
+  if (entry.timing_jobs_min == entry.timing_jobs_max) {
+    return std::to_string(entry.timing_jobs_max);
+  }
+  return std::to_string(entry.timing_jobs_min) + "-" +
+         std::to_string(entry.timing_jobs_max);
+}
+
+// What the times were measured under, for the Markdown summary: how many
+// runs measured at once, and how to get clean per-step times.
+std::string TimingNote(const std::vector<CaseSummary>& summary) {
+  int least = 0, most = 0;
+  for (const CaseSummary& entry : summary) {
+    if (entry.timing_jobs_max == 0) continue;
+    least = least == 0 ? entry.timing_jobs_min
+                       : std::min(least, entry.timing_jobs_min);
+    most = std::max(most, entry.timing_jobs_max);
+  }
+  if (most == 0) return "Solve times: measured under an unknown load.";
+  if (most == 1) {
+    return "Solve times: measured one run at a time (--timing-jobs 1).";
+  }
+  const std::string jobs =
+      least == most ? std::to_string(most)
+                    : std::to_string(least) + " to " + std::to_string(most);
+  return "Solve times: measured with " + jobs +
+         " runs at once, which can slow each other's clocks; "
+         "--timing-jobs 1 measures one run at a time.";
+}
+
 // "mean ± half-width" to the column's decimals; the mean alone without an
 // interval.
 std::string MeanWithInterval(const SampleStats& s, int decimals) {
@@ -125,8 +180,15 @@ std::vector<CaseSummary> Summarize(const SweepPlan& plan,
   for (const std::string& name : plan.metrics) {
     fields.push_back(FindMetricField(name));
   }
+  std::vector<std::pair<int, int>> timing_jobs(plan.cases.size(), {0, 0});
   for (const RunRecord& record : records) {
     auto& per_case = values[plan.case_of(record.run)];
+    if (record.timing_jobs > 0) {
+      auto& [least, most] = timing_jobs[plan.case_of(record.run)];
+      least =
+          least == 0 ? record.timing_jobs : std::min(least, record.timing_jobs);
+      most = std::max(most, record.timing_jobs);
+    }
     for (std::size_t m = 0; m < fields.size(); ++m) {
       per_case[m].push_back(
           fields[m] == nullptr ? NAN : fields[m]->get(record.metrics));
@@ -150,6 +212,8 @@ std::vector<CaseSummary> Summarize(const SweepPlan& plan,
     CaseSummary entry;
     entry.case_index = c;
     entry.runs = values[c][0].size();
+    entry.timing_jobs_min = timing_jobs[c].first;
+    entry.timing_jobs_max = timing_jobs[c].second;
     for (const std::vector<double>& metric : values[c]) {
       entry.stats.push_back(ComputeStats(metric));
     }
@@ -193,6 +257,7 @@ std::string FormatRunsCsv(const SweepPlan& plan,
   if (!records.empty()) {
     for (const MetricField& field : fields) out += "," + field.name;
     out += ",controller,noise";
+    if (plan.measure_time) out += ",timing_jobs";
   }
   out += "\n";
   for (const RunRecord& record : records) {
@@ -212,7 +277,12 @@ std::string FormatRunsCsv(const SweepPlan& plan,
       }
     }
     out += "," + CsvField(record.metrics.controller) + "," +
-           CsvField(record.metrics.noise) + "\n";
+           CsvField(record.metrics.noise);
+    if (plan.measure_time) {
+      out += "," + (record.timing_jobs > 0 ? std::to_string(record.timing_jobs)
+                                           : std::string());
+    }
+    out += "\n";
   }
   return out;
 }
@@ -233,6 +303,7 @@ std::string FormatSummaryCsv(const SweepPlan& plan,
     }
   }
   if (reported) out += ",reported";
+  if (plan.measure_time) out += ",timing_jobs";
   out += "\n";
   for (const CaseSummary& entry : summary) {
     out += CsvField(plan.cases[entry.case_index].name) +
@@ -252,6 +323,7 @@ std::string FormatSummaryCsv(const SweepPlan& plan,
       }
     }
     if (reported) out += "," + Cell(plan.cases[entry.case_index].reported);
+    if (plan.measure_time) out += "," + TimingJobsText(entry);
     out += "\n";
   }
   return out;
@@ -282,6 +354,12 @@ std::string FormatSummaryJson(const SweepPlan& plan,
     }
     row["runs"] = entry.runs;
     row["reported"] = JsonNumber(plan.cases[entry.case_index].reported);
+    if (plan.measure_time) {
+      row["timing_jobs"] = entry.timing_jobs_max > 0
+                               ? Json({{"min", entry.timing_jobs_min},
+                                       {"max", entry.timing_jobs_max}})
+                               : Json(nullptr);
+    }
     Json metrics;
     for (std::size_t m = 0; m < plan.metrics.size(); ++m) {
       Json stats;
@@ -337,6 +415,10 @@ std::string FormatSummaryMarkdown(const SweepPlan& plan,
       out += " reported |";
       rule += "---:|";
     }
+    if (IsCount(metric)) {
+      out += " " + metric + " = 0 |";
+      rule += "---:|";
+    }
   }
   out += rule + "\n";
   for (const CaseSummary& entry : summary) {
@@ -354,9 +436,13 @@ std::string FormatSummaryMarkdown(const SweepPlan& plan,
                                           : std::string()) +
                " |";
       }
+      if (IsCount(plan.metrics[m])) {
+        out += " " + ZeroShareText(entry.stats[m], "%", "–") + " |";
+      }
     }
     out += "\n";
   }
+  if (plan.measure_time) out += "\n" + TimingNote(summary) + "\n";
   if (plan.BaselineIndex() < plan.cases.size()) {
     out += "\nAgainst the baseline " + EscapeMarkdown(plan.baseline) +
            " on the seeds both ran: the mean difference ± the half-width of "
@@ -453,6 +539,7 @@ std::string FormatSummaryLatex(const SweepPlan& plan,
   for (const std::string& metric : plan.metrics) {
     spec += "r";
     if (reported && metric == plan.reported_metric) spec += "r";
+    if (IsCount(metric)) spec += "r";
   }
   out += "\\begin{tabular}{" + spec + "}\n\\toprule\ncase";
   for (const std::string& column : plan.column_names) {
@@ -464,6 +551,7 @@ std::string FormatSummaryLatex(const SweepPlan& plan,
     out += " & " + EscapeLatex(metric) +
            (unit.empty() ? std::string() : " (" + EscapeLatex(unit) + ")");
     if (reported && metric == plan.reported_metric) out += " & reported";
+    if (IsCount(metric)) out += " & " + EscapeLatex(metric) + " $= 0$";
   }
   out += " \\\\\n\\midrule\n";
   // Per metric: its decimals and its best mean.
@@ -505,6 +593,10 @@ std::string FormatSummaryLatex(const SweepPlan& plan,
       if (reported && plan.metrics[m] == plan.reported_metric) {
         out += " & " + (std::isfinite(c.reported) ? FormatDouble(c.reported)
                                                   : std::string("--"));
+      }
+      if (IsCount(plan.metrics[m])) {
+        const std::string share = ZeroShareText(s, "\\%", "--");
+        out += " & " + (share.empty() ? std::string("--") : share);
       }
     }
     out += " \\\\\n";

@@ -25,13 +25,18 @@ struct CaseSummary {
   // Against the plan's baseline case, one per metric; empty for the
   // baseline itself and without one.
   std::vector<PairedStats> paired;
+  // How many runs were measuring their times at once when this case's ran
+  // (RunRecord::timing_jobs): the least and the most; 0 when unknown.
+  int timing_jobs_min = 0;
+  int timing_jobs_max = 0;
 };
 
 // `records` in run order; cases without records are left out.
 std::vector<CaseSummary> Summarize(const SweepPlan& plan,
                                    const std::vector<RunRecord>& records);
 
-// `case`, the plan's columns, `seed`, then every metric.
+// `case`, the plan's columns, `seed`, then every metric, and when the sweep
+// measured time, `timing_jobs` (how many runs measured at once).
 std::string FormatRunsCsv(const SweepPlan& plan,
                           const std::vector<RunRecord>& records);
 std::string FormatSummaryCsv(const SweepPlan& plan,
@@ -42,7 +47,8 @@ std::string FormatSummaryMarkdown(const SweepPlan& plan,
                                   const std::vector<CaseSummary>& summary);
 
 // summary.tex: a booktabs tabular, ready to \input: case, the columns,
-// runs, then per metric "mean \pm half-width" to one precision per column,
+// runs, then per metric "mean \pm half-width" to one precision per column
+// (and for counts the share of seeds at zero with its Wilson interval),
 // the best mean of each column in bold (the smallest, or the largest for
 // min_clearance; none for solver outcomes and steps), units in the header.
 std::string FormatSummaryLatex(const SweepPlan& plan,

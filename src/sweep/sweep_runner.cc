@@ -145,11 +145,55 @@ class ProgressLine {
   double drawn_at_ = -1.0;
 };
 
-void CheckFolderPlan(const std::string& path, const SweepPlan& plan,
-                     const SweepRunOptions& options) {
+// What the folder's plan.json says of the sweep to run into it.
+enum class FolderPlan {
+  kAbsent,  // a new sweep
+  kSame,    // the same sweep (and shard): resume it
+  kGrows,   // the same sweep at more seeds: run only the new seeds
+};
+
+// The seeds of `there` that `here` does not have.
+std::vector<std::uint64_t> SeedsLeftOut(const SweepPlan& there,
+                                        const SweepPlan& here) {
+  std::vector<std::uint64_t> left_out;
+  for (std::uint64_t seed : there.seeds) {
+    if (std::find(here.seeds.begin(), here.seeds.end(), seed) ==
+        here.seeds.end()) {
+      left_out.push_back(seed);
+    }
+  }
+  return left_out;
+}
+
+// Fails, saying why, when the folder at `path` holds another sweep than
+// `plan`, or another shard of it, or the same sweep at seeds `plan` drops.
+FolderPlan CheckFolderPlan(const std::string& path, const SweepPlan& plan,
+                           const SweepRunOptions& options) {
   std::error_code error;
-  if (!fs::exists(path, error)) return;
+  if (!fs::exists(path, error)) return FolderPlan::kAbsent;
   const PlanFile existing = ReadPlanJson(path);
+  if (existing.hash != PlanHash(plan) &&
+      SameSweepButSeeds(existing.plan, plan)) {
+    const std::vector<std::uint64_t> left_out =
+        SeedsLeftOut(existing.plan, plan);
+    if (!left_out.empty()) {
+      throw InputError(
+          path + ": the folder holds this sweep at seeds " +
+          SeedsText(existing.plan.seeds) + ", and this one leaves out seeds " +
+          SeedsText(left_out) +
+          "; a sweep's folder only grows: ask for all of its seeds and more, "
+          "or use another --out");
+    }
+    if (existing.shard_count != 1 || options.shard_count != 1) {
+      throw InputError(
+          path +
+          ": a shard's folder cannot grow by more seeds (which runs "
+          "are its own depends on the seeds); run the new seeds as a sweep "
+          "of their own (--seeds FIRST-LAST, into another --out) and "
+          "`safetrack merge` the folders");
+    }
+    return FolderPlan::kGrows;
+  }
   if (existing.hash != PlanHash(plan)) {
     throw InputError(path + ": the folder holds another sweep (\"" +
                      existing.plan.name + "\", plan " +
@@ -167,6 +211,7 @@ void CheckFolderPlan(const std::string& path, const SweepPlan& plan,
                      std::to_string(options.shard_index) + "/" +
                      std::to_string(options.shard_count));
   }
+  return FolderPlan::kSame;
 }
 
 std::vector<std::size_t> PendingRuns(const std::vector<std::size_t>& shard,
@@ -205,14 +250,15 @@ void CreateFolder(const std::string& folder) {
   }
 }
 
-// Writes plan.json unless the folder already has it (a resumed sweep).
-void WritePlanIfAbsent(const std::string& path, const SweepPlan& plan,
-                       const SweepRunOptions& options) {
-  std::error_code error;
-  if (!fs::exists(path, error)) {
-    WriteFileAtomically(
-        path, FormatPlanJson(plan, options.shard_index, options.shard_count));
-  }
+// Writes plan.json unless the folder already has it (a resumed sweep). A
+// grown sweep's plan replaces the old one before any of its records is
+// rewritten: the records are found by case and seed, so a sweep killed in
+// between loses none of them.
+void WritePlan(const std::string& path, const SweepPlan& plan,
+               const SweepRunOptions& options, FolderPlan state) {
+  if (state == FolderPlan::kSame) return;
+  WriteFileAtomically(
+      path, FormatPlanJson(plan, options.shard_index, options.shard_count));
 }
 
 // Rewrites the record log with only the records that were read back, to
@@ -224,11 +270,18 @@ void RewriteRecordLog(const std::string& path,
   WriteFileAtomically(path, text);
 }
 
-// Tells how much of the shard an earlier, interrupted sweep recorded.
+// Tells how much of the shard an earlier, interrupted (or smaller) sweep
+// recorded.
 void LogResume(std::ostream& log, const std::string& folder,
                const SweepRunReport& report) {
-  log << "safetrack sweep: resuming in " << folder << ": " << report.recorded
-      << " of " << report.shard_runs << " runs already recorded";
+  if (report.grown_from_seeds > 0) {
+    log << "safetrack sweep: growing " << folder << " from "
+        << report.grown_from_seeds << " seeds";
+  } else {
+    log << "safetrack sweep: resuming in " << folder;
+  }
+  log << ": " << report.recorded << " of " << report.shard_runs
+      << " runs already recorded";
   if (report.discarded_records > 0) {
     log << "; " << report.discarded_records
         << " damaged or foreign record(s) dropped, their runs "
@@ -237,7 +290,15 @@ void LogResume(std::ostream& log, const std::string& folder,
   log << "\n";
 }
 
-// Runs `pending` on options.jobs threads (default: every core), appending
+// The worker threads: --jobs (default: every core), at most --timing-jobs
+// of them when the runs measure their times.
+std::size_t TimedJobs(const SweepRunOptions& options, bool measure_time) {
+  const int jobs = options.jobs > 0 ? options.jobs : AvailableCores();
+  if (!measure_time || options.timing_jobs <= 0) return jobs;
+  return std::min(jobs, options.timing_jobs);
+}
+
+// Runs `pending` on TimedJobs threads, appending
 // each record to the log at `log_path` as it is made; the first failure stops
 // the others and is rethrown. `recorded` of the shard's `shard_run_count`
 // runs were done before, for the progress line.
@@ -246,13 +307,13 @@ std::vector<RunRecord> RunPending(const PreparedCases& cases,
                                   const std::string& folder,
                                   const std::string& log_path,
                                   std::size_t shard_run_count,
-                                  std::size_t recorded,
+                                  std::size_t recorded, bool measure_time,
                                   const SweepRunOptions& options) {
   std::vector<RunRecord> made;
   if (pending.empty()) return made;
   RecordWriter writer(log_path);
-  const int jobs = static_cast<int>(std::min<std::size_t>(
-      options.jobs > 0 ? options.jobs : AvailableCores(), pending.size()));
+  const int jobs = static_cast<int>(
+      std::min<std::size_t>(TimedJobs(options, measure_time), pending.size()));
   std::atomic<std::size_t> next{0};
   std::atomic<bool> failed{false};
   std::mutex mutex;  // guards writer, made, progress and first_error
@@ -265,6 +326,7 @@ std::vector<RunRecord> RunPending(const PreparedCases& cases,
       if (i >= pending.size()) return;
       try {
         RunRecord record = cases.Run(pending[i], keep_folder);
+        if (measure_time) record.timing_jobs = jobs;
         const std::lock_guard<std::mutex> guard(mutex);
         writer.Append(record);
         made.push_back(std::move(record));
@@ -328,10 +390,13 @@ SweepRunReport RunSweep(const ExpandedSweep& sweep, const std::string& folder,
 
   CreateFolder(folder);
   const FolderLock lock(folder, "sweep");
-  CheckFolderPlan(plan_path, plan, options);
-  WritePlanIfAbsent(plan_path, plan, options);
-  log = ReadRecordLog(log_path, plan, options.shard_index, options.shard_count);
+  const FolderPlan state = CheckFolderPlan(plan_path, plan, options);
   SweepRunReport report;
+  if (state == FolderPlan::kGrows) {
+    report.grown_from_seeds = ReadPlanJson(plan_path).plan.seeds.size();
+  }
+  WritePlan(plan_path, plan, options, state);
+  log = ReadRecordLog(log_path, plan, options.shard_index, options.shard_count);
   report.shard_runs = shard_runs.size();
   report.recorded = log.records.size();
   report.discarded_records = log.damaged + log.mismatched + log.duplicates;
@@ -345,7 +410,7 @@ SweepRunReport RunSweep(const ExpandedSweep& sweep, const std::string& folder,
 
   std::vector<RunRecord> made =
       RunPending(cases, pending, folder, log_path, shard_runs.size(),
-                 report.recorded, options);
+                 report.recorded, plan.measure_time, options);
   report.executed = made.size();
   report.records = RecordsInRunOrder(std::move(log.records), std::move(made));
   report.summary_markdown = WriteSweepOutputs(folder, plan, report.records);

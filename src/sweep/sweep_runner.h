@@ -10,7 +10,10 @@
 // problem (by ProblemHash) and shared by every case that has it.
 //
 // The folder holds plan.json (the plan and the shard), records.log, .lock
-// and the outputs; a folder with another plan or shard is refused.
+// and the outputs; a folder with another plan or shard is refused, but for
+// the same sweep at more seeds (a superset of the folder's): then the plan
+// grows, the recorded runs are kept and only the new seeds run, so the
+// folder ends as a sweep run at the larger size from the start would.
 #ifndef SAFETRACK_SRC_SWEEP_SWEEP_RUNNER_H_
 #define SAFETRACK_SRC_SWEEP_SWEEP_RUNNER_H_
 
@@ -26,6 +29,11 @@ namespace safetrack {
 
 struct SweepRunOptions {
   int jobs = 0;  // worker threads; 0: every core this process may use
+  // When the runs measure their times, at most this many run at once, so
+  // that they do not slow each other's clocks (1: clean per-step times, at
+  // the parallel speed-up's cost); 0: as many as `jobs`. Each record says
+  // how many ran at once (RunRecord::timing_jobs).
+  int timing_jobs = 0;
   int shard_index = 0;
   int shard_count = 1;
   // Also write each run's trajectory.csv, metrics.json and scenario.toml
@@ -42,10 +50,13 @@ struct SweepRunOptions {
 };
 
 struct SweepRunReport {
-  std::size_t shard_runs = 0;      // runs in this shard
-  std::size_t recorded = 0;        // of them already in records.log
-  std::size_t executed = 0;        // run by this call
-  int discarded_records = 0;       // damaged, mismatched or duplicate lines
+  std::size_t shard_runs = 0;  // runs in this shard
+  std::size_t recorded = 0;    // of them already in records.log
+  std::size_t executed = 0;    // run by this call
+  int discarded_records = 0;   // damaged, mismatched or duplicate lines
+  // The seeds the folder's sweep had when this call grew it to more; 0 when
+  // it did not grow.
+  std::size_t grown_from_seeds = 0;
   double seconds = 0.0;            // wall time of this call
   std::vector<RunRecord> records;  // the shard's, in run order
   std::string summary_markdown;

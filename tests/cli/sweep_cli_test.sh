@@ -15,7 +15,7 @@ cleanup() {
 trap cleanup EXIT
 
 expect_exit 0 "sweep --help" -- "$SAFETRACK" sweep --help
-for flag in --out --jobs --seeds --shard --keep-runs --no-timing \
+for flag in --out --jobs --timing-jobs --seeds --shard --keep-runs --no-timing \
   --figure-seed --figure-metric --no-figures; do
   grep -qF -- "$flag" "$work/stdout" || fail "sweep --help does not list $flag"
 done
@@ -100,6 +100,29 @@ for file in metric_by_case.png metric_by_case.svg metric_by_case.pdf \
   cmp -s "$work/merged/figures/$file" "$work/four/figures/$file" || fail "merged figures/$file differs from one run's"
 done
 
+# More seeds into a finished folder run only the new ones and end as the
+# larger sweep from scratch; folders of other seed ranges merge into it.
+expect_exit 0 "two seeds" -- "$SAFETRACK" sweep "$work/kill.toml" --no-timing --seeds 2 --out "$work/grown" -q
+expect_exit 0 "grown to four" -- "$SAFETRACK" sweep "$work/kill.toml" --no-timing --seeds 4 --out "$work/grown" --figure-seed 3
+expect_stderr "growing $work/grown from 2 seeds: 6 of 12 runs already recorded"
+grep -qF "6 runs in" "$work/stdout" || fail "growing should run 6 runs: $(head -3 "$work/stdout")"
+expect_exit 0 "seeds 3-4" -- "$SAFETRACK" sweep "$work/kill.toml" --no-timing --seeds 3-4 --out "$work/upper" -q
+for shard in 0 1; do
+  expect_exit 0 "seeds 1-2 shard $shard" -- "$SAFETRACK" sweep "$work/kill.toml" --no-timing --seeds 1-2 --shard $shard/2 --out "$work/lower$shard" -q
+done
+expect_exit 0 "merge seed ranges" -- "$SAFETRACK" merge "$work/upper" "$work/lower1" "$work/lower0" --out "$work/ranges" --figure-seed 3 -q
+for file in runs.csv summary.csv summary.json summary.md summary.tex plan.json \
+  figures/metric_by_case.png figures/metric_by_case.pdf figures/trajectories.svg; do
+  cmp -s "$work/grown/$file" "$work/four/$file" || fail "a grown sweep's $file differs from the larger sweep's"
+  cmp -s "$work/ranges/$file" "$work/four/$file" || fail "merged seed ranges' $file differs from the larger sweep's"
+done
+expect_exit 2 "fewer seeds into a grown folder" -- "$SAFETRACK" sweep "$work/kill.toml" --no-timing --seeds 2-4 --out "$work/grown"
+expect_stderr "holds this sweep at seeds 1 ... 4, and this one leaves out seeds 1"
+expect_exit 2 "merge overlapping seed ranges" -- "$SAFETRACK" merge "$work/upper" "$work/grown" --out "$work/never"
+expect_stderr "seed ranges that overlap"
+expect_exit 2 "bad seed range" -- "$SAFETRACK" sweep "$work/kill.toml" --seeds 5-3 --out "$work/never"
+expect_stderr '--seeds: expected N (seeds 1 ... N) or FIRST-LAST'
+
 # A timed sweep draws the error against controller time too; --no-figures
 # draws nothing.
 expect_exit 0 "timed sweep" -- "$SAFETRACK" sweep "$work/kill.toml" --seeds 2 --out "$work/timed" -q
@@ -112,13 +135,16 @@ expect_exit 2 "merge with a shard missing" -- "$SAFETRACK" merge "$work/s0" --ou
 expect_stderr "6 of 12 runs are missing: case \"cec.horizon=4\" seed 2"
 expect_exit 2 "merge a shard twice" -- "$SAFETRACK" merge "$work/s0" "$work/s0" --out "$work/never"
 expect_stderr "in more than one folder"
-expect_exit 2 "merge different sweeps" -- "$SAFETRACK" merge "$work/s0" "$work/whole" --out "$work/never"
+expect_exit 2 "merge different sweeps" -- "$SAFETRACK" merge "$work/s0" "$work/timed" --out "$work/never"
 expect_stderr "the folders hold different sweeps"
+expect_stderr "timing differs (off there, on here: --no-timing)"
 expect_exit 2 "merge a folder that is no sweep" -- "$SAFETRACK" merge "$work" --out "$work/never"
 expect_stderr "no plan.json"
 [ -e "$work/never" ] && fail "a refused merge wrote its output folder"
-expect_exit 2 "another sweep into a folder" -- "$SAFETRACK" sweep "$work/kill.toml" --seeds 3 --out "$work/whole"
+expect_exit 2 "another sweep into a folder" -- "$SAFETRACK" sweep "$work/kill.toml" --out "$work/whole"
 expect_stderr "holds another sweep"
+expect_exit 2 "fewer seeds into a folder" -- "$SAFETRACK" sweep "$work/kill.toml" --no-timing --seeds 3 --out "$work/whole"
+expect_stderr "leaves out seeds 4 ... 50"
 expect_exit 2 "bad figure metric" -- "$SAFETRACK" sweep "$work/kill.toml" --figure-metric position_error_rms --out "$work/never"
 expect_stderr '--figure-metric: "position_error_rms" is not a summarized metric of sweep "killed" (it summarizes position_error_mean, collisions)'
 expect_exit 2 "bad figure seed" -- "$SAFETRACK" sweep "$work/kill.toml" --seeds 4 --figure-seed 5 --out "$work/never"

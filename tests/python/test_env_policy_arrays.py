@@ -409,6 +409,19 @@ def test_a_sweep_from_python_is_the_cli_s(tmp_path):
     # Run again into the same folder: everything is already recorded.
     again = safetrack.sweep(sweep_file, out=tmp_path / "py")
     assert again.executed == 0 and again.recorded == 8
+    # More seeds grow it: only the new seed runs.
+    grown = safetrack.sweep(sweep_file, out=tmp_path / "py", seeds=range(1, 4))
+    assert grown.executed == 4 and grown.recorded == 8
+    assert list(grown.records["seed"][:3]) == [1, 2, 3]
+    upper = safetrack.sweep(sweep_file, out=tmp_path / "upper",
+                            seeds=range(3, 5), measure_time=True,
+                            timing_jobs=1, figures=False)
+    assert list(upper.records["seed"][:2]) == [3, 4]
+    assert "measured one run at a time" in upper.summary
+    with pytest.raises(ValueError, match=r"seeds: with a sweep file"):
+        safetrack.sweep(sweep_file, out=tmp_path / "never", seeds=range(0, 3))
+    with pytest.raises(ValueError, match=r"timing_jobs: expected an integer"):
+        safetrack.sweep(sweep_file, out=tmp_path / "never", timing_jobs=-1)
 
 
 def test_a_sweep_built_from_arguments():

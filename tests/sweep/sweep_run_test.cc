@@ -45,12 +45,19 @@ name = "cec"
 set = ["controller.kind=cec"]
 )";
 
-ExpandedSweep Small(int seeds = 0) {
+// The small sweep at seeds first ... first + seeds - 1 (0: the file's).
+ExpandedSweep Small(int seeds = 0, std::uint64_t first = 1,
+                    bool measure_time = false) {
   SweepLoadOptions options;
-  options.measure_time = false;
+  options.measure_time = measure_time;
   options.seed_count = seeds;
+  options.first_seed = first;
   return ParseSweep(kSmallSweep, "small.toml", "", options);
 }
+
+constexpr const char* kSummaryFiles[] = {"runs.csv",     "summary.csv",
+                                         "summary.json", "summary.md",
+                                         "summary.tex",  "plan.json"};
 
 class SweepRunTest : public testing::Test {
  protected:
@@ -190,10 +197,25 @@ TEST_F(SweepRunTest, KilledSweepResumesWithoutRerunningOrDuplicates) {
 TEST_F(SweepRunTest, RefusesAFolderOfAnotherSweepOrShard) {
   RunSweep(Small(), Dir("a"));
   try {
-    RunSweep(Small(2), Dir("a"));
+    RunSweep(Small(0, 1, /*measure_time=*/true), Dir("a"));
     FAIL() << "another plan was accepted";
   } catch (const InputError& error) {
     EXPECT_NE(std::string(error.what()).find("holds another sweep"),
+              std::string::npos)
+        << error.what();
+    EXPECT_NE(std::string(error.what()).find("timing differs"),
+              std::string::npos)
+        << error.what();
+  }
+  // The same sweep at seeds that leave some of the folder's out: a folder
+  // only grows, so nothing recorded is dropped.
+  try {
+    RunSweep(Small(2), Dir("a"));
+    FAIL() << "fewer seeds were accepted";
+  } catch (const InputError& error) {
+    EXPECT_NE(std::string(error.what())
+                  .find("holds this sweep at seeds 3, 1, 4, 7, and this one "
+                        "leaves out seeds 3, 4, 7"),
               std::string::npos)
         << error.what();
   }
@@ -231,6 +253,142 @@ TEST_F(SweepRunTest, MergedShardsEqualASingleRun) {
   EXPECT_EQ(RunSweep(sweep, Dir("merged")).executed, 0u);
 }
 
+// The message MergeShards refuses the folders with, or "no error".
+std::string MergeErrorOf(const std::vector<std::string>& folders,
+                         const std::string& out);
+
+TEST_F(SweepRunTest, AGrownSweepRunsOnlyTheNewSeedsAndEqualsTheLargerOne) {
+  RunSweep(Small(4), Dir("scratch"));
+  RunSweep(Small(2), Dir("grown"));
+  const SweepRunReport grown = RunSweep(Small(4), Dir("grown"));
+  EXPECT_EQ(grown.grown_from_seeds, 2u);
+  EXPECT_EQ(grown.recorded, 6u);  // 3 cases x seeds 1, 2
+  EXPECT_EQ(grown.executed, 6u);  // 3 cases x seeds 3, 4
+  EXPECT_EQ(grown.discarded_records, 0);
+  for (const char* file : kSummaryFiles) {
+    EXPECT_EQ(Read(Dir("grown"), file), Read(Dir("scratch"), file)) << file;
+  }
+  // Every record numbered as a run of the larger plan.
+  std::set<std::size_t> runs;
+  for (const std::string& line : Lines(Read(Dir("grown"), "records.log"))) {
+    RunRecord record;
+    ASSERT_TRUE(ParseRecordLine(line, &record)) << line;
+    EXPECT_EQ(record.seed, Small(4).plan.seed_of(record.run)) << line;
+    runs.insert(record.run);
+  }
+  EXPECT_EQ(runs.size(), 12u);
+  EXPECT_EQ(RunSweep(Small(4), Dir("grown")).executed, 0u);
+  // Growing by a seed range that is not 1 ... N works the same way.
+  RunSweep(Small(1, 2), Dir("two"));
+  EXPECT_EQ(RunSweep(Small(3, 2), Dir("two")).executed, 6u);
+}
+
+TEST_F(SweepRunTest, AGrowthKilledBeforeItsRecordsWereRenumberedLosesNone) {
+  RunSweep(Small(2), Dir("small"));
+  RunSweep(Small(4), Dir("scratch"));
+  // The larger plan written, the records still numbered as the smaller
+  // plan's runs.
+  fs::create_directories(Dir("killed"));
+  fs::copy_file(fs::path(Dir("scratch")) / "plan.json",
+                fs::path(Dir("killed")) / "plan.json");
+  fs::copy_file(fs::path(Dir("small")) / "records.log",
+                fs::path(Dir("killed")) / "records.log");
+  const SweepRunReport resumed = RunSweep(Small(4), Dir("killed"));
+  EXPECT_EQ(resumed.recorded, 6u);
+  EXPECT_EQ(resumed.executed, 6u);
+  EXPECT_EQ(resumed.discarded_records, 0);
+  EXPECT_EQ(Read(Dir("killed"), "runs.csv"), Read(Dir("scratch"), "runs.csv"));
+}
+
+TEST_F(SweepRunTest, AShardFolderDoesNotGrow) {
+  SweepRunOptions shard;
+  shard.shard_index = 0;
+  shard.shard_count = 2;
+  RunSweep(Small(2), Dir("s"), shard);
+  try {
+    RunSweep(Small(4), Dir("s"), shard);
+    FAIL() << "a shard grew";
+  } catch (const InputError& error) {
+    EXPECT_NE(std::string(error.what()).find("a shard's folder cannot grow"),
+              std::string::npos)
+        << error.what();
+  }
+}
+
+TEST_F(SweepRunTest, FoldersOfOtherSeedRangesMergeIntoTheWholeSweep) {
+  RunSweep(Small(4), Dir("scratch"));
+  RunSweep(Small(2), Dir("low"));
+  std::vector<std::string> folders;
+  for (int i = 0; i < 2; ++i) {
+    SweepRunOptions options;
+    options.shard_index = i;
+    options.shard_count = 2;
+    RunSweep(Small(2, 3), Dir("high" + std::to_string(i)), options);
+  }
+  // In any order: the seeds are merged in ascending order.
+  const MergeReport merged =
+      MergeShards({Dir("high1"), Dir("low"), Dir("high0")}, Dir("merged"));
+  EXPECT_EQ(merged.records.size(), 12u);
+  for (const char* file : kSummaryFiles) {
+    EXPECT_EQ(Read(Dir("merged"), file), Read(Dir("scratch"), file)) << file;
+  }
+  EXPECT_EQ(RunSweep(Small(4), Dir("merged")).executed, 0u);
+  // A shard of the upper range missing is named with its plan.
+  const std::string missing = MergeErrorOf({Dir("low"), Dir("high0")}, "x");
+  EXPECT_NE(missing.find("3 of 12 runs are missing"), std::string::npos)
+      << missing;
+  EXPECT_NE(missing.find("no folder holds shard 1/2 of plan "),
+            std::string::npos)
+      << missing;
+}
+
+TEST_F(SweepRunTest, RecordsSayHowManyRunsMeasuredTimeAtOnce) {
+  SweepRunOptions options;
+  options.jobs = 2;
+  RunSweep(Small(2, 1, /*measure_time=*/true), Dir("two"), options);
+  options.timing_jobs = 1;
+  RunSweep(Small(2, 1, /*measure_time=*/true), Dir("one"), options);
+  RunSweep(Small(2), Dir("untimed"), options);
+  auto jobs_of = [&](const std::string& folder) {
+    std::set<int> jobs;
+    for (const std::string& line : Lines(Read(folder, "records.log"))) {
+      RunRecord record;
+      EXPECT_TRUE(ParseRecordLine(line, &record)) << line;
+      jobs.insert(record.timing_jobs);
+    }
+    return jobs;
+  };
+  EXPECT_EQ(jobs_of(Dir("two")), std::set<int>{2});
+  EXPECT_EQ(jobs_of(Dir("one")), std::set<int>{1});
+  EXPECT_EQ(jobs_of(Dir("untimed")), std::set<int>{0});
+  EXPECT_EQ(Read(Dir("untimed"), "records.log").find("timing_jobs"),
+            std::string::npos);
+  EXPECT_NE(Read(Dir("one"), "summary.md")
+                .find("Solve times: measured one run at a time"),
+            std::string::npos);
+  EXPECT_NE(Read(Dir("two"), "summary.md")
+                .find("Solve times: measured with 2 runs at once"),
+            std::string::npos);
+  EXPECT_EQ(Read(Dir("untimed"), "summary.md").find("Solve times"),
+            std::string::npos);
+}
+
+TEST_F(SweepRunTest, SeedRangesParseAsTheCommandLineGivesThem) {
+  SweepLoadOptions options;
+  ParseSeedRange("40", &options);
+  EXPECT_EQ(options.first_seed, 1u);
+  EXPECT_EQ(options.seed_count, 40);
+  ParseSeedRange("21-40", &options);
+  EXPECT_EQ(options.first_seed, 21u);
+  EXPECT_EQ(options.seed_count, 20);
+  ParseSeedRange("7-7", &options);
+  EXPECT_EQ(options.seed_count, 1);
+  for (const char* bad : {"", "0", "-3", "5-3", "1-", "x", "2.5", "1-20000000",
+                          "3 - 5", "99999999999999"}) {
+    EXPECT_THROW(ParseSeedRange(bad, &options), InputError) << bad;
+  }
+}
+
 std::string MergeErrorOf(const std::vector<std::string>& folders,
                          const std::string& out) {
   try {
@@ -252,7 +410,7 @@ TEST_F(SweepRunTest, MergeRefusesBadShardSetsNamingThem) {
   SweepRunOptions other;
   other.shard_index = 1;
   other.shard_count = 2;
-  RunSweep(Small(2), Dir("other"), other);
+  RunSweep(Small(0, 1, /*measure_time=*/true), Dir("other"), other);
 
   const std::string missing = MergeErrorOf({Dir("s0")}, Dir("out"));
   EXPECT_NE(missing.find("6 of 12 runs are missing"), std::string::npos)
@@ -271,7 +429,19 @@ TEST_F(SweepRunTest, MergeRefusesBadShardSetsNamingThem) {
   const std::string different =
       MergeErrorOf({Dir("s0"), Dir("other")}, Dir("out"));
   EXPECT_NE(different.find("different sweeps"), std::string::npos) << different;
+  EXPECT_NE(different.find("timing differs"), std::string::npos) << different;
   EXPECT_NE(different.find(Dir("other")), std::string::npos) << different;
+  // Seed ranges that overlap: their common runs are in two folders.
+  RunSweep(Small(3), Dir("first3"));
+  RunSweep(Small(3, 3), Dir("from3"));
+  const std::string overlap =
+      MergeErrorOf({Dir("first3"), Dir("from3")}, Dir("out"));
+  EXPECT_NE(overlap.find("seed ranges that overlap"), std::string::npos)
+      << overlap;
+  EXPECT_NE(overlap.find("case \"p\" seed 3 in " + Dir("first3") + " and " +
+                         Dir("from3")),
+            std::string::npos)
+      << overlap;
   EXPECT_FALSE(fs::exists(Dir("out")));
 
   // A damaged record leaves its run missing, by name.
@@ -403,7 +573,8 @@ TEST_F(SweepRunTest, TheLatexTableIsWellFormed) {
       begin + std::string("\\begin{tabular}{").size();
   const std::string spec =
       tex.substr(spec_start, tex.find('}', spec_start) - spec_start);
-  EXPECT_EQ(spec, "llrrrrr");  // case, horizon, runs, 3 metrics, reported
+  // case, horizon, runs, 3 metrics, reported, the collision-free share
+  EXPECT_EQ(spec, "llrrrrrr");
   int rows = 0;
   std::istringstream lines(tex);
   for (std::string line; std::getline(lines, line);) {
@@ -424,8 +595,12 @@ TEST_F(SweepRunTest, TheLatexTableIsWellFormed) {
   // The smaller error and the larger clearance are the best.
   EXPECT_NE(tex.find("$\\mathbf{0.15 \\pm"), std::string::npos) << tex;
   EXPECT_NE(tex.find("$\\mathbf{0.4}$"), std::string::npos) << tex;
-  // Counts all at zero: whole numbers, both best.
-  EXPECT_NE(tex.find("& $\\mathbf{0}$ \\\\\nT\\_10"), std::string::npos) << tex;
+  // Counts all at zero: whole numbers, both best; every seed at zero, 2 of
+  // 2 with Wilson's interval from 1 / (1 + z^2 / 2) = 34%.
+  EXPECT_NE(tex.find("& $\\mathbf{0}$ & 100\\% (34--100\\%) \\\\\nT\\_10"),
+            std::string::npos)
+      << tex;
+  EXPECT_NE(tex.find("collisions $= 0$ \\\\"), std::string::npos) << tex;
   EXPECT_NE(tex.find("% Sweep tex\\_100\\%"), std::string::npos);
 }
 
@@ -449,10 +624,14 @@ TEST_F(SweepRunTest, SummaryOfHandMadeRecords) {
     record.metrics.seed = record.seed;
     record.metrics.controller = "cec";
     record.metrics.noise = "default";
+    record.timing_jobs = run == 2 ? 1 : 2;  // a resumed case's runs
     records.push_back(record);
   }
   const std::vector<CaseSummary> summary = Summarize(plan, records);
   ASSERT_EQ(summary.size(), 2u);
+  EXPECT_EQ(summary[0].timing_jobs_min, 1);
+  EXPECT_EQ(summary[0].timing_jobs_max, 2);
+  EXPECT_EQ(summary[1].timing_jobs_min, 2);
   // Case a: 0.1, 0.2, 0.6: mean 0.3, variance (0.04 + 0.01 + 0.09) / 2.
   EXPECT_NEAR(summary[0].stats[0].mean, 0.3, 1e-15);
   EXPECT_NEAR(summary[0].stats[0].std, std::sqrt(0.07), 1e-15);
@@ -474,23 +653,37 @@ TEST_F(SweepRunTest, SummaryOfHandMadeRecords) {
             "status_converged,status_max_iterations,status_time_budget,"
             "status_failed,status_non_finite_input,iterations_mean,"
             "iterations_max,solve_us_mean,solve_us_median,solve_us_p99,"
-            "solve_us_max,wall_s,steps,controller,noise");
+            "solve_us_max,wall_s,steps,controller,noise,timing_jobs");
   EXPECT_EQ(runs[3],
             "a,3,0,0,0.6,0,0,0,0,2,0,0,0,0,0,0,0,0,0,0,0,0,0,,,,,,0,"
-            "cec,default");
+            "cec,default,1");
   const std::vector<std::string> csv = Lines(FormatSummaryCsv(plan, summary));
   EXPECT_EQ(csv[1].rfind("a,3,0.3,", 0), 0u) << csv[1];
-  EXPECT_EQ(csv[1].substr(csv[1].size() - 5), ",0.25");
+  EXPECT_EQ(csv[1].substr(csv[1].size() - 9), ",0.25,1-2");
+  EXPECT_EQ(csv[2].substr(csv[2].size() - 3), ",,2");
+  EXPECT_NE(FormatSummaryJson(plan, summary)
+                .find("\"timing_jobs\": {\n        \"min\": 1,\n        "
+                      "\"max\": 2\n      }"),
+            std::string::npos)
+      << FormatSummaryJson(plan, summary);
   const std::string markdown = FormatSummaryMarkdown(plan, summary);
   EXPECT_NE(markdown.find("| case | runs | position_error_mean | reported | "
-                          "collisions |"),
+                          "collisions | collisions = 0 |"),
             std::string::npos)
       << markdown;
-  EXPECT_NE(markdown.find("| a | 3 | 0.30 ± 0.66 | 0.25 | 1.0 ± 2.5 |"),
+  // a: 1 of 3 seeds without a collision; Wilson's interval (p + z^2/2n -+
+  // z sqrt(p(1-p)/n + z^2/4n^2)) / (1 + z^2/n) = 0.0615 ... 0.7923.
+  EXPECT_NE(markdown.find(
+                "| a | 3 | 0.30 ± 0.66 | 0.25 | 1.0 ± 2.5 | 33% (6–79%) |"),
             std::string::npos)
       << markdown;
-  // One precision per column: b's exact means to a's decimals.
-  EXPECT_NE(markdown.find("| b | 3 | 1.00 |  | 3.0 |"), std::string::npos)
+  // One precision per column: b's exact means to a's decimals; no seed of
+  // b at zero: 0 ... z^2/n / (1 + z^2/n) = 0.5615.
+  EXPECT_NE(markdown.find("| b | 3 | 1.00 |  | 3.0 | 0% (0–56%) |"),
+            std::string::npos)
+      << markdown;
+  EXPECT_NE(markdown.find("Solve times: measured with 1 to 2 runs at once"),
+            std::string::npos)
       << markdown;
 }
 
