@@ -339,15 +339,16 @@ void ParseSeedRange(const std::string& text, SweepLoadOptions* options) {
   };
   const std::size_t dash = text.find('-');
   std::uint64_t first = 1, last = 0;
-  const bool parsed =
-      dash == std::string::npos
-          ? number(text, &last)
-          : number(text.substr(0, dash), &first) &&
-                number(text.substr(dash + 1), &last) && last >= first;
+  const bool parsed = dash == std::string::npos
+                          ? number(text, &last)
+                          : number(text.substr(0, dash), &first) &&
+                                number(text.substr(dash + 1), &last) &&
+                                last >= first;
   if (!parsed || last - first + 1 > kMostSeeds) {
-    throw InputError("--seeds: expected N (seeds 1 ... N) or FIRST-LAST with "
-                     "1 <= FIRST <= LAST, at most 10000000 seeds; found \"" +
-                     text + "\"");
+    throw InputError(
+        "--seeds: expected N (seeds 1 ... N) or FIRST-LAST with "
+        "1 <= FIRST <= LAST, at most 10000000 seeds; found \"" +
+        text + "\"");
   }
   options->first_seed = first;
   options->seed_count = static_cast<int>(last - first + 1);

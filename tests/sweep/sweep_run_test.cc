@@ -673,9 +673,9 @@ TEST_F(SweepRunTest, SummaryOfHandMadeRecords) {
       << markdown;
   // a: 1 of 3 seeds without a collision; Wilson's interval (p + z^2/2n -+
   // z sqrt(p(1-p)/n + z^2/4n^2)) / (1 + z^2/n) = 0.0615 ... 0.7923.
-  EXPECT_NE(markdown.find(
-                "| a | 3 | 0.30 ± 0.66 | 0.25 | 1.0 ± 2.5 | 33% (6–79%) |"),
-            std::string::npos)
+  EXPECT_NE(
+      markdown.find("| a | 3 | 0.30 ± 0.66 | 0.25 | 1.0 ± 2.5 | 33% (6–79%) |"),
+      std::string::npos)
       << markdown;
   // One precision per column: b's exact means to a's decimals; no seed of
   // b at zero: 0 ... z^2/n / (1 + z^2/n) = 0.5615.
