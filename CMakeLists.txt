@@ -186,6 +186,7 @@ add_library(safetrack_render STATIC
   render/figures/sweep_figures.cc
   render/report/report_document.cc
   render/report/run_report.cc
+  render/report/sweep_report_page.cc
   render/snapshot/snapshot_diff.cc
   render/snapshot/snapshot_image_files.cc
   render/snapshot/snapshot_overlay.cc

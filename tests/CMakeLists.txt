@@ -93,6 +93,8 @@ safetrack_gtests(safetrack_render render/plot/plot_test)
 
 # The report page: escaping, side-by-side tables, embedded images.
 safetrack_gtests(safetrack_render render/report/report_document_test)
+# The sweep's page: summary.md's tables with units, unfinished sweeps, kept runs.
+safetrack_gtests(safetrack_render render/report/sweep_report_page_test)
 
 # The run figures: their data from real and crafted runs, and the files.
 safetrack_gtests(safetrack_render render/figures/run_figures_test)

@@ -241,9 +241,12 @@ SweepFiguresReport WriteSweepFigures(const SweepFigureRequest& request,
   for (const SweepFigure& figure : set.figures) {
     ThrowIfInterrupted();
     options.title = figure.figure.title;
+    std::string png;
     WriteFigureFiles(BuildFigureScene(figure.figure),
-                     (figures_dir / figure.name).string(), options);
+                     (figures_dir / figure.name).string(), options, &png);
     report.written.push_back(figure.name);
+    report.titles.push_back(figure.figure.title);
+    report.png.push_back(std::move(png));
   }
   // A folder keeps no figure of data it no longer draws.
   if (std::find(report.written.begin(), report.written.end(),

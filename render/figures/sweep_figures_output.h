@@ -45,6 +45,8 @@ struct SweepFigureRequest {
 
 struct SweepFiguresReport {
   std::vector<std::string> written;  // figure names, in the order above
+  std::vector<std::string> titles;   // each written figure's title
+  std::vector<std::string> png;      // and its PNG's bytes, for a page
   std::vector<std::string> notes;    // what was left out, and why
 };
 

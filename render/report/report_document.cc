@@ -140,6 +140,30 @@ void MarkdownTable(const ReportDocument& document, const TableSpec& spec,
   }
 }
 
+void MarkdownOwnTable(const ReportTable& table, std::string* out) {
+  *out += "\n## " + EscapeMarkdown(table.title) + "\n\n";
+  if (!table.caption.empty()) *out += EscapeMarkdown(table.caption) + "\n\n";
+  std::string rule = "|";
+  *out += "|";
+  for (std::size_t k = 0; k < table.header.size(); ++k) {
+    *out += " " + EscapeMarkdown(table.header[k]) + " |";
+    rule += table.numeric[k] ? "---:|" : "---|";
+  }
+  *out += "\n" + rule + "\n";
+  for (const std::vector<ReportCell>& row : table.rows) {
+    *out += "|";
+    for (const ReportCell& cell : row) {
+      const std::string text = EscapeMarkdown(cell.text);
+      *out += " " +
+              (cell.link.empty()
+                   ? text
+                   : "[" + text + "](" + EncodeUrlPath(cell.link) + ")") +
+              " |";
+    }
+    *out += "\n";
+  }
+}
+
 // ---- HTML ----
 
 }  // namespace
@@ -225,6 +249,35 @@ void HtmlTable(const ReportDocument& document, const TableSpec& spec,
   *out += "</tbody></table></div>\n";
 }
 
+void HtmlOwnTable(const ReportTable& table, std::string* out) {
+  *out += "<h2 id=\"" + EscapeHtml(table.id) + "\">" + EscapeHtml(table.title) +
+          "</h2>\n";
+  if (!table.caption.empty()) {
+    *out += "<p>" + EscapeHtml(table.caption) + "</p>\n";
+  }
+  *out += "<div class=\"table-wrap\"><table>\n<thead><tr>";
+  for (std::size_t k = 0; k < table.header.size(); ++k) {
+    *out += std::string(table.numeric[k] ? "<th class=\"num\">" : "<th>") +
+            EscapeHtml(table.header[k]) + "</th>";
+  }
+  *out += "</tr></thead>\n<tbody>\n";
+  for (const std::vector<ReportCell>& row : table.rows) {
+    *out += "<tr>";
+    for (std::size_t k = 0; k < row.size(); ++k) {
+      const bool numeric = k < table.numeric.size() && table.numeric[k];
+      const std::string text = EscapeHtml(row[k].text);
+      *out += std::string(numeric ? "<td class=\"num\">" : "<td>") +
+              (row[k].link.empty()
+                   ? text
+                   : "<a href=\"" + EscapeHtml(EncodeUrlPath(row[k].link)) +
+                         "\">" + text + "</a>") +
+              "</td>";
+    }
+    *out += "</tr>\n";
+  }
+  *out += "</tbody></table></div>\n";
+}
+
 bool HasAnimations(const ReportDocument& document) {
   for (const ReportRun& run : document.runs) {
     if (!run.animation_path.empty()) return true;
@@ -235,12 +288,19 @@ bool HasAnimations(const ReportDocument& document) {
 }  // namespace
 
 std::string FormatReportMarkdown(const ReportDocument& document) {
-  std::string out = "# " + EscapeMarkdown(document.title) + "\n\n" +
-                    Intro(document, false) + "\n\n## " +
-                    EscapeMarkdown(document.parameters_title) + "\n\n";
-  MarkdownTable(document, kParameterTable, &out);
-  out += "\n## Metrics\n\n";
-  MarkdownTable(document, kMetricTable, &out);
+  std::string out =
+      "# " + EscapeMarkdown(document.title) + "\n\n" + Intro(document, false);
+  if (!document.runs.empty()) {
+    out += "\n\n## " + EscapeMarkdown(document.parameters_title) + "\n\n";
+    MarkdownTable(document, kParameterTable, &out);
+    out += "\n## Metrics\n\n";
+    MarkdownTable(document, kMetricTable, &out);
+  } else {
+    out += "\n";
+  }
+  for (const ReportTable& table : document.tables) {
+    MarkdownOwnTable(table, &out);
+  }
   if (HasAnimations(document)) {
     out += "\n## Animation\n";
     for (const ReportRun& run : document.runs) {
@@ -283,22 +343,31 @@ std::string FormatReportHtml(const ReportDocument& document) {
       title + "</title>\n<style>" + kPageFrameStyle + kStyle +
       "</style>\n</head>\n<body>\n<main>\n";
   out += "<h1>" + title + "</h1>\n<p class=\"lead\">" + Intro(document, true) +
-         "</p>\n<nav><a href=\"#scenario\">" +
-         EscapeHtml(document.parameters_title) +
-         "</a><a "
-         "href=\"#metrics\">Metrics</a>";
+         "</p>\n<nav>";
+  if (!document.runs.empty()) {
+    out += "<a href=\"#scenario\">" + EscapeHtml(document.parameters_title) +
+           "</a><a href=\"#metrics\">Metrics</a>";
+  }
+  for (const ReportTable& table : document.tables) {
+    out += "<a href=\"#" + EscapeHtml(table.id) + "\">" +
+           EscapeHtml(table.title) + "</a>";
+  }
   if (HasAnimations(document)) out += "<a href=\"#animation\">Animation</a>";
   if (!document.figures.empty()) out += "<a href=\"#figures\">Figures</a>";
-  // One run's scenario and metrics fit side by side; a comparison's tables
-  // are as wide as the runs are many, so they stack.
-  out += std::string("</nav>\n<div class=\"") +
-         (document.runs.size() == 1 ? "tables side-by-side" : "tables") +
-         "\">\n<section>\n<h2 id=\"scenario\">" +
-         EscapeHtml(document.parameters_title) + "</h2>\n";
-  HtmlTable(document, kParameterTable, &out);
-  out += "</section>\n<section>\n<h2 id=\"metrics\">Metrics</h2>\n";
-  HtmlTable(document, kMetricTable, &out);
-  out += "</section>\n</div>\n";
+  out += "</nav>\n";
+  if (!document.runs.empty()) {
+    // One run's scenario and metrics fit side by side; a comparison's
+    // tables are as wide as the runs are many, so they stack.
+    out += std::string("<div class=\"") +
+           (document.runs.size() == 1 ? "tables side-by-side" : "tables") +
+           "\">\n<section>\n<h2 id=\"scenario\">" +
+           EscapeHtml(document.parameters_title) + "</h2>\n";
+    HtmlTable(document, kParameterTable, &out);
+    out += "</section>\n<section>\n<h2 id=\"metrics\">Metrics</h2>\n";
+    HtmlTable(document, kMetricTable, &out);
+    out += "</section>\n</div>\n";
+  }
+  for (const ReportTable& table : document.tables) HtmlOwnTable(table, &out);
   if (HasAnimations(document)) {
     out += "<h2 id=\"animation\">Animation</h2>\n<div class=\"animations\">\n";
     for (const ReportRun& run : document.runs) {

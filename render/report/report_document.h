@@ -41,6 +41,24 @@ struct ReportFigure {
   bool vector = true;  // also .svg and .pdf files to link
 };
 
+// A cell of a table of the report's own, with a link (a path relative to
+// the report's folder, not yet URL-encoded) when it names a file or folder.
+struct ReportCell {
+  std::string text;
+  std::string link;
+};
+
+// A table of the report's own (a sweep's summary), after the runs' tables
+// and before the figures.
+struct ReportTable {
+  std::string id;       // the HTML anchor, e.g. "summary"
+  std::string title;    // its heading
+  std::string caption;  // a sentence under the heading (plain text)
+  std::vector<std::string> header;
+  std::vector<bool> numeric;  // per column: numbers, right-aligned
+  std::vector<std::vector<ReportCell>> rows;
+};
+
 struct ReportDocument {
   std::string title;
   // The opening sentence (plain text); empty for the standard one of a run
@@ -49,7 +67,10 @@ struct ReportDocument {
   // The heading of the parameter table: what the runs were made with, or
   // for a trajectory from elsewhere what is known of it.
   std::string parameters_title = "Scenario";
-  std::vector<ReportRun> runs;  // one: a run report; several: a comparison
+  // One: a run report; several: a comparison; none: a page of `tables`
+  // alone (a sweep's), without parameter, metric or animation sections.
+  std::vector<ReportRun> runs;
+  std::vector<ReportTable> tables;
   std::vector<ReportFigure> figures;
   std::vector<std::string> notes;  // e.g. why a figure is missing
 };

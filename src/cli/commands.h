@@ -8,11 +8,13 @@
 #include <string>
 #include <vector>
 
+#include "render/figures/sweep_figures_output.h"
 #include "src/cli/view3d.h"
 #include "src/run/run_folder.h"
 #include "src/scenario/render_settings.h"
 #include "src/scenario/scenario.h"
 #include "src/sweep/sweep_plan.h"
+#include "src/sweep/sweep_runner.h"
 
 // CLI11 is included by src/cli/flags.cc alone, which defines every Add*
 // and AddTo below; the commands see plain flag values.
@@ -153,8 +155,8 @@ CLI::App* AddSnapshotCommand(CLI::App* app, SnapshotFlags* flags);
 // Exit code 0 match, 1 differ, 2 cannot compare.
 int RunSnapshotCommand(const SnapshotFlags& flags);
 
-// The figures of a whole sweep, shared by `sweep` and `merge`
-// (src/cli/sweep_command.cc).
+// The figures of a whole sweep, shared by `sweep`, `merge` and `report` of a
+// sweep folder (src/cli/sweep_command.cc).
 struct SweepFigureFlags {
   long long seed = -1;  // the trajectories' seed; -1: the plan's first
   std::string metric;   // empty: the plan's first metric
@@ -187,6 +189,21 @@ struct MergeFlags {
 };
 
 CLI::App* AddMergeCommand(CLI::App* app, MergeFlags* flags);
+
+// Throws InputError unless the requested metric is summarized and the seed
+// is one of the plan's, before any run is spent on a sweep that cannot be
+// drawn as asked.
+void CheckFigureFlags(const SweepPlan& plan, const SweepFigureFlags& flags);
+// The request for a sweep's figures: its plan and records, the metric and
+// seed `flags` choose, and every case simulated again at that seed (the
+// records keep metrics, not trajectories) into `runs`, which the request
+// points into. Timing is off in these runs: paths without timing are
+// reproducible.
+SweepFigureRequest SweepFiguresOf(const SweepPlan& plan,
+                                  const std::vector<Scenario>& cases,
+                                  const std::vector<RunRecord>& records,
+                                  const SweepFigureFlags& flags,
+                                  CaseTrajectories* runs);
 int RunMergeCommand(const MergeFlags& flags);
 
 struct SurfaceFlags {
@@ -215,6 +232,8 @@ struct ReportFlags {
   double dpi = 150.0;
   bool quiet = false;
   std::vector<std::string> command_line;  // argv, recorded in run.json
+  // For a sweep folder: the figures' metric and seed.
+  SweepFigureFlags sweep_figures;
 };
 
 CLI::App* AddReportCommand(CLI::App* app, ReportFlags* flags);

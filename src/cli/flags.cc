@@ -441,11 +441,13 @@ CLI::App* AddReportCommand(CLI::App* app, ReportFlags* flags) {
       "report",
       "Draw the figures (PNG, SVG, PDF) of a run folder or of a trajectory "
       "from any tool (as render reads it) and write report.md and a "
-      "self-contained report.html; with several, compare them");
+      "self-contained report.html; with several, compare them; of a sweep's "
+      "folder, its summary, paired comparison, figures and kept runs");
   report
       ->add_option("runs", flags->run_folders,
                    "Run folders, trajectory files (CSV, TSV, TUM, JSON "
-                   "Lines) or folders holding a trajectory.csv (at most 8)")
+                   "Lines) or folders holding a trajectory.csv (at most 8); "
+                   "or one sweep folder")
       ->required();
   flags->input.AddTo(report);
   flags->scenario.AddTo(report);
@@ -456,6 +458,7 @@ CLI::App* AddReportCommand(CLI::App* app, ReportFlags* flags) {
   report->add_option("--dpi", flags->dpi, "Resolution of the PNG figures")
       ->check(FiniteNumber())
       ->check(CLI::Range(10.0, 1200.0));
+  flags->sweep_figures.AddTo(report);
   report->add_flag("-q,--quiet", flags->quiet, "Print nothing on success");
   return report;
 }

@@ -3,11 +3,13 @@
 // (render/report/report_output.h); this file only maps flags onto its request.
 #include <unistd.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <iostream>
 #include <optional>
 
 #include "render/report/report_output.h"
+#include "render/report/sweep_report_page.h"
 #include "src/base/folder_lock.h"
 #include "src/base/input_error.h"
 #include "src/cli/commands.h"
@@ -27,9 +29,85 @@ bool IsReportFile(const std::string& path) {
          path == "report.html";
 }
 
+// Fails when a flag that only means something for runs (or only for a
+// sweep) is given with the other.
+void CheckFlagsFit(const ReportFlags& flags, bool sweep) {
+  const SweepFigureFlags none;
+  const bool sweep_flags = flags.sweep_figures.seed != none.seed ||
+                           !flags.sweep_figures.metric.empty() ||
+                           flags.sweep_figures.none;
+  if (!sweep && sweep_flags) {
+    throw InputError(
+        "report: --figure-seed, --figure-metric and --no-figures are for a "
+        "sweep's folder, not for runs");
+  }
+  const TrajectoryInputFlags defaults;
+  const bool run_flags =
+      !flags.input.labels.empty() || flags.input.align != defaults.align ||
+      !flags.input.world_path.empty() || !flags.input.format.empty() ||
+      flags.input.dt_seconds != 0.0 || flags.input.degrees ||
+      !flags.scenario.path.empty() || !flags.scenario.overrides.empty();
+  if (sweep && run_flags) {
+    throw InputError(
+        "report: --label, --align, --world, --format, --dt, --degrees, "
+        "--scenario and --set are for runs and trajectories, not for a "
+        "sweep's folder");
+  }
+}
+
+// `report SWEEP_DIR`: the sweep's page, from its plan.json and records.log,
+// each case simulated again at the figures' seed.
+int RunSweepReport(const ReportFlags& flags) {
+  const std::string& folder = flags.run_folders.front();
+  const std::string out_folder = flags.out.empty() ? folder : flags.out;
+  const SweepFolder sweep = ReadSweepFolder(folder);
+  CheckFigureFlags(sweep.plan, flags.sweep_figures);
+  const FolderLock lock(out_folder, "report");
+  SweepReportRequest request;
+  request.out_folder = out_folder;
+  request.discarded_records = sweep.discarded_records;
+  for (KeptRun run : FindKeptRuns(sweep.plan, folder)) {
+    run.folder = std::filesystem::relative(
+                     std::filesystem::absolute(folder) / run.folder,
+                     std::filesystem::absolute(out_folder))
+                     .generic_string();
+    request.kept_runs.push_back(std::move(run));
+  }
+  CaseTrajectories runs;
+  if (flags.sweep_figures.none) {
+    request.figures.plan = &sweep.plan;
+    request.figures.records = &sweep.records;
+  } else {
+    request.figures = SweepFiguresOf(sweep.plan, PlanScenarios(sweep.plan),
+                                     sweep.records, flags.sweep_figures, &runs);
+  }
+  RemoveLeftoverTemporaries(out_folder);
+  WriteSweepReport(request, !flags.sweep_figures.none);
+  if (!flags.quiet) {
+    std::cout << "safetrack report: sweep " << sweep.plan.name << " ("
+              << sweep.records.size() << " of " << sweep.plan.run_count()
+              << " runs) -> " << out_folder << "/report.html, " << out_folder
+              << "/report.md\n";
+  }
+  return 0;
+}
+
 }  // namespace
 
 int RunReportCommand(const ReportFlags& flags) {
+  const std::vector<std::string>& inputs = flags.run_folders;
+  const auto sweep = std::find_if(inputs.begin(), inputs.end(), IsSweepFolder);
+  CheckFlagsFit(flags, sweep != inputs.end());
+  if (sweep != inputs.end()) {
+    if (inputs.size() > 1) {
+      throw InputError(*sweep +
+                       ": a sweep's folder is reported alone (its page "
+                       "compares its cases); to compare runs, report runs "
+                       "kept with --keep-runs (" +
+                       *sweep + "/runs/...)");
+    }
+    return RunSweepReport(flags);
+  }
   ReportRequest request;
   request.out_folder = flags.out;
   request.dpi = flags.dpi;
@@ -41,7 +119,6 @@ int RunReportCommand(const ReportFlags& flags) {
     return gpi_solutions.For(s);
   };
   request.view3d = InstalledView3d();
-  const std::vector<std::string>& inputs = flags.run_folders;
   if (inputs.size() > kMaxReportedRuns) {
     throw InputError("report: at most " + std::to_string(kMaxReportedRuns) +
                      " runs in one report, given " +

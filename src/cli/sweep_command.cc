@@ -40,9 +40,8 @@ std::string SeedList(const std::vector<std::uint64_t>& seeds) {
          std::to_string(seeds.back());
 }
 
-// Throws InputError unless the requested metric is summarized and the seed
-// is one of the plan's, before any run is spent on a sweep that cannot be
-// drawn as asked.
+}  // namespace
+
 void CheckFigureFlags(const SweepPlan& plan, const SweepFigureFlags& flags) {
   if (!flags.metric.empty() &&
       std::find(plan.metrics.begin(), plan.metrics.end(), flags.metric) ==
@@ -64,14 +63,11 @@ void CheckFigureFlags(const SweepPlan& plan, const SweepFigureFlags& flags) {
   }
 }
 
-// Simulates every case at the figures' seed and writes the figures; prints
-// what it wrote unless quiet. Timing is off in these runs: the panels show
-// paths, and paths without timing are reproducible.
-void WriteFigures(const SweepPlan& plan, const std::vector<Scenario>& cases,
-                  const std::vector<RunRecord>& records,
-                  const SweepFigureFlags& flags, const std::string& folder,
-                  bool quiet) {
-  if (flags.none) return;
+SweepFigureRequest SweepFiguresOf(const SweepPlan& plan,
+                                  const std::vector<Scenario>& cases,
+                                  const std::vector<RunRecord>& records,
+                                  const SweepFigureFlags& flags,
+                                  CaseTrajectories* runs) {
   SweepFigureRequest request;
   request.plan = &plan;
   request.records = &records;
@@ -79,11 +75,25 @@ void WriteFigures(const SweepPlan& plan, const std::vector<Scenario>& cases,
   request.seed = flags.seed >= 0 ? static_cast<std::uint64_t>(flags.seed)
                                  : plan.seeds.front();
   GpiSolutions solutions(nullptr);
-  const CaseTrajectories runs =
-      SimulateCasesAtSeed(cases, request.seed, &solutions);
-  for (std::size_t c = 0; c < runs.scenarios.size(); ++c) {
-    request.trajectories.push_back({&runs.scenarios[c], &runs.records[c]});
+  *runs = SimulateCasesAtSeed(cases, request.seed, &solutions);
+  for (std::size_t c = 0; c < runs->scenarios.size(); ++c) {
+    request.trajectories.push_back({&runs->scenarios[c], &runs->records[c]});
   }
+  return request;
+}
+
+namespace {
+
+// Simulates every case at the figures' seed and writes the figures; prints
+// what it wrote unless quiet.
+void WriteFigures(const SweepPlan& plan, const std::vector<Scenario>& cases,
+                  const std::vector<RunRecord>& records,
+                  const SweepFigureFlags& flags, const std::string& folder,
+                  bool quiet) {
+  if (flags.none) return;
+  CaseTrajectories runs;
+  const SweepFigureRequest request =
+      SweepFiguresOf(plan, cases, records, flags, &runs);
   const SweepFiguresReport report = WriteSweepFigures(request, folder);
   if (quiet) return;
   std::cout << "\nfigures of " << request.metric << ", trajectories at seed "
@@ -93,18 +103,6 @@ void WriteFigures(const SweepPlan& plan, const std::vector<Scenario>& cases,
   for (const std::string& note : report.notes) {
     std::cout << "  " << note << "\n";
   }
-}
-
-// The scenarios of a plan's cases, read back from their resolved TOML.
-std::vector<Scenario> PlanScenarios(const SweepPlan& plan) {
-  std::vector<Scenario> scenarios;
-  for (const SweepCase& c : plan.cases) {
-    Scenario scenario = DefaultScenario();
-    ApplyScenarioToml(c.scenario_toml, "plan.json case \"" + c.name + "\"", "",
-                      &scenario);
-    scenarios.push_back(std::move(scenario));
-  }
-  return scenarios;
 }
 
 }  // namespace

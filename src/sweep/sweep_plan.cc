@@ -6,6 +6,7 @@
 #include <cctype>
 #include <cstdio>
 #include <filesystem>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <set>
 #include <sstream>
@@ -759,6 +760,53 @@ std::vector<std::string> KeptRunNames(const SweepPlan& plan) {
     names.push_back(name);
   }
   return names;
+}
+
+std::vector<Scenario> PlanScenarios(const SweepPlan& plan) {
+  std::vector<Scenario> scenarios;
+  for (const SweepCase& c : plan.cases) {
+    Scenario scenario = DefaultScenario();
+    ApplyScenarioToml(c.scenario_toml, "plan.json case \"" + c.name + "\"", "",
+                      &scenario);
+    scenarios.push_back(std::move(scenario));
+  }
+  return scenarios;
+}
+
+std::vector<KeptRun> FindKeptRuns(const SweepPlan& plan,
+                                  const std::string& folder) {
+  std::map<std::string, std::size_t> case_of_name;
+  const std::vector<std::string> names = KeptRunNames(plan);
+  for (std::size_t c = 0; c < names.size(); ++c) case_of_name[names[c]] = c;
+  std::map<std::uint64_t, std::size_t> seed_index;
+  for (std::size_t i = 0; i < plan.seeds.size(); ++i) {
+    seed_index.emplace(plan.seeds[i], i);
+  }
+  std::vector<std::pair<std::size_t, KeptRun>> found;  // by run
+  std::error_code error;
+  const std::filesystem::path runs = std::filesystem::path(folder) / "runs";
+  if (!std::filesystem::is_directory(runs, error)) return {};
+  for (const std::filesystem::directory_entry& entry :
+       std::filesystem::directory_iterator(runs, error)) {
+    if (!entry.is_directory(error) || entry.is_symlink(error)) continue;
+    const std::string name = entry.path().filename().string();
+    const std::size_t dash = name.rfind('-');
+    if (dash == std::string::npos || dash + 1 >= name.size() ||
+        name.find_first_not_of("0123456789", dash + 1) != std::string::npos ||
+        name.size() - dash > 20) {
+      continue;
+    }
+    const auto c = case_of_name.find(name.substr(0, dash));
+    const auto seed = seed_index.find(std::stoull(name.substr(dash + 1)));
+    if (c == case_of_name.end() || seed == seed_index.end()) continue;
+    found.push_back({c->second * plan.seeds.size() + seed->second,
+                     {c->second, seed->first, "runs/" + name}});
+  }
+  std::sort(found.begin(), found.end(),
+            [](const auto& a, const auto& b) { return a.first < b.first; });
+  std::vector<KeptRun> kept;
+  for (auto& [run, entry] : found) kept.push_back(std::move(entry));
+  return kept;
 }
 
 bool SameSweepButSeeds(const SweepPlan& a, const SweepPlan& b) {

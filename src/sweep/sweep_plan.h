@@ -132,6 +132,10 @@ ExpandedSweep ParseSweep(const std::string& text, const std::string& source,
                          const std::string& base_folder,
                          const SweepLoadOptions& options = {});
 
+// The scenarios of a plan's cases, read back from their resolved TOML (a
+// plan read from plan.json has no Scenario objects).
+std::vector<Scenario> PlanScenarios(const SweepPlan& plan);
+
 // The summary's metrics when the file names none.
 std::vector<std::string> DefaultSweepMetrics();
 
@@ -144,6 +148,16 @@ std::uint64_t PlanHash(const SweepPlan& plan);
 // the case's number where two cases would share one. A run's folder is
 // runs/<name>-<seed>, so that runs compared read by case.
 std::vector<std::string> KeptRunNames(const SweepPlan& plan);
+// A run kept with --keep-runs: its case, seed and folder under runs/.
+struct KeptRun {
+  std::size_t case_index = 0;
+  std::uint64_t seed = 0;
+  std::string folder;  // "runs/<name>-<seed>"
+};
+// The plan's runs kept under `folder`/runs/ (folders there that are not
+// a run of the plan are not listed), in run order.
+std::vector<KeptRun> FindKeptRuns(const SweepPlan& plan,
+                                  const std::string& folder);
 
 // What first tells two plans apart, for a refusal to mix them, e.g. "the
 // seeds differ (1 ... 20 there, 1 ... 40 here)", "timing differs (on there,

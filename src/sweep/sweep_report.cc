@@ -117,28 +117,6 @@ std::string TimingJobsText(const CaseSummary& entry) {
          std::to_string(entry.timing_jobs_max);
 }
 
-// What the times were measured under, for the Markdown summary: how many
-// runs measured at once, and how to get clean per-step times.
-std::string TimingNote(const std::vector<CaseSummary>& summary) {
-  int least = 0, most = 0;
-  for (const CaseSummary& entry : summary) {
-    if (entry.timing_jobs_max == 0) continue;
-    least = least == 0 ? entry.timing_jobs_min
-                       : std::min(least, entry.timing_jobs_min);
-    most = std::max(most, entry.timing_jobs_max);
-  }
-  if (most == 0) return "Solve times: measured under an unknown load.";
-  if (most == 1) {
-    return "Solve times: measured one run at a time (--timing-jobs 1).";
-  }
-  const std::string jobs =
-      least == most ? std::to_string(most)
-                    : std::to_string(least) + " to " + std::to_string(most);
-  return "Solve times: measured with " + jobs +
-         " runs at once, which can slow each other's clocks; "
-         "--timing-jobs 1 measures one run at a time.";
-}
-
 // "mean ± half-width" to the column's decimals; the mean alone without an
 // interval.
 std::string MeanWithInterval(const SampleStats& s, int decimals) {
@@ -384,24 +362,17 @@ std::string FormatSummaryJson(const SweepPlan& plan,
   return json.dump(2) + "\n";
 }
 
-std::string FormatSummaryMarkdown(const SweepPlan& plan,
-                                  const std::vector<CaseSummary>& summary) {
-  std::size_t runs = 0;
-  for (const CaseSummary& entry : summary) runs += entry.runs;
-  std::string out = "Sweep " + EscapeMarkdown(plan.name) + ": " +
-                    std::to_string(summary.size()) + " cases, " +
-                    std::to_string(runs) +
-                    " runs; each cell is the mean over seeds ± the half-width "
-                    "of its 95% confidence interval.\n";
-  if (!plan.notes.empty()) out += "\n" + EscapeMarkdown(plan.notes) + "\n";
-  out += "\n| case |";
-  std::string rule = "\n|---|";
-  for (const std::string& column : plan.column_names) {
-    out += " " + EscapeMarkdown(column) + " |";
-    rule += "---|";
-  }
-  out += " runs |";
-  rule += "---:|";
+TextTable SummaryTable(const SweepPlan& plan,
+                       const std::vector<CaseSummary>& summary) {
+  TextTable table;
+  auto column = [&](const std::string& header, bool numeric) {
+    table.header.push_back(header);
+    table.numeric.push_back(numeric);
+  };
+  column("case", false);
+  for (const std::string& name : plan.column_names) column(name, false);
+  table.text_columns = table.header.size();
+  column("runs", true);
   std::vector<int> decimals;
   for (std::size_t m = 0; m < plan.metrics.size(); ++m) {
     std::vector<const SampleStats*> cells;
@@ -409,67 +380,139 @@ std::string FormatSummaryMarkdown(const SweepPlan& plan,
     decimals.push_back(ColumnDecimals(cells));
   }
   for (const std::string& metric : plan.metrics) {
-    out += " " + metric + " |";
-    rule += "---:|";
-    if (metric == plan.reported_metric) {
-      out += " reported |";
-      rule += "---:|";
-    }
-    if (IsCount(metric)) {
-      out += " " + metric + " = 0 |";
-      rule += "---:|";
-    }
+    column(metric, true);
+    if (metric == plan.reported_metric) column("reported", true);
+    if (IsCount(metric)) column(metric + " = 0", true);
   }
-  out += rule + "\n";
   for (const CaseSummary& entry : summary) {
     const SweepCase& c = plan.cases[entry.case_index];
-    out += "| " + EscapeMarkdown(c.name) + " |";
-    for (const std::string& value : c.columns) {
-      out += " " + EscapeMarkdown(value) + " |";
-    }
-    out += " " + std::to_string(entry.runs) + " |";
+    std::vector<std::string> row = {c.name};
+    row.insert(row.end(), c.columns.begin(), c.columns.end());
+    row.push_back(std::to_string(entry.runs));
     for (std::size_t m = 0; m < plan.metrics.size(); ++m) {
-      out += " " + MeanWithInterval(entry.stats[m], decimals[m]) + " |";
+      row.push_back(MeanWithInterval(entry.stats[m], decimals[m]));
       if (plan.metrics[m] == plan.reported_metric) {
-        out += " " +
-               (std::isfinite(c.reported) ? FormatDouble(c.reported)
-                                          : std::string()) +
-               " |";
+        row.push_back(std::isfinite(c.reported) ? FormatDouble(c.reported)
+                                                : std::string());
       }
       if (IsCount(plan.metrics[m])) {
-        out += " " + ZeroShareText(entry.stats[m], "%", "–") + " |";
+        row.push_back(ZeroShareText(entry.stats[m], "%", "–"));
       }
     }
+    table.rows.push_back(std::move(row));
+  }
+  return table;
+}
+
+TextTable PairedTable(const SweepPlan& plan,
+                      const std::vector<CaseSummary>& summary) {
+  TextTable table;
+  table.header = {"case", "pairs"};
+  table.numeric = {false, true};
+  table.text_columns = 1;
+  for (const std::string& metric : plan.metrics) {
+    table.header.insert(table.header.end(), {metric, "p"});
+    table.numeric.insert(table.numeric.end(), {true, true});
+  }
+  if (plan.BaselineIndex() >= plan.cases.size()) return table;
+  // The differences to the precision of their metric's column.
+  std::vector<int> decimals;
+  for (std::size_t m = 0; m < plan.metrics.size(); ++m) {
+    std::vector<const SampleStats*> cells;
+    for (const CaseSummary& entry : summary) cells.push_back(&entry.stats[m]);
+    decimals.push_back(ColumnDecimals(cells));
+  }
+  for (const CaseSummary& entry : summary) {
+    if (entry.paired.empty()) continue;
+    std::vector<std::string> row = {plan.cases[entry.case_index].name,
+                                    std::to_string(entry.paired[0].count)};
+    for (std::size_t m = 0; m < entry.paired.size(); ++m) {
+      const PairedStats& p = entry.paired[m];
+      SampleStats as_interval;
+      as_interval.mean = p.mean_diff;
+      as_interval.ci95_high = p.ci95_high;
+      row.push_back(MeanWithInterval(as_interval, decimals[m]));
+      row.push_back(std::isfinite(p.wilcoxon_p)
+                        ? FormatSignificant(p.wilcoxon_p, 2)
+                        : std::string("n/a"));
+    }
+    table.rows.push_back(std::move(row));
+  }
+  return table;
+}
+
+std::string SummaryTableCaption() {
+  return "each cell is the mean over seeds ± the half-width of its 95% "
+         "confidence interval.";
+}
+
+std::string PairedTableCaption(const SweepPlan& plan) {
+  return "Against the baseline " + plan.baseline +
+         " on the seeds both ran: the mean difference ± the half-width of "
+         "its paired 95% confidence interval, and Wilcoxon's signed-rank "
+         "p-value.";
+}
+
+std::string TimingNote(const std::vector<CaseSummary>& summary) {
+  int least = 0, most = 0;
+  for (const CaseSummary& entry : summary) {
+    if (entry.timing_jobs_max == 0) continue;
+    least = least == 0 ? entry.timing_jobs_min
+                       : std::min(least, entry.timing_jobs_min);
+    most = std::max(most, entry.timing_jobs_max);
+  }
+  if (most == 0) return "Solve times: measured under an unknown load.";
+  if (most == 1) {
+    return "Solve times: measured one run at a time (--timing-jobs 1).";
+  }
+  const std::string jobs =
+      least == most ? std::to_string(most)
+                    : std::to_string(least) + " to " + std::to_string(most);
+  return "Solve times: measured with " + jobs +
+         " runs at once, which can slow each other's clocks; "
+         "--timing-jobs 1 measures one run at a time.";
+}
+
+namespace {
+
+// A table in Markdown: the sweep file's text escaped, numbers right-aligned.
+std::string MarkdownTextTable(const TextTable& table) {
+  auto cell = [&](const std::string& text, std::size_t column) {
+    return " " + (column < table.text_columns ? EscapeMarkdown(text) : text) +
+           " |";
+  };
+  std::string out = "|", rule = "\n|";
+  for (std::size_t k = 0; k < table.header.size(); ++k) {
+    out += cell(table.header[k], k);
+    rule += table.numeric[k] ? "---:|" : "---|";
+  }
+  out += rule + "\n";
+  for (const std::vector<std::string>& row : table.rows) {
+    out += "|";
+    for (std::size_t k = 0; k < row.size(); ++k) out += cell(row[k], k);
     out += "\n";
   }
+  return out;
+}
+
+}  // namespace
+
+std::string FormatSummaryMarkdown(const SweepPlan& plan,
+                                  const std::vector<CaseSummary>& summary) {
+  std::size_t runs = 0;
+  for (const CaseSummary& entry : summary) runs += entry.runs;
+  std::string out = "Sweep " + EscapeMarkdown(plan.name) + ": " +
+                    std::to_string(summary.size()) + " cases, " +
+                    std::to_string(runs) + " runs; " + SummaryTableCaption() +
+                    "\n";
+  if (!plan.notes.empty()) out += "\n" + EscapeMarkdown(plan.notes) + "\n";
+  out += "\n" + MarkdownTextTable(SummaryTable(plan, summary));
   if (plan.measure_time) out += "\n" + TimingNote(summary) + "\n";
   if (plan.BaselineIndex() < plan.cases.size()) {
-    out += "\nAgainst the baseline " + EscapeMarkdown(plan.baseline) +
-           " on the seeds both ran: the mean difference ± the half-width of "
-           "its paired 95% confidence interval, and Wilcoxon's signed-rank "
-           "p-value.\n\n| case | pairs |";
-    std::string paired_rule = "\n|---|---:|";
-    for (const std::string& metric : plan.metrics) {
-      out += " " + metric + " | p |";
-      paired_rule += "---:|---:|";
-    }
-    out += paired_rule + "\n";
-    for (const CaseSummary& entry : summary) {
-      if (entry.paired.empty()) continue;
-      out += "| " + EscapeMarkdown(plan.cases[entry.case_index].name) + " | " +
-             std::to_string(entry.paired[0].count) + " |";
-      for (std::size_t m = 0; m < entry.paired.size(); ++m) {
-        const PairedStats& p = entry.paired[m];
-        SampleStats as_interval;
-        as_interval.mean = p.mean_diff;
-        as_interval.ci95_high = p.ci95_high;
-        out += " " + MeanWithInterval(as_interval, decimals[m]) + " | " +
-               (std::isfinite(p.wilcoxon_p) ? FormatSignificant(p.wilcoxon_p, 2)
-                                            : std::string("n/a")) +
-               " |";
-      }
-      out += "\n";
-    }
+    SweepPlan escaped = plan;
+    escaped.baseline = EscapeMarkdown(plan.baseline);
+    out += "\n" + PairedTableCaption(escaped) + "\n\n" +
+           MarkdownTextTable(PairedTable(plan, summary));
   }
   return out;
 }

@@ -46,6 +46,33 @@ std::string FormatSummaryJson(const SweepPlan& plan,
 std::string FormatSummaryMarkdown(const SweepPlan& plan,
                                   const std::vector<CaseSummary>& summary);
 
+// A table of text cells, as summary.md writes it and the sweep's report
+// page shows it (the cells unescaped).
+struct TextTable {
+  std::vector<std::string> header;
+  std::vector<bool> numeric;  // per column: numbers, right-aligned
+  // The first columns hold text from the sweep file (case names, axis
+  // values), to be escaped in Markdown; the others numbers and metric
+  // names, written as they are.
+  std::size_t text_columns = 0;
+  std::vector<std::vector<std::string>> rows;
+};
+// The summary: case, the columns, runs, per metric its mean ± half-width
+// (to one precision per column), `reported` beside its metric and for
+// counts the share of seeds at zero with its Wilson interval.
+TextTable SummaryTable(const SweepPlan& plan,
+                       const std::vector<CaseSummary>& summary);
+// Against the plan's baseline: case, pairs, per metric the mean difference
+// ± its paired half-width and Wilcoxon's p; no rows without a baseline.
+TextTable PairedTable(const SweepPlan& plan,
+                      const std::vector<CaseSummary>& summary);
+// The sentences summary.md puts around its tables: what a cell is, what
+// the paired table is, what the times were measured under ("" when the
+// sweep measured none).
+std::string SummaryTableCaption();
+std::string PairedTableCaption(const SweepPlan& plan);
+std::string TimingNote(const std::vector<CaseSummary>& summary);
+
 // summary.tex: a booktabs tabular, ready to \input: case, the columns,
 // runs, then per metric "mean \pm half-width" to one precision per column
 // (and for counts the share of seeds at zero with its Wilson interval),

@@ -361,6 +361,40 @@ std::vector<RunRecord> RecordsInRunOrder(std::vector<RunRecord> recorded,
 
 }  // namespace
 
+bool IsSweepFolder(const std::string& folder) {
+  std::error_code error;
+  const fs::path dir(folder);
+  return fs::is_regular_file(dir / "plan.json", error) &&
+         fs::is_regular_file(dir / "records.log", error) &&
+         !fs::exists(dir / "trajectory.csv", error);
+}
+
+SweepFolder ReadSweepFolder(const std::string& folder) {
+  const fs::path dir(folder);
+  std::error_code error;
+  if (!fs::is_regular_file(dir / "plan.json", error)) {
+    throw InputError(folder +
+                     ": no plan.json; not the output folder of "
+                     "`safetrack sweep`");
+  }
+  const PlanFile plan = ReadPlanJson((dir / "plan.json").string());
+  if (plan.shard_count > 1) {
+    throw InputError(
+        folder + ": holds shard " + std::to_string(plan.shard_index) + "/" +
+        std::to_string(plan.shard_count) + " of sweep \"" + plan.plan.name +
+        "\"; `safetrack merge` its shards and report the merged "
+        "folder");
+  }
+  RecordLog log = ReadRecordLog((dir / "records.log").string(), plan.plan,
+                                plan.shard_index, plan.shard_count);
+  SweepFolder out;
+  out.folder = folder;
+  out.plan = plan.plan;
+  out.discarded_records = log.damaged + log.mismatched + log.duplicates;
+  out.records = RecordsInRunOrder(std::move(log.records), {});
+  return out;
+}
+
 int AvailableCores() {
   cpu_set_t set;
   if (sched_getaffinity(0, sizeof set, &set) == 0) {

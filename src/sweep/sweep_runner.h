@@ -62,6 +62,20 @@ struct SweepRunReport {
   std::string summary_markdown;
 };
 
+// A sweep folder read back for its report: the plan, every valid record in
+// run order, and how many runs the folder should hold. Throws InputError
+// for a folder without plan.json, or a shard's folder (merge it first).
+struct SweepFolder {
+  std::string folder;
+  SweepPlan plan;
+  std::vector<RunRecord> records;
+  int discarded_records = 0;  // damaged or foreign lines of records.log
+};
+// Whether `folder` is a sweep's output folder (plan.json and records.log,
+// no trajectory.csv).
+bool IsSweepFolder(const std::string& folder);
+SweepFolder ReadSweepFolder(const std::string& folder);
+
 // The number of cores this process may run on.
 int AvailableCores();
 

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# report.html in a real browser (headless Chromium): a run report and a
-# comparison load with every image decoded, no script and no outside
+# report.html in a real browser (headless Chromium): a run report, a
+# comparison and a sweep's page load with every image decoded, no script and no outside
 # request; the page keeps its layout (at most 960 px of text column,
 # figures at full width, no horizontal overflow); and a screenshot of it is
 # a real page, not a blank one. A harness page in the temporary folder loads
@@ -16,6 +16,24 @@ need_chromium report_html_chromium_test
 expect_exit 0 "run" -- "$SAFETRACK" run --no-timing --steps 80 --out "$work/cec" -q
 expect_exit 0 "run p" -- "$SAFETRACK" run --no-timing --steps 80 --controller p --no-report --out "$work/p" -q
 expect_exit 0 "compare" -- "$SAFETRACK" report "$work/p" "$work/cec" --out "$work/cmp" -q
+# A sweep's page: a wide summary table (axis columns, counts' zero shares),
+# the paired comparison and the sweep's figures.
+cat >"$work/sweep.toml" <<'TOML'
+name = "page"
+seeds = 3
+set = ["time.duration=10"]
+metrics = ["position_error_mean", "collisions", "min_clearance", "control_effort"]
+baseline = "p"
+columns = ["cec.gamma", "cec.Q"]
+[[case]]
+name = "p"
+set = ["controller.kind=p"]
+[[case]]
+name = "cec with a long name"
+set = ["controller.kind=cec"]
+TOML
+expect_exit 0 "sweep" -- "$SAFETRACK" sweep "$work/sweep.toml" --no-timing --keep-runs --out "$work/sweep" -q
+expect_exit 0 "sweep page" -- "$SAFETRACK" report "$work/sweep" -q
 
 # One iframe per report; on its load event (which waits for every image)
 # the harness records, per report: images, those not decoded, scripts,
@@ -27,8 +45,9 @@ cat >"$work/harness.html" <<'EOF'
 <pre id="result"></pre>
 <iframe id="cec" src="cec/report.html" style="width:1280px;height:900px"></iframe>
 <iframe id="cmp" src="cmp/report.html" style="width:1280px;height:900px"></iframe>
+<iframe id="sweep" src="sweep/report.html" style="width:1280px;height:900px"></iframe>
 <script>
-const frames = ['cec', 'cmp'];
+const frames = ['cec', 'cmp', 'sweep'];
 let loaded = 0;
 function check(name) {
   const frame = document.getElementById(name);
@@ -65,13 +84,14 @@ for (const name of frames) {
 EOF
 browse --dump-dom "file://$work/harness.html" >"$work/dom.html" ||
   fail "chromium --dump-dom failed: $(tail -5 "$work/chromium.log")"
-for name in cec cmp; do
+for name in cec cmp sweep; do
   line=$(grep -o "RESULT $name [^<]*" "$work/dom.html")
   [ -n "$line" ] || { fail "$name/report.html did not load in Chromium: $(head -c 600 "$work/dom.html")"; continue; }
   images=$(sed 's/.* images=\([0-9]*\).*/\1/' <<<"$line")
   figures=$(sed 's/.* figures=\([0-9]*\).*/\1/' <<<"$line")
-  gifs=$([ "$name" = cmp ] && echo 2 || echo 1)
-  [ "$figures" -ge 4 ] || fail "$name: $figures figures in the page: $line"
+  gifs=$(case $name in cmp) echo 2 ;; sweep) echo 0 ;; *) echo 1 ;; esac)
+  least=$([ "$name" = sweep ] && echo 2 || echo 4)
+  [ "$figures" -ge "$least" ] || fail "$name: $figures figures in the page: $line"
   [ "$images" -eq $((figures + gifs)) ] || fail "$name: $images images, expected $figures figures and $gifs GIF(s): $line"
   grep -q ' broken=0 ' <<<"$line" || fail "$name: images missing: $line"
   grep -q ' scripts=0 ' <<<"$line" || fail "$name: the page has scripts: $line"

@@ -187,4 +187,39 @@ expect_exit 0 "report kept runs" -- "$SAFETRACK" report "$work/keep/runs/p-1" "$
 grep -qF '# Comparison: p-1 vs cec\_tight-1' "$work/keep-report/report.md" || fail "kept runs are not named by case: $(head -1 "$work/keep-report/report.md")"
 grep -q 'begin{tabular}' "$work/keep/summary.tex" || fail "no summary.tex"
 
+# `report SWEEP_DIR`: the sweep's page, its summary rows the ones summary.md
+# has, its figures, and links to the kept runs (relative to where the page
+# is); shards, mixed inputs and run-only flags are refused.
+expect_exit 0 "report a sweep" -- "$SAFETRACK" report "$work/keep"
+expect_stdout "safetrack report: sweep keep (4 of 4 runs)"
+grep -F '| p |' "$work/keep/summary.md" | head -1 >"$work/row"
+grep -qF "$(cut -d'|' -f4 "$work/row")" "$work/keep/report.md" || fail "the page lacks summary.md's numbers: $(cat "$work/row")"
+grep -qF '## Summary' "$work/keep/report.md" || fail "no summary section"
+grep -qF '| collisions = 0 |' "$work/keep/report.md" || fail "no collision-free share in the page"
+grep -qF '[runs/cec\_tight-2](runs/cec_tight-2/)' "$work/keep/report.md" || fail "no link to a kept run: $(grep -F runs/ "$work/keep/report.md" | head -3)"
+grep -qF 'href="runs/p-1/"' "$work/keep/report.html" || fail "report.html does not link the kept runs"
+grep -qF 'data:image/png;base64,' "$work/keep/report.html" || fail "report.html has no figures"
+for name in metric_by_case trajectories; do
+  [ -s "$work/keep/figures/$name.png" ] || fail "the sweep page drew no $name"
+done
+expect_exit 0 "report a sweep elsewhere" -- "$SAFETRACK" report "$work/keep" --out "$work/keep-page" --no-figures -q
+grep -qF '(../keep/runs/p-1/)' "$work/keep-page/report.md" || fail "links are not relative to the page: $(grep -F runs/ "$work/keep-page/report.md" | head -2)"
+[ -e "$work/keep-page/figures" ] && fail "--no-figures drew figures"
+mkdir "$work/unfinished"
+cp "$work/whole/plan.json" "$work/unfinished/"
+head -10 "$work/whole/records.log" >"$work/unfinished/records.log"
+expect_exit 0 "report an unfinished sweep" -- "$SAFETRACK" report "$work/unfinished" --no-figures -q
+grep -qF "150 runs, of which 10 are recorded: the sweep is not finished" "$work/unfinished/report.md" || fail "an unfinished sweep's page does not say so: $(sed -n 3p "$work/unfinished/report.md")"
+expect_exit 2 "report a shard" -- "$SAFETRACK" report "$work/s0" --out "$work/never"
+expect_stderr "holds shard 0/2 of sweep \"killed\"; \`safetrack merge\` its shards"
+expect_exit 2 "report a sweep with a run" -- "$SAFETRACK" report "$work/keep" "$work/keep/runs/p-1" --out "$work/never"
+expect_stderr "a sweep's folder is reported alone"
+expect_exit 2 "report a sweep with --label" -- "$SAFETRACK" report "$work/keep" --label x --out "$work/never"
+expect_stderr "are for runs and trajectories, not for a sweep's folder"
+expect_exit 2 "report runs with --figure-metric" -- "$SAFETRACK" report "$work/keep/runs/p-1" --figure-metric collisions --out "$work/never"
+expect_stderr "are for a sweep's folder, not for runs"
+expect_exit 2 "report a sweep, bad metric" -- "$SAFETRACK" report "$work/keep" --figure-metric nope --out "$work/never"
+expect_stderr '--figure-metric: "nope" is not a summarized metric of sweep "keep"'
+[ -e "$work/never" ] && fail "a refused report wrote its output folder"
+
 finish sweep_cli_test

@@ -218,6 +218,43 @@ TEST(ReportDocumentTest, EveryFigureWithItsCaption) {
   }
 }
 
+// A page of its own tables (a sweep's): no run sections, each table under
+// its heading and in the navigation, its text escaped in both formats and
+// its links URL-encoded.
+TEST(ReportDocumentTest, OwnTablesWithoutRuns) {
+  ReportDocument document;
+  document.title = "Sweep s";
+  document.intro = "Sweep s: 2 cases.";
+  ReportTable& table = document.tables.emplace_back();
+  table.id = "summary";
+  table.title = "Summary";
+  table.caption = "Each cell is a mean.";
+  table.header = {"case", "runs"};
+  table.numeric = {false, true};
+  table.rows = {{{kInjection, ""}, {"3", ""}},
+                {{"kept", "runs/a b-1/"}, {"4", ""}}};
+  const std::string md = FormatReportMarkdown(document);
+  EXPECT_EQ(md.find("## Scenario"), std::string::npos) << md;
+  EXPECT_EQ(md.find("## Metrics"), std::string::npos) << md;
+  EXPECT_NE(md.find("## Summary\n\nEach cell is a mean.\n\n| case | runs |\n"
+                    "|---|---:|\n| " +
+                    EscapeMarkdown(kInjection) + " | 3 |\n"),
+            std::string::npos)
+      << md;
+  EXPECT_NE(md.find("| [kept](runs/a%20b-1/) | 4 |"), std::string::npos) << md;
+  const std::string html = FormatReportHtml(document);
+  EXPECT_EQ(html.find("<script>"), std::string::npos);
+  EXPECT_EQ(html.find("id=\"scenario\""), std::string::npos);
+  EXPECT_NE(html.find("<nav><a href=\"#summary\">Summary</a></nav>"),
+            std::string::npos)
+      << html;
+  EXPECT_NE(html.find("<h2 id=\"summary\">Summary</h2>"), std::string::npos);
+  EXPECT_NE(html.find("<td class=\"num\">3</td>"), std::string::npos);
+  EXPECT_NE(html.find("<td><a href=\"runs/a%20b-1/\">kept</a></td>"),
+            std::string::npos)
+      << html;
+}
+
 TEST(Base64Test, KnownVectors) {
   // RFC 4648, section 10.
   const std::pair<const char*, const char*> vectors[] = {
