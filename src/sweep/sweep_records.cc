@@ -72,10 +72,15 @@ bool ParseRecordLine(std::string_view line, RunRecord* record) {
 
 RecordLog ReadRecordLog(const std::string& path, const SweepPlan& plan,
                         int shard_index, int shard_count) {
-  RecordLog log;
   std::error_code error;
-  if (!std::filesystem::exists(path, error)) return log;
-  const std::string text = ReadFile(path, std::size_t{1} << 34);
+  if (!std::filesystem::exists(path, error)) return RecordLog();
+  return ParseRecordLog(ReadFile(path, std::size_t{1} << 34), plan, shard_index,
+                        shard_count);
+}
+
+RecordLog ParseRecordLog(std::string_view text, const SweepPlan& plan,
+                         int shard_index, int shard_count) {
+  RecordLog log;
   std::set<std::size_t> seen;
   // Each case's and seed's index, to find a record's run by what it is: a
   // sweep that grew by more seeds numbers its runs anew.
@@ -96,8 +101,8 @@ RecordLog ReadRecordLog(const std::string& path, const SweepPlan& plan,
       break;
     }
     RunRecord record;
-    const bool parsed = ParseRecordLine(
-        std::string_view(text).substr(begin, end - begin), &record);
+    const bool parsed =
+        ParseRecordLine(text.substr(begin, end - begin), &record);
     const auto c =
         parsed ? case_index.find(record.case_name) : case_index.end();
     const auto seed = parsed ? seed_index.find(record.seed) : seed_index.end();

@@ -60,6 +60,9 @@ struct RecordLog {
 // runs of shard `index` of `count`.
 RecordLog ReadRecordLog(const std::string& path, const SweepPlan& plan,
                         int shard_index, int shard_count);
+// The same of a log's text.
+RecordLog ParseRecordLog(std::string_view text, const SweepPlan& plan,
+                         int shard_index, int shard_count);
 
 // Appends records to a log. Each line is written with one write(2) as soon as
 // Append is called, so it survives the process being killed; the file is

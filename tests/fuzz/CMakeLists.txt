@@ -31,6 +31,7 @@ safetrack_fuzzer(trajectory_import_fuzzer)
 safetrack_fuzzer(gpi_policy_fuzzer)
 safetrack_fuzzer(plan_json_fuzzer)
 safetrack_fuzzer(run_json_fuzzer)
+safetrack_fuzzer(records_log_fuzzer)
 # The readers of images and surfaces are the renderer's.
 safetrack_fuzzer(image_fuzzer safetrack_render)
 safetrack_fuzzer(surface_csv_fuzzer safetrack_render)
@@ -43,5 +44,5 @@ target_link_libraries(gpi_policy_seeds PRIVATE safetrack_core)
 
 add_custom_target(safetrack_fuzzers DEPENDS scenario_fuzzer sweep_fuzzer
   trajectory_csv_fuzzer trajectory_import_fuzzer gpi_policy_fuzzer
-  gpi_policy_seeds plan_json_fuzzer
+  gpi_policy_seeds plan_json_fuzzer records_log_fuzzer
   run_json_fuzzer image_fuzzer surface_csv_fuzzer)

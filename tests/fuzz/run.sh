@@ -44,6 +44,7 @@ targets=(
   "trajectory_import 16384 trajectory_csv.dict"
   "gpi_policy 4096 -"
   "plan_json 65536 -"
+  "records_log 16384 -"
   "run_json 8192 -"
   "image 65536 -"
   "surface_csv 16384 -"
