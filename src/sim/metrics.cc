@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <limits>
 #include <nlohmann/json.hpp>
+#include <utility>
 #include <vector>
 
 #include "src/base/angles.h"
@@ -220,6 +221,44 @@ const MetricField* FindMetricField(std::string_view name) {
 std::string MetricUnit(std::string_view name) {
   const MetricField* field = FindMetricField(name);
   return field == nullptr ? std::string() : field->unit;
+}
+
+std::string MetricDisplayName(std::string_view name) {
+  static const std::pair<std::string_view, std::string_view> kNames[] = {
+      {"starter_error", "accumulated error (starter's)"},
+      {"starter_error_wrapped", "accumulated error, heading wrapped"},
+      {"position_error_mean", "mean position error"},
+      {"position_error_rms", "RMS position error"},
+      {"position_error_max", "largest position error"},
+      {"heading_error_mean", "mean heading error"},
+      {"heading_error_max", "largest heading error"},
+      {"collisions", "steps in collision"},
+      {"min_clearance", "smallest clearance"},
+      {"control_effort", "control effort"},
+      {"discounted_cost", "discounted cost"},
+      {"clipped_steps", "clipped steps"},
+      {"safety_interventions", "safety filter's changes (steps)"},
+      {"iterations_mean", "mean solver iterations"},
+      {"iterations_max", "most solver iterations"},
+      {"solve_us_mean", "mean controller time per step"},
+      {"solve_us_median", "median controller time per step"},
+      {"solve_us_p99", "99th percentile controller time per step"},
+      {"solve_us_max", "longest controller time per step"},
+      {"wall_s", "wall time"},
+      {"steps", "steps"},
+  };
+  for (const auto& [key, display] : kNames) {
+    if (key == name) return std::string(display);
+  }
+  const std::string_view status = "status_";
+  if (name.substr(0, status.size()) == status && FindMetricField(name)) {
+    return "steps solved \"" + std::string(name.substr(status.size())) + "\"";
+  }
+  return std::string(name);
+}
+
+bool IsNonNegativeMetric(std::string_view name) {
+  return FindMetricField(name) != nullptr && name != "min_clearance";
 }
 
 std::string FormatMetricsJson(const Metrics& m) {

@@ -77,6 +77,14 @@ const MetricField* FindMetricField(std::string_view name);
 // The unit of a metric; "" for none and for a name not in the list.
 std::string MetricUnit(std::string_view name);
 
+// How reports and figures name a metric for readers ("mean position
+// error" for position_error_mean), and whether its values are never
+// negative (every metric but min_clearance: errors, counts, costs, times),
+// so figures keep zero in view and clip intervals at it. A name not in the
+// list is its own display name and may be negative.
+std::string MetricDisplayName(std::string_view name);
+bool IsNonNegativeMetric(std::string_view name);
+
 // `limits` tell clipped requests apart from the safety filter's changes.
 // `content` says what the record holds: what it lacks is not measured (NaN,
 // or among unmeasured_counts): the errors and the starter's error without a

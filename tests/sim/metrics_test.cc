@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <nlohmann/json.hpp>
+#include <set>
 
 #include "src/base/angles.h"
 
@@ -206,6 +207,24 @@ TEST(MetricsTest, UnitsAreDefinedOnce) {
   EXPECT_EQ(MetricUnit("safety_interventions"), "steps");
   EXPECT_EQ(MetricUnit("starter_error"), "");
   EXPECT_EQ(MetricUnit("controller"), "");
+}
+
+// Figures title their axes by these names: every metric has one of its own
+// (not its key, and no two alike), and only the clearance may be negative.
+TEST(MetricsTest, EveryMetricHasADisplayNameAndARange) {
+  std::set<std::string> seen;
+  for (const MetricField& field : MetricFields()) {
+    const std::string display = MetricDisplayName(field.name);
+    if (field.name != "steps") EXPECT_NE(display, field.name);
+    EXPECT_TRUE(seen.insert(display).second) << display;
+    EXPECT_EQ(IsNonNegativeMetric(field.name), field.name != "min_clearance")
+        << field.name;
+  }
+  EXPECT_EQ(MetricDisplayName("position_error_mean"), "mean position error");
+  EXPECT_EQ(MetricDisplayName("status_converged"),
+            "steps solved \"converged\"");
+  EXPECT_EQ(MetricDisplayName("no_such_metric"), "no_such_metric");
+  EXPECT_FALSE(IsNonNegativeMetric("no_such_metric"));
 }
 
 }  // namespace
