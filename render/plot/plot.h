@@ -83,6 +83,9 @@ struct BarSeries {
   std::vector<double> x{};
   std::vector<double> height{};
   std::vector<double> error{};  // empty, or one half-length per bar
+  // Empty: the error bars are symmetric; else one length below each bar's
+  // top (an interval clipped to a metric's range is not symmetric).
+  std::vector<double> error_low{};
   Color color = kSeriesColors[0];
   std::string label{};
   double slot_width = 0.8;  // data units of x taken by the group of bars
@@ -156,6 +159,10 @@ struct TextLabel {
   Color color{40, 40, 40, 255};
   double size_pt = 8.0;
   TextAnchor anchor = TextAnchor::kCenterLeft;
+  // Placed beside its point where it stays inside the axes box and clear of
+  // the markers, lines and labels drawn before it (the nearest such place
+  // around the point), instead of at `anchor` unless another label is there.
+  bool keep_clear = false;
 };
 
 enum class LegendPlace {
@@ -165,6 +172,7 @@ enum class LegendPlace {
   kLowerRight,
   kLowerLeft,
   kOutsideRight,
+  kBelow,  // under the axes and its x label (narrow figures)
   kNone
 };
 
@@ -206,6 +214,10 @@ struct Figure {
   bool share_x = false;  // one x range for all axes; tick labels only at
                          // the bottom row
   double font_size_pt = 9.0;
+  // A page of equal-aspect panels loses the width and height none of them
+  // can use, unless it was asked for (a figure style's size).
+  bool fixed_width = false;
+  bool fixed_height = false;
   Color background{255, 255, 255, 255};
   std::vector<Axes> axes{};
 

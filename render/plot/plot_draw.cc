@@ -172,7 +172,9 @@ void DrawBars(const Axes& axes, const AxesTransform& t,
       if (i >= bars.error.size() || !std::isfinite(bars.error[i])) continue;
       const Stroke whisker = MakeStroke({40, 40, 40, 255}, 1.0);
       const double xc = bars.x[i] + offset;
-      const double lo = bars.height[i] - bars.error[i];
+      const double lo =
+          bars.height[i] -
+          (i < bars.error_low.size() ? bars.error_low[i] : bars.error[i]);
       const double hi = bars.height[i] + bars.error[i];
       const double cap = width * 0.2;
       AddPolyline({t.ToPage(xc, lo), t.ToPage(xc, hi)}, whisker, items);
@@ -198,6 +200,111 @@ void DrawCircleShape(const CircleShape& circle, const AxesTransform& t,
     stroke = MakeStroke(*circle.stroke, circle.width_pt, circle.dash_pt);
   }
   AddPolygon(std::move(points), circle.fill, stroke, items);
+}
+
+bool RectInside(const Rect& inner, const Rect& outer) {
+  return inner.x >= outer.x && inner.y >= outer.y &&
+         inner.x + inner.width <= outer.x + outer.width &&
+         inner.y + inner.height <= outer.y + outer.height;
+}
+
+// What a label's box would meet: other labels and lines (whiskers) count
+// a thousand, markers and bar tops one (a label may touch a marker rather
+// than cross a whisker or another label).
+int LabelConflicts(const Axes& axes, const AxesTransform& t, const Rect& r,
+                   const std::vector<Rect>& placed) {
+  // Inflated a little: markers count by their centres.
+  const Rect near{r.x - 1.5, r.y - 1.5, r.width + 3.0, r.height + 3.0};
+  auto inside = [&near](const Point& p) {
+    return p.x >= near.x && p.x <= near.x + near.width && p.y >= near.y &&
+           p.y <= near.y + near.height;
+  };
+  int count = 0;
+  for (const Rect& other : placed) count += 1000 * RectsOverlap(r, other);
+  for (const auto& s : axes.lines) {
+    for (std::size_t i = 0; i + 1 < s.x.size(); ++i) {
+      if (!Finite(s.x[i], s.y[i]) || !Finite(s.x[i + 1], s.y[i + 1])) continue;
+      count += 1000 * SegmentMeetsRect(t.ToPage(s.x[i], s.y[i]),
+                                       t.ToPage(s.x[i + 1], s.y[i + 1]), r);
+    }
+  }
+  for (const auto& s : axes.scatters) {
+    for (std::size_t i = 0; i < s.x.size(); ++i) {
+      count += Finite(s.x[i], s.y[i]) && inside(t.ToPage(s.x[i], s.y[i]));
+    }
+  }
+  for (const auto& s : axes.bars) {
+    for (std::size_t i = 0; i < s.x.size(); ++i) {
+      count +=
+          Finite(s.x[i], s.height[i]) && inside(t.ToPage(s.x[i], s.height[i]));
+    }
+  }
+  return count;
+}
+
+// Places `text` (at its point) in the nearest of the places around the
+// point, at growing distances, whose box lies inside the axes box and meets
+// nothing (LabelConflicts); where none is clear, the same a little smaller,
+// then the place inside the box that meets the least, and failing that its
+// point moved into the box.
+void PlaceClearLabel(const Axes& axes, const AxesTransform& t,
+                     const TextMetrics& metrics,
+                     const std::vector<Rect>& placed, TextItem* text) {
+  const Point p = text->position;
+  const double full_size = text->size_px;
+  const Rect& box = t.box();
+  int best_conflicts = std::numeric_limits<int>::max();
+  TextItem best = *text;
+  bool found = false;
+  for (const double scale : {1.0, 0.85, 0.7}) {
+    text->size_px = full_size * scale;
+    const double gap = text->size_px * 0.45;
+    for (const double d : {1.0, 2.0, 3.5, 5.5, 8.0}) {
+      const double g = gap * d;
+      const std::pair<TextAnchor, Point> options[] = {
+          {TextAnchor::kCenterLeft, {p.x + g, p.y}},
+          {TextAnchor::kCenterRight, {p.x - g, p.y}},
+          {TextAnchor::kBottomLeft, {p.x + g * 0.7, p.y - g * 0.7}},
+          {TextAnchor::kTopLeft, {p.x + g * 0.7, p.y + g * 0.7}},
+          {TextAnchor::kBottomRight, {p.x - g * 0.7, p.y - g * 0.7}},
+          {TextAnchor::kTopRight, {p.x - g * 0.7, p.y + g * 0.7}},
+          {TextAnchor::kBottomCenter, {p.x, p.y - g}},
+          {TextAnchor::kTopCenter, {p.x, p.y + g}}};
+      for (const auto& [anchor, position] : options) {
+        text->anchor = anchor;
+        text->position = position;
+        const Rect bounds = TextBounds(*text, metrics);
+        if (!RectInside(bounds, box)) continue;
+        const int conflicts = LabelConflicts(axes, t, bounds, placed);
+        if (conflicts == 0) return;
+        if (conflicts < best_conflicts) {
+          best_conflicts = conflicts;
+          best = *text;
+          found = true;
+        }
+      }
+    }
+    if (found && best_conflicts < 1000) break;  // only markers touched
+  }
+  if (found) {
+    *text = best;
+    return;
+  }
+  text->size_px = full_size;
+  const double gap = text->size_px * 0.45;
+  // Nothing fits inside: the label at its point, shifted into the box.
+  text->anchor = TextAnchor::kCenterLeft;
+  text->position = {p.x + gap, p.y};
+  const Rect b = TextBounds(*text, metrics);
+  double dx = 0.0, dy = 0.0;
+  if (b.x + b.width > box.x + box.width) dx = box.x + box.width - b.x - b.width;
+  if (b.x + dx < box.x) dx = box.x - b.x;
+  if (b.y + b.height > box.y + box.height) {
+    dy = box.y + box.height - b.y - b.height;
+  }
+  if (b.y + dy < box.y) dy = box.y - b.y;
+  text->position.x += dx;
+  text->position.y += dy;
 }
 
 // What a legend row shows before its text.
@@ -265,7 +372,8 @@ void DrawSeries(const Axes& axes, const AxesFrame& frame,
   }
   // Labels of nearby points would collide: each takes the first of its own
   // anchor, then right, left, above and below its point that is clear of
-  // the labels placed before it.
+  // the labels placed before it; keep_clear labels search further
+  // (PlaceClearLabel).
   std::vector<Rect> placed;
   for (const auto& label : axes.labels) {
     if (!Finite(label.x, label.y)) continue;
@@ -274,6 +382,12 @@ void DrawSeries(const Axes& axes, const AxesFrame& frame,
     text.text = label.text;
     text.size_px = label.size_pt;
     text.color = label.color;
+    if (label.keep_clear) {
+      PlaceClearLabel(axes, t, metrics, placed, &text);
+      placed.push_back(TextBounds(text, metrics));
+      items->push_back(std::move(text));
+      continue;
+    }
     const double gap = label.size_pt * 0.4;
     const Point p = text.position;
     const std::pair<TextAnchor, Point> options[] = {

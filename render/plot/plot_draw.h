@@ -45,13 +45,23 @@ bool RectsOverlap(const Rect& a, const Rect& b);
 // is to go in the best corner, every corner would cover data and
 // `may_go_outside`, it returns false and draws nothing: the layout then
 // puts it outside. Otherwise it draws and returns true.
+// A legend below the axes goes at `below`'s top, centred under the axes
+// box but inside `below`'s width (the axes' cell).
 bool DrawLegend(const Axes& axes, const AxesFrame& frame,
                 const TextMetrics& metrics, double outside_right_x_pt,
-                bool may_go_outside, std::vector<SceneItem>* items);
+                bool may_go_outside, std::vector<SceneItem>* items,
+                const Rect& below = {});
+
+// Whether the segment a-b meets the rectangle.
+bool SegmentMeetsRect(const Point& a, const Point& b, const Rect& r);
 
 // How much of the axes' data lies in a page rectangle: line segments that
 // meet it, markers, bar tops and histogram bins inside it.
 int DataInside(const Axes& axes, const AxesTransform& t, const Rect& r);
+
+// The height a legend below the axes takes (0 when the axes has none).
+double BelowLegendHeight(const Axes& axes, double font_size_pt,
+                         const TextMetrics& metrics);
 
 // The width an outside-right legend takes (0 when the axes has none).
 double OutsideLegendWidth(const Axes& axes, double font_size_pt,

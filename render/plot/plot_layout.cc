@@ -76,6 +76,9 @@ void Validate(const Figure& figure) {
     for (const auto& s : a.bars) {
       CheckLength(s.x.size(), s.height.size(), "bars");
       if (!s.error.empty()) CheckLength(s.x.size(), s.error.size(), "bars");
+      if (!s.error_low.empty()) {
+        CheckLength(s.x.size(), s.error_low.size(), "bars");
+      }
     }
     for (const auto& s : a.histograms) {
       if (!s.counts.empty()) {
@@ -113,7 +116,7 @@ Range DataRange(const Axes& a, bool x_axis) {
       } else {
         const double e = i < s.error.size() ? s.error[i] : 0.0;
         r.Add(s.height[i] + e);
-        r.Add(s.height[i] - e);
+        r.Add(s.height[i] - (i < s.error_low.size() ? s.error_low[i] : e));
         r.AddSticky(0.0);
       }
     }
@@ -229,6 +232,50 @@ std::string FitText(std::string text, double* size, double max_width,
   return text + ellipsis;
 }
 
+// `text` broken at spaces into lines no wider than `max_width` (a word
+// wider than that is a line of its own).
+std::vector<std::string> WrapText(const std::string& text, double size,
+                                  double max_width,
+                                  const TextMetrics& metrics) {
+  std::vector<std::string> lines;
+  std::string line;
+  std::size_t begin = 0;
+  while (begin <= text.size()) {
+    std::size_t end = text.find(' ', begin);
+    if (end == std::string::npos) end = text.size();
+    const std::string word = text.substr(begin, end - begin);
+    const std::string longer = line.empty() ? word : line + " " + word;
+    if (!line.empty() && metrics.WidthPx(longer, size) > max_width) {
+      lines.push_back(line);
+      line = word;
+    } else {
+      line = longer;
+    }
+    begin = end + 1;
+  }
+  if (!line.empty() || lines.empty()) lines.push_back(line);
+  return lines;
+}
+
+// A title that fits `max_width` uncut: as FitText while shrinking is
+// enough, else wrapped at spaces at its own size, and shrunk further only
+// if a single word is still too wide.
+std::vector<std::string> FitLines(const std::string& text, double* size,
+                                  double max_width,
+                                  const TextMetrics& metrics) {
+  const double asked = *size;
+  const std::string fitted = FitText(text, size, max_width, metrics);
+  if (fitted == text) return {text};
+  *size = asked;
+  std::vector<std::string> lines = WrapText(text, *size, max_width, metrics);
+  double widest = 0.0;
+  for (const std::string& line : lines) {
+    widest = std::max(widest, metrics.WidthPx(line, *size));
+  }
+  if (widest > max_width && max_width > 0) *size *= max_width / widest;
+  return lines;
+}
+
 std::string ColorbarLabel(const Axes& a) {
   if (!a.colorbar_label.empty()) return a.colorbar_label;
   for (const auto& h : a.heatmaps) {
@@ -244,6 +291,17 @@ struct Plan {
   double top, bottom, left, right;  // margins inside the cell
   bool x_tick_labels, x_label, rotate_categories = false;
   double category_length = 0.0;  // longest a category label may be
+  // Category labels too wide for their slots: each wrapped into lines
+  // (when every line fits), else rotated whole at category_size.
+  std::vector<std::vector<std::string>> category_lines;
+  double category_size = 0.0;
+  std::vector<std::string> title_lines;
+  double title_size = 0.0;
+  // Axis titles too long for their side even shrunk: wrapped (one line is
+  // fitted to the box as drawn instead).
+  std::vector<std::string> x_label_lines, y_label_lines;
+  double x_label_size = 0.0, y_label_size = 0.0;
+  double legend_below = 0.0;  // the height of a legend below, in the bottom
   // Only a one-column figure has width to spare for a legend outside.
   bool legend_may_go_outside = false;
   Rect box;            // before an equal aspect shrinks it
@@ -330,9 +388,7 @@ bool DrawAxes(const Axes& a, const Plan& plan, const Rect& box, const Sizes& s,
   } else {
     for (std::size_t i = 0; i < a.x_categories.size(); ++i) {
       x_ticks.values.push_back(static_cast<double>(i));
-      double size = s.tick;
-      x_ticks.texts.push_back(
-          FitText(a.x_categories[i], &size, plan.category_length, metrics));
+      x_ticks.texts.push_back(a.x_categories[i]);
     }
   }
   const double bottom = box.y + box.height;
@@ -362,8 +418,14 @@ bool DrawAxes(const Axes& a, const Plan& plan, const Rect& box, const Sizes& s,
     if (!plan.x_tick_labels) continue;
     const Point at{x, bottom + s.tick_length + s.gap * 0.4};
     if (plan.rotate_categories) {
-      AddText(items, at, x_ticks.texts[i], s.tick, TextAnchor::kCenterRight,
-              90.0);
+      AddText(items, at, x_ticks.texts[i], plan.category_size,
+              TextAnchor::kCenterRight, 90.0);
+    } else if (i < plan.category_lines.size()) {
+      const double line = metrics.AscentPx(s.tick) + metrics.DescentPx(s.tick);
+      for (std::size_t k = 0; k < plan.category_lines[i].size(); ++k) {
+        AddText(items, {at.x, at.y + k * line}, plan.category_lines[i][k],
+                s.tick, TextAnchor::kTopCenter);
+      }
     } else {
       AddText(items, at, x_ticks.texts[i], s.tick, TextAnchor::kTopCenter);
     }
@@ -377,23 +439,60 @@ bool DrawAxes(const Axes& a, const Plan& plan, const Rect& box, const Sizes& s,
   // Axis labels keep to the box, which an equal aspect may have shrunk
   // inside the margins; each is fitted to its side of the box.
   double size = s.label;
-  if (plan.x_label) {
+  if (plan.x_label && plan.x_label_lines.size() > 1) {
+    const double line = metrics.AscentPx(plan.x_label_size) +
+                        metrics.DescentPx(plan.x_label_size);
+    const std::size_t n = plan.x_label_lines.size();
+    for (std::size_t k = 0; k < n; ++k) {
+      AddText(items,
+              {box.x + box.width / 2, bottom + plan.bottom - plan.legend_below -
+                                          s.gap * 0.3 - (n - 1 - k) * line},
+              plan.x_label_lines[k], plan.x_label_size,
+              TextAnchor::kBottomCenter);
+    }
+  } else if (plan.x_label) {
     const std::string label = FitText(a.x_label, &size, box.width, metrics);
-    AddText(items, {box.x + box.width / 2, bottom + plan.bottom - s.gap * 0.3},
+    AddText(items,
+            {box.x + box.width / 2,
+             bottom + plan.bottom - plan.legend_below - s.gap * 0.3},
             label, size, TextAnchor::kBottomCenter);
   }
   size = s.label;
-  AddText(items, {box.x - plan.left, box.y + box.height / 2},
-          FitText(a.y_label, &size, box.height, metrics), size,
-          TextAnchor::kTopCenter, 90.0);
-  size = s.title;
-  AddText(items, {box.x + box.width / 2, box.y - s.gap * 0.6},
-          FitText(a.title, &size, plan.cell.width - s.gap, metrics), size,
-          TextAnchor::kBottomCenter);
+  if (plan.y_label_lines.size() > 1) {
+    const double line = metrics.AscentPx(plan.y_label_size) +
+                        metrics.DescentPx(plan.y_label_size);
+    for (std::size_t k = 0; k < plan.y_label_lines.size(); ++k) {
+      AddText(items, {box.x - plan.left + k * line, box.y + box.height / 2},
+              plan.y_label_lines[k], plan.y_label_size, TextAnchor::kTopCenter,
+              90.0);
+    }
+  } else {
+    AddText(items, {box.x - plan.left, box.y + box.height / 2},
+            FitText(a.y_label, &size, box.height, metrics), size,
+            TextAnchor::kTopCenter, 90.0);
+  }
+  // The title's lines, the last just above the box, centred on it but
+  // kept inside the cell, so neighbouring panels' titles never meet.
+  const double title_line =
+      metrics.AscentPx(plan.title_size) + metrics.DescentPx(plan.title_size);
+  for (std::size_t k = 0; k < plan.title_lines.size(); ++k) {
+    const std::string& line = plan.title_lines[k];
+    const double half = metrics.WidthPx(line, plan.title_size) / 2;
+    const double lo = plan.cell.x + s.gap / 2 + half;
+    const double hi = plan.cell.x + plan.cell.width - s.gap / 2 - half;
+    const double x = lo <= hi ? std::clamp(box.x + box.width / 2, lo, hi)
+                              : plan.cell.x + plan.cell.width / 2;
+    const double up = (plan.title_lines.size() - 1 - k) * title_line * 1.15;
+    AddText(items, {x, box.y - s.gap * 0.6 - up}, line, plan.title_size,
+            TextAnchor::kBottomCenter);
+  }
   if (plan.colorbar_width > 0) DrawColorbar(a, plan, box, s, items);
+  const Rect below{plan.cell.x,
+                   bottom + plan.bottom - plan.legend_below + s.gap * 0.5,
+                   plan.cell.width, plan.legend_below};
   return DrawLegend(a, frame, metrics,
                     box.x + box.width + plan.colorbar_width + s.gap,
-                    plan.legend_may_go_outside, items);
+                    plan.legend_may_go_outside, items, below);
 }
 
 // What one layout pass learnt that a second pass can use.
@@ -435,11 +534,14 @@ Grid LayOutGrid(const Figure& figure, const TextMetrics& metrics,
   g.top = g.outer;
   if (!figure.title.empty()) {
     double size = f * 1.25;
-    const std::string title =
-        FitText(figure.title, &size, figure.width_pt - 2 * g.outer, metrics);
-    AddText(&scene->items, {figure.width_pt / 2, g.outer}, title, size,
-            TextAnchor::kTopCenter);
-    g.top += (metrics.AscentPx(size) + metrics.DescentPx(size)) * 1.3;
+    const std::vector<std::string> lines =
+        FitLines(figure.title, &size, figure.width_pt - 2 * g.outer, metrics);
+    const double line = metrics.AscentPx(size) + metrics.DescentPx(size);
+    for (std::size_t k = 0; k < lines.size(); ++k) {
+      AddText(&scene->items, {figure.width_pt / 2, g.outer + k * line * 1.1},
+              lines[k], size, TextAnchor::kTopCenter);
+    }
+    g.top += line * 1.3 + (lines.size() - 1) * line * 1.1;
   }
   g.cell_w = (figure.width_pt - 2 * g.outer) / figure.columns;
   g.cell_h = (figure.height_pt - g.top - g.outer) / figure.rows;
@@ -486,17 +588,58 @@ Plan PlanVertically(const Figure& figure, std::size_t i, const Grid& g,
   const double slot =
       a.x_categories.empty() ? 0.0 : g.cell_w * 0.8 / a.x_categories.size();
   p.rotate_categories = category_width > 0.9 * slot && slot > 0;
-  // Upright category labels take at most a third of the cell's height.
-  p.category_length = p.rotate_categories
-                          ? std::min(category_width, g.cell_h / 3)
-                          : std::max(slot / 0.8, category_width);
-  p.top = a.title.empty() ? s.gap * 1.5 : type.line_title * 1.4 + s.gap;
-  p.bottom =
-      s.tick_length +
-      (p.x_tick_labels ? s.gap * 0.4 + (p.rotate_categories ? p.category_length
-                                                            : type.line_tick)
-                       : 0.0) +
-      (p.x_label ? s.gap + type.line_label : 0.0) + s.gap * 0.3;
+  p.category_length = std::max(slot / 0.8, category_width);
+  p.category_size = s.tick;
+  double category_extent = type.line_tick;
+  if (p.rotate_categories) {
+    // Wrapped upright when every line fits its slot in up to three lines,
+    // else turned upright whole (never cut), smaller when the slots are
+    // narrower than a line.
+    std::size_t most_lines = 0;
+    bool wraps = true;
+    for (const std::string& c : a.x_categories) {
+      p.category_lines.push_back(WrapText(c, s.tick, 0.9 * slot, metrics));
+      most_lines = std::max(most_lines, p.category_lines.back().size());
+      for (const std::string& line : p.category_lines.back()) {
+        wraps = wraps && metrics.WidthPx(line, s.tick) <= 0.9 * slot;
+      }
+    }
+    if (wraps && most_lines <= 3) {
+      p.rotate_categories = false;
+      category_extent = most_lines * type.line_tick;
+    } else {
+      p.category_lines.clear();
+      if (type.line_tick * 1.1 > slot) {
+        p.category_size = s.tick * slot / (type.line_tick * 1.1);
+      }
+      category_extent = category_width * p.category_size / s.tick;
+      p.category_length = category_extent;
+    }
+  }
+  p.title_size = s.title;
+  if (!a.title.empty()) {
+    p.title_lines = FitLines(a.title, &p.title_size, g.cell_w - s.gap, metrics);
+  }
+  const double title_line =
+      metrics.AscentPx(p.title_size) + metrics.DescentPx(p.title_size);
+  p.top = a.title.empty() ? s.gap * 1.5
+                          : type.line_title * 1.4 + s.gap +
+                                (p.title_lines.size() - 1) * title_line * 1.15;
+  p.x_label_size = s.label;
+  double x_label_extra = 0.0;
+  if (p.x_label) {
+    // The box is not known yet: most of the cell's width.
+    p.x_label_lines =
+        FitLines(a.x_label, &p.x_label_size, 0.8 * g.cell_w, metrics);
+    x_label_extra =
+        (p.x_label_lines.size() - 1) *
+        (metrics.AscentPx(p.x_label_size) + metrics.DescentPx(p.x_label_size));
+  }
+  p.legend_below = BelowLegendHeight(a, figure.font_size_pt, metrics);
+  p.bottom = s.tick_length +
+             (p.x_tick_labels ? s.gap * 0.4 + category_extent : 0.0) +
+             (p.x_label ? s.gap + type.line_label + x_label_extra : 0.0) +
+             s.gap * 0.3 + p.legend_below;
   return p;
 }
 
@@ -508,8 +651,17 @@ void PlanHorizontally(const Axes& a, double font_size_pt,
   const Sizes& s = type.s;
   const double box_h = p->cell.height - p->top - p->bottom;
   p->y_ticks = FittingTicks(p->y_min, p->y_max, box_h, false, metrics, s);
-  p->left = s.tick_length + s.gap * 0.5 + p->y_ticks.max_width + s.gap * 0.5 +
-            (a.y_label.empty() ? 0.0 : type.line_label + s.gap * 0.5);
+  p->y_label_size = s.label;
+  double y_label_extra = 0.0;
+  if (!a.y_label.empty()) {
+    p->y_label_lines = FitLines(a.y_label, &p->y_label_size, box_h, metrics);
+    y_label_extra =
+        (p->y_label_lines.size() - 1) * (metrics.AscentPx(p->y_label_size) +
+                                         metrics.DescentPx(p->y_label_size));
+  }
+  p->left =
+      s.tick_length + s.gap * 0.5 + p->y_ticks.max_width + s.gap * 0.5 +
+      (a.y_label.empty() ? 0.0 : type.line_label + s.gap * 0.5 + y_label_extra);
   p->right = s.gap * 2;
   if (!a.heatmaps.empty() && !ColorbarLabel(a).empty()) {
     double lo, hi;
@@ -636,8 +788,13 @@ Scene BuildFigureScene(const Figure& figure) {
   }
   if (blocked) scene = LayoutPass(adjusted, metrics, &report);
   if (report.slack_width_pt >= kSlackPt || report.slack_height_pt >= kSlackPt) {
-    adjusted.width_pt -= std::max(report.slack_width_pt, 0.0) * figure.columns;
-    adjusted.height_pt -= std::max(report.slack_height_pt, 0.0) * figure.rows;
+    if (!figure.fixed_width) {
+      adjusted.width_pt -=
+          std::max(report.slack_width_pt, 0.0) * figure.columns;
+    }
+    if (!figure.fixed_height) {
+      adjusted.height_pt -= std::max(report.slack_height_pt, 0.0) * figure.rows;
+    }
     scene = LayoutPass(adjusted, metrics, &report);
   }
   return scene;

@@ -82,6 +82,8 @@ LegendSize MeasureLegend(const std::vector<LegendEntry>& entries,
   return size;
 }
 
+}  // namespace
+
 // Whether the segment a-b meets the rectangle (Liang-Barsky clipping).
 bool SegmentMeetsRect(const Point& a, const Point& b, const Rect& r) {
   double t0 = 0.0, t1 = 1.0;
@@ -104,8 +106,6 @@ bool SegmentMeetsRect(const Point& a, const Point& b, const Rect& r) {
   }
   return true;
 }
-
-}  // namespace
 
 int DataInside(const Axes& axes, const AxesTransform& t, const Rect& r) {
   auto inside = [&r](const Point& p) {
@@ -156,6 +156,15 @@ int DataInside(const Axes& axes, const AxesTransform& t, const Rect& r) {
   return count;
 }
 
+double BelowLegendHeight(const Axes& axes, double font_size_pt,
+                         const TextMetrics& metrics) {
+  if (axes.legend != LegendPlace::kBelow) return 0.0;
+  const std::vector<LegendEntry> entries = LegendEntries(axes);
+  if (entries.empty()) return 0.0;
+  return MeasureLegend(entries, font_size_pt, metrics).height_pt +
+         font_size_pt * 0.8;
+}
+
 double OutsideLegendWidth(const Axes& axes, double font_size_pt,
                           const TextMetrics& metrics) {
   if (axes.legend != LegendPlace::kOutsideRight) return 0.0;
@@ -167,7 +176,8 @@ double OutsideLegendWidth(const Axes& axes, double font_size_pt,
 
 bool DrawLegend(const Axes& axes, const AxesFrame& frame,
                 const TextMetrics& metrics, double outside_right_x_pt,
-                bool may_go_outside, std::vector<SceneItem>* items) {
+                bool may_go_outside, std::vector<SceneItem>* items,
+                const Rect& below) {
   if (axes.legend == LegendPlace::kNone) return true;
   const std::vector<LegendEntry> entries = LegendEntries(axes);
   if (entries.empty()) return true;
@@ -186,6 +196,11 @@ bool DrawLegend(const Axes& axes, const AxesFrame& frame,
   Rect r;
   if (axes.legend == LegendPlace::kOutsideRight) {
     r = {outside_right_x_pt, box.y, size.width_pt, size.height_pt};
+  } else if (axes.legend == LegendPlace::kBelow) {
+    // Centred under the box, kept inside the cell.
+    double x = box.x + (box.width - size.width_pt) / 2;
+    x = std::max(std::min(x, below.x + below.width - size.width_pt), below.x);
+    r = {x, below.y, size.width_pt, size.height_pt};
   } else if (axes.legend == LegendPlace::kBest) {
     int fewest = std::numeric_limits<int>::max();
     for (LegendPlace place :
