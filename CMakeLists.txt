@@ -108,6 +108,7 @@ add_library(safetrack_core STATIC
   src/scenario/controllers.cc
   src/scenario/gpi_job.cc
   src/scenario/gpi_options_toml.cc
+  src/scenario/figure_style.cc
   src/scenario/render_settings.cc
   src/scenario/scenario.cc
   src/scenario/toml_section.cc
@@ -115,6 +116,7 @@ add_library(safetrack_core STATIC
   src/run/run_job.cc
   src/run/run_manifest.cc
   src/run/staged_run_folder.cc
+  src/sweep/sweep_figure_settings.cc
   src/sweep/sweep_merge.cc
   src/sweep/sweep_plan.cc
   src/sweep/sweep_records.cc

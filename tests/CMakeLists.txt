@@ -36,6 +36,7 @@ safetrack_gtests(safetrack_core
   model/unicycle_test
   model/world_test
   run/run_manifest_test
+  scenario/figure_style_test
   scenario/gpi_scenario_test
   scenario/scenario_test
   sim/metrics_test

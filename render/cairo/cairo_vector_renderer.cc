@@ -4,6 +4,7 @@
 #include <cairo-svg.h>
 
 #include <cctype>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <ctime>
@@ -13,6 +14,8 @@
 #include "render/cairo/cairo_canvas.h"
 #include "render/cairo/svg_document.h"
 #include "render/codec/png_io.h"
+#include "render/text/text_metrics.h"
+#include "src/base/angles.h"
 
 namespace safetrack {
 namespace {
@@ -68,12 +71,94 @@ struct CairoVectorRenderer::State {
   bool finished = false;
   std::string bytes;  // Cairo's stream writes here
   SvgAdditions svg;   // the title; texts drawn and images for SVG only
+  // Set when the SVG's texts are <text> elements: places them as the
+  // canvas would.
+  std::unique_ptr<TextMetrics> text_metrics;
 };
 
-CairoVectorRenderer::CairoVectorRenderer(VectorFormat format, std::string title)
+namespace {
+
+// The <text> of a DrawText call, and the corners of its box on the page
+// (what its placeholder covers, so a clip keeps or drops both alike).
+SvgText SvgTextOf(const Point& position, const std::string& text, double size,
+                  Color color, TextAnchor anchor, double rotation_degrees,
+                  const TextMetrics& metrics, std::vector<Point>* corners) {
+  const double advance = metrics.WidthPx(text, size);
+  const double ascent = metrics.AscentPx(size);
+  const double descent = metrics.DescentPx(size);
+  SvgText out;
+  out.text = text;
+  out.size = size;
+  out.color = color;
+  double left = 0.0;  // the advance's start relative to the anchor
+  double baseline = ascent;
+  switch (anchor) {
+    case TextAnchor::kTopLeft:
+    case TextAnchor::kCenterLeft:
+    case TextAnchor::kBottomLeft:
+      out.anchor = "start";
+      break;
+    case TextAnchor::kTopCenter:
+    case TextAnchor::kCenter:
+    case TextAnchor::kBottomCenter:
+      out.anchor = "middle";
+      left = -advance / 2;
+      break;
+    case TextAnchor::kTopRight:
+    case TextAnchor::kCenterRight:
+    case TextAnchor::kBottomRight:
+      out.anchor = "end";
+      left = -advance;
+      break;
+  }
+  switch (anchor) {
+    case TextAnchor::kCenterLeft:
+    case TextAnchor::kCenter:
+    case TextAnchor::kCenterRight:
+      baseline = (ascent - descent) / 2;
+      break;
+    case TextAnchor::kBottomLeft:
+    case TextAnchor::kBottomCenter:
+    case TextAnchor::kBottomRight:
+      baseline = -descent;
+      break;
+    default:
+      break;
+  }
+  out.rotation_degrees = rotation_degrees;
+  if (rotation_degrees == 0.0) {
+    out.x = position.x;
+    out.y = position.y + baseline;
+  } else {
+    out.pivot_x = position.x;
+    out.pivot_y = position.y;
+    out.x = 0.0;
+    out.y = baseline;
+  }
+  // Counter-clockwise on screen (y down), as the canvas turns text.
+  const double r = rotation_degrees * kPi / 180.0;
+  const double c = std::cos(r), s = std::sin(r);
+  corners->clear();
+  for (const auto& [x, y] : {std::pair{left, baseline - ascent},
+                             std::pair{left + advance, baseline - ascent},
+                             std::pair{left + advance, baseline + descent},
+                             std::pair{left, baseline + descent}}) {
+    corners->push_back(
+        {position.x + x * c + y * s, position.y - x * s + y * c});
+  }
+  return out;
+}
+
+}  // namespace
+
+CairoVectorRenderer::CairoVectorRenderer(VectorFormat format, std::string title,
+                                         bool text_as_text)
     : state_(std::make_unique<State>()) {
   state_->format = format;
   state_->svg.title = std::move(title);
+  if (text_as_text && format == VectorFormat::kSvg) {
+    state_->text_metrics = std::make_unique<TextMetrics>();
+  }
 }
 
 CairoVectorRenderer::~CairoVectorRenderer() = default;
@@ -128,10 +213,21 @@ void CairoVectorRenderer::DrawText(const Point& position_px,
                                    const std::string& text, double size_px,
                                    Color color, TextAnchor anchor,
                                    double rotation_degrees) {
-  if (!state_->canvas.active()) return;
-  if (!text.empty()) state_->svg.texts.push_back(text);
-  state_->canvas.DrawText(position_px, text, size_px, color, anchor,
-                          rotation_degrees);
+  State& s = *state_;
+  if (!s.canvas.active()) return;
+  if (!text.empty()) s.svg.texts.push_back(text);
+  if (s.text_metrics != nullptr && !text.empty()) {
+    std::vector<Point> corners;
+    s.svg.text_elements.push_back(SvgTextOf(position_px, text, size_px, color,
+                                            anchor, rotation_degrees,
+                                            *s.text_metrics, &corners));
+    s.canvas.DrawPath(corners, true,
+                      SvgTextPlaceholderColor(s.svg.text_elements.size() - 1),
+                      std::nullopt);
+    return;
+  }
+  s.canvas.DrawText(position_px, text, size_px, color, anchor,
+                    rotation_degrees);
 }
 
 void CairoVectorRenderer::DrawImage(const Rect& rect_px, const ImageRgba& image,

@@ -9,8 +9,10 @@
 // SVG's element ids, which Cairo numbers from process-wide counters, are
 // renumbered in document order. Cairo draws glyphs as paths in SVG, so the
 // SVG gets a <title> and a <desc> listing every text drawn, to keep it
-// accessible and searchable; PDF text stays text (extractable, with
-// ToUnicode maps).
+// accessible and searchable; with text_as_text the SVG's texts are <text>
+// elements in the embedded font instead (svg_document.h). PDF text is
+// always text (extractable, with ToUnicode maps, the font embedded as a
+// subset).
 #ifndef SAFETRACK_RENDER_CAIRO_CAIRO_VECTOR_RENDERER_H_
 #define SAFETRACK_RENDER_CAIRO_CAIRO_VECTOR_RENDERER_H_
 
@@ -29,8 +31,10 @@ enum class VectorFormat { kSvg, kPdf };
 class CairoVectorRenderer final : public Renderer {
  public:
   // `title` goes into the PDF's metadata and the SVG's <title>; the PDF's
-  // creator is "safetrack".
-  CairoVectorRenderer(VectorFormat format, std::string title);
+  // creator is "safetrack". `text_as_text` writes the SVG's texts as
+  // <text> elements (PDF text is text either way).
+  CairoVectorRenderer(VectorFormat format, std::string title,
+                      bool text_as_text = false);
   ~CairoVectorRenderer() override;
   CairoVectorRenderer(const CairoVectorRenderer&) = delete;
   CairoVectorRenderer& operator=(const CairoVectorRenderer&) = delete;

@@ -1,9 +1,13 @@
 #include "render/cairo/svg_document.h"
 
 #include <cctype>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <map>
 #include <stdexcept>
 
+#include "render/text/embedded_font.h"
 #include "src/base/markup_escape.h"
 
 namespace safetrack {
@@ -124,7 +128,103 @@ std::string ReplacePlaceholders(const std::string& svg,
   return out;
 }
 
+constexpr double kPlaceholderOpacity = 1.0 / 255.0;
+
+// The number after `key` in `style` ("fill-opacity:0.00392157;"), NaN if
+// absent.
+double StyleNumber(const std::string& style, const std::string& key) {
+  const std::size_t at = style.find(key);
+  if (at == std::string::npos) return NAN;
+  return std::strtod(style.c_str() + at + key.size(), nullptr);
+}
+
+// Text `index` of a placeholder's style, if it is one: its opacity is
+// 1/255 and its colour the index (SvgTextPlaceholderColor).
+bool PlaceholderIndex(const std::string& style, std::size_t* index) {
+  const double opacity = StyleNumber(style, "fill-opacity:");
+  if (!(std::fabs(opacity - kPlaceholderOpacity) < 1e-5)) return false;
+  const std::size_t rgb = style.find("fill:rgb(");
+  if (rgb == std::string::npos) return false;
+  const char* at = style.c_str() + rgb + 9;
+  unsigned value = 0;
+  for (int channel = 0; channel < 3; ++channel) {
+    char* end = nullptr;
+    const double percent = std::strtod(at, &end);
+    if (end == at || *end != '%') return false;
+    value = (value << 8) |
+            static_cast<unsigned>(std::lround(percent * 255.0 / 100.0));
+    at = end + 2;  // past "%," or "%)"
+  }
+  *index = value;
+  return true;
+}
+
+std::string Number(double value) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.6g",
+                std::fabs(value) < 5e-7 ? 0.0 : value);
+  return text;
+}
+
+std::string TextElement(const SvgText& t) {
+  std::string out = "<text";
+  if (t.rotation_degrees != 0.0) {
+    out += " transform=\"translate(" + Number(t.pivot_x) + "," +
+           Number(t.pivot_y) + ") rotate(" + Number(-t.rotation_degrees) +
+           ")\"";
+  }
+  out += " x=\"" + Number(t.x) + "\" y=\"" + Number(t.y) + "\"";
+  out += " style=\"font-family:'DejaVu Sans';font-size:" + Number(t.size) +
+         "px;font-kerning:none;fill:rgb(" + std::to_string(t.color.r) + "," +
+         std::to_string(t.color.g) + "," + std::to_string(t.color.b) + ");";
+  if (t.color.a != 255)
+    out += "fill-opacity:" + Number(t.color.a / 255.0) + ";";
+  out += "\" text-anchor=\"" + std::string(t.anchor) +
+         "\" xml:space=\"preserve\">" + EscapeXml(t.text) + "</text>";
+  return out;
+}
+
+// Every placeholder <path> becomes its <text>; placeholders Cairo left
+// out (clipped away) simply never appear.
+std::string ReplaceTextPlaceholders(const std::string& svg,
+                                    const std::vector<SvgText>& texts) {
+  if (texts.empty()) return svg;
+  std::string out;
+  std::size_t copied = 0;
+  for (std::size_t at = svg.find("<path "); at != std::string::npos;
+       at = svg.find("<path ", at + 1)) {
+    const std::size_t end = svg.find("/>", at);
+    if (end == std::string::npos) break;
+    const std::size_t style = svg.find("style=\"", at);
+    std::size_t index = 0;
+    if (style == std::string::npos || style > end ||
+        !PlaceholderIndex(svg.substr(style, end - style), &index) ||
+        index >= texts.size()) {
+      continue;
+    }
+    out.append(svg, copied, at - copied);
+    out += TextElement(texts[index]);
+    copied = end + 2;
+  }
+  out.append(svg, copied, std::string::npos);
+  return out;
+}
+
+std::string FontFaceStyle() {
+  const std::string font(reinterpret_cast<const char*>(EmbeddedFontData()),
+                         EmbeddedFontSize());
+  return "\n<defs>\n<style type=\"text/css\"><![CDATA[\n@font-face { "
+         "font-family: 'DejaVu Sans'; src: url(data:font/ttf;base64," +
+         Base64(font) + ") format('truetype'); }\n]]></style>\n</defs>";
+}
+
 }  // namespace
+
+Color SvgTextPlaceholderColor(std::size_t index) {
+  return {static_cast<std::uint8_t>((index >> 16) & 0xFFu),
+          static_cast<std::uint8_t>((index >> 8) & 0xFFu),
+          static_cast<std::uint8_t>(index & 0xFFu), 1};
+}
 
 std::string SvgImagePlaceholder(std::size_t index) {
   return kPlaceholderScheme + std::to_string(index);
@@ -132,7 +232,9 @@ std::string SvgImagePlaceholder(std::size_t index) {
 
 std::string FinishSvgDocument(const std::string& svg,
                               const SvgAdditions& additions) {
-  std::string out = ReplacePlaceholders(RenumberIds(svg), additions.images);
+  std::string out = ReplaceTextPlaceholders(
+      ReplacePlaceholders(RenumberIds(svg), additions.images),
+      additions.text_elements);
   const std::size_t root = out.find("<svg");
   const std::size_t root_end =
       root == std::string::npos ? root : out.find('>', root);
@@ -151,6 +253,7 @@ std::string FinishSvgDocument(const std::string& svg,
     }
     head += "</desc>";
   }
+  if (!additions.text_elements.empty()) head += FontFaceStyle();
   out.insert(root_end + 1, head);
   return out;
 }

@@ -46,8 +46,8 @@ double PngScale(const Scene& scene, double dpi) {
       height < 1) {
     throw InputError("figure of " + std::to_string(scene.width_px) + " x " +
                      std::to_string(scene.height_px) + " points at " +
-                     FormatDpi(dpi) + " dpi would be " +
-                     std::to_string(width) + " x " + std::to_string(height) +
+                     FormatDpi(dpi) + " dpi would be " + std::to_string(width) +
+                     " x " + std::to_string(height) +
                      " pixels; the limit is 1 ... " +
                      std::to_string(kMaxImageSide) + " per side");
   }
@@ -79,9 +79,32 @@ std::string RenderFigureBytes(const Scene& scene, FigureFormat format,
   }
   CairoVectorRenderer renderer(
       format == FigureFormat::kPdf ? VectorFormat::kPdf : VectorFormat::kSvg,
-      options.title);
+      options.title, options.text_as_text);
   RenderScene(scene, &renderer);
   return renderer.Finish();
+}
+
+FigureFileOptions FigureFileOptionsOf(const ResolvedFigureStyle& style) {
+  FigureFileOptions options;
+  options.dpi = style.dpi;
+  options.text_as_text = style.text_as_text;
+  return options;
+}
+
+void ApplyFigureStyle(const ResolvedFigureStyle& style, Figure* figure) {
+  constexpr double kBodyFontPt = 9.0;  // Figure's default font size
+  if (style.width_pt) {
+    figure->height_pt = style.height_pt.value_or(
+        figure->height_pt * *style.width_pt / figure->width_pt);
+    figure->width_pt = *style.width_pt;
+    figure->fixed_width = true;
+  } else if (style.height_pt) {
+    figure->height_pt = *style.height_pt;
+  }
+  if (style.height_pt) figure->fixed_height = true;
+  if (style.font_size_pt) {
+    figure->font_size_pt *= *style.font_size_pt / kBodyFontPt;
+  }
 }
 
 std::vector<std::string> WriteFigureFiles(const Scene& scene,

@@ -15,6 +15,8 @@
 #include <vector>
 
 #include "render/canvas/scene.h"
+#include "render/plot/plot.h"
+#include "src/scenario/figure_style.h"
 
 namespace safetrack {
 
@@ -29,7 +31,20 @@ struct FigureFileOptions {
                                     FigureFormat::kPdf};
   // The document title in the PDF metadata and the SVG <title>.
   std::string title;
+  // SVG text as <text> elements in the embedded font, not glyph outlines
+  // (PDF text is text, its font embedded, either way).
+  bool text_as_text = false;
 };
+
+// The file options of a style: its dpi and text_as_text, every format.
+FigureFileOptions FigureFileOptionsOf(const ResolvedFigureStyle& style);
+
+// Sizes a figure as the style asks: its width (the height following in the
+// figure's own proportion unless the style gives one too), and its font
+// scaled so that the figure's body text (9 pt in Figure's default) becomes
+// the style's font size; a style that sets nothing leaves it as it is. The
+// sizes given are kept (Figure::fixed_width, fixed_height).
+void ApplyFigureStyle(const ResolvedFigureStyle& style, Figure* figure);
 
 // The bytes of one file of the figure. Throws InputError for a figure
 // smaller than 1 x 1 points and, for PNG, a dpi outside 10 ... 1200 or an

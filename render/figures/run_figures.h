@@ -123,10 +123,11 @@ std::vector<RunFigure> GpiRunFigures(const std::vector<RunFigureInput>& runs);
 // Writes every figure that applies to the runs (controller time only when
 // it was measured; GPI slices only for GPI runs) into figures_dir (created
 // if missing) and returns them in report order. Throws InputError when a
-// file cannot be written or a GPI policy cannot be obtained.
+// file cannot be written or a GPI policy cannot be obtained. Each figure is
+// sized by `style` (ApplyFigureStyle; the default leaves them as built).
 std::vector<WrittenFigure> WriteRunFigures(
     const std::vector<RunFigureInput>& runs, const std::string& figures_dir,
-    const FigureFileOptions& options);
+    const FigureFileOptions& options, const ResolvedFigureStyle& style = {});
 
 }  // namespace safetrack
 

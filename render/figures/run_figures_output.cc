@@ -263,7 +263,7 @@ std::vector<RunFigure> BuildRunFigures(
 
 std::vector<WrittenFigure> WriteRunFigures(
     const std::vector<RunFigureInput>& runs, const std::string& figures_dir,
-    const FigureFileOptions& options) {
+    const FigureFileOptions& options, const ResolvedFigureStyle& style) {
   std::error_code error;
   std::filesystem::create_directories(figures_dir, error);
   if (error) {
@@ -271,8 +271,9 @@ std::vector<WrittenFigure> WriteRunFigures(
                      error.message() + ")");
   }
   std::vector<WrittenFigure> written;
-  for (const RunFigure& figure : BuildRunFigures(runs)) {
+  for (RunFigure& figure : BuildRunFigures(runs)) {
     ThrowIfInterrupted();
+    ApplyFigureStyle(style, &figure.figure);
     FigureFileOptions file_options = options;
     file_options.title = figure.figure.title;
     WrittenFigure& entry = written.emplace_back(

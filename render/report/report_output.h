@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "src/run/run_folder.h"
+#include "src/scenario/figure_style.h"
 
 namespace safetrack {
 
@@ -28,7 +29,10 @@ struct ReportRequest {
   // Where figures/, report.md and report.html go; empty means the first
   // run's folder (required when comparing).
   std::string out_folder;
-  double dpi = 150.0;
+  double dpi = 150.0;  // when `style` sets neither a dpi nor a preset
+  // The figures' size, font and text (src/scenario/figure_style.h); unset,
+  // each figure as built. The 3D view's images keep their own size.
+  FigureStyle style;
   bool progress = false;  // a line per stage on stderr
   // The solution of a GPI run's scenario, for its value and policy figures
   // (the command line's GpiSolutions); unset, GPI runs get none.

@@ -346,6 +346,13 @@ std::vector<std::string> WriteReport(const ReportRequest& request) {
     throw InputError("report: --dpi: expected a number in [10, 1200], found " +
                      Short(request.dpi));
   }
+  FigureStyle asked = request.style;
+  if (!asked.dpi && !asked.preset) asked.dpi = request.dpi;
+  std::string style_error;
+  if (!asked.IsValid(&style_error)) {
+    throw InputError("report: figure style: " + style_error);
+  }
+  const ResolvedFigureStyle style = ResolveFigureStyle(asked);
   const auto progress = [&request](const std::string& line) {
     if (request.progress) std::cerr << "safetrack report: " << line << "\n";
   };
@@ -369,12 +376,11 @@ std::vector<std::string> WriteReport(const ReportRequest& request) {
       input.gpi_solution = request.gpi_solution(*input.scenario);
     }
   }
-  FigureFileOptions options;
-  options.dpi = request.dpi;
+  const FigureFileOptions options = FigureFileOptionsOf(style);
   const fs::path figures_dir = out / "figures";
   progress("drawing figures into " + figures_dir.string());
   std::vector<WrittenFigure> written =
-      WriteRunFigures(inputs, figures_dir.string(), options);
+      WriteRunFigures(inputs, figures_dir.string(), options, style);
   std::string note_3d;
   if (runs.size() == 1) {
     ThrowIfInterrupted();

@@ -633,7 +633,8 @@ ExpandedSweep ParseSweep(const std::string& text, const std::string& source,
   const toml::table root = ParseTomlDocument(text, source);
   const TomlSection s(root, "", source);
   s.AllowOnly({"name", "scenario", "set", "seeds", "metrics", "reported_metric",
-               "notes", "case", "grid", "max_runs", "columns", "baseline"});
+               "notes", "case", "grid", "max_runs", "columns", "baseline",
+               "figures"});
   ExpandedSweep out;
   SweepPlan& plan = out.plan;
   plan.measure_time = options.measure_time;
@@ -648,6 +649,7 @@ ExpandedSweep ParseSweep(const std::string& text, const std::string& source,
   const std::vector<SweepAxis> axes = ReadGrid(s);
   CheckSweepSize(s, file_cases.size(), axes, plan.seeds.size(), base.steps());
   ExpandCases(s, file_cases, axes, &out);
+  plan.figures = ReadSweepFigureSettings(s, plan.column_names, plan.metrics);
   if (s.Has("baseline")) {
     plan.baseline = s.String("baseline");
     if (plan.BaselineIndex() == plan.cases.size()) {
@@ -806,6 +808,11 @@ std::string FormatPlanJson(const SweepPlan& plan, int shard_index,
                            int shard_count) {
   Json json = PlanContentJson(plan);
   json["hash"] = HashText(PlanHash(plan));
+  // After the hash's content: how the figures are drawn is no reason to
+  // refuse a plan's records.
+  if (!plan.figures.empty()) {
+    json["figures"] = Json::parse(FormatSweepFigureSettingsJson(plan.figures));
+  }
   json["shard"] = {{"index", shard_index}, {"count", shard_count}};
   return json.dump(2) + "\n";
 }
@@ -858,6 +865,10 @@ PlanFile ParsePlanJson(const std::string& text, const std::string& source) {
         }
       }
       plan.cases.push_back(std::move(c));
+    }
+    if (json.contains("figures")) {
+      plan.figures = ParseSweepFigureSettingsJson(
+          json.at("figures").dump(), plan.column_names, plan.metrics, source);
     }
     for (auto [key, value] : {std::pair{"index", &out.shard_index},
                               std::pair{"count", &out.shard_count}}) {

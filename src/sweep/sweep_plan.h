@@ -16,6 +16,8 @@
 //                                       # (each case's resolved value)
 //   baseline = "p"                      # a case the others are compared
 //                                       # with on their common seeds
+//   [figures]                           # how the figures group and look
+//                                       # (src/sweep/sweep_figure_settings.h)
 //
 //   [[case]]                            # zero or more, in order
 //   name = "1"
@@ -52,6 +54,7 @@
 #include <vector>
 
 #include "src/scenario/scenario.h"
+#include "src/sweep/sweep_figure_settings.h"
 
 namespace safetrack {
 
@@ -90,6 +93,9 @@ struct SweepPlan {
   // The case the others are compared with, paired on their common seeds
   // (the sweep file's `baseline`); "" for none.
   std::string baseline;
+  // The file's [figures] table (src/sweep/sweep_figure_settings.h): in
+  // plan.json when set, never in the hash.
+  SweepFigureSettings figures;
   // The baseline's index, or cases.size() without one.
   std::size_t BaselineIndex() const {
     for (std::size_t c = 0; c < cases.size(); ++c) {

@@ -457,5 +457,115 @@ TEST(SweepPlanTest, KeptRunsAreNamedByCase) {
                                       std::string(80, 'x')}));
 }
 
+// A grid of two axes, the second labelled, with a [figures] table after
+// (its first key on line 12).
+std::string FiguresSweep(const std::string& figures) {
+  return "set = [\"controller.kind=p\", \"time.duration=5\"]\n"
+         "seeds = 2\n"
+         "metrics = [\"position_error_mean\", \"collisions\"]\n"
+         "[[grid]]\nkey = \"cec.horizon\"\nvalues = [5, 10]\n"
+         "[[grid]]\nkey = \"cec.margin\"\nvalues = [0.04, 0.08]\n"
+         "labels = [\"tight\", \"loose\"]\n"
+         "[figures]\n" +
+         figures;
+}
+
+TEST(SweepPlanTest, AFiguresTableGroupsAndStylesTheFigures) {
+  const SweepPlan plan =
+      Parse(FiguresSweep("metrics = [\"collisions\"]\n"
+                         "x = \"cec.margin_label\"\nseries = \"cec.horizon\"\n"
+                         "style = \"column\"\nwidth = \"3.3in\"\n"
+                         "height = 180\nfont_size = 7.5\ndpi = 600\n"
+                         "text_as_text = true\n"))
+          .plan;
+  const SweepFigureSettings& f = plan.figures;
+  EXPECT_EQ(f.metrics, (std::vector<std::string>{"collisions"}));
+  EXPECT_EQ(f.x, "cec.margin_label");
+  EXPECT_EQ(FigureAxisColumn(f.x, plan.column_names), "cec.margin");
+  EXPECT_EQ(f.series, "cec.horizon");
+  EXPECT_TRUE(f.facet.empty());
+  EXPECT_EQ(f.style.preset, FigureStylePreset::kColumn);
+  EXPECT_NEAR(*f.style.width_pt, 237.6, 1e-9);
+  EXPECT_EQ(f.style.height_pt, 180.0);
+  EXPECT_EQ(f.style.font_size_pt, 7.5);
+  EXPECT_EQ(f.style.dpi, 600.0);
+  EXPECT_EQ(f.style.text_as_text, true);
+  EXPECT_EQ(Parse(FiguresSweep("metrics = \"all\"\n")).plan.figures.metrics,
+            plan.metrics);
+}
+
+TEST(SweepPlanTest, AFiguresTableRefusesWhatItCannotDraw) {
+  struct Bad {
+    const char* figures;
+    const char* message;
+  };
+  for (const Bad& bad : {
+           Bad{"x = \"cec.horizn\"\n",
+               "test.toml:12:5: figures.x: no column \"cec.horizn\" (the "
+               "columns: cec.horizon, cec.margin, cec.margin_label); did you "
+               "mean \"cec.horizon\"?"},
+           Bad{"x = \"cec.margin\"\nseries = \"cec.margin_label\"\n",
+               "test.toml:13:10: figures.series: \"cec.margin_label\" is the "
+               "axis `x` already names"},
+           Bad{"metrics = [\"position_error_rms\"]\n",
+               "test.toml:12:12: figures.metrics: no summarized metric "
+               "\"position_error_rms\" (the summarized metrics: "
+               "position_error_mean, collisions)"},
+           Bad{"metrics = []\n",
+               "figures.metrics: expected \"all\" or a "
+               "non-empty array"},
+           Bad{"width = \"3.5 in\"\n",
+               "test.toml:12:9: figures.width: expected a length such as "
+               "\"3.5in\""},
+           Bad{"width = \"0.2in\"\n",
+               "test.toml:12:9: figures.width: expected a length from 36 pt "
+               "(0.5 in) to 2880 pt (40 in), found the string \"0.2in\""},
+           Bad{"dpi = 5\n",
+               "test.toml:12:7: figures.dpi: expected a number "
+               "from 10 to 1200, found 5"},
+           Bad{"style = \"poster\"\n", "figures.style"},
+           Bad{"colour = \"red\"\n", "figures.colour"},
+       }) {
+    const std::string error = ErrorOf(FiguresSweep(bad.figures));
+    EXPECT_NE(error.find(bad.message), std::string::npos)
+        << bad.figures << " -> " << error;
+  }
+}
+
+// The settings survive plan.json, which merge reads, but are not in the
+// hash: drawing a sweep otherwise keeps its records. A plan without them
+// writes no "figures" at all.
+TEST(SweepPlanTest, FigureSettingsSurvivePlanJsonOutsideTheHash) {
+  const SweepPlan plain = Parse(FiguresSweep("")).plan;
+  EXPECT_TRUE(plain.figures.empty());
+  EXPECT_EQ(FormatPlanJson(plain, 0, 1).find("\"figures\""), std::string::npos);
+  const SweepPlan styled =
+      Parse(FiguresSweep("x = \"cec.margin\"\nstyle = \"page\"\n"
+                         "width = \"6in\"\n"))
+          .plan;
+  EXPECT_EQ(PlanHash(styled), PlanHash(plain));
+  EXPECT_EQ(PlanDifference(plain, styled), "");
+  const std::string text = FormatPlanJson(styled, 0, 1);
+  const PlanFile file = ParsePlanJson(text, "plan.json");
+  EXPECT_EQ(file.plan.figures.x, "cec.margin");
+  EXPECT_EQ(file.plan.figures.style.preset, FigureStylePreset::kPage);
+  EXPECT_EQ(file.plan.figures.style.width_pt, 432.0);
+  EXPECT_EQ(FormatPlanJson(file.plan, 0, 1), text);
+  // A plan.json whose figures are out of range is refused as a file is.
+  nlohmann::ordered_json json = nlohmann::ordered_json::parse(text);
+  json["figures"]["width_pt"] = 1.0;
+  try {
+    ParsePlanJson(json.dump(), "plan.json");
+    ADD_FAILURE() << "a 1 pt figure width was read";
+  } catch (const InputError& error) {
+    EXPECT_NE(std::string(error.what()).find("plan.json: figures.width"),
+              std::string::npos)
+        << error.what();
+  }
+  json["figures"]["width_pt"] = 300.0;
+  json["figures"]["x"] = "nope";
+  EXPECT_THROW(ParsePlanJson(json.dump(), "plan.json"), InputError);
+}
+
 }  // namespace
 }  // namespace safetrack

@@ -332,6 +332,84 @@ TEST(PdfTest, TextIsExtractableAsTheSameUtf8) {
   EXPECT_NE(text.find("θ\u0303 error −0.5 rad"), std::string::npos) << text;
 }
 
+// The output of a shell command, and whether it exited 0.
+bool CommandOutput(const std::string& command, std::string* out) {
+  FILE* pipe = popen(command.c_str(), "r");
+  if (pipe == nullptr) return false;
+  char buffer[4096];
+  for (std::size_t n; (n = std::fread(buffer, 1, sizeof buffer, pipe)) > 0;) {
+    out->append(buffer, n);
+  }
+  return pclose(pipe) == 0;
+}
+
+// PDF text is text in a real font face: pdffonts lists it embedded (as a
+// subset, with a ToUnicode map).
+TEST(PdfTest, TheFontIsEmbedded) {
+  if (std::system("command -v pdffonts > /dev/null 2>&1") != 0) {
+    SAFETRACK_SKIP_OR_FAIL("pdffonts (poppler-utils) is not installed");
+  }
+  const std::filesystem::path path =
+      std::filesystem::temp_directory_path() /
+      ("safetrack_pdf_fonts_" + std::to_string(::getpid()) + ".pdf");
+  std::ofstream(path, std::ios::binary)
+      << RenderVector(FigureScene(), VectorFormat::kPdf);
+  std::string fonts;
+  EXPECT_TRUE(CommandOutput("pdffonts '" + path.string() + "'", &fonts));
+  std::filesystem::remove(path);
+  // name type encoding emb sub uni: "XXXXXX+DejaVuSans TrueType ... yes yes
+  // yes".
+  const std::size_t row = fonts.find("+DejaVuSans");
+  ASSERT_NE(row, std::string::npos) << fonts;
+  const std::string line = fonts.substr(row, fonts.find('\n', row) - row);
+  EXPECT_NE(line.find("yes yes yes"), std::string::npos) << line;
+}
+
+std::string RenderSvgText(const Scene& scene) {
+  CairoVectorRenderer renderer(VectorFormat::kSvg, "Text", true);
+  RenderScene(scene, &renderer);
+  return renderer.Finish();
+}
+
+// Text as text: every text is a <text> element in its drawing order, in
+// the embedded font, placed at its anchor (the text-anchor aligns the
+// advance as the canvas does), and no glyph outlines are left.
+TEST(SvgTest, TextAsTextWritesTextElementsWithTheFontEmbedded) {
+  Scene scene = FigureScene();
+  // Drawn after the label at (120, 150): it must follow its <text>.
+  PathItem after{{{0, 0}, {10, 0}, {10, 10}}, true, Color{1, 2, 3, 255}, {}};
+  after.space = Space::kScreen;
+  scene.items.push_back(after);
+  // Clipped away entirely: drawn nowhere.
+  scene.items.push_back(ClipItem{Rect{0, 0, 5, 5}});
+  scene.items.push_back(
+      TextItem{{200, 100}, "hidden", 10, kBlack, TextAnchor::kTopLeft});
+  scene.items.push_back(ClipItem{});
+  const std::string svg = RenderSvgText(scene);
+  EXPECT_EQ(svg.find("<symbol"), std::string::npos);  // no glyph outlines
+  EXPECT_EQ(svg.find("fill-opacity:0.0039"), std::string::npos);
+  EXPECT_NE(svg.find("@font-face"), std::string::npos);
+  EXPECT_NE(svg.find("data:font/ttf;base64,AAEAAA"), std::string::npos);
+  const std::size_t label =
+      svg.find(">a&lt;b &amp; &quot;c&quot; it&apos;s</text>");
+  ASSERT_NE(label, std::string::npos) << svg.substr(0, 2000);
+  const std::size_t open = svg.rfind("<text", label);
+  const std::string element = svg.substr(open, label - open);
+  EXPECT_NE(element.find("x=\"120\""), std::string::npos) << element;
+  EXPECT_NE(element.find("text-anchor=\"middle\""), std::string::npos)
+      << element;
+  EXPECT_NE(element.find("font-size:10px"), std::string::npos) << element;
+  // The rotated label turns about its anchor.
+  EXPECT_NE(svg.find("transform=\"translate(12,80) rotate(-90)\""),
+            std::string::npos);
+  EXPECT_NE(svg.find("error −0.5 rad</text>"), std::string::npos);
+  EXPECT_GT(svg.find("fill:rgb(0.392157%,0.784314%,1.176471%)"), label);
+  EXPECT_EQ(svg.find(">hidden<"), std::string::npos);
+  // The <desc> still lists every text, and the bytes are reproducible.
+  EXPECT_NE(svg.find("<desc>"), std::string::npos);
+  EXPECT_EQ(svg, RenderSvgText(scene));
+}
+
 TEST(SvgTest, HasTitleAndEscapedTextsAfterTheRootTag) {
   const std::string svg = RenderVector(FigureScene(), VectorFormat::kSvg);
   EXPECT_EQ(svg.rfind("<?xml", 0), 0u);
