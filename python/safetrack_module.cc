@@ -584,7 +584,7 @@ py::tuple RunPythonSweep(const std::string& text, const std::string& source,
       SweepFigureRequest request;
       request.plan = &sweep.plan;
       request.records = &report.records;
-      request.metric = SweepFigureMetric(sweep.plan, "");
+      request.metrics = SweepFigureMetrics(sweep.plan, {});
       request.seed = sweep.plan.seeds.front();
       GpiSolutions solutions(nullptr, /*file_cache=*/false);
       const CaseTrajectories runs =

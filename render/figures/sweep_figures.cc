@@ -7,11 +7,14 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <map>
+#include <set>
 #include <stdexcept>
 #include <system_error>
 
 #include "render/figures/figure_file.h"
 #include "render/figures/run_figures.h"
+#include "render/text/text_metrics.h"
 #include "src/base/input_error.h"
 #include "src/base/interrupt.h"
 #include "src/sim/metrics.h"
@@ -23,24 +26,31 @@ namespace {
 constexpr Color kWhiskerColor{60, 60, 60, 255};
 constexpr Color kLabelColor{40, 40, 40, 255};
 const char* const kSolveTimeMetric = "solve_us_mean";
+// One colour per series value; more values than colours become facets.
+constexpr std::size_t kMaxSeriesValues = kSeriesColors.size();
+constexpr std::size_t kMaxFacetPanels = 16;
+constexpr MarkerShape kFacetShapes[] = {
+    MarkerShape::kCircle, MarkerShape::kSquare, MarkerShape::kTriangle,
+    MarkerShape::kCross};
 
-// The metric's name as summary.csv spells it, with its unit where it has
-// one (the starter errors and costs mix units and have none).
-std::string MetricLabel(const std::string& metric) {
-  const std::string unit = MetricUnit(metric);
-  return unit.empty() ? metric : metric + " (" + unit + ")";
+// Per case with records: stats[0] of `metric`, stats[1] of the controller
+// time per step.
+std::vector<CaseSummary> MetricAndTime(const SweepPlan& source,
+                                       const std::vector<RunRecord>& records,
+                                       const std::string& metric) {
+  SweepPlan plan = source;
+  plan.metrics = {metric, kSolveTimeMetric};
+  return Summarize(plan, records);
 }
 
-// Per case with records: stats[0] of the request's metric, stats[1] of the
-// controller time per step.
-std::vector<CaseSummary> MetricAndTime(const SweepFigureRequest& request) {
-  SweepPlan plan = *request.plan;
-  plan.metrics = {SweepFigureMetric(plan, request.metric), kSolveTimeMetric};
-  return Summarize(plan, *request.records);
-}
-
-double HalfInterval(const SampleStats& stats) {
-  return stats.ci95_high - stats.mean;
+// The interval of a mean, clipped to the metric's range.
+struct Interval95 {
+  double mean, low, high;
+};
+Interval95 ClippedInterval(const SampleStats& stats, bool non_negative) {
+  Interval95 out{stats.mean, stats.ci95_low, stats.ci95_high};
+  if (non_negative && std::isfinite(out.low)) out.low = std::max(out.low, 0.0);
+  return out;
 }
 
 bool HasReportedValues(const SweepPlan& plan) {
@@ -66,18 +76,263 @@ void AddWhisker(double x, double y_low, double y_high, LineSeries* line) {
   line->y.insert(line->y.end(), {y_low, y_high, NAN});
 }
 
-}  // namespace
+// The y range a metric figure shows: [lo, hi] padded by 5 % (and by
+// `headroom` of the span above, room for a legend), from zero when
+// `from_zero` (bars), never below zero for a non-negative metric. Nothing
+// when there is nothing finite to show.
+void SetMetricLimits(double lo, double hi, bool non_negative, bool from_zero,
+                     double headroom, std::vector<Axes>* panels) {
+  if (!(hi >= lo)) return;
+  if (from_zero) lo = std::min(lo, 0.0), hi = std::max(hi, 0.0);
+  double span = hi - lo;
+  if (span <= 0) span = std::max(std::fabs(hi), 1.0);
+  double y_min = from_zero && lo == 0.0 ? 0.0 : lo - 0.05 * span;
+  if (non_negative) y_min = std::max(y_min, 0.0);
+  const double y_max = hi + (0.05 + headroom) * span;
+  for (Axes& axes : *panels) {
+    axes.y_min = y_min;
+    axes.y_max = y_max;
+  }
+}
 
-Figure MetricByCaseFigure(const SweepFigureRequest& request) {
+// A case's value in column `index`: the NAME_label column's when the axis
+// has labels.
+std::size_t LabelColumn(const SweepPlan& plan, std::size_t index) {
+  const std::string label = plan.column_names[index] + "_label";
+  for (std::size_t k = 0; k < plan.column_names.size(); ++k) {
+    if (plan.column_names[k] == label) return k;
+  }
+  return index;
+}
+
+SweepFigureAxis AxisOfColumn(const SweepPlan& plan, std::size_t index) {
+  SweepFigureAxis axis;
+  axis.name = plan.column_names[index];
+  const std::size_t shown = LabelColumn(plan, index);
+  for (const SweepCase& c : plan.cases) {
+    const std::string& value = c.columns[shown];
+    auto found = std::find(axis.values.begin(), axis.values.end(), value);
+    if (found == axis.values.end()) {
+      axis.values.push_back(value);
+      found = axis.values.end() - 1;
+    }
+    axis.value_of_case.push_back(
+        static_cast<std::size_t>(found - axis.values.begin()));
+  }
+  return axis;
+}
+
+bool IsGridAxis(const SweepPlan& plan, std::size_t index) {
+  const std::string& name = plan.column_names[index];
+  if (LabelColumn(plan, index) != index) return true;
+  return std::all_of(plan.cases.begin(), plan.cases.end(),
+                     [&name](const SweepCase& c) {
+                       return c.name.find(name + "=") != std::string::npos;
+                     });
+}
+
+std::size_t ColumnIndex(const SweepPlan& plan, const std::string& name) {
+  const std::string axis = FigureAxisColumn(name, plan.column_names);
+  return static_cast<std::size_t>(
+      std::find(plan.column_names.begin(), plan.column_names.end(), axis) -
+      plan.column_names.begin());
+}
+
+// The panel of each case: its facet values' combination, numbered in plan
+// order; `count` receives how many there are.
+std::vector<std::size_t> FacetOfCase(const SweepGrouping& grouping,
+                                     std::size_t cases, std::size_t* count) {
+  std::map<std::vector<std::size_t>, std::size_t> numbers;
+  std::vector<std::size_t> out;
+  for (std::size_t c = 0; c < cases; ++c) {
+    std::vector<std::size_t> key;
+    for (const SweepFigureAxis& facet : grouping.facets) {
+      key.push_back(facet.value_of_case[c]);
+    }
+    const auto [it, added] = numbers.emplace(key, numbers.size());
+    out.push_back(it->second);
+  }
+  *count = numbers.size();
+  return out;
+}
+
+// "cec.R = 0.1, cec.Q = 5": the facet values of case c.
+std::string FacetTitle(const SweepGrouping& grouping, std::size_t c) {
+  std::string title;
+  for (const SweepFigureAxis& facet : grouping.facets) {
+    title += (title.empty() ? "" : ", ") + facet.name + " = " +
+             facet.values[facet.value_of_case[c]];
+  }
+  return title;
+}
+
+// The first case of each panel.
+std::vector<std::size_t> FirstCaseOfPanels(const std::vector<std::size_t>& of,
+                                           std::size_t panels) {
+  std::vector<std::size_t> first(panels, of.size());
+  for (std::size_t c = of.size(); c-- > 0;) first[of[c]] = c;
+  return first;
+}
+
+// The style a request asks: the plan's [figures] style with the request's
+// over it. Throws InputError when it is invalid.
+ResolvedFigureStyle StyleOfRequest(const SweepFigureRequest& request) {
+  FigureStyle asked = request.plan->figures.style;
+  asked.Overlay(request.style);
+  std::string error;
+  if (!asked.IsValid(&error)) throw InputError("figures." + error);
+  return ResolveFigureStyle(asked);
+}
+
+constexpr double kBodyFontPt = 9.0;  // Figure's default font size
+
+// Lays `panels` axes out in rows of at most three, squarer beyond nine,
+// each at least 20 em wide at the style's width (a column's 3.5 in holds
+// one); the height follows unless the style gives one.
+void PanelGrid(std::size_t panels, const ResolvedFigureStyle& style,
+               Figure* figure) {
+  const double font = style.font_size_pt.value_or(kBodyFontPt);
+  int columns = static_cast<int>(std::min<std::size_t>(panels, 3));
+  if (panels > 9) {
+    columns =
+        static_cast<int>(std::ceil(std::sqrt(static_cast<double>(panels))));
+  }
+  if (style.width_pt) {
+    columns = std::clamp(static_cast<int>(*style.width_pt / (20.0 * font)), 1,
+                         columns);
+  }
+  figure->columns = std::max(columns, 1);
+  figure->rows = std::max(
+      1, static_cast<int>((panels + figure->columns - 1) / figure->columns));
+  figure->width_pt = style.width_pt.value_or(
+      figure->columns > 1 ? std::max(460.0, 240.0 * figure->columns) : 460.0);
+  const double panel_w = figure->width_pt / figure->columns;
+  figure->height_pt =
+      figure->rows == 1 && !style.width_pt
+          ? 300.0
+          : 4.0 * font + figure->rows * (std::max(0.6 * panel_w, 14.0 * font) +
+                                         4.0 * font);
+}
+
+// The size of a figure of per-case bars: wide enough that short case names
+// stay horizontal up to a few dozen, and tall enough for longer ones turned
+// upright, uncut, at the size the layout will give them.
+void PerCaseSize(const SweepPlan& plan, const ResolvedFigureStyle& style,
+                 Figure* figure) {
+  const TextMetrics metrics;
+  const std::size_t n = std::max<std::size_t>(plan.cases.size(), 1);
+  figure->width_pt = style.width_pt.value_or(std::max(460.0, 80.0 + 22.0 * n));
+  const double base =
+      style.width_pt ? std::max(0.65 * figure->width_pt, 150.0) : 300.0;
+  const double tick = 0.9 * style.font_size_pt.value_or(kBodyFontPt);
+  const double slot = figure->width_pt * 0.8 / n;
+  double longest = 0.0;
+  for (const SweepCase& c : plan.cases) {
+    longest = std::max(longest, metrics.WidthPx(c.name, tick));
+  }
+  figure->height_pt = base;
+  if (longest <= 0.9 * slot) return;
+  const double line = metrics.AscentPx(tick) + metrics.DescentPx(tick);
+  const double size = std::min(tick, tick * slot / (line * 1.1));
+  figure->height_pt = base + longest * size / tick;
+}
+
+Figure GroupedMetricFigure(const SweepFigureRequest& request,
+                           const std::string& metric,
+                           const SweepGrouping& grouping) {
   const SweepPlan& plan = *request.plan;
-  const std::string metric = SweepFigureMetric(plan, request.metric);
+  const bool non_negative = IsNonNegativeMetric(metric);
+  const SweepFigureAxis& x = *grouping.x;
+  std::size_t panels = 0;
+  const std::vector<std::size_t> panel_of =
+      FacetOfCase(grouping, plan.cases.size(), &panels);
+  const std::vector<std::size_t> first = FirstCaseOfPanels(panel_of, panels);
+  const std::size_t series_count =
+      grouping.series ? grouping.series->values.size() : 1;
+
   Figure figure;
-  figure.title = metric + " per case (" + SeedCount(plan) + " each)";
-  // Wide enough that short case names stay horizontal up to a few dozen.
-  figure.width_pt = std::max(460.0, 80.0 + 22.0 * plan.cases.size());
+  figure.title =
+      MetricDisplayName(metric) + " by " + x.name +
+      (grouping.series ? " and " + grouping.series->name : "") +
+      (grouping.facets.empty() ? ""
+                               : ", a panel per " + grouping.facets[0].name) +
+      " (mean ± 95% CI of the mean, " + SeedCount(plan) + " each)";
+  PanelGrid(panels, StyleOfRequest(request), &figure);
+  for (std::size_t p = 0; p < panels; ++p) {
+    Axes& axes = figure.AddAxes();
+    axes.title = FacetTitle(grouping, first[p]);
+    axes.x_categories = x.values;
+    axes.x_label = x.name;
+    if (p % figure.columns == 0) axes.y_label = MetricAxisTitle(metric);
+    if (p > 0) axes.legend = LegendPlace::kNone;
+    for (std::size_t s = 0; s < series_count; ++s) {
+      BarSeries bars;
+      bars.color = kSeriesColors[s % kSeriesColors.size()];
+      bars.label = grouping.series ? grouping.series->name + " = " +
+                                         grouping.series->values[s]
+                                   : "mean ± 95% CI of the mean";
+      axes.bars.push_back(std::move(bars));
+    }
+  }
+  const bool reported = DrawsReported(plan, metric);
+  ScatterSeries reported_template;
+  reported_template.color = kReferenceColor;
+  reported_template.shape = MarkerShape::kSquare;
+  reported_template.filled = false;
+  std::vector<ScatterSeries> reported_values(panels, reported_template);
+  reported_values[0].label = "reported (one run)";
+  double lo = INFINITY, hi = -INFINITY;
+  for (const CaseSummary& entry :
+       MetricAndTime(plan, *request.records, metric)) {
+    const std::size_t c = entry.case_index;
+    const std::size_t s =
+        grouping.series ? grouping.series->value_of_case[c] : 0;
+    const Interval95 value = ClippedInterval(entry.stats[0], non_negative);
+    BarSeries& bars = figure.axes[panel_of[c]].bars[s];
+    bars.x.push_back(static_cast<double>(x.value_of_case[c]));
+    bars.height.push_back(value.mean);
+    const bool interval = std::isfinite(value.low + value.high);
+    bars.error.push_back(interval ? value.high - value.mean : NAN);
+    bars.error_low.push_back(interval ? value.mean - value.low : NAN);
+    for (double y : {value.mean, interval ? value.low : value.mean,
+                     interval ? value.high : value.mean}) {
+      if (std::isfinite(y)) lo = std::min(lo, y), hi = std::max(hi, y);
+    }
+    if (reported && std::isfinite(plan.cases[c].reported)) {
+      // On its own bar: the group's bars share the slot side by side.
+      const double width = 0.8 / series_count;
+      const double offset =
+          (static_cast<double>(s) - (series_count - 1) / 2.0) * width;
+      reported_values[panel_of[c]].x.push_back(x.value_of_case[c] + offset);
+      reported_values[panel_of[c]].y.push_back(plan.cases[c].reported);
+      lo = std::min(lo, plan.cases[c].reported);
+      hi = std::max(hi, plan.cases[c].reported);
+    }
+  }
+  if (reported) {
+    for (std::size_t p = 0; p < panels; ++p) {
+      figure.axes[p].scatters.push_back(std::move(reported_values[p]));
+    }
+  }
+  // Room above the bars for the legend of the first panel.
+  SetMetricLimits(lo, hi, non_negative, true, series_count > 1 ? 0.3 : 0.15,
+                  &figure.axes);
+  return figure;
+}
+
+Figure PerCaseMetricFigure(const SweepFigureRequest& request,
+                           const std::string& metric) {
+  const SweepPlan& plan = *request.plan;
+  const bool non_negative = IsNonNegativeMetric(metric);
+  Figure figure;
+  figure.title = MetricDisplayName(metric) +
+                 " per case (mean ± 95% CI of the "
+                 "mean, " +
+                 SeedCount(plan) + " each)";
+  PerCaseSize(plan, StyleOfRequest(request), &figure);
   Axes& axes = figure.AddAxes();
   axes.x_label = "case";
-  axes.y_label = MetricLabel(metric);
+  axes.y_label = MetricAxisTitle(metric);
   for (const SweepCase& c : plan.cases) axes.x_categories.push_back(c.name);
 
   const bool reported = DrawsReported(plan, metric);
@@ -85,10 +340,19 @@ Figure MetricByCaseFigure(const SweepFigureRequest& request) {
   bars.label = "mean ± 95% CI of the mean";
   // Narrower bars leave room for the reported marker beside each.
   if (reported) bars.slot_width = 0.55;
-  for (const CaseSummary& entry : MetricAndTime(request)) {
+  double lo = INFINITY, hi = -INFINITY;
+  for (const CaseSummary& entry :
+       MetricAndTime(plan, *request.records, metric)) {
+    const Interval95 value = ClippedInterval(entry.stats[0], non_negative);
+    const bool interval = std::isfinite(value.low + value.high);
     bars.x.push_back(static_cast<double>(entry.case_index));
-    bars.height.push_back(entry.stats[0].mean);
-    bars.error.push_back(HalfInterval(entry.stats[0]));
+    bars.height.push_back(value.mean);
+    bars.error.push_back(interval ? value.high - value.mean : NAN);
+    bars.error_low.push_back(interval ? value.mean - value.low : NAN);
+    for (double y : {value.mean, interval ? value.low : value.mean,
+                     interval ? value.high : value.mean}) {
+      if (std::isfinite(y)) lo = std::min(lo, y), hi = std::max(hi, y);
+    }
   }
   axes.bars.push_back(std::move(bars));
   if (reported) {
@@ -100,54 +364,284 @@ Figure MetricByCaseFigure(const SweepFigureRequest& request) {
       if (!std::isfinite(plan.cases[c].reported)) continue;
       values.x.push_back(static_cast<double>(c) + 0.32);
       values.y.push_back(plan.cases[c].reported);
+      lo = std::min(lo, plan.cases[c].reported);
+      hi = std::max(hi, plan.cases[c].reported);
     }
     axes.scatters.push_back(std::move(values));
   }
+  SetMetricLimits(lo, hi, non_negative, true, 0.0, &figure.axes);
   return figure;
 }
 
+// A case's label beside its marker, placed clear of the others
+// (TextLabel::keep_clear).
+TextLabel CaseLabel(double x, double y, const std::string& text,
+                    double size_pt) {
+  TextLabel label{x, y, text, kLabelColor, size_pt, TextAnchor::kCenterLeft};
+  label.keep_clear = true;
+  return label;
+}
+
+}  // namespace
+
+std::vector<std::string> SweepFigureMetrics(
+    const SweepPlan& plan, const std::vector<std::string>& requested) {
+  if (!requested.empty()) {
+    if (std::find(requested.begin(), requested.end(), "all") !=
+        requested.end()) {
+      return plan.metrics;
+    }
+    std::vector<std::string> unique;
+    for (const std::string& metric : requested) {
+      if (std::find(unique.begin(), unique.end(), metric) == unique.end()) {
+        unique.push_back(metric);
+      }
+    }
+    return unique;
+  }
+  if (!plan.figures.metrics.empty()) return plan.figures.metrics;
+  if (!plan.reported_metric.empty()) return {plan.reported_metric};
+  if (plan.metrics.empty()) return {};
+  return {plan.metrics.front()};
+}
+
+std::string MetricAxisTitle(const std::string& metric) {
+  const std::string display = MetricDisplayName(metric);
+  const std::string unit = MetricUnit(metric);
+  // A count's unit is often a word of its name ("clipped steps").
+  bool says_unit = false;
+  std::string word;
+  for (const char c : display + " ") {
+    if (c == ' ' || c == '(' || c == ')') {
+      says_unit = says_unit || (!unit.empty() && word == unit);
+      word.clear();
+    } else {
+      word += c;
+    }
+  }
+  return unit.empty() || says_unit ? display : display + " (" + unit + ")";
+}
+
+SweepGrouping ChooseSweepGrouping(const SweepPlan& plan) {
+  SweepGrouping grouping;
+  const SweepFigureSettings& settings = plan.figures;
+  std::vector<std::size_t> free_axes;  // varying grid axes, not named
+  std::set<std::size_t> named;
+  for (const std::string* name :
+       {&settings.x, &settings.series, &settings.facet}) {
+    if (!name->empty()) named.insert(ColumnIndex(plan, *name));
+  }
+  for (std::size_t k = 0; k < plan.column_names.size(); ++k) {
+    if (named.count(k) > 0 ||
+        FigureAxisColumn(plan.column_names[k], plan.column_names) !=
+            plan.column_names[k] ||
+        !IsGridAxis(plan, k) || AxisOfColumn(plan, k).values.size() < 2) {
+      continue;
+    }
+    free_axes.push_back(k);
+  }
+  auto value_count = [&plan](std::size_t k) {
+    return AxisOfColumn(plan, k).values.size();
+  };
+  auto take = [&free_axes](std::vector<std::size_t>::iterator it) {
+    const std::size_t k = *it;
+    free_axes.erase(it);
+    return k;
+  };
+  if (!settings.x.empty()) {
+    grouping.x = AxisOfColumn(plan, ColumnIndex(plan, settings.x));
+  } else if (!free_axes.empty()) {
+    // The axis of most values (the first of equals) along x.
+    auto most = free_axes.begin();
+    for (auto it = free_axes.begin(); it != free_axes.end(); ++it) {
+      if (value_count(*it) > value_count(*most)) most = it;
+    }
+    grouping.x = AxisOfColumn(plan, take(most));
+  }
+  if (!settings.series.empty()) {
+    grouping.series = AxisOfColumn(plan, ColumnIndex(plan, settings.series));
+  } else if (!free_axes.empty()) {
+    auto fewest = free_axes.begin();
+    for (auto it = free_axes.begin(); it != free_axes.end(); ++it) {
+      if (value_count(*it) < value_count(*fewest)) fewest = it;
+    }
+    if (value_count(*fewest) <= kMaxSeriesValues) {
+      grouping.series = AxisOfColumn(plan, take(fewest));
+    }
+  }
+  if (!settings.facet.empty()) {
+    grouping.facets.push_back(
+        AxisOfColumn(plan, ColumnIndex(plan, settings.facet)));
+  }
+  for (const std::size_t k : free_axes) {
+    grouping.facets.push_back(AxisOfColumn(plan, k));
+  }
+  auto ungrouped = [](const std::string& why) {
+    SweepGrouping out;
+    out.note = why;
+    return out;
+  };
+  if (!grouping.x) {
+    return ungrouped(grouping.series || !grouping.facets.empty()
+                         ? "no grid axis is left for x: a bar per case"
+                         : "");
+  }
+  if (grouping.series && grouping.series->values.size() > kMaxSeriesValues) {
+    return ungrouped("series " + grouping.series->name + " has more than " +
+                     std::to_string(kMaxSeriesValues) +
+                     " values (one colour each): a bar per case");
+  }
+  // Every case must have a place of its own.
+  std::set<std::vector<std::size_t>> places;
+  std::size_t panels = 0;
+  const std::vector<std::size_t> panel_of =
+      FacetOfCase(grouping, plan.cases.size(), &panels);
+  for (std::size_t c = 0; c < plan.cases.size(); ++c) {
+    const std::vector<std::size_t> place{
+        grouping.x->value_of_case[c],
+        grouping.series ? grouping.series->value_of_case[c] : 0, panel_of[c]};
+    if (!places.insert(place).second) {
+      return ungrouped("the grid axes do not tell case \"" +
+                       plan.cases[c].name + "\" from another: a bar per case");
+    }
+  }
+  if (panels > kMaxFacetPanels) {
+    return ungrouped("more than " + std::to_string(kMaxFacetPanels) +
+                     " panels: a bar per case");
+  }
+  return grouping;
+}
+
+Figure MetricByCaseFigure(const SweepFigureRequest& request,
+                          const std::string& metric) {
+  const SweepGrouping grouping = ChooseSweepGrouping(*request.plan);
+  return grouping.grouped() ? GroupedMetricFigure(request, metric, grouping)
+                            : PerCaseMetricFigure(request, metric);
+}
+
 bool HasSweepSolveTimes(const SweepFigureRequest& request) {
-  const std::vector<CaseSummary> summary = MetricAndTime(request);
+  const SweepPlan& plan = *request.plan;
+  if (plan.metrics.empty()) return false;
+  const std::vector<CaseSummary> summary =
+      MetricAndTime(plan, *request.records, plan.metrics.front());
   return std::any_of(summary.begin(), summary.end(), [](const CaseSummary& s) {
     return std::isfinite(s.stats[1].mean);
   });
 }
 
-std::optional<Figure> ErrorVsTimeFigure(const SweepFigureRequest& request) {
+std::optional<Figure> ErrorVsTimeFigure(const SweepFigureRequest& request,
+                                        const std::string& metric) {
   if (!HasSweepSolveTimes(request)) return std::nullopt;
   const SweepPlan& plan = *request.plan;
-  const std::string metric = SweepFigureMetric(plan, request.metric);
+  const bool non_negative = IsNonNegativeMetric(metric);
+  const SweepGrouping grouping = ChooseSweepGrouping(plan);
+  std::size_t panels = 1;
+  std::vector<std::size_t> panel_of(plan.cases.size(), 0);
+  if (grouping.grouped()) {
+    panel_of = FacetOfCase(grouping, plan.cases.size(), &panels);
+  }
+  // Facets by marker shape while there are shapes enough; beyond, the
+  // facet values join the labels.
+  const bool shaped =
+      panels > 1 && panels <= sizeof kFacetShapes / sizeof kFacetShapes[0];
+  const std::size_t series_count =
+      grouping.series ? grouping.series->values.size() : 1;
+
+  const ResolvedFigureStyle style = StyleOfRequest(request);
+  const double font = style.font_size_pt.value_or(kBodyFontPt);
   Figure figure;
-  figure.title =
-      metric + " against controller time (" + SeedCount(plan) + " per case)";
+  figure.title = MetricDisplayName(metric) + " against controller time (" +
+                 SeedCount(plan) + " per case)";
   Axes& axes = figure.AddAxes();
-  axes.x_label = "controller time per step, mean (µs)";
-  axes.y_label = MetricLabel(metric);
+  // A narrow figure has no width to spare beside its axes for the legend.
+  const bool narrow = style.width_pt && *style.width_pt < 360.0;
+  if (narrow) axes.legend = LegendPlace::kBelow;
+  axes.x_label = MetricAxisTitle(kSolveTimeMetric);
+  axes.y_label = MetricAxisTitle(metric);
 
   LineSeries whiskers;
   whiskers.color = kWhiskerColor;
   whiskers.width_pt = 0.8;
   whiskers.label = "95% CI of the mean";
-  ScatterSeries means;
-  means.label = "case mean";
-  for (const CaseSummary& entry : MetricAndTime(request)) {
-    const SampleStats& value = entry.stats[0];
+  // One marker series per colour and shape; the legend names colours and
+  // shapes apart.
+  std::map<std::pair<std::size_t, std::size_t>, ScatterSeries> markers;
+  double lo = INFINITY, hi = -INFINITY;
+  for (const CaseSummary& entry :
+       MetricAndTime(plan, *request.records, metric)) {
+    const std::size_t c = entry.case_index;
+    const Interval95 value = ClippedInterval(entry.stats[0], non_negative);
     const SampleStats& time = entry.stats[1];
     if (!std::isfinite(value.mean) || !std::isfinite(time.mean)) continue;
-    means.x.push_back(time.mean);
-    means.y.push_back(value.mean);
+    const std::size_t s =
+        grouping.series ? grouping.series->value_of_case[c] : 0;
+    const std::size_t f = shaped ? panel_of[c] : 0;
+    ScatterSeries& series = markers[{s, f}];
+    series.color = kSeriesColors[s % kSeriesColors.size()];
+    series.shape = kFacetShapes[f % 4];
+    series.x.push_back(time.mean);
+    series.y.push_back(value.mean);
     // The metric's interval only: per-step times vary from run to run with
     // the machine's load, and their interval over a few seeds would dwarf
     // the differences between cases (and reach below zero).
-    AddWhisker(time.mean, value.ci95_low, value.ci95_high, &whiskers);
-    // A leading space keeps the name clear of its marker.
-    axes.labels.push_back({time.mean, value.mean,
-                           " " + plan.cases[entry.case_index].name, kLabelColor,
-                           7.5, TextAnchor::kBottomLeft});
+    AddWhisker(time.mean, value.low, value.high, &whiskers);
+    for (double y : {value.mean, value.low, value.high}) {
+      if (std::isfinite(y)) lo = std::min(lo, y), hi = std::max(hi, y);
+    }
+    std::string text = plan.cases[c].name;
+    if (grouping.grouped()) {
+      text = grouping.x->values[grouping.x->value_of_case[c]];
+      if (!shaped && !grouping.facets.empty()) {
+        text += " (" + FacetTitle(grouping, c) + ")";
+      }
+    }
+    axes.labels.push_back(
+        CaseLabel(time.mean, value.mean, text, font * 7.5 / kBodyFontPt));
   }
   if (whiskers.x.empty()) whiskers.label.clear();
   axes.lines.push_back(std::move(whiskers));
-  axes.scatters.push_back(std::move(means));
+  for (auto& [key, series] : markers)
+    axes.scatters.push_back(std::move(series));
+  // The legend: what colours and shapes stand for, or the one kind of
+  // marker.
+  if (!grouping.grouped() || (!grouping.series && !shaped)) {
+    ScatterSeries key;
+    key.label = grouping.grouped()
+                    ? "case mean, labelled by " + grouping.x->name
+                    : "case mean";
+    axes.scatters.push_back(key);
+  } else {
+    for (std::size_t s = 0; grouping.series && s < series_count; ++s) {
+      ScatterSeries key;
+      key.color = kSeriesColors[s % kSeriesColors.size()];
+      key.label = grouping.series->name + " = " + grouping.series->values[s];
+      axes.scatters.push_back(key);
+    }
+    if (shaped) {
+      const std::vector<std::size_t> first =
+          FirstCaseOfPanels(panel_of, panels);
+      for (std::size_t f = 0; f < panels; ++f) {
+        ScatterSeries key;
+        key.color = kWhiskerColor;
+        key.shape = kFacetShapes[f];
+        key.label = FacetTitle(grouping, first[f]);
+        axes.scatters.push_back(key);
+      }
+    }
+    axes.x_label += "; labels: " + grouping.x->name;
+  }
+  SetMetricLimits(lo, hi, non_negative, false, 0.1, &figure.axes);
+  figure.width_pt = style.width_pt.value_or(figure.width_pt);
+  figure.height_pt =
+      style.width_pt ? std::max(0.7 * figure.width_pt, 150.0) : 300.0;
+  if (narrow) {
+    // Room for the legend's rows below, as the legend measures them.
+    std::size_t entries = axes.lines.front().label.empty() ? 0 : 1;
+    for (const ScatterSeries& series : axes.scatters) {
+      entries += series.label.empty() ? 0 : 1;
+    }
+    figure.height_pt += (entries * 1.45 + 1.0) * 0.9 * font + 0.8 * font;
+  }
   return figure;
 }
 
@@ -201,17 +695,27 @@ Figure TrajectoryGridFigure(const SweepFigureRequest& request) {
 
 SweepFigureSet BuildSweepFigures(const SweepFigureRequest& request) {
   const SweepPlan& plan = *request.plan;
-  const std::string metric = SweepFigureMetric(plan, request.metric);
+  const ResolvedFigureStyle style = StyleOfRequest(request);
+  const std::vector<std::string> metrics =
+      request.metrics.empty() ? SweepFigureMetrics(plan, {}) : request.metrics;
   SweepFigureSet set;
-  set.figures.push_back({"metric_by_case", MetricByCaseFigure(request)});
-  if (HasReportedValues(plan) && !DrawsReported(plan, metric)) {
-    set.notes.push_back("metric_by_case: the reported values are " +
-                        plan.reported_metric + ", not " + metric +
-                        ", so they are not drawn");
+  const SweepGrouping grouping = ChooseSweepGrouping(plan);
+  if (!grouping.note.empty())
+    set.notes.push_back("metric_by_case: " + grouping.note);
+  const bool timed = HasSweepSolveTimes(request);
+  for (const std::string& metric : metrics) {
+    set.figures.push_back(
+        {"metric_by_case-" + metric, MetricByCaseFigure(request, metric)});
+    if (HasReportedValues(plan) && !DrawsReported(plan, metric)) {
+      set.notes.push_back("metric_by_case-" + metric +
+                          ": the reported values are " + plan.reported_metric +
+                          ", not " + metric + ", so they are not drawn");
+    }
+    if (std::optional<Figure> figure = ErrorVsTimeFigure(request, metric)) {
+      set.figures.push_back({"error_vs_time-" + metric, std::move(*figure)});
+    }
   }
-  if (std::optional<Figure> figure = ErrorVsTimeFigure(request)) {
-    set.figures.push_back({"error_vs_time", std::move(*figure)});
-  } else {
+  if (!timed) {
     set.notes.push_back(
         "error_vs_time: not drawn, the sweep did not measure controller "
         "time (--no-timing)");
@@ -221,6 +725,8 @@ SweepFigureSet BuildSweepFigures(const SweepFigureRequest& request) {
   } else {
     set.figures.push_back({"trajectories", TrajectoryGridFigure(request)});
   }
+  for (SweepFigure& figure : set.figures)
+    ApplyFigureStyle(style, &figure.figure);
   return set;
 }
 
@@ -228,6 +734,8 @@ SweepFiguresReport WriteSweepFigures(const SweepFigureRequest& request,
                                      const std::string& folder) {
   const std::filesystem::path figures_dir =
       std::filesystem::path(folder) / "figures";
+  // Built (and the style checked) before anything is written.
+  SweepFigureSet set = BuildSweepFigures(request);
   std::error_code error;
   std::filesystem::create_directories(figures_dir, error);
   if (error) {
@@ -235,9 +743,8 @@ SweepFiguresReport WriteSweepFigures(const SweepFigureRequest& request,
                      ": cannot create the figures folder (" + error.message() +
                      ")");
   }
-  SweepFigureSet set = BuildSweepFigures(request);
+  FigureFileOptions options = FigureFileOptionsOf(StyleOfRequest(request));
   SweepFiguresReport report;
-  FigureFileOptions options;
   for (const SweepFigure& figure : set.figures) {
     ThrowIfInterrupted();
     options.title = figure.figure.title;
@@ -245,14 +752,31 @@ SweepFiguresReport WriteSweepFigures(const SweepFigureRequest& request,
                      (figures_dir / figure.name).string(), options);
     report.written.push_back(figure.name);
   }
-  // A folder keeps no figure of data it no longer draws.
-  if (std::find(report.written.begin(), report.written.end(),
-                "error_vs_time") == report.written.end()) {
+  // A folder keeps no metric figure it did not draw this time: another
+  // metric's, a timing figure without timing, or one of the names before
+  // figures were named by metric.
+  std::set<std::string> drawn;
+  for (const std::string& name : report.written) {
     for (FigureFormat format : options.formats) {
-      std::filesystem::remove(figures_dir / (std::string("error_vs_time.") +
-                                             FigureFormatExtension(format)),
-                              error);
+      drawn.insert(name + "." + FigureFormatExtension(format));
     }
+  }
+  std::vector<std::filesystem::path> stale;
+  for (const auto& entry :
+       std::filesystem::directory_iterator(figures_dir, error)) {
+    const std::string file = entry.path().filename().string();
+    const std::string extension = entry.path().extension().string();
+    const bool figure_file =
+        extension == ".png" || extension == ".svg" || extension == ".pdf";
+    const bool metric_figure = file.rfind("metric_by_case", 0) == 0 ||
+                               file.rfind("error_vs_time", 0) == 0;
+    if (figure_file && metric_figure && drawn.count(file) == 0) {
+      stale.push_back(entry.path());
+    }
+  }
+  std::sort(stale.begin(), stale.end());
+  for (const std::filesystem::path& path : stale) {
+    std::filesystem::remove(path, error);
   }
   report.notes = std::move(set.notes);
   return report;

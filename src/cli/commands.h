@@ -10,6 +10,7 @@
 
 #include "src/cli/view3d.h"
 #include "src/run/run_folder.h"
+#include "src/scenario/figure_style.h"
 #include "src/scenario/render_settings.h"
 #include "src/scenario/scenario.h"
 #include "src/sweep/sweep_plan.h"
@@ -153,12 +154,30 @@ CLI::App* AddSnapshotCommand(CLI::App* app, SnapshotFlags* flags);
 // Exit code 0 match, 1 differ, 2 cannot compare.
 int RunSnapshotCommand(const SnapshotFlags& flags);
 
+// How figures are sized (src/scenario/figure_style.h), shared by `sweep`,
+// `merge` and `report`; each over the sweep file's [figures] key of the same
+// meaning. Empty or zero: not given.
+struct FigureStyleFlags {
+  std::string style;          // --figure-style: screen, column, page
+  std::string width;          // --figure-width: 3.5in, 252pt, 8.9cm, 89mm
+  std::string height;         // --figure-height
+  double font_size = 0.0;     // --font-size, points
+  double dpi = 0.0;           // --dpi, the PNGs'
+  bool text_as_text = false;  // --text-as-text: SVG <text>, font embedded
+  void AddTo(CLI::App* command);
+  // The style asked; throws InputError naming the flag for a bad value.
+  FigureStyle Style() const;
+};
+
 // The figures of a whole sweep, shared by `sweep` and `merge`
 // (src/cli/sweep_command.cc).
 struct SweepFigureFlags {
   long long seed = -1;  // the trajectories' seed; -1: the plan's first
-  std::string metric;   // empty: the plan's first metric
-  bool none = false;    // --no-figures
+  // --figure-metric, repeatable ("all": every summarized metric); empty:
+  // SweepFigureMetrics' default.
+  std::vector<std::string> metrics;
+  bool none = false;  // --no-figures
+  FigureStyleFlags style;
   void AddTo(CLI::App* command);
 };
 
@@ -211,7 +230,7 @@ struct ReportFlags {
   TrajectoryInputFlags input;
   ScenarioFlags scenario;
   std::string out;
-  double dpi = 150.0;
+  FigureStyleFlags figure_style;
   bool quiet = false;
   std::vector<std::string> command_line;  // argv, recorded in run.json
 };

@@ -4,8 +4,10 @@
 #include <CLI/CLI.hpp>
 #include <cmath>
 #include <string>
+#include <tuple>
 
 #include "render/animation/animation_output.h"
+#include "src/base/input_error.h"
 #include "src/cli/commands.h"
 #include "src/sim/trajectory_import.h"
 #include "src/sweep/sweep_plan.h"
@@ -329,15 +331,79 @@ CLI::App* AddSnapshotCommand(CLI::App* app, SnapshotFlags* flags) {
   return snapshot;
 }
 
+void FigureStyleFlags::AddTo(CLI::App* command) {
+  command
+      ->add_option("--figure-style", style,
+                   "Figure preset: screen (each figure's own size), column "
+                   "(3.5 in wide, 8 pt text, 300 dpi) or page (7 in, 9 pt, "
+                   "300 dpi) (figures.style)")
+      ->check(CLI::IsMember(NamesOf(kFigureStylePresetNames)));
+  command->add_option("--figure-width", width,
+                      "Figure width with its unit: 3.5in, 252pt, 8.9cm or "
+                      "89mm (figures.width)");
+  command->add_option("--figure-height", height,
+                      "Figure height (default: the figure's own shape at "
+                      "its width) (figures.height)");
+  command
+      ->add_option("--font-size", font_size,
+                   "Text size of axis titles in points; ticks 0.9x, titles "
+                   "1.1x (figures.font_size)")
+      ->check(FiniteNumber())
+      ->check(CLI::Range(kMinFigureFontPt, kMaxFigureFontPt));
+  command
+      ->add_option("--dpi", dpi,
+                   "Resolution of the PNG figures (default 150, 300 for the "
+                   "column and page styles) (figures.dpi)")
+      ->check(FiniteNumber())
+      ->check(CLI::Range(kMinFigureDpi, kMaxFigureDpi));
+  command->add_flag("--text-as-text", text_as_text,
+                    "SVG figures keep their text as <text> in the embedded "
+                    "font, editable (PDF text always is) "
+                    "(figures.text_as_text)");
+}
+
+FigureStyle FigureStyleFlags::Style() const {
+  FigureStyle out;
+  if (!style.empty()) out.preset = ValueOf(kFigureStylePresetNames, style);
+  for (auto [flag, text, field] :
+       {std::tuple{"--figure-width", &width, &out.width_pt},
+        std::tuple{"--figure-height", &height, &out.height_pt}}) {
+    if (text->empty()) continue;
+    double points = 0.0;
+    if (!ParseFigureLength(*text, &points)) {
+      throw InputError(std::string(flag) +
+                       ": expected a length such as 3.5in, 252pt, 8.9cm or "
+                       "89mm, found \"" +
+                       *text + "\"");
+    }
+    *field = points;
+  }
+  if (font_size > 0) out.font_size_pt = font_size;
+  if (dpi > 0) out.dpi = dpi;
+  if (text_as_text) out.text_as_text = true;
+  std::string error;
+  if (!out.IsValid(&error)) {
+    // The font size and dpi flags check their own ranges: a side is out of
+    // range.
+    const bool width_bad = error.rfind("width", 0) == 0;
+    throw InputError((width_bad ? "--figure-width" : "--figure-height") +
+                     error.substr(error.find(':')) + ", found " +
+                     (width_bad ? width : height));
+  }
+  return out;
+}
+
 void SweepFigureFlags::AddTo(CLI::App* command) {
   command
       ->add_option("--figure-seed", seed,
                    "Seed of the trajectory panels (default: the first seed)")
       ->check(CLI::NonNegativeNumber);
-  command->add_option("--figure-metric", metric,
-                      "Metric of the figures, one of the summarized ones "
-                      "(default: the first)");
+  command->add_option("--figure-metric", metrics,
+                      "Metric of a figure, one of the summarized ones or "
+                      "\"all\" (repeatable; default: figures.metrics, else "
+                      "reported_metric, else the first summarized)");
   command->add_flag("--no-figures", none, "Do not draw the figures");
+  style.AddTo(command);
 }
 
 CLI::App* AddSweepCommand(CLI::App* app, SweepFlags* flags) {
@@ -448,9 +514,7 @@ CLI::App* AddReportCommand(CLI::App* app, ReportFlags* flags) {
                      "Where figures/, report.md and report.html go (default: "
                      "the run folder; required with several runs or a "
                      "trajectory file)");
-  report->add_option("--dpi", flags->dpi, "Resolution of the PNG figures")
-      ->check(FiniteNumber())
-      ->check(CLI::Range(10.0, 1200.0));
+  flags->figure_style.AddTo(report);
   report->add_flag("-q,--quiet", flags->quiet, "Print nothing on success");
   return report;
 }

@@ -32,7 +32,7 @@ bool IsReportFile(const std::string& path) {
 int RunReportCommand(const ReportFlags& flags) {
   ReportRequest request;
   request.out_folder = flags.out;
-  request.dpi = flags.dpi;
+  request.style = flags.figure_style.Style();
   // Stage lines only on a terminal, so an error is the only line a script
   // sees.
   request.progress = !flags.quiet && isatty(STDERR_FILENO);

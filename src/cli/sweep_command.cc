@@ -40,20 +40,22 @@ std::string SeedList(const std::vector<std::uint64_t>& seeds) {
          std::to_string(seeds.back());
 }
 
-// Throws InputError unless the requested metric is summarized and the seed
-// is one of the plan's, before any run is spent on a sweep that cannot be
-// drawn as asked.
+// Throws InputError unless every requested metric is summarized (or
+// "all"), the seed is one of the plan's and the style flags are valid,
+// before any run is spent on a sweep that cannot be drawn as asked.
 void CheckFigureFlags(const SweepPlan& plan, const SweepFigureFlags& flags) {
-  if (!flags.metric.empty() &&
-      std::find(plan.metrics.begin(), plan.metrics.end(), flags.metric) ==
-          plan.metrics.end()) {
-    std::string names;
-    for (const std::string& metric : plan.metrics) {
-      names += (names.empty() ? "" : ", ") + metric;
+  for (const std::string& metric : flags.metrics) {
+    if (metric == "all" || std::find(plan.metrics.begin(), plan.metrics.end(),
+                                     metric) != plan.metrics.end()) {
+      continue;
     }
-    throw InputError("--figure-metric: \"" + flags.metric +
+    std::string names;
+    for (const std::string& summarized : plan.metrics) {
+      names += (names.empty() ? "" : ", ") + summarized;
+    }
+    throw InputError("--figure-metric: \"" + metric +
                      "\" is not a summarized metric of sweep \"" + plan.name +
-                     "\" (it summarizes " + names + ")");
+                     "\" (it summarizes " + names + ", or give \"all\")");
   }
   if (flags.seed >= 0 &&
       std::find(plan.seeds.begin(), plan.seeds.end(),
@@ -62,6 +64,7 @@ void CheckFigureFlags(const SweepPlan& plan, const SweepFigureFlags& flags) {
                      " is not a seed of sweep \"" + plan.name + "\" (" +
                      SeedList(plan.seeds) + ")");
   }
+  flags.style.Style();
 }
 
 // Simulates every case at the figures' seed and writes the figures; prints
@@ -75,7 +78,8 @@ void WriteFigures(const SweepPlan& plan, const std::vector<Scenario>& cases,
   SweepFigureRequest request;
   request.plan = &plan;
   request.records = &records;
-  request.metric = SweepFigureMetric(plan, flags.metric);
+  request.metrics = SweepFigureMetrics(plan, flags.metrics);
+  request.style = flags.style.Style();
   request.seed = flags.seed >= 0 ? static_cast<std::uint64_t>(flags.seed)
                                  : plan.seeds.front();
   GpiSolutions solutions(nullptr);
@@ -86,7 +90,11 @@ void WriteFigures(const SweepPlan& plan, const std::vector<Scenario>& cases,
   }
   const SweepFiguresReport report = WriteSweepFigures(request, folder);
   if (quiet) return;
-  std::cout << "\nfigures of " << request.metric << ", trajectories at seed "
+  std::string metrics;
+  for (const std::string& metric : request.metrics) {
+    metrics += (metrics.empty() ? "" : ", ") + metric;
+  }
+  std::cout << "\nfigures of " << metrics << ", trajectories at seed "
             << request.seed << " -> " << folder << "/figures/:";
   for (const std::string& name : report.written) std::cout << " " << name;
   std::cout << "\n";

@@ -95,6 +95,23 @@ name=$(figure_names "$work/cec" | head -1)
 [ "$(png_width "$work/lowres/figures/$name.png")" -lt "$(png_width "$work/cec/figures/$name.png")" ] ||
   fail "--dpi 75 did not give smaller PNGs"
 expect_exit 2 "bad dpi" -- "$SAFETRACK" report "$work/cec" --dpi 0 --out "$work/never"
+# Paper sizes for run reports too: every figure a column wide, SVG text kept
+# as text; without a style the figures are as before (the run's own).
+expect_exit 0 "column report" -- "$SAFETRACK" report "$work/cec" --figure-style column --text-as-text \
+  --out "$work/column" -q
+for pdf in "$work"/column/figures/*.pdf; do
+  pdfinfo "$pdf" | grep -q "Page size: *252 x" || fail "$pdf is not a column wide: $(pdfinfo "$pdf" | grep size)"
+done
+grep -q '<text' "$work/column/figures/$name.svg" || fail "--text-as-text wrote no <text> in $name.svg"
+grep -q '<text' "$work/cec/figures/$name.svg" && fail "a report without --text-as-text wrote <text>"
+expect_exit 0 "wide report" -- "$SAFETRACK" report "$work/cec" --figure-width 7in --figure-height 3in \
+  --font-size 10 --out "$work/wide" -q
+pdfinfo "$work/wide/figures/$name.pdf" | grep -q "Page size: *504 x 216" ||
+  fail "--figure-width 7in --figure-height 3in: $(pdfinfo "$work/wide/figures/$name.pdf" | grep size)"
+expect_exit 2 "bad report width" -- "$SAFETRACK" report "$work/cec" --figure-width wide --out "$work/never"
+expect_stderr '--figure-width: expected a length such as 3.5in'
+expect_exit 2 "bad report style" -- "$SAFETRACK" report "$work/cec" --figure-style poster --out "$work/never"
+expect_exit 2 "tiny report font" -- "$SAFETRACK" report "$work/cec" --font-size 1 --out "$work/never"
 
 # A copy of a run folder's inputs (no report) in $2.
 inputs_of() {

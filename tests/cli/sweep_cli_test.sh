@@ -56,8 +56,8 @@ grep -qF "| cec.horizon=4 | 4 | 50 |" "$work/stdout" || fail "summary table not 
 head -1 "$work/whole/runs.csv" | grep -q '^case,cec.horizon,seed,' || fail "runs.csv has no axis column: $(head -1 "$work/whole/runs.csv")"
 grep -q '^cec.horizon=6,6,50,' "$work/whole/summary.csv" || fail "summary.csv lacks the axis value: $(head -3 "$work/whole/summary.csv")"
 [ "$(wc -l <"$work/whole/runs.csv")" -eq 151 ] || fail "runs.csv should have a header and 150 rows"
-expect_figures "$work/whole" metric_by_case trajectories
-[ -e "$work/whole/figures/error_vs_time.png" ] && fail "error_vs_time drawn without timing"
+expect_figures "$work/whole" metric_by_case-position_error_mean trajectories
+ls "$work/whole/figures" | grep -q error_vs_time && fail "error_vs_time drawn without timing"
 grep -qF "error_vs_time: not drawn" "$work/stdout" || fail "the missing error_vs_time is not explained: $(tail -3 "$work/stdout")"
 
 # Kill a sweep with SIGKILL once it has recorded some runs, then resume it.
@@ -94,8 +94,9 @@ grep -qF "no figures for a shard" "$work/stdout" || fail "a shard does not say i
 expect_exit 0 "merge" -- "$SAFETRACK" merge "$work/s0" "$work/out/sweep-killed/shard-1-of-2" --out "$work/merged" --figure-seed 3
 expect_exit 0 "unsharded" -- "$SAFETRACK" sweep "$work/kill.toml" --no-timing --seeds 4 --out "$work/four" --figure-seed 3 -q
 cmp -s "$work/merged/summary.csv" "$work/four/summary.csv" || fail "merged summary differs from one run"
-expect_figures "$work/merged" metric_by_case trajectories
-for file in metric_by_case.png metric_by_case.svg metric_by_case.pdf \
+expect_figures "$work/merged" metric_by_case-position_error_mean trajectories
+for file in metric_by_case-position_error_mean.png metric_by_case-position_error_mean.svg \
+  metric_by_case-position_error_mean.pdf \
   trajectories.png trajectories.svg trajectories.pdf; do
   cmp -s "$work/merged/figures/$file" "$work/four/figures/$file" || fail "merged figures/$file differs from one run's"
 done
@@ -103,7 +104,29 @@ done
 # A timed sweep draws the error against controller time too; --no-figures
 # draws nothing.
 expect_exit 0 "timed sweep" -- "$SAFETRACK" sweep "$work/kill.toml" --seeds 2 --out "$work/timed" -q
-expect_figures "$work/timed" metric_by_case error_vs_time trajectories
+expect_figures "$work/timed" metric_by_case-position_error_mean error_vs_time-position_error_mean trajectories
+# --figure-metric is repeatable: a file per metric, named by it.
+expect_exit 0 "two figure metrics" -- "$SAFETRACK" sweep "$work/kill.toml" --seeds 2 --out "$work/timed" -q \
+  --figure-metric position_error_mean --figure-metric collisions
+expect_figures "$work/timed" metric_by_case-position_error_mean metric_by_case-collisions \
+  error_vs_time-collisions trajectories
+# Paper sizes: a column is 252 pt wide; text stays text, its font embedded.
+expect_exit 0 "column figures" -- "$SAFETRACK" sweep "$work/kill.toml" --no-timing --seeds 2 --out "$work/column" -q \
+  --figure-style column --text-as-text
+pdfinfo "$work/column/figures/metric_by_case-position_error_mean.pdf" | grep -q "Page size: *252 x" ||
+  fail "a column figure is not 252 pt wide: $(pdfinfo "$work/column/figures/metric_by_case-position_error_mean.pdf" | grep size)"
+grep -q '<text' "$work/column/figures/metric_by_case-position_error_mean.svg" || fail "--text-as-text wrote no <text>"
+pdftotext "$work/column/figures/metric_by_case-position_error_mean.pdf" - | grep -qF "mean position error (m)" ||
+  fail "the PDF's axis title is not text"
+pdffonts "$work/column/figures/metric_by_case-position_error_mean.pdf" | grep -q "DejaVuSans.* yes" ||
+  fail "the PDF's font is not embedded: $(pdffonts "$work/column/figures/metric_by_case-position_error_mean.pdf")"
+# The sweep file's [figures] table, the flags over it.
+{ cat "$work/kill.toml"; printf '[figures]\nstyle = "page"\nwidth = "5in"\n'; } >"$work/styled.toml"
+expect_exit 0 "styled sweep" -- "$SAFETRACK" sweep "$work/styled.toml" --no-timing --seeds 2 --out "$work/styled" -q
+pdfinfo "$work/styled/figures/trajectories.pdf" | grep -q "Page size: *360 x" || fail "[figures] width = \"5in\" was not 360 pt"
+expect_exit 0 "styled sweep, a flag over it" -- "$SAFETRACK" sweep "$work/styled.toml" --no-timing --seeds 2 \
+  --out "$work/styled" -q --figure-width 89mm
+pdfinfo "$work/styled/figures/trajectories.pdf" | grep -q "Page size: *253 x" || fail "--figure-width 89mm (252.3 pt, a page of whole points) did not win"
 expect_exit 0 "sweep --no-figures" -- "$SAFETRACK" sweep "$work/kill.toml" --no-timing --seeds 2 --no-figures --out "$work/bare" -q
 [ -e "$work/bare/figures" ] && fail "--no-figures drew figures"
 
@@ -120,11 +143,23 @@ expect_stderr "no plan.json"
 expect_exit 2 "another sweep into a folder" -- "$SAFETRACK" sweep "$work/kill.toml" --seeds 3 --out "$work/whole"
 expect_stderr "holds another sweep"
 expect_exit 2 "bad figure metric" -- "$SAFETRACK" sweep "$work/kill.toml" --figure-metric position_error_rms --out "$work/never"
-expect_stderr '--figure-metric: "position_error_rms" is not a summarized metric of sweep "killed" (it summarizes position_error_mean, collisions)'
+expect_stderr '--figure-metric: "position_error_rms" is not a summarized metric of sweep "killed" (it summarizes position_error_mean, collisions, or give "all")'
 expect_exit 2 "bad figure seed" -- "$SAFETRACK" sweep "$work/kill.toml" --seeds 4 --figure-seed 5 --out "$work/never"
 expect_stderr "--figure-seed: 5 is not a seed of sweep \"killed\" (seeds 1, 2, 3, 4)"
 expect_exit 2 "merge with a bad figure metric" -- "$SAFETRACK" merge "$work/s0" "$work/out/sweep-killed/shard-1-of-2" --out "$work/never" --figure-metric nope
 expect_stderr '--figure-metric: "nope"'
+expect_exit 2 "bad figure width" -- "$SAFETRACK" sweep "$work/kill.toml" --figure-width 3furlongs --out "$work/never"
+expect_stderr '--figure-width: expected a length such as 3.5in, 252pt, 8.9cm or 89mm, found "3furlongs"'
+expect_exit 2 "tiny figure" -- "$SAFETRACK" sweep "$work/kill.toml" --figure-height 0.1in --out "$work/never"
+expect_stderr '--figure-height: expected a length from 36 pt (0.5 in) to 2880 pt (40 in), found 0.1in'
+expect_exit 2 "bad figure style" -- "$SAFETRACK" sweep "$work/kill.toml" --figure-style poster --out "$work/never"
+expect_stderr "--figure-style"
+{ cat "$work/kill.toml"; printf '[figures]\nx = "cec.horizn"\n'; } >"$work/badx.toml"
+expect_exit 2 "unknown figure axis" -- "$SAFETRACK" sweep "$work/badx.toml" --out "$work/never"
+expect_stderr 'badx.toml:10:5: figures.x: no column "cec.horizn" (the columns: cec.horizon); did you mean "cec.horizon"?'
+{ cat "$work/kill.toml"; printf '[figures]\nfont_size = 2\n'; } >"$work/badfont.toml"
+expect_exit 2 "tiny figure font" -- "$SAFETRACK" sweep "$work/badfont.toml" --out "$work/never"
+expect_stderr 'badfont.toml:10:13: figures.font_size: expected points from 4 to 36, found 2'
 expect_exit 2 "bad shard" -- "$SAFETRACK" sweep "$work/kill.toml" --shard 2/2 --out "$work/never"
 expect_stderr "--shard: expected I/N"
 printf 'name = "bad"\n[[case]]\nname = "x"\nset = ["cec.horizon=0"]\n' >"$work/bad.toml"

@@ -395,7 +395,8 @@ def test_a_sweep_from_python_is_the_cli_s(tmp_path):
     finally:
         os.chdir(cwd)
     for name in ("runs.csv", "summary.md", "summary.json", "plan.json",
-                 "figures/metric_by_case.svg", "figures/trajectories.png"):
+                 "figures/metric_by_case-starter_error_wrapped.svg",
+                 "figures/trajectories.png"):
         assert (tmp_path / "py" / name).read_bytes() == \
             (tmp_path / "cli" / name).read_bytes(), name
     assert sorted(os.listdir(here)) == ["out"]  # the CLI's GPI cache only
@@ -405,7 +406,8 @@ def test_a_sweep_from_python_is_the_cli_s(tmp_path):
     assert set(errors) == {"short time.duration=5", "short time.duration=10",
                            "gpi time.duration=5", "gpi time.duration=10"}
     assert all(len(v) == 2 for v in errors.values())
-    assert result.figures == ["metric_by_case", "trajectories"]
+    assert result.figures == ["metric_by_case-starter_error_wrapped",
+                              "trajectories"]
     # Run again into the same folder: everything is already recorded.
     again = safetrack.sweep(sweep_file, out=tmp_path / "py")
     assert again.executed == 0 and again.recorded == 8
