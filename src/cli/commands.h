@@ -11,6 +11,7 @@
 #include "render/figures/sweep_figures_output.h"
 #include "src/cli/view3d.h"
 #include "src/run/run_folder.h"
+#include "src/scenario/figure_style.h"
 #include "src/scenario/render_settings.h"
 #include "src/scenario/scenario.h"
 #include "src/sweep/sweep_plan.h"
@@ -155,13 +156,35 @@ CLI::App* AddSnapshotCommand(CLI::App* app, SnapshotFlags* flags);
 // Exit code 0 match, 1 differ, 2 cannot compare.
 int RunSnapshotCommand(const SnapshotFlags& flags);
 
+// How figures are sized (src/scenario/figure_style.h), shared by `sweep`,
+// `merge` and `report`; each over the sweep file's [figures] key of the same
+// meaning. Empty or zero: not given.
+struct FigureStyleFlags {
+  std::string style;          // --figure-style: screen, column, page
+  std::string width;          // --figure-width: 3.5in, 252pt, 8.9cm, 89mm
+  std::string height;         // --figure-height
+  double font_size = 0.0;     // --font-size, points
+  double dpi = 0.0;           // --dpi, the PNGs'
+  bool text_as_text = false;  // --text-as-text: SVG <text>, font embedded
+  void AddTo(CLI::App* command);
+  // The style asked; throws InputError naming the flag for a bad value.
+  FigureStyle Style() const;
+};
+
 // The figures of a whole sweep, shared by `sweep`, `merge` and `report` of a
 // sweep folder (src/cli/sweep_command.cc).
 struct SweepFigureFlags {
   long long seed = -1;  // the trajectories' seed; -1: the plan's first
-  std::string metric;   // empty: the plan's first metric
-  bool none = false;    // --no-figures
+  // --figure-metric, repeatable ("all": every summarized metric); empty:
+  // SweepFigureMetrics' default.
+  std::vector<std::string> metrics;
+  bool none = false;  // --no-figures
+  FigureStyleFlags style;
+  // The choices and the style.
   void AddTo(CLI::App* command);
+  // --figure-seed, --figure-metric and --no-figures alone, for `report`,
+  // whose style flags are its own (ReportFlags::figure_style).
+  void AddChoicesTo(CLI::App* command);
 };
 
 struct SweepFlags {
@@ -190,9 +213,9 @@ struct MergeFlags {
 
 CLI::App* AddMergeCommand(CLI::App* app, MergeFlags* flags);
 
-// Throws InputError unless the requested metric is summarized and the seed
-// is one of the plan's, before any run is spent on a sweep that cannot be
-// drawn as asked.
+// Throws InputError unless every requested metric is summarized (or
+// "all"), the seed is one of the plan's and the style flags are valid,
+// before any run is spent on a sweep that cannot be drawn as asked.
 void CheckFigureFlags(const SweepPlan& plan, const SweepFigureFlags& flags);
 // The request for a sweep's figures: its plan and records, the metric and
 // seed `flags` choose, and every case simulated again at that seed (the
@@ -229,10 +252,11 @@ struct ReportFlags {
   TrajectoryInputFlags input;
   ScenarioFlags scenario;
   std::string out;
-  double dpi = 150.0;
+  FigureStyleFlags figure_style;
   bool quiet = false;
   std::vector<std::string> command_line;  // argv, recorded in run.json
-  // For a sweep folder: the figures' metric and seed.
+  // For a sweep folder: the figures' metrics and seed (its style is
+  // figure_style).
   SweepFigureFlags sweep_figures;
 };
 

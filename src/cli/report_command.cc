@@ -34,7 +34,7 @@ bool IsReportFile(const std::string& path) {
 void CheckFlagsFit(const ReportFlags& flags, bool sweep) {
   const SweepFigureFlags none;
   const bool sweep_flags = flags.sweep_figures.seed != none.seed ||
-                           !flags.sweep_figures.metric.empty() ||
+                           !flags.sweep_figures.metrics.empty() ||
                            flags.sweep_figures.none;
   if (!sweep && sweep_flags) {
     throw InputError(
@@ -61,7 +61,9 @@ int RunSweepReport(const ReportFlags& flags) {
   const std::string& folder = flags.run_folders.front();
   const std::string out_folder = flags.out.empty() ? folder : flags.out;
   const SweepFolder sweep = ReadSweepFolder(folder);
-  CheckFigureFlags(sweep.plan, flags.sweep_figures);
+  SweepFigureFlags figure_flags = flags.sweep_figures;
+  figure_flags.style = flags.figure_style;
+  CheckFigureFlags(sweep.plan, figure_flags);
   const FolderLock lock(out_folder, "report");
   SweepReportRequest request;
   request.out_folder = out_folder;
@@ -79,7 +81,7 @@ int RunSweepReport(const ReportFlags& flags) {
     request.figures.records = &sweep.records;
   } else {
     request.figures = SweepFiguresOf(sweep.plan, PlanScenarios(sweep.plan),
-                                     sweep.records, flags.sweep_figures, &runs);
+                                     sweep.records, figure_flags, &runs);
   }
   RemoveLeftoverTemporaries(out_folder);
   WriteSweepReport(request, !flags.sweep_figures.none);
@@ -110,7 +112,7 @@ int RunReportCommand(const ReportFlags& flags) {
   }
   ReportRequest request;
   request.out_folder = flags.out;
-  request.dpi = flags.dpi;
+  request.style = flags.figure_style.Style();
   // Stage lines only on a terminal, so an error is the only line a script
   // sees.
   request.progress = !flags.quiet && isatty(STDERR_FILENO);
