@@ -237,11 +237,86 @@ void PerCaseSize(const SweepPlan& plan, const ResolvedFigureStyle& style,
   figure->height_pt = base + longest * size / tick;
 }
 
-Figure GroupedMetricFigure(const SweepFigureRequest& request,
-                           const std::string& metric,
-                           const SweepGrouping& grouping) {
+// What a bar figure draws: per case a metric's mean or, paired, its mean
+// difference from the baseline case on their common seeds.
+struct CaseBar {
+  std::size_t case_index;
+  Interval95 value;
+};
+struct BarValues {
+  std::string quantity;  // the title's subject: "mean position error"
+  std::string what;      // the title's parenthesis: what a bar is, of what
+  std::string legend;    // the bars' legend entry
+  std::string y_label;
+  bool non_negative = false;    // the metric's range, for the axis
+  std::string reported_metric;  // the plan's reported values beside the bars
+  std::string zero_line;        // legend entry of a line at y = 0, if any
+  std::vector<CaseBar> bars;
+};
+
+// The metric's mean per case, its interval clipped to the metric's range.
+BarValues MeanValues(const SweepFigureRequest& request,
+                     const std::string& metric) {
   const SweepPlan& plan = *request.plan;
-  const bool non_negative = IsNonNegativeMetric(metric);
+  BarValues values;
+  values.quantity = MetricDisplayName(metric);
+  values.what = "mean ± 95% CI of the mean, " + SeedCount(plan) + " each";
+  values.legend = "mean ± 95% CI of the mean";
+  values.y_label = MetricAxisTitle(metric);
+  values.non_negative = IsNonNegativeMetric(metric);
+  if (DrawsReported(plan, metric)) values.reported_metric = metric;
+  for (const CaseSummary& entry :
+       MetricAndTime(plan, *request.records, metric)) {
+    values.bars.push_back(
+        {entry.case_index,
+         ClippedInterval(entry.stats[0], values.non_negative)});
+  }
+  return values;
+}
+
+// Each other case's mean difference from the baseline on the seeds both
+// ran, with its paired-t 95% interval (the summary's vs_baseline numbers).
+// A difference has no range to clip to.
+BarValues PairedValues(const SweepFigureRequest& request,
+                       const std::string& metric) {
+  const SweepPlan& plan = *request.plan;
+  BarValues values;
+  values.quantity =
+      "difference in " + MetricDisplayName(metric) + " from " + plan.baseline;
+  values.what = "paired on common seeds: mean difference ± 95% CI";
+  values.legend = "mean difference ± paired 95% CI";
+  values.y_label = "difference in " + MetricAxisTitle(metric);
+  // The title names the baseline; a legend entry of a long case name would
+  // not fit a panel.
+  values.zero_line = "the baseline";
+  for (const CaseSummary& entry :
+       MetricAndTime(plan, *request.records, metric)) {
+    if (entry.paired.empty()) continue;
+    const PairedStats& paired = entry.paired[0];
+    values.bars.push_back(
+        {entry.case_index,
+         {paired.mean_diff, paired.ci95_low, paired.ci95_high}});
+  }
+  return values;
+}
+
+// A dashed line at y = 0 in every panel, named in the first's legend.
+void AddZeroLine(const BarValues& values, std::vector<Axes>* panels) {
+  if (values.zero_line.empty()) return;
+  for (std::size_t p = 0; p < panels->size(); ++p) {
+    ReferenceLine line;
+    line.value = 0.0;
+    line.color = kReferenceColor;
+    line.dash_pt = {4.0, 2.0};
+    if (p == 0) line.label = values.zero_line;
+    (*panels)[p].reference_lines.push_back(std::move(line));
+  }
+}
+
+Figure GroupedBarFigure(const SweepFigureRequest& request,
+                        const BarValues& values,
+                        const SweepGrouping& grouping) {
+  const SweepPlan& plan = *request.plan;
   const SweepFigureAxis& x = *grouping.x;
   std::size_t panels = 0;
   const std::vector<std::size_t> panel_of =
@@ -252,29 +327,29 @@ Figure GroupedMetricFigure(const SweepFigureRequest& request,
 
   Figure figure;
   figure.title =
-      MetricDisplayName(metric) + " by " + x.name +
+      values.quantity + " by " + x.name +
       (grouping.series ? " and " + grouping.series->name : "") +
       (grouping.facets.empty() ? ""
                                : ", a panel per " + grouping.facets[0].name) +
-      " (mean ± 95% CI of the mean, " + SeedCount(plan) + " each)";
+      " (" + values.what + ")";
   PanelGrid(panels, StyleOfRequest(request), &figure);
   for (std::size_t p = 0; p < panels; ++p) {
     Axes& axes = figure.AddAxes();
     axes.title = FacetTitle(grouping, first[p]);
     axes.x_categories = x.values;
     axes.x_label = x.name;
-    if (p % figure.columns == 0) axes.y_label = MetricAxisTitle(metric);
+    if (p % figure.columns == 0) axes.y_label = values.y_label;
     if (p > 0) axes.legend = LegendPlace::kNone;
     for (std::size_t s = 0; s < series_count; ++s) {
       BarSeries bars;
       bars.color = kSeriesColors[s % kSeriesColors.size()];
       bars.label = grouping.series ? grouping.series->name + " = " +
                                          grouping.series->values[s]
-                                   : "mean ± 95% CI of the mean";
+                                   : values.legend;
       axes.bars.push_back(std::move(bars));
     }
   }
-  const bool reported = DrawsReported(plan, metric);
+  const bool reported = !values.reported_metric.empty();
   ScatterSeries reported_template;
   reported_template.color = kReferenceColor;
   reported_template.shape = MarkerShape::kSquare;
@@ -282,12 +357,11 @@ Figure GroupedMetricFigure(const SweepFigureRequest& request,
   std::vector<ScatterSeries> reported_values(panels, reported_template);
   reported_values[0].label = "reported (one run)";
   double lo = INFINITY, hi = -INFINITY;
-  for (const CaseSummary& entry :
-       MetricAndTime(plan, *request.records, metric)) {
-    const std::size_t c = entry.case_index;
+  for (const CaseBar& bar : values.bars) {
+    const std::size_t c = bar.case_index;
     const std::size_t s =
         grouping.series ? grouping.series->value_of_case[c] : 0;
-    const Interval95 value = ClippedInterval(entry.stats[0], non_negative);
+    const Interval95& value = bar.value;
     BarSeries& bars = figure.axes[panel_of[c]].bars[s];
     bars.x.push_back(static_cast<double>(x.value_of_case[c]));
     bars.height.push_back(value.mean);
@@ -314,38 +388,35 @@ Figure GroupedMetricFigure(const SweepFigureRequest& request,
       figure.axes[p].scatters.push_back(std::move(reported_values[p]));
     }
   }
+  AddZeroLine(values, &figure.axes);
   // Room above the bars for the legend of the first panel.
-  SetMetricLimits(lo, hi, non_negative, true, series_count > 1 ? 0.3 : 0.15,
+  SetMetricLimits(lo, hi, values.non_negative, true,
+                  series_count > 1 || !values.zero_line.empty() ? 0.3 : 0.15,
                   &figure.axes);
   return figure;
 }
 
-Figure PerCaseMetricFigure(const SweepFigureRequest& request,
-                           const std::string& metric) {
+Figure PerCaseBarFigure(const SweepFigureRequest& request,
+                        const BarValues& values) {
   const SweepPlan& plan = *request.plan;
-  const bool non_negative = IsNonNegativeMetric(metric);
   Figure figure;
-  figure.title = MetricDisplayName(metric) +
-                 " per case (mean ± 95% CI of the "
-                 "mean, " +
-                 SeedCount(plan) + " each)";
+  figure.title = values.quantity + " per case (" + values.what + ")";
   PerCaseSize(plan, StyleOfRequest(request), &figure);
   Axes& axes = figure.AddAxes();
   axes.x_label = "case";
-  axes.y_label = MetricAxisTitle(metric);
+  axes.y_label = values.y_label;
   for (const SweepCase& c : plan.cases) axes.x_categories.push_back(c.name);
 
-  const bool reported = DrawsReported(plan, metric);
+  const bool reported = !values.reported_metric.empty();
   BarSeries bars;
-  bars.label = "mean ± 95% CI of the mean";
+  bars.label = values.legend;
   // Narrower bars leave room for the reported marker beside each.
   if (reported) bars.slot_width = 0.55;
   double lo = INFINITY, hi = -INFINITY;
-  for (const CaseSummary& entry :
-       MetricAndTime(plan, *request.records, metric)) {
-    const Interval95 value = ClippedInterval(entry.stats[0], non_negative);
+  for (const CaseBar& bar : values.bars) {
+    const Interval95& value = bar.value;
     const bool interval = std::isfinite(value.low + value.high);
-    bars.x.push_back(static_cast<double>(entry.case_index));
+    bars.x.push_back(static_cast<double>(bar.case_index));
     bars.height.push_back(value.mean);
     bars.error.push_back(interval ? value.high - value.mean : NAN);
     bars.error_low.push_back(interval ? value.mean - value.low : NAN);
@@ -356,20 +427,22 @@ Figure PerCaseMetricFigure(const SweepFigureRequest& request,
   }
   axes.bars.push_back(std::move(bars));
   if (reported) {
-    ScatterSeries values;
-    values.color = kSeriesColors[1];
-    values.label = "reported (one run)";
-    values.shape = MarkerShape::kSquare;
+    ScatterSeries reported_values;
+    reported_values.color = kSeriesColors[1];
+    reported_values.label = "reported (one run)";
+    reported_values.shape = MarkerShape::kSquare;
     for (std::size_t c = 0; c < plan.cases.size(); ++c) {
       if (!std::isfinite(plan.cases[c].reported)) continue;
-      values.x.push_back(static_cast<double>(c) + 0.32);
-      values.y.push_back(plan.cases[c].reported);
+      reported_values.x.push_back(static_cast<double>(c) + 0.32);
+      reported_values.y.push_back(plan.cases[c].reported);
       lo = std::min(lo, plan.cases[c].reported);
       hi = std::max(hi, plan.cases[c].reported);
     }
-    axes.scatters.push_back(std::move(values));
+    axes.scatters.push_back(std::move(reported_values));
   }
-  SetMetricLimits(lo, hi, non_negative, true, 0.0, &figure.axes);
+  AddZeroLine(values, &figure.axes);
+  SetMetricLimits(lo, hi, values.non_negative, true,
+                  values.zero_line.empty() ? 0.0 : 0.15, &figure.axes);
   return figure;
 }
 
@@ -515,8 +588,20 @@ SweepGrouping ChooseSweepGrouping(const SweepPlan& plan) {
 Figure MetricByCaseFigure(const SweepFigureRequest& request,
                           const std::string& metric) {
   const SweepGrouping grouping = ChooseSweepGrouping(*request.plan);
-  return grouping.grouped() ? GroupedMetricFigure(request, metric, grouping)
-                            : PerCaseMetricFigure(request, metric);
+  const BarValues values = MeanValues(request, metric);
+  return grouping.grouped() ? GroupedBarFigure(request, values, grouping)
+                            : PerCaseBarFigure(request, values);
+}
+
+std::optional<Figure> DifferenceFromBaselineFigure(
+    const SweepFigureRequest& request, const std::string& metric) {
+  if (request.plan->BaselineIndex() >= request.plan->cases.size()) {
+    return std::nullopt;
+  }
+  const SweepGrouping grouping = ChooseSweepGrouping(*request.plan);
+  const BarValues values = PairedValues(request, metric);
+  return grouping.grouped() ? GroupedBarFigure(request, values, grouping)
+                            : PerCaseBarFigure(request, values);
 }
 
 bool HasSweepSolveTimes(const SweepFigureRequest& request) {
@@ -549,9 +634,15 @@ std::optional<Figure> ErrorVsTimeFigure(const SweepFigureRequest& request,
 
   const ResolvedFigureStyle style = StyleOfRequest(request);
   const double font = style.font_size_pt.value_or(kBodyFontPt);
+  const std::vector<CaseSummary> summary =
+      MetricAndTime(plan, *request.records, metric);
+  // Times measured side by side slow each other: the title says which
+  // these are (RunRecord::timing_jobs).
+  const std::string load = TimingLoad(summary);
   Figure figure;
   figure.title = MetricDisplayName(metric) + " against controller time (" +
-                 SeedCount(plan) + " per case)";
+                 SeedCount(plan) + " per case" +
+                 (load.empty() ? "" : "; times measured " + load) + ")";
   Axes& axes = figure.AddAxes();
   // A narrow figure has no width to spare beside its axes for the legend.
   const bool narrow = style.width_pt && *style.width_pt < 360.0;
@@ -567,8 +658,7 @@ std::optional<Figure> ErrorVsTimeFigure(const SweepFigureRequest& request,
   // shapes apart.
   std::map<std::pair<std::size_t, std::size_t>, ScatterSeries> markers;
   double lo = INFINITY, hi = -INFINITY;
-  for (const CaseSummary& entry :
-       MetricAndTime(plan, *request.records, metric)) {
+  for (const CaseSummary& entry : summary) {
     const std::size_t c = entry.case_index;
     const Interval95 value = ClippedInterval(entry.stats[0], non_negative);
     const SampleStats& time = entry.stats[1];
@@ -711,6 +801,11 @@ SweepFigureSet BuildSweepFigures(const SweepFigureRequest& request) {
                           ": the reported values are " + plan.reported_metric +
                           ", not " + metric + ", so they are not drawn");
     }
+    if (std::optional<Figure> figure =
+            DifferenceFromBaselineFigure(request, metric)) {
+      set.figures.push_back(
+          {"difference_from_baseline-" + metric, std::move(*figure)});
+    }
     if (std::optional<Figure> figure = ErrorVsTimeFigure(request, metric)) {
       set.figures.push_back({"error_vs_time-" + metric, std::move(*figure)});
     }
@@ -772,6 +867,7 @@ SweepFiguresReport WriteSweepFigures(const SweepFigureRequest& request,
     const bool figure_file =
         extension == ".png" || extension == ".svg" || extension == ".pdf";
     const bool metric_figure = file.rfind("metric_by_case", 0) == 0 ||
+                               file.rfind("difference_from_baseline", 0) == 0 ||
                                file.rfind("error_vs_time", 0) == 0;
     if (figure_file && metric_figure && drawn.count(file) == 0) {
       stale.push_back(entry.path());

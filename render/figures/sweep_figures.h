@@ -55,6 +55,14 @@ std::string MetricAxisTitle(const std::string& metric);
 Figure MetricByCaseFigure(const SweepFigureRequest& request,
                           const std::string& metric);
 
+// With a baseline case (the plan's `baseline`), each other case's mean
+// difference from it in the metric on the seeds both ran, with its paired-t
+// 95% interval, as bars grouped as MetricByCaseFigure's, and a dashed line at
+// zero for the baseline (whose own slot is empty); nullopt without a
+// baseline.
+std::optional<Figure> DifferenceFromBaselineFigure(
+    const SweepFigureRequest& request, const std::string& metric);
+
 // Whether any case has a measured mean controller time per step.
 bool HasSweepSolveTimes(const SweepFigureRequest& request);
 // The metric's mean (y) against the mean controller time per step (x), one
@@ -62,7 +70,8 @@ bool HasSweepSolveTimes(const SweepFigureRequest& request);
 // error bars, each labelled (by its x axis's value when grouped, coloured
 // by series and shaped by facet, else by its name) beside its marker,
 // inside the frame and clear of the markers, whiskers and other labels;
-// nullopt when no case has a measured time.
+// nullopt when no case has a measured time. The title says how many runs
+// measured their times at once.
 std::optional<Figure> ErrorVsTimeFigure(const SweepFigureRequest& request,
                                         const std::string& metric);
 

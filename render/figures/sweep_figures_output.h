@@ -7,9 +7,14 @@
 //                          range), and the reported values when they are
 //                          values of that metric; a grid's cases grouped by
 //                          its axes: x, series (colours) and facets (panels)
+//   difference_from_baseline-METRIC
+//                          with a baseline case, each other case's mean
+//                          difference from it on their common seeds with its
+//                          paired 95% interval, grouped as above
 //   error_vs_time-METRIC   the metric's mean against the mean controller
 //                          time per step, one labelled marker per case (only
-//                          when the sweep measured time)
+//                          when the sweep measured time; the title says how
+//                          many runs measured at once)
 //   trajectories           one small trajectory panel per case, all at one
 //                          seed
 //

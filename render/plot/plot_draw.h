@@ -42,9 +42,10 @@ bool RectsOverlap(const Rect& a, const Rect& b);
 
 // The legend box, if any series has a label and the axes wants one.
 // `outside_right_x_pt` is where an outside legend starts. When the legend
-// is to go in the best corner, every corner would cover data and
-// `may_go_outside`, it returns false and draws nothing: the layout then
-// puts it outside. Otherwise it draws and returns true.
+// is to go in the best corner and does not fit inside the box, or every
+// corner would cover data and `may_go_outside`, it returns false and draws
+// nothing: the layout then puts it outside (below the axes in a figure of
+// several columns). Otherwise it draws and returns true.
 // A legend below the axes goes at `below`'s top, centred under the axes
 // box but inside `below`'s width (the axes' cell).
 bool DrawLegend(const Axes& axes, const AxesFrame& frame,

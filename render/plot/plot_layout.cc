@@ -310,6 +310,12 @@ struct Plan {
   TickLabels y_ticks, colorbar_ticks;
 };
 
+// The distance between the lines of a wrapped axis title: a little more
+// than a line's height, so that neighbouring lines never touch.
+double WrappedLineStep(double size, const TextMetrics& metrics) {
+  return 1.1 * (metrics.AscentPx(size) + metrics.DescentPx(size));
+}
+
 void AddText(std::vector<SceneItem>* items, Point at, std::string text,
              double size, TextAnchor anchor, double rotation = 0.0) {
   if (text.empty()) return;
@@ -412,13 +418,23 @@ bool DrawAxes(const Axes& a, const Plan& plan, const Rect& box, const Sizes& s,
   spine.stroke = Stroke{kFrameColor, 0.8, {}};
   spine.space = Space::kScreen;
   items->push_back(spine);
+  // Upright categories were sized for the cell's width; the box may have
+  // come out narrower (wide margins, a legend beside it), and smaller text
+  // still fits the height kept for it.
+  double category_size = plan.category_size;
+  if (plan.rotate_categories && !a.x_categories.empty()) {
+    const double slot = std::fabs(t.ToPage(1, 0).x - t.ToPage(0, 0).x);
+    const double line =
+        metrics.AscentPx(category_size) + metrics.DescentPx(category_size);
+    if (line * 1.1 > slot) category_size *= slot / (line * 1.1);
+  }
   for (std::size_t i = 0; i < x_ticks.values.size(); ++i) {
     const double x = t.ToPage(x_ticks.values[i], 0).x;
     AddLine(items, {x, bottom}, {x, bottom + s.tick_length}, kFrameColor, 0.8);
     if (!plan.x_tick_labels) continue;
     const Point at{x, bottom + s.tick_length + s.gap * 0.4};
     if (plan.rotate_categories) {
-      AddText(items, at, x_ticks.texts[i], plan.category_size,
+      AddText(items, at, x_ticks.texts[i], category_size,
               TextAnchor::kCenterRight, 90.0);
     } else if (i < plan.category_lines.size()) {
       const double line = metrics.AscentPx(s.tick) + metrics.DescentPx(s.tick);
@@ -440,13 +456,19 @@ bool DrawAxes(const Axes& a, const Plan& plan, const Rect& box, const Sizes& s,
   // inside the margins; each is fitted to its side of the box.
   double size = s.label;
   if (plan.x_label && plan.x_label_lines.size() > 1) {
-    const double line = metrics.AscentPx(plan.x_label_size) +
-                        metrics.DescentPx(plan.x_label_size);
+    const double line = WrappedLineStep(plan.x_label_size, metrics);
     const std::size_t n = plan.x_label_lines.size();
     for (std::size_t k = 0; k < n; ++k) {
+      // Centred under the box but inside the cell: the lines were wrapped
+      // to the cell's width before the box was known.
+      const double half =
+          metrics.WidthPx(plan.x_label_lines[k], plan.x_label_size) / 2;
+      const double x = std::max(
+          std::min(box.x + box.width / 2, plan.cell.x + plan.cell.width - half),
+          plan.cell.x + half);
       AddText(items,
-              {box.x + box.width / 2, bottom + plan.bottom - plan.legend_below -
-                                          s.gap * 0.3 - (n - 1 - k) * line},
+              {x, bottom + plan.bottom - plan.legend_below - s.gap * 0.3 -
+                      (n - 1 - k) * line},
               plan.x_label_lines[k], plan.x_label_size,
               TextAnchor::kBottomCenter);
     }
@@ -459,8 +481,7 @@ bool DrawAxes(const Axes& a, const Plan& plan, const Rect& box, const Sizes& s,
   }
   size = s.label;
   if (plan.y_label_lines.size() > 1) {
-    const double line = metrics.AscentPx(plan.y_label_size) +
-                        metrics.DescentPx(plan.y_label_size);
+    const double line = WrappedLineStep(plan.y_label_size, metrics);
     for (std::size_t k = 0; k < plan.y_label_lines.size(); ++k) {
       AddText(items, {box.x - plan.left + k * line, box.y + box.height / 2},
               plan.y_label_lines[k], plan.y_label_size, TextAnchor::kTopCenter,
@@ -497,7 +518,7 @@ bool DrawAxes(const Axes& a, const Plan& plan, const Rect& box, const Sizes& s,
 
 // What one layout pass learnt that a second pass can use.
 struct PassReport {
-  std::vector<bool> legend_blocked;  // per axes: no free corner
+  std::vector<bool> legend_blocked;  // per axes: no corner fits or is free
   // With every axes equal-aspect: page space no box could use.
   double slack_width_pt = 0.0;
   double slack_height_pt = 0.0;
@@ -585,8 +606,12 @@ Plan PlanVertically(const Figure& figure, std::size_t i, const Grid& g,
   for (const std::string& c : a.x_categories) {
     category_width = std::max(category_width, metrics.WidthPx(c, s.tick));
   }
+  // An outside legend takes its width from the box the categories share.
   const double slot =
-      a.x_categories.empty() ? 0.0 : g.cell_w * 0.8 / a.x_categories.size();
+      a.x_categories.empty()
+          ? 0.0
+          : (g.cell_w - OutsideLegendWidth(a, figure.font_size_pt, metrics)) *
+                0.8 / a.x_categories.size();
   p.rotate_categories = category_width > 0.9 * slot && slot > 0;
   p.category_length = std::max(slot / 0.8, category_width);
   p.category_size = s.tick;
@@ -632,8 +657,7 @@ Plan PlanVertically(const Figure& figure, std::size_t i, const Grid& g,
     p.x_label_lines =
         FitLines(a.x_label, &p.x_label_size, 0.8 * g.cell_w, metrics);
     x_label_extra =
-        (p.x_label_lines.size() - 1) *
-        (metrics.AscentPx(p.x_label_size) + metrics.DescentPx(p.x_label_size));
+        (p.x_label_lines.size() - 1) * WrappedLineStep(p.x_label_size, metrics);
   }
   p.legend_below = BelowLegendHeight(a, figure.font_size_pt, metrics);
   p.bottom = s.tick_length +
@@ -655,9 +679,8 @@ void PlanHorizontally(const Axes& a, double font_size_pt,
   double y_label_extra = 0.0;
   if (!a.y_label.empty()) {
     p->y_label_lines = FitLines(a.y_label, &p->y_label_size, box_h, metrics);
-    y_label_extra =
-        (p->y_label_lines.size() - 1) * (metrics.AscentPx(p->y_label_size) +
-                                         metrics.DescentPx(p->y_label_size));
+    y_label_extra = (p->y_label_lines.size() - 1) *
+                    WrappedLineStep(p->y_label_size, metrics);
   }
   p->left =
       s.tick_length + s.gap * 0.5 + p->y_ticks.max_width + s.gap * 0.5 +
@@ -778,12 +801,20 @@ Scene BuildFigureScene(const Figure& figure) {
       report.slack_height_pt < kSlackPt) {
     return scene;
   }
-  // A second pass: legends with no free corner go outside the axes, and a
-  // page of equal-aspect panels loses the space none of them can use.
+  // A second pass: legends with no free corner, or too big for one, go
+  // outside the axes, and a page of equal-aspect panels loses the space
+  // none of them can use.
   Figure adjusted = figure;
   for (std::size_t i = 0; i < adjusted.axes.size(); ++i) {
-    if (report.legend_blocked[i]) {
-      adjusted.axes[i].legend = LegendPlace::kOutsideRight;
+    if (!report.legend_blocked[i]) continue;
+    // Beside the axes where no neighbour is and it leaves the axes most of
+    // the width; else below them.
+    Axes& axes = adjusted.axes[i];
+    axes.legend = LegendPlace::kOutsideRight;
+    const double beside =
+        OutsideLegendWidth(axes, figure.font_size_pt, metrics);
+    if (figure.columns > 1 || beside > 0.3 * figure.width_pt) {
+      axes.legend = LegendPlace::kBelow;
     }
   }
   if (blocked) scene = LayoutPass(adjusted, metrics, &report);

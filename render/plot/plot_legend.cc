@@ -202,6 +202,12 @@ bool DrawLegend(const Axes& axes, const AxesFrame& frame,
     x = std::max(std::min(x, below.x + below.width - size.width_pt), below.x);
     r = {x, below.y, size.width_pt, size.height_pt};
   } else if (axes.legend == LegendPlace::kBest) {
+    // A legend wider or taller than the box cannot be in a corner: it would
+    // cover the neighbouring panel or leave the page.
+    if (size.width_pt > box.width - 2 * inset ||
+        size.height_pt > box.height - 2 * inset) {
+      return false;
+    }
     int fewest = std::numeric_limits<int>::max();
     for (LegendPlace place :
          {LegendPlace::kUpperRight, LegendPlace::kUpperLeft,

@@ -73,6 +73,11 @@ std::string FigureCaption(const std::string& name, std::uint64_t seed) {
     return "Each case's mean over its seeds, with the 95% confidence "
            "interval of the mean as error bars.";
   }
+  if (is("difference_from_baseline")) {
+    return "Each case's mean difference from the baseline on the seeds both "
+           "ran, with its paired 95% confidence interval; the baseline is the "
+           "dashed line at zero.";
+  }
   if (is("error_vs_time")) {
     return "Each case's mean against its mean controller time per step.";
   }

@@ -453,7 +453,7 @@ std::string PairedTableCaption(const SweepPlan& plan) {
          "p-value.";
 }
 
-std::string TimingNote(const std::vector<CaseSummary>& summary) {
+std::string TimingLoad(const std::vector<CaseSummary>& summary) {
   int least = 0, most = 0;
   for (const CaseSummary& entry : summary) {
     if (entry.timing_jobs_max == 0) continue;
@@ -461,15 +461,22 @@ std::string TimingNote(const std::vector<CaseSummary>& summary) {
                        : std::min(least, entry.timing_jobs_min);
     most = std::max(most, entry.timing_jobs_max);
   }
-  if (most == 0) return "Solve times: measured under an unknown load.";
-  if (most == 1) {
+  if (most == 0) return "";
+  if (most == 1) return "one run at a time";
+  return (least == most
+              ? std::to_string(most)
+              : std::to_string(least) + " to " + std::to_string(most)) +
+         " runs at once";
+}
+
+std::string TimingNote(const std::vector<CaseSummary>& summary) {
+  const std::string load = TimingLoad(summary);
+  if (load.empty()) return "Solve times: measured under an unknown load.";
+  if (load == "one run at a time") {
     return "Solve times: measured one run at a time (--timing-jobs 1).";
   }
-  const std::string jobs =
-      least == most ? std::to_string(most)
-                    : std::to_string(least) + " to " + std::to_string(most);
-  return "Solve times: measured with " + jobs +
-         " runs at once, which can slow each other's clocks; "
+  return "Solve times: measured with " + load +
+         ", which can slow each other's clocks; "
          "--timing-jobs 1 measures one run at a time.";
 }
 

@@ -72,6 +72,9 @@ TextTable PairedTable(const SweepPlan& plan,
 std::string SummaryTableCaption();
 std::string PairedTableCaption(const SweepPlan& plan);
 std::string TimingNote(const std::vector<CaseSummary>& summary);
+// How many runs measured their times at once: "one run at a time", "2 runs
+// at once", "1 to 2 runs at once", or "" when the records do not say.
+std::string TimingLoad(const std::vector<CaseSummary>& summary);
 
 // summary.tex: a booktabs tabular, ready to \input: case, the columns,
 // runs, then per metric "mean \pm half-width" to one precision per column

@@ -127,8 +127,12 @@ expect_stderr '--seeds: expected N (seeds 1 ... N) or FIRST-LAST'
 
 # A timed sweep draws the error against controller time too; --no-figures
 # draws nothing.
-expect_exit 0 "timed sweep" -- "$SAFETRACK" sweep "$work/kill.toml" --seeds 2 --out "$work/timed" -q
+expect_exit 0 "timed sweep" -- "$SAFETRACK" sweep "$work/kill.toml" --seeds 2 --timing-jobs 1 --out "$work/timed" -q
 expect_figures "$work/timed" metric_by_case-position_error_mean error_vs_time-position_error_mean trajectories
+# The timing figure says how its times were measured.
+pdftotext "$work/timed/figures/error_vs_time-position_error_mean.pdf" - | tr '\n' ' ' |
+  grep -qF "times measured one run at a time" ||
+  fail "the timing figure does not say how it was measured: $(pdftotext "$work/timed/figures/error_vs_time-position_error_mean.pdf" - | head -3)"
 # --figure-metric is repeatable: a file per metric, named by it.
 expect_exit 0 "two figure metrics" -- "$SAFETRACK" sweep "$work/kill.toml" --seeds 2 --out "$work/timed" -q \
   --figure-metric position_error_mean --figure-metric collisions
@@ -207,6 +211,7 @@ name = "keep"
 seeds = 2
 set = ["time.duration=10"]
 metrics = ["position_error_mean", "collisions"]
+baseline = "p"
 [[case]]
 name = "p"
 set = ["controller.kind=p"]
@@ -235,9 +240,12 @@ grep -qF '| collisions = 0 |' "$work/keep/report.md" || fail "no collision-free 
 grep -qF '[runs/cec\_tight-2](runs/cec_tight-2/)' "$work/keep/report.md" || fail "no link to a kept run: $(grep -F runs/ "$work/keep/report.md" | head -3)"
 grep -qF 'href="runs/p-1/"' "$work/keep/report.html" || fail "report.html does not link the kept runs"
 grep -qF 'data:image/png;base64,' "$work/keep/report.html" || fail "report.html has no figures"
-for name in metric_by_case-position_error_mean trajectories; do
+# With a baseline, the paired differences from it are a figure too.
+for name in metric_by_case-position_error_mean difference_from_baseline-position_error_mean trajectories; do
   [ -s "$work/keep/figures/$name.png" ] || fail "the sweep page drew no $name"
+  grep -qF "figures/$name.png" "$work/keep/report.md" || fail "report.md does not show $name"
 done
+grep -qF "dashed line at zero" "$work/keep/report.md" || fail "no caption for the differences from the baseline"
 expect_exit 0 "report a sweep elsewhere" -- "$SAFETRACK" report "$work/keep" --out "$work/keep-page" --no-figures -q
 grep -qF '(../keep/runs/p-1/)' "$work/keep-page/report.md" || fail "links are not relative to the page: $(grep -F runs/ "$work/keep-page/report.md" | head -2)"
 [ -e "$work/keep-page/figures" ] && fail "--no-figures drew figures"

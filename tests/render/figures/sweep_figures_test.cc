@@ -1,10 +1,11 @@
 // The sweep figures: their data from hand-made records (bars are the
 // summary's means, error bars its confidence intervals clipped to the
-// metric's range, reported values only for their own metric, no timing
-// figure without timing), grids grouped by their axes (chosen and
-// overridden), labels measured on the laid-out scene (never cut, never
-// overlapping, inside the figure), the trajectory grid from short real runs,
-// and the files written: one per metric, styled to the stated sizes.
+// metric's range, reported values only for their own metric, differences
+// from a baseline paired on the seeds against closed forms, no timing
+// figure without timing, the timing load in its title), grids grouped by their
+// axes (chosen and overridden), labels measured on the laid-out scene (never
+// cut, never overlapping, inside the figure), the trajectory grid from short
+// real runs, and the files written: one per metric, styled to the stated sizes.
 #include "render/figures/sweep_figures.h"
 
 #include <gtest/gtest.h>
@@ -197,6 +198,94 @@ TEST(SweepFiguresTest, NoTimingFigureWithoutTiming) {
     noted = noted || note.find("error_vs_time") != std::string::npos;
   }
   EXPECT_TRUE(noted);
+}
+
+// The hand sweep with baseline "a" and case b's seed 2 raised by 0.3: b - a
+// is 1, 1.3, 1 (mean 1.1, standard deviation sqrt(0.03), so the paired
+// half-width is t(0.975, 2) sqrt(0.03) / sqrt(3) = 0.1 t(0.975, 2)), and
+// c - a is 2 on every seed.
+HandSweep PairedHandSweep() {
+  HandSweep sweep = MakeHandSweep(true);
+  sweep.plan.baseline = "a";
+  for (RunRecord& record : sweep.records) {
+    if (record.case_name == "b" && record.seed == 2) {
+      record.metrics.position_error_mean += 0.3;
+    }
+  }
+  return sweep;
+}
+
+TEST(SweepFiguresTest, DifferencesFromTheBaselineArePairedOnTheSeeds) {
+  const HandSweep sweep = PairedHandSweep();
+  const std::optional<Figure> figure =
+      DifferenceFromBaselineFigure(RequestOf(sweep), "position_error_mean");
+  ASSERT_TRUE(figure.has_value());
+  ASSERT_EQ(figure->axes.size(), 1u);
+  const Axes& axes = figure->axes[0];
+  EXPECT_EQ(axes.x_categories, (std::vector<std::string>{"a", "b", "c"}));
+  EXPECT_EQ(axes.y_label, "difference in mean position error (m)");
+  EXPECT_NE(figure->title.find("from a"), std::string::npos) << figure->title;
+  ASSERT_EQ(axes.bars.size(), 1u);
+  const BarSeries& bars = axes.bars[0];
+  // The baseline has no bar of its own: its slot is the line at zero.
+  EXPECT_EQ(bars.x, (std::vector<double>{1.0, 2.0}));
+  const double half = 0.1 * 4.302652729749464;
+  EXPECT_NEAR(bars.height[0], 1.1, 1e-12);
+  EXPECT_NEAR(bars.error[0], half, 1e-9);
+  EXPECT_NEAR(bars.error_low[0], half, 1e-9);  // a difference is not clipped
+  EXPECT_NEAR(bars.height[1], 2.0, 1e-12);
+  EXPECT_NEAR(bars.error[1], 0.0, 1e-12);
+  ASSERT_EQ(axes.reference_lines.size(), 1u);
+  EXPECT_EQ(axes.reference_lines[0].value, 0.0);
+  EXPECT_FALSE(axes.reference_lines[0].vertical);
+  EXPECT_EQ(axes.reference_lines[0].label, "the baseline");
+  // A difference can be negative: a -> c reversed puts the bars below zero.
+  HandSweep reversed = sweep;
+  reversed.plan.baseline = "c";
+  const Figure below =
+      *DifferenceFromBaselineFigure(RequestOf(reversed), "position_error_mean");
+  EXPECT_NEAR(below.axes[0].bars[0].height[0], -2.0, 1e-12);
+  EXPECT_LT(*below.axes[0].y_min, -2.0);
+  EXPECT_GE(*below.axes[0].y_max, 0.0);
+}
+
+TEST(SweepFiguresTest, ADifferenceFigurePerMetricOnlyWithABaseline) {
+  EXPECT_FALSE(DifferenceFromBaselineFigure(RequestOf(MakeHandSweep(true)),
+                                            "position_error_mean")
+                   .has_value());
+  const HandSweep sweep = PairedHandSweep();
+  SweepFigureRequest request = RequestOf(sweep);
+  request.metrics = {"all"};
+  request.metrics = SweepFigureMetrics(sweep.plan, request.metrics);
+  EXPECT_EQ(Names(BuildSweepFigures(request)),
+            (std::vector<std::string>{
+                "metric_by_case-position_error_mean",
+                "difference_from_baseline-position_error_mean",
+                "error_vs_time-position_error_mean",
+                "metric_by_case-starter_error_wrapped",
+                "difference_from_baseline-starter_error_wrapped",
+                "error_vs_time-starter_error_wrapped"}));
+}
+
+TEST(SweepFiguresTest, TheTimingTitleSaysHowManyRunsMeasuredAtOnce) {
+  HandSweep sweep = MakeHandSweep(true);
+  for (RunRecord& record : sweep.records) record.timing_jobs = 2;
+  EXPECT_NE(ErrorVsTimeFigure(RequestOf(sweep), "position_error_mean")
+                ->title.find("times measured 2 runs at once"),
+            std::string::npos);
+  for (RunRecord& record : sweep.records) record.timing_jobs = 1;
+  EXPECT_NE(ErrorVsTimeFigure(RequestOf(sweep), "position_error_mean")
+                ->title.find("times measured one run at a time"),
+            std::string::npos);
+  sweep.records[0].timing_jobs = 2;
+  EXPECT_NE(ErrorVsTimeFigure(RequestOf(sweep), "position_error_mean")
+                ->title.find("times measured 1 to 2 runs at once"),
+            std::string::npos);
+  // Records that do not say (older folders): nothing claimed.
+  for (RunRecord& record : sweep.records) record.timing_jobs = 0;
+  EXPECT_EQ(ErrorVsTimeFigure(RequestOf(sweep), "position_error_mean")
+                ->title.find("measured"),
+            std::string::npos);
 }
 
 // Short P runs of the default scenario, one per case, from two starts.
@@ -428,6 +517,28 @@ TEST(SweepFiguresTest, GridBarsByXSeriesAndFacetsOnOneRange) {
   EXPECT_EQ(figure.axes[0].y_min, 0.0);
 }
 
+TEST(SweepFiguresTest, GridDifferencesLeaveTheBaselinesSlotEmpty) {
+  HandSweep sweep = GridSweep(kLongGrid);
+  // horizon 10 (x = 1), medium margin (series 1), R 0.3 (panel 1).
+  const std::size_t baseline = 9 * 1 + 3 * 1 + 1;
+  sweep.plan.baseline = sweep.plan.cases[baseline].name;
+  const Figure figure =
+      *DifferenceFromBaselineFigure(RequestOf(sweep), "position_error_mean");
+  ASSERT_EQ(figure.axes.size(), 3u);
+  for (std::size_t p = 0; p < 3; ++p) {
+    for (std::size_t s = 0; s < 3; ++s) {
+      const BarSeries& bars = figure.axes[p].bars[s];
+      EXPECT_EQ(bars.x.size(), p == 1 && s == 1 ? 2u : 3u);
+      for (std::size_t i = 0; i < bars.x.size(); ++i) {
+        // Case c minus the baseline on every seed: 0.1 (c - baseline).
+        const std::size_t h = static_cast<std::size_t>(bars.x[i]);
+        const double c = static_cast<double>(9 * h + 3 * s + p);
+        EXPECT_NEAR(bars.height[i], 0.1 * (c - baseline), 1e-9);
+      }
+    }
+  }
+}
+
 // Every text of a laid-out scene: its box as the renderers place it.
 std::vector<std::pair<std::string, Rect>> TextBoxes(const Scene& scene) {
   const TextMetrics metrics;
@@ -462,13 +573,16 @@ void ExpectLabelsClear(const Figure& figure, const std::string& what) {
 }
 
 TEST(SweepFiguresTest, LabelsOfALongNamedGridNeitherMeetNorLeaveTheFigure) {
-  const HandSweep grid = GridSweep(kLongGrid);
+  HandSweep grid = GridSweep(kLongGrid);
+  // Their differences from a case too.
+  grid.plan.baseline = grid.plan.cases[13].name;
   // The grid as it is grouped, and the same 27 long names a bar each.
   HandSweep flat = grid;
   flat.plan.column_names.clear();
   for (SweepCase& c : flat.plan.cases) c.columns.clear();
   ASSERT_FALSE(ChooseSweepGrouping(flat.plan).grouped());
-  for (const HandSweep* sweep : {&grid, static_cast<const HandSweep*>(&flat)}) {
+  for (const HandSweep* sweep : {static_cast<const HandSweep*>(&grid),
+                                 static_cast<const HandSweep*>(&flat)}) {
     for (const FigureStylePreset preset :
          {FigureStylePreset::kScreen, FigureStylePreset::kColumn,
           FigureStylePreset::kPage}) {
@@ -478,7 +592,8 @@ TEST(SweepFiguresTest, LabelsOfALongNamedGridNeitherMeetNorLeaveTheFigure) {
           std::string(sweep == &grid ? "grouped " : "per case ") +
           std::string(NameOf(kFigureStylePresetNames, preset));
       for (const SweepFigure& figure : BuildSweepFigures(request).figures) {
-        if (figure.name.rfind("metric_by_case", 0) == 0) {
+        if (figure.name.rfind("metric_by_case", 0) == 0 ||
+            figure.name.rfind("difference_from_baseline", 0) == 0) {
           ExpectLabelsClear(figure.figure, what + " " + figure.name);
         }
       }

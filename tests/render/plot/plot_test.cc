@@ -3,8 +3,13 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <optional>
 #include <stdexcept>
+#include <string>
+#include <variant>
+#include <vector>
 
+#include "render/plot/plot_draw.h"
 #include "render/text/text_metrics.h"
 
 namespace safetrack {
@@ -212,6 +217,100 @@ TEST(BuildFigureSceneTest, LabelsNeverOverlapAndStayOnThePage) {
   }
   axes.bars.push_back(series);
   ExpectNoOverlappingText(BuildFigureScene(bars));
+}
+
+// The frame boxes of a scene's axes: their closed 4-point spines.
+std::vector<Rect> FrameBoxes(const Scene& scene) {
+  std::vector<Rect> frames;
+  for (const SceneItem& item : scene.items) {
+    const auto* path = std::get_if<PathItem>(&item);
+    if (path && path->closed && !path->fill && path->points.size() == 4 &&
+        path->stroke && path->stroke->width_px == 0.8) {
+      frames.push_back({path->points[0].x, path->points[0].y,
+                        path->points[1].x - path->points[0].x,
+                        path->points[2].y - path->points[0].y});
+    }
+  }
+  return frames;
+}
+
+// The box of the text item that says `text`.
+std::optional<Rect> TextBoxOf(const Scene& scene, const std::string& text) {
+  const TextMetrics metrics;
+  for (const SceneItem& item : scene.items) {
+    const auto* t = std::get_if<TextItem>(&item);
+    if (t && t->text == text) return TextBox(*t, metrics);
+  }
+  return std::nullopt;
+}
+
+TEST(BuildFigureSceneTest, ALegendTooBigForAnyCornerGoesBelowTheAxes) {
+  const std::string wide =
+      "a legend entry far wider than a third of the page can hold";
+  // Three panels in a row: the first one's legend would cover its
+  // neighbour. One narrow panel filled with data: beside it would leave the
+  // axes a sliver.
+  Figure row;
+  row.columns = 3;
+  for (int p = 0; p < 3; ++p) {
+    Axes& axes = row.AddAxes();
+    axes.lines.push_back(
+        {{0, 1, 2}, {0, 1, 2}, kSeriesColors[0], p == 0 ? wide : ""});
+  }
+  Figure narrow;
+  narrow.width_pt = 252;
+  narrow.height_pt = 200;
+  Axes& axes = narrow.AddAxes();
+  std::vector<double> x, y;
+  for (int k = 0; k <= 40; ++k) {
+    x.push_back(k), y.push_back(k % 2);  // every corner crossed
+  }
+  axes.lines.push_back({x, y, kSeriesColors[0], "position error of the run"});
+  for (const Figure* figure : {&row, &narrow}) {
+    const Scene scene = BuildFigureScene(*figure);
+    ExpectNoOverlappingText(scene);
+    const std::vector<Rect> frames = FrameBoxes(scene);
+    ASSERT_EQ(frames.size(), figure->axes.size());
+    const std::optional<Rect> entry =
+        TextBoxOf(scene, figure->axes[0].lines[0].label);
+    ASSERT_TRUE(entry.has_value());
+    EXPECT_GE(entry->y, frames[0].y + frames[0].height);
+    // The first panel's box is as wide as the others: nothing beside it.
+    for (const Rect& frame : frames) {
+      EXPECT_NEAR(frame.width, frames.back().width, 1.0);
+    }
+    if (figure == &narrow) EXPECT_GT(frames[0].width, 0.6 * 252);
+  }
+}
+
+// Wrapped axis titles: their lines apart (not merely touching, as boxes of
+// exactly one line's height would), upright ones too.
+TEST(BuildFigureSceneTest, WrappedAxisTitlesKeepTheirLinesApart) {
+  Figure figure;
+  figure.width_pt = 160;
+  figure.height_pt = 120;
+  Axes& axes = figure.AddAxes();
+  axes.x_label = "difference in mean position error from the baseline (m)";
+  axes.y_label = "difference in mean position error (m)";
+  axes.lines.push_back({{0, 1}, {0, 1}, kSeriesColors[0], ""});
+  const Scene scene = BuildFigureScene(figure);
+  const TextMetrics metrics;
+  std::vector<std::pair<std::string, Rect>> titles;
+  for (const SceneItem& item : scene.items) {
+    const auto* text = std::get_if<TextItem>(&item);
+    if (text && text->text.find_first_of("abcdefghijklmnopqrstuvwxyz") !=
+                    std::string::npos) {
+      titles.push_back({text->text, TextBounds(*text, metrics)});
+    }
+  }
+  ASSERT_GE(titles.size(), 4u);  // both titles wrapped
+  for (std::size_t i = 0; i < titles.size(); ++i) {
+    for (std::size_t j = i + 1; j < titles.size(); ++j) {
+      EXPECT_FALSE(RectsOverlap(titles[i].second, titles[j].second))
+          << titles[i].first << " / " << titles[j].first;
+    }
+  }
+  ExpectNoOverlappingText(scene);
 }
 
 TEST(BuildFigureSceneTest, StackedPanelsShareTheirLeftEdge) {
