@@ -125,7 +125,7 @@ ReportDocument MakeSweepDocument(const SweepReportRequest& request,
   ReportDocument document;
   document.title = "Sweep " + plan.name;
   document.intro = Intro(request);
-  std::string caption = SummaryTableCaption();
+  std::string caption = SummaryTableCaption(plan.table_statistic);
   caption[0] = static_cast<char>(std::toupper(caption[0]));
   if (plan.measure_time) caption += " " + TimingNote(summary);
   document.tables.push_back(

@@ -669,7 +669,7 @@ ExpandedSweep ParseSweep(const std::string& text, const std::string& source,
   const TomlSection s(root, "", source);
   s.AllowOnly({"name", "scenario", "set", "seeds", "metrics", "reported_metric",
                "notes", "case", "grid", "max_runs", "columns", "baseline",
-               "figures"});
+               "figures", "table_statistic"});
   ExpandedSweep out;
   SweepPlan& plan = out.plan;
   plan.measure_time = options.measure_time;
@@ -685,6 +685,9 @@ ExpandedSweep ParseSweep(const std::string& text, const std::string& source,
   CheckSweepSize(s, file_cases.size(), axes, plan.seeds.size(), base.steps());
   ExpandCases(s, file_cases, axes, &out);
   plan.figures = ReadSweepFigureSettings(s, plan.column_names, plan.metrics);
+  if (s.Has("table_statistic")) {
+    plan.table_statistic = s.Choice("table_statistic", kTableStatisticNames);
+  }
   if (s.Has("baseline")) {
     plan.baseline = s.String("baseline");
     if (plan.BaselineIndex() == plan.cases.size()) {
@@ -903,6 +906,10 @@ std::string FormatPlanJson(const SweepPlan& plan, int shard_index,
   if (!plan.figures.empty()) {
     json["figures"] = Json::parse(FormatSweepFigureSettingsJson(plan.figures));
   }
+  if (plan.table_statistic != TableStatistic::kMean) {
+    json["table_statistic"] =
+        std::string(NameOf(kTableStatisticNames, plan.table_statistic));
+  }
   json["shard"] = {{"index", shard_index}, {"count", shard_count}};
   return json.dump(2) + "\n";
 }
@@ -959,6 +966,18 @@ PlanFile ParsePlanJson(const std::string& text, const std::string& source) {
     if (json.contains("figures")) {
       plan.figures = ParseSweepFigureSettingsJson(
           json.at("figures").dump(), plan.column_names, plan.metrics, source);
+    }
+    if (json.contains("table_statistic")) {
+      const Json& name = json.at("table_statistic");
+      const std::optional<TableStatistic> statistic =
+          name.is_string()
+              ? ValueOf(kTableStatisticNames, name.get<std::string>())
+              : std::nullopt;
+      if (!statistic) {
+        throw InputError(source +
+                         ": table_statistic: expected \"mean\" or \"median\"");
+      }
+      plan.table_statistic = *statistic;
     }
     for (auto [key, value] : {std::pair{"index", &out.shard_index},
                               std::pair{"count", &out.shard_count}}) {

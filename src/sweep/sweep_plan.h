@@ -16,6 +16,9 @@
 //                                       # (each case's resolved value)
 //   baseline = "p"                      # a case the others are compared
 //                                       # with on their common seeds
+//   table_statistic = "median"          # the tables' cells: "mean" (mean
+//                                       # ± 95% CI, default) or "median"
+//                                       # (median [Q1, Q3])
 //   [figures]                           # how the figures group and look
 //                                       # (src/sweep/sweep_figure_settings.h)
 //
@@ -53,10 +56,21 @@
 #include <string>
 #include <vector>
 
+#include "src/base/name_table.h"
 #include "src/scenario/scenario.h"
 #include "src/sweep/sweep_figure_settings.h"
 
 namespace safetrack {
+
+// What the summary tables (summary.md, summary.tex, a sweep's page) show per
+// metric: the mean ± the half-width of its 95% confidence interval, or the
+// median with its interquartile range (for skewed metrics and outliers).
+// summary.csv and summary.json hold both either way.
+enum class TableStatistic { kMean, kMedian };
+inline constexpr NameTable<TableStatistic, 2> kTableStatisticNames{{
+    {TableStatistic::kMean, "mean"},
+    {TableStatistic::kMedian, "median"},
+}};
 
 // How many runs (cases x seeds) a sweep may have unless its file's max_runs
 // allows more: about an hour of the default scenario on two cores and a
@@ -96,6 +110,9 @@ struct SweepPlan {
   // The file's [figures] table (src/sweep/sweep_figure_settings.h): in
   // plan.json when set, never in the hash.
   SweepFigureSettings figures;
+  // The file's `table_statistic`: in plan.json when not the mean, never in
+  // the hash (how a table is written is no reason to refuse records).
+  TableStatistic table_statistic = TableStatistic::kMean;
   // The baseline's index, or cases.size() without one.
   std::size_t BaselineIndex() const {
     for (std::size_t c = 0; c < cases.size(); ++c) {

@@ -57,22 +57,35 @@ Json JsonNumber(double value) {
   return std::isfinite(value) ? Json(value) : Json(nullptr);
 }
 
-// The decimals a column of "mean ± half-width" cells is written with, one
-// for the whole column: two significant digits of its smallest half-width
-// (where no cell has an interval: none for whole numbers, else four
-// significant digits of its smallest mean's magnitude).
-int ColumnDecimals(const std::vector<const SampleStats*>& cells) {
+// A summary table's cell of one metric: the mean and its 95% interval, or
+// the median and its quartiles, and the half-width of that interval.
+struct TableCell {
+  double centre = NAN, low = NAN, high = NAN, half = NAN;
+};
+TableCell CellOf(const SampleStats& s, TableStatistic statistic) {
+  if (statistic == TableStatistic::kMedian) {
+    return {s.median, s.q1, s.q3, (s.q3 - s.q1) / 2};
+  }
+  return {s.mean, s.ci95_low, s.ci95_high, s.ci95_high - s.mean};
+}
+
+// The decimals a column of "mean ± half-width" (or "median [Q1, Q3]")
+// cells is written with, one for the whole column: two significant digits
+// of its smallest half-width (where no cell has an interval: none for whole
+// numbers, else four significant digits of its smallest centre's
+// magnitude).
+int ColumnDecimals(const std::vector<TableCell>& cells) {
   double smallest_half = INFINITY, smallest_mean = INFINITY;
-  bool whole = true;  // every mean a whole number (counts)
-  for (const SampleStats* s : cells) {
-    if (!std::isfinite(s->mean)) continue;
-    whole = whole && s->mean == std::round(s->mean);
-    const double half = s->ci95_high - s->mean;
+  bool whole = true;  // every centre a whole number (counts)
+  for (const TableCell& cell : cells) {
+    if (!std::isfinite(cell.centre)) continue;
+    whole = whole && cell.centre == std::round(cell.centre);
+    const double half = cell.half;
     if (std::isfinite(half) && half > 0.0) {
       smallest_half = std::min(smallest_half, half);
     }
-    if (s->mean != 0.0) {
-      smallest_mean = std::min(smallest_mean, std::abs(s->mean));
+    if (cell.centre != 0.0) {
+      smallest_mean = std::min(smallest_mean, std::abs(cell.centre));
     }
   }
   int decimals = whole ? 0 : 4;
@@ -117,18 +130,39 @@ std::string TimingJobsText(const CaseSummary& entry) {
          std::to_string(entry.timing_jobs_max);
 }
 
-// "mean ± half-width" to the column's decimals; the mean alone without an
-// interval.
-std::string MeanWithInterval(const SampleStats& s, int decimals) {
-  if (!std::isfinite(s.mean)) return "n/a";
-  char text[96];
-  const double half = s.ci95_high - s.mean;
-  if (!std::isfinite(half) || half <= 0.0) {
-    std::snprintf(text, sizeof text, "%.*f", decimals, s.mean);
+// A metric's column of cells, one per case of the summary.
+std::vector<TableCell> ColumnCells(const std::vector<CaseSummary>& summary,
+                                   std::size_t metric,
+                                   TableStatistic statistic) {
+  std::vector<TableCell> cells;
+  for (const CaseSummary& entry : summary) {
+    cells.push_back(CellOf(entry.stats[metric], statistic));
+  }
+  return cells;
+}
+
+// "mean ± half-width" to the column's decimals, the mean alone without an
+// interval; a median's cell "median [Q1, Q3]", the median alone when the
+// quartiles coincide with it. `pm` and the brackets as the format spells
+// them.
+std::string CellText(const TableCell& cell, TableStatistic statistic,
+                     int decimals, const std::string& pm = " ± ",
+                     const std::string& open = " [",
+                     const std::string& close = "]") {
+  if (!std::isfinite(cell.centre)) return "n/a";
+  char text[160];
+  if (!std::isfinite(cell.half) || cell.half <= 0.0) {
+    std::snprintf(text, sizeof text, "%.*f", decimals, cell.centre);
     return text;
   }
-  std::snprintf(text, sizeof text, "%.*f ± %.*f", decimals, s.mean, decimals,
-                half);
+  if (statistic == TableStatistic::kMedian) {
+    std::snprintf(text, sizeof text, "%.*f%s%.*f, %.*f%s", decimals,
+                  cell.centre, open.c_str(), decimals, cell.low, decimals,
+                  cell.high, close.c_str());
+    return text;
+  }
+  std::snprintf(text, sizeof text, "%.*f%s%.*f", decimals, cell.centre,
+                pm.c_str(), decimals, cell.half);
   return text;
 }
 
@@ -373,11 +407,10 @@ TextTable SummaryTable(const SweepPlan& plan,
   for (const std::string& name : plan.column_names) column(name, false);
   table.text_columns = table.header.size();
   column("runs", true);
+  const TableStatistic statistic = plan.table_statistic;
   std::vector<int> decimals;
   for (std::size_t m = 0; m < plan.metrics.size(); ++m) {
-    std::vector<const SampleStats*> cells;
-    for (const CaseSummary& entry : summary) cells.push_back(&entry.stats[m]);
-    decimals.push_back(ColumnDecimals(cells));
+    decimals.push_back(ColumnDecimals(ColumnCells(summary, m, statistic)));
   }
   for (const std::string& metric : plan.metrics) {
     column(metric, true);
@@ -390,7 +423,8 @@ TextTable SummaryTable(const SweepPlan& plan,
     row.insert(row.end(), c.columns.begin(), c.columns.end());
     row.push_back(std::to_string(entry.runs));
     for (std::size_t m = 0; m < plan.metrics.size(); ++m) {
-      row.push_back(MeanWithInterval(entry.stats[m], decimals[m]));
+      row.push_back(
+          CellText(CellOf(entry.stats[m], statistic), statistic, decimals[m]));
       if (plan.metrics[m] == plan.reported_metric) {
         row.push_back(std::isfinite(c.reported) ? FormatDouble(c.reported)
                                                 : std::string());
@@ -418,9 +452,8 @@ TextTable PairedTable(const SweepPlan& plan,
   // The differences to the precision of their metric's column.
   std::vector<int> decimals;
   for (std::size_t m = 0; m < plan.metrics.size(); ++m) {
-    std::vector<const SampleStats*> cells;
-    for (const CaseSummary& entry : summary) cells.push_back(&entry.stats[m]);
-    decimals.push_back(ColumnDecimals(cells));
+    decimals.push_back(
+        ColumnDecimals(ColumnCells(summary, m, TableStatistic::kMean)));
   }
   for (const CaseSummary& entry : summary) {
     if (entry.paired.empty()) continue;
@@ -428,10 +461,9 @@ TextTable PairedTable(const SweepPlan& plan,
                                     std::to_string(entry.paired[0].count)};
     for (std::size_t m = 0; m < entry.paired.size(); ++m) {
       const PairedStats& p = entry.paired[m];
-      SampleStats as_interval;
-      as_interval.mean = p.mean_diff;
-      as_interval.ci95_high = p.ci95_high;
-      row.push_back(MeanWithInterval(as_interval, decimals[m]));
+      const TableCell difference{p.mean_diff, p.ci95_low, p.ci95_high,
+                                 p.ci95_high - p.mean_diff};
+      row.push_back(CellText(difference, TableStatistic::kMean, decimals[m]));
       row.push_back(std::isfinite(p.wilcoxon_p)
                         ? FormatSignificant(p.wilcoxon_p, 2)
                         : std::string("n/a"));
@@ -441,7 +473,11 @@ TextTable PairedTable(const SweepPlan& plan,
   return table;
 }
 
-std::string SummaryTableCaption() {
+std::string SummaryTableCaption(TableStatistic statistic) {
+  if (statistic == TableStatistic::kMedian) {
+    return "each cell is the median over seeds [the first quartile, the "
+           "third quartile].";
+  }
   return "each cell is the mean over seeds ± the half-width of its 95% "
          "confidence interval.";
 }
@@ -510,8 +546,8 @@ std::string FormatSummaryMarkdown(const SweepPlan& plan,
   for (const CaseSummary& entry : summary) runs += entry.runs;
   std::string out = "Sweep " + EscapeMarkdown(plan.name) + ": " +
                     std::to_string(summary.size()) + " cases, " +
-                    std::to_string(runs) + " runs; " + SummaryTableCaption() +
-                    "\n";
+                    std::to_string(runs) + " runs; " +
+                    SummaryTableCaption(plan.table_statistic) + "\n";
   if (!plan.notes.empty()) out += "\n" + EscapeMarkdown(plan.notes) + "\n";
   out += "\n" + MarkdownTextTable(SummaryTable(plan, summary));
   if (plan.measure_time) out += "\n" + TimingNote(summary) + "\n";
@@ -577,12 +613,17 @@ std::string FormatSummaryLatex(const SweepPlan& plan,
   std::size_t runs = 0;
   for (const CaseSummary& entry : summary) runs += entry.runs;
   const bool reported = !plan.reported_metric.empty();
+  const TableStatistic statistic = plan.table_statistic;
+  const bool median = statistic == TableStatistic::kMedian;
   std::string out =
       "% Sweep " + EscapeLatex(plan.name) + ": " +
       std::to_string(summary.size()) + " cases, " + std::to_string(runs) +
-      " runs (written by safetrack sweep). Each cell is the mean over seeds\n"
-      "% +- the half-width of its 95% confidence interval; the best mean of "
-      "a column in bold.\n% Needs \\usepackage{booktabs}.\n";
+      " runs (written by safetrack sweep). Each cell is the " +
+      (median ? "median over seeds\n% [the first quartile, the third "
+                "quartile]; the best median"
+              : "mean over seeds\n% +- the half-width of its 95% confidence "
+                "interval; the best mean") +
+      " of a column in bold.\n% Needs \\usepackage{booktabs}.\n";
   std::string spec = "l";
   for (std::size_t k = 0; k < plan.column_names.size(); ++k) spec += "l";
   spec += "r";
@@ -604,19 +645,17 @@ std::string FormatSummaryLatex(const SweepPlan& plan,
     if (IsCount(metric)) out += " & " + EscapeLatex(metric) + " $= 0$";
   }
   out += " \\\\\n\\midrule\n";
-  // Per metric: its decimals and its best mean.
+  // Per metric: its decimals and its best mean (or median).
   std::vector<int> decimals;
   std::vector<double> best;
   for (std::size_t m = 0; m < plan.metrics.size(); ++m) {
-    std::vector<const SampleStats*> cells;
+    const std::vector<TableCell> cells = ColumnCells(summary, m, statistic);
     double value = NAN;
     const int direction = BetterDirection(plan.metrics[m]);
-    for (const CaseSummary& entry : summary) {
-      cells.push_back(&entry.stats[m]);
-      const double mean = entry.stats[m].mean;
-      if (direction == 0 || !std::isfinite(mean)) continue;
-      if (std::isnan(value) || direction * mean < direction * value) {
-        value = mean;
+    for (const TableCell& cell : cells) {
+      if (direction == 0 || !std::isfinite(cell.centre)) continue;
+      if (std::isnan(value) || direction * cell.centre < direction * value) {
+        value = cell.centre;
       }
     }
     decimals.push_back(ColumnDecimals(cells));
@@ -630,14 +669,15 @@ std::string FormatSummaryLatex(const SweepPlan& plan,
     out += " & " + std::to_string(entry.runs);
     for (std::size_t m = 0; m < plan.metrics.size(); ++m) {
       const SampleStats& s = entry.stats[m];
-      std::string cell = MeanWithInterval(s, decimals[m]);
+      const TableCell centre_and_interval = CellOf(s, statistic);
+      const std::string cell = CellText(centre_and_interval, statistic,
+                                        decimals[m], " \\pm ", "\\;[", "]");
       if (cell == "n/a") {
         out += " & --";
       } else {
-        const std::size_t pm = cell.find(" ± ");
-        if (pm != std::string::npos) cell.replace(pm, 4, " \\pm ");
         // A minus sign, not a hyphen, in math mode either way.
-        const bool bold = std::isfinite(best[m]) && s.mean == best[m];
+        const bool bold =
+            std::isfinite(best[m]) && centre_and_interval.centre == best[m];
         out += " & $" + (bold ? "\\mathbf{" + cell + "}" : cell) + "$";
       }
       if (reported && plan.metrics[m] == plan.reported_metric) {

@@ -57,9 +57,10 @@ struct TextTable {
   std::size_t text_columns = 0;
   std::vector<std::vector<std::string>> rows;
 };
-// The summary: case, the columns, runs, per metric its mean ± half-width
-// (to one precision per column), `reported` beside its metric and for
-// counts the share of seeds at zero with its Wilson interval.
+// The summary: case, the columns, runs, per metric its mean ± half-width,
+// or with plan.table_statistic median its "median [Q1, Q3]" (to one
+// precision per column), `reported` beside its metric and for counts the
+// share of seeds at zero with its Wilson interval.
 TextTable SummaryTable(const SweepPlan& plan,
                        const std::vector<CaseSummary>& summary);
 // Against the plan's baseline: case, pairs, per metric the mean difference
@@ -69,7 +70,7 @@ TextTable PairedTable(const SweepPlan& plan,
 // The sentences summary.md puts around its tables: what a cell is, what
 // the paired table is, what the times were measured under ("" when the
 // sweep measured none).
-std::string SummaryTableCaption();
+std::string SummaryTableCaption(TableStatistic statistic);
 std::string PairedTableCaption(const SweepPlan& plan);
 std::string TimingNote(const std::vector<CaseSummary>& summary);
 // How many runs measured their times at once: "one run at a time", "2 runs
@@ -77,10 +78,11 @@ std::string TimingNote(const std::vector<CaseSummary>& summary);
 std::string TimingLoad(const std::vector<CaseSummary>& summary);
 
 // summary.tex: a booktabs tabular, ready to \input: case, the columns,
-// runs, then per metric "mean \pm half-width" to one precision per column
-// (and for counts the share of seeds at zero with its Wilson interval),
-// the best mean of each column in bold (the smallest, or the largest for
-// min_clearance; none for solver outcomes and steps), units in the header.
+// runs, then per metric "mean \pm half-width" (or "median \;[Q1, Q3]") to
+// one precision per column (and for counts the share of seeds at zero with
+// its Wilson interval), the best mean (median) of each column in bold (the
+// smallest, or the largest for min_clearance; none for solver outcomes and
+// steps), units in the header.
 std::string FormatSummaryLatex(const SweepPlan& plan,
                                const std::vector<CaseSummary>& summary);
 

@@ -250,15 +250,20 @@ void CreateFolder(const std::string& folder) {
   }
 }
 
-// Writes plan.json unless the folder already has it (a resumed sweep). A
-// grown sweep's plan replaces the old one before any of its records is
-// rewritten: the records are found by case and seed, so a sweep killed in
-// between loses none of them.
+// Writes plan.json unless the folder already has it (a resumed sweep), or
+// has it with other presentation settings outside the hash ([figures],
+// table_statistic), which the sweep file's now replace, so that `merge`
+// and `report` draw what the last run asked. A grown sweep's plan replaces
+// the old one before any of its records is rewritten: the records are found
+// by case and seed, so a sweep killed in between loses none of them.
 void WritePlan(const std::string& path, const SweepPlan& plan,
                const SweepRunOptions& options, FolderPlan state) {
-  if (state == FolderPlan::kSame) return;
-  WriteFileAtomically(
-      path, FormatPlanJson(plan, options.shard_index, options.shard_count));
+  const std::string text =
+      FormatPlanJson(plan, options.shard_index, options.shard_count);
+  if (state == FolderPlan::kSame && ReadFile(path) == text) {
+    return;
+  }
+  WriteFileAtomically(path, text);
 }
 
 // Rewrites the record log with only the records that were read back, to

@@ -567,5 +567,40 @@ TEST(SweepPlanTest, FigureSettingsSurvivePlanJsonOutsideTheHash) {
   EXPECT_THROW(ParsePlanJson(json.dump(), "plan.json"), InputError);
 }
 
+// table_statistic: the tables' cells, checked with the file's line, kept in
+// plan.json only when not the mean, and outside the hash as [figures] is.
+TEST(SweepPlanTest, TheTableStatisticIsAChoiceOutsideTheHash) {
+  const std::string base =
+      "set = [\"controller.kind=p\", \"time.duration=5\"]\nseeds = 2\n"
+      "[[case]]\nname = \"a\"\n";
+  const SweepPlan mean = Parse(base).plan;
+  EXPECT_EQ(mean.table_statistic, TableStatistic::kMean);
+  EXPECT_EQ(FormatPlanJson(mean, 0, 1).find("table_statistic"),
+            std::string::npos);
+  const SweepPlan median = Parse("table_statistic = \"median\"\n" + base).plan;
+  EXPECT_EQ(median.table_statistic, TableStatistic::kMedian);
+  EXPECT_EQ(PlanHash(median), PlanHash(mean));
+  const std::string text = FormatPlanJson(median, 0, 1);
+  const PlanFile file = ParsePlanJson(text, "plan.json");
+  EXPECT_EQ(file.plan.table_statistic, TableStatistic::kMedian);
+  EXPECT_EQ(FormatPlanJson(file.plan, 0, 1), text);
+  const std::string error = ErrorOf("table_statistic = \"mode\"\n" + base);
+  EXPECT_NE(error.find("test.toml:1:19: table_statistic"), std::string::npos)
+      << error;
+  EXPECT_NE(error.find("median"), std::string::npos) << error;
+  nlohmann::ordered_json json = nlohmann::ordered_json::parse(text);
+  json["table_statistic"] = 3;
+  try {
+    ParsePlanJson(json.dump(), "plan.json");
+    ADD_FAILURE() << "a numeric table_statistic was read";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find(
+                  "plan.json: table_statistic: expected \"mean\" or "
+                  "\"median\""),
+              std::string::npos)
+        << e.what();
+  }
+}
+
 }  // namespace
 }  // namespace safetrack

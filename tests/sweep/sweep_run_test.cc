@@ -539,6 +539,32 @@ TEST_F(SweepRunTest, CasesArePairedWithTheBaselineOnTheirCommonSeeds) {
 
 // summary.tex parses as a tabular: balanced environments and braces, every
 // row with the spec's column count, names escaped, the best means bold.
+// How the tables and figures are written is no reason to refuse a folder's
+// records, and a resumed sweep writes them as the file now asks: plan.json
+// too, which `merge` and `report` read.
+TEST_F(SweepRunTest, AFinishedSweepTakesTheFilesNewTableStatistic) {
+  ExpandedSweep sweep = Small();
+  SweepRunOptions options;
+  options.jobs = 2;
+  RunSweep(sweep, Dir("a"), options);
+  sweep.plan.table_statistic = TableStatistic::kMedian;
+  sweep.plan.figures.style.preset = FigureStylePreset::kColumn;
+  const SweepRunReport again = RunSweep(sweep, Dir("a"), options);
+  EXPECT_EQ(again.executed, 0u);
+  EXPECT_NE(Read(Dir("a"), "summary.md").find("median over seeds"),
+            std::string::npos);
+  const PlanFile file = ReadPlanJson(Dir("a") + "/plan.json");
+  EXPECT_EQ(file.plan.table_statistic, TableStatistic::kMedian);
+  EXPECT_EQ(file.plan.figures.style.preset, FigureStylePreset::kColumn);
+  // And back: the plan as a fresh sweep writes it.
+  const ExpandedSweep plain = Small();
+  RunSweep(plain, Dir("a"), options);
+  RunSweep(plain, Dir("b"), options);
+  for (const char* name : kSummaryFiles) {
+    EXPECT_EQ(Read(Dir("a"), name), Read(Dir("b"), name)) << name;
+  }
+}
+
 TEST_F(SweepRunTest, TheLatexTableIsWellFormed) {
   SweepPlan plan;
   plan.name = "tex_100%";
@@ -559,36 +585,40 @@ TEST_F(SweepRunTest, TheLatexTableIsWellFormed) {
     record.metrics.min_clearance = clearances[run];
     records.push_back(record);
   }
+  // Balanced braces, one tabular, as many cells in every row as columns.
+  auto expect_well_formed = [](const std::string& tex) {
+    int depth = 0;
+    for (const char c : tex) {
+      depth += c == '{' ? 1 : c == '}' ? -1 : 0;
+      ASSERT_GE(depth, 0) << tex;
+    }
+    EXPECT_EQ(depth, 0);
+    const std::size_t begin = tex.find("\\begin{tabular}{");
+    ASSERT_NE(begin, std::string::npos);
+    EXPECT_NE(tex.find("\\end{tabular}"), std::string::npos);
+    const std::size_t spec_start =
+        begin + std::string("\\begin{tabular}{").size();
+    const std::string spec =
+        tex.substr(spec_start, tex.find('}', spec_start) - spec_start);
+    // case, horizon, runs, 3 metrics, reported, the collision-free share
+    EXPECT_EQ(spec, "llrrrrrr");
+    int rows = 0;
+    std::istringstream lines(tex);
+    for (std::string line; std::getline(lines, line);) {
+      if (line.size() < 3 || line.compare(line.size() - 3, 3, " \\\\") != 0) {
+        continue;
+      }
+      ++rows;
+      std::size_t cells = 1;
+      for (std::size_t i = 0; i < line.size(); ++i) {
+        cells += line[i] == '&' && (i == 0 || line[i - 1] != '\\');
+      }
+      EXPECT_EQ(cells, spec.size()) << line;
+    }
+    EXPECT_EQ(rows, 3);  // the header and two cases
+  };
   const std::string tex = FormatSummaryLatex(plan, Summarize(plan, records));
-  int depth = 0;
-  for (const char c : tex) {
-    depth += c == '{' ? 1 : c == '}' ? -1 : 0;
-    ASSERT_GE(depth, 0) << tex;
-  }
-  EXPECT_EQ(depth, 0);
-  const std::size_t begin = tex.find("\\begin{tabular}{");
-  ASSERT_NE(begin, std::string::npos);
-  EXPECT_NE(tex.find("\\end{tabular}"), std::string::npos);
-  const std::size_t spec_start =
-      begin + std::string("\\begin{tabular}{").size();
-  const std::string spec =
-      tex.substr(spec_start, tex.find('}', spec_start) - spec_start);
-  // case, horizon, runs, 3 metrics, reported, the collision-free share
-  EXPECT_EQ(spec, "llrrrrrr");
-  int rows = 0;
-  std::istringstream lines(tex);
-  for (std::string line; std::getline(lines, line);) {
-    if (line.size() < 3 || line.compare(line.size() - 3, 3, " \\\\") != 0) {
-      continue;
-    }
-    ++rows;
-    std::size_t cells = 1;
-    for (std::size_t i = 0; i < line.size(); ++i) {
-      cells += line[i] == '&' && (i == 0 || line[i - 1] != '\\');
-    }
-    EXPECT_EQ(cells, spec.size()) << line;
-  }
-  EXPECT_EQ(rows, 3);  // the header and two cases
+  expect_well_formed(tex);
   EXPECT_NE(tex.find("T=5 \\& more & 5 & 2"), std::string::npos) << tex;
   EXPECT_NE(tex.find("T\\_10"), std::string::npos);
   EXPECT_NE(tex.find("position\\_error\\_mean (m)"), std::string::npos);
@@ -602,6 +632,17 @@ TEST_F(SweepRunTest, TheLatexTableIsWellFormed) {
       << tex;
   EXPECT_NE(tex.find("collisions $= 0$ \\\\"), std::string::npos) << tex;
   EXPECT_NE(tex.find("% Sweep tex\\_100\\%"), std::string::npos);
+  // Medians and quartiles: as well formed, the best median in bold (T=5's
+  // errors 0.1 and 0.2: median 0.15, quartiles 0.125 and 0.175).
+  plan.table_statistic = TableStatistic::kMedian;
+  const std::string medians =
+      FormatSummaryLatex(plan, Summarize(plan, records));
+  expect_well_formed(medians);
+  EXPECT_NE(medians.find("$\\mathbf{0.150\\;[0.125, 0.175]}$"),
+            std::string::npos)
+      << medians;
+  EXPECT_NE(medians.find("the best median of a column in bold"),
+            std::string::npos);
 }
 
 TEST_F(SweepRunTest, SummaryOfHandMadeRecords) {
@@ -685,6 +726,25 @@ TEST_F(SweepRunTest, SummaryOfHandMadeRecords) {
   EXPECT_NE(markdown.find("Solve times: measured with 1 to 2 runs at once"),
             std::string::npos)
       << markdown;
+  // The median and quartiles instead, as a file's table_statistic asks:
+  // a's 0.1, 0.2, 0.6 have the median 0.2 and, by numpy's linear rule, the
+  // quartiles 0.15 and 0.4; the column's decimals are two significant
+  // digits of half the smallest interquartile range; b's IQR is empty.
+  plan.table_statistic = TableStatistic::kMedian;
+  const std::string medians = FormatSummaryMarkdown(plan, summary);
+  EXPECT_NE(medians.find("each cell is the median over seeds [the first "
+                         "quartile, the third quartile]"),
+            std::string::npos)
+      << medians;
+  EXPECT_NE(medians.find("| a | 3 | 0.20 [0.15, 0.40] | 0.25 | "
+                         "1.00 [0.50, 1.50] | 33% (6–79%) |"),
+            std::string::npos)
+      << medians;
+  EXPECT_NE(medians.find("| b | 3 | 1.00 |  | 3.00 | 0% (0–56%) |"),
+            std::string::npos)
+      << medians;
+  // summary.csv holds both either way.
+  EXPECT_EQ(Lines(FormatSummaryCsv(plan, summary)), csv);
 }
 
 }  // namespace
