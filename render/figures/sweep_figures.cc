@@ -300,15 +300,17 @@ BarValues PairedValues(const SweepFigureRequest& request,
   return values;
 }
 
-// A dashed line at y = 0 in every panel, named in the first's legend.
-void AddZeroLine(const BarValues& values, std::vector<Axes>* panels) {
+// A dashed line at y = 0 in every panel, named in the legend of panel
+// `legend`.
+void AddZeroLine(const BarValues& values, std::size_t legend,
+                 std::vector<Axes>* panels) {
   if (values.zero_line.empty()) return;
   for (std::size_t p = 0; p < panels->size(); ++p) {
     ReferenceLine line;
     line.value = 0.0;
     line.color = kReferenceColor;
     line.dash_pt = {4.0, 2.0};
-    if (p == 0) line.label = values.zero_line;
+    if (p == legend) line.label = values.zero_line;
     (*panels)[p].reference_lines.push_back(std::move(line));
   }
 }
@@ -332,14 +334,28 @@ Figure GroupedBarFigure(const SweepFigureRequest& request,
       (grouping.facets.empty() ? ""
                                : ", a panel per " + grouping.facets[0].name) +
       " (" + values.what + ")";
-  PanelGrid(panels, StyleOfRequest(request), &figure);
+  const ResolvedFigureStyle style = StyleOfRequest(request);
+  PanelGrid(panels, style, &figure);
+  // A legend of several entries would cover a narrow panel's bars: it goes
+  // under the last panel, and the figure grows by its rows.
+  const std::size_t entries = (grouping.series ? series_count : 1) +
+                              !values.reported_metric.empty() +
+                              !values.zero_line.empty();
+  const bool below = style.width_pt && *style.width_pt < 360.0 && entries > 1;
+  const std::size_t legend = below ? panels - 1 : 0;
+  if (below) {
+    const double font = style.font_size_pt.value_or(kBodyFontPt);
+    figure.height_pt += (entries * 1.45 + 1.0) * 0.9 * font + 0.8 * font;
+  }
   for (std::size_t p = 0; p < panels; ++p) {
     Axes& axes = figure.AddAxes();
     axes.title = FacetTitle(grouping, first[p]);
     axes.x_categories = x.values;
     axes.x_label = x.name;
     if (p % figure.columns == 0) axes.y_label = values.y_label;
-    if (p > 0) axes.legend = LegendPlace::kNone;
+    axes.legend = p != legend ? LegendPlace::kNone
+                  : below     ? LegendPlace::kBelow
+                              : LegendPlace::kBest;
     for (std::size_t s = 0; s < series_count; ++s) {
       BarSeries bars;
       bars.color = kSeriesColors[s % kSeriesColors.size()];
@@ -355,7 +371,7 @@ Figure GroupedBarFigure(const SweepFigureRequest& request,
   reported_template.shape = MarkerShape::kSquare;
   reported_template.filled = false;
   std::vector<ScatterSeries> reported_values(panels, reported_template);
-  reported_values[0].label = "reported (one run)";
+  reported_values[legend].label = "reported (one run)";
   double lo = INFINITY, hi = -INFINITY;
   for (const CaseBar& bar : values.bars) {
     const std::size_t c = bar.case_index;
@@ -388,10 +404,12 @@ Figure GroupedBarFigure(const SweepFigureRequest& request,
       figure.axes[p].scatters.push_back(std::move(reported_values[p]));
     }
   }
-  AddZeroLine(values, &figure.axes);
+  AddZeroLine(values, legend, &figure.axes);
   // Room above the bars for the legend of the first panel.
   SetMetricLimits(lo, hi, values.non_negative, true,
-                  series_count > 1 || !values.zero_line.empty() ? 0.3 : 0.15,
+                  below                                           ? 0.05
+                  : series_count > 1 || !values.zero_line.empty() ? 0.3
+                                                                  : 0.15,
                   &figure.axes);
   return figure;
 }
@@ -440,7 +458,7 @@ Figure PerCaseBarFigure(const SweepFigureRequest& request,
     }
     axes.scatters.push_back(std::move(reported_values));
   }
-  AddZeroLine(values, &figure.axes);
+  AddZeroLine(values, 0, &figure.axes);
   SetMetricLimits(lo, hi, values.non_negative, true,
                   values.zero_line.empty() ? 0.0 : 0.15, &figure.axes);
   return figure;

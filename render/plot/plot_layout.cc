@@ -302,6 +302,9 @@ struct Plan {
   std::vector<std::string> x_label_lines, y_label_lines;
   double x_label_size = 0.0, y_label_size = 0.0;
   double legend_below = 0.0;  // the height of a legend below, in the bottom
+  // Or, for the last axes of a grid of rows, the strip under the grid its
+  // legend below goes in (so that its box is as tall as the others').
+  Rect legend_strip{};
   // Only a one-column figure has width to spare for a legend outside.
   bool legend_may_go_outside = false;
   Rect box;            // before an equal aspect shrinks it
@@ -508,9 +511,13 @@ bool DrawAxes(const Axes& a, const Plan& plan, const Rect& box, const Sizes& s,
             TextAnchor::kBottomCenter);
   }
   if (plan.colorbar_width > 0) DrawColorbar(a, plan, box, s, items);
-  const Rect below{plan.cell.x,
-                   bottom + plan.bottom - plan.legend_below + s.gap * 0.5,
-                   plan.cell.width, plan.legend_below};
+  Rect below{plan.cell.x,
+             bottom + plan.bottom - plan.legend_below + s.gap * 0.5,
+             plan.cell.width, plan.legend_below};
+  if (plan.legend_strip.height > 0.0) {
+    below = plan.legend_strip;
+    below.y += s.gap * 0.5;
+  }
   return DrawLegend(a, frame, metrics,
                     box.x + box.width + plan.colorbar_width + s.gap,
                     plan.legend_may_go_outside, items, below);
@@ -544,6 +551,7 @@ struct Grid {
   double outer, top, cell_w, cell_h;
   int last_row;
   bool all_equal_aspect;
+  double legend_strip = 0.0;  // under the cells: the last axes' legend
 };
 
 // Draws the figure's title, if it has one, and lays out the cells below it.
@@ -565,7 +573,13 @@ Grid LayOutGrid(const Figure& figure, const TextMetrics& metrics,
     g.top += line * 1.3 + (lines.size() - 1) * line * 1.1;
   }
   g.cell_w = (figure.width_pt - 2 * g.outer) / figure.columns;
-  g.cell_h = (figure.height_pt - g.top - g.outer) / figure.rows;
+  // A legend below the last axes of several rows goes under the whole grid:
+  // in its cell it would leave that axes shorter than the others.
+  if (figure.rows > 1 && !figure.axes.empty()) {
+    g.legend_strip = BelowLegendHeight(figure.axes.back(), f, metrics);
+  }
+  g.cell_h =
+      (figure.height_pt - g.top - g.outer - g.legend_strip) / figure.rows;
   g.last_row = (static_cast<int>(figure.axes.size()) - 1) / figure.columns;
   g.all_equal_aspect =
       !figure.axes.empty() &&
@@ -660,6 +674,11 @@ Plan PlanVertically(const Figure& figure, std::size_t i, const Grid& g,
         (p.x_label_lines.size() - 1) * WrappedLineStep(p.x_label_size, metrics);
   }
   p.legend_below = BelowLegendHeight(a, figure.font_size_pt, metrics);
+  if (i + 1 == figure.axes.size() && g.legend_strip > 0.0) {
+    p.legend_strip = {g.outer, g.top + figure.rows * g.cell_h,
+                      figure.width_pt - 2 * g.outer, g.legend_strip};
+    p.legend_below = 0.0;
+  }
   p.bottom = s.tick_length +
              (p.x_tick_labels ? s.gap * 0.4 + category_extent : 0.0) +
              (p.x_label ? s.gap + type.line_label + x_label_extra : 0.0) +

@@ -539,6 +539,23 @@ TEST(SweepFiguresTest, GridDifferencesLeaveTheBaselinesSlotEmpty) {
   }
 }
 
+// In a column, a legend of several entries would cover the bars: it goes
+// under the panels, named once.
+TEST(SweepFiguresTest, ANarrowGridHasItsLegendUnderThePanels) {
+  const HandSweep sweep = GridSweep(kLongGrid);
+  SweepFigureRequest request = RequestOf(sweep, "position_error_mean");
+  request.style.preset = FigureStylePreset::kColumn;
+  const Figure figure = MetricByCaseFigure(request, "position_error_mean");
+  ASSERT_EQ(figure.axes.size(), 3u);
+  EXPECT_EQ(figure.columns, 1);
+  EXPECT_EQ(figure.axes[0].legend, LegendPlace::kNone);
+  EXPECT_EQ(figure.axes[1].legend, LegendPlace::kNone);
+  EXPECT_EQ(figure.axes[2].legend, LegendPlace::kBelow);
+  request.style.preset = FigureStylePreset::kScreen;
+  EXPECT_EQ(MetricByCaseFigure(request, "position_error_mean").axes[0].legend,
+            LegendPlace::kBest);
+}
+
 // Every text of a laid-out scene: its box as the renderers place it.
 std::vector<std::pair<std::string, Rect>> TextBoxes(const Scene& scene) {
   const TextMetrics metrics;
