@@ -302,7 +302,7 @@ struct Plan {
   std::vector<std::string> x_label_lines, y_label_lines;
   double x_label_size = 0.0, y_label_size = 0.0;
   double legend_below = 0.0;  // the height of a legend below, in the bottom
-  // Or, for the last axes of a grid of rows, the strip under the grid its
+  // Or, for one axes of a grid of rows, the strip under the grid its
   // legend below goes in (so that its box is as tall as the others').
   Rect legend_strip{};
   // Only a one-column figure has width to spare for a legend outside.
@@ -551,7 +551,10 @@ struct Grid {
   double outer, top, cell_w, cell_h;
   int last_row;
   bool all_equal_aspect;
-  double legend_strip = 0.0;  // under the cells: the last axes' legend
+  // Under the cells: the legend below of one axes (strip_axes), the last
+  // that has one, in a figure of several rows.
+  double legend_strip = 0.0;
+  std::size_t strip_axes = 0;
 };
 
 // Draws the figure's title, if it has one, and lays out the cells below it.
@@ -573,10 +576,14 @@ Grid LayOutGrid(const Figure& figure, const TextMetrics& metrics,
     g.top += line * 1.3 + (lines.size() - 1) * line * 1.1;
   }
   g.cell_w = (figure.width_pt - 2 * g.outer) / figure.columns;
-  // A legend below the last axes of several rows goes under the whole grid:
-  // in its cell it would leave that axes shorter than the others.
-  if (figure.rows > 1 && !figure.axes.empty()) {
-    g.legend_strip = BelowLegendHeight(figure.axes.back(), f, metrics);
+  // A legend below an axes of several rows goes under the whole grid: in
+  // its cell it would leave that axes shorter than the others.
+  for (std::size_t i = figure.axes.size(); figure.rows > 1 && i-- > 0;) {
+    g.legend_strip = BelowLegendHeight(figure.axes[i], f, metrics);
+    if (g.legend_strip > 0.0) {
+      g.strip_axes = i;
+      break;
+    }
   }
   g.cell_h =
       (figure.height_pt - g.top - g.outer - g.legend_strip) / figure.rows;
@@ -674,7 +681,7 @@ Plan PlanVertically(const Figure& figure, std::size_t i, const Grid& g,
         (p.x_label_lines.size() - 1) * WrappedLineStep(p.x_label_size, metrics);
   }
   p.legend_below = BelowLegendHeight(a, figure.font_size_pt, metrics);
-  if (i + 1 == figure.axes.size() && g.legend_strip > 0.0) {
+  if (i == g.strip_axes && g.legend_strip > 0.0) {
     p.legend_strip = {g.outer, g.top + figure.rows * g.cell_h,
                       figure.width_pt - 2 * g.outer, g.legend_strip};
     p.legend_below = 0.0;

@@ -283,29 +283,32 @@ TEST(BuildFigureSceneTest, ALegendTooBigForAnyCornerGoesBelowTheAxes) {
   }
 }
 
-// A legend below the last of several rows goes under the whole grid, so
-// that the last panel is as tall as the others.
+// A legend below one of several rows goes under the whole grid, so that
+// its panel is as tall as the others.
 TEST(BuildFigureSceneTest, ALegendUnderAGridLeavesItsPanelsEqual) {
-  Figure figure;
-  figure.width_pt = 252;
-  figure.height_pt = 500;
-  figure.rows = 3;
-  for (int p = 0; p < 3; ++p) {
-    Axes& axes = figure.AddAxes();
-    axes.x_label = "x";
-    axes.lines.push_back({{0, 1}, {0, 1}, kSeriesColors[0], "first series"});
-    axes.lines.push_back({{0, 1}, {1, 0}, kSeriesColors[1], "second series"});
-    axes.legend = p == 2 ? LegendPlace::kBelow : LegendPlace::kNone;
+  for (int with_legend : {0, 2}) {
+    Figure figure;
+    figure.width_pt = 252;
+    figure.height_pt = 500;
+    figure.rows = 3;
+    for (int p = 0; p < 3; ++p) {
+      Axes& axes = figure.AddAxes();
+      axes.x_label = "x";
+      axes.lines.push_back({{0, 1}, {0, 1}, kSeriesColors[0], "first series"});
+      axes.lines.push_back({{0, 1}, {1, 0}, kSeriesColors[1], "second series"});
+      axes.legend = p == with_legend ? LegendPlace::kBelow : LegendPlace::kNone;
+    }
+    const Scene scene = BuildFigureScene(figure);
+    ExpectNoOverlappingText(scene);
+    const std::vector<Rect> frames = FrameBoxes(scene);
+    ASSERT_EQ(frames.size(), 3u);
+    EXPECT_NEAR(frames[2].height, frames[0].height, 1e-9) << with_legend;
+    EXPECT_NEAR(frames[1].height, frames[0].height, 1e-9) << with_legend;
+    const std::optional<Rect> entry = TextBoxOf(scene, "second series");
+    ASSERT_TRUE(entry.has_value());
+    EXPECT_GT(entry->y, frames[2].y + frames[2].height) << with_legend;
+    EXPECT_LE(entry->y + entry->height, scene.height_px);
   }
-  const Scene scene = BuildFigureScene(figure);
-  ExpectNoOverlappingText(scene);
-  const std::vector<Rect> frames = FrameBoxes(scene);
-  ASSERT_EQ(frames.size(), 3u);
-  EXPECT_NEAR(frames[2].height, frames[0].height, 1e-9);
-  const std::optional<Rect> entry = TextBoxOf(scene, "second series");
-  ASSERT_TRUE(entry.has_value());
-  EXPECT_GT(entry->y, frames[2].y + frames[2].height);
-  EXPECT_LE(entry->y + entry->height, scene.height_px);
 }
 
 // Wrapped axis titles: their lines apart (not merely touching, as boxes of
