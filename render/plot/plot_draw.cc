@@ -215,30 +215,9 @@ int LabelConflicts(const Axes& axes, const AxesTransform& t, const Rect& r,
                    const std::vector<Rect>& placed) {
   // Inflated a little: markers count by their centres.
   const Rect near{r.x - 1.5, r.y - 1.5, r.width + 3.0, r.height + 3.0};
-  auto inside = [&near](const Point& p) {
-    return p.x >= near.x && p.x <= near.x + near.width && p.y >= near.y &&
-           p.y <= near.y + near.height;
-  };
-  int count = 0;
+  int count = 1000 * LineSegmentsMeeting(axes, t, r) +
+              MarkersAndBarTopsIn(axes, t, near);
   for (const Rect& other : placed) count += 1000 * RectsOverlap(r, other);
-  for (const auto& s : axes.lines) {
-    for (std::size_t i = 0; i + 1 < s.x.size(); ++i) {
-      if (!Finite(s.x[i], s.y[i]) || !Finite(s.x[i + 1], s.y[i + 1])) continue;
-      count += 1000 * SegmentMeetsRect(t.ToPage(s.x[i], s.y[i]),
-                                       t.ToPage(s.x[i + 1], s.y[i + 1]), r);
-    }
-  }
-  for (const auto& s : axes.scatters) {
-    for (std::size_t i = 0; i < s.x.size(); ++i) {
-      count += Finite(s.x[i], s.y[i]) && inside(t.ToPage(s.x[i], s.y[i]));
-    }
-  }
-  for (const auto& s : axes.bars) {
-    for (std::size_t i = 0; i < s.x.size(); ++i) {
-      count +=
-          Finite(s.x[i], s.height[i]) && inside(t.ToPage(s.x[i], s.height[i]));
-    }
-  }
   return count;
 }
 

@@ -56,6 +56,13 @@ bool DrawLegend(const Axes& axes, const AxesFrame& frame,
 // Whether the segment a-b meets the rectangle.
 bool SegmentMeetsRect(const Point& a, const Point& b, const Rect& r);
 
+// The line segments that meet a page rectangle (a line crossing it without
+// a vertex in it counts), and the markers and bar tops inside it.
+int LineSegmentsMeeting(const Axes& axes, const AxesTransform& t,
+                        const Rect& r);
+int MarkersAndBarTopsIn(const Axes& axes, const AxesTransform& t,
+                        const Rect& r);
+
 // How much of the axes' data lies in a page rectangle: line segments that
 // meet it, markers, bar tops and histogram bins inside it.
 int DataInside(const Axes& axes, const AxesTransform& t, const Rect& r);

@@ -107,14 +107,9 @@ bool SegmentMeetsRect(const Point& a, const Point& b, const Rect& r) {
   return true;
 }
 
-int DataInside(const Axes& axes, const AxesTransform& t, const Rect& r) {
-  auto inside = [&r](const Point& p) {
-    return p.x >= r.x && p.x <= r.x + r.width && p.y >= r.y &&
-           p.y <= r.y + r.height;
-  };
+int LineSegmentsMeeting(const Axes& axes, const AxesTransform& t,
+                        const Rect& r) {
   int count = 0;
-  // Lines count by segment, so a line crossing the box without a vertex in
-  // it still counts.
   for (const auto& s : axes.lines) {
     for (std::size_t i = 0; i + 1 < s.x.size(); ++i) {
       if (!Finite(s.x[i], s.y[i]) || !Finite(s.x[i + 1], s.y[i + 1])) continue;
@@ -122,6 +117,16 @@ int DataInside(const Axes& axes, const AxesTransform& t, const Rect& r) {
                                 t.ToPage(s.x[i + 1], s.y[i + 1]), r);
     }
   }
+  return count;
+}
+
+int MarkersAndBarTopsIn(const Axes& axes, const AxesTransform& t,
+                        const Rect& r) {
+  auto inside = [&r](const Point& p) {
+    return p.x >= r.x && p.x <= r.x + r.width && p.y >= r.y &&
+           p.y <= r.y + r.height;
+  };
+  int count = 0;
   for (const auto& s : axes.scatters) {
     for (std::size_t i = 0; i < s.x.size(); ++i) {
       count += Finite(s.x[i], s.y[i]) && inside(t.ToPage(s.x[i], s.y[i]));
@@ -133,6 +138,15 @@ int DataInside(const Axes& axes, const AxesTransform& t, const Rect& r) {
           Finite(s.x[i], s.height[i]) && inside(t.ToPage(s.x[i], s.height[i]));
     }
   }
+  return count;
+}
+
+int DataInside(const Axes& axes, const AxesTransform& t, const Rect& r) {
+  auto inside = [&r](const Point& p) {
+    return p.x >= r.x && p.x <= r.x + r.width && p.y >= r.y &&
+           p.y <= r.y + r.height;
+  };
+  int count = LineSegmentsMeeting(axes, t, r) + MarkersAndBarTopsIn(axes, t, r);
   for (const auto& s : axes.histograms) {
     for (std::size_t i = 0; i + 1 < s.edges.size(); ++i) {
       count +=

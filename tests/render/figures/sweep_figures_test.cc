@@ -269,23 +269,20 @@ TEST(SweepFiguresTest, ADifferenceFigurePerMetricOnlyWithABaseline) {
 
 TEST(SweepFiguresTest, TheTimingTitleSaysHowManyRunsMeasuredAtOnce) {
   HandSweep sweep = MakeHandSweep(true);
-  for (RunRecord& record : sweep.records) record.timing_jobs = 2;
-  EXPECT_NE(ErrorVsTimeFigure(RequestOf(sweep), "position_error_mean")
-                ->title.find("times measured 2 runs at once"),
+  auto title_with = [&sweep](std::vector<int> jobs) {
+    for (std::size_t r = 0; r < sweep.records.size(); ++r) {
+      sweep.records[r].timing_jobs = jobs[std::min(r, jobs.size() - 1)];
+    }
+    return ErrorVsTimeFigure(RequestOf(sweep), "position_error_mean")->title;
+  };
+  EXPECT_NE(title_with({2}).find("times measured 2 runs at once"),
             std::string::npos);
-  for (RunRecord& record : sweep.records) record.timing_jobs = 1;
-  EXPECT_NE(ErrorVsTimeFigure(RequestOf(sweep), "position_error_mean")
-                ->title.find("times measured one run at a time"),
+  EXPECT_NE(title_with({1}).find("times measured one run at a time"),
             std::string::npos);
-  sweep.records[0].timing_jobs = 2;
-  EXPECT_NE(ErrorVsTimeFigure(RequestOf(sweep), "position_error_mean")
-                ->title.find("times measured 1 to 2 runs at once"),
+  EXPECT_NE(title_with({2, 1}).find("times measured 1 to 2 runs at once"),
             std::string::npos);
   // Records that do not say (older folders): nothing claimed.
-  for (RunRecord& record : sweep.records) record.timing_jobs = 0;
-  EXPECT_EQ(ErrorVsTimeFigure(RequestOf(sweep), "position_error_mean")
-                ->title.find("measured"),
-            std::string::npos);
+  EXPECT_EQ(title_with({0}).find("measured"), std::string::npos);
 }
 
 // Short P runs of the default scenario, one per case, from two starts.

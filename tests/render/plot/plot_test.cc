@@ -279,7 +279,9 @@ TEST(BuildFigureSceneTest, ALegendTooBigForAnyCornerGoesBelowTheAxes) {
     for (const Rect& frame : frames) {
       EXPECT_NEAR(frame.width, frames.back().width, 1.0);
     }
-    if (figure == &narrow) EXPECT_GT(frames[0].width, 0.6 * 252);
+    if (figure == &narrow) {
+      EXPECT_GT(frames[0].width, 0.6 * 252);
+    }
   }
 }
 
