@@ -12,6 +12,7 @@
 #include "render/codec/png_io.h"
 #include "render/text/freetype_face.h"
 #include "src/base/input_error.h"
+#include "src/scenario/scenario.h"
 #include "tests/support/golden_frames.h"
 
 namespace safetrack {
@@ -91,9 +92,9 @@ Ink FreeTypeInk(const std::string& text, int size_px) {
         const int x = static_cast<int>(pen) + glyph->bitmap_left + col;
         const int y = baseline - glyph->bitmap_top + row;
         if (x < 0 || y < 0 || x >= width || y >= height) continue;
-        coverage[y * width + x] = std::max(
-            coverage[y * width + x],
-            static_cast<int>(bitmap.buffer[row * bitmap.pitch + col]));
+        coverage[y * width + x] =
+            std::max(coverage[y * width + x],
+                     static_cast<int>(bitmap.buffer[row * bitmap.pitch + col]));
       }
     }
     pen += glyph->advance.x / 64.0;
@@ -113,9 +114,8 @@ TEST(CairoRendererTest, TextUsesTheEmbeddedFont) {
   renderer.DrawText({10, 10}, text, 64, Color{0, 0, 0, 255},
                     TextAnchor::kTopLeft, 0.0);
   const ImageRgba image = renderer.TakeImage();
-  const Ink drawn = InkOf(400, 120, [&](int x, int y) {
-    return image.At(x, y).r < 128;
-  });
+  const Ink drawn =
+      InkOf(400, 120, [&](int x, int y) { return image.At(x, y).r < 128; });
   const Ink reference = FreeTypeInk(text, 64);
   ASSERT_GT(reference.width, 100);
   EXPECT_NEAR(drawn.width, reference.width, 1);
@@ -190,6 +190,56 @@ TEST(CairoRendererTest, FrameMatchesTheGoldenImage) {
   }
   EXPECT_LT(differing, static_cast<int>(frame.pixels.size() / 200))
       << "largest channel difference " << largest;
+}
+
+// What is drawn is what is used: the ring round an obstacle in a frame is
+// the clearance the controller keeps (cec.margin plus 3 sigma_p, 0.16 m by
+// default), not cec.margin alone, measured in pixels along a ray from the
+// obstacle's centre.
+TEST(CairoRendererTest, TheMarginRingIsTheClearanceTheControllerKeeps) {
+  const Scenario scenario = DefaultScenario();
+  const double kept_m =
+      scenario.cec.margin_m +
+      scenario.cec.margin_sigma_multiple * PositionSigma(scenario);
+  ASSERT_NEAR(DrawnMargin(scenario), kept_m, 1e-12);
+  ASSERT_GT(kept_m - scenario.cec.margin_m, 0.1);
+  TrajectoryRecord record;
+  for (int k = 0; k < 2; ++k) {
+    TrajectorySample s;
+    s.step = k;
+    s.t_seconds = 0.5 * k;
+    s.pose = {0.1 * k, -0.5, 0.0};
+    s.reference = s.pose;
+    s.has_control = k == 0;
+    record.samples.push_back(s);
+  }
+  RenderSettings settings;
+  settings.width_px = 600;
+  settings.height_px = 600;
+  const FrameStyle style = MakeFrameStyle(settings, DrawnMargin(scenario));
+  const ImageRgba frame = RenderFrame(scenario.world, record, 1, style);
+  const Scene scene = BuildStaticScene(scenario.world, record, style);
+  const ViewTransform view(scene.view, frame.width, frame.height);
+  const CircleObstacle& obstacle = scenario.world.obstacles.front();
+  const Point centre = view.ToPixel({obstacle.center_x, obstacle.center_y});
+  // Upwards from the centre: the obstacle, the ring, then the ground.
+  const int x = static_cast<int>(std::lround(centre.x));
+  const Color ground =
+      frame.At(x, static_cast<int>(centre.y) -
+                      static_cast<int>(3 * view.pixels_per_metre()));
+  int edge = 0;
+  for (int r = static_cast<int>(obstacle.radius * view.pixels_per_metre());
+       r < 2 * view.pixels_per_metre(); ++r) {
+    if (frame.At(x, static_cast<int>(std::lround(centre.y)) - r) == ground) {
+      edge = r;
+      break;
+    }
+  }
+  const double expected_px =
+      (obstacle.radius + kept_m) * view.pixels_per_metre();
+  EXPECT_NEAR(edge, expected_px, 1.5)
+      << "cec.margin alone would be "
+      << (obstacle.radius + scenario.cec.margin_m) * view.pixels_per_metre();
 }
 
 TEST(PngIoTest, RoundTripsAndRejectsGarbage) {
