@@ -152,6 +152,8 @@ set_target_properties(safetrack_core PROPERTIES EXPORT_NAME core)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo cairo-ft cairo-pdf
                   cairo-svg)
+# HarfBuzz's subsetter cuts the font an SVG with text kept as text carries.
+pkg_check_modules(HARFBUZZ_SUBSET REQUIRED IMPORTED_TARGET harfbuzz-subset)
 find_package(Freetype REQUIRED)
 find_package(GIF 5 REQUIRED)
 find_package(PNG REQUIRED)
@@ -162,6 +164,7 @@ add_library(safetrack_render STATIC
   render/canvas/surface_grid.cc
   render/text/embedded_font.cc
   render/text/freetype_face.cc
+  render/text/font_subset.cc
   render/text/text_metrics.cc
   render/cairo/cairo_canvas.cc
   render/cairo/cairo_renderer.cc
@@ -206,7 +209,8 @@ find_package(Threads REQUIRED)
 # Cairo and FreeType types appear in render/'s headers; the codecs do not.
 target_link_libraries(safetrack_render
   PUBLIC safetrack_core PkgConfig::CAIRO Freetype::Freetype
-  PRIVATE GIF::GIF PNG::PNG nlohmann_json::nlohmann_json Threads::Threads)
+  PRIVATE GIF::GIF PNG::PNG PkgConfig::HARFBUZZ_SUBSET
+          nlohmann_json::nlohmann_json Threads::Threads)
 
 # The plotting layer (render/plot/): report figures, laid out in points.
 target_sources(safetrack_render PRIVATE

@@ -18,7 +18,7 @@ packages=(
   libeigen3-dev libceres-dev
   libcli11-dev libtomlplusplus-dev nlohmann-json3-dev libssl-dev
   libgtest-dev libgmock-dev libbenchmark-dev
-  libcairo2-dev libfreetype-dev libgif-dev libpng-dev
+  libcairo2-dev libfreetype-dev libgif-dev libpng-dev libharfbuzz-dev
   libosmesa6-dev libegl-dev libgl-dev
   pybind11-dev python3-dev python3-numpy python3-pytest
   slurm-wlm munge

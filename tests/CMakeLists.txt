@@ -79,6 +79,7 @@ endif()
 safetrack_gtests(safetrack_render
   render/cairo/cairo_vector_renderer_test
   render/figures/figure_file_test
+  render/text/font_subset_test
   render/text/text_metrics_test)
 target_link_libraries(text_metrics_test PRIVATE PkgConfig::CAIRO
   Freetype::Freetype)

@@ -10,9 +10,9 @@
 // renumbered in document order. Cairo draws glyphs as paths in SVG, so the
 // SVG gets a <title> and a <desc> listing every text drawn, to keep it
 // accessible and searchable; with text_as_text the SVG's texts are <text>
-// elements in the embedded font instead (svg_document.h). PDF text is
-// always text (extractable, with ToUnicode maps, the font embedded as a
-// subset).
+// elements in the embedded font instead, cut to their glyphs
+// (svg_document.h, render/text/font_subset.h). PDF text is always text
+// (extractable, with ToUnicode maps, the font embedded as a subset).
 #ifndef SAFETRACK_RENDER_CAIRO_CAIRO_VECTOR_RENDERER_H_
 #define SAFETRACK_RENDER_CAIRO_CAIRO_VECTOR_RENDERER_H_
 

@@ -7,7 +7,7 @@
 #include <map>
 #include <stdexcept>
 
-#include "render/text/embedded_font.h"
+#include "render/text/font_subset.h"
 #include "src/base/markup_escape.h"
 
 namespace safetrack {
@@ -210,9 +210,11 @@ std::string ReplaceTextPlaceholders(const std::string& svg,
   return out;
 }
 
-std::string FontFaceStyle() {
-  const std::string font(reinterpret_cast<const char*>(EmbeddedFontData()),
-                         EmbeddedFontSize());
+// The font the <text> elements are drawn in, cut down to their glyphs.
+std::string FontFaceStyle(const std::vector<SvgText>& texts) {
+  std::vector<std::string> strings;
+  for (const SvgText& text : texts) strings.push_back(text.text);
+  const std::string font = EmbeddedFontSubset(strings);
   return "\n<defs>\n<style type=\"text/css\"><![CDATA[\n@font-face { "
          "font-family: 'DejaVu Sans'; src: url(data:font/ttf;base64," +
          Base64(font) + ") format('truetype'); }\n]]></style>\n</defs>";
@@ -253,7 +255,9 @@ std::string FinishSvgDocument(const std::string& svg,
     }
     head += "</desc>";
   }
-  if (!additions.text_elements.empty()) head += FontFaceStyle();
+  if (!additions.text_elements.empty()) {
+    head += FontFaceStyle(additions.text_elements);
+  }
   out.insert(root_end + 1, head);
   return out;
 }

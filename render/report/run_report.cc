@@ -224,8 +224,8 @@ std::string MetricText(const nlohmann::ordered_json& value) {
 
 // A run's metrics; a trajectory from elsewhere shows those its data gave
 // and names the others once, rather than a column of "n/a".
-std::vector<ReportValue> Metrics(const nlohmann::ordered_json& metrics,
-                                 bool imported) {
+std::vector<ReportValue> MetricValuesOf(const nlohmann::ordered_json& metrics,
+                                        bool imported) {
   std::vector<ReportValue> out;
   std::vector<std::string> unmeasured;
   for (const auto& [key, value] : metrics.items()) {
@@ -296,7 +296,7 @@ ReportDocument MakeDocument(const std::vector<LoadedRun>& runs,
     entry.folder = FolderName(run.files->folder);
     entry.parameters = imported ? ImportedParameters(*run.files)
                                 : Parameters(run.files->scenario);
-    entry.metrics = Metrics(run.metrics, imported);
+    entry.metrics = MetricValuesOf(run.metrics, imported);
     if (!run.files->animation_gif.empty()) {
       const fs::path gif =
           fs::absolute(fs::path(run.files->folder) / "animation.gif");

@@ -17,8 +17,8 @@ void CheckSize(double size_px) {
   }
 }
 
-// The code points of strict UTF-8 (no overlong forms, surrogates or values
-// past U+10FFFF), as Cairo's text functions require.
+}  // namespace
+
 std::vector<std::uint32_t> DecodeUtf8(const std::string& utf8) {
   std::vector<std::uint32_t> out;
   std::size_t i = 0;
@@ -57,8 +57,6 @@ std::vector<std::uint32_t> DecodeUtf8(const std::string& utf8) {
   }
   return out;
 }
-
-}  // namespace
 
 struct TextMetrics::Font {
   EmbeddedFontFace face;

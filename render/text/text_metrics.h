@@ -9,10 +9,17 @@
 #ifndef SAFETRACK_RENDER_TEXT_TEXT_METRICS_H_
 #define SAFETRACK_RENDER_TEXT_TEXT_METRICS_H_
 
+#include <cstdint>
 #include <memory>
 #include <string>
+#include <vector>
 
 namespace safetrack {
+
+// The code points of strict UTF-8 (no overlong forms, surrogates or values
+// past U+10FFFF), as Cairo's text functions require; throws
+// std::invalid_argument otherwise.
+std::vector<std::uint32_t> DecodeUtf8(const std::string& utf8);
 
 class TextMetrics {
  public:
