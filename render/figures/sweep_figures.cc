@@ -265,12 +265,16 @@ BarValues MeanValues(const SweepFigureRequest& request,
   values.y_label = MetricAxisTitle(metric);
   values.non_negative = IsNonNegativeMetric(metric);
   if (DrawsReported(plan, metric)) values.reported_metric = metric;
+  // Bars of height zero are invisible: an empty-looking figure says why.
+  bool all_zero = true;
   for (const CaseSummary& entry :
        MetricAndTime(plan, *request.records, metric)) {
+    const SampleStats& stats = entry.stats[0];
+    all_zero = all_zero && stats.min == 0.0 && stats.max == 0.0;
     values.bars.push_back(
-        {entry.case_index,
-         ClippedInterval(entry.stats[0], values.non_negative)});
+        {entry.case_index, ClippedInterval(stats, values.non_negative)});
   }
+  if (all_zero && !values.bars.empty()) values.what += "; 0 in every run";
   return values;
 }
 

@@ -113,6 +113,21 @@ TEST(SweepFiguresTest, BarsAreTheSummaryMeansWithTheirIntervals) {
   EXPECT_TRUE(axes.scatters.empty());
 }
 
+// Bars of height zero are invisible: the title says every run was at zero
+// (a safe sweep's collisions), and only then.
+TEST(SweepFiguresTest, AMetricAtZeroInEveryRunSaysSo) {
+  HandSweep sweep = MakeHandSweep(true);
+  for (RunRecord& record : sweep.records) record.metrics.collisions = 0;
+  sweep.plan.metrics.push_back("collisions");
+  EXPECT_NE(MetricByCaseFigure(RequestOf(sweep), "collisions")
+                .title.find("; 0 in every run"),
+            std::string::npos);
+  sweep.records[4].metrics.collisions = 1;
+  EXPECT_EQ(MetricByCaseFigure(RequestOf(sweep), "collisions")
+                .title.find("0 in every run"),
+            std::string::npos);
+}
+
 TEST(SweepFiguresTest, ReportedValuesBesideTheirOwnMetricOnly) {
   const HandSweep sweep = MakeHandSweep(true);
   const Figure figure =
