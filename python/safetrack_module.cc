@@ -27,6 +27,7 @@
 #include "render/figures/run_figures.h"
 #include "render/figures/sweep_figures_output.h"
 #include "render/report/report_output.h"
+#include "src/sweep/sweep_figure_settings.h"
 #include "src/sweep/sweep_plan.h"
 #include "src/sweep/sweep_runner.h"
 #ifdef SAFETRACK_PYTHON_GL
@@ -47,6 +48,7 @@
 #include "src/run/run_job.h"
 #include "src/scenario/controllers.h"
 #include "src/scenario/scenario.h"
+#include "src/scenario/toml_section.h"
 #include "src/sim/metrics.h"
 #include "src/sim/safety_filter.h"
 #include "src/sim/simulator.h"
@@ -497,10 +499,58 @@ std::shared_ptr<const GpiSolution> FindSolution(
   return found == solutions.end() ? nullptr : found->second;
 }
 
+// A figure style as Python gives it: None, a preset's name ("column"), or a
+// mapping of the sweep file's [figures] style keys (the package turns NumPy
+// scalars into Python's), read and validated as that table is, the argument
+// `name` opening the messages. Called with the GIL held.
+FigureStyle StyleFromPython(const py::object& style, const std::string& name) {
+  if (style.is_none()) return {};
+  toml::table table;
+  if (py::isinstance<py::str>(style)) {
+    table.insert("style", style.cast<std::string>());
+  } else if (py::isinstance<py::dict>(style)) {
+    for (const auto& [key, value] : style.cast<py::dict>()) {
+      const std::string field = py::str(key);
+      if (py::isinstance<py::bool_>(value)) {
+        table.insert(field, value.cast<bool>());
+      } else if (py::isinstance<py::int_>(value)) {
+        table.insert(field, value.cast<std::int64_t>());
+      } else if (py::isinstance<py::float_>(value)) {
+        table.insert(field, value.cast<double>());
+      } else if (py::isinstance<py::str>(value)) {
+        table.insert(field, value.cast<std::string>());
+      } else {
+        throw InputError(name + ": " + field +
+                         ": expected a string, a number or a bool, found " +
+                         std::string(py::str(py::type::of(value))));
+      }
+    }
+  } else {
+    throw InputError(name +
+                     ": expected None, a style (\"screen\", \"column\", "
+                     "\"page\") or a dict of its keys");
+  }
+  const TomlSection section(table, "", name, /*report_lines=*/false);
+  section.AllowOnly(
+      {"style", "width", "height", "font_size", "dpi", "text_as_text"});
+  return ReadFigureStyleKeys(section);
+}
+
+// The style asked with `dpi` for a PNG resolution it leaves open, resolved.
+ResolvedFigureStyle ResolvedStyleOf(FigureStyle style, double dpi) {
+  if (!style.dpi && !style.preset) style.dpi = dpi;
+  std::string error;
+  if (!style.IsValid(&error)) throw InputError("figures: " + error);
+  return ResolveFigureStyle(style);
+}
+
 // The figures `safetrack report` draws, of one run or of runs compared.
 std::vector<std::string> WriteFigures(const std::vector<const PyRun*>& runs,
                                       const std::vector<std::string>& labels,
-                                      const std::string& folder, double dpi) {
+                                      const std::string& folder, double dpi,
+                                      const py::object& style_object) {
+  const ResolvedFigureStyle style =
+      ResolvedStyleOf(StyleFromPython(style_object, "style"), dpi);
   const auto solutions = RunSolutions(runs);
   std::vector<RunFigureInput> inputs;
   for (std::size_t i = 0; i < runs.size(); ++i) {
@@ -511,12 +561,12 @@ std::vector<std::string> WriteFigures(const std::vector<const PyRun*>& runs,
                           : nullptr,
                       run.content});
   }
-  FigureFileOptions options;
-  options.dpi = dpi;
+  const FigureFileOptions options = FigureFileOptionsOf(style);
   InterruptScope interrupt;
   py::gil_scoped_release release;
   std::vector<std::string> written;
-  for (const WrittenFigure& figure : WriteRunFigures(inputs, folder, options)) {
+  for (const WrittenFigure& figure :
+       WriteRunFigures(inputs, folder, options, style)) {
     for (const char* extension : {"png", "svg", "pdf"}) {
       if (!figure.vector && std::string(extension) != "png") continue;
       written.push_back(folder + "/" + figure.name + "." + extension);
@@ -529,10 +579,11 @@ std::vector<std::string> WriteFigures(const std::vector<const PyRun*>& runs,
 // of runs compared, into `folder`.
 std::vector<std::string> WriteRunsReport(const std::vector<const PyRun*>& runs,
                                          const std::vector<std::string>& labels,
-                                         const std::string& folder,
-                                         double dpi) {
+                                         const std::string& folder, double dpi,
+                                         const py::object& style) {
   const auto solutions = RunSolutions(runs);
   ReportRequest request;
+  request.style = StyleFromPython(style, "style");
   for (std::size_t i = 0; i < runs.size(); ++i) {
     RunFolder run;
     // One run's report names the folder it is in; runs compared, by label.
@@ -567,12 +618,23 @@ py::tuple RunPythonSweep(const std::string& text, const std::string& source,
                          const std::string& base_folder,
                          const std::string& folder, int jobs, int timing_jobs,
                          int seed_count, std::uint64_t first_seed,
-                         bool measure_time, bool figures) {
+                         bool measure_time, bool figures,
+                         const std::vector<std::string>& figure_metrics,
+                         const py::object& figure_style) {
   SweepLoadOptions load;
   load.seed_count = seed_count;
   load.first_seed = first_seed;
   load.measure_time = measure_time;
   const ExpandedSweep sweep = ParseSweep(text, source, base_folder, load);
+  // Checked before any run, as the command line's flags are.
+  CheckSweepFigureMetrics(sweep.plan, figure_metrics, "figure_metrics");
+  FigureStyle style = StyleFromPython(figure_style, "figure_style");
+  FigureStyle asked = sweep.plan.figures.style;
+  asked.Overlay(style);
+  std::string style_error;
+  if (!asked.IsValid(&style_error)) {
+    throw InputError("figure_style: " + style_error);
+  }
   SweepRunOptions options;
   options.jobs = jobs;
   options.timing_jobs = timing_jobs;
@@ -587,7 +649,8 @@ py::tuple RunPythonSweep(const std::string& text, const std::string& source,
       SweepFigureRequest request;
       request.plan = &sweep.plan;
       request.records = &report.records;
-      request.metrics = SweepFigureMetrics(sweep.plan, {});
+      request.metrics = SweepFigureMetrics(sweep.plan, figure_metrics);
+      request.style = style;
       request.seed = sweep.plan.seeds.front();
       GpiSolutions solutions(nullptr, /*file_cache=*/false);
       const CaseTrajectories runs =

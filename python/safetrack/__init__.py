@@ -290,6 +290,23 @@ def _rows(array: Any, name: str, columns: Tuple[int, ...],
     return a
 
 
+FigureStyle = Union[None, str, Mapping[str, Any]]
+
+
+def _figure_style(style: FigureStyle, name: str) -> Any:
+    """A figure style for the compiled module: None, a preset's name, or a
+    dict of the sweep file's [figures] style keys with NumPy scalars made
+    Python's (the module checks the keys and values)."""
+    if style is None or isinstance(style, str):
+        return style
+    if not isinstance(style, Mapping):
+        raise TypeError(f"{name}: expected None, a style (\"screen\", "
+                        f"\"column\", \"page\") or a mapping of its keys, "
+                        f"found {type(style).__name__}")
+    return {str(key): value.item() if isinstance(value, np.generic) else value
+            for key, value in style.items()}
+
+
 def _labeled_runs(runs: Any, labels: Optional[Sequence[str]]
                   ) -> Tuple[Sequence[Run], Sequence[str]]:
     """A Run, a list of Runs or a dict of them by label, as runs and labels
@@ -313,26 +330,34 @@ def _labeled_runs(runs: Any, labels: Optional[Sequence[str]]
 
 def figures(runs: Any, out: PathLike, *,
             labels: Optional[Sequence[str]] = None,
-            dpi: float = 150.0) -> Sequence[str]:
+            dpi: float = 150.0, style: FigureStyle = None) -> Sequence[str]:
     """Writes the figures ``safetrack report`` draws (trajectory, tracking
     error, controls, clearance, controller time when measured, GPI value
     and policy slices for GPI runs) as PNG, SVG and PDF into the folder
     ``out``: of one Run, or of runs compared (a list or a dict by label, as
-    ``render`` takes them). Returns the files written."""
+    ``render`` takes them). ``style`` sizes them for a paper as
+    ``--figure-style`` and its flags do: ``"column"`` (3.5 in, 8 pt, 300
+    dpi), ``"page"`` (7 in, 9 pt) or ``"screen"``, or a mapping of the sweep
+    file's ``[figures]`` keys (``{"style": "column", "width": "89mm",
+    "font_size": 7, "dpi": 600, "text_as_text": True}``); ``dpi`` is the
+    PNGs' resolution when the style sets none. Returns the files written."""
     runs, labels = _labeled_runs(runs, labels)
     return _safetrack.write_figures([r._run for r in runs], labels,
-                                    os.fspath(out), float(dpi))
+                                    os.fspath(out), float(dpi),
+                                    _figure_style(style, "style"))
 
 
 def report(runs: Any, out: PathLike, *,
            labels: Optional[Sequence[str]] = None,
-           dpi: float = 150.0) -> Sequence[str]:
+           dpi: float = 150.0, style: FigureStyle = None) -> Sequence[str]:
     """Writes ``safetrack report``'s page (report.md, a self-contained
     report.html and figures/) of one Run or of runs compared into the folder
-    ``out``. Returns the files written."""
+    ``out``, its figures in the ``style`` asked (as ``figures`` takes it).
+    Returns the files written."""
     runs, labels = _labeled_runs(runs, labels)
     return _safetrack.write_report([r._run for r in runs], labels,
-                                   os.fspath(out), float(dpi))
+                                   os.fspath(out), float(dpi),
+                                   _figure_style(style, "style"))
 
 
 def _render_settings(scenario: Scenario, step: Optional[int],

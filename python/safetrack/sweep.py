@@ -103,7 +103,9 @@ def sweep(file: Optional[PathLike] = None, *, out: PathLike,
           grid: Optional[Mapping[str, Sequence[Any]]] = None,
           seeds: Any = None, metrics: Optional[Sequence[str]] = None,
           name: str = "python", jobs: int = 0, measure_time: bool = False,
-          timing_jobs: int = 0, figures: bool = True) -> SweepResult:
+          timing_jobs: int = 0, figures: bool = True,
+          figure_metrics: Union[None, str, Sequence[str]] = None,
+          figure_style: Any = None) -> SweepResult:
     """Runs a sweep into the folder ``out`` and returns its records.
 
     Either a sweep ``file`` (TOML, as ``safetrack sweep`` reads it; ``seeds``
@@ -121,7 +123,18 @@ def sweep(file: Optional[PathLike] = None, *, out: PathLike,
     many as ``jobs``). More seeds into a folder of the same sweep run only
     the new ones. The GIL is released while it runs; Ctrl-C stops it, and
     running it again resumes.
+
+    ``figure_metrics`` (a metric, a list of them, or ``"all"``) and
+    ``figure_style`` (``"column"``, ``"page"``, ``"screen"`` or a mapping of
+    the ``[figures]`` style keys, as ``safetrack.figures`` takes it) choose
+    the figures as ``--figure-metric`` and ``--figure-style`` do, over the
+    file's ``[figures]`` table.
     """
+    from . import _figure_style
+    if isinstance(figure_metrics, str):
+        figure_metrics = [figure_metrics]
+    metrics_asked = [str(m) for m in (figure_metrics or [])]
+    style_asked = _figure_style(figure_style, "figure_style")
     for label, value in (("jobs", jobs), ("timing_jobs", timing_jobs)):
         if not isinstance(value, (int, np.integer)) or value < 0:
             raise ValueError(f"{label}: expected an integer >= 0, "
@@ -149,7 +162,8 @@ def sweep(file: Optional[PathLike] = None, *, out: PathLike,
         result = _safetrack.sweep(text, path, os.path.dirname(path) or ".",
                                   out, int(jobs), int(timing_jobs),
                                   seed_count, first_seed,
-                                  bool(measure_time), bool(figures))
+                                  bool(measure_time), bool(figures),
+                                  metrics_asked, style_asked)
         return SweepResult(out, *result)
     with tempfile.TemporaryDirectory(prefix="safetrack-sweep-") as temporary:
         scenario_file = None
@@ -161,5 +175,6 @@ def sweep(file: Optional[PathLike] = None, *, out: PathLike,
                            10 if seeds is None else seeds, metrics)
         result = _safetrack.sweep(text, "sweep(...)", temporary, out,
                                   int(jobs), int(timing_jobs), 0, 1,
-                                  bool(measure_time), bool(figures))
+                                  bool(measure_time), bool(figures),
+                                  metrics_asked, style_asked)
     return SweepResult(out, *result)

@@ -500,6 +500,24 @@ std::vector<std::string> SweepFigureMetrics(
   return {plan.metrics.front()};
 }
 
+void CheckSweepFigureMetrics(const SweepPlan& plan,
+                             const std::vector<std::string>& requested,
+                             const std::string& what) {
+  for (const std::string& metric : requested) {
+    if (metric == "all" || std::find(plan.metrics.begin(), plan.metrics.end(),
+                                     metric) != plan.metrics.end()) {
+      continue;
+    }
+    std::string names;
+    for (const std::string& summarized : plan.metrics) {
+      names += (names.empty() ? "" : ", ") + summarized;
+    }
+    throw InputError(what + ": \"" + metric +
+                     "\" is not a summarized metric of sweep \"" + plan.name +
+                     "\" (it summarizes " + names + ", or give \"all\")");
+  }
+}
+
 std::string MetricAxisTitle(const std::string& metric) {
   const std::string display = MetricDisplayName(metric);
   const std::string unit = MetricUnit(metric);

@@ -69,6 +69,11 @@ struct SweepFiguresReport {
 // else its first summarized metric.
 std::vector<std::string> SweepFigureMetrics(
     const SweepPlan& plan, const std::vector<std::string>& requested);
+// Throws InputError naming `what` (the flag or argument that asked) unless
+// every requested metric is one of the plan's summarized ones or "all".
+void CheckSweepFigureMetrics(const SweepPlan& plan,
+                             const std::vector<std::string>& requested,
+                             const std::string& what);
 
 // Writes the figures into folder/figures/ (created if missing), each file
 // complete or absent, and removes the metric figures left there that it

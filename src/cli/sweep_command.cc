@@ -43,19 +43,7 @@ std::string SeedList(const std::vector<std::uint64_t>& seeds) {
 }  // namespace
 
 void CheckFigureFlags(const SweepPlan& plan, const SweepFigureFlags& flags) {
-  for (const std::string& metric : flags.metrics) {
-    if (metric == "all" || std::find(plan.metrics.begin(), plan.metrics.end(),
-                                     metric) != plan.metrics.end()) {
-      continue;
-    }
-    std::string names;
-    for (const std::string& summarized : plan.metrics) {
-      names += (names.empty() ? "" : ", ") + summarized;
-    }
-    throw InputError("--figure-metric: \"" + metric +
-                     "\" is not a summarized metric of sweep \"" + plan.name +
-                     "\" (it summarizes " + names + ", or give \"all\")");
-  }
+  CheckSweepFigureMetrics(plan, flags.metrics, "--figure-metric");
   if (flags.seed >= 0 &&
       std::find(plan.seeds.begin(), plan.seeds.end(),
                 static_cast<std::uint64_t>(flags.seed)) == plan.seeds.end()) {

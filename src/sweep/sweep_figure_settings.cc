@@ -128,11 +128,17 @@ SweepFigureSettings ReadSweepFigureSettings(
     if (problem.empty()) problem = SameAxisProblem(out, i, column_names);
     if (!problem.empty()) f.Fail(kAxisKeys[i], problem);
   }
+  out.style = ReadFigureStyleKeys(f);
+  return out;
+}
+
+FigureStyle ReadFigureStyleKeys(const TomlSection& f) {
+  FigureStyle out;
   if (f.Has("style")) {
-    out.style.preset = f.Choice("style", kFigureStylePresetNames);
+    out.preset = f.Choice("style", kFigureStylePresetNames);
   }
-  for (auto [key, field] : {std::pair{"width", &out.style.width_pt},
-                            std::pair{"height", &out.style.height_pt}}) {
+  for (auto [key, field] : {std::pair{"width", &out.width_pt},
+                            std::pair{"height", &out.height_pt}}) {
     if (!f.Has(key)) continue;
     const toml::node& node = *f.table().get(key);
     double points = 0.0;
@@ -147,11 +153,11 @@ SweepFigureSettings ReadSweepFigureSettings(
     }
     *field = points;
   }
-  if (f.Has("font_size")) out.style.font_size_pt = f.Number("font_size");
-  if (f.Has("dpi")) out.style.dpi = f.Number("dpi");
-  if (f.Has("text_as_text")) out.style.text_as_text = f.Bool("text_as_text");
+  if (f.Has("font_size")) out.font_size_pt = f.Number("font_size");
+  if (f.Has("dpi")) out.dpi = f.Number("dpi");
+  if (f.Has("text_as_text")) out.text_as_text = f.Bool("text_as_text");
   std::string error;
-  if (!out.style.IsValid(&error)) f.FailValidation(error);
+  if (!out.IsValid(&error)) f.FailValidation(error);
   return out;
 }
 

@@ -45,6 +45,11 @@ SweepFigureSettings ReadSweepFigureSettings(
     const TomlSection& top, const std::vector<std::string>& column_names,
     const std::vector<std::string>& metrics);
 
+// The style keys of such a table (style, width, height, font_size, dpi,
+// text_as_text; others are the caller's to allow or refuse), validated;
+// throws InputError naming the key. Python's style mappings are read so.
+FigureStyle ReadFigureStyleKeys(const TomlSection& section);
+
 // plan.json's "figures" object as JSON text, and back, checked as the file
 // is (InputError naming `source`).
 std::string FormatSweepFigureSettingsJson(const SweepFigureSettings& settings);

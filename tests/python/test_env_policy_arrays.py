@@ -447,3 +447,76 @@ def test_a_sweep_built_from_arguments():
                                       [0.8, 0.8, 0.95, 0.95] * 2)
     with pytest.raises(ValueError, match=r"cec\.horizn: unknown key"):
         safetrack.sweep(out=out, cases={"bad": {"cec.horizn": 3}})
+
+
+def _png_size(path):
+    """A PNG's width and height in pixels, from its IHDR chunk."""
+    data = open(path, "rb").read(24)
+    assert data[:8] == b"\x89PNG\r\n\x1a\n"
+    return int.from_bytes(data[16:20], "big"), int.from_bytes(data[20:24], "big")
+
+
+def test_figures_reports_and_sweeps_take_the_cli_s_figure_styles(tmp_path):
+    cli("run", "--seed", "4", "--steps", "60", "--no-timing", "--no-gif",
+        "--out", tmp_path / "cli")
+    cli("report", tmp_path / "cli", "--figure-style", "column",
+        "--out", tmp_path / "cli-column")
+    run = safetrack.Run.load(tmp_path / "cli")
+    # A preset by name: the command line's bytes; 3.5 in at 300 dpi.
+    written = safetrack.figures(run, tmp_path / "column", style="column")
+    for path in written:
+        name = os.path.basename(path)
+        assert open(path, "rb").read() == \
+            (tmp_path / "cli-column" / "figures" / name).read_bytes(), name
+    assert _png_size(tmp_path / "column" / "trajectory.png")[0] == 1050
+    # The [figures] keys as a mapping, NumPy numbers included.
+    safetrack.report(run, tmp_path / "page",
+                     style={"style": "page", "width": "89mm",
+                            "font_size": np.float64(7), "dpi": np.int64(100),
+                            "text_as_text": True})
+    # 89 mm is 253 pt, at 100 dpi.
+    assert _png_size(tmp_path / "page" / "figures" / "trajectory.png")[0] \
+        == round(253 * 100 / 72)
+    cli("report", tmp_path / "cli", "--figure-style", "page", "--figure-width",
+        "89mm", "--font-size", "7", "--dpi", "100", "--text-as-text",
+        "--out", tmp_path / "cli-page")
+    for name in os.listdir(tmp_path / "cli-page" / "figures"):
+        assert (tmp_path / "page" / "figures" / name).read_bytes() == \
+            (tmp_path / "cli-page" / "figures" / name).read_bytes(), name
+    assert "<text" in (tmp_path / "page" / "figures" /
+                       "trajectory.svg").read_text()
+    with pytest.raises(ValueError, match=r"style: width: expected a length"):
+        safetrack.figures(run, tmp_path / "never", style={"width": "3.5 in"})
+    with pytest.raises(ValueError, match=r"style: colour: unknown key"):
+        safetrack.figures(run, tmp_path / "never", style={"colour": "red"})
+    with pytest.raises(ValueError, match=r"style: dpi: expected a number"):
+        safetrack.figures(run, tmp_path / "never", style={"dpi": 5})
+    with pytest.raises(TypeError, match=r"style: expected None, a style"):
+        safetrack.figures(run, tmp_path / "never", style=3)
+    assert not (tmp_path / "never").exists()
+    # A sweep's figures: the metrics and the style asked, over its file.
+    sweep_file = tmp_path / "grid.toml"
+    sweep_file.write_text('name = "grid"\nseeds = 2\n'
+                          'set = ["controller.kind=p", "time.duration=5"]\n'
+                          'metrics = ["position_error_mean", "collisions"]\n'
+                          '[[grid]]\nkey = "p.k_v"\nvalues = [0.3, 0.9]\n')
+    cli("sweep", sweep_file, "--no-timing", "--figure-metric", "all",
+        "--figure-style", "column", "--text-as-text", "--out",
+        tmp_path / "cli-sweep")
+    result = safetrack.sweep(sweep_file, out=tmp_path / "py-sweep",
+                             figure_metrics="all",
+                             figure_style={"style": "column",
+                                           "text_as_text": True})
+    assert result.figures == ["metric_by_case-position_error_mean",
+                              "metric_by_case-collisions", "trajectories"]
+    for name in os.listdir(tmp_path / "cli-sweep" / "figures"):
+        assert (tmp_path / "py-sweep" / "figures" / name).read_bytes() == \
+            (tmp_path / "cli-sweep" / "figures" / name).read_bytes(), name
+    with pytest.raises(ValueError, match=r'figure_metrics: "nope" is not a '
+                       r"summarized metric"):
+        safetrack.sweep(sweep_file, out=tmp_path / "never",
+                        figure_metrics=["nope"])
+    with pytest.raises(ValueError, match=r"figure_style: style: expected"):
+        safetrack.sweep(sweep_file, out=tmp_path / "never",
+                        figure_style="poster")
+    assert not (tmp_path / "never").exists()
