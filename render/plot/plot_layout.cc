@@ -754,9 +754,30 @@ Scene LayoutPass(const Figure& figure, const TextMetrics& metrics,
     row_top[row_of(i)] = std::max(row_top[row_of(i)], plans[i].top);
     row_bottom[row_of(i)] = std::max(row_bottom[row_of(i)], plans[i].bottom);
   }
+  // Rows of unequal margins (stacked panels whose tick labels only the
+  // bottom row shows) get cells of unequal height, so that every row's
+  // boxes are as tall as the others'.
+  std::vector<double> row_y(rows, g.top), row_h(rows, g.cell_h);
+  if (rows > 1) {
+    double margins = 0.0;
+    for (int r = 0; r < rows; ++r) margins += row_top[r] + row_bottom[r];
+    const double box_h = (rows * g.cell_h - margins) / rows;
+    if (box_h > 1.0) {
+      double y = g.top;
+      for (int r = 0; r < rows; ++r) {
+        row_y[r] = y;
+        row_h[r] = row_top[r] + box_h + row_bottom[r];
+        y += row_h[r];
+      }
+    }
+  }
   for (std::size_t i = 0; i < plans.size(); ++i) {
     plans[i].top = row_top[row_of(i)];
     plans[i].bottom = row_bottom[row_of(i)];
+    if (!all_equal_aspect) {
+      plans[i].cell.y = row_y[row_of(i)];
+      plans[i].cell.height = row_h[row_of(i)];
+    }
     PlanHorizontally(figure.axes[i], figure.font_size_pt, metrics, type,
                      &plans[i]);
   }

@@ -343,7 +343,7 @@ TEST(BuildFigureSceneTest, WrappedAxisTitlesKeepTheirLinesApart) {
   ExpectNoOverlappingText(scene);
 }
 
-TEST(BuildFigureSceneTest, StackedPanelsShareTheirLeftEdge) {
+TEST(BuildFigureSceneTest, StackedPanelsShareTheirLeftEdgeAndHeight) {
   // The frames are the closed 4-point paths; both panels' boxes start at
   // the same x although their tick labels differ in width.
   const Scene scene = BuildFigureScene(TwoPanelFigure());
@@ -357,6 +357,12 @@ TEST(BuildFigureSceneTest, StackedPanelsShareTheirLeftEdge) {
   }
   ASSERT_EQ(lefts.size(), 2u);
   EXPECT_DOUBLE_EQ(lefts[0], lefts[1]);
+  // And they are as tall as each other, although only the bottom one has
+  // tick labels and an axis name under it.
+  const std::vector<Rect> frames = FrameBoxes(scene);
+  ASSERT_EQ(frames.size(), 2u);
+  EXPECT_NEAR(frames[0].height, frames[1].height, 1e-9);
+  EXPECT_LT(frames[0].y + frames[0].height, frames[1].y);
 }
 
 TEST(BuildFigureSceneTest, EqualAspectBoxIsSquareForASquareRange) {
