@@ -536,21 +536,13 @@ FigureStyle StyleFromPython(const py::object& style, const std::string& name) {
   return ReadFigureStyleKeys(section);
 }
 
-// The style asked with `dpi` for a PNG resolution it leaves open, resolved.
-ResolvedFigureStyle ResolvedStyleOf(FigureStyle style, double dpi) {
-  if (!style.dpi && !style.preset) style.dpi = dpi;
-  std::string error;
-  if (!style.IsValid(&error)) throw InputError("figures: " + error);
-  return ResolveFigureStyle(style);
-}
-
 // The figures `safetrack report` draws, of one run or of runs compared.
 std::vector<std::string> WriteFigures(const std::vector<const PyRun*>& runs,
                                       const std::vector<std::string>& labels,
                                       const std::string& folder, double dpi,
                                       const py::object& style_object) {
-  const ResolvedFigureStyle style =
-      ResolvedStyleOf(StyleFromPython(style_object, "style"), dpi);
+  const ResolvedFigureStyle style = ResolveFigureStyle(
+      StyleFromPython(style_object, "style"), dpi, "figures");
   const auto solutions = RunSolutions(runs);
   std::vector<RunFigureInput> inputs;
   for (std::size_t i = 0; i < runs.size(); ++i) {
@@ -626,15 +618,10 @@ py::tuple RunPythonSweep(const std::string& text, const std::string& source,
   load.first_seed = first_seed;
   load.measure_time = measure_time;
   const ExpandedSweep sweep = ParseSweep(text, source, base_folder, load);
-  // Checked before any run, as the command line's flags are.
+  // Checked before any run, as the command line's flags are (the style as
+  // it is read).
   CheckSweepFigureMetrics(sweep.plan, figure_metrics, "figure_metrics");
-  FigureStyle style = StyleFromPython(figure_style, "figure_style");
-  FigureStyle asked = sweep.plan.figures.style;
-  asked.Overlay(style);
-  std::string style_error;
-  if (!asked.IsValid(&style_error)) {
-    throw InputError("figure_style: " + style_error);
-  }
+  const FigureStyle style = StyleFromPython(figure_style, "figure_style");
   SweepRunOptions options;
   options.jobs = jobs;
   options.timing_jobs = timing_jobs;

@@ -12,7 +12,6 @@
 namespace safetrack {
 namespace {
 
-
 // The key under which a Cairo font face holds the FreeType face it draws.
 const cairo_user_data_key_t kFreeTypeFaceKey{};
 
@@ -33,38 +32,6 @@ void AttachUri(cairo_surface_t* surface, const std::string& uri) {
           DestroyString, copy.get()) == CAIRO_STATUS_SUCCESS) {
     copy.release();  // now owned by the surface
   }
-}
-
-// Where the text's origin (start of the baseline) goes relative to the
-// anchor point, in the text's own frame. Anchors align the advance box
-// horizontally and the font's ascent / descent vertically, so lines of a
-// block line up whatever their glyphs.
-Point AnchorOffset(TextAnchor anchor, double advance,
-                   const cairo_font_extents_t& font) {
-  const double top = font.ascent;
-  const double middle = (font.ascent - font.descent) / 2;
-  const double bottom = -font.descent;
-  switch (anchor) {
-    case TextAnchor::kTopLeft:
-      return {0.0, top};
-    case TextAnchor::kTopCenter:
-      return {-advance / 2, top};
-    case TextAnchor::kTopRight:
-      return {-advance, top};
-    case TextAnchor::kCenterLeft:
-      return {0.0, middle};
-    case TextAnchor::kCenter:
-      return {-advance / 2, middle};
-    case TextAnchor::kCenterRight:
-      return {-advance, middle};
-    case TextAnchor::kBottomLeft:
-      return {0.0, bottom};
-    case TextAnchor::kBottomCenter:
-      return {-advance / 2, bottom};
-    case TextAnchor::kBottomRight:
-      return {-advance, bottom};
-  }
-  return {0.0, top};
 }
 
 // A Cairo image surface holding `image` premultiplied, as ARGB32 wants.
@@ -201,7 +168,8 @@ void CairoCanvas::DrawText(const Point& position, const std::string& text,
   cairo_text_extents(cr, text.c_str(), &extents);
   cairo_font_extents_t font;
   cairo_font_extents(cr, &font);
-  const Point offset = AnchorOffset(anchor, extents.x_advance, font);
+  const Point offset =
+      TextOriginOffset(anchor, extents.x_advance, font.ascent, font.descent);
   SetColor(color);
   if (rotation_degrees == 0.0) {
     // Unrotated text is placed without touching the matrix, so animation

@@ -90,8 +90,11 @@ SvgText SvgTextOf(const Point& position, const std::string& text, double size,
   out.text = text;
   out.size = size;
   out.color = color;
-  double left = 0.0;  // the advance's start relative to the anchor
-  double baseline = ascent;
+  // The advance's start and the baseline relative to the anchor, as the
+  // canvas places them; SVG's text-anchor aligns the advance the same way.
+  const Point origin = TextOriginOffset(anchor, advance, ascent, descent);
+  const double left = origin.x;
+  const double baseline = origin.y;
   switch (anchor) {
     case TextAnchor::kTopLeft:
     case TextAnchor::kCenterLeft:
@@ -102,27 +105,11 @@ SvgText SvgTextOf(const Point& position, const std::string& text, double size,
     case TextAnchor::kCenter:
     case TextAnchor::kBottomCenter:
       out.anchor = "middle";
-      left = -advance / 2;
       break;
     case TextAnchor::kTopRight:
     case TextAnchor::kCenterRight:
     case TextAnchor::kBottomRight:
       out.anchor = "end";
-      left = -advance;
-      break;
-  }
-  switch (anchor) {
-    case TextAnchor::kCenterLeft:
-    case TextAnchor::kCenter:
-    case TextAnchor::kCenterRight:
-      baseline = (ascent - descent) / 2;
-      break;
-    case TextAnchor::kBottomLeft:
-    case TextAnchor::kBottomCenter:
-    case TextAnchor::kBottomRight:
-      baseline = -descent;
-      break;
-    default:
       break;
   }
   out.rotation_degrees = rotation_degrees;

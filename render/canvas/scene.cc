@@ -6,6 +6,32 @@
 
 namespace safetrack {
 
+Point TextOriginOffset(TextAnchor anchor, double advance, double ascent,
+                       double descent) {
+  const double middle = (ascent - descent) / 2;
+  switch (anchor) {
+    case TextAnchor::kTopLeft:
+      return {0.0, ascent};
+    case TextAnchor::kTopCenter:
+      return {-advance / 2, ascent};
+    case TextAnchor::kTopRight:
+      return {-advance, ascent};
+    case TextAnchor::kCenterLeft:
+      return {0.0, middle};
+    case TextAnchor::kCenter:
+      return {-advance / 2, middle};
+    case TextAnchor::kCenterRight:
+      return {-advance, middle};
+    case TextAnchor::kBottomLeft:
+      return {0.0, -descent};
+    case TextAnchor::kBottomCenter:
+      return {-advance / 2, -descent};
+    case TextAnchor::kBottomRight:
+      return {-advance, -descent};
+  }
+  return {0.0, ascent};
+}
+
 ViewTransform::ViewTransform(const Viewport& view, int width_px,
                              int height_px) {
   const double width_m = std::max(view.x_max - view.x_min, 1e-9);

@@ -65,6 +65,13 @@ enum class TextAnchor {
   kBottomRight
 };
 
+// Where a text's origin (the start of its baseline) goes relative to its
+// anchor point, in the text's own frame (y down). Anchors align the advance
+// box horizontally and the font's ascent and descent vertically, so lines
+// of a block line up whatever their glyphs. Every backend places text so.
+Point TextOriginOffset(TextAnchor anchor, double advance, double ascent,
+                       double descent);
+
 struct TextItem {
   Point position;
   std::string text;  // UTF-8, one line

@@ -14,6 +14,7 @@
 
 #include "render/figures/figure_file.h"
 #include "render/figures/run_figures.h"
+#include "render/plot/plot_draw.h"
 #include "render/text/text_metrics.h"
 #include "src/base/input_error.h"
 #include "src/base/interrupt.h"
@@ -304,6 +305,21 @@ BarValues PairedValues(const SweepFigureRequest& request,
   return values;
 }
 
+// Appends a bar of `value` at x, its error bars the interval (none without
+// one), and widens [lo, hi] to all it shows.
+void AddBar(double x, const Interval95& value, BarSeries* bars, double* lo,
+            double* hi) {
+  const bool interval = std::isfinite(value.low + value.high);
+  bars->x.push_back(x);
+  bars->height.push_back(value.mean);
+  bars->error.push_back(interval ? value.high - value.mean : NAN);
+  bars->error_low.push_back(interval ? value.mean - value.low : NAN);
+  for (double y : {value.mean, interval ? value.low : value.mean,
+                   interval ? value.high : value.mean}) {
+    if (std::isfinite(y)) *lo = std::min(*lo, y), *hi = std::max(*hi, y);
+  }
+}
+
 // A dashed line at y = 0 in every panel, named in the legend of panel
 // `legend`.
 void AddZeroLine(const BarValues& values, std::size_t legend,
@@ -347,10 +363,6 @@ Figure GroupedBarFigure(const SweepFigureRequest& request,
                               !values.zero_line.empty();
   const bool below = style.width_pt && *style.width_pt < 360.0 && entries > 1;
   const std::size_t legend = below ? panels - 1 : 0;
-  if (below) {
-    const double font = style.font_size_pt.value_or(kBodyFontPt);
-    figure.height_pt += (entries * 1.45 + 1.0) * 0.9 * font + 0.8 * font;
-  }
   for (std::size_t p = 0; p < panels; ++p) {
     Axes& axes = figure.AddAxes();
     axes.title = FacetTitle(grouping, first[p]);
@@ -381,17 +393,8 @@ Figure GroupedBarFigure(const SweepFigureRequest& request,
     const std::size_t c = bar.case_index;
     const std::size_t s =
         grouping.series ? grouping.series->value_of_case[c] : 0;
-    const Interval95& value = bar.value;
-    BarSeries& bars = figure.axes[panel_of[c]].bars[s];
-    bars.x.push_back(static_cast<double>(x.value_of_case[c]));
-    bars.height.push_back(value.mean);
-    const bool interval = std::isfinite(value.low + value.high);
-    bars.error.push_back(interval ? value.high - value.mean : NAN);
-    bars.error_low.push_back(interval ? value.mean - value.low : NAN);
-    for (double y : {value.mean, interval ? value.low : value.mean,
-                     interval ? value.high : value.mean}) {
-      if (std::isfinite(y)) lo = std::min(lo, y), hi = std::max(hi, y);
-    }
+    AddBar(static_cast<double>(x.value_of_case[c]), bar.value,
+           &figure.axes[panel_of[c]].bars[s], &lo, &hi);
     if (reported && std::isfinite(plan.cases[c].reported)) {
       // On its own bar: the group's bars share the slot side by side.
       const double width = 0.8 / series_count;
@@ -409,6 +412,11 @@ Figure GroupedBarFigure(const SweepFigureRequest& request,
     }
   }
   AddZeroLine(values, legend, &figure.axes);
+  // The figure grows by the rows of a legend below, as the layout measures
+  // them.
+  figure.height_pt += BelowLegendHeight(
+      figure.axes[legend], style.font_size_pt.value_or(kBodyFontPt),
+      TextMetrics());
   // Room above the bars for the legend of the first panel.
   SetMetricLimits(lo, hi, values.non_negative, true,
                   below                                           ? 0.05
@@ -436,16 +444,7 @@ Figure PerCaseBarFigure(const SweepFigureRequest& request,
   if (reported) bars.slot_width = 0.55;
   double lo = INFINITY, hi = -INFINITY;
   for (const CaseBar& bar : values.bars) {
-    const Interval95& value = bar.value;
-    const bool interval = std::isfinite(value.low + value.high);
-    bars.x.push_back(static_cast<double>(bar.case_index));
-    bars.height.push_back(value.mean);
-    bars.error.push_back(interval ? value.high - value.mean : NAN);
-    bars.error_low.push_back(interval ? value.mean - value.low : NAN);
-    for (double y : {value.mean, interval ? value.low : value.mean,
-                     interval ? value.high : value.mean}) {
-      if (std::isfinite(y)) lo = std::min(lo, y), hi = std::max(hi, y);
-    }
+    AddBar(static_cast<double>(bar.case_index), bar.value, &bars, &lo, &hi);
   }
   axes.bars.push_back(std::move(bars));
   if (reported) {
@@ -764,14 +763,8 @@ std::optional<Figure> ErrorVsTimeFigure(const SweepFigureRequest& request,
   figure.width_pt = style.width_pt.value_or(figure.width_pt);
   figure.height_pt =
       style.width_pt ? std::max(0.7 * figure.width_pt, 150.0) : 300.0;
-  if (narrow) {
-    // Room for the legend's rows below, as the legend measures them.
-    std::size_t entries = axes.lines.front().label.empty() ? 0 : 1;
-    for (const ScatterSeries& series : axes.scatters) {
-      entries += series.label.empty() ? 0 : 1;
-    }
-    figure.height_pt += (entries * 1.45 + 1.0) * 0.9 * font + 0.8 * font;
-  }
+  // Room for the rows of a legend below, as the layout measures them.
+  figure.height_pt += BelowLegendHeight(axes, font, TextMetrics());
   return figure;
 }
 

@@ -346,13 +346,8 @@ std::vector<std::string> WriteReport(const ReportRequest& request) {
     throw InputError("report: --dpi: expected a number in [10, 1200], found " +
                      Short(request.dpi));
   }
-  FigureStyle asked = request.style;
-  if (!asked.dpi && !asked.preset) asked.dpi = request.dpi;
-  std::string style_error;
-  if (!asked.IsValid(&style_error)) {
-    throw InputError("report: figure style: " + style_error);
-  }
-  const ResolvedFigureStyle style = ResolveFigureStyle(asked);
+  const ResolvedFigureStyle style =
+      ResolveFigureStyle(request.style, request.dpi, "report: figure style");
   const auto progress = [&request](const std::string& line) {
     if (request.progress) std::cerr << "safetrack report: " << line << "\n";
   };

@@ -5,6 +5,7 @@
 #include <cstdlib>
 #include <string>
 
+#include "src/base/input_error.h"
 #include "src/base/number_format.h"
 
 namespace safetrack {
@@ -76,6 +77,14 @@ ResolvedFigureStyle ResolveFigureStyle(const FigureStyle& style) {
   if (style.dpi) out.dpi = *style.dpi;
   if (style.text_as_text) out.text_as_text = *style.text_as_text;
   return out;
+}
+
+ResolvedFigureStyle ResolveFigureStyle(FigureStyle style, double default_dpi,
+                                       const std::string& what) {
+  if (!style.dpi && !style.preset) style.dpi = default_dpi;
+  std::string error;
+  if (!style.IsValid(&error)) throw InputError(what + ": " + error);
+  return ResolveFigureStyle(style);
 }
 
 bool ParseFigureLength(std::string_view text, double* points) {

@@ -72,6 +72,11 @@ struct ResolvedFigureStyle {
   bool text_as_text = false;
 };
 ResolvedFigureStyle ResolveFigureStyle(const FigureStyle& style);
+// The same, checked, for run figures: `default_dpi` is the PNGs'
+// resolution where the style sets neither a dpi nor a preset. Throws
+// InputError("WHAT: dpi: expected ...") for an invalid style.
+ResolvedFigureStyle ResolveFigureStyle(FigureStyle style, double default_dpi,
+                                       const std::string& what);
 
 // "3.5in", "252pt", "8.9cm", "89mm" (or "252", points) in points; false for
 // anything else (no unit check of the range: IsValid does that).

@@ -5,7 +5,6 @@
 #include <cstdio>
 #include <limits>
 #include <nlohmann/json.hpp>
-#include <utility>
 #include <vector>
 
 #include "src/base/angles.h"
@@ -147,17 +146,21 @@ bool IsMeasured(const MetricField& field, const Metrics& metrics) {
 const std::vector<MetricField>& MetricFields() {
   static const std::vector<MetricField>* fields = [] {
     auto* out = new std::vector<MetricField>;
-    auto number = [out](const char* name, const char* unit,
+    auto number = [out](const char* name, const char* display, const char* unit,
                         double Metrics::*member) {
-      out->push_back({name, unit, false,
+      out->push_back({name, display, unit, false,
                       [member](const Metrics& m) { return m.*member; },
                       [member](Metrics* m, double x) { m->*member = x; }});
     };
     // A count not measured reads as NaN, and is set so.
-    auto count_field = [](const std::string& name, const char* unit,
+    auto count_field = [](const std::string& name, const std::string& display,
+                          const char* unit,
                           std::function<int(const Metrics&)> read,
                           std::function<int&(Metrics*)> write) {
-      return MetricField{name, unit, true,
+      return MetricField{name,
+                         display,
+                         unit,
+                         true,
                          [name, read](const Metrics& m) {
                            if (m.unmeasured_counts.count(name) > 0)
                              return double{NAN};
@@ -173,39 +176,54 @@ const std::vector<MetricField>& MetricFields() {
                            m->unmeasured_counts.erase(name);
                          }};
     };
-    auto count = [out, count_field](const char* name, const char* unit,
-                                    int Metrics::*member) {
+    auto count = [out, count_field](const char* name, const char* display,
+                                    const char* unit, int Metrics::*member) {
       out->push_back(count_field(
-          name, unit, [member](const Metrics& m) { return m.*member; },
+          name, display, unit, [member](const Metrics& m) { return m.*member; },
           [member](Metrics* m) -> int& { return m->*member; }));
     };
-    number("starter_error", "", &Metrics::starter_error);
-    number("starter_error_wrapped", "", &Metrics::starter_error_wrapped);
-    number("position_error_mean", "m", &Metrics::position_error_mean);
-    number("position_error_rms", "m", &Metrics::position_error_rms);
-    number("position_error_max", "m", &Metrics::position_error_max);
-    number("heading_error_mean", "rad", &Metrics::heading_error_mean);
-    number("heading_error_max", "rad", &Metrics::heading_error_max);
-    count("collisions", "steps", &Metrics::collisions);
-    number("min_clearance", "m", &Metrics::min_clearance);
-    number("control_effort", "", &Metrics::control_effort);
-    number("discounted_cost", "", &Metrics::discounted_cost);
-    count("clipped_steps", "steps", &Metrics::clipped_steps);
-    count("safety_interventions", "steps", &Metrics::safety_interventions);
+    number("starter_error", "accumulated error (starter's)", "",
+           &Metrics::starter_error);
+    number("starter_error_wrapped", "accumulated error, heading wrapped", "",
+           &Metrics::starter_error_wrapped);
+    number("position_error_mean", "mean position error", "m",
+           &Metrics::position_error_mean);
+    number("position_error_rms", "RMS position error", "m",
+           &Metrics::position_error_rms);
+    number("position_error_max", "largest position error", "m",
+           &Metrics::position_error_max);
+    number("heading_error_mean", "mean heading error", "rad",
+           &Metrics::heading_error_mean);
+    number("heading_error_max", "largest heading error", "rad",
+           &Metrics::heading_error_max);
+    count("collisions", "steps in collision", "steps", &Metrics::collisions);
+    number("min_clearance", "smallest clearance", "m", &Metrics::min_clearance);
+    number("control_effort", "control effort", "", &Metrics::control_effort);
+    number("discounted_cost", "discounted cost", "", &Metrics::discounted_cost);
+    count("clipped_steps", "clipped steps", "steps", &Metrics::clipped_steps);
+    count("safety_interventions", "safety filter's changes (steps)", "steps",
+          &Metrics::safety_interventions);
     for (int i = 0; i < kSolverStatusCount; ++i) {
+      const std::string status(ToString(static_cast<SolverStatus>(i)));
       out->push_back(count_field(
-          "status_" + std::string(ToString(static_cast<SolverStatus>(i))),
-          "steps", [i](const Metrics& m) { return m.status_counts[i]; },
+          "status_" + status, "steps solved \"" + status + "\"", "steps",
+          [i](const Metrics& m) { return m.status_counts[i]; },
           [i](Metrics* m) -> int& { return m->status_counts[i]; }));
     }
-    number("iterations_mean", "", &Metrics::iterations_mean);
-    count("iterations_max", "", &Metrics::iterations_max);
-    number("solve_us_mean", "µs", &Metrics::solve_us_mean);
-    number("solve_us_median", "µs", &Metrics::solve_us_median);
-    number("solve_us_p99", "µs", &Metrics::solve_us_p99);
-    number("solve_us_max", "µs", &Metrics::solve_us_max);
-    number("wall_s", "s", &Metrics::wall_s);
-    count("steps", "steps", &Metrics::steps);
+    number("iterations_mean", "mean solver iterations", "",
+           &Metrics::iterations_mean);
+    count("iterations_max", "most solver iterations", "",
+          &Metrics::iterations_max);
+    number("solve_us_mean", "mean controller time per step", "µs",
+           &Metrics::solve_us_mean);
+    number("solve_us_median", "median controller time per step", "µs",
+           &Metrics::solve_us_median);
+    number("solve_us_p99", "99th percentile controller time per step", "µs",
+           &Metrics::solve_us_p99);
+    number("solve_us_max", "longest controller time per step", "µs",
+           &Metrics::solve_us_max);
+    number("wall_s", "wall time", "s", &Metrics::wall_s);
+    count("steps", "steps", "steps", &Metrics::steps);
     return out;
   }();
   return *fields;
@@ -224,37 +242,8 @@ std::string MetricUnit(std::string_view name) {
 }
 
 std::string MetricDisplayName(std::string_view name) {
-  static const std::pair<std::string_view, std::string_view> kNames[] = {
-      {"starter_error", "accumulated error (starter's)"},
-      {"starter_error_wrapped", "accumulated error, heading wrapped"},
-      {"position_error_mean", "mean position error"},
-      {"position_error_rms", "RMS position error"},
-      {"position_error_max", "largest position error"},
-      {"heading_error_mean", "mean heading error"},
-      {"heading_error_max", "largest heading error"},
-      {"collisions", "steps in collision"},
-      {"min_clearance", "smallest clearance"},
-      {"control_effort", "control effort"},
-      {"discounted_cost", "discounted cost"},
-      {"clipped_steps", "clipped steps"},
-      {"safety_interventions", "safety filter's changes (steps)"},
-      {"iterations_mean", "mean solver iterations"},
-      {"iterations_max", "most solver iterations"},
-      {"solve_us_mean", "mean controller time per step"},
-      {"solve_us_median", "median controller time per step"},
-      {"solve_us_p99", "99th percentile controller time per step"},
-      {"solve_us_max", "longest controller time per step"},
-      {"wall_s", "wall time"},
-      {"steps", "steps"},
-  };
-  for (const auto& [key, display] : kNames) {
-    if (key == name) return std::string(display);
-  }
-  const std::string_view status = "status_";
-  if (name.substr(0, status.size()) == status && FindMetricField(name)) {
-    return "steps solved \"" + std::string(name.substr(status.size())) + "\"";
-  }
-  return std::string(name);
+  const MetricField* field = FindMetricField(name);
+  return field == nullptr ? std::string(name) : field->display;
 }
 
 bool IsNonNegativeMetric(std::string_view name) {

@@ -63,6 +63,7 @@ struct Metrics {
 // the units of reports and figures all come from it.
 struct MetricField {
   std::string name;
+  std::string display;  // for readers: "mean position error"
   std::string unit;
   bool integer = false;  // a count, written as an integer
   std::function<double(const Metrics&)> get;
@@ -77,11 +78,11 @@ const MetricField* FindMetricField(std::string_view name);
 // The unit of a metric; "" for none and for a name not in the list.
 std::string MetricUnit(std::string_view name);
 
-// How reports and figures name a metric for readers ("mean position
-// error" for position_error_mean), and whether its values are never
-// negative (every metric but min_clearance: errors, counts, costs, times),
-// so figures keep zero in view and clip intervals at it. A name not in the
-// list is its own display name and may be negative.
+// How reports and figures name a metric for readers (its field's display:
+// "mean position error" for position_error_mean), and whether its values
+// are never negative (every metric but min_clearance: errors, counts, costs,
+// times), so figures keep zero in view and clip intervals at it. A name not in
+// the list is its own display name and may be negative.
 std::string MetricDisplayName(std::string_view name);
 bool IsNonNegativeMetric(std::string_view name);
 

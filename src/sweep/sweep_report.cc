@@ -489,29 +489,44 @@ std::string PairedTableCaption(const SweepPlan& plan) {
          "p-value.";
 }
 
-std::string TimingLoad(const std::vector<CaseSummary>& summary) {
+namespace {
+
+// The fewest and the most runs measuring at once over the summary's cases;
+// 0 when the records do not say.
+struct TimingJobsRange {
   int least = 0, most = 0;
+};
+TimingJobsRange TimingJobsOf(const std::vector<CaseSummary>& summary) {
+  TimingJobsRange range;
   for (const CaseSummary& entry : summary) {
     if (entry.timing_jobs_max == 0) continue;
-    least = least == 0 ? entry.timing_jobs_min
-                       : std::min(least, entry.timing_jobs_min);
-    most = std::max(most, entry.timing_jobs_max);
+    range.least = range.least == 0
+                      ? entry.timing_jobs_min
+                      : std::min(range.least, entry.timing_jobs_min);
+    range.most = std::max(range.most, entry.timing_jobs_max);
   }
-  if (most == 0) return "";
-  if (most == 1) return "one run at a time";
-  return (least == most
-              ? std::to_string(most)
-              : std::to_string(least) + " to " + std::to_string(most)) +
+  return range;
+}
+
+}  // namespace
+
+std::string TimingLoad(const std::vector<CaseSummary>& summary) {
+  const TimingJobsRange jobs = TimingJobsOf(summary);
+  if (jobs.most == 0) return "";
+  if (jobs.most == 1) return "one run at a time";
+  return (jobs.least == jobs.most ? std::to_string(jobs.most)
+                                  : std::to_string(jobs.least) + " to " +
+                                        std::to_string(jobs.most)) +
          " runs at once";
 }
 
 std::string TimingNote(const std::vector<CaseSummary>& summary) {
-  const std::string load = TimingLoad(summary);
-  if (load.empty()) return "Solve times: measured under an unknown load.";
-  if (load == "one run at a time") {
+  const TimingJobsRange jobs = TimingJobsOf(summary);
+  if (jobs.most == 0) return "Solve times: measured under an unknown load.";
+  if (jobs.most == 1) {
     return "Solve times: measured one run at a time (--timing-jobs 1).";
   }
-  return "Solve times: measured with " + load +
+  return "Solve times: measured with " + TimingLoad(summary) +
          ", which can slow each other's clocks; "
          "--timing-jobs 1 measures one run at a time.";
 }

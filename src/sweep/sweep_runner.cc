@@ -167,11 +167,14 @@ std::vector<std::uint64_t> SeedsLeftOut(const SweepPlan& there,
 
 // Fails, saying why, when the folder at `path` holds another sweep than
 // `plan`, or another shard of it, or the same sweep at seeds `plan` drops.
+// `existing` receives the folder's plan when it has one.
 FolderPlan CheckFolderPlan(const std::string& path, const SweepPlan& plan,
-                           const SweepRunOptions& options) {
+                           const SweepRunOptions& options,
+                           PlanFile* existing_out = nullptr) {
   std::error_code error;
   if (!fs::exists(path, error)) return FolderPlan::kAbsent;
   const PlanFile existing = ReadPlanJson(path);
+  if (existing_out != nullptr) *existing_out = existing;
   if (existing.hash != PlanHash(plan) &&
       SameSweepButSeeds(existing.plan, plan)) {
     const std::vector<std::uint64_t> left_out =
@@ -257,10 +260,13 @@ void CreateFolder(const std::string& folder) {
 // the old one before any of its records is rewritten: the records are found
 // by case and seed, so a sweep killed in between loses none of them.
 void WritePlan(const std::string& path, const SweepPlan& plan,
-               const SweepRunOptions& options, FolderPlan state) {
+               const SweepRunOptions& options, FolderPlan state,
+               const PlanFile& existing) {
   const std::string text =
       FormatPlanJson(plan, options.shard_index, options.shard_count);
-  if (state == FolderPlan::kSame && ReadFile(path) == text) {
+  if (state == FolderPlan::kSame &&
+      FormatPlanJson(existing.plan, existing.shard_index,
+                     existing.shard_count) == text) {
     return;
   }
   WriteFileAtomically(path, text);
@@ -429,12 +435,13 @@ SweepRunReport RunSweep(const ExpandedSweep& sweep, const std::string& folder,
 
   CreateFolder(folder);
   const FolderLock lock(folder, "sweep");
-  const FolderPlan state = CheckFolderPlan(plan_path, plan, options);
+  PlanFile existing;
+  const FolderPlan state = CheckFolderPlan(plan_path, plan, options, &existing);
   SweepRunReport report;
   if (state == FolderPlan::kGrows) {
-    report.grown_from_seeds = ReadPlanJson(plan_path).plan.seeds.size();
+    report.grown_from_seeds = existing.plan.seeds.size();
   }
-  WritePlan(plan_path, plan, options, state);
+  WritePlan(plan_path, plan, options, state, existing);
   log = ReadRecordLog(log_path, plan, options.shard_index, options.shard_count);
   report.shard_runs = shard_runs.size();
   report.recorded = log.records.size();
